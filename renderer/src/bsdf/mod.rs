@@ -1,0 +1,75 @@
+//! BSDFs in the local shading frame.
+//!
+//! Conventions (pbrt-v4 / Mitsuba, see the crate docs): `z` is the shading
+//! normal, `wo` points to the viewer (Mitsuba's `si.wi`), `wi` to the light,
+//! both unit length and away from the surface. `eval` returns `f(wo, wi)·|cos θi|`;
+//! `sample` returns `wi` with `weight = f·|cos θi| / pdf`. Delta lobes have
+//! `eval = pdf = 0` and are reached only through `sample` (whose `pdf` is then
+//! reported as 0 and whose flag says delta).
+
+use crate::math::Rgb;
+use glam::{Vec2, Vec3};
+
+/// Which kinds of scattering a BSDF or a sampled lobe contains.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
+pub struct BsdfFlags(pub u8);
+
+impl BsdfFlags {
+    /// Lambertian-like reflection.
+    pub const DIFFUSE_REFLECTION: Self = Self(1);
+    /// Rough (non-delta) reflection.
+    pub const GLOSSY_REFLECTION: Self = Self(2);
+    /// Rough (non-delta) transmission.
+    pub const GLOSSY_TRANSMISSION: Self = Self(4);
+    /// Mirror reflection (a Dirac delta in direction).
+    pub const DELTA_REFLECTION: Self = Self(8);
+    /// Specular or unscattered transmission (a Dirac delta in direction).
+    pub const DELTA_TRANSMISSION: Self = Self(16);
+    /// Diffuse transmission.
+    pub const DIFFUSE_TRANSMISSION: Self = Self(32);
+    /// All delta lobes.
+    pub const DELTA: Self = Self(8 | 16);
+    /// All transmission lobes.
+    pub const TRANSMISSION: Self = Self(4 | 16 | 32);
+    /// All non-delta lobes (those `eval` and `pdf` see).
+    pub const SMOOTH: Self = Self(1 | 2 | 4 | 32);
+
+    /// Whether any flag of `other` is set in `self`.
+    #[inline]
+    pub const fn has(self, other: Self) -> bool {
+        self.0 & other.0 != 0
+    }
+
+    /// Union of two flag sets.
+    #[inline]
+    pub const fn union(self, other: Self) -> Self {
+        Self(self.0 | other.0)
+    }
+}
+
+/// The result of sampling a BSDF.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct BsdfSample {
+    /// The sampled direction toward the light, local frame, unit length.
+    pub wi: Vec3,
+    /// `f·|cos θi| / pdf` (for a delta lobe: the lobe's weight / its selection probability).
+    pub weight: Rgb,
+    /// Solid-angle density of `wi` (0 for a delta lobe).
+    pub pdf: f32,
+    /// The lobe that produced `wi` (a single flag).
+    pub lobe: BsdfFlags,
+    /// Relative IOR `η_i/η_t` crossed by the sample (1 for reflection).
+    pub eta: f32,
+}
+
+/// A BSDF evaluated in its local shading frame.
+pub trait Bsdf {
+    /// The lobes this BSDF contains.
+    fn flags(&self) -> BsdfFlags;
+    /// `f(wo, wi)·|cos θi|` of the non-delta lobes.
+    fn eval(&self, wo: Vec3, wi: Vec3) -> Rgb;
+    /// Solid-angle density with which `sample` produces `wi` (non-delta lobes).
+    fn pdf(&self, wo: Vec3, wi: Vec3) -> f32;
+    /// Samples `wi` from two uniform numbers: `u_lobe` picks a lobe, `u` drives the lobe.
+    fn sample(&self, wo: Vec3, u_lobe: f32, u: Vec2) -> Option<BsdfSample>;
+}

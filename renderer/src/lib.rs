@@ -1,0 +1,4 @@
+//! # renderer: a physically based CPU path tracer that reads Mitsuba 3 scenes
+
+pub mod bsdf;
+pub mod math;
