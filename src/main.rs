@@ -1,1 +1,38 @@
-fn main() {}
+//! `fabricgen`: render Mitsuba 3 scenes, compare images, work with weaving
+//! drafts and the procedural yarn model, and generate fabrics from prompts.
+
+use clap::{Parser, Subcommand};
+use std::process::ExitCode;
+
+mod cmd;
+
+/// FabricGen-rs: a physically based path tracer for procedural woven fabric.
+#[derive(Parser)]
+#[command(name = "fabricgen", version, about)]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Subcommand)]
+enum Command {
+    /// Render a Mitsuba 3 XML scene to EXR (linear) or PNG (sRGB).
+    Render(cmd::render::RenderArgs),
+    /// Compare two images: RMSE, relative MSE, MAE, per-channel bias.
+    Compare(cmd::compare::CompareArgs),
+}
+
+fn main() -> ExitCode {
+    let cli = Cli::parse();
+    let result = match &cli.command {
+        Command::Render(a) => cmd::render::run(a),
+        Command::Compare(a) => cmd::compare::run(a),
+    };
+    match result {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(e) => {
+            eprintln!("error: {e:#}");
+            ExitCode::from(1)
+        }
+    }
+}

@@ -1,0 +1,4 @@
+//! One file per subcommand: its clap arguments and its `run`.
+
+pub mod compare;
+pub mod render;
