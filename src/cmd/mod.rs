@@ -1,4 +1,3 @@
 //! One file per subcommand: its clap arguments and its `run`.
 
-pub mod compare;
-pub mod render;
+pub mod info;
