@@ -1,4 +1,6 @@
 //! # renderer: a physically based CPU path tracer that reads Mitsuba 3 scenes
 
+pub mod accel;
 pub mod bsdf;
+pub mod geometry;
 pub mod math;

@@ -1,0 +1,240 @@
+//! The ray-scene accelerator: one compressed wide BVH (CWBVH, Ylitie et al.
+//! 2017, built with PLOC and reinsertion by `obvhs`) over every primitive of
+//! every shape. This is the only module that knows `obvhs`.
+//!
+//! Triangles are stored inline in BVH order as `(p0, e1, e2)` for
+//! Möller–Trumbore; spheres and disks call their analytic intersectors.
+//! The ids `obvhs` hands back are slots in its `primitive_indices`; the
+//! records are reordered at build time so a slot indexes them directly.
+
+use crate::geometry::{Ray, Shape};
+use glam::{Vec2, Vec3};
+use obvhs::{aabb::Aabb, cwbvh::CwBvh, ray::Ray as BvhRay, Boundable, BvhBuildParams};
+use std::time::{Duration, Instant};
+
+#[derive(Clone, Copy, Debug)]
+enum Geom {
+    Triangle { p0: Vec3, e1: Vec3, e2: Vec3 },
+    Analytic,
+}
+
+#[derive(Clone, Copy, Debug)]
+struct Record {
+    geom: Geom,
+    shape: u32,
+    prim: u32,
+}
+
+struct Bounds(Aabb);
+
+impl Boundable for Bounds {
+    fn aabb(&self) -> Aabb {
+        self.0
+    }
+}
+
+/// A closest hit.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Hit {
+    /// Distance along the ray.
+    pub t: f32,
+    /// Shape index.
+    pub shape: u32,
+    /// Primitive (triangle) index within the shape.
+    pub prim: u32,
+    /// Barycentrics `(b1, b2)` for triangles; zero otherwise.
+    pub bary: Vec2,
+}
+
+/// The accelerator over a fixed list of shapes.
+pub struct Accel {
+    bvh: CwBvh,
+    records: Vec<Record>,
+    /// Time spent building the BVH.
+    pub build_time: Duration,
+}
+
+/// Möller–Trumbore: `(t, b1, b2)` of a hit in `(0, tmax)`.
+#[inline(always)]
+fn intersect_triangle(
+    o: Vec3,
+    d: Vec3,
+    tmax: f32,
+    p0: Vec3,
+    e1: Vec3,
+    e2: Vec3,
+) -> Option<(f32, f32, f32)> {
+    let pvec = d.cross(e2);
+    let det = e1.dot(pvec);
+    if det == 0.0 || !det.is_finite() {
+        return None;
+    }
+    let inv = 1.0 / det;
+    let tvec = o - p0;
+    let u = tvec.dot(pvec) * inv;
+    if !(0.0..=1.0).contains(&u) {
+        return None;
+    }
+    let qvec = tvec.cross(e1);
+    let v = d.dot(qvec) * inv;
+    if v < 0.0 || u + v > 1.0 {
+        return None;
+    }
+    let t = e2.dot(qvec) * inv;
+    (t > 0.0 && t < tmax).then_some((t, u, v))
+}
+
+/// The `obvhs` ray. Negative zeros in the direction are made positive:
+/// `obvhs` takes the slab order from `d < 0` but the inverse from
+/// `signum(d)`, which disagree for `-0.0` and make axis-aligned rays miss.
+#[inline(always)]
+fn bvh_ray(ray: &Ray) -> BvhRay {
+    BvhRay::new(ray.o.into(), (ray.d + Vec3::ZERO).into(), 0.0, ray.tmax)
+}
+
+impl Accel {
+    /// Builds the BVH over all primitives of `shapes`.
+    pub fn build(shapes: &[Shape]) -> Self {
+        let start = Instant::now();
+        let mut records = Vec::new();
+        let mut bounds = Vec::new();
+        for (si, shape) in shapes.iter().enumerate() {
+            for prim in 0..shape.primitive_count() {
+                let geom = match shape {
+                    Shape::Mesh(m) => {
+                        let [a, b, c] = m.triangle(prim);
+                        Geom::Triangle {
+                            p0: a,
+                            e1: b - a,
+                            e2: c - a,
+                        }
+                    }
+                    _ => Geom::Analytic,
+                };
+                let (lo, hi) = shape.primitive_bounds(prim);
+                bounds.push(Bounds(Aabb::new(lo.into(), hi.into())));
+                records.push(Record {
+                    geom,
+                    shape: si as u32,
+                    prim: prim as u32,
+                });
+            }
+        }
+        let bvh = if bounds.is_empty() {
+            CwBvh::default()
+        } else {
+            let mut core = Duration::default();
+            obvhs::cwbvh::builder::build_cwbvh(&bounds, BvhBuildParams::medium_build(), &mut core)
+        };
+        let records = bvh
+            .primitive_indices
+            .iter()
+            .map(|&i| records[i as usize])
+            .collect();
+        Self {
+            bvh,
+            records,
+            build_time: start.elapsed(),
+        }
+    }
+
+    #[inline(always)]
+    fn test(&self, shapes: &[Shape], rec: &Record, ray: &Ray) -> f32 {
+        match rec.geom {
+            Geom::Triangle { p0, e1, e2 } => intersect_triangle(ray.o, ray.d, ray.tmax, p0, e1, e2)
+                .map_or(f32::INFINITY, |h| h.0),
+            Geom::Analytic => match &shapes[rec.shape as usize] {
+                Shape::Sphere(s) => s.intersect(ray).unwrap_or(f32::INFINITY),
+                Shape::Disk(d) => d.intersect(ray).unwrap_or(f32::INFINITY),
+                Shape::Mesh(_) => f32::INFINITY,
+            },
+        }
+    }
+
+    /// The closest hit along `ray` within `ray.tmax`.
+    pub fn intersect(&self, shapes: &[Shape], ray: &Ray) -> Option<Hit> {
+        if self.records.is_empty() {
+            return None;
+        }
+        let bray = bvh_ray(ray);
+        let mut hit = obvhs::ray::RayHit::none();
+        let mut r = *ray;
+        let found = self.bvh.ray_traverse(bray, &mut hit, |br, id| {
+            r.tmax = br.tmax;
+            self.test(shapes, &self.records[id], &r)
+        });
+        if !found {
+            return None;
+        }
+        let rec = self.records[hit.primitive_id as usize];
+        let bary = match rec.geom {
+            Geom::Triangle { p0, e1, e2 } => {
+                intersect_triangle(ray.o, ray.d, f32::INFINITY, p0, e1, e2)
+                    .map_or(Vec2::ZERO, |(_, u, v)| Vec2::new(u, v))
+            }
+            Geom::Analytic => Vec2::ZERO,
+        };
+        Some(Hit {
+            t: hit.t,
+            shape: rec.shape,
+            prim: rec.prim,
+            bary,
+        })
+    }
+
+    /// Whether anything blocks `ray` before `ray.tmax`.
+    pub fn occluded(&self, shapes: &[Shape], ray: &Ray) -> bool {
+        if self.records.is_empty() {
+            return false;
+        }
+        let bray = bvh_ray(ray);
+        !self
+            .bvh
+            .ray_traverse_miss(bray, |_, id| self.test(shapes, &self.records[id], ray))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::geometry::{primitives, sphere::Sphere};
+    use glam::Mat4;
+
+    #[test]
+    fn closest_hit_across_shapes() {
+        let quad = primitives::rectangle()
+            .finalize(
+                Mat4::from_translation(Vec3::new(0.0, 0.0, -1.0)),
+                false,
+                false,
+            )
+            .unwrap();
+        let shapes = vec![
+            Shape::Mesh(quad),
+            Shape::Sphere(
+                Sphere::new(Vec3::new(0.0, 0.0, 2.0), 0.5, Mat4::IDENTITY, false).unwrap(),
+            ),
+        ];
+        let accel = Accel::build(&shapes);
+        let down = Ray::new(Vec3::new(0.2, 0.3, 5.0), -Vec3::Z);
+        let h = accel.intersect(&shapes, &down).unwrap();
+        assert_eq!(h.shape, 1);
+        let aside = Ray::new(Vec3::new(0.9, -0.9, 5.0), -Vec3::Z);
+        let h = accel.intersect(&shapes, &aside).unwrap();
+        assert_eq!(h.shape, 0);
+        assert!((h.t - 6.0).abs() < 1e-5);
+        // Barycentrics reproduce the hit point (the obvhs pitfall: not scaled by area).
+        let si = shapes[0].interaction(&aside, h.t, h.prim, h.bary, 0);
+        assert!((si.p - Vec3::new(0.9, -0.9, -1.0)).length() < 1e-5);
+        assert!((si.uv - Vec2::new(0.95, 0.05)).length() < 1e-5);
+        assert!(accel.occluded(&shapes, &down));
+        let short = Ray { tmax: 2.0, ..down };
+        assert!(!accel.occluded(&shapes, &short));
+        assert!(accel
+            .intersect(&shapes, &Ray::new(Vec3::new(3.0, 0.0, 5.0), -Vec3::Z))
+            .is_none());
+        // Axis-aligned rays with negative zeros (-Vec3::Z is (-0, -0, -1)) still hit.
+        let up = Ray::new(Vec3::new(0.1, 0.2, -5.0), Vec3::new(-0.0, -0.0, 1.0));
+        assert_eq!(accel.intersect(&shapes, &up).unwrap().shape, 0);
+    }
+}

@@ -1,0 +1,359 @@
+//! Triangle meshes in world space (Mitsuba `Mesh`).
+//!
+//! Conventions (measured on Mitsuba 3.9.1, `spec/mitsuba-scene-format.md` §6):
+//! the geometric normal is `normalize(cross(p1−p0, p2−p0))` and is not flipped
+//! toward the shading normal; the shading normal is the normalised barycentric
+//! interpolation of the vertex normals; `dp_du` comes from the UV derivatives
+//! (a coordinate system of `n` if they are degenerate). Without UVs, the
+//! parameterization is the barycentric `(b1, b2)`. Missing vertex normals are
+//! recomputed, weighted by each corner's interior angle, as Mitsuba does.
+
+use super::{interaction::SurfaceInteraction, ray::Ray, shape::PositionSample};
+use crate::math::{warp, Frame};
+use glam::{Mat4, Vec2, Vec3};
+
+/// A triangle mesh already transformed to world space.
+#[derive(Clone, Debug, Default)]
+pub struct TriangleMesh {
+    /// Vertex positions.
+    pub positions: Vec<Vec3>,
+    /// Unit vertex normals (absent: flat shading with the geometric normal).
+    pub normals: Option<Vec<Vec3>>,
+    /// Vertex texture coordinates.
+    pub uvs: Option<Vec<Vec2>>,
+    /// Triangles as vertex index triples.
+    pub indices: Vec<[u32; 3]>,
+    /// Negate geometric and shading normals (`flip_normals`).
+    pub flip_normals: bool,
+    /// Cumulative triangle areas, for area sampling (`area_cdf[i]` = area of triangles `0..=i`).
+    pub area_cdf: Vec<f32>,
+    /// Total area.
+    pub area_total: f32,
+}
+
+/// Why a mesh is not usable.
+#[derive(Clone, Debug, PartialEq)]
+pub enum MeshProblem {
+    /// No triangles at all.
+    Empty,
+    /// An index points past the vertex list.
+    IndexOutOfRange {
+        triangle: usize,
+        index: u32,
+        vertex_count: usize,
+    },
+    /// A position, normal or UV is NaN or infinite.
+    NonFinite { vertex: usize },
+    /// UV or normal arrays do not match the vertex count.
+    AttributeCount {
+        what: &'static str,
+        count: usize,
+        vertex_count: usize,
+    },
+}
+
+impl std::fmt::Display for MeshProblem {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            MeshProblem::Empty => write!(f, "the mesh has no triangles"),
+            MeshProblem::IndexOutOfRange { triangle, index, vertex_count } => write!(
+                f,
+                "triangle {triangle} refers to vertex {index}, but there are only {vertex_count} vertices"
+            ),
+            MeshProblem::NonFinite { vertex } => {
+                write!(f, "vertex {vertex} has a NaN or infinite attribute")
+            }
+            MeshProblem::AttributeCount { what, count, vertex_count } => {
+                write!(f, "{count} {what} for {vertex_count} vertices")
+            }
+        }
+    }
+}
+
+impl TriangleMesh {
+    /// Validates the mesh, applies `to_world` (normals by the inverse
+    /// transpose), drops per-vertex normals for `face_normals`, recomputes
+    /// missing ones otherwise, and builds the area distribution.
+    pub fn finalize(
+        mut self,
+        to_world: Mat4,
+        face_normals: bool,
+        flip_normals: bool,
+    ) -> Result<Self, MeshProblem> {
+        let nv = self.positions.len();
+        if self.indices.is_empty() {
+            return Err(MeshProblem::Empty);
+        }
+        for (i, tri) in self.indices.iter().enumerate() {
+            if let Some(&bad) = tri.iter().find(|&&v| v as usize >= nv) {
+                return Err(MeshProblem::IndexOutOfRange {
+                    triangle: i,
+                    index: bad,
+                    vertex_count: nv,
+                });
+            }
+        }
+        if let Some(n) = &self.normals {
+            if n.len() != nv {
+                return Err(MeshProblem::AttributeCount {
+                    what: "normals",
+                    count: n.len(),
+                    vertex_count: nv,
+                });
+            }
+        }
+        if let Some(uv) = &self.uvs {
+            if uv.len() != nv {
+                return Err(MeshProblem::AttributeCount {
+                    what: "uvs",
+                    count: uv.len(),
+                    vertex_count: nv,
+                });
+            }
+            if let Some(v) = uv.iter().position(|t| !t.is_finite()) {
+                return Err(MeshProblem::NonFinite { vertex: v });
+            }
+        }
+        let normal_matrix = to_world.inverse().transpose();
+        for (i, p) in self.positions.iter_mut().enumerate() {
+            *p = to_world.transform_point3(*p);
+            if !p.is_finite() {
+                return Err(MeshProblem::NonFinite { vertex: i });
+            }
+        }
+        if face_normals {
+            self.normals = None;
+        } else if let Some(normals) = &mut self.normals {
+            for n in normals.iter_mut() {
+                *n = normal_matrix.transform_vector3(*n).normalize_or_zero();
+            }
+        } else {
+            self.normals = Some(self.angle_weighted_normals());
+        }
+        self.flip_normals = flip_normals;
+        let mut acc = 0.0f32;
+        self.area_cdf = self
+            .indices
+            .iter()
+            .map(|t| {
+                let [a, b, c] = t.map(|i| self.positions[i as usize]);
+                acc += 0.5 * (b - a).cross(c - a).length();
+                acc
+            })
+            .collect();
+        self.area_total = acc;
+        Ok(self)
+    }
+
+    /// Vertex normals as the sum of adjacent face normals weighted by the
+    /// interior angle at that corner (Thürmer and Wüthrich 1998; Mitsuba
+    /// `Mesh::recompute_vertex_normals`).
+    fn angle_weighted_normals(&self) -> Vec<Vec3> {
+        let mut acc = vec![Vec3::ZERO; self.positions.len()];
+        for tri in &self.indices {
+            let p = tri.map(|i| self.positions[i as usize]);
+            let n = (p[1] - p[0]).cross(p[2] - p[0]);
+            let Some(n) = n.try_normalize() else { continue };
+            for k in 0..3 {
+                let e1 = (p[(k + 1) % 3] - p[k]).normalize_or_zero();
+                let e2 = (p[(k + 2) % 3] - p[k]).normalize_or_zero();
+                let angle = e1.dot(e2).clamp(-1.0, 1.0).acos();
+                acc[tri[k] as usize] += n * angle;
+            }
+        }
+        acc.into_iter().map(|n| n.normalize_or_zero()).collect()
+    }
+
+    /// Axis-aligned bounds of triangle `i`.
+    pub fn triangle_bounds(&self, i: usize) -> (Vec3, Vec3) {
+        let [a, b, c] = self.indices[i].map(|v| self.positions[v as usize]);
+        (a.min(b).min(c), a.max(b).max(c))
+    }
+
+    /// The three corners of triangle `i`.
+    #[inline]
+    pub fn triangle(&self, i: usize) -> [Vec3; 3] {
+        self.indices[i].map(|v| self.positions[v as usize])
+    }
+
+    /// Surface interaction at barycentrics `(b1, b2)` of triangle `prim`.
+    pub fn interaction(
+        &self,
+        ray: &Ray,
+        t: f32,
+        prim: u32,
+        bary: Vec2,
+        shape: u32,
+    ) -> SurfaceInteraction {
+        let idx = self.indices[prim as usize];
+        let [p0, p1, p2] = idx.map(|v| self.positions[v as usize]);
+        let (b1, b2) = (bary.x, bary.y);
+        let b0 = 1.0 - b1 - b2;
+        let p = p0 * b0 + p1 * b1 + p2 * b2;
+        let dp0 = p1 - p0;
+        let dp1 = p2 - p0;
+        let mut n = dp0.cross(dp1).normalize_or_zero();
+        if n == Vec3::ZERO {
+            n = -ray.d;
+        }
+        let (uv, mut dp_du, mut dp_dv) = match &self.uvs {
+            Some(uvs) => {
+                let [t0, t1, t2] = idx.map(|v| uvs[v as usize]);
+                let uv = t0 * b0 + t1 * b1 + t2 * b2;
+                let duv0 = t1 - t0;
+                let duv1 = t2 - t0;
+                let det = duv0.x * duv1.y - duv0.y * duv1.x;
+                if det == 0.0 || !det.is_finite() {
+                    let f = Frame::from_normal(n);
+                    (uv, f.s, f.t)
+                } else {
+                    let inv = 1.0 / det;
+                    (
+                        uv,
+                        (dp0 * duv1.y - dp1 * duv0.y) * inv,
+                        (dp1 * duv0.x - dp0 * duv1.x) * inv,
+                    )
+                }
+            }
+            None => (Vec2::new(b1, b2), dp0, dp1),
+        };
+        let mut ns = match &self.normals {
+            Some(normals) => {
+                let [n0, n1, n2] = idx.map(|v| normals[v as usize]);
+                (n0 * b0 + n1 * b1 + n2 * b2).try_normalize().unwrap_or(n)
+            }
+            None => n,
+        };
+        if self.flip_normals {
+            n = -n;
+            ns = -ns;
+        }
+        if !dp_du.is_finite() {
+            let f = Frame::from_normal(n);
+            dp_du = f.s;
+            dp_dv = f.t;
+        }
+        SurfaceInteraction {
+            p,
+            t,
+            n,
+            sh_frame: Frame::from_normal_tangent(ns, dp_du),
+            uv,
+            dp_du,
+            dp_dv,
+            shape,
+            prim,
+        }
+    }
+
+    /// A point uniformly distributed over the mesh area: a triangle chosen by
+    /// area with `u.x` (then reused), a uniform point inside it.
+    pub fn sample_position(&self, u: Vec2) -> PositionSample {
+        let target = u.x * self.area_total;
+        let i = self
+            .area_cdf
+            .partition_point(|&c| c <= target)
+            .min(self.area_cdf.len() - 1);
+        let lo = if i == 0 { 0.0 } else { self.area_cdf[i - 1] };
+        let width = self.area_cdf[i] - lo;
+        let ux = if width > 0.0 {
+            ((target - lo) / width).clamp(0.0, 1.0 - f32::EPSILON)
+        } else {
+            0.5
+        };
+        let b = warp::square_to_uniform_triangle(Vec2::new(ux, u.y));
+        let idx = self.indices[i];
+        let [p0, p1, p2] = idx.map(|v| self.positions[v as usize]);
+        let b0 = 1.0 - b.x - b.y;
+        let p = p0 * b0 + p1 * b.x + p2 * b.y;
+        let mut n = match &self.normals {
+            Some(normals) => {
+                let [n0, n1, n2] = idx.map(|v| normals[v as usize]);
+                (n0 * b0 + n1 * b.x + n2 * b.y).normalize_or_zero()
+            }
+            None => (p1 - p0).cross(p2 - p0).normalize_or_zero(),
+        };
+        if self.flip_normals {
+            n = -n;
+        }
+        PositionSample {
+            p,
+            n,
+            pdf: 1.0 / self.area_total,
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn quad() -> TriangleMesh {
+        TriangleMesh {
+            positions: vec![
+                Vec3::new(0.0, 0.0, 0.0),
+                Vec3::new(2.0, 0.0, 0.0),
+                Vec3::new(2.0, 1.0, 0.0),
+                Vec3::new(0.0, 1.0, 0.0),
+            ],
+            uvs: Some(vec![
+                Vec2::new(0.0, 0.0),
+                Vec2::new(1.0, 0.0),
+                Vec2::new(1.0, 1.0),
+                Vec2::new(0.0, 1.0),
+            ]),
+            indices: vec![[0, 1, 2], [0, 2, 3]],
+            ..Default::default()
+        }
+    }
+
+    #[test]
+    fn interaction_frame_follows_uv() {
+        let m = quad().finalize(Mat4::IDENTITY, false, false).unwrap();
+        assert!((m.area_total - 2.0).abs() < 1e-6);
+        let ray = Ray::new(Vec3::new(1.5, 0.25, 1.0), -Vec3::Z);
+        let si = m.interaction(&ray, 1.0, 0, Vec2::new(0.5, 0.125), 0);
+        assert!((si.n - Vec3::Z).length() < 1e-6);
+        assert!((si.dp_du - Vec3::new(2.0, 0.0, 0.0)).length() < 1e-5);
+        assert!((si.dp_dv - Vec3::new(0.0, 1.0, 0.0)).length() < 1e-5);
+        assert!((si.sh_frame.s - Vec3::X).length() < 1e-6);
+        let flipped = quad().finalize(Mat4::IDENTITY, false, true).unwrap();
+        let si = flipped.interaction(&ray, 1.0, 0, Vec2::new(0.5, 0.125), 0);
+        assert!((si.n + Vec3::Z).length() < 1e-6 && (si.sh_frame.n + Vec3::Z).length() < 1e-6);
+    }
+
+    #[test]
+    fn rejects_bad_meshes() {
+        let mut m = quad();
+        m.indices.push([0, 1, 9]);
+        assert!(matches!(
+            m.finalize(Mat4::IDENTITY, false, false),
+            Err(MeshProblem::IndexOutOfRange { .. })
+        ));
+        let empty = TriangleMesh::default();
+        assert_eq!(
+            empty.finalize(Mat4::IDENTITY, false, false).unwrap_err(),
+            MeshProblem::Empty
+        );
+        let mut nan = quad();
+        nan.positions[1].x = f32::NAN;
+        assert!(matches!(
+            nan.finalize(Mat4::IDENTITY, false, false),
+            Err(MeshProblem::NonFinite { .. })
+        ));
+    }
+
+    #[test]
+    fn area_sampling_is_uniform() {
+        let m = quad().finalize(Mat4::IDENTITY, false, false).unwrap();
+        let mut rng = crate::math::Pcg32::new(1, 1);
+        let (mut left, n) = (0, 20000);
+        for _ in 0..n {
+            let s = m.sample_position(Vec2::new(rng.next_f32(), rng.next_f32()));
+            assert!((s.pdf - 0.5).abs() < 1e-6);
+            assert!(s.p.x >= -1e-6 && s.p.x <= 2.0 + 1e-6 && s.p.y >= -1e-6 && s.p.y <= 1.0 + 1e-6);
+            left += (s.p.x < 1.0) as usize;
+        }
+        assert!((left as f32 / n as f32 - 0.5).abs() < 0.02);
+    }
+}

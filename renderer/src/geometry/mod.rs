@@ -1,0 +1,18 @@
+//! Rays, surface interactions and the shapes the scene is made of.
+//!
+//! All shapes are stored in world space. Meshes are triangle lists with
+//! optional per-vertex normals and UVs; spheres and disks are analytic, as in
+//! Mitsuba 3 (`spec/mitsuba-scene-format.md` section 6).
+
+pub mod disk;
+pub mod interaction;
+pub mod mesh;
+pub mod primitives;
+pub mod ray;
+pub mod shape;
+pub mod sphere;
+
+pub use interaction::SurfaceInteraction;
+pub use mesh::TriangleMesh;
+pub use ray::Ray;
+pub use shape::{PositionSample, Shape};
