@@ -4,3 +4,8 @@ pub mod accel;
 pub mod bsdf;
 pub mod geometry;
 pub mod math;
+pub mod camera;
+pub mod compare;
+pub mod film;
+pub mod image;
+pub mod sampler;
