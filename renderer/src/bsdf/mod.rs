@@ -73,3 +73,52 @@ pub trait Bsdf {
     /// Samples `wi` from two uniform numbers: `u_lobe` picks a lobe, `u` drives the lobe.
     fn sample(&self, wo: Vec3, u_lobe: f32, u: Vec2) -> Option<BsdfSample>;
 }
+
+pub mod conductor;
+pub mod dielectric;
+pub mod diffuse;
+pub mod fresnel;
+
+pub use conductor::Conductor;
+pub use dielectric::Dielectric;
+pub use diffuse::Diffuse;
+
+/// The closed set of BSDFs built at a shading point (pbrt's tagged dispatch).
+#[derive(Clone, Copy, Debug)]
+pub enum AnyBsdf {
+    /// Lambertian.
+    Diffuse(Diffuse),
+    /// Smooth conductor.
+    Conductor(Conductor),
+    /// Smooth dielectric.
+    Dielectric(Dielectric),
+}
+
+macro_rules! dispatch {
+    ($self:expr, $b:ident => $e:expr) => {
+        match $self {
+            AnyBsdf::Diffuse($b) => $e,
+            AnyBsdf::Conductor($b) => $e,
+            AnyBsdf::Dielectric($b) => $e,
+        }
+    };
+}
+
+impl Bsdf for AnyBsdf {
+    #[inline]
+    fn flags(&self) -> BsdfFlags {
+        dispatch!(self, b => b.flags())
+    }
+    #[inline]
+    fn eval(&self, wo: Vec3, wi: Vec3) -> Rgb {
+        dispatch!(self, b => b.eval(wo, wi))
+    }
+    #[inline]
+    fn pdf(&self, wo: Vec3, wi: Vec3) -> f32 {
+        dispatch!(self, b => b.pdf(wo, wi))
+    }
+    #[inline]
+    fn sample(&self, wo: Vec3, u_lobe: f32, u: Vec2) -> Option<BsdfSample> {
+        dispatch!(self, b => b.sample(wo, u_lobe, u))
+    }
+}

@@ -1,0 +1,54 @@
+//! Lambertian reflection (Mitsuba `diffuse`): `f = ρ/π` for `wo`, `wi` both
+//! above the surface, sampled with the cosine-weighted hemisphere.
+//!
+//! | parameter | type | default | meaning |
+//! |---|---|---|---|
+//! | `reflectance` | rgb or texture | 0.5 | diffuse albedo ρ (a bitmap is sRGB-decoded) |
+//!
+//! ```xml
+//! <bsdf type="diffuse"><rgb name="reflectance" value="0.2, 0.25, 0.7"/></bsdf>
+//! ```
+
+use super::{Bsdf, BsdfFlags, BsdfSample};
+use crate::math::{warp, Rgb};
+use glam::{Vec2, Vec3};
+use std::f32::consts::FRAC_1_PI;
+
+/// A Lambertian BSDF with albedo `reflectance`.
+#[derive(Clone, Copy, Debug)]
+pub struct Diffuse {
+    /// Albedo ρ.
+    pub reflectance: Rgb,
+}
+
+impl Bsdf for Diffuse {
+    fn flags(&self) -> BsdfFlags {
+        BsdfFlags::DIFFUSE_REFLECTION
+    }
+
+    #[inline]
+    fn eval(&self, wo: Vec3, wi: Vec3) -> Rgb {
+        if wo.z <= 0.0 || wi.z <= 0.0 {
+            return Rgb::ZERO;
+        }
+        self.reflectance * (FRAC_1_PI * wi.z)
+    }
+
+    #[inline]
+    fn pdf(&self, wo: Vec3, wi: Vec3) -> f32 {
+        if wo.z <= 0.0 || wi.z <= 0.0 {
+            return 0.0;
+        }
+        warp::cosine_hemisphere_pdf(wi)
+    }
+
+    #[inline]
+    fn sample(&self, wo: Vec3, _u_lobe: f32, u: Vec2) -> Option<BsdfSample> {
+        if wo.z <= 0.0 {
+            return None;
+        }
+        let wi = warp::square_to_cosine_hemisphere(u);
+        let pdf = warp::cosine_hemisphere_pdf(wi);
+        (pdf > 0.0).then_some(BsdfSample { wi, weight: self.reflectance, pdf, lobe: BsdfFlags::DIFFUSE_REFLECTION, eta: 1.0 })
+    }
+}

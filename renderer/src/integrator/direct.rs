@@ -1,0 +1,102 @@
+//! Direct illumination (Mitsuba `direct`): `emitter_samples` emitter samples
+//! and `bsdf_samples` BSDF samples per shading point, combined with the power
+//! heuristic on sample-count-weighted densities (Mitsuba's `direct.cpp`).
+//!
+//! | parameter | type | default | meaning |
+//! |---|---|---|---|
+//! | `shading_samples` | integer | 1 | sets both counts below |
+//! | `emitter_samples` | integer | `shading_samples` | emitter samples per hit |
+//! | `bsdf_samples` | integer | `shading_samples` | BSDF samples per hit |
+//! | `hide_emitters` | boolean | false | camera rays pass through area lights |
+//!
+//! ```xml
+//! <integrator type="direct"><integer name="emitter_samples" value="4"/></integrator>
+//! ```
+
+use super::{hit_direction_sample, mis_weight, skip_area_emitters};
+use crate::bsdf::BsdfFlags;
+use crate::geometry::Ray;
+use crate::math::Rgb;
+use crate::sampler::Sampler;
+use crate::scene::Scene;
+
+/// Direct illumination settings.
+#[derive(Clone, Debug)]
+pub struct Direct {
+    /// Emitter samples per shading point.
+    pub emitter_samples: u32,
+    /// BSDF samples per shading point.
+    pub bsdf_samples: u32,
+    /// Hide directly visible emitters.
+    pub hide_emitters: bool,
+}
+
+impl Direct {
+    /// Radiance along `ray`.
+    pub fn li(&self, scene: &Scene, ray: Ray, sampler: &mut impl Sampler) -> Rgb {
+        let sum = (self.emitter_samples + self.bsdf_samples) as f32;
+        let frac_lum = self.emitter_samples as f32 / sum;
+        let frac_bsdf = self.bsdf_samples as f32 / sum;
+        let mut result = Rgb::ZERO;
+        let hit = if self.hide_emitters { skip_area_emitters(scene, ray) } else { scene.intersect(&ray) };
+        let Some(si) = hit else {
+            if !self.hide_emitters {
+                if let Some(env) = scene.environment {
+                    result += scene.emitters[env as usize].eval_environment(ray.d);
+                }
+            }
+            return result;
+        };
+        let wo = -ray.d;
+        if !self.hide_emitters {
+            if let Some(em) = scene.emitter_of(&si) {
+                result += em.eval_surface(&si, wo);
+            }
+        }
+        let bsdf = scene.materials[scene.shape_info[si.shape as usize].material as usize].bsdf(&si, wo);
+        if bsdf.flags().has(BsdfFlags::SMOOTH) {
+            for _ in 0..self.emitter_samples {
+                if let Some((ds, em_weight)) = scene.sample_emitter_direction(&si, sampler.next_2d()) {
+                    let (f, pdf) = bsdf.eval_pdf(wo, ds.d);
+                    let w = if ds.delta {
+                        1.0
+                    } else {
+                        mis_weight(ds.pdf * frac_lum, pdf * frac_bsdf) / self.emitter_samples as f32
+                    };
+                    result += f * em_weight * w;
+                }
+            }
+        }
+        for _ in 0..self.bsdf_samples {
+            let u1 = sampler.next_1d();
+            let u2 = sampler.next_2d();
+            let Some(bs) = bsdf.sample(wo, u1, u2) else { continue };
+            if bs.weight == Rgb::ZERO {
+                continue;
+            }
+            let ray2 = si.spawn_ray(bs.wi);
+            let delta = bs.lobe.has(BsdfFlags::DELTA);
+            match scene.intersect(&ray2) {
+                Some(hit) => {
+                    let Some(em) = scene.emitter_of(&hit) else { continue };
+                    let le = em.eval_surface(&hit, -ray2.d);
+                    let em_pdf = if delta { 0.0 } else { scene.pdf_emitter_direction(em, si.p, &hit_direction_sample(si.p, &hit)) };
+                    result += bs.weight * le * mis_weight(bs.pdf * frac_bsdf, em_pdf * frac_lum) / self.bsdf_samples as f32;
+                }
+                None => {
+                    let Some(env) = scene.environment else { continue };
+                    let em = &scene.emitters[env as usize];
+                    let le = em.eval_environment(ray2.d);
+                    let ds = crate::emitter::DirectionSample { p: si.p + ray2.d, n: -ray2.d, d: ray2.d, dist: f32::INFINITY, pdf: 0.0, delta: false };
+                    let em_pdf = if delta { 0.0 } else { scene.pdf_emitter_direction(em, si.p, &ds) };
+                    result += bs.weight * le * mis_weight(bs.pdf * frac_bsdf, em_pdf * frac_lum) / self.bsdf_samples as f32;
+                }
+            }
+        }
+        if result.is_finite() {
+            result
+        } else {
+            Rgb::ZERO
+        }
+    }
+}

@@ -1,0 +1,66 @@
+//! Integrators: estimate the radiance arriving along a camera ray.
+
+pub mod direct;
+pub mod path;
+
+pub use direct::Direct;
+pub use path::Path;
+
+use crate::emitter::DirectionSample;
+use crate::geometry::{Ray, SurfaceInteraction};
+use crate::math::Rgb;
+use crate::sampler::Sampler;
+use crate::scene::Scene;
+
+/// The closed set of integrators.
+#[derive(Clone, Debug)]
+pub enum Integrator {
+    /// Unidirectional path tracing with NEE and MIS.
+    Path(Path),
+    /// Direct illumination with MIS.
+    Direct(Direct),
+}
+
+impl Integrator {
+    /// Radiance along `ray`.
+    #[inline]
+    pub fn li(&self, scene: &Scene, ray: Ray, sampler: &mut impl Sampler) -> Rgb {
+        match self {
+            Integrator::Path(p) => p.li(scene, ray, sampler),
+            Integrator::Direct(d) => d.li(scene, ray, sampler),
+        }
+    }
+}
+
+/// Power heuristic with β = 2 (Veach 1997, eq. 9.13), 0 when not finite.
+#[inline]
+pub fn mis_weight(pdf_a: f32, pdf_b: f32) -> f32 {
+    let (a, b) = (pdf_a * pdf_a, pdf_b * pdf_b);
+    let w = a / (a + b);
+    if w.is_finite() {
+        w
+    } else {
+        0.0
+    }
+}
+
+/// The direction record of a BSDF-sampled hit on an emitter, seen from `from`.
+#[inline]
+pub fn hit_direction_sample(from: glam::Vec3, hit: &SurfaceInteraction) -> DirectionSample {
+    let v = hit.p - from;
+    let dist = v.length();
+    DirectionSample { p: hit.p, n: hit.sh_frame.n, d: v / dist, dist, pdf: 0.0, delta: false }
+}
+
+/// Continues a camera ray through area emitters (Mitsuba's
+/// `skip_area_emitters`, used by `hide_emitters`).
+pub fn skip_area_emitters(scene: &Scene, mut ray: Ray) -> Option<SurfaceInteraction> {
+    for _ in 0..64 {
+        let si = scene.intersect(&ray)?;
+        if scene.emitter_of(&si).is_none() {
+            return Some(si);
+        }
+        ray = si.spawn_ray(ray.d);
+    }
+    None
+}

@@ -1,0 +1,47 @@
+//! The render loop: tiles of the crop window rendered in parallel (rayon),
+//! each pixel with its own sampler stream, tiles merged in a fixed order.
+//! The same seed therefore gives the same image, bit for bit, for any
+//! number of threads.
+
+use crate::film::Tile;
+use crate::image::Image;
+use crate::sampler::{Independent, Sampler};
+use crate::scene::Scene;
+use glam::Vec2;
+use rayon::prelude::*;
+
+/// Tile edge in pixels.
+pub const TILE_SIZE: u32 = 16;
+
+/// Renders `scene` at `spp` samples per pixel with `seed`; `progress` is
+/// called with the number of samples finished since the last call.
+pub fn render(scene: &Scene, spp: u32, seed: u64, progress: &(dyn Fn(u64) + Sync)) -> Image {
+    let film = &scene.film;
+    let tiles: Vec<Tile> = film
+        .tiles(TILE_SIZE)
+        .into_par_iter()
+        .map(|(x, y, w, h)| {
+            let mut tile = Tile::new(x, y, w, h, film.filter);
+            let mut sampler = Independent::new(seed);
+            for py in y..y + h {
+                for px in x..x + w {
+                    let fx = px + film.crop_offset.0;
+                    let fy = py + film.crop_offset.1;
+                    let pixel = fy as u64 * film.width as u64 + fx as u64;
+                    for s in 0..spp {
+                        sampler.start(pixel, s);
+                        let jitter = sampler.next_2d();
+                        let film_pos = Vec2::new(fx as f32, fy as f32) + jitter;
+                        let lens = sampler.next_2d();
+                        let ray = scene.camera.generate_ray(film_pos, lens);
+                        let l = scene.integrator.li(scene, ray, &mut sampler);
+                        tile.put(px as f32 + jitter.x, py as f32 + jitter.y, l);
+                    }
+                }
+            }
+            progress(w as u64 * h as u64 * spp as u64);
+            tile
+        })
+        .collect();
+    film.develop(&tiles)
+}

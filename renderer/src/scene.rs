@@ -1,0 +1,105 @@
+//! The render-ready scene: shapes with their materials and emitters, the
+//! accelerator, the sensor and the render settings.
+
+use crate::accel::Accel;
+use crate::camera::Camera;
+use crate::emitter::{DirectionSample, Emitter};
+use crate::film::Film;
+use crate::geometry::{Ray, Shape, SurfaceInteraction};
+use crate::integrator::Integrator;
+use crate::material::Material;
+use crate::math::Rgb;
+use glam::Vec2;
+
+/// What a shape is made of and whether it emits.
+#[derive(Clone, Copy, Debug)]
+pub struct ShapeInfo {
+    /// Index into [`Scene::materials`].
+    pub material: u32,
+    /// Index into [`Scene::emitters`] for area lights.
+    pub emitter: Option<u32>,
+}
+
+/// Render settings taken from the sensor's sampler.
+#[derive(Clone, Copy, Debug)]
+pub struct SamplerSettings {
+    /// Samples per pixel.
+    pub spp: u32,
+    /// Seed.
+    pub seed: u64,
+}
+
+/// A loaded scene.
+pub struct Scene {
+    /// Shapes in world space.
+    pub shapes: Vec<Shape>,
+    /// Per-shape material and emitter.
+    pub shape_info: Vec<ShapeInfo>,
+    /// Materials.
+    pub materials: Vec<Material>,
+    /// All emitters (area, point, environment).
+    pub emitters: Vec<Emitter>,
+    /// The environment emitter, if any.
+    pub environment: Option<u32>,
+    /// The accelerator.
+    pub accel: Accel,
+    /// The sensor.
+    pub camera: Camera,
+    /// The film.
+    pub film: Film,
+    /// Sampler settings.
+    pub sampler: SamplerSettings,
+    /// The integrator.
+    pub integrator: Integrator,
+}
+
+impl Scene {
+    /// The closest surface hit along `ray`.
+    #[inline]
+    pub fn intersect(&self, ray: &Ray) -> Option<SurfaceInteraction> {
+        let h = self.accel.intersect(&self.shapes, ray)?;
+        Some(self.shapes[h.shape as usize].interaction(ray, h.t, h.prim, h.bary, h.shape))
+    }
+
+    /// Whether `ray` is blocked before `ray.tmax`.
+    #[inline]
+    pub fn occluded(&self, ray: &Ray) -> bool {
+        self.accel.occluded(&self.shapes, ray)
+    }
+
+    /// The area emitter of a hit shape.
+    #[inline]
+    pub fn emitter_of(&self, si: &SurfaceInteraction) -> Option<&Emitter> {
+        self.shape_info[si.shape as usize].emitter.map(|e| &self.emitters[e as usize])
+    }
+
+    /// Samples an emitter uniformly, then a direction on it, and tests
+    /// visibility. The density includes the selection probability; the
+    /// weight is `L / pdf`. `None` when nothing is sampled or it is occluded.
+    pub fn sample_emitter_direction(&self, si: &SurfaceInteraction, u: Vec2) -> Option<(DirectionSample, Rgb)> {
+        let n = self.emitters.len();
+        if n == 0 {
+            return None;
+        }
+        let scaled = u.x * n as f32;
+        let idx = (scaled as usize).min(n - 1);
+        let u = Vec2::new((scaled - idx as f32).min(1.0 - f32::EPSILON), u.y);
+        let (mut ds, mut weight) = self.emitters[idx].sample_direction(&self.shapes, si.p, u)?;
+        if !(ds.pdf > 0.0) {
+            return None;
+        }
+        ds.pdf /= n as f32;
+        weight *= n as f32;
+        let shadow = if ds.dist.is_finite() { si.spawn_ray_to(ds.p) } else { si.spawn_ray(ds.d) };
+        if self.occluded(&shadow) {
+            return None;
+        }
+        Some((ds, weight))
+    }
+
+    /// The density of [`Scene::sample_emitter_direction`] for a point found by
+    /// BSDF sampling (selection probability included).
+    pub fn pdf_emitter_direction(&self, emitter: &Emitter, ref_p: glam::Vec3, ds: &DirectionSample) -> f32 {
+        emitter.pdf_direction(&self.shapes, ref_p, ds) / self.emitters.len().max(1) as f32
+    }
+}
