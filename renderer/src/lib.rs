@@ -15,3 +15,4 @@ pub mod material;
 pub mod scene;
 pub mod texture;
 pub mod render;
+pub mod meshio;
