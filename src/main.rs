@@ -16,6 +16,10 @@ struct Cli {
 
 #[derive(Subcommand)]
 enum Command {
+    /// Render a Mitsuba 3 XML scene to EXR (linear) or PNG (sRGB).
+    Render(cmd::render::RenderArgs),
+    /// Compare two images: RMSE, relative MSE, MAE, per-channel bias.
+    Compare(cmd::compare::CompareArgs),
     /// Print the version and the crates' conventions.
     Info,
 }
@@ -23,6 +27,8 @@ enum Command {
 fn main() -> ExitCode {
     let cli = Cli::parse();
     let result = match &cli.command {
+        Command::Render(a) => cmd::render::run(a),
+        Command::Compare(a) => cmd::compare::run(a),
         Command::Info => cmd::info::run(),
     };
     match result {

@@ -1,3 +1,5 @@
 //! One file per subcommand: its clap arguments and its `run`.
 
+pub mod compare;
 pub mod info;
+pub mod render;

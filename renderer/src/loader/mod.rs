@@ -1,0 +1,199 @@
+//! From a Mitsuba 3 XML file to a render-ready [`Scene`].
+//!
+//! The XML layer ([`crate::xml`]) resolves defaults, includes, references
+//! and property types; this module instantiates plugins from the tree, one
+//! file per family. Every plugin reads its parameters through
+//! [`Props`](crate::xml::Props) and ends with `finish`, so a misspelt
+//! parameter is an error naming the file, line and column, and a parameter
+//! Mitsuba knows but we deliberately ignore is a warning printed once.
+
+mod bsdf;
+mod emitter;
+mod integrator;
+mod sensor;
+mod shape;
+mod texture;
+
+use crate::accel::Accel;
+use crate::emitter::Emitter;
+use crate::error::{SceneError, Warning};
+use crate::image::Image;
+use crate::material::Material;
+use crate::scene::{Scene, ShapeInfo};
+use crate::xml::{self, LoadOptions, Node, Props};
+use std::collections::HashMap;
+use std::path::{Path, PathBuf};
+use std::sync::Arc;
+use std::time::{Duration, Instant};
+
+/// A loaded scene with what the loader noticed.
+pub struct LoadedScene {
+    /// The scene.
+    pub scene: Scene,
+    /// Warnings (each printed once by the caller).
+    pub warnings: Vec<Warning>,
+    /// Timings and sizes.
+    pub stats: LoadStats,
+}
+
+/// Loader statistics.
+#[derive(Clone, Copy, Debug, Default)]
+pub struct LoadStats {
+    /// Time to parse the XML and build every plugin (meshes and textures included).
+    pub load_time: Duration,
+    /// Time to build the BVH.
+    pub bvh_build_time: Duration,
+    /// Triangle count over all meshes.
+    pub triangles: usize,
+    /// Number of shapes.
+    pub shapes: usize,
+}
+
+/// Loads a scene file; `defines` are `-D name=value` overrides.
+pub fn load_scene(path: &Path, defines: &[(String, String)]) -> Result<LoadedScene, SceneError> {
+    let start = Instant::now();
+    let xml = xml::load_file(path, &LoadOptions { defines: defines.to_vec() })?;
+    build(xml, start)
+}
+
+/// Loads a scene from a string; relative file names resolve against `virtual_path`'s folder.
+pub fn load_scene_str(text: &str, virtual_path: &Path, defines: &[(String, String)]) -> Result<LoadedScene, SceneError> {
+    let start = Instant::now();
+    let xml = xml::load_str(text, virtual_path, &LoadOptions { defines: defines.to_vec() })?;
+    build(xml, start)
+}
+
+/// Mutable state shared by the plugin builders.
+pub(crate) struct Builder {
+    pub(crate) warnings: Vec<Warning>,
+    pub(crate) materials: Vec<Material>,
+    material_ids: HashMap<*const Node, u32>,
+    pub(crate) images: HashMap<(PathBuf, bool), Arc<Image>>,
+    pub(crate) shapes: Vec<crate::geometry::Shape>,
+    pub(crate) shape_info: Vec<ShapeInfo>,
+    pub(crate) emitters: Vec<Emitter>,
+    pub(crate) environment: Option<u32>,
+}
+
+impl Builder {
+    /// The material index of a `<bsdf>` node, built once per node (refs share it).
+    pub(crate) fn material_index(&mut self, node: &Node) -> Result<u32, SceneError> {
+        let key = node as *const Node;
+        if let Some(&i) = self.material_ids.get(&key) {
+            return Ok(i);
+        }
+        let m = bsdf::build(self, node)?;
+        let i = self.materials.len() as u32;
+        self.materials.push(m);
+        self.material_ids.insert(key, i);
+        Ok(i)
+    }
+
+    /// Adds a material that no node owns (the default diffuse).
+    pub(crate) fn add_material(&mut self, m: Material) -> u32 {
+        self.materials.push(m);
+        self.materials.len() as u32 - 1
+    }
+
+    /// Records an environment emitter; only one is allowed.
+    pub(crate) fn add_emitter(&mut self, e: Emitter, node: &Node) -> Result<u32, SceneError> {
+        let i = self.emitters.len() as u32;
+        if e.is_environment() {
+            if self.environment.is_some() {
+                return Err(SceneError::invalid(node.loc.clone(), "only one environment emitter (constant or envmap) is allowed per scene"));
+            }
+            self.environment = Some(i);
+        }
+        self.emitters.push(e);
+        Ok(i)
+    }
+}
+
+fn build(xml: xml::LoadedXml, start: Instant) -> Result<LoadedScene, SceneError> {
+    let root = &xml.root;
+    let mut b = Builder {
+        warnings: xml.warnings,
+        materials: Vec::new(),
+        material_ids: HashMap::new(),
+        images: HashMap::new(),
+        shapes: Vec::new(),
+        shape_info: Vec::new(),
+        emitters: Vec::new(),
+        environment: None,
+    };
+    let props = Props::new(root);
+    let integrators = props.children_of("integrator");
+    if integrators.len() > 1 {
+        return Err(SceneError::invalid(integrators[1].loc.clone(), "a scene has at most one integrator"));
+    }
+    let integrator = match integrators.first() {
+        Some(n) => integrator::build(&mut b, n)?,
+        None => integrator::default_integrator(),
+    };
+    let sensors = props.children_of("sensor");
+    let Some(sensor_node) = sensors.first() else {
+        return Err(SceneError::invalid(root.loc.clone(), "the scene has no <sensor>: expected one camera"));
+    };
+    if let Some(extra) = sensors.get(1) {
+        b.warnings.push(Warning { loc: extra.loc.clone(), message: "only the first sensor is rendered".into() });
+    }
+    let sensor = sensor::build(&mut b, sensor_node)?;
+    for n in props.children_of("shape") {
+        shape::build(&mut b, n)?;
+    }
+    for n in props.children_of("emitter") {
+        let e = emitter::build(&mut b, n, None)?;
+        b.add_emitter(e, n)?;
+    }
+    // Top-level definitions used through references are built (and checked) too.
+    for n in props.children_of("bsdf") {
+        b.material_index(n)?;
+    }
+    for n in props.children_of("texture") {
+        texture::build(&mut b, n)?;
+    }
+    for tag in ["film", "sampler", "rfilter"] {
+        if let Some(n) = props.children_of(tag).first() {
+            return Err(SceneError::invalid(n.loc.clone(), format!("a <{tag}> belongs inside the <sensor>")));
+        }
+    }
+    for tag in ["medium", "phase", "volume"] {
+        if let Some(n) = props.children_of(tag).first() {
+            return Err(SceneError::unknown_plugin(n.loc.clone(), tag, n.plugin.clone(), &[]));
+        }
+    }
+    props.finish(&[], &mut b.warnings)?;
+    let load_time = start.elapsed();
+    let accel = Accel::build(&b.shapes);
+    let stats = LoadStats {
+        load_time,
+        bvh_build_time: accel.build_time,
+        triangles: b.shapes.iter().map(|s| if let crate::geometry::Shape::Mesh(m) = s { m.indices.len() } else { 0 }).sum(),
+        shapes: b.shapes.len(),
+    };
+    let scene = Scene {
+        shapes: b.shapes,
+        shape_info: b.shape_info,
+        materials: b.materials,
+        emitters: b.emitters,
+        environment: b.environment,
+        accel,
+        camera: sensor.camera,
+        film: sensor.film,
+        sampler: sensor.sampler,
+        integrator,
+    };
+    Ok(LoadedScene { scene, warnings: b.warnings, stats })
+}
+
+/// A required file parameter: the resolved path, checked to exist.
+pub(crate) fn required_file(p: &Props, name: &str) -> Result<PathBuf, SceneError> {
+    let node = p.node();
+    let path = p
+        .path(name)?
+        .ok_or_else(|| SceneError::missing_property(node.loc.clone(), node.describe(), name, "a file name"))?;
+    if !path.is_file() {
+        return Err(SceneError::missing_file(p.loc_of(name), path));
+    }
+    Ok(path)
+}

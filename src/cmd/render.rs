@@ -1,0 +1,109 @@
+//! `fabricgen render SCENE.xml [-o OUT.exr|OUT.png] [-D name=value]... [--spp N] [-t THREADS] [--seed S]`
+//!
+//! Mitsuba's command-line conventions: `-D` overrides a `<default>` of the
+//! scene; without `-o` the image is written next to the scene as
+//! `<scene>.exr`. The output type follows the extension: EXR is linear
+//! float RGB, PNG is sRGB-encoded 8-bit.
+
+use anyhow::{bail, Context, Result};
+use clap::Args;
+use indicatif::{ProgressBar, ProgressStyle};
+use std::path::PathBuf;
+use std::sync::atomic::{AtomicU64, Ordering};
+use std::time::Instant;
+
+/// Arguments of `fabricgen render`.
+#[derive(Args, Debug)]
+pub struct RenderArgs {
+    /// The Mitsuba 3 XML scene.
+    pub scene: PathBuf,
+    /// Output image (.exr linear float, .png sRGB 8-bit).
+    #[arg(short, long)]
+    pub output: Option<PathBuf>,
+    /// Override a scene `<default>`: `-D spp=64`.
+    #[arg(short = 'D', value_name = "NAME=VALUE")]
+    pub defines: Vec<String>,
+    /// Samples per pixel (overrides the scene's sampler).
+    #[arg(long)]
+    pub spp: Option<u32>,
+    /// Worker threads (default: all cores).
+    #[arg(short, long)]
+    pub threads: Option<usize>,
+    /// Sampler seed (overrides the scene's sampler).
+    #[arg(long)]
+    pub seed: Option<u64>,
+    /// No progress bar or statistics.
+    #[arg(short, long)]
+    pub quiet: bool,
+}
+
+/// Parses `-D name=value` pairs.
+pub fn parse_defines(defines: &[String]) -> Result<Vec<(String, String)>> {
+    defines
+        .iter()
+        .map(|d| match d.split_once('=') {
+            Some((k, v)) if !k.trim().is_empty() => Ok((k.trim().to_string(), v.to_string())),
+            _ => bail!("-D expects NAME=VALUE, got {d:?}"),
+        })
+        .collect()
+}
+
+/// Runs `fabricgen render`.
+pub fn run(args: &RenderArgs) -> Result<()> {
+    let defines = parse_defines(&args.defines)?;
+    let output = args.output.clone().unwrap_or_else(|| args.scene.with_extension("exr"));
+    match output.extension().and_then(|e| e.to_str()).map(|e| e.to_ascii_lowercase()) {
+        Some(e) if e == "exr" || e == "png" => {}
+        _ => bail!("output {}: expected a .exr or .png file name", output.display()),
+    }
+    if args.spp == Some(0) {
+        bail!("--spp must be at least 1");
+    }
+    let pool = rayon::ThreadPoolBuilder::new().num_threads(args.threads.unwrap_or(0)).build().context("creating the thread pool")?;
+    let loaded = renderer::loader::load_scene(&args.scene, &defines).with_context(|| format!("loading {}", args.scene.display()))?;
+    for w in &loaded.warnings {
+        eprintln!("{w}");
+    }
+    let scene = &loaded.scene;
+    let spp = args.spp.unwrap_or(scene.sampler.spp);
+    let seed = args.seed.unwrap_or(scene.sampler.seed);
+    let (cw, ch) = scene.film.crop_size;
+    let total = cw as u64 * ch as u64 * spp as u64;
+    if !args.quiet {
+        eprintln!(
+            "loaded {} shapes ({} triangles) in {:.1} ms, BVH built in {:.1} ms; rendering {}×{} at {} spp on {} threads",
+            loaded.stats.shapes,
+            loaded.stats.triangles,
+            loaded.stats.load_time.as_secs_f64() * 1e3,
+            loaded.stats.bvh_build_time.as_secs_f64() * 1e3,
+            cw,
+            ch,
+            spp,
+            pool.current_num_threads()
+        );
+    }
+    let bar = if args.quiet { ProgressBar::hidden() } else { ProgressBar::new(total) };
+    bar.set_style(
+        ProgressStyle::with_template("{bar:40} {percent:>3}% {msg} eta {eta}")
+            .unwrap_or_else(|_| ProgressStyle::default_bar()),
+    );
+    let start = Instant::now();
+    let done = AtomicU64::new(0);
+    let progress = |n: u64| {
+        let d = done.fetch_add(n, Ordering::Relaxed) + n;
+        let rate = d as f64 / start.elapsed().as_secs_f64().max(1e-9);
+        bar.set_position(d);
+        bar.set_message(format!("{:.2} Msamples/s", rate / 1e6));
+    };
+    let image = pool.install(|| renderer::render::render(scene, spp, seed, &progress));
+    bar.finish_and_clear();
+    let secs = start.elapsed().as_secs_f64();
+    if image.pixels.iter().any(|p| !p.is_finite()) {
+        bail!("the render produced non-finite pixels; nothing written");
+    }
+    image.write(&output).with_context(|| format!("writing {}", output.display()))?;
+    if !args.quiet {
+        eprintln!("rendered in {secs:.3} s ({:.2} Msamples/s), wrote {}", total as f64 / secs / 1e6, output.display());
+    }
+    Ok(())
+}
