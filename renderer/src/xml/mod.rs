@@ -1,0 +1,126 @@
+//! Mitsuba 3 XML scene loader.
+//!
+//! Reads a scene file into a tree of [`Node`]s (objects with typed
+//! [`Property`] values and nested [`Child`] objects); the scene builder then
+//! reads each node through [`Props`]. The format follows Mitsuba 3.9.1
+//! (`src/core/parser.cpp`), so a file that loads here loads in Mitsuba too;
+//! `spec/mitsuba-scene-format.md` gives the conventions.
+//!
+//! # The format, as read here
+//! * Root: `<scene version="X.Y.Z">`. `version` is required and must be three
+//!   numbers (as Mitsuba); only 2.x and 3.x are accepted ([`SceneError::UnsupportedVersion`]
+//!   otherwise: Mitsuba upgrades 0.x/1.x files by renaming camelCase
+//!   parameters, which is not done here).
+//! * Objects: `<TAG type="PLUGIN" id="..." name="...">` with TAG one of
+//!   `shape bsdf emitter sensor film sampler rfilter integrator texture medium
+//!   phase volume`; `<spectrum type="...">` is a `texture` object, as in Mitsuba.
+//!   The `name` binds an object to a parameter (`<texture name="reflectance">`).
+//! * Properties: `integer float boolean string rgb spectrum point vector
+//!   transform`, each `name` + `value` (see [`value`] for the number syntax).
+//!   A name may appear once per object, properties and named children together
+//!   ([`SceneError::DuplicateProperty`]; Mitsuba: "was specified multiple times").
+//!   - `rgb`: 1 (grey) or 3 numbers separated by commas and/or spaces.
+//!   - `spectrum`: `value="v"` is grey rgb; a `wavelength:value` list is kept
+//!     as [`Value::Spectrum`] so the file loads, but reading it as a colour is
+//!     an error (RGB variants only); `filename` is an error.
+//!   - `point`/`vector`: `x`, `y` and `z`, **all three required** (Mitsuba
+//!     gives no default for a missing component), or `value` with 3 numbers,
+//!     or 1 number used for all three (Mitsuba's `expand_value_to_xyz`).
+//!     Mixing `value` and `x/y/z` is an error.
+//!   - `transform`: operations in document order, each multiplied from the
+//!     left (see [`transform`](self::transform) for each op). Only operations
+//!     may appear inside; the result must be finite.
+//! * `$name` in any attribute value is replaced by a `<default name value>`
+//!   declared before it (in document order, includes included) or by a
+//!   define in [`LoadOptions::defines`] (which wins over `<default>`, and
+//!   need not be declared). At each `$` the longest defined name the text
+//!   starts with is taken (Mitsuba's substring replacement: with only `spp`
+//!   defined, `$spp2` is `<spp>2`); `\$` is a literal `$`; anything else is
+//!   [`SceneError::UndefinedVariable`]. A define that is never used gives a
+//!   warning, as Mitsuba does.
+//! * `id`/`<ref>`: `<ref id="x"/>` is an unnamed child, `<ref name="p"
+//!   id="x"/>` binds `p`; both share the referenced node's `Arc`. References
+//!   are resolved after the whole file is read, so a `<ref>` may come
+//!   **before** the object it names (Mitsuba 3.9.1 resolves them in a
+//!   second pass, `transform_resolve`; `docs/scenes/integrator_depth_inf.xml`
+//!   relies on it). Reference cycles are [`SceneError::CyclicReference`];
+//!   duplicate ids [`SceneError::DuplicateId`]. `<alias id="x" as="y"/>`
+//!   gives an existing id a second name.
+//! * `<include filename="..."/>`: if the included file's root is `<scene>`,
+//!   its children are inserted at that point; if it is another object, that
+//!   object is inserted (named by the include's `name`), as in Mitsuba.
+//!   Defaults declared in an included file stay visible after it. A cycle is
+//!   [`SceneError::CyclicInclude`] with the chain of files (Mitsuba only
+//!   stops at a maximum depth).
+//! * `<path value="dir"/>` (only directly in a file's root): adds a folder
+//!   where relative file names are looked for.
+//! * File names (includes, and [`Props::path`]) are looked for in the folder
+//!   of the XML file that names them, then the `<path>` folders (last
+//!   declared first), then the top-level scene's folder.
+//! * Anything else (an unknown element or attribute, an element inside a
+//!   property, a transform op outside `<transform>`) is an error with file,
+//!   line and column.
+//!
+//! # Example
+//! ```
+//! use renderer::xml::{load_str, LoadOptions, Value};
+//! let xml = r#"<scene version="3.0.0">
+//!     <default name="spp" value="16"/>
+//!     <sampler type="independent"><integer name="sample_count" value="$spp"/></sampler>
+//! </scene>"#;
+//! let opts = LoadOptions { defines: vec![("spp".into(), "64".into())] };
+//! let loaded = load_str(xml, "scene.xml".as_ref(), &opts).unwrap();
+//! let sampler = &loaded.root.children[0].node;
+//! assert_eq!(sampler.props[0].value, Value::Int(64));
+//! ```
+
+mod location;
+mod node;
+mod parser;
+mod props;
+pub mod transform;
+pub mod value;
+
+pub use crate::error::{SceneError, Warning};
+pub use location::Location;
+pub use node::{Child, Node, Property};
+pub use props::Props;
+pub use value::Value;
+
+use std::path::Path;
+
+/// Options of a load.
+#[derive(Clone, Debug, Default)]
+pub struct LoadOptions {
+    /// `-D name=value` defines: they override `<default>` and may name
+    /// variables no `<default>` declares.
+    pub defines: Vec<(String, String)>,
+}
+
+/// The result of a load: the scene root and the warnings met on the way.
+#[derive(Debug)]
+pub struct LoadedXml {
+    /// The `<scene>` node.
+    pub root: Node,
+    /// Harmless problems (an unused define, ...), in the order met.
+    pub warnings: Vec<Warning>,
+}
+
+/// Loads the scene file `path` (and what it includes).
+pub fn load_file(path: &Path, opts: &LoadOptions) -> Result<LoadedXml, SceneError> {
+    let text = std::fs::read_to_string(path).map_err(|e| SceneError::io(None, path, e))?;
+    parser::load(&text, path, opts)
+}
+
+/// Loads a scene from `xml`, as if it were the file `virtual_path`: includes
+/// and file names are relative to its folder, and locations name it.
+pub fn load_str(
+    xml: &str,
+    virtual_path: &Path,
+    opts: &LoadOptions,
+) -> Result<LoadedXml, SceneError> {
+    parser::load(xml, virtual_path, opts)
+}
+
+#[cfg(test)]
+mod tests;
