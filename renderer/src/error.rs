@@ -441,6 +441,29 @@ mod tests {
     }
 
     #[test]
+    fn builder_constructors() {
+        let e = SceneError::mesh(
+            loc(),
+            "m.obj",
+            "line 3: face index 9 out of range (4 vertices)",
+        );
+        assert_eq!(
+            e.to_string(),
+            "a.xml:1:1: cannot load mesh \"m.obj\": line 3: face index 9 out of range (4 vertices)"
+        );
+        let e = SceneError::bad_value(
+            loc(),
+            "fov_axis",
+            "w",
+            "one of x, y, diagonal, smaller, larger",
+        );
+        assert_eq!(
+            e.to_string(),
+            "a.xml:1:1: bad value \"w\" for \"fov_axis\"; expected one of x, y, diagonal, smaller, larger"
+        );
+    }
+
+    #[test]
     fn io_without_location_has_no_prefix() {
         let e = SceneError::io(
             None,

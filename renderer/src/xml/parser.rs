@@ -256,9 +256,14 @@ impl Parser {
         };
         let doc = roxmltree::Document::parse_with_options(text, options).map_err(|e| {
             let pos = e.pos();
+            let message = e.to_string();
+            let suffix = format!(" at {}:{}", pos.row, pos.col);
             SceneError::Xml {
                 loc: Location::new(ctx.file.clone(), pos.row, pos.col),
-                message: e.to_string(),
+                message: message
+                    .strip_suffix(&suffix)
+                    .unwrap_or(&message)
+                    .to_string(),
             }
         })?;
         let root = doc.root_element();
@@ -354,6 +359,14 @@ impl Parser {
                 .max_by_key(|(_, v)| v.name.len())
                 .map(|(k, _)| k);
             let Some(k) = best else {
+                if !after.starts_with(|c: char| c.is_ascii_alphanumeric() || c == '_') {
+                    return Err(SceneError::bad_value(
+                        loc.clone(),
+                        "attribute",
+                        text,
+                        "a variable name after '$' (write \\$ for a literal '$')",
+                    ));
+                }
                 let name: String = after
                     .chars()
                     .take_while(|c| c.is_ascii_alphanumeric() || *c == '_')

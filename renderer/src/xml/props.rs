@@ -279,6 +279,15 @@ impl<'a> Props<'a> {
         self.children_where(|c| c.node.tag == tag)
     }
 
+    /// Every nested object, in document order, all marked read (for the
+    /// scene root, which takes every kind of child).
+    pub fn all_children(&self) -> &'a [super::Child] {
+        for used in &self.used_children {
+            used.set(true);
+        }
+        &self.node.children
+    }
+
     fn children_where(&self, pred: impl Fn(&super::Child) -> bool) -> Vec<&'a Node> {
         let mut out = Vec::new();
         for (i, c) in self.node.children.iter().enumerate() {

@@ -265,6 +265,21 @@ fn substitution_takes_the_longest_defined_prefix_like_mitsuba() {
 }
 
 #[test]
+fn a_lone_dollar_is_an_error_and_escaped_dollars_are_literal() {
+    expect_err(
+        &scene(r#"<bsdf type="x" id="price$"/>"#),
+        2,
+        5,
+        &["a variable name after '$'"],
+    );
+    let l = load(&scene(
+        r#"<bsdf type="x"><string name="s" value="\$a\$"/></bsdf>"#,
+    ))
+    .unwrap();
+    assert_eq!(Props::new(first(&l)).string("s", "").unwrap(), "$a$");
+}
+
+#[test]
 fn a_default_must_come_before_its_use() {
     let xml = "<scene version=\"3.0.0\">\n    <sampler type=\"independent\" id=\"$spp\"/>\n    <default name=\"spp\" value=\"4\"/>\n</scene>";
     let e = expect_err(

@@ -22,7 +22,7 @@ pub enum Value {
     Bool(bool),
     /// `<integer>`.
     Int(i64),
-    /// `<float>`, or a single-valued `<spectrum>` is not this (see `Rgb`).
+    /// `<float>`.
     Float(f64),
     /// `<string>`.
     String(String),
