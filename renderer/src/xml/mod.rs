@@ -74,6 +74,7 @@
 //! assert_eq!(sampler.props[0].value, Value::Int(64));
 //! ```
 
+mod element;
 mod location;
 mod node;
 mod parser;

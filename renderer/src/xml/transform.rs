@@ -12,7 +12,7 @@
 //! | `matrix` | `value`: 16 numbers row-major, or 9 (a 3×3 block) |
 //! | `lookat` | `origin`, `target` (3 numbers each, required), `up` (optional; absent or zero: any vector orthogonal to the view direction) |
 
-use super::parser::Elem;
+use super::element::Elem;
 use super::value::{parse_float, parse_floats};
 use crate::error::SceneError;
 use glam::{DMat4, DVec3, DVec4};
