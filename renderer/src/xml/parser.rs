@@ -153,8 +153,10 @@ pub(crate) fn load(text: &str, path: &Path, opts: &LoadOptions) -> Result<Loaded
         doc_dir: parent_dir(path),
     };
     p.document(text, &ctx, None)?;
-    let root_loc = p.nodes[0]
-        .as_ref()
+    let root_loc = p
+        .nodes
+        .first()
+        .and_then(Option::as_ref)
         .map(|n| n.loc.clone())
         .unwrap_or_else(|| Location::start_of(path));
     for (i, used) in p.defines_used.iter().enumerate() {

@@ -9,6 +9,11 @@
 //! * `point` and `vector` read either `<point>` or `<vector>` (Mitsuba
 //!   stores both as the same 3-vector).
 //!
+//! A parameter that may be a texture or a colour (`reflectance`): ask
+//! [`Props::named_child`] first, then [`Props::rgb`]; a plain getter on a name
+//! bound to a nested object is a `WrongType` error. A shape's BSDF and
+//! emitter: [`Props::children_of`], since Mitsuba ignores their names.
+//!
 //! ```
 //! use renderer::xml::{load_str, LoadOptions, Props};
 //! let xml = r#"<scene version="3.0.0"><shape type="sphere"><float name="radius" value="2"/></shape></scene>"#;

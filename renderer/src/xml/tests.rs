@@ -942,3 +942,43 @@ fn cbox_structure() {
         path.display()
     );
 }
+
+// ---------------------------------------------------------------- robustness
+
+/// A scene using most features, for the no-panic sweeps.
+const RICH: &str = r#"<scene version="3.0.0">
+    <default name="spp" value="4"/>
+    <bsdf type="diffuse" id="w"><rgb name="reflectance" value="0.5, 0.5 0.5"/></bsdf>
+    <shape type="sphere"><ref id="w"/><point name="center" x="1" y="2" z="3"/>
+        <transform name="to_world"><translate value="1 2 3"/><rotate y="1" angle="90"/>
+        <scale value="2"/><matrix value="1 0 0 0 0 1 0 0 0 0 1 0 0 0 0 1"/>
+        <lookat origin="0,0,4" target="0,0,0" up="0,1,0"/></transform></shape>
+    <sampler type="independent"><integer name="sample_count" value="$spp"/></sampler>
+    <emitter type="point"><spectrum name="intensity" value="400:1, 700:2"/><boolean name="b" value="true"/></emitter>
+</scene>"#;
+
+#[test]
+fn truncated_scenes_error_without_panicking() {
+    load(RICH).unwrap();
+    for (i, _) in RICH.char_indices() {
+        let _ = load(&RICH[..i]);
+    }
+}
+
+#[test]
+fn mutated_scenes_error_without_panicking() {
+    use rand::{Rng, SeedableRng};
+    let mut rng = rand::rngs::StdRng::seed_from_u64(7);
+    let alphabet = b"<>/=\"' $\\0.-e,:abcxyz";
+    let bytes = RICH.as_bytes();
+    for _ in 0..3000 {
+        let mut b = bytes.to_vec();
+        for _ in 0..rng.random_range(1..4) {
+            let i = rng.random_range(0..b.len());
+            b[i] = alphabet[rng.random_range(0..alphabet.len())];
+        }
+        if let Ok(text) = std::str::from_utf8(&b) {
+            let _ = load(text);
+        }
+    }
+}
