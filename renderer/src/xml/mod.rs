@@ -28,7 +28,7 @@
 //!     or 1 number used for all three (Mitsuba's `expand_value_to_xyz`).
 //!     Mixing `value` and `x/y/z` is an error.
 //!   - `transform`: operations in document order, each multiplied from the
-//!     left (see [`transform`](self::transform) for each op). Only operations
+//!     left (see [`transform`] for each op). Only operations
 //!     may appear inside; the result must be finite.
 //! * `$name` in any attribute value is replaced by a `<default name value>`
 //!   declared before it (in document order, includes included) or by a

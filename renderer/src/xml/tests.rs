@@ -496,6 +496,22 @@ fn path_resolves_relative_to_the_declaring_file_then_search_paths() {
     );
 }
 
+#[test]
+fn path_element_errors() {
+    expect_err(
+        &scene(r#"<path value="no/such/folder"/>"#),
+        2,
+        5,
+        &["cannot read file \"no/such/folder\"", "folder not found"],
+    );
+    expect_err(
+        &scene(r#"<shape type="obj"><path value="."/></shape>"#),
+        2,
+        23,
+        &["<path> only as a direct child of the root"],
+    );
+}
+
 // ---------------------------------------------------------------- errors
 
 #[test]
