@@ -9,6 +9,11 @@
 //! * `point` and `vector` read either `<point>` or `<vector>` (Mitsuba
 //!   stores both as the same 3-vector).
 //!
+//! A parameter that may be a texture or a colour (`reflectance`): ask
+//! [`Props::named_child`] first, then [`Props::rgb`]; a plain getter on a name
+//! bound to a nested object is a `WrongType` error. A shape's BSDF and
+//! emitter: [`Props::children_of`], since Mitsuba ignores their names.
+//!
 //! ```
 //! use renderer::xml::{load_str, LoadOptions, Props};
 //! let xml = r#"<scene version="3.0.0"><shape type="sphere"><float name="radius" value="2"/></shape></scene>"#;
@@ -277,6 +282,15 @@ impl<'a> Props<'a> {
     /// BSDFs: use this there.
     pub fn children_of(&self, tag: &str) -> Vec<&'a Node> {
         self.children_where(|c| c.node.tag == tag)
+    }
+
+    /// Every nested object, in document order, all marked read (for the
+    /// scene root, which takes every kind of child).
+    pub fn all_children(&self) -> &'a [super::Child] {
+        for used in &self.used_children {
+            used.set(true);
+        }
+        &self.node.children
     }
 
     fn children_where(&self, pred: impl Fn(&super::Child) -> bool) -> Vec<&'a Node> {

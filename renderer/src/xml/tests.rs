@@ -265,6 +265,21 @@ fn substitution_takes_the_longest_defined_prefix_like_mitsuba() {
 }
 
 #[test]
+fn a_lone_dollar_is_an_error_and_escaped_dollars_are_literal() {
+    expect_err(
+        &scene(r#"<bsdf type="x" id="price$"/>"#),
+        2,
+        5,
+        &["a variable name after '$'"],
+    );
+    let l = load(&scene(
+        r#"<bsdf type="x"><string name="s" value="\$a\$"/></bsdf>"#,
+    ))
+    .unwrap();
+    assert_eq!(Props::new(first(&l)).string("s", "").unwrap(), "$a$");
+}
+
+#[test]
 fn a_default_must_come_before_its_use() {
     let xml = "<scene version=\"3.0.0\">\n    <sampler type=\"independent\" id=\"$spp\"/>\n    <default name=\"spp\" value=\"4\"/>\n</scene>";
     let e = expect_err(
@@ -478,6 +493,22 @@ fn path_resolves_relative_to_the_declaring_file_then_search_paths() {
         path(2),
         d.join("inc/meshes/c.obj"),
         "a missing file is reported where it was looked for first"
+    );
+}
+
+#[test]
+fn path_element_errors() {
+    expect_err(
+        &scene(r#"<path value="no/such/folder"/>"#),
+        2,
+        5,
+        &["cannot read file \"no/such/folder\"", "folder not found"],
+    );
+    expect_err(
+        &scene(r#"<shape type="obj"><path value="."/></shape>"#),
+        2,
+        23,
+        &["<path> only as a direct child of the root"],
     );
 }
 
@@ -926,4 +957,44 @@ fn cbox_structure() {
         "{}",
         path.display()
     );
+}
+
+// ---------------------------------------------------------------- robustness
+
+/// A scene using most features, for the no-panic sweeps.
+const RICH: &str = r#"<scene version="3.0.0">
+    <default name="spp" value="4"/>
+    <bsdf type="diffuse" id="w"><rgb name="reflectance" value="0.5, 0.5 0.5"/></bsdf>
+    <shape type="sphere"><ref id="w"/><point name="center" x="1" y="2" z="3"/>
+        <transform name="to_world"><translate value="1 2 3"/><rotate y="1" angle="90"/>
+        <scale value="2"/><matrix value="1 0 0 0 0 1 0 0 0 0 1 0 0 0 0 1"/>
+        <lookat origin="0,0,4" target="0,0,0" up="0,1,0"/></transform></shape>
+    <sampler type="independent"><integer name="sample_count" value="$spp"/></sampler>
+    <emitter type="point"><spectrum name="intensity" value="400:1, 700:2"/><boolean name="b" value="true"/></emitter>
+</scene>"#;
+
+#[test]
+fn truncated_scenes_error_without_panicking() {
+    load(RICH).unwrap();
+    for (i, _) in RICH.char_indices() {
+        let _ = load(&RICH[..i]);
+    }
+}
+
+#[test]
+fn mutated_scenes_error_without_panicking() {
+    use rand::{Rng, SeedableRng};
+    let mut rng = rand::rngs::StdRng::seed_from_u64(7);
+    let alphabet = b"<>/=\"' $\\0.-e,:abcxyz";
+    let bytes = RICH.as_bytes();
+    for _ in 0..3000 {
+        let mut b = bytes.to_vec();
+        for _ in 0..rng.random_range(1..4) {
+            let i = rng.random_range(0..b.len());
+            b[i] = alphabet[rng.random_range(0..alphabet.len())];
+        }
+        if let Ok(text) = std::str::from_utf8(&b) {
+            let _ = load(text);
+        }
+    }
 }
