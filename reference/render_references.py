@@ -1,0 +1,238 @@
+#!/usr/bin/env python3
+"""Render the Mitsuba 3 reference images for FabricGen-rs' renderer tests.
+
+Pinned version: mitsuba==3.9.1 (the script refuses any other version).
+
+Setup (once; the venv is git-ignored):
+    python3 -m venv .venv && .venv/bin/pip install mitsuba==3.9.1 numpy
+    # optional, much faster than scalar_rgb: LLVM for the llvm_ad_rgb variant
+    apt-get install -y libllvm19
+    export DRJIT_LIBLLVM_PATH=/lib/x86_64-linux-gnu/libLLVM.so.19.1
+
+Run (from the repository root):
+    .venv/bin/python reference/render_references.py [names...]   # render all / named scenes
+    .venv/bin/python reference/render_references.py --check       # only verify the files exist
+    .venv/bin/python reference/render_references.py --list        # list the scenes
+Options: --variant llvm_ad_rgb|scalar_rgb (default: llvm_ad_rgb if it loads,
+else scalar_rgb), --threads N (default 2), --ref-scale F (multiply ref spp, for quick trials).
+
+For every scene in SCENES this writes, in reference/<name>/:
+  ref.exr          float32 RGB, ref_spp samples/pixel (sum of passes of PASS_SPP spp,
+                   pass k rendered with seed 1000*k, so the first pass has seed 0);
+  mitsuba_test.exr float32 RGB, the same scene at test_spp with seed 1 (one render);
+  meta.json        spp, seeds, variant, size, -D defines, and Mitsuba's own error of
+                   mitsuba_test.exr against ref.exr (rmse, rel_mse, mae, bias per channel).
+Metrics (a = mitsuba_test, b = ref, over all pixels and the 3 channels):
+  rmse    = sqrt(mean((a-b)^2))
+  rel_mse = mean((a-b)^2 / (b^2 + 1e-2))
+  mae     = mean(|a-b|)
+  bias[c] = (mean(a_c) - mean(b_c)) / mean(b_c)       (per channel r, g, b)
+"""
+import argparse
+import json
+import os
+import sys
+import time
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+MITSUBA_VERSION = "3.9.1"
+PASS_SPP = 256          # samples per pass for the reference (bounds JIT memory)
+TEST_SEED = 1
+REF_SEED_STRIDE = 1000  # ref pass k uses seed REF_SEED_STRIDE * k
+
+# name -> (test_spp, ref_spp, defines passed to mi.load_file, what it isolates)
+SCENES = {
+    "cbox":             (32, 4096, {"res": "128"}, "the real Mitsuba cbox.xml as is: path max_depth 6, tent filter, obj meshes, smooth dielectric and conductor spheres, area light"),
+    "simple":           (64, 8192, {"res": "128"}, "the real Mitsuba simple.xml as is: direct integrator, ASCII ply teapot, two point lights, box filter, default fov (focal-length-free: fov default)"),
+    "bunny_ply":        (16, 2048, {}, "binary little-endian PLY without normals (computed), area light, path max_depth 3"),
+    "shapes":           (32, 4096, {}, "rectangle, cube, disk, sphere (center/radius and to_world); rotate and non-uniform scale"),
+    "flip_normals":     (32, 4096, {}, "one-sided area lights, one-sided diffuse from behind, flip_normals on rectangle emitter/diffuse and sphere"),
+    "face_normals":     (32, 4096, {}, "obj with vn (smooth) vs face_normals=true vs obj without vn (computed normals); point light"),
+    "texture":          (32, 4096, {}, "bitmap reflectance (sRGB PNG, bilinear) on rectangle, obj quad (vt flip), cube, sphere uv"),
+    "twosided":         (32, 4096, {}, "twosided with one child and with front/back children vs one-sided diffuse"),
+    "constant_env":     (32, 4096, {}, "constant environment emitter, visible background, path max_depth 4"),
+    "hide_emitters":    (32, 4096, {}, "path hide_emitters=true with a constant environment and a camera-facing area light"),
+    "fov_x":            (16, 4096, {}, "fov_axis=x on a 96x64 film (emitters only, box filter)"),
+    "fov_y":            (16, 4096, {}, "fov_axis=y on a 96x64 film"),
+    "fov_diagonal":     (16, 4096, {}, "fov_axis=diagonal on a 96x64 film"),
+    "fov_smaller":      (16, 4096, {}, "fov_axis=smaller on a 64x96 film (= x here)"),
+    "fov_larger":       (16, 4096, {}, "fov_axis=larger on a 64x96 film (= y here)"),
+    "clip":             (32, 4096, {}, "near_clip / far_clip as camera-space z planes"),
+    "crop":             (16, 4096, {}, "crop_offset_x/y, crop_width/height (64x48 window of a 128x96 film), gaussian filter at the crop border"),
+    "rfilter_box":      (64, 8192, {}, "box reconstruction filter (emitters only, sub-pixel detail)"),
+    "rfilter_gaussian": (64, 8192, {}, "default gaussian filter (no rfilter tag)"),
+    "rfilter_tent":     (64, 8192, {}, "tent filter"),
+    "path_depth2":      (32, 4096, {}, "path max_depth=2 (direct only) in a Cornell box with boxes"),
+    "path_depth3":      (32, 4096, {}, "path max_depth=3 with rr_depth=1 (Russian roulette at every bounce)"),
+    "direct_samples":   (16, 2048, {}, "direct integrator, emitter_samples=3, bsdf_samples=2"),
+    "xml_features":     (32, 4096, {}, "XML: default/$, id/ref, include, matrix, value= forms of translate/rotate/scale/point, single-number rgb"),
+}
+
+
+def scene_path(name):
+    return os.path.join(HERE, name, "scene.xml")
+
+
+def check(names):
+    missing = []
+    for n in names:
+        for f in ("scene.xml", "ref.exr", "mitsuba_test.exr", "meta.json"):
+            p = os.path.join(HERE, n, f)
+            if not os.path.isfile(p):
+                missing.append(p)
+    for p in missing:
+        print("MISSING", os.path.relpath(p, HERE))
+    print(f"checked {len(names)} scenes: {'OK' if not missing else str(len(missing)) + ' files missing'}")
+    return 0 if not missing else 1
+
+
+def pick_variant(mi, wanted):
+    if wanted:
+        mi.set_variant(wanted)
+        return wanted
+    try:
+        mi.set_variant("llvm_ad_rgb")
+        import drjit as dr
+        dr.eval(dr.ones(mi.Float, 4))   # forces LLVM to load
+        return "llvm_ad_rgb"
+    except Exception as e:  # noqa: BLE001
+        print(f"llvm_ad_rgb unavailable ({e}); using scalar_rgb "
+              "(set DRJIT_LIBLLVM_PATH to libLLVM.so.19.1 for speed)")
+        mi.set_variant("scalar_rgb")
+        return "scalar_rgb"
+
+
+def metrics(np, a, b):
+    d = a.astype(np.float64) - b.astype(np.float64)
+    b64 = b.astype(np.float64)
+    mb = b64.reshape(-1, 3).mean(axis=0)
+    ma = a.astype(np.float64).reshape(-1, 3).mean(axis=0)
+    return {
+        "rmse": float(np.sqrt(np.mean(d * d))),
+        "rel_mse": float(np.mean(d * d / (b64 * b64 + 1e-2))),
+        "mae": float(np.mean(np.abs(d))),
+        "bias": [float((ma[c] - mb[c]) / mb[c]) if mb[c] != 0 else 0.0 for c in range(3)],
+        "mean_ref": [float(x) for x in mb],
+        "mean_test": [float(x) for x in ma],
+    }
+
+
+def write_exr(mi, np, path, arr):
+    arr = np.ascontiguousarray(arr, dtype=np.float32)
+    assert arr.ndim == 3 and arr.shape[2] == 3, arr.shape
+    bmp = mi.Bitmap(arr, mi.Bitmap.PixelFormat.RGB)
+    assert bmp.pixel_format() == mi.Bitmap.PixelFormat.RGB
+    assert bmp.component_format() == mi.Struct.Type.Float32
+    bmp.write(path)
+    back = mi.Bitmap(path)   # verify what is on disk
+    assert back.pixel_format() == mi.Bitmap.PixelFormat.RGB, back
+    assert back.component_format() == mi.Struct.Type.Float32, back
+    assert back.channel_count() == 3
+
+
+def render(mi, dr, np, scene, spp, seed):
+    img = mi.render(scene, spp=spp, seed=seed)
+    a = np.array(img, dtype=np.float32)
+    if a.shape[2] != 3:
+        raise RuntimeError(f"film gives {a.shape[2]} channels, expected RGB")
+    return a
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    ap.add_argument("names", nargs="*")
+    ap.add_argument("--check", action="store_true")
+    ap.add_argument("--list", action="store_true")
+    ap.add_argument("--variant", default=None)
+    ap.add_argument("--threads", type=int, default=2)
+    ap.add_argument("--ref-scale", type=float, default=1.0)
+    args = ap.parse_args()
+    names = args.names or list(SCENES)
+    for n in names:
+        if n not in SCENES:
+            sys.exit(f"unknown scene {n!r}; known: {', '.join(SCENES)}")
+    if args.list:
+        for n in names:
+            t, r, d, what = SCENES[n]
+            print(f"{n:18s} test_spp={t:<4d} ref_spp={r:<5d} {d or ''} {what}")
+        return 0
+    if args.check:
+        return check(names)
+
+    import numpy as np
+    import mitsuba as mi
+    import drjit as dr
+    if mi.__version__ != MITSUBA_VERSION:
+        sys.exit(f"mitsuba {mi.__version__} found, {MITSUBA_VERSION} required")
+    variant = pick_variant(mi, args.variant)
+    dr.set_thread_count(args.threads)
+    mi.set_log_level(mi.LogLevel.Warn)
+    print(f"mitsuba {mi.__version__}, variant {variant}, {args.threads} threads")
+
+    t_all = time.time()
+    for i, n in enumerate(names):
+        test_spp, ref_spp, defines, what = SCENES[n]
+        if args.ref_scale != 1.0:
+            ref_spp = max(1, int(round(ref_spp * args.ref_scale)))
+        t0 = time.time()
+        scene = mi.load_file(scene_path(n), **defines)
+        film = scene.sensors()[0].film()
+        # reference: passes of PASS_SPP, seeds 0, 1000, 2000, ...
+        npass = max(1, -(-ref_spp // PASS_SPP))
+        per = -(-ref_spp // npass)
+        acc = None
+        seeds = []
+        for k in range(npass):
+            seeds.append(REF_SEED_STRIDE * k)
+            a = render(mi, dr, np, scene, per, seeds[-1]).astype(np.float64)
+            acc = a if acc is None else acc + a
+        ref = (acc / npass).astype(np.float32)
+        t_ref = time.time() - t0
+        t1 = time.time()
+        test = render(mi, dr, np, scene, test_spp, TEST_SEED)
+        t_test = time.time() - t1
+        d = os.path.join(HERE, n)
+        write_exr(mi, np, os.path.join(d, "ref.exr"), ref)
+        write_exr(mi, np, os.path.join(d, "mitsuba_test.exr"), test)
+        m = metrics(np, test, ref)
+        meta = {
+            "name": n,
+            "isolates": what,
+            "scene": f"reference/{n}/scene.xml",
+            "mitsuba_version": mi.__version__,
+            "variant": variant,
+            "defines": defines,
+            "width": int(ref.shape[1]),
+            "height": int(ref.shape[0]),
+            "film_size": [int(x) for x in film.size()],
+            "crop_offset": [int(x) for x in film.crop_offset()],
+            "test_spp": test_spp,
+            "test_seed": TEST_SEED,
+            "ref_spp": per * npass,
+            "ref_passes": npass,
+            "ref_spp_per_pass": per,
+            "ref_seeds": seeds if len(seeds) <= 4 else
+                f"{REF_SEED_STRIDE}*k for k in 0..{npass - 1} (one pass per seed, mean of passes)",
+            "metrics_mitsuba_test_vs_ref": m,
+            "metric_definitions": {
+                "rmse": "sqrt(mean((a-b)^2)) over all pixels and channels, a=mitsuba_test, b=ref",
+                "rel_mse": "mean((a-b)^2/(b^2+1e-2))",
+                "mae": "mean(|a-b|)",
+                "bias": "per channel (mean(a_c)-mean(b_c))/mean(b_c)",
+            },
+            "render_seconds": {"ref": round(t_ref, 2), "test": round(t_test, 3)},
+            "threads": args.threads,
+        }
+        with open(os.path.join(d, "meta.json"), "w") as f:
+            json.dump(meta, f, indent=2)
+            f.write("\n")
+        print(f"[{i + 1}/{len(names)}] {n:18s} {ref.shape[1]}x{ref.shape[0]} "
+              f"test {test_spp} / ref {per * npass} spp  ref {t_ref:6.1f}s  "
+              f"rmse {m['rmse']:.4g} relmse {m['rel_mse']:.4g} "
+              f"bias {' '.join(f'{b:+.4f}' for b in m['bias'])}", flush=True)
+    print(f"done in {time.time() - t_all:.1f}s")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
