@@ -14,7 +14,7 @@ Run (from the repository root):
     .venv/bin/python reference/render_references.py --check       # only verify the files exist
     .venv/bin/python reference/render_references.py --list        # list the scenes
 Options: --variant llvm_ad_rgb|scalar_rgb (default: llvm_ad_rgb if it loads,
-else scalar_rgb), --threads N (default 2), --ref-scale F (multiply ref spp, for quick trials).
+else scalar_rgb), --threads N (total threads incl. the calling one, default 2, minimum 2), --ref-scale F (multiply ref spp, for quick trials).
 
 For every scene in SCENES this writes, in reference/<name>/:
   ref.exr          float32 RGB, ref_spp samples/pixel (sum of passes of PASS_SPP spp,
@@ -43,7 +43,7 @@ REF_SEED_STRIDE = 1000  # ref pass k uses seed REF_SEED_STRIDE * k
 # name -> (test_spp, ref_spp, defines passed to mi.load_file, what it isolates)
 SCENES = {
     "cbox":             (32, 4096, {"res": "128"}, "the real Mitsuba cbox.xml as is: path max_depth 6, tent filter, obj meshes, smooth dielectric and conductor spheres, area light"),
-    "simple":           (64, 8192, {"res": "128"}, "the real Mitsuba simple.xml as is: direct integrator, ASCII ply teapot, two point lights, box filter, default fov (focal-length-free: fov default)"),
+    "simple":           (64, 8192, {"res": "128"}, "the real Mitsuba simple.xml as is: direct integrator, ASCII ply teapot, two point lights, box filter, no fov given (focal_length default 50mm = 46.79 deg diagonal, x_fov 34.02 on a square film), default float16 film (the EXRs here are float32)"),
     "bunny_ply":        (16, 2048, {}, "binary little-endian PLY without normals (computed), area light, path max_depth 3"),
     "shapes":           (32, 4096, {}, "rectangle, cube, disk, sphere (center/radius and to_world); rotate and non-uniform scale"),
     "flip_normals":     (32, 4096, {}, "one-sided area lights, one-sided diffuse from behind, flip_normals on rectangle emitter/diffuse and sphere"),
@@ -159,13 +159,18 @@ def main():
     if args.check:
         return check(names)
 
+    lib = "/lib/x86_64-linux-gnu/libLLVM.so.19.1"
+    if "DRJIT_LIBLLVM_PATH" not in os.environ and os.path.exists(lib):
+        os.environ["DRJIT_LIBLLVM_PATH"] = lib
     import numpy as np
     import mitsuba as mi
     import drjit as dr
     if mi.__version__ != MITSUBA_VERSION:
         sys.exit(f"mitsuba {mi.__version__} found, {MITSUBA_VERSION} required")
     variant = pick_variant(mi, args.variant)
-    dr.set_thread_count(args.threads)
+    # The calling thread works too: a pool of N-1 workers gives N threads in all
+    # (Mitsuba's scalar log then reports "N threads").
+    dr.set_thread_count(max(1, args.threads - 1))
     mi.set_log_level(mi.LogLevel.Warn)
     print(f"mitsuba {mi.__version__}, variant {variant}, {args.threads} threads")
 
