@@ -38,16 +38,25 @@ pub enum MeshProblem {
     Empty,
     /// An index points past the vertex list.
     IndexOutOfRange {
+        /// The triangle.
         triangle: usize,
+        /// The offending index.
         index: u32,
+        /// How many vertices there are.
         vertex_count: usize,
     },
     /// A position, normal or UV is NaN or infinite.
-    NonFinite { vertex: usize },
+    NonFinite {
+        /// The vertex.
+        vertex: usize,
+    },
     /// UV or normal arrays do not match the vertex count.
     AttributeCount {
+        /// Which attribute.
         what: &'static str,
+        /// How many values it has.
         count: usize,
+        /// How many vertices there are.
         vertex_count: usize,
     },
 }
