@@ -84,14 +84,15 @@ pub enum SceneError {
     },
 
     /// A file (scene, include, mesh, texture) could not be read.
-    #[error("{}cannot read file \"{}\": {source}", LocPrefix(.loc), .path.display())]
+    #[error("{}cannot read file \"{}\": {reason}", LocPrefix(.loc), .path.display())]
     Io {
         /// Where the file was named, if it was named in a scene.
         loc: Option<Location>,
         /// The file as resolved.
         path: PathBuf,
-        /// The operating system's reason.
-        source: std::io::Error,
+        /// The operating system's reason (not a `#[source]`: it is part of
+        /// the message, and a source would print it twice in error chains).
+        reason: std::io::Error,
     },
 
     /// An element that is not part of the format, or not allowed where it is.
@@ -298,7 +299,7 @@ impl SceneError {
         Self::Io {
             loc: Some(loc),
             path: path.into(),
-            source: std::io::Error::new(std::io::ErrorKind::NotFound, "file not found"),
+            reason: std::io::Error::new(std::io::ErrorKind::NotFound, "file not found"),
         }
     }
 
@@ -307,7 +308,7 @@ impl SceneError {
         Self::Io {
             loc,
             path: path.to_path_buf(),
-            source,
+            reason: source,
         }
     }
 

@@ -60,7 +60,8 @@ pub fn run(args: &RenderArgs) -> Result<()> {
         bail!("--spp must be at least 1");
     }
     let pool = rayon::ThreadPoolBuilder::new().num_threads(args.threads.unwrap_or(0)).build().context("creating the thread pool")?;
-    let loaded = renderer::loader::load_scene(&args.scene, &defines).with_context(|| format!("loading {}", args.scene.display()))?;
+    // Scene errors name their file, line and column themselves.
+    let loaded = renderer::loader::load_scene(&args.scene, &defines)?;
     for w in &loaded.warnings {
         eprintln!("{w}");
     }

@@ -109,9 +109,10 @@ mod tests {
         let sin_t = (s.wi.x * s.wi.x + s.wi.y * s.wi.y).sqrt();
         assert!((sin_i - 1.5 * sin_t).abs() < 1e-5 && s.wi.z < 0.0);
         assert!((s.weight.x - 1.0 / 2.25).abs() < 1e-5);
-        // From inside, refraction leaves with the inverse ratio.
-        let back = d.sample(-s.wi, 0.99, Vec2::ZERO).unwrap();
-        assert!((back.wi - (-wo)).length() < 1e-4);
+        // Seen from inside along the refracted ray, refraction leads back to wo.
+        let back = d.sample(s.wi, 0.99, Vec2::ZERO).unwrap();
+        assert!((back.wi - wo).length() < 1e-4, "{:?}", back.wi);
+        assert!((back.eta - 1.0 / 1.5).abs() < 1e-6);
         let r = d.sample(wo, 0.0, Vec2::ZERO).unwrap();
         assert_eq!(r.wi, Vec3::new(-0.6, 0.0, 0.8));
         assert_eq!(ior_preset("bk7"), Some(1.5046));

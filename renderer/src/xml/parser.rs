@@ -457,7 +457,7 @@ impl Parser {
                     return Err(SceneError::Io {
                         loc: Some(elem.loc.clone()),
                         path: dir,
-                        source: std::io::Error::new(
+                        reason: std::io::Error::new(
                             std::io::ErrorKind::NotFound,
                             "folder not found",
                         ),
