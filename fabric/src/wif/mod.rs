@@ -1,0 +1,99 @@
+//! WIF (Weaving Information File) 1.1: reading, the drawdown, writing.
+//!
+//! Implemented from our restatement `spec/wif.md` of the "WIF 1.1
+//! specification, April 20, 1997" (Ravi Nielsen, Maple Hill Software), which
+//! is cited, not copied. Files: [`lexer`] (the INI dialect), [`read`] (typed
+//! sections, defaults, colours, thickness), [`drawdown`] (the interlacement),
+//! [`write`] (a draft back to WIF).
+//!
+//! ## Reading policy (real files are messy)
+//! Reading succeeds for every file in `shared/data/wif`, with warnings
+//! ([`WifWarning`]) for what is inconsistent but recoverable:
+//! - CONTENTS listing absent sections, or missing present ones (only warned);
+//! - `Rising Shed` absent (rising shed assumed, `spec/wif.md` section 5);
+//! - shafts above `Shafts` (dropped), treadles above `Treadles` (the tie-up is
+//!   extended with empty treadles: `bad-too-many-treadles-in-treadling`);
+//! - colour indices outside the palette or a missing colour table (the thread
+//!   falls back to the `[WARP]`/`[WEFT]` default colour, then to light warp /
+//!   dark weft: `warn-*`, `bad-warp-color-too-big`,
+//!   `bad-missing-color-table-warp`);
+//! - duplicate keys (last wins), 0-based sections (shifted), lines without `=`.
+//!
+//! A malformed value (a non-number where a number belongs, a bad boolean) is
+//! an error naming section, key and line ([`WifError::BadValue`]).
+//!
+//! The drawdown ([`Wif::drawdown`]) fails when the file has no weaving order:
+//! `bad-missing-liftplan` (CONTENTS promises a LIFTPLAN that is not there and
+//! there is no treadling), `bad-missing-tieup` (treadling without tie-up) and
+//! `bad-missing-treadling` (tie-up without treadling or liftplan). These are
+//! the "really broken" files: they load, but a draft cannot be made from them,
+//! and the error names the section, the key and the line.
+//!
+//! ## Drawdown choices
+//! - Ends = the largest of `[WARP] Threads` and every warp data key; extra
+//!   unthreaded ends are **kept** (always down), so indices never shift. The
+//!   same for picks.
+//! - LIFTPLAN wins over TREADLING + TIEUP when both exist; they are
+//!   cross-checked and a disagreement is warned.
+//! - Sinking shed: the listed shafts go down, `up = thr ∩ ({1..S} \ lift)`.
+
+pub mod drawdown;
+pub mod lexer;
+pub mod read;
+pub mod write;
+
+pub use read::{read_bytes, read_file, read_str, Wif};
+pub use write::{write, write_file};
+
+use std::fmt;
+
+/// A recoverable problem in a WIF file, with its location.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct WifWarning {
+    /// Normalised section name.
+    pub section: String,
+    /// Normalised key, or empty.
+    pub key: String,
+    /// 1-based line (0 when the thing warned about is absent).
+    pub line: usize,
+    /// What is wrong and what the reader did.
+    pub message: String,
+}
+
+impl WifWarning {
+    /// A warning at `section`/`key`/`line`.
+    pub fn new(section: &str, key: &str, line: usize, message: impl Into<String>) -> Self {
+        Self {
+            section: section.to_string(),
+            key: key.to_string(),
+            line,
+            message: message.into(),
+        }
+    }
+}
+
+impl fmt::Display for WifWarning {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        if self.key.is_empty() {
+            write!(f, "[{}] line {}: {}", self.section, self.line, self.message)
+        } else {
+            write!(f, "[{}] {}= line {}: {}", self.section, self.key, self.line, self.message)
+        }
+    }
+}
+
+/// The shared test data folder, `shared/data/wif`, beside the repository
+/// (`CARGO_MANIFEST_DIR/../../shared`), or where `FABRICGEN_SHARED` points.
+#[cfg(test)]
+pub(crate) fn test_data_dir() -> std::path::PathBuf {
+    let root = std::env::var_os("FABRICGEN_SHARED")
+        .map(std::path::PathBuf::from)
+        .unwrap_or_else(|| concat!(env!("CARGO_MANIFEST_DIR"), "/../../shared").into());
+    let dir = root.join("data/wif");
+    assert!(
+        dir.is_dir(),
+        "shared WIF data not found at {}; set FABRICGEN_SHARED to the shared/ folder",
+        dir.display()
+    );
+    dir
+}

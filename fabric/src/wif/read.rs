@@ -1,0 +1,631 @@
+//! Typed reading of WIF sections into a [`Wif`]: header, weaving, threading,
+//! tie-up, treadling, liftplan, colours and per-thread thickness/spacing
+//! (`spec/wif.md` sections 2, 3 and 6). The policy on messy files is in the
+//! module docs of [`crate::wif`].
+//!
+//! Value rules: numeric, list and boolean values are cut at the first `;`
+//! (a trailing comment); text values are not. Lists tolerate blanks, a
+//! trailing comma, an empty value and a lone `0` (all "none").
+
+use super::lexer::{self, Entry, Section};
+use super::WifWarning;
+use crate::color::srgb8_to_linear3;
+use crate::error::WifError;
+use crate::threads::Threads;
+use std::path::Path;
+
+/// Fallback warp colour (sRGB 8-bit) where a file gives colours for some
+/// threads but not this one: light, so the structure shows.
+pub const FALLBACK_WARP_SRGB8: [u8; 3] = [230, 230, 230];
+/// Fallback weft colour (sRGB 8-bit): dark.
+pub const FALLBACK_WEFT_SRGB8: [u8; 3] = [40, 40, 48];
+
+/// Lines of the sections the drawdown may complain about (0 = absent).
+#[derive(Clone, Debug, Default, PartialEq, Eq)]
+pub struct SectionLines {
+    /// `[THREADING]` header.
+    pub threading: usize,
+    /// `[TIEUP]` header.
+    pub tieup: usize,
+    /// `[TREADLING]` header.
+    pub treadling: usize,
+    /// `[LIFTPLAN]` header.
+    pub liftplan: usize,
+    /// The `LIFTPLAN=true` key in `[CONTENTS]`, if any.
+    pub contents_liftplan: usize,
+    /// `[WARP]` `Threads=` key (or header).
+    pub warp_threads: usize,
+    /// `[WEFT]` `Threads=` key (or header).
+    pub weft_threads: usize,
+}
+
+/// A parsed WIF file. Shaft and treadle numbers are 1-based as in the file;
+/// vectors are indexed 0-based (entry 0 = end, pick or treadle 1).
+#[derive(Clone, Debug)]
+pub struct Wif {
+    /// `[WIF] Source Program`.
+    pub source_program: Option<String>,
+    /// `[TEXT] Title`.
+    pub title: Option<String>,
+    /// `[WEAVING] Shafts` (or the largest shaft threaded when absent).
+    pub shafts: usize,
+    /// `[WEAVING] Treadles`, extended to the largest treadle used.
+    pub treadles: usize,
+    /// Rising shed (true when the key is absent).
+    pub rising_shed: bool,
+    /// Number of ends (warp threads).
+    pub ends: usize,
+    /// Number of picks (weft threads).
+    pub picks: usize,
+    /// Shafts of each end (empty = unthreaded), numbers within `1..=shafts`.
+    pub threading: Vec<Vec<u32>>,
+    /// Shafts tied to each treadle, when the file has a tie-up.
+    pub tieup: Option<Vec<Vec<u32>>>,
+    /// Treadles pressed on each pick, when the file has a treadling.
+    pub treadling: Option<Vec<Vec<u32>>>,
+    /// Shafts lifted on each pick, when the file has a non-empty liftplan.
+    pub liftplan: Option<Vec<Vec<u32>>>,
+    /// Per-end colours (linear), thickness and spacing (mm), where given.
+    pub warp: Threads,
+    /// Per-pick yarn data, where given.
+    pub weft: Threads,
+    /// Names of `[PRIVATE ...]` sections (not interpreted).
+    pub private_sections: Vec<String>,
+    /// Recoverable problems found while reading.
+    pub warnings: Vec<WifWarning>,
+    /// Where the weaving sections are, for error messages.
+    pub lines: SectionLines,
+}
+
+/// Reads a WIF file.
+pub fn read_file(path: &Path) -> Result<Wif, WifError> {
+    let bytes = std::fs::read(path).map_err(|source| WifError::Io {
+        path: path.to_path_buf(),
+        source,
+    })?;
+    read_bytes(&bytes)
+}
+
+/// Reads WIF from bytes (UTF-8 or Latin-1).
+pub fn read_bytes(bytes: &[u8]) -> Result<Wif, WifError> {
+    read_str(&lexer::decode(bytes))
+}
+
+fn bad(sec: &str, e: &Entry<'_>, message: impl Into<String>) -> WifError {
+    WifError::BadValue {
+        section: sec.to_string(),
+        key: e.key.clone(),
+        line: e.line,
+        message: message.into(),
+    }
+}
+
+/// The value without a trailing `;` comment.
+fn numeric(v: &str) -> &str {
+    v.split(';').next().unwrap_or("").trim()
+}
+
+fn int(sec: &str, e: &Entry<'_>) -> Result<i64, WifError> {
+    let v = numeric(e.value);
+    v.parse::<i64>()
+        .or_else(|_| v.parse::<f64>().ok().filter(|x| x.fract() == 0.0).map(|x| x as i64).ok_or(()))
+        .map_err(|_| bad(sec, e, format!("expected an integer, found {v:?}")))
+}
+
+fn real(sec: &str, e: &Entry<'_>) -> Result<f64, WifError> {
+    let v = numeric(e.value);
+    v.parse::<f64>()
+        .ok()
+        .filter(|x| x.is_finite())
+        .ok_or_else(|| bad(sec, e, format!("expected a number, found {v:?}")))
+}
+
+fn boolean(sec: &str, e: &Entry<'_>) -> Result<bool, WifError> {
+    match numeric(e.value).to_ascii_lowercase().as_str() {
+        "true" | "on" | "yes" | "1" => Ok(true),
+        "false" | "off" | "no" | "0" => Ok(false),
+        v => Err(bad(sec, e, format!("expected a boolean (true/false, yes/no, on/off, 1/0), found {v:?}"))),
+    }
+}
+
+/// A comma-separated list of non-negative integers; zeros are dropped.
+fn list(sec: &str, e: &Entry<'_>) -> Result<Vec<u32>, WifError> {
+    let mut out = Vec::new();
+    for part in numeric(e.value).split(',') {
+        let p = part.trim();
+        if p.is_empty() {
+            continue;
+        }
+        let n: u32 = p
+            .parse()
+            .map_err(|_| bad(sec, e, format!("expected a list of non-negative integers, found {p:?} in it")))?;
+        if n != 0 && !out.contains(&n) {
+            out.push(n);
+        }
+    }
+    Ok(out)
+}
+
+/// The first integer of a value such as `3` or `3,255,0,0` (a colour index).
+fn first_int(sec: &str, e: &Entry<'_>) -> Result<i64, WifError> {
+    let v = numeric(e.value);
+    let first = v.split(',').next().unwrap_or("").trim();
+    first
+        .parse::<i64>()
+        .map_err(|_| bad(sec, e, format!("expected an index, found {first:?}")))
+}
+
+fn find<'s, 'a>(sections: &'s [Section<'a>], name: &str) -> Option<&'s Section<'a>> {
+    sections.iter().find(|s| s.name == name)
+}
+
+/// The entry for `key` in a key-value section; the last duplicate wins.
+fn get<'s, 'a>(sections: &'s [Section<'a>], sec: &str, key: &str) -> Option<&'s Entry<'a>> {
+    find(sections, sec)?.entries.iter().rev().find(|e| e.key == key)
+}
+
+/// A data section as `(0-based index, entry)` pairs, plus the length (largest
+/// index + 1). 0-based writers are detected (a key `0`) and shifted; duplicate
+/// keys are warned (later entries override earlier ones when applied in order).
+fn keyed<'s, 'a>(
+    sec: &'s Section<'a>,
+    warnings: &mut Vec<WifWarning>,
+) -> Result<(usize, Vec<(usize, &'s Entry<'a>)>), WifError> {
+    let mut out = Vec::with_capacity(sec.entries.len());
+    let mut zero_based = false;
+    for e in &sec.entries {
+        let key: usize = e
+            .key
+            .parse()
+            .map_err(|_| bad(&sec.name, e, format!("expected a numeric key, found {:?}", e.key)))?;
+        zero_based |= key == 0;
+        out.push((key, e));
+    }
+    if zero_based {
+        warnings.push(WifWarning::new(&sec.name, "0", sec.line, "key 0 found: section read as 0-based"));
+    } else {
+        out.iter_mut().for_each(|(k, _)| *k -= 1);
+    }
+    let len = out.iter().map(|(k, _)| k + 1).max().unwrap_or(0);
+    let mut seen = vec![false; len];
+    let mut dups = 0;
+    for (k, _) in &out {
+        dups += usize::from(std::mem::replace(&mut seen[*k], true));
+    }
+    if dups > 0 {
+        warnings.push(WifWarning::new(&sec.name, "", sec.line, format!("{dups} duplicate keys; the last of each wins")));
+    }
+    Ok((len, out))
+}
+
+/// A per-thread list section (`THREADING`, `TREADLING`, ...) as lists.
+fn list_section(
+    sections: &[Section<'_>],
+    name: &str,
+    warnings: &mut Vec<WifWarning>,
+) -> Result<Option<Vec<Vec<u32>>>, WifError> {
+    let Some(sec) = find(sections, name) else {
+        return Ok(None);
+    };
+    let (len, entries) = keyed(sec, warnings)?;
+    let mut out = vec![Vec::new(); len];
+    for (k, e) in entries {
+        out[k] = list(name, e)?;
+    }
+    Ok(Some(out))
+}
+
+/// A per-thread scalar section read with `f`.
+fn scalar_section<T: Clone>(
+    sections: &[Section<'_>],
+    name: &str,
+    warnings: &mut Vec<WifWarning>,
+    f: impl Fn(&str, &Entry<'_>) -> Result<T, WifError>,
+) -> Result<Option<Vec<Option<T>>>, WifError> {
+    let Some(sec) = find(sections, name) else {
+        return Ok(None);
+    };
+    let (len, entries) = keyed(sec, warnings)?;
+    let mut out = vec![None; len];
+    for (k, e) in entries {
+        out[k] = Some(f(name, e)?);
+    }
+    Ok(Some(out))
+}
+
+/// The colour palette: 8-bit sRGB per 1-based index (entry 0 unused).
+fn palette(sections: &[Section<'_>], warnings: &mut Vec<WifWarning>) -> Result<Option<Vec<Option<[u8; 3]>>>, WifError> {
+    let Some(sec) = find(sections, "COLOR TABLE") else {
+        return Ok(None);
+    };
+    let (len, entries) = keyed(sec, warnings)?;
+    let mut raw: Vec<Option<[f64; 3]>> = vec![None; len];
+    for (k, e) in entries {
+        let parts: Vec<&str> = numeric(e.value).split(',').map(str::trim).collect();
+        let rgb: Option<Vec<f64>> = parts.iter().map(|p| p.parse::<f64>().ok()).collect();
+        match rgb {
+            Some(v) if v.len() == 3 && v.iter().all(|x| x.is_finite()) => raw[k] = Some([v[0], v[1], v[2]]),
+            _ => return Err(bad("COLOR TABLE", e, format!("expected an r,g,b triplet, found {:?}", e.value))),
+        }
+    }
+    // range: given, single number (0..max), or inferred from the values
+    let (lo, hi) = match get(sections, "COLOR PALETTE", "range") {
+        Some(e) => {
+            let v: Vec<&str> = numeric(e.value).split(',').map(str::trim).filter(|s| !s.is_empty()).collect();
+            let num = |s: &str| s.parse::<f64>().map_err(|_| bad("COLOR PALETTE", e, format!("expected min,max, found {:?}", e.value)));
+            match v.as_slice() {
+                [max] => (0.0, num(max)?),
+                [min, max] => (num(min)?, num(max)?),
+                _ => return Err(bad("COLOR PALETTE", e, format!("expected min,max, found {:?}", e.value))),
+            }
+        }
+        None => {
+            let max = raw.iter().flatten().flatten().fold(0.0f64, |a, &b| a.max(b));
+            let hi = if max <= 255.0 {
+                255.0
+            } else if max <= 999.0 {
+                999.0
+            } else {
+                65535.0
+            };
+            warnings.push(WifWarning::new("COLOR PALETTE", "range", 0, format!("no Range; inferred 0,{hi}")));
+            (0.0, hi)
+        }
+    };
+    if hi <= lo {
+        let line = get(sections, "COLOR PALETTE", "range").map_or(0, |e| e.line);
+        return Err(WifError::BadValue {
+            section: "COLOR PALETTE".into(),
+            key: "range".into(),
+            line,
+            message: format!("empty range {lo},{hi}"),
+        });
+    }
+    let scale = |v: f64| ((v - lo) * 255.0 / (hi - lo)).round().clamp(0.0, 255.0) as u8;
+    let mut out = vec![None];
+    out.extend(raw.into_iter().map(|c| c.map(|c| c.map(scale))));
+    Ok(Some(out))
+}
+
+/// Millimetres per unit of a WIF `Units=` word.
+fn unit_mm(word: &str) -> Option<f64> {
+    match word.trim().to_ascii_lowercase().as_str() {
+        "decipoints" => Some(0.035_277_8),
+        "inches" => Some(25.4),
+        "centimeters" | "centimetres" => Some(10.0),
+        _ => None,
+    }
+}
+
+/// Everything about the threads of one direction (`WARP` or `WEFT`).
+struct Side {
+    name: &'static str,
+    threads: usize,
+    threads_line: usize,
+    default_color: Option<(i64, usize)>,
+    colors: Option<Vec<Option<i64>>>,
+    thickness: Option<Vec<f64>>,
+    spacing: Option<Vec<f64>>,
+}
+
+fn side(sections: &[Section<'_>], name: &'static str, warnings: &mut Vec<WifWarning>) -> Result<Side, WifError> {
+    let threads_e = get(sections, name, "threads");
+    let threads = match threads_e {
+        Some(e) => usize::try_from(int(name, e)?).map_err(|_| bad(name, e, "negative thread count"))?,
+        None => 0,
+    };
+    let threads_line = threads_e.map_or(find(sections, name).map_or(0, |s| s.line), |e| e.line);
+    let default_color = get(sections, name, "color").map(|e| first_int(name, e).map(|i| (i, e.line))).transpose()?;
+    let colors = scalar_section(sections, &format!("{name} COLORS"), warnings, first_int)?;
+    let mm = get(sections, name, "units").map(|e| (unit_mm(e.value), e));
+    let zoom_all = |key: &str| -> Result<f64, WifError> {
+        get(sections, name, key).map_or(Ok(1.0), |e| int(name, e).map(|z| z as f64))
+    };
+    let mut per_thread = |what: &str, key: &str| -> Result<Option<Vec<f64>>, WifError> {
+        let base = get(sections, name, key).map(|e| real(name, e)).transpose()?;
+        let each = scalar_section(sections, &format!("{name} {what}"), warnings, real)?;
+        let zoom = scalar_section(sections, &format!("{name} {what} ZOOM"), warnings, |s, e| int(s, e))?;
+        if base.is_none() && each.as_ref().is_none_or(|v| v.iter().all(Option::is_none)) {
+            return Ok(None);
+        }
+        let factor = match mm {
+            Some((Some(f), _)) => f,
+            Some((None, e)) => {
+                warnings.push(WifWarning::new(name, "units", e.line, format!("unknown units {:?}; {key} ignored", e.value)));
+                return Ok(None);
+            }
+            None => {
+                warnings.push(WifWarning::new(name, "units", 0, format!("{key} given without Units; ignored")));
+                return Ok(None);
+            }
+        };
+        let zoom_base = zoom_all(&format!("{key} zoom"))?;
+        let each = each.unwrap_or_default();
+        let first = each.iter().flatten().next().copied();
+        let fallback = base.or(first).unwrap_or(0.0);
+        let zoom = zoom.unwrap_or_default();
+        let n = each.len().max(zoom.len());
+        let mut v = Vec::with_capacity(n);
+        for i in 0..n {
+            let x = each.get(i).copied().flatten().unwrap_or(fallback);
+            let z = zoom.get(i).copied().flatten().map_or(zoom_base, |z| z as f64);
+            v.push(x * z * factor);
+        }
+        // threads past the per-thread sections take the base value
+        v.push(fallback * zoom_base * factor);
+        Ok(Some(v))
+    };
+    let thickness = per_thread("THICKNESS", "thickness")?;
+    let spacing = per_thread("SPACING", "spacing")?;
+    Ok(Side {
+        name,
+        threads,
+        threads_line,
+        default_color,
+        colors,
+        thickness,
+        spacing,
+    })
+}
+
+impl Side {
+    /// Largest thread count implied by this side's own sections.
+    fn len(&self) -> usize {
+        let c = self.colors.as_ref().map_or(0, Vec::len);
+        let t = self.thickness.as_ref().map_or(0, |v| v.len() - 1);
+        let s = self.spacing.as_ref().map_or(0, |v| v.len() - 1);
+        self.threads.max(c).max(t).max(s)
+    }
+
+    /// Resolves colours, thickness and spacing for `n` threads.
+    fn threads(&self, n: usize, pal: Option<&[Option<[u8; 3]>]>, fallback: [u8; 3], warnings: &mut Vec<WifWarning>) -> Threads {
+        let lookup = |i: i64| -> Option<[u8; 3]> {
+            let pal = pal?;
+            usize::try_from(i).ok().filter(|&i| i >= 1).and_then(|i| pal.get(i).copied().flatten())
+        };
+        let mut default = None;
+        if let Some((i, line)) = self.default_color {
+            default = lookup(i);
+            if default.is_none() {
+                let why = if pal.is_none() { "there is no [COLOR TABLE]" } else { "it is not in the colour table" };
+                warnings.push(WifWarning::new(self.name, "color", line, format!("default colour {i}: {why}; using a fallback")));
+            }
+        }
+        let mut colors = Vec::with_capacity(n);
+        let mut any = default.is_some();
+        let mut bad_count = 0;
+        let mut first_bad = None;
+        for t in 0..n {
+            let idx = self.colors.as_ref().and_then(|c| c.get(t).copied().flatten());
+            let c = match idx {
+                Some(i) => {
+                    let c = lookup(i);
+                    if c.is_none() {
+                        bad_count += 1;
+                        first_bad.get_or_insert((t + 1, i));
+                    }
+                    c.or(default)
+                }
+                None => default,
+            };
+            any |= c.is_some();
+            colors.push(c);
+        }
+        if let Some((t, i)) = first_bad {
+            let why = if pal.is_none() { "there is no [COLOR TABLE]" } else { "not in the colour table" };
+            let sec = format!("{} COLORS", self.name);
+            let line = 0;
+            warnings.push(WifWarning::new(
+                &sec,
+                &t.to_string(),
+                line,
+                format!("colour {i} ({bad_count} such threads): {why}; using the default colour"),
+            ));
+        }
+        let colors = any.then(|| colors.into_iter().map(|c| srgb8_to_linear3(c.unwrap_or(fallback))).collect());
+        let expand = |v: &Option<Vec<f64>>| {
+            v.as_ref().map(|v| {
+                let last = v[v.len() - 1];
+                (0..n).map(|i| if i + 1 < v.len() { v[i] } else { last } as f32).collect()
+            })
+        };
+        Threads {
+            colors,
+            thickness_mm: expand(&self.thickness),
+            spacing_mm: expand(&self.spacing),
+        }
+    }
+}
+
+/// Reads WIF from decoded text.
+pub fn read_str(text: &str) -> Result<Wif, WifError> {
+    let mut warnings = Vec::new();
+    let sections = lexer::sections(text, &mut warnings)?;
+    let text_of = |sec: &str, key: &str| get(&sections, sec, key).map(|e| e.value.to_string());
+
+    // CONTENTS is only a cross-check
+    let mut lines = SectionLines::default();
+    if let Some(c) = find(&sections, "CONTENTS") {
+        for e in &c.entries {
+            let listed = boolean("CONTENTS", e).unwrap_or(true);
+            let name = e.key.to_uppercase();
+            if listed && find(&sections, &name).is_none() {
+                warnings.push(WifWarning::new("CONTENTS", &e.key, e.line, format!("lists [{name}], which the file lacks")));
+                if name == "LIFTPLAN" {
+                    lines.contents_liftplan = e.line;
+                }
+            }
+        }
+    }
+
+    // WEAVING
+    let weaving_int = |key: &str| -> Result<Option<usize>, WifError> {
+        get(&sections, "WEAVING", key)
+            .map(|e| int("WEAVING", e).and_then(|v| usize::try_from(v).map_err(|_| bad("WEAVING", e, "negative count"))))
+            .transpose()
+    };
+    let shafts_given = weaving_int("shafts")?;
+    let treadles_given = weaving_int("treadles")?.unwrap_or(0);
+    let rising_shed = match get(&sections, "WEAVING", "rising shed") {
+        Some(e) => boolean("WEAVING", e)?,
+        None => {
+            let line = find(&sections, "WEAVING").map_or(0, |s| s.line);
+            warnings.push(WifWarning::new("WEAVING", "rising shed", line, "absent; assuming a rising shed"));
+            true
+        }
+    };
+
+    // data sections
+    let mut threading = list_section(&sections, "THREADING", &mut warnings)?;
+    let mut tieup = list_section(&sections, "TIEUP", &mut warnings)?;
+    let mut treadling = list_section(&sections, "TREADLING", &mut warnings)?;
+    let mut liftplan = list_section(&sections, "LIFTPLAN", &mut warnings)?.filter(|l| l.iter().any(|p| !p.is_empty()));
+    let line_of = |n: &str| find(&sections, n).map_or(0, |s| s.line);
+    lines.threading = line_of("THREADING");
+    lines.tieup = line_of("TIEUP");
+    lines.treadling = line_of("TREADLING");
+    lines.liftplan = line_of("LIFTPLAN");
+
+    // shafts: given, else the largest used
+    let max_used = |v: &Option<Vec<Vec<u32>>>| v.iter().flatten().flatten().copied().max().unwrap_or(0) as usize;
+    let shafts = match shafts_given {
+        Some(s) if s > 0 => s,
+        _ => {
+            let s = max_used(&threading).max(max_used(&liftplan)).max(max_used(&tieup)).max(1);
+            warnings.push(WifWarning::new("WEAVING", "shafts", 0, format!("missing or 0; using {s}")));
+            s
+        }
+    };
+    for (name, sec) in [("THREADING", &mut threading), ("TIEUP", &mut tieup), ("LIFTPLAN", &mut liftplan)] {
+        let mut dropped = 0;
+        for l in sec.iter_mut().flatten() {
+            let before = l.len();
+            l.retain(|&s| s as usize <= shafts);
+            dropped += before - l.len();
+        }
+        if dropped > 0 {
+            warnings.push(WifWarning::new(name, "", line_of(name), format!("{dropped} shaft numbers above Shafts={shafts} dropped")));
+        }
+    }
+    let mut treadles = treadles_given;
+    let used = max_used(&treadling);
+    if used > treadles {
+        warnings.push(WifWarning::new(
+            "TREADLING",
+            "",
+            lines.treadling,
+            format!("uses treadle {used} but Treadles={treadles}; the tie-up is extended with empty treadles"),
+        ));
+        treadles = used;
+    }
+    if let Some(t) = tieup.as_mut() {
+        treadles = treadles.max(t.len());
+        t.resize(treadles, Vec::new());
+    }
+
+    // colours and threads
+    let pal = palette(&sections, &mut warnings)?;
+    let warp = side(&sections, "WARP", &mut warnings)?;
+    let weft = side(&sections, "WEFT", &mut warnings)?;
+    lines.warp_threads = warp.threads_line;
+    lines.weft_threads = weft.threads_line;
+    let len = |v: &Option<Vec<Vec<u32>>>| v.as_ref().map_or(0, Vec::len);
+    let ends = warp.len().max(len(&threading));
+    let picks = weft.len().max(len(&treadling)).max(len(&liftplan));
+    if warp.threads != ends && warp.threads != 0 {
+        warnings.push(WifWarning::new("WARP", "threads", warp.threads_line, format!("Threads={} but data for {ends} ends", warp.threads)));
+    }
+    if weft.threads != picks && weft.threads != 0 {
+        warnings.push(WifWarning::new("WEFT", "threads", weft.threads_line, format!("Threads={} but data for {picks} picks", weft.threads)));
+    }
+    let mut threading = threading.unwrap_or_default();
+    threading.resize(ends, Vec::new());
+    for v in [&mut treadling, &mut liftplan].into_iter().flatten() {
+        v.resize(picks, Vec::new());
+    }
+    let warp_threads = warp.threads(ends, pal.as_deref(), FALLBACK_WARP_SRGB8, &mut warnings);
+    let weft_threads = weft.threads(picks, pal.as_deref(), FALLBACK_WEFT_SRGB8, &mut warnings);
+
+    let mut wif = Wif {
+        source_program: text_of("WIF", "source program"),
+        title: text_of("TEXT", "title"),
+        shafts,
+        treadles,
+        rising_shed,
+        ends,
+        picks,
+        threading,
+        tieup,
+        treadling,
+        liftplan,
+        warp: warp_threads,
+        weft: weft_threads,
+        private_sections: sections.iter().filter(|s| s.name.starts_with("PRIVATE")).map(|s| s.name.clone()).collect(),
+        warnings,
+        lines,
+    };
+    if let Some(p) = wif.lift_sources_disagree() {
+        wif.warnings.push(WifWarning::new(
+            "LIFTPLAN",
+            &(p + 1).to_string(),
+            wif.lines.liftplan,
+            "LIFTPLAN and TREADLING with TIEUP disagree from this pick on; using the LIFTPLAN",
+        ));
+    }
+    Ok(wif)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    const MINI: &str = "[WIF]\nVersion=1.1\n[WEAVING]\nShafts=2\nTreadles=2\nRising Shed=yes\n[WARP]\nThreads=2\n[WEFT]\nThreads=2\n[THREADING]\n1=1\n2=2\n[LIFTPLAN]\n1=1\n2=2\n";
+
+    #[test]
+    fn values_and_errors_carry_locations() {
+        let w = read_str(MINI).unwrap();
+        assert_eq!((w.ends, w.picks, w.shafts), (2, 2, 2));
+        assert!(w.warp.colors.is_none());
+        let e = read_str(&MINI.replace("2=2\n[LIFTPLAN]", "2=x\n[LIFTPLAN]")).unwrap_err();
+        match e {
+            WifError::BadValue { section, key, line, .. } => assert_eq!((section.as_str(), key.as_str(), line), ("THREADING", "2", 13)),
+            e => panic!("{e}"),
+        }
+        let e = read_str(&MINI.replace("Rising Shed=yes", "Rising Shed=perhaps")).unwrap_err();
+        assert!(e.to_string().contains("[WEAVING] rising shed= at line 6"), "{e}");
+        // trailing comments on numbers, blanks, trailing commas, lone 0
+        let w = read_str(&MINI.replace("1=1\n2=2\n[LIFTPLAN]", "1 = 1 ; first\n2=2,\n3=0\n[LIFTPLAN]")).unwrap();
+        assert_eq!(w.threading, vec![vec![1], vec![2], vec![]]);
+    }
+
+    #[test]
+    fn zero_based_and_duplicates_warn() {
+        let w = read_str(&MINI.replace("[THREADING]\n1=1\n2=2", "[THREADING]\n0=1\n1=2\n1=1")).unwrap();
+        assert_eq!(w.threading, vec![vec![1], vec![1]]);
+        assert!(w.warnings.iter().any(|x| x.message.contains("0-based")));
+        assert!(w.warnings.iter().any(|x| x.message.contains("duplicate")));
+    }
+
+    #[test]
+    fn colours_rescale_with_range() {
+        let text = format!("{MINI}[COLOR PALETTE]\nRange=20,1200\nEntries=2\n[COLOR TABLE]\n1=20,20,1200\n2=610,610,610\n[WARP COLORS]\n1=1\n2=2\n");
+        let w = read_str(&text).unwrap();
+        let c = w.warp.colors.unwrap();
+        assert_eq!(crate::color::linear_to_srgb8_3(c[0]), [0, 0, 255]);
+        assert_eq!(crate::color::linear_to_srgb8_3(c[1]), [128, 128, 128]);
+        // single-number range, then missing range inferred from values
+        let w = read_str(&text.replace("Range=20,1200", "Range=1200")).unwrap();
+        assert_eq!(crate::color::linear_to_srgb8_3(w.warp.colors.unwrap()[0]), [4, 4, 255]);
+        let w = read_str(&text.replace("Range=20,1200\n", "")).unwrap();
+        assert!(w.warnings.iter().any(|x| x.message.contains("0,65535")));
+    }
+
+    #[test]
+    fn thickness_in_mm_with_zoom() {
+        let text = format!("{MINI}[WARP]\nUnits=Inches\nThickness=0.1\n[WARP THICKNESS ZOOM]\n2=2\n");
+        let w = read_str(&text.replace("[WARP]\nThreads=2\n", "")).unwrap();
+        let t = w.warp.thickness_mm.unwrap();
+        assert!((t[0] - 2.54).abs() < 1e-5 && (t[1] - 5.08).abs() < 1e-5, "{t:?}");
+        assert!(w.warp.spacing_mm.is_none());
+    }
+}
