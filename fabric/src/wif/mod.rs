@@ -11,8 +11,12 @@
 //! ([`WifWarning`]) for what is inconsistent but recoverable:
 //! - CONTENTS listing absent sections, or missing present ones (only warned);
 //! - `Rising Shed` absent (rising shed assumed, `spec/wif.md` section 5);
-//! - shafts above `Shafts` (dropped), treadles above `Treadles` (the tie-up is
-//!   extended with empty treadles: `bad-too-many-treadles-in-treadling`);
+//! - shafts above `Shafts` (the shaft count is extended to the largest used:
+//!   `spec/wif.md` section 4 says drop them, but `SOURCES.md` requires the
+//!   `fw-two-color-liftplan-b` file, which threads shaft 18 on a 4-shaft
+//!   loom, to give its twin's drawdown, which only keeping them does);
+//! - treadles above `Treadles` (the tie-up is extended with empty treadles:
+//!   `bad-too-many-treadles-in-treadling`);
 //! - colour indices outside the palette or a missing colour table (the thread
 //!   falls back to the `[WARP]`/`[WEFT]` default colour, then to light warp /
 //!   dark weft: `warn-*`, `bad-warp-color-too-big`,
@@ -23,8 +27,8 @@
 //! an error naming section, key and line ([`WifError::BadValue`]).
 //!
 //! The drawdown ([`Wif::drawdown`]) fails when the file has no weaving order:
-//! `bad-missing-liftplan` (CONTENTS promises a LIFTPLAN that is not there and
-//! there is no treadling), `bad-missing-tieup` (treadling without tie-up) and
+//! `bad-missing-liftplan` (threading only: no liftplan, no treadling; if
+//! CONTENTS promised a LIFTPLAN the error says so), `bad-missing-tieup` (treadling without tie-up) and
 //! `bad-missing-treadling` (tie-up without treadling or liftplan). These are
 //! the "really broken" files: they load, but a draft cannot be made from them,
 //! and the error names the section, the key and the line.

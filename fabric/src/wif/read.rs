@@ -146,12 +146,17 @@ fn list(sec: &str, e: &Entry<'_>) -> Result<Vec<u32>, WifError> {
     Ok(out)
 }
 
-/// The first integer of a value such as `3` or `3,255,0,0` (a colour index).
-fn first_int(sec: &str, e: &Entry<'_>) -> Result<i64, WifError> {
+/// The first integer of a value such as `3` or `3,255,0,0` (a colour index);
+/// `None` for an empty value (the default applies).
+fn first_int(sec: &str, e: &Entry<'_>) -> Result<Option<i64>, WifError> {
     let v = numeric(e.value);
     let first = v.split(',').next().unwrap_or("").trim();
+    if first.is_empty() {
+        return Ok(None);
+    }
     first
         .parse::<i64>()
+        .map(Some)
         .map_err(|_| bad(sec, e, format!("expected an index, found {first:?}")))
 }
 
@@ -228,7 +233,8 @@ fn scalar_section<T: Clone>(
     let (len, entries) = keyed(sec, warnings)?;
     let mut out = vec![None; len];
     for (k, e) in entries {
-        out[k] = Some(f(name, e)?);
+        // an empty value is a missing keyline: the default applies
+        out[k] = if numeric(e.value).is_empty() { None } else { Some(f(name, e)?) };
     }
     Ok(Some(out))
 }
@@ -303,7 +309,7 @@ struct Side {
     threads: usize,
     threads_line: usize,
     default_color: Option<(i64, usize)>,
-    colors: Option<Vec<Option<i64>>>,
+    colors: Option<Vec<Option<Option<i64>>>>,
     thickness: Option<Vec<f64>>,
     spacing: Option<Vec<f64>>,
 }
@@ -315,7 +321,10 @@ fn side(sections: &[Section<'_>], name: &'static str, warnings: &mut Vec<WifWarn
         None => 0,
     };
     let threads_line = threads_e.map_or(find(sections, name).map_or(0, |s| s.line), |e| e.line);
-    let default_color = get(sections, name, "color").map(|e| first_int(name, e).map(|i| (i, e.line))).transpose()?;
+    let default_color = match get(sections, name, "color") {
+        Some(e) => first_int(name, e)?.map(|i| (i, e.line)),
+        None => None,
+    };
     let colors = scalar_section(sections, &format!("{name} COLORS"), warnings, first_int)?;
     let mm = get(sections, name, "units").map(|e| (unit_mm(e.value), e));
     let zoom_all = |key: &str| -> Result<f64, WifError> {
@@ -396,7 +405,7 @@ impl Side {
         let mut bad_count = 0;
         let mut first_bad = None;
         for t in 0..n {
-            let idx = self.colors.as_ref().and_then(|c| c.get(t).copied().flatten());
+            let idx = self.colors.as_ref().and_then(|c| c.get(t).copied().flatten().flatten());
             let c = match idx {
                 Some(i) => {
                     let c = lookup(i);
@@ -476,7 +485,7 @@ pub fn read_str(text: &str) -> Result<Wif, WifError> {
     };
 
     // data sections
-    let mut threading = list_section(&sections, "THREADING", &mut warnings)?;
+    let threading = list_section(&sections, "THREADING", &mut warnings)?;
     let mut tieup = list_section(&sections, "TIEUP", &mut warnings)?;
     let mut treadling = list_section(&sections, "TREADLING", &mut warnings)?;
     let mut liftplan = list_section(&sections, "LIFTPLAN", &mut warnings)?.filter(|l| l.iter().any(|p| !p.is_empty()));
@@ -486,27 +495,28 @@ pub fn read_str(text: &str) -> Result<Wif, WifError> {
     lines.treadling = line_of("TREADLING");
     lines.liftplan = line_of("LIFTPLAN");
 
-    // shafts: given, else the largest used
+    // shafts: given, extended to the largest used (SOURCES.md: the "-b"
+    // liftplan file threads shaft 18 with Shafts=4 and must give the same
+    // drawdown as its twin, so numbers above Shafts are kept, not dropped)
     let max_used = |v: &Option<Vec<Vec<u32>>>| v.iter().flatten().flatten().copied().max().unwrap_or(0) as usize;
+    let used_shafts = max_used(&threading).max(max_used(&liftplan)).max(max_used(&tieup));
     let shafts = match shafts_given {
-        Some(s) if s > 0 => s,
+        Some(s) if s >= used_shafts && s > 0 => s,
+        Some(s) if s > 0 => {
+            warnings.push(WifWarning::new(
+                "WEAVING",
+                "shafts",
+                get(&sections, "WEAVING", "shafts").map_or(0, |e| e.line),
+                format!("Shafts={s} but shaft {used_shafts} is used; using {used_shafts} shafts"),
+            ));
+            used_shafts
+        }
         _ => {
-            let s = max_used(&threading).max(max_used(&liftplan)).max(max_used(&tieup)).max(1);
+            let s = used_shafts.max(1);
             warnings.push(WifWarning::new("WEAVING", "shafts", 0, format!("missing or 0; using {s}")));
             s
         }
     };
-    for (name, sec) in [("THREADING", &mut threading), ("TIEUP", &mut tieup), ("LIFTPLAN", &mut liftplan)] {
-        let mut dropped = 0;
-        for l in sec.iter_mut().flatten() {
-            let before = l.len();
-            l.retain(|&s| s as usize <= shafts);
-            dropped += before - l.len();
-        }
-        if dropped > 0 {
-            warnings.push(WifWarning::new(name, "", line_of(name), format!("{dropped} shaft numbers above Shafts={shafts} dropped")));
-        }
-    }
     let mut treadles = treadles_given;
     let used = max_used(&treadling);
     if used > treadles {
