@@ -18,12 +18,16 @@ struct Cli {
 enum Command {
     /// Print the version and the crates' conventions.
     Info,
+    /// Print a weaving draft (spec or WIF file), its rules report and floats;
+    /// optionally draw it as PNG and write it as WIF.
+    Draft(cmd::draft::DraftArgs),
 }
 
 fn main() -> ExitCode {
     let cli = Cli::parse();
     let result = match &cli.command {
         Command::Info => cmd::info::run(),
+        Command::Draft(args) => cmd::draft::run(args),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

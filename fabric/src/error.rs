@@ -93,7 +93,7 @@ pub enum WifError {
 #[derive(Debug, thiserror::Error)]
 pub enum FabricError {
     /// The weave spec did not parse.
-    #[error("weave spec {spec:?}: {source}")]
+    #[error("weave spec {spec:?}")]
     Spec {
         /// The spec text.
         spec: String,
@@ -102,7 +102,7 @@ pub enum FabricError {
         source: DraftError,
     },
     /// The WIF file did not load or has no drawdown.
-    #[error("WIF file {path}: {source}")]
+    #[error("WIF file {}", path.display())]
     Wif {
         /// The file.
         path: PathBuf,

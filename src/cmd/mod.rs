@@ -1,3 +1,4 @@
 //! One file per subcommand: its clap arguments and its `run`.
 
+pub mod draft;
 pub mod info;
