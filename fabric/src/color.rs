@@ -5,8 +5,13 @@
 //! Reference: IEC 61966-2-1:1999 (sRGB), the piecewise curve with the linear
 //! segment below 0.04045 (encoded) / 0.0031308 (linear).
 
-/// Linear value of an 8-bit sRGB component.
+/// Linear value of an 8-bit sRGB component (a table lookup).
 pub fn srgb8_to_linear(v: u8) -> f32 {
+    static TABLE: std::sync::OnceLock<[f32; 256]> = std::sync::OnceLock::new();
+    TABLE.get_or_init(|| std::array::from_fn(|i| decode(i as u8)))[v as usize]
+}
+
+fn decode(v: u8) -> f32 {
     let c = v as f32 / 255.0;
     if c <= 0.04045 {
         c / 12.92

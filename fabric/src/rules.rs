@@ -234,7 +234,12 @@ pub fn check_with(draft: &Draft, limits: &Limits) -> RulesReport {
             let slot = if up { &mut ef.face } else { &mut ef.back };
             *slot = (*slot).max(len);
             if len > longest_warp.length {
-                longest_warp = Float { length: len, end: e, pick: start, face: up };
+                longest_warp = Float {
+                    length: len,
+                    end: e,
+                    pick: start,
+                    face: up,
+                };
             }
             if len > limits.max_float {
                 float_violations.push(Violation {
@@ -256,7 +261,12 @@ pub fn check_with(draft: &Draft, limits: &Limits) -> RulesReport {
             let slot = if face { &mut pf.face } else { &mut pf.back };
             *slot = (*slot).max(len);
             if len > longest_weft.length {
-                longest_weft = Float { length: len, end: start, pick: p, face };
+                longest_weft = Float {
+                    length: len,
+                    end: start,
+                    pick: p,
+                    face,
+                };
             }
             if len > limits.max_float {
                 float_violations.push(Violation {
@@ -281,12 +291,18 @@ pub fn check_with(draft: &Draft, limits: &Limits) -> RulesReport {
         } else {
             (None, Some(node - w), format!("pick {}", node - w))
         };
-        let how = if forward { "cannot be reached from" } else { "cannot reach" };
+        let how = if forward {
+            "cannot be reached from"
+        } else {
+            "cannot reach"
+        };
         v.push(Violation {
             rule: Rule::HangsTogether,
             end,
             pick,
-            message: format!("{what} {how} end 0: the cloth falls apart into layers or loose threads"),
+            message: format!(
+                "{what} {how} end 0: the cloth falls apart into layers or loose threads"
+            ),
         });
     }
 
@@ -300,7 +316,11 @@ pub fn check_with(draft: &Draft, limits: &Limits) -> RulesReport {
                 rule: Rule::Shafts,
                 end: Some(e),
                 pick: None,
-                message: format!("end {e} needs shaft {} but the loom has {}", limits.shafts + 1, limits.shafts),
+                message: format!(
+                    "end {e} needs shaft {} but the loom has {}",
+                    limits.shafts + 1,
+                    limits.shafts
+                ),
             });
         }
     }
@@ -374,10 +394,10 @@ fn first_unreachable(d: &Draft) -> Option<(usize, bool)> {
                     }
                 }
             } else {
-                let p = n - w;
-                for e in 0..w {
-                    if d.cell(e, p) != forward && !seen[e] {
-                        seen[e] = true;
+                let row = d.row(n - w);
+                for (e, s) in seen[..w].iter_mut().enumerate() {
+                    if row[e] != forward && !*s {
+                        *s = true;
                         stack.push(e);
                     }
                 }
@@ -394,11 +414,11 @@ fn first_unreachable(d: &Draft) -> Option<(usize, bool)> {
 /// copies of its `px x py` corner.
 pub fn minimal_repeat(d: &Draft) -> (usize, usize) {
     let px = (1..=d.width)
-        .filter(|px| d.width % px == 0)
+        .filter(|&px| d.width.is_multiple_of(px))
         .find(|&px| (0..d.height).all(|p| (px..d.width).all(|e| d.cell(e, p) == d.cell(e - px, p))))
         .unwrap_or(d.width);
     let py = (1..=d.height)
-        .filter(|py| d.height % py == 0)
+        .filter(|&py| d.height.is_multiple_of(py))
         .find(|&py| (py..d.height).all(|p| d.row(p) == d.row(p - py)))
         .unwrap_or(d.height);
     (px, py)
@@ -415,9 +435,26 @@ mod tests {
     #[test]
     fn library_weaves_pass() {
         for s in [
-            "plain", "basket 2", "twill 2/2 Z", "twill 3/1 S", "satin 8/3", "sateen 5/2", "herringbone 2/2 period 8",
-            "birdseye", "goose-eye", "waffle 4", "waffle 5", "huck", "houndstooth 4", "monks belt 3",
-            "overshot 4,4,4,4", "point twill 2/2", "diamond 2/2", "broken twill 3/1", "warp rib 3", "oxford",
+            "plain",
+            "basket 2",
+            "twill 2/2 Z",
+            "twill 3/1 S",
+            "satin 8/3",
+            "sateen 5/2",
+            "herringbone 2/2 period 8",
+            "birdseye",
+            "goose-eye",
+            "waffle 4",
+            "waffle 5",
+            "huck",
+            "houndstooth 4",
+            "monks belt 3",
+            "overshot 4,4,4,4",
+            "point twill 2/2",
+            "diamond 2/2",
+            "broken twill 3/1",
+            "warp rib 3",
+            "oxford",
         ] {
             let r = check(&spec(s));
             assert!(r.is_ok(), "{s}: {:?}", r.violations);
@@ -429,8 +466,14 @@ mod tests {
         let r = check(&spec("twill 3/1 Z"));
         assert_eq!(r.longest_warp_float.length, 3);
         assert!(r.longest_warp_float.face);
-        assert!(r.end_floats.iter().all(|f| *f == Floats { face: 3, back: 1 }));
-        assert!(r.pick_floats.iter().all(|f| *f == Floats { face: 1, back: 3 }));
+        assert!(r
+            .end_floats
+            .iter()
+            .all(|f| *f == Floats { face: 3, back: 1 }));
+        assert!(r
+            .pick_floats
+            .iter()
+            .all(|f| *f == Floats { face: 1, back: 3 }));
         assert_eq!(r.balance, Balance::WarpFaced);
         assert_eq!(r.shafts_needed, 4);
         assert_eq!(check(&spec("twill 2/2 Z")).balance, Balance::EvenSided);
@@ -479,7 +522,10 @@ mod tests {
         let f: Vec<_> = r.of(Rule::FloatLength).map(|v| (v.end, v.pick)).collect();
         // end 5 floats over all 5 picks; pick 0 under all 6 ends (back);
         // pick 2 over ends 0..=4 (face)
-        assert_eq!(f, vec![(Some(5), Some(0)), (Some(0), Some(0)), (Some(0), Some(2))]);
+        assert_eq!(
+            f,
+            vec![(Some(5), Some(0)), (Some(0), Some(0)), (Some(0), Some(2))]
+        );
         let hang: Vec<_> = r.of(Rule::HangsTogether).map(|v| v.end).collect();
         assert_eq!(hang, vec![Some(5)]);
         let s: Vec<_> = r.of(Rule::Shafts).map(|v| v.end).collect();
@@ -492,7 +538,14 @@ mod tests {
         // with default limits only the structural rules remain
         let r = check(&bad);
         let rules: Vec<Rule> = r.violations.iter().map(|v| v.rule).collect();
-        assert_eq!(rules, vec![Rule::EndInterlaces, Rule::PickInterlaces, Rule::HangsTogether]);
+        assert_eq!(
+            rules,
+            vec![
+                Rule::EndInterlaces,
+                Rule::PickInterlaces,
+                Rule::HangsTogether
+            ]
+        );
     }
 
     #[test]

@@ -118,9 +118,12 @@ impl<'a> Params<'a> {
     }
 
     fn int_at(t: &Token<'_>, what: &str) -> Result<usize, DraftError> {
-        t.text
-            .parse::<usize>()
-            .map_err(|_| DraftError::new(t.span.clone(), format!("expected {what} (a whole number), found `{}`", t.text)))
+        t.text.parse::<usize>().map_err(|_| {
+            DraftError::new(
+                t.span.clone(),
+                format!("expected {what} (a whole number), found `{}`", t.text),
+            )
+        })
     }
 
     fn opt_int(&mut self, what: &str, default: usize) -> Result<usize, DraftError> {
@@ -242,9 +245,9 @@ fn parse(text: &str) -> Result<(Weave, Range<usize>), DraftError> {
             let mut period = 2 * runs.iter().sum::<usize>();
             if p.peek().is_some_and(|t| norm(t.text) == "period") {
                 let kw = p.next().expect("peeked");
-                let t = p
-                    .next()
-                    .ok_or_else(|| DraftError::new(kw.span.clone(), "`period` needs a number of ends"))?;
+                let t = p.next().ok_or_else(|| {
+                    DraftError::new(kw.span.clone(), "`period` needs a number of ends")
+                })?;
                 period = Params::int_at(&t, "the period in ends")?;
             }
             Weave::Herringbone { runs, period }
@@ -259,12 +262,18 @@ fn parse(text: &str) -> Result<(Weave, Range<usize>), DraftError> {
                     let m = satin::default_move(*n).ok_or_else(|| {
                         DraftError::new(
                             span.clone(),
-                            satin::invalid_move_reason(*n, 2).unwrap_or_else(|| format!("no valid move on {n} ends")),
+                            satin::invalid_move_reason(*n, 2)
+                                .unwrap_or_else(|| format!("no valid move on {n} ends")),
                         )
                     })?;
                     (*n, m)
                 }
-                _ => return Err(DraftError::new(span, "a satin takes `n/m` (ends / move) or `n`")),
+                _ => {
+                    return Err(DraftError::new(
+                        span,
+                        "a satin takes `n/m` (ends / move) or `n`",
+                    ))
+                }
             };
             Weave::Satin { n, m, warp_faced }
         }
@@ -276,16 +285,29 @@ fn parse(text: &str) -> Result<(Weave, Range<usize>), DraftError> {
                 for part in t.text.split(',') {
                     let span = off..off + part.len();
                     off += part.len() + 1;
-                    v.push(Params::int_at(&Token { text: part, span }, "a block length")?);
+                    v.push(Params::int_at(
+                        &Token { text: part, span },
+                        "a block length",
+                    )?);
                 }
                 match v.as_slice() {
                     [l] => Weave::Overshot([*l; 4]),
                     [a, b, c, d] => Weave::Overshot([*a, *b, *c, *d]),
-                    _ => return Err(DraftError::new(t.span, "overshot takes one block length or four, `a,b,c,d`")),
+                    _ => {
+                        return Err(DraftError::new(
+                            t.span,
+                            "overshot takes one block length or four, `a,b,c,d`",
+                        ))
+                    }
                 }
             }
         },
-        _ => return Err(DraftError::new(first.span.clone(), "internal: unhandled weave name")),
+        _ => {
+            return Err(DraftError::new(
+                first.span.clone(),
+                "internal: unhandled weave name",
+            ))
+        }
     };
     p.finish()?;
     Ok((weave, params))
@@ -316,7 +338,10 @@ mod tests {
         let d = Draft::parse_spec("twill 2/2 Z").unwrap();
         assert_eq!(d.to_spec(), Some("twill 2/2 Z"));
         assert_eq!((d.width, d.height), (4, 4));
-        assert_eq!(Draft::parse_spec("satin 8/3").unwrap().to_spec(), Some("satin 8/3"));
+        assert_eq!(
+            Draft::parse_spec("satin 8/3").unwrap().to_spec(),
+            Some("satin 8/3")
+        );
         let h = Draft::parse_spec("herringbone 2/2 period 8").unwrap();
         assert_eq!((h.width, h.height), (16, 4));
     }
@@ -326,7 +351,13 @@ mod tests {
         let a = parse_weave("Monk's-Belt 2").unwrap();
         assert_eq!(a, Weave::MonksBelt(2));
         assert_eq!(parse_weave("  GOOSE eye ").unwrap(), Weave::GooseEye);
-        assert_eq!(parse_weave("twill 3/1 s").unwrap(), Weave::Twill { runs: vec![3, 1], dir: Direction::S });
+        assert_eq!(
+            parse_weave("twill 3/1 s").unwrap(),
+            Weave::Twill {
+                runs: vec![3, 1],
+                dir: Direction::S
+            }
+        );
         assert_eq!(parse_weave("twill").unwrap().to_string(), "twill 2/2 Z");
         assert_eq!(parse_weave("satin 5").unwrap().to_string(), "satin 5/2");
         assert_eq!(parse_weave("puppytooth").unwrap(), Weave::Houndstooth(2));
@@ -338,11 +369,39 @@ mod tests {
     #[test]
     fn parse_print_round_trips() {
         let specs = [
-            "plain", "basket 3", "hopsack", "oxford", "warp rib 3", "weft rib 2", "twill 2/2 Z", "twill 3/1 S",
-            "twill 2/1/1/2 Z", "twill 1/3 s", "broken twill 2/2", "broken twill 3/1", "herringbone 2/2 period 8",
-            "herringbone 3/1 period 6", "point twill 2/2", "pointed twill 3/2", "diamond 2/2", "diamond twill 2/1/1/2",
-            "birdseye", "goose-eye", "satin 8/3", "satin 5/3", "sateen 5/2", "sateen 7", "satin", "waffle 4",
-            "honeycomb 5", "huck", "houndstooth 4", "puppytooth", "monks belt 3", "overshot 4,6,4,2", "tabby",
+            "plain",
+            "basket 3",
+            "hopsack",
+            "oxford",
+            "warp rib 3",
+            "weft rib 2",
+            "twill 2/2 Z",
+            "twill 3/1 S",
+            "twill 2/1/1/2 Z",
+            "twill 1/3 s",
+            "broken twill 2/2",
+            "broken twill 3/1",
+            "herringbone 2/2 period 8",
+            "herringbone 3/1 period 6",
+            "point twill 2/2",
+            "pointed twill 3/2",
+            "diamond 2/2",
+            "diamond twill 2/1/1/2",
+            "birdseye",
+            "goose-eye",
+            "satin 8/3",
+            "satin 5/3",
+            "sateen 5/2",
+            "sateen 7",
+            "satin",
+            "waffle 4",
+            "honeycomb 5",
+            "huck",
+            "houndstooth 4",
+            "puppytooth",
+            "monks belt 3",
+            "overshot 4,6,4,2",
+            "tabby",
         ];
         for s in specs {
             let w = parse_weave(s).unwrap_or_else(|e| panic!("{s}: {e}"));
@@ -375,7 +434,10 @@ mod tests {
         assert_eq!(Draft::parse_spec("broken twill").map(|d| d.width), Ok(4));
         assert!(Draft::parse_spec("basket 0").is_err());
         assert!(Draft::parse_spec("basket 100000").is_err());
-        assert!(Draft::parse_spec("twill 2 Z").unwrap_err().message.contains("pairs"));
+        assert!(Draft::parse_spec("twill 2 Z")
+            .unwrap_err()
+            .message
+            .contains("pairs"));
         assert!(Draft::parse_spec("broken twill 3/2").is_err());
         assert!(Draft::parse_spec("waffle 2").is_err());
         assert!(Draft::parse_spec("overshot 4,4").is_err());

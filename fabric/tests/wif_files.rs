@@ -13,7 +13,11 @@ fn data_dir() -> PathBuf {
         .map(PathBuf::from)
         .unwrap_or_else(|| concat!(env!("CARGO_MANIFEST_DIR"), "/../../shared").into());
     let dir = root.join("data/wif");
-    assert!(dir.is_dir(), "shared WIF data not found at {}; set FABRICGEN_SHARED", dir.display());
+    assert!(
+        dir.is_dir(),
+        "shared WIF data not found at {}; set FABRICGEN_SHARED",
+        dir.display()
+    );
     dir
 }
 
@@ -33,7 +37,9 @@ fn read(name: &str) -> Wif {
 }
 
 fn draft(name: &str) -> Draft {
-    read(name).drawdown().unwrap_or_else(|e| panic!("{name}: {e}"))
+    read(name)
+        .drawdown()
+        .unwrap_or_else(|e| panic!("{name}: {e}"))
 }
 
 /// The files with no weaving order: they load, the drawdown fails, naming
@@ -57,7 +63,11 @@ fn every_file_loads_and_only_the_broken_ones_lack_a_drawdown() {
                     assert_eq!((*section, *missing), ("THREADING", ""), "{name}");
                     assert_eq!(line, 29, "{name}: the error names the threading's line");
                 }
-                Err(WifError::MissingSection { section: s, missing: m, line }) => {
+                Err(WifError::MissingSection {
+                    section: s,
+                    missing: m,
+                    line,
+                }) => {
                     assert_eq!((s.as_str(), m.as_str()), (*section, *missing), "{name}");
                     assert!(line > 0, "{name}: the error names a line");
                 }
@@ -84,7 +94,11 @@ fn read_write_read_is_the_identity() {
         };
         let text = wif::write(&d1);
         let w2 = wif::read_str(&text).unwrap_or_else(|e| panic!("{name}: {e}\n{text}"));
-        assert!(w2.warnings.is_empty(), "{name}: our own file warns: {:?}", w2.warnings);
+        assert!(
+            w2.warnings.is_empty(),
+            "{name}: our own file warns: {:?}",
+            w2.warnings
+        );
         let d2 = w2.drawdown().unwrap();
         assert_eq!(d1, d2, "{name}");
         // and once more: the written text is stable
@@ -94,7 +108,12 @@ fn read_write_read_is_the_identity() {
 
 fn rows(d: &Draft) -> Vec<String> {
     (0..d.height)
-        .map(|p| d.row(p).iter().map(|&c| if c { '1' } else { '0' }).collect())
+        .map(|p| {
+            d.row(p)
+                .iter()
+                .map(|&c| if c { '1' } else { '0' })
+                .collect()
+        })
         .collect()
 }
 
@@ -121,8 +140,14 @@ fn the_documented_six_by_four_drawdown() {
 #[test]
 fn sinking_shed_files_are_complements() {
     for (rising, sinking) in [
-        ("fw-two-color-liftplan_rowen.wif", "fw-two-color-liftplan-sinking-shed_rowen.wif"),
-        ("fw-two-color-single-treadle_rowen.wif", "fw-two-color-single-treadle-sinking-shed_rowen.wif"),
+        (
+            "fw-two-color-liftplan_rowen.wif",
+            "fw-two-color-liftplan-sinking-shed_rowen.wif",
+        ),
+        (
+            "fw-two-color-single-treadle_rowen.wif",
+            "fw-two-color-single-treadle-sinking-shed_rowen.wif",
+        ),
     ] {
         assert!(!read(sinking).rising_shed);
         let (a, b) = (draft(rising), draft(sinking));
@@ -149,7 +174,10 @@ fn naive(w: &Wif, use_liftplan: bool) -> Vec<bool> {
             w.liftplan.as_ref().unwrap()[p].clone()
         } else {
             let tie = w.tieup.as_ref().unwrap();
-            w.treadling.as_ref().unwrap()[p].iter().flat_map(|&t| tie[t as usize - 1].clone()).collect()
+            w.treadling.as_ref().unwrap()[p]
+                .iter()
+                .flat_map(|&t| tie[t as usize - 1].clone())
+                .collect()
         };
         for e in 0..w.ends {
             let up = w.threading[e].iter().any(|s| {
@@ -198,18 +226,39 @@ fn colour_edge_cases() {
     let a = draft("fw-many-color-multi-treadle-zeros-range20-1200_rowen.wif");
     let b = draft("fw-many-color-multi-treadle-zeros_rowen.wif");
     assert_eq!(a.cells, b.cells);
-    let to8 = |d: &Draft| d.warp.colors.as_ref().unwrap().iter().map(|&c| fabric::color::linear_to_srgb8_3(c)).collect::<Vec<_>>();
+    let to8 = |d: &Draft| {
+        d.warp
+            .colors
+            .as_ref()
+            .unwrap()
+            .iter()
+            .map(|&c| fabric::color::linear_to_srgb8_3(c))
+            .collect::<Vec<_>>()
+    };
     let (ca, cb) = (to8(&a), to8(&b));
     for (x, y) in ca.iter().zip(&cb) {
         for k in 0..3 {
             assert!(x[k].abs_diff(y[k]) <= 1, "{x:?} vs {y:?}");
         }
     }
-    for name in ["warn-default-warp-color-too-big_rowen.wif", "warn-default-weft-color-too-small_rowen.wif", "bad-warp-color-too-big_rowen.wif", "bad-missing-color-table-warp_rowen.wif"] {
+    for name in [
+        "warn-default-warp-color-too-big_rowen.wif",
+        "warn-default-weft-color-too-small_rowen.wif",
+        "bad-warp-color-too-big_rowen.wif",
+        "bad-missing-color-table-warp_rowen.wif",
+    ] {
         let w = read(name);
-        assert!(w.warnings.iter().any(|x| x.message.contains("colour")), "{name}: {:?}", w.warnings);
+        assert!(
+            w.warnings.iter().any(|x| x.message.contains("colour")),
+            "{name}: {:?}",
+            w.warnings
+        );
     }
     let w = read("bad-too-many-treadles-in-treadling_rowen.wif");
-    assert!(w.warnings.iter().any(|x| x.section == "TREADLING"), "{:?}", w.warnings);
+    assert!(
+        w.warnings.iter().any(|x| x.section == "TREADLING"),
+        "{:?}",
+        w.warnings
+    );
     assert!(w.drawdown().is_ok());
 }

@@ -37,13 +37,17 @@ pub struct DraftArgs {
 
 fn load(arg: &str) -> anyhow::Result<Draft> {
     let path = Path::new(arg);
-    let is_wif = path.extension().is_some_and(|e| e.eq_ignore_ascii_case("wif"));
+    let is_wif = path
+        .extension()
+        .is_some_and(|e| e.eq_ignore_ascii_case("wif"));
     if is_wif || path.is_file() {
         let w = wif::read_file(path).with_context(|| format!("reading {}", path.display()))?;
         for warning in &w.warnings {
             eprintln!("warning: {}: {warning}", path.display());
         }
-        return w.drawdown().with_context(|| format!("drawdown of {}", path.display()));
+        return w
+            .drawdown()
+            .with_context(|| format!("drawdown of {}", path.display()));
     }
     Ok(fabric::load_draft(arg)?)
 }
@@ -66,7 +70,8 @@ pub fn run(args: &DraftArgs) -> anyhow::Result<()> {
     if let Some(png) = &args.png {
         let (w, h, px) = d.to_rgb8(args.scale);
         let img = image::RgbImage::from_raw(w as u32, h as u32, px).context("image buffer size")?;
-        img.save(png).with_context(|| format!("writing {}", png.display()))?;
+        img.save(png)
+            .with_context(|| format!("writing {}", png.display()))?;
         eprintln!("wrote {}", png.display());
     }
     if let Some(out) = &args.wif {
@@ -82,7 +87,11 @@ fn report(d: &Draft, args: &DraftArgs, o: &mut String) -> std::fmt::Result {
         Some(s) => writeln!(o, "draft: {s}"),
         None => writeln!(o, "draft: {}", args.spec_or_file),
     }?;
-    writeln!(o, "{} ends x {} picks (pick 0 at the bottom, # = warp up)", d.width, d.height)?;
+    writeln!(
+        o,
+        "{} ends x {} picks (pick 0 at the bottom, # = warp up)",
+        d.width, d.height
+    )?;
     write!(o, "{}", d.to_text())?;
 
     let limits = Limits {
@@ -96,18 +105,61 @@ fn report(d: &Draft, args: &DraftArgs, o: &mut String) -> std::fmt::Result {
     for v in &r.violations {
         writeln!(o, "  {v}")?;
     }
-    writeln!(o, "balance: {:?} ({:.1}% warp up)", r.balance, 100.0 * r.warp_fraction)?;
-    writeln!(o, "shafts needed: {} (loom: {}), treadles needed: {}", r.shafts_needed, args.shafts, r.treadles_needed)?;
-    writeln!(o, "minimal repeat: {} ends x {} picks", r.minimal_repeat.0, r.minimal_repeat.1)?;
+    writeln!(
+        o,
+        "balance: {:?} ({:.1}% warp up)",
+        r.balance,
+        100.0 * r.warp_fraction
+    )?;
+    writeln!(
+        o,
+        "shafts needed: {} (loom: {}), treadles needed: {}",
+        r.shafts_needed, args.shafts, r.treadles_needed
+    )?;
+    writeln!(
+        o,
+        "minimal repeat: {} ends x {} picks",
+        r.minimal_repeat.0, r.minimal_repeat.1
+    )?;
     let lw = r.longest_warp_float;
     let lf = r.longest_weft_float;
     let side = |face: bool| if face { "face" } else { "back" };
-    writeln!(o, "longest warp float: {} on the {} (end {}, from pick {})", lw.length, side(lw.face), lw.end, lw.pick)?;
-    writeln!(o, "longest weft float: {} on the {} (pick {}, from end {})", lf.length, side(lf.face), lf.pick, lf.end)?;
-    writeln!(o, "warp floats per end, face: {}", list(r.end_floats.iter().map(|f| f.face)))?;
-    writeln!(o, "warp floats per end, back: {}", list(r.end_floats.iter().map(|f| f.back)))?;
-    writeln!(o, "weft floats per pick, face: {}", list(r.pick_floats.iter().map(|f| f.face)))?;
-    writeln!(o, "weft floats per pick, back: {}", list(r.pick_floats.iter().map(|f| f.back)))?;
+    writeln!(
+        o,
+        "longest warp float: {} on the {} (end {}, from pick {})",
+        lw.length,
+        side(lw.face),
+        lw.end,
+        lw.pick
+    )?;
+    writeln!(
+        o,
+        "longest weft float: {} on the {} (pick {}, from end {})",
+        lf.length,
+        side(lf.face),
+        lf.pick,
+        lf.end
+    )?;
+    writeln!(
+        o,
+        "warp floats per end, face: {}",
+        list(r.end_floats.iter().map(|f| f.face))
+    )?;
+    writeln!(
+        o,
+        "warp floats per end, back: {}",
+        list(r.end_floats.iter().map(|f| f.back))
+    )?;
+    writeln!(
+        o,
+        "weft floats per pick, face: {}",
+        list(r.pick_floats.iter().map(|f| f.face))
+    )?;
+    writeln!(
+        o,
+        "weft floats per pick, back: {}",
+        list(r.pick_floats.iter().map(|f| f.back))
+    )?;
 
     Ok(())
 }

@@ -24,7 +24,15 @@ pub fn houndstooth(k: usize) -> Option<Draft> {
     let base = twill(&[2, 2], Direction::Z)?;
     let n = lcm(4, 2 * k);
     let mut d = Draft::from_fn(n, n, |e, p| base.warp_up(e as i64, p as i64))?;
-    let order: Vec<[f32; 3]> = (0..n).map(|i| if (i / k) % 2 == 0 { DARK } else { LIGHT }).collect();
+    let order: Vec<[f32; 3]> = (0..n)
+        .map(|i| {
+            if (i / k).is_multiple_of(2) {
+                DARK
+            } else {
+                LIGHT
+            }
+        })
+        .collect();
     d.warp.colors = Some(order.clone());
     d.weft.colors = Some(order);
     Some(d)
@@ -37,7 +45,8 @@ mod tests {
     #[test]
     fn colour_result_matches_the_knowledge_base() {
         let d = houndstooth(4).unwrap();
-        let want = "#..#....\n..##....\n.##.....\n##......\n####.##.\n######..\n#####..#\n####..##\n";
+        let want =
+            "#..#....\n..##....\n.##.....\n##......\n####.##.\n######..\n#####..#\n####..##\n";
         let mut got = String::new();
         for p in (0..8).rev() {
             for e in 0..8 {

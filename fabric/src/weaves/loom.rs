@@ -67,8 +67,14 @@ mod tests {
 
     #[test]
     fn pieces() {
-        assert_eq!(twill_pattern(&[2, 1, 1, 2]), vec![true, true, false, true, false, false]);
-        assert_eq!(twill_tieup(&twill_pattern(&[2, 2])), vec![vec![0, 1], vec![1, 2], vec![2, 3], vec![0, 3]]);
+        assert_eq!(
+            twill_pattern(&[2, 1, 1, 2]),
+            vec![true, true, false, true, false, false]
+        );
+        assert_eq!(
+            twill_tieup(&twill_pattern(&[2, 2])),
+            vec![vec![0, 1], vec![1, 2], vec![2, 3], vec![0, 3]]
+        );
         assert_eq!(point_sequence(4), vec![0, 1, 2, 3, 2, 1]);
         assert_eq!(point_sequence(2), vec![0, 1]);
         assert_eq!((gcd(8, 12), lcm(4, 6)), (4, 12));

@@ -181,24 +181,33 @@ impl Weave {
             Weave::Overshot(l) => (l.iter().sum(), "overshot"),
             _ => (0, ""),
         };
-        let zero = match self {
-            Weave::Basket(0) | Weave::Hopsack(0) | Weave::WarpRib(0) | Weave::WeftRib(0) => true,
-            Weave::Houndstooth(0) | Weave::MonksBelt(0) => true,
-            Weave::Herringbone { period: 0, .. } => true,
-            _ => false,
-        };
+        let zero = matches!(
+            self,
+            Weave::Basket(0)
+                | Weave::Hopsack(0)
+                | Weave::WarpRib(0)
+                | Weave::WeftRib(0)
+                | Weave::Houndstooth(0)
+                | Weave::MonksBelt(0)
+                | Weave::Herringbone { period: 0, .. }
+        );
         if zero {
             return Err("the size parameter must be at least 1".into());
         }
         if size > MAX_REPEAT {
-            return Err(format!("the {what} repeat would be about {size} threads, more than {MAX_REPEAT}"));
+            return Err(format!(
+                "the {what} repeat would be about {size} threads, more than {MAX_REPEAT}"
+            ));
         }
         Ok(())
     }
 }
 
 fn runs_text(runs: &[usize]) -> String {
-    runs.iter().map(|r| r.to_string()).collect::<Vec<_>>().join("/")
+    runs.iter()
+        .map(|r| r.to_string())
+        .collect::<Vec<_>>()
+        .join("/")
 }
 
 impl fmt::Display for Weave {
@@ -219,8 +228,16 @@ impl fmt::Display for Weave {
             Weave::Diamond { runs } => write!(f, "diamond {}", runs_text(runs)),
             Weave::Birdseye => write!(f, "birdseye"),
             Weave::GooseEye => write!(f, "goose-eye"),
-            Weave::Satin { n, m, warp_faced: true } => write!(f, "satin {n}/{m}"),
-            Weave::Satin { n, m, warp_faced: false } => write!(f, "sateen {n}/{m}"),
+            Weave::Satin {
+                n,
+                m,
+                warp_faced: true,
+            } => write!(f, "satin {n}/{m}"),
+            Weave::Satin {
+                n,
+                m,
+                warp_faced: false,
+            } => write!(f, "sateen {n}/{m}"),
             Weave::Waffle(h) => write!(f, "waffle {h}"),
             Weave::Huck => write!(f, "huck"),
             Weave::Houndstooth(k) => write!(f, "houndstooth {k}"),

@@ -62,7 +62,9 @@ pub fn monks_belt(k: usize) -> Option<Draft> {
 /// Overshot on four blocks A..D of the given even lengths; `Err` with the reason.
 pub fn overshot(lengths: &[usize; 4]) -> Result<Draft, String> {
     if let Some(l) = lengths.iter().find(|&&l| l == 0 || l % 2 == 1) {
-        return Err(format!("overshot block lengths must be even and positive, got {l}"));
+        return Err(format!(
+            "overshot block lengths must be even and positive, got {l}"
+        ));
     }
     let picks: usize = lengths.iter().map(|l| l / 2).sum();
     if picks % 2 == 1 {
@@ -77,7 +79,11 @@ pub fn overshot(lengths: &[usize; 4]) -> Result<Draft, String> {
             threading.extend(pair);
         }
     }
-    let blocks: Vec<(usize, usize)> = lengths.iter().enumerate().map(|(x, &l)| (l / 2, x)).collect();
+    let blocks: Vec<(usize, usize)> = lengths
+        .iter()
+        .enumerate()
+        .map(|(x, &l)| (l / 2, x))
+        .collect();
     weave_blocks(threading, &blocks).ok_or_else(|| "empty overshot".into())
 }
 
@@ -103,8 +109,13 @@ mod tests {
         let row0: Vec<bool> = "..#.##.#".chars().map(|c| c == '#').collect();
         assert_eq!(d.row(0), row0.as_slice());
         // pick 1: tabby 1+3 lifts every other end starting at end 0
-        assert_eq!(d.row(1), &[true, false, true, false, true, false, true, false]);
+        assert_eq!(
+            d.row(1),
+            &[true, false, true, false, true, false, true, false]
+        );
         assert!(overshot(&[3, 2, 2, 2]).unwrap_err().contains("even"));
-        assert!(overshot(&[2, 2, 2, 4]).unwrap_err().contains("pattern picks"));
+        assert!(overshot(&[2, 2, 2, 4])
+            .unwrap_err()
+            .contains("pattern picks"));
     }
 }

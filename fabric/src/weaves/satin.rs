@@ -25,7 +25,9 @@ pub fn invalid_move_reason(n: usize, m: usize) -> Option<String> {
         ));
     }
     if n == 6 {
-        return Some("no regular 6-end satin exists (every move 2..4 shares a factor with 6)".into());
+        return Some(
+            "no regular 6-end satin exists (every move 2..4 shares a factor with 6)".into(),
+        );
     }
     if m <= 1 || m >= n - 1 {
         return Some(format!(
@@ -53,7 +55,8 @@ pub fn satin(n: usize, m: usize, warp_faced: bool) -> Result<Draft, String> {
     if let Some(r) = invalid_move_reason(n, m) {
         return Err(r);
     }
-    Draft::from_fn(n, n, |e, p| (e == (m * p) % n) != warp_faced).ok_or_else(|| "empty satin".into())
+    Draft::from_fn(n, n, |e, p| (e == (m * p) % n) != warp_faced)
+        .ok_or_else(|| "empty satin".into())
 }
 
 #[cfg(test)]
@@ -79,7 +82,9 @@ mod tests {
             (16, &[3, 5, 7, 9, 11, 13]),
         ];
         for &(n, moves) in table {
-            let got: Vec<usize> = (0..n).filter(|&m| invalid_move_reason(n, m).is_none()).collect();
+            let got: Vec<usize> = (0..n)
+                .filter(|&m| invalid_move_reason(n, m).is_none())
+                .collect();
             assert_eq!(got, moves, "n = {n}");
         }
         assert!(satin(4, 1, true).unwrap_err().contains("crowfoot"));

@@ -54,7 +54,11 @@ pub fn herringbone(runs: &[usize], period: usize) -> Option<Draft> {
     let pat = twill_pattern(runs);
     let n = pat.len();
     let treadling: Vec<usize> = (0..n).collect();
-    drawdown(&herringbone_threading(n, period), &twill_tieup(&pat), &treadling)
+    drawdown(
+        &herringbone_threading(n, period),
+        &twill_tieup(&pat),
+        &treadling,
+    )
 }
 
 /// Point (chevron) twill: point threading, straight treadling.
@@ -82,7 +86,11 @@ pub const GOOSE_EYE: [usize; 14] = [0, 1, 2, 3, 0, 1, 2, 3, 2, 1, 0, 3, 2, 1];
 
 /// Goose-eye: concentric diamonds on 4 shafts, 14 x 14.
 pub fn goose_eye() -> Option<Draft> {
-    drawdown(&GOOSE_EYE, &twill_tieup(&twill_pattern(&[2, 2])), &GOOSE_EYE)
+    drawdown(
+        &GOOSE_EYE,
+        &twill_tieup(&twill_pattern(&[2, 2])),
+        &GOOSE_EYE,
+    )
 }
 
 #[cfg(test)]
@@ -95,9 +103,18 @@ mod tests {
 
     #[test]
     fn straight_twills_match_the_knowledge_base() {
-        assert_eq!(twill(&[2, 2], Direction::Z).unwrap(), pic("#..#\n..##\n.##.\n##.."));
-        assert_eq!(twill(&[2, 2], Direction::S).unwrap(), pic(".##.\n..##\n#..#\n##.."));
-        assert_eq!(twill(&[3, 1], Direction::Z).unwrap(), pic("##.#\n#.##\n.###\n###."));
+        assert_eq!(
+            twill(&[2, 2], Direction::Z).unwrap(),
+            pic("#..#\n..##\n.##.\n##..")
+        );
+        assert_eq!(
+            twill(&[2, 2], Direction::S).unwrap(),
+            pic(".##.\n..##\n#..#\n##..")
+        );
+        assert_eq!(
+            twill(&[3, 1], Direction::Z).unwrap(),
+            pic("##.#\n#.##\n.###\n###.")
+        );
         // 1/2 S by hand: pick 0 = #.., each pick moves one end left
         assert_eq!(twill(&[1, 2], Direction::S).unwrap(), pic(".#.\n..#\n#.."));
         // multi-part 2/1/1/2 Z: row 0 = ##.#.., shifted right each pick
@@ -109,15 +126,16 @@ mod tests {
     #[test]
     fn broken_twill_by_hand() {
         // threading 1,2,4,3 on the 2/2 twill: column order 0,1,3,2
-        assert_eq!(broken_twill(&[2, 2]).unwrap(), pic("#.#.\n..##\n.#.#\n##.."));
+        assert_eq!(
+            broken_twill(&[2, 2]).unwrap(),
+            pic("#.#.\n..##\n.#.#\n##..")
+        );
         assert!(broken_twill(&[2, 1]).is_none());
     }
 
     #[test]
     fn herringbone_matches_the_knowledge_base() {
-        let want = pic(
-            "#..##..#.##..##.\n..##..##..##..##\n.##..##.#..##..#\n##..##..##..##..",
-        );
+        let want = pic("#..##..#.##..##.\n..##..##..##..##\n.##..##.#..##..#\n##..##..##..##..");
         assert_eq!(herringbone(&[2, 2], 8).unwrap(), want);
         assert_eq!(
             herringbone_threading(4, 8),

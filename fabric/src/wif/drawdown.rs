@@ -81,7 +81,11 @@ impl Wif {
     /// When the file has both a liftplan and a treadling with tie-up, the
     /// first pick (0-based) where they lift different shafts.
     pub fn lift_sources_disagree(&self) -> Option<usize> {
-        let (lift, trd, tie) = (self.liftplan.as_ref()?, self.treadling.as_ref()?, self.tieup.as_ref()?);
+        let (lift, trd, tie) = (
+            self.liftplan.as_ref()?,
+            self.treadling.as_ref()?,
+            self.tieup.as_ref()?,
+        );
         let words = self.shafts.div_ceil(64).max(1);
         let a = masks(lift, words);
         let b = masks(&Self::treadled(trd, tie), words);
@@ -136,7 +140,10 @@ impl Wif {
                 }
             } else {
                 for (e, c) in row.iter_mut().enumerate() {
-                    *c = thr[e * words..(e + 1) * words].iter().zip(l).any(|(a, b)| a & b != 0);
+                    *c = thr[e * words..(e + 1) * words]
+                        .iter()
+                        .zip(l)
+                        .any(|(a, b)| a & b != 0);
                 }
             }
             drawn.insert(l, p);

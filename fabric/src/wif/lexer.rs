@@ -23,8 +23,8 @@ use std::borrow::Cow;
 /// One `key=value` line.
 #[derive(Clone, Debug)]
 pub struct Entry<'a> {
-    /// Normalised key.
-    pub key: String,
+    /// Normalised key (borrowed from the text when already normal).
+    pub key: Cow<'a, str>,
     /// Raw value, blanks trimmed.
     pub value: &'a str,
     /// 1-based line number.
@@ -51,8 +51,23 @@ pub fn decode(bytes: &[u8]) -> Cow<'_, str> {
     }
 }
 
-/// Upper/lower-cases and collapses runs of blanks to one space.
-fn normalise(s: &str, upper: bool) -> String {
+/// Upper/lower-cases and collapses runs of blanks to one space; borrows when
+/// `s` is already in that form.
+fn normalise(s: &str, upper: bool) -> Cow<'_, str> {
+    let plain = |c: char| {
+        if upper {
+            !c.is_lowercase()
+        } else {
+            !c.is_uppercase()
+        }
+    };
+    let simple = !s.starts_with(' ') && !s.ends_with(' ') && !s.contains("  ");
+    if simple
+        && s.chars()
+            .all(|c| plain(c) && (c == ' ' || !c.is_whitespace()))
+    {
+        return Cow::Borrowed(s);
+    }
     let mut out = String::with_capacity(s.len());
     for w in s.split_whitespace() {
         if !out.is_empty() {
@@ -64,7 +79,7 @@ fn normalise(s: &str, upper: bool) -> String {
             out.extend(w.chars().flat_map(char::to_lowercase));
         }
     }
-    out
+    Cow::Owned(out)
 }
 
 /// Splits text into lines on CRLF, LF or CR.
@@ -91,7 +106,10 @@ fn lines(text: &str) -> impl Iterator<Item = &str> {
 }
 
 /// Splits decoded text into sections; warnings go to `warnings`.
-pub fn sections<'a>(text: &'a str, warnings: &mut Vec<WifWarning>) -> Result<Vec<Section<'a>>, WifError> {
+pub fn sections<'a>(
+    text: &'a str,
+    warnings: &mut Vec<WifWarning>,
+) -> Result<Vec<Section<'a>>, WifError> {
     let mut out: Vec<Section<'a>> = Vec::new();
     let mut current: Option<usize> = None;
     let mut private = false;
@@ -99,9 +117,8 @@ pub fn sections<'a>(text: &'a str, warnings: &mut Vec<WifWarning>) -> Result<Vec
     for (i, raw) in lines(text).enumerate() {
         let line = i + 1;
         let t = raw.trim();
-        if t.starts_with('[') {
-            let inner = &t[1..];
-            let name = normalise(inner.find(']').map_or(inner, |j| &inner[..j]), true);
+        if let Some(inner) = t.strip_prefix('[') {
+            let name = normalise(inner.find(']').map_or(inner, |j| &inner[..j]), true).into_owned();
             if !seen_wif {
                 if name != "WIF" {
                     continue;
@@ -110,7 +127,12 @@ pub fn sections<'a>(text: &'a str, warnings: &mut Vec<WifWarning>) -> Result<Vec
             }
             private = name.starts_with("PRIVATE");
             if let Some(k) = out.iter().position(|s| s.name == name) {
-                warnings.push(WifWarning::new(&name, "", line, "section appears twice; merged into the first"));
+                warnings.push(WifWarning::new(
+                    &name,
+                    "",
+                    line,
+                    "section appears twice; merged into the first",
+                ));
                 current = Some(k);
             } else {
                 out.push(Section {
@@ -129,7 +151,7 @@ pub fn sections<'a>(text: &'a str, warnings: &mut Vec<WifWarning>) -> Result<Vec
         let sec = &mut out[k];
         if private {
             sec.entries.push(Entry {
-                key: String::new(),
+                key: Cow::Borrowed(""),
                 value: raw,
                 line,
             });
@@ -137,11 +159,16 @@ pub fn sections<'a>(text: &'a str, warnings: &mut Vec<WifWarning>) -> Result<Vec
         }
         match t.split_once('=') {
             Some((key, value)) => sec.entries.push(Entry {
-                key: normalise(key, false),
+                key: normalise(key.trim(), false),
                 value: value.trim(),
                 line,
             }),
-            None => warnings.push(WifWarning::new(&sec.name, "", line, format!("line without `=` ignored: {t:?}"))),
+            None => warnings.push(WifWarning::new(
+                &sec.name,
+                "",
+                line,
+                format!("line without `=` ignored: {t:?}"),
+            )),
         }
     }
     if !seen_wif {
@@ -173,7 +200,10 @@ mod tests {
         assert!(s[2].entries.is_empty());
         assert_eq!(s[3].name, "NOT A HEADER");
         assert_eq!(w.len(), 2, "{w:?}"); // no `=`, duplicate [WIF]
-        assert!(matches!(sections("[CONTENTS]\n", &mut w), Err(WifError::NotWif)));
+        assert!(matches!(
+            sections("[CONTENTS]\n", &mut w),
+            Err(WifError::NotWif)
+        ));
     }
 
     #[test]

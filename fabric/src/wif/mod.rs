@@ -81,7 +81,11 @@ impl fmt::Display for WifWarning {
         if self.key.is_empty() {
             write!(f, "[{}] line {}: {}", self.section, self.line, self.message)
         } else {
-            write!(f, "[{}] {}= line {}: {}", self.section, self.key, self.line, self.message)
+            write!(
+                f,
+                "[{}] {}= line {}: {}",
+                self.section, self.key, self.line, self.message
+            )
         }
     }
 }

@@ -94,7 +94,7 @@ pub fn read_bytes(bytes: &[u8]) -> Result<Wif, WifError> {
 fn bad(sec: &str, e: &Entry<'_>, message: impl Into<String>) -> WifError {
     WifError::BadValue {
         section: sec.to_string(),
-        key: e.key.clone(),
+        key: e.key.to_string(),
         line: e.line,
         message: message.into(),
     }
@@ -108,7 +108,13 @@ fn numeric(v: &str) -> &str {
 fn int(sec: &str, e: &Entry<'_>) -> Result<i64, WifError> {
     let v = numeric(e.value);
     v.parse::<i64>()
-        .or_else(|_| v.parse::<f64>().ok().filter(|x| x.fract() == 0.0).map(|x| x as i64).ok_or(()))
+        .or_else(|_| {
+            v.parse::<f64>()
+                .ok()
+                .filter(|x| x.fract() == 0.0)
+                .map(|x| x as i64)
+                .ok_or(())
+        })
         .map_err(|_| bad(sec, e, format!("expected an integer, found {v:?}")))
 }
 
@@ -124,7 +130,11 @@ fn boolean(sec: &str, e: &Entry<'_>) -> Result<bool, WifError> {
     match numeric(e.value).to_ascii_lowercase().as_str() {
         "true" | "on" | "yes" | "1" => Ok(true),
         "false" | "off" | "no" | "0" => Ok(false),
-        v => Err(bad(sec, e, format!("expected a boolean (true/false, yes/no, on/off, 1/0), found {v:?}"))),
+        v => Err(bad(
+            sec,
+            e,
+            format!("expected a boolean (true/false, yes/no, on/off, 1/0), found {v:?}"),
+        )),
     }
 }
 
@@ -136,9 +146,13 @@ fn list(sec: &str, e: &Entry<'_>) -> Result<Vec<u32>, WifError> {
         if p.is_empty() {
             continue;
         }
-        let n: u32 = p
-            .parse()
-            .map_err(|_| bad(sec, e, format!("expected a list of non-negative integers, found {p:?} in it")))?;
+        let n: u32 = p.parse().map_err(|_| {
+            bad(
+                sec,
+                e,
+                format!("expected a list of non-negative integers, found {p:?} in it"),
+            )
+        })?;
         if n != 0 && !out.contains(&n) {
             out.push(n);
         }
@@ -166,8 +180,15 @@ fn find<'s, 'a>(sections: &'s [Section<'a>], name: &str) -> Option<&'s Section<'
 
 /// The entry for `key` in a key-value section; the last duplicate wins.
 fn get<'s, 'a>(sections: &'s [Section<'a>], sec: &str, key: &str) -> Option<&'s Entry<'a>> {
-    find(sections, sec)?.entries.iter().rev().find(|e| e.key == key)
+    find(sections, sec)?
+        .entries
+        .iter()
+        .rev()
+        .find(|e| e.key == key)
 }
+
+/// The length of a data section and its `(0-based index, entry)` pairs.
+type Keyed<'s, 'a> = (usize, Vec<(usize, &'s Entry<'a>)>);
 
 /// A data section as `(0-based index, entry)` pairs, plus the length (largest
 /// index + 1). 0-based writers are detected (a key `0`) and shifted; duplicate
@@ -175,19 +196,27 @@ fn get<'s, 'a>(sections: &'s [Section<'a>], sec: &str, key: &str) -> Option<&'s 
 fn keyed<'s, 'a>(
     sec: &'s Section<'a>,
     warnings: &mut Vec<WifWarning>,
-) -> Result<(usize, Vec<(usize, &'s Entry<'a>)>), WifError> {
+) -> Result<Keyed<'s, 'a>, WifError> {
     let mut out = Vec::with_capacity(sec.entries.len());
     let mut zero_based = false;
     for e in &sec.entries {
-        let key: usize = e
-            .key
-            .parse()
-            .map_err(|_| bad(&sec.name, e, format!("expected a numeric key, found {:?}", e.key)))?;
+        let key: usize = e.key.parse().map_err(|_| {
+            bad(
+                &sec.name,
+                e,
+                format!("expected a numeric key, found {:?}", e.key),
+            )
+        })?;
         zero_based |= key == 0;
         out.push((key, e));
     }
     if zero_based {
-        warnings.push(WifWarning::new(&sec.name, "0", sec.line, "key 0 found: section read as 0-based"));
+        warnings.push(WifWarning::new(
+            &sec.name,
+            "0",
+            sec.line,
+            "key 0 found: section read as 0-based",
+        ));
     } else {
         out.iter_mut().for_each(|(k, _)| *k -= 1);
     }
@@ -198,7 +227,12 @@ fn keyed<'s, 'a>(
         dups += usize::from(std::mem::replace(&mut seen[*k], true));
     }
     if dups > 0 {
-        warnings.push(WifWarning::new(&sec.name, "", sec.line, format!("{dups} duplicate keys; the last of each wins")));
+        warnings.push(WifWarning::new(
+            &sec.name,
+            "",
+            sec.line,
+            format!("{dups} duplicate keys; the last of each wins"),
+        ));
     }
     Ok((len, out))
 }
@@ -234,13 +268,20 @@ fn scalar_section<T: Clone>(
     let mut out = vec![None; len];
     for (k, e) in entries {
         // an empty value is a missing keyline: the default applies
-        out[k] = if numeric(e.value).is_empty() { None } else { Some(f(name, e)?) };
+        out[k] = if numeric(e.value).is_empty() {
+            None
+        } else {
+            Some(f(name, e)?)
+        };
     }
     Ok(Some(out))
 }
 
 /// The colour palette: 8-bit sRGB per 1-based index (entry 0 unused).
-fn palette(sections: &[Section<'_>], warnings: &mut Vec<WifWarning>) -> Result<Option<Vec<Option<[u8; 3]>>>, WifError> {
+fn palette(
+    sections: &[Section<'_>],
+    warnings: &mut Vec<WifWarning>,
+) -> Result<Option<Vec<Option<[u8; 3]>>>, WifError> {
     let Some(sec) = find(sections, "COLOR TABLE") else {
         return Ok(None);
     };
@@ -250,23 +291,53 @@ fn palette(sections: &[Section<'_>], warnings: &mut Vec<WifWarning>) -> Result<O
         let parts: Vec<&str> = numeric(e.value).split(',').map(str::trim).collect();
         let rgb: Option<Vec<f64>> = parts.iter().map(|p| p.parse::<f64>().ok()).collect();
         match rgb {
-            Some(v) if v.len() == 3 && v.iter().all(|x| x.is_finite()) => raw[k] = Some([v[0], v[1], v[2]]),
-            _ => return Err(bad("COLOR TABLE", e, format!("expected an r,g,b triplet, found {:?}", e.value))),
+            Some(v) if v.len() == 3 && v.iter().all(|x| x.is_finite()) => {
+                raw[k] = Some([v[0], v[1], v[2]])
+            }
+            _ => {
+                return Err(bad(
+                    "COLOR TABLE",
+                    e,
+                    format!("expected an r,g,b triplet, found {:?}", e.value),
+                ))
+            }
         }
     }
     // range: given, single number (0..max), or inferred from the values
     let (lo, hi) = match get(sections, "COLOR PALETTE", "range") {
         Some(e) => {
-            let v: Vec<&str> = numeric(e.value).split(',').map(str::trim).filter(|s| !s.is_empty()).collect();
-            let num = |s: &str| s.parse::<f64>().map_err(|_| bad("COLOR PALETTE", e, format!("expected min,max, found {:?}", e.value)));
+            let v: Vec<&str> = numeric(e.value)
+                .split(',')
+                .map(str::trim)
+                .filter(|s| !s.is_empty())
+                .collect();
+            let num = |s: &str| {
+                s.parse::<f64>().map_err(|_| {
+                    bad(
+                        "COLOR PALETTE",
+                        e,
+                        format!("expected min,max, found {:?}", e.value),
+                    )
+                })
+            };
             match v.as_slice() {
                 [max] => (0.0, num(max)?),
                 [min, max] => (num(min)?, num(max)?),
-                _ => return Err(bad("COLOR PALETTE", e, format!("expected min,max, found {:?}", e.value))),
+                _ => {
+                    return Err(bad(
+                        "COLOR PALETTE",
+                        e,
+                        format!("expected min,max, found {:?}", e.value),
+                    ))
+                }
             }
         }
         None => {
-            let max = raw.iter().flatten().flatten().fold(0.0f64, |a, &b| a.max(b));
+            let max = raw
+                .iter()
+                .flatten()
+                .flatten()
+                .fold(0.0f64, |a, &b| a.max(b));
             let hi = if max <= 255.0 {
                 255.0
             } else if max <= 999.0 {
@@ -274,7 +345,12 @@ fn palette(sections: &[Section<'_>], warnings: &mut Vec<WifWarning>) -> Result<O
             } else {
                 65535.0
             };
-            warnings.push(WifWarning::new("COLOR PALETTE", "range", 0, format!("no Range; inferred 0,{hi}")));
+            warnings.push(WifWarning::new(
+                "COLOR PALETTE",
+                "range",
+                0,
+                format!("no Range; inferred 0,{hi}"),
+            ));
             (0.0, hi)
         }
     };
@@ -314,10 +390,16 @@ struct Side {
     spacing: Option<Vec<f64>>,
 }
 
-fn side(sections: &[Section<'_>], name: &'static str, warnings: &mut Vec<WifWarning>) -> Result<Side, WifError> {
+fn side(
+    sections: &[Section<'_>],
+    name: &'static str,
+    warnings: &mut Vec<WifWarning>,
+) -> Result<Side, WifError> {
     let threads_e = get(sections, name, "threads");
     let threads = match threads_e {
-        Some(e) => usize::try_from(int(name, e)?).map_err(|_| bad(name, e, "negative thread count"))?,
+        Some(e) => {
+            usize::try_from(int(name, e)?).map_err(|_| bad(name, e, "negative thread count"))?
+        }
         None => 0,
     };
     let threads_line = threads_e.map_or(find(sections, name).map_or(0, |s| s.line), |e| e.line);
@@ -331,20 +413,32 @@ fn side(sections: &[Section<'_>], name: &'static str, warnings: &mut Vec<WifWarn
         get(sections, name, key).map_or(Ok(1.0), |e| int(name, e).map(|z| z as f64))
     };
     let mut per_thread = |what: &str, key: &str| -> Result<Option<Vec<f64>>, WifError> {
-        let base = get(sections, name, key).map(|e| real(name, e)).transpose()?;
+        let base = get(sections, name, key)
+            .map(|e| real(name, e))
+            .transpose()?;
         let each = scalar_section(sections, &format!("{name} {what}"), warnings, real)?;
-        let zoom = scalar_section(sections, &format!("{name} {what} ZOOM"), warnings, |s, e| int(s, e))?;
+        let zoom = scalar_section(sections, &format!("{name} {what} ZOOM"), warnings, int)?;
         if base.is_none() && each.as_ref().is_none_or(|v| v.iter().all(Option::is_none)) {
             return Ok(None);
         }
         let factor = match mm {
             Some((Some(f), _)) => f,
             Some((None, e)) => {
-                warnings.push(WifWarning::new(name, "units", e.line, format!("unknown units {:?}; {key} ignored", e.value)));
+                warnings.push(WifWarning::new(
+                    name,
+                    "units",
+                    e.line,
+                    format!("unknown units {:?}; {key} ignored", e.value),
+                ));
                 return Ok(None);
             }
             None => {
-                warnings.push(WifWarning::new(name, "units", 0, format!("{key} given without Units; ignored")));
+                warnings.push(WifWarning::new(
+                    name,
+                    "units",
+                    0,
+                    format!("{key} given without Units; ignored"),
+                ));
                 return Ok(None);
             }
         };
@@ -357,7 +451,11 @@ fn side(sections: &[Section<'_>], name: &'static str, warnings: &mut Vec<WifWarn
         let mut v = Vec::with_capacity(n);
         for i in 0..n {
             let x = each.get(i).copied().flatten().unwrap_or(fallback);
-            let z = zoom.get(i).copied().flatten().map_or(zoom_base, |z| z as f64);
+            let z = zoom
+                .get(i)
+                .copied()
+                .flatten()
+                .map_or(zoom_base, |z| z as f64);
             v.push(x * z * factor);
         }
         // threads past the per-thread sections take the base value
@@ -387,17 +485,35 @@ impl Side {
     }
 
     /// Resolves colours, thickness and spacing for `n` threads.
-    fn threads(&self, n: usize, pal: Option<&[Option<[u8; 3]>]>, fallback: [u8; 3], warnings: &mut Vec<WifWarning>) -> Threads {
+    fn threads(
+        &self,
+        n: usize,
+        pal: Option<&[Option<[u8; 3]>]>,
+        fallback: [u8; 3],
+        warnings: &mut Vec<WifWarning>,
+    ) -> Threads {
         let lookup = |i: i64| -> Option<[u8; 3]> {
             let pal = pal?;
-            usize::try_from(i).ok().filter(|&i| i >= 1).and_then(|i| pal.get(i).copied().flatten())
+            usize::try_from(i)
+                .ok()
+                .filter(|&i| i >= 1)
+                .and_then(|i| pal.get(i).copied().flatten())
         };
         let mut default = None;
         if let Some((i, line)) = self.default_color {
             default = lookup(i);
             if default.is_none() {
-                let why = if pal.is_none() { "there is no [COLOR TABLE]" } else { "it is not in the colour table" };
-                warnings.push(WifWarning::new(self.name, "color", line, format!("default colour {i}: {why}; using a fallback")));
+                let why = if pal.is_none() {
+                    "there is no [COLOR TABLE]"
+                } else {
+                    "it is not in the colour table"
+                };
+                warnings.push(WifWarning::new(
+                    self.name,
+                    "color",
+                    line,
+                    format!("default colour {i}: {why}; using a fallback"),
+                ));
             }
         }
         let mut colors = Vec::with_capacity(n);
@@ -405,7 +521,10 @@ impl Side {
         let mut bad_count = 0;
         let mut first_bad = None;
         for t in 0..n {
-            let idx = self.colors.as_ref().and_then(|c| c.get(t).copied().flatten().flatten());
+            let idx = self
+                .colors
+                .as_ref()
+                .and_then(|c| c.get(t).copied().flatten().flatten());
             let c = match idx {
                 Some(i) => {
                     let c = lookup(i);
@@ -421,7 +540,11 @@ impl Side {
             colors.push(c);
         }
         if let Some((t, i)) = first_bad {
-            let why = if pal.is_none() { "there is no [COLOR TABLE]" } else { "not in the colour table" };
+            let why = if pal.is_none() {
+                "there is no [COLOR TABLE]"
+            } else {
+                "not in the colour table"
+            };
             let sec = format!("{} COLORS", self.name);
             let line = 0;
             warnings.push(WifWarning::new(
@@ -431,11 +554,18 @@ impl Side {
                 format!("colour {i} ({bad_count} such threads): {why}; using the default colour"),
             ));
         }
-        let colors = any.then(|| colors.into_iter().map(|c| srgb8_to_linear3(c.unwrap_or(fallback))).collect());
+        let colors = any.then(|| {
+            colors
+                .into_iter()
+                .map(|c| srgb8_to_linear3(c.unwrap_or(fallback)))
+                .collect()
+        });
         let expand = |v: &Option<Vec<f64>>| {
             v.as_ref().map(|v| {
                 let last = v[v.len() - 1];
-                (0..n).map(|i| if i + 1 < v.len() { v[i] } else { last } as f32).collect()
+                (0..n)
+                    .map(|i| if i + 1 < v.len() { v[i] } else { last } as f32)
+                    .collect()
             })
         };
         Threads {
@@ -459,7 +589,12 @@ pub fn read_str(text: &str) -> Result<Wif, WifError> {
             let listed = boolean("CONTENTS", e).unwrap_or(true);
             let name = e.key.to_uppercase();
             if listed && find(&sections, &name).is_none() {
-                warnings.push(WifWarning::new("CONTENTS", &e.key, e.line, format!("lists [{name}], which the file lacks")));
+                warnings.push(WifWarning::new(
+                    "CONTENTS",
+                    &e.key,
+                    e.line,
+                    format!("lists [{name}], which the file lacks"),
+                ));
                 if name == "LIFTPLAN" {
                     lines.contents_liftplan = e.line;
                 }
@@ -470,7 +605,11 @@ pub fn read_str(text: &str) -> Result<Wif, WifError> {
     // WEAVING
     let weaving_int = |key: &str| -> Result<Option<usize>, WifError> {
         get(&sections, "WEAVING", key)
-            .map(|e| int("WEAVING", e).and_then(|v| usize::try_from(v).map_err(|_| bad("WEAVING", e, "negative count"))))
+            .map(|e| {
+                int("WEAVING", e).and_then(|v| {
+                    usize::try_from(v).map_err(|_| bad("WEAVING", e, "negative count"))
+                })
+            })
             .transpose()
     };
     let shafts_given = weaving_int("shafts")?;
@@ -479,7 +618,12 @@ pub fn read_str(text: &str) -> Result<Wif, WifError> {
         Some(e) => boolean("WEAVING", e)?,
         None => {
             let line = find(&sections, "WEAVING").map_or(0, |s| s.line);
-            warnings.push(WifWarning::new("WEAVING", "rising shed", line, "absent; assuming a rising shed"));
+            warnings.push(WifWarning::new(
+                "WEAVING",
+                "rising shed",
+                line,
+                "absent; assuming a rising shed",
+            ));
             true
         }
     };
@@ -488,7 +632,8 @@ pub fn read_str(text: &str) -> Result<Wif, WifError> {
     let threading = list_section(&sections, "THREADING", &mut warnings)?;
     let mut tieup = list_section(&sections, "TIEUP", &mut warnings)?;
     let mut treadling = list_section(&sections, "TREADLING", &mut warnings)?;
-    let mut liftplan = list_section(&sections, "LIFTPLAN", &mut warnings)?.filter(|l| l.iter().any(|p| !p.is_empty()));
+    let mut liftplan = list_section(&sections, "LIFTPLAN", &mut warnings)?
+        .filter(|l| l.iter().any(|p| !p.is_empty()));
     let line_of = |n: &str| find(&sections, n).map_or(0, |s| s.line);
     lines.threading = line_of("THREADING");
     lines.tieup = line_of("TIEUP");
@@ -498,8 +643,12 @@ pub fn read_str(text: &str) -> Result<Wif, WifError> {
     // shafts: given, extended to the largest used (SOURCES.md: the "-b"
     // liftplan file threads shaft 18 with Shafts=4 and must give the same
     // drawdown as its twin, so numbers above Shafts are kept, not dropped)
-    let max_used = |v: &Option<Vec<Vec<u32>>>| v.iter().flatten().flatten().copied().max().unwrap_or(0) as usize;
-    let used_shafts = max_used(&threading).max(max_used(&liftplan)).max(max_used(&tieup));
+    let max_used = |v: &Option<Vec<Vec<u32>>>| {
+        v.iter().flatten().flatten().copied().max().unwrap_or(0) as usize
+    };
+    let used_shafts = max_used(&threading)
+        .max(max_used(&liftplan))
+        .max(max_used(&tieup));
     let shafts = match shafts_given {
         Some(s) if s >= used_shafts && s > 0 => s,
         Some(s) if s > 0 => {
@@ -513,7 +662,12 @@ pub fn read_str(text: &str) -> Result<Wif, WifError> {
         }
         _ => {
             let s = used_shafts.max(1);
-            warnings.push(WifWarning::new("WEAVING", "shafts", 0, format!("missing or 0; using {s}")));
+            warnings.push(WifWarning::new(
+                "WEAVING",
+                "shafts",
+                0,
+                format!("missing or 0; using {s}"),
+            ));
             s
         }
     };
@@ -543,10 +697,20 @@ pub fn read_str(text: &str) -> Result<Wif, WifError> {
     let ends = warp.len().max(len(&threading));
     let picks = weft.len().max(len(&treadling)).max(len(&liftplan));
     if warp.threads != ends && warp.threads != 0 {
-        warnings.push(WifWarning::new("WARP", "threads", warp.threads_line, format!("Threads={} but data for {ends} ends", warp.threads)));
+        warnings.push(WifWarning::new(
+            "WARP",
+            "threads",
+            warp.threads_line,
+            format!("Threads={} but data for {ends} ends", warp.threads),
+        ));
     }
     if weft.threads != picks && weft.threads != 0 {
-        warnings.push(WifWarning::new("WEFT", "threads", weft.threads_line, format!("Threads={} but data for {picks} picks", weft.threads)));
+        warnings.push(WifWarning::new(
+            "WEFT",
+            "threads",
+            weft.threads_line,
+            format!("Threads={} but data for {picks} picks", weft.threads),
+        ));
     }
     let mut threading = threading.unwrap_or_default();
     threading.resize(ends, Vec::new());
@@ -570,7 +734,11 @@ pub fn read_str(text: &str) -> Result<Wif, WifError> {
         liftplan,
         warp: warp_threads,
         weft: weft_threads,
-        private_sections: sections.iter().filter(|s| s.name.starts_with("PRIVATE")).map(|s| s.name.clone()).collect(),
+        private_sections: sections
+            .iter()
+            .filter(|s| s.name.starts_with("PRIVATE"))
+            .map(|s| s.name.clone())
+            .collect(),
         warnings,
         lines,
     };
@@ -598,19 +766,32 @@ mod tests {
         assert!(w.warp.colors.is_none());
         let e = read_str(&MINI.replace("2=2\n[LIFTPLAN]", "2=x\n[LIFTPLAN]")).unwrap_err();
         match e {
-            WifError::BadValue { section, key, line, .. } => assert_eq!((section.as_str(), key.as_str(), line), ("THREADING", "2", 13)),
+            WifError::BadValue {
+                section, key, line, ..
+            } => assert_eq!(
+                (section.as_str(), key.as_str(), line),
+                ("THREADING", "2", 13)
+            ),
             e => panic!("{e}"),
         }
         let e = read_str(&MINI.replace("Rising Shed=yes", "Rising Shed=perhaps")).unwrap_err();
-        assert!(e.to_string().contains("[WEAVING] rising shed= at line 6"), "{e}");
+        assert!(
+            e.to_string().contains("[WEAVING] rising shed= at line 6"),
+            "{e}"
+        );
         // trailing comments on numbers, blanks, trailing commas, lone 0
-        let w = read_str(&MINI.replace("1=1\n2=2\n[LIFTPLAN]", "1 = 1 ; first\n2=2,\n3=0\n[LIFTPLAN]")).unwrap();
+        let w = read_str(&MINI.replace(
+            "1=1\n2=2\n[LIFTPLAN]",
+            "1 = 1 ; first\n2=2,\n3=0\n[LIFTPLAN]",
+        ))
+        .unwrap();
         assert_eq!(w.threading, vec![vec![1], vec![2], vec![]]);
     }
 
     #[test]
     fn zero_based_and_duplicates_warn() {
-        let w = read_str(&MINI.replace("[THREADING]\n1=1\n2=2", "[THREADING]\n0=1\n1=2\n1=1")).unwrap();
+        let w =
+            read_str(&MINI.replace("[THREADING]\n1=1\n2=2", "[THREADING]\n0=1\n1=2\n1=1")).unwrap();
         assert_eq!(w.threading, vec![vec![1], vec![1]]);
         assert!(w.warnings.iter().any(|x| x.message.contains("0-based")));
         assert!(w.warnings.iter().any(|x| x.message.contains("duplicate")));
@@ -625,17 +806,24 @@ mod tests {
         assert_eq!(crate::color::linear_to_srgb8_3(c[1]), [128, 128, 128]);
         // single-number range, then missing range inferred from values
         let w = read_str(&text.replace("Range=20,1200", "Range=1200")).unwrap();
-        assert_eq!(crate::color::linear_to_srgb8_3(w.warp.colors.unwrap()[0]), [4, 4, 255]);
+        assert_eq!(
+            crate::color::linear_to_srgb8_3(w.warp.colors.unwrap()[0]),
+            [4, 4, 255]
+        );
         let w = read_str(&text.replace("Range=20,1200\n", "")).unwrap();
         assert!(w.warnings.iter().any(|x| x.message.contains("0,65535")));
     }
 
     #[test]
     fn thickness_in_mm_with_zoom() {
-        let text = format!("{MINI}[WARP]\nUnits=Inches\nThickness=0.1\n[WARP THICKNESS ZOOM]\n2=2\n");
+        let text =
+            format!("{MINI}[WARP]\nUnits=Inches\nThickness=0.1\n[WARP THICKNESS ZOOM]\n2=2\n");
         let w = read_str(&text.replace("[WARP]\nThreads=2\n", "")).unwrap();
         let t = w.warp.thickness_mm.unwrap();
-        assert!((t[0] - 2.54).abs() < 1e-5 && (t[1] - 5.08).abs() < 1e-5, "{t:?}");
+        assert!(
+            (t[0] - 2.54).abs() < 1e-5 && (t[1] - 5.08).abs() < 1e-5,
+            "{t:?}"
+        );
         assert!(w.warp.spacing_mm.is_none());
     }
 }

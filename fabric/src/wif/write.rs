@@ -27,7 +27,10 @@ fn join(v: &[usize]) -> String {
     if v.is_empty() {
         return "0".into();
     }
-    v.iter().map(|x| x.to_string()).collect::<Vec<_>>().join(",")
+    v.iter()
+        .map(|x| x.to_string())
+        .collect::<Vec<_>>()
+        .join(",")
 }
 
 /// The draft as WIF 1.1 text (LF line ends).
@@ -51,7 +54,12 @@ pub fn write(d: &Draft) -> String {
     }
     let shafts = reps.len().max(1);
     let lift: Vec<Vec<usize>> = (0..d.height)
-        .map(|p| (0..reps.len()).filter(|&s| d.cell(reps[s], p)).map(|s| s + 1).collect())
+        .map(|p| {
+            (0..reps.len())
+                .filter(|&s| d.cell(reps[s], p))
+                .map(|s| s + 1)
+                .collect()
+        })
         .collect();
     let mut treadle_of: HashMap<&[usize], usize> = HashMap::new();
     let mut tieup: Vec<&[usize]> = Vec::new();
@@ -81,10 +89,16 @@ pub fn write(d: &Draft) -> String {
             }
         }
     };
-    let warp_idx: Option<Vec<usize>> =
-        d.warp.colors.as_ref().map(|v| v.iter().map(|&c| index(c, &mut palette)).collect());
-    let weft_idx: Option<Vec<usize>> =
-        d.weft.colors.as_ref().map(|v| v.iter().map(|&c| index(c, &mut palette)).collect());
+    let warp_idx: Option<Vec<usize>> = d
+        .warp
+        .colors
+        .as_ref()
+        .map(|v| v.iter().map(|&c| index(c, &mut palette)).collect());
+    let weft_idx: Option<Vec<usize>> = d
+        .weft
+        .colors
+        .as_ref()
+        .map(|v| v.iter().map(|&c| index(c, &mut palette)).collect());
     let has_colors = !palette.is_empty();
 
     let mut s = String::with_capacity(64 * (d.width + d.height) + 1024);
@@ -94,7 +108,16 @@ pub fn write(d: &Draft) -> String {
     s.push_str("[WIF]\nVersion=1.1\nDate=April 20, 1997\nDevelopers=wif@mhsoft.com\nSource Program=FabricGen-rs\n");
     let _ = writeln!(s, "Source Version={}", env!("CARGO_PKG_VERSION"));
 
-    let mut contents = vec!["TEXT", "WEAVING", "WARP", "WEFT", "THREADING", "LIFTPLAN", "TIEUP", "TREADLING"];
+    let mut contents = vec![
+        "TEXT",
+        "WEAVING",
+        "WARP",
+        "WEFT",
+        "THREADING",
+        "LIFTPLAN",
+        "TIEUP",
+        "TREADLING",
+    ];
     if has_colors {
         contents.extend(["COLOR PALETTE", "COLOR TABLE"]);
     }
@@ -113,12 +136,19 @@ pub fn write(d: &Draft) -> String {
     }
 
     section(&mut s, "TEXT");
-    let _ = writeln!(s, "Title={}", d.spec.as_deref().unwrap_or("FabricGen-rs draft"));
+    let _ = writeln!(
+        s,
+        "Title={}",
+        d.spec.as_deref().unwrap_or("FabricGen-rs draft")
+    );
 
     section(&mut s, "WEAVING");
     let _ = writeln!(s, "Shafts={shafts}\nTreadles={treadles}\nRising Shed=true");
 
-    for (name, n, idx, t) in [("WARP", d.width, &warp_idx, &d.warp), ("WEFT", d.height, &weft_idx, &d.weft)] {
+    for (name, n, idx, t) in [
+        ("WARP", d.width, &warp_idx, &d.warp),
+        ("WEFT", d.height, &weft_idx, &d.weft),
+    ] {
         section(&mut s, name);
         let _ = writeln!(s, "Threads={n}");
         if let Some(i) = idx.as_ref().and_then(|v| v.first()) {
