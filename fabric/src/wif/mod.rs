@@ -94,10 +94,20 @@ impl fmt::Display for WifWarning {
 /// (`CARGO_MANIFEST_DIR/../../shared`), or where `FABRICGEN_SHARED` points.
 #[cfg(test)]
 pub(crate) fn test_data_dir() -> std::path::PathBuf {
-    let root = std::env::var_os("FABRICGEN_SHARED")
-        .map(std::path::PathBuf::from)
-        .unwrap_or_else(|| concat!(env!("CARGO_MANIFEST_DIR"), "/../../shared").into());
-    let dir = root.join("data/wif");
+    // FABRICGEN_SHARED, else shared/ beside the repository (CI), else
+    // shared/ inside it
+    let candidates: Vec<std::path::PathBuf> = match std::env::var_os("FABRICGEN_SHARED") {
+        Some(v) => vec![v.into()],
+        None => vec![
+            concat!(env!("CARGO_MANIFEST_DIR"), "/../../shared").into(),
+            concat!(env!("CARGO_MANIFEST_DIR"), "/../shared").into(),
+        ],
+    };
+    let dir = candidates
+        .iter()
+        .map(|r| r.join("data/wif"))
+        .find(|d| d.is_dir())
+        .unwrap_or_else(|| candidates[0].join("data/wif"));
     assert!(
         dir.is_dir(),
         "shared WIF data not found at {}; set FABRICGEN_SHARED to the shared/ folder",

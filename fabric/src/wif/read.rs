@@ -827,3 +827,61 @@ mod tests {
         assert!(w.warp.spacing_mm.is_none());
     }
 }
+
+#[cfg(test)]
+mod messy_tests {
+    use super::*;
+
+    /// CRLF, Latin-1 bytes in the title, junk before `[WIF]`, lower-case
+    /// names, blanks around `=`, comment lines inside sections, WEAVING
+    /// before CONTENTS, CONTENTS listing an absent section, obsolete keys.
+    #[test]
+    fn real_world_mess() {
+        let mut bytes: Vec<u8> = b"garbage line\r\n; another\r\n[wif]\r\nversion=1.2\r\n".to_vec();
+        bytes.extend_from_slice(b"[weaving]\r\nshafts = 2\r\nTREADLES=0\r\nProfile=no\r\n");
+        bytes.extend_from_slice(b"[Contents]\r\nNOTES=yes\r\nLiftplan=true\r\n");
+        bytes.extend_from_slice(b"[TEXT]\r\nTitle=Caf\xe9; not a comment\r\n");
+        bytes.extend_from_slice(b"[threading]\r\n; a comment line\r\n1=1\r\n2 = 2 ;trailing\r\n");
+        bytes.extend_from_slice(b"[LIFTPLAN]\r\n1=1,\r\n2=2\r\n[warp]\r\nthreads=2\r\nColors=3\r\n[WEFT]\r\nThreads=2\r\n");
+        let w = read_bytes(&bytes).unwrap();
+        assert_eq!(w.title.as_deref(), Some("Caf\u{e9}; not a comment"));
+        assert_eq!(w.drawdown().unwrap().to_text(), ".#\n#.\n");
+        assert!(w.rising_shed);
+        let msgs: Vec<&str> = w.warnings.iter().map(|x| x.message.as_str()).collect();
+        assert!(msgs.iter().any(|m| m.contains("[NOTES]")), "{msgs:?}");
+        assert!(msgs.iter().any(|m| m.contains("rising shed")), "{msgs:?}");
+    }
+
+    #[test]
+    fn sinking_shed_with_multi_shaft_threading() {
+        // end 1 on shafts 1 and 3: up whenever shaft 1 or 3 is not lowered
+        let text = "[WIF]\n[WEAVING]\nShafts=3\nRising Shed=false\n[THREADING]\n1=1,3\n2=2\n[LIFTPLAN]\n1=1\n2=1,3\n3=2\n";
+        let d = read_str(text).unwrap().drawdown().unwrap();
+        assert_eq!(d.row(0), &[true, true]); // 1 lowered: 3 and 2 stay up
+        assert_eq!(d.row(1), &[false, true]); // 1 and 3 lowered
+        assert_eq!(d.row(2), &[true, false]);
+    }
+
+    #[test]
+    fn broken_values_name_section_key_and_line() {
+        let e = read_str("[WIF]\n[COLOR TABLE]\n1=1,2\n").unwrap_err();
+        assert!(
+            e.to_string().starts_with("[COLOR TABLE] 1= at line 3"),
+            "{e}"
+        );
+        let e = read_str("[WIF]\n[THREADING]\nx=1\n").unwrap_err();
+        assert!(e.to_string().starts_with("[THREADING] x= at line 3"), "{e}");
+        let e = read_str("[WIF]\n[THREADING]\n1=1\n")
+            .unwrap()
+            .drawdown()
+            .unwrap_err();
+        assert!(e.to_string().contains("threading at line 2"), "{e}");
+        assert!(matches!(
+            read_str("[TEXT]\nTitle=x\n"),
+            Err(WifError::NotWif)
+        ));
+        let e =
+            read_str("[WIF]\n[THREADING]\n1=1\n[LIFTPLAN]\n1=1\n[WARP]\nThreads=-3\n").unwrap_err();
+        assert!(e.to_string().contains("[WARP] threads= at line 7"), "{e}");
+    }
+}

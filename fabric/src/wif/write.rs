@@ -11,7 +11,9 @@
 //!   both `Threads`, `Range=0,255` and `Entries`.
 //! - Colours: a palette of the distinct 8-bit sRGB colours (warp first, then
 //!   weft); `[WARP] Color` is end 1's colour and `[WARP COLORS]` lists only
-//!   the ends that differ from it. Thickness and spacing go out per thread in
+//!   the ends that differ from it. Colours are quantised to 8 bits here, so a
+//!   draft read from WIF writes back exactly, while a constructor's colours
+//!   come back rounded to the nearest 8-bit sRGB value. Thickness and spacing go out per thread in
 //!   centimetres with shortest round-trip formatting, so reading the file back
 //!   gives the same `f32` millimetres.
 //! - Title: the draft's spec, if any.
@@ -215,4 +217,78 @@ pub fn write_file(path: &Path, d: &Draft) -> Result<(), WifError> {
         path: path.to_path_buf(),
         source,
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::wif::read_str;
+
+    /// Every library weave written and read back gives the same cells and
+    /// colours to 8 bits (the spec is stored only as the title).
+    #[test]
+    fn library_weaves_round_trip() {
+        for s in [
+            "plain",
+            "twill 3/1 S",
+            "satin 8/3",
+            "herringbone 2/2 period 8",
+            "waffle 5",
+            "huck",
+            "houndstooth 4",
+            "overshot 4,6,4,2",
+            "goose-eye",
+        ] {
+            let d = Draft::parse_spec(s).unwrap();
+            let text = write(&d);
+            let w = read_str(&text).unwrap();
+            assert!(w.warnings.is_empty(), "{s}: {:?}", w.warnings);
+            assert_eq!(w.title.as_deref(), Some(s));
+            let back = w.drawdown().unwrap();
+            assert_eq!(back.cells, d.cells, "{s}");
+            // WIF holds 8-bit sRGB: colours agree once quantised
+            let q = |c: &Option<Vec<[f32; 3]>>| {
+                c.as_ref()
+                    .map(|v| v.iter().map(|&c| linear_to_srgb8_3(c)).collect::<Vec<_>>())
+            };
+            assert_eq!(q(&back.warp.colors), q(&d.warp.colors), "{s}");
+            assert_eq!(q(&back.weft.colors), q(&d.weft.colors), "{s}");
+            assert_eq!(back.spec, None);
+        }
+    }
+
+    #[test]
+    fn thickness_spacing_unthreaded_ends_and_empty_picks() {
+        // end 2 never up (unthreaded), pick 1 all down (weft over all)
+        let mut d = Draft::from_text("#..#\n....\n.#.#").unwrap();
+        d.warp.thickness_mm = Some(vec![0.3, 0.25, 0.2, 1.0 / 3.0]);
+        d.weft.spacing_mm = Some(vec![0.5, 0.45, 0.4]);
+        let text = write(&d);
+        assert!(text.contains("\n3=0\n"), "end 3 unthreaded:\n{text}");
+        let w = read_str(&text).unwrap();
+        assert_eq!(w.threading[2], Vec::<u32>::new());
+        assert_eq!(w.liftplan.as_ref().unwrap()[1], Vec::<u32>::new());
+        let back = w.drawdown().unwrap();
+        assert_eq!(back, d);
+    }
+
+    #[test]
+    fn minimum_sections_are_written() {
+        let text = write(&Draft::parse_spec("plain").unwrap());
+        for line in [
+            "[WIF]",
+            "Version=1.1",
+            "Date=April 20, 1997",
+            "Developers=wif@mhsoft.com",
+            "Source Program=FabricGen-rs",
+            "[CONTENTS]",
+            "Rising Shed=true",
+            "Treadles=2",
+            "Shafts=2",
+            "THREADING=true",
+            "LIFTPLAN=true",
+        ] {
+            assert!(text.lines().any(|l| l == line), "missing {line:?}:\n{text}");
+        }
+    }
 }
