@@ -171,6 +171,18 @@ pub fn check(draft: &Draft) -> RulesReport {
     check_with(draft, &Limits::default())
 }
 
+/// The number of distinct end columns: the shafts a loom needs for `draft`.
+pub fn shafts_needed(draft: &Draft) -> usize {
+    let cols: std::collections::HashSet<Vec<bool>> =
+        (0..draft.width).map(|e| draft.column(e)).collect();
+    cols.len()
+}
+
+/// Whether a loom with `shafts` shafts (and a liftplan) can weave `draft`.
+pub fn can_weave_on(draft: &Draft, shafts: usize) -> bool {
+    shafts_needed(draft) <= shafts
+}
+
 /// Runs of a cyclic sequence of `n` values: `(start, length, value)`. A
 /// constant sequence is one run of length `n` starting at 0.
 fn cyclic_runs(n: usize, get: impl Fn(usize) -> bool) -> Vec<(usize, usize, bool)> {
@@ -476,6 +488,10 @@ mod tests {
             .all(|f| *f == Floats { face: 1, back: 3 }));
         assert_eq!(r.balance, Balance::WarpFaced);
         assert_eq!(r.shafts_needed, 4);
+        assert!(can_weave_on(&spec("twill 3/1 Z"), 4));
+        assert!(!can_weave_on(&spec("goose-eye"), 3));
+        assert_eq!(shafts_needed(&spec("goose-eye")), 4);
+        assert_eq!(shafts_needed(&spec("satin 8/3")), 8);
         assert_eq!(check(&spec("twill 2/2 Z")).balance, Balance::EvenSided);
         assert_eq!(check(&spec("sateen 5/2")).balance, Balance::WeftFaced);
         assert_eq!(check(&spec("waffle 4")).longest_weft_float.length, 5);

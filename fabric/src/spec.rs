@@ -242,7 +242,10 @@ fn parse(text: &str) -> Result<(Weave, Range<usize>), DraftError> {
         },
         "herringbone" => {
             let (runs, _) = p.opt_runs(&[2, 2])?;
-            let mut period = 2 * runs.iter().sum::<usize>();
+            let mut period = runs
+                .iter()
+                .fold(0usize, |a, &b| a.saturating_add(b))
+                .saturating_mul(2);
             if p.peek().is_some_and(|t| norm(t.text) == "period") {
                 let kw = p.next().expect("peeked");
                 let t = p.next().ok_or_else(|| {
@@ -434,6 +437,15 @@ mod tests {
         assert_eq!(Draft::parse_spec("broken twill").map(|d| d.width), Ok(4));
         assert!(Draft::parse_spec("basket 0").is_err());
         assert!(Draft::parse_spec("basket 100000").is_err());
+        assert!(Draft::parse_spec("twill 18446744073709551615/1").is_err());
+        assert!(
+            Draft::parse_spec("herringbone 18446744073709551615/18446744073709551615").is_err()
+        );
+        assert!(
+            Draft::parse_spec("overshot 18446744073709551614,18446744073709551614,2,2").is_err()
+        );
+        assert!(Draft::parse_spec("houndstooth 18446744073709551615").is_err());
+        assert!(Draft::parse_spec("twill 99999999999999999999999/1").is_err());
         assert!(Draft::parse_spec("twill 2 Z")
             .unwrap_err()
             .message

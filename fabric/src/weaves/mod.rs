@@ -124,7 +124,7 @@ impl Weave {
             Weave::WeftRib(k) => basic::weft_rib(*k),
             Weave::Twill { runs, dir } => twill::twill(runs, *dir),
             Weave::BrokenTwill { runs } => {
-                if runs.iter().sum::<usize>() != 4 {
+                if sum(runs) != 4 {
                     return Err("broken twill is defined on 4 shafts: the runs must sum to 4 (2/2, 3/1 or 1/3)".into());
                 }
                 twill::broken_twill(runs)
@@ -162,23 +162,23 @@ impl Weave {
             Ok(())
         };
         let (size, what) = match self {
-            Weave::Basket(a) | Weave::Hopsack(a) => (2 * a, "block"),
-            Weave::WarpRib(k) | Weave::WeftRib(k) => (2 * k, "rib"),
+            Weave::Basket(a) | Weave::Hopsack(a) => (a.saturating_mul(2), "block"),
+            Weave::WarpRib(k) | Weave::WeftRib(k) => (k.saturating_mul(2), "rib"),
             Weave::Twill { runs, .. }
             | Weave::BrokenTwill { runs }
             | Weave::PointTwill { runs }
             | Weave::Diamond { runs } => {
                 runs_ok(runs)?;
-                (2 * runs.iter().sum::<usize>(), "twill")
+                (sum(runs).saturating_mul(2), "twill")
             }
             Weave::Herringbone { runs, period } => {
                 runs_ok(runs)?;
-                (2 * period.max(&runs.iter().sum::<usize>()), "herringbone")
+                ((*period).max(sum(runs)).saturating_mul(2), "herringbone")
             }
             Weave::Satin { n, .. } => (*n, "satin"),
-            Weave::Waffle(h) => (2 * h, "waffle"),
-            Weave::Houndstooth(k) | Weave::MonksBelt(k) => (4 * k, "block"),
-            Weave::Overshot(l) => (l.iter().sum(), "overshot"),
+            Weave::Waffle(h) => (h.saturating_mul(2), "waffle"),
+            Weave::Houndstooth(k) | Weave::MonksBelt(k) => (k.saturating_mul(4), "block"),
+            Weave::Overshot(l) => (sum(l), "overshot"),
             _ => (0, ""),
         };
         let zero = matches!(
@@ -201,6 +201,11 @@ impl Weave {
         }
         Ok(())
     }
+}
+
+/// Sum that saturates instead of overflowing on absurd user numbers.
+fn sum(v: &[usize]) -> usize {
+    v.iter().fold(0, |a, &b| a.saturating_add(b))
 }
 
 fn runs_text(runs: &[usize]) -> String {

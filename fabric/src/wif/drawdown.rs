@@ -111,6 +111,17 @@ impl Wif {
             });
         }
         let (w, h) = (self.ends, self.picks);
+        if w.saturating_mul(h) > super::read::MAX_CELLS {
+            return Err(WifError::BadValue {
+                section: "WARP".into(),
+                key: "threads".into(),
+                line: self.lines.warp_threads,
+                message: format!(
+                    "{w} x {h} cells is more than the supported {}",
+                    super::read::MAX_CELLS
+                ),
+            });
+        }
         let words = self.shafts.div_ceil(64).max(1);
         let thr = masks(&self.threading, words);
         let mut lift = masks(&lifts, words);

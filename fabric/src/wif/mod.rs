@@ -49,7 +49,16 @@ pub mod write;
 pub use read::{read_bytes, read_file, read_str, Wif};
 pub use write::{write, write_file};
 
+use crate::error::WifError;
+use crate::Draft;
 use std::fmt;
+use std::path::Path;
+
+/// Reads a WIF file and computes its drawdown (warnings are dropped; use
+/// [`read_file`] and [`Wif::drawdown`] to see them).
+pub fn read_draft(path: &Path) -> Result<Draft, WifError> {
+    read_file(path)?.drawdown()
+}
 
 /// A recoverable problem in a WIF file, with its location.
 #[derive(Clone, Debug, PartialEq, Eq)]

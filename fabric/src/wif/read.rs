@@ -153,6 +153,13 @@ fn list(sec: &str, e: &Entry<'_>) -> Result<Vec<u32>, WifError> {
                 format!("expected a list of non-negative integers, found {p:?} in it"),
             )
         })?;
+        if n > MAX_SHAFTS {
+            return Err(bad(
+                sec,
+                e,
+                format!("{n} is above the supported {MAX_SHAFTS} shafts or treadles"),
+            ));
+        }
         if n != 0 && !out.contains(&n) {
             out.push(n);
         }
@@ -173,6 +180,14 @@ fn first_int(sec: &str, e: &Entry<'_>) -> Result<Option<i64>, WifError> {
         .map(Some)
         .map_err(|_| bad(sec, e, format!("expected an index, found {first:?}")))
 }
+
+/// Largest shaft or treadle number accepted (real looms have at most a few
+/// dozen; the cap keeps a corrupt number from allocating gigabytes).
+pub const MAX_SHAFTS: u32 = 1024;
+/// Largest thread count, data key or colour index accepted.
+pub const MAX_THREADS: usize = 100_000;
+/// Largest drawdown accepted, in cells.
+pub const MAX_CELLS: usize = 64 << 20;
 
 fn find<'s, 'a>(sections: &'s [Section<'a>], name: &str) -> Option<&'s Section<'a>> {
     sections.iter().find(|s| s.name == name)
@@ -207,6 +222,13 @@ fn keyed<'s, 'a>(
                 format!("expected a numeric key, found {:?}", e.key),
             )
         })?;
+        if key > MAX_THREADS {
+            return Err(bad(
+                &sec.name,
+                e,
+                format!("key above the supported {MAX_THREADS}"),
+            ));
+        }
         zero_based |= key == 0;
         out.push((key, e));
     }
@@ -397,9 +419,16 @@ fn side(
 ) -> Result<Side, WifError> {
     let threads_e = get(sections, name, "threads");
     let threads = match threads_e {
-        Some(e) => {
-            usize::try_from(int(name, e)?).map_err(|_| bad(name, e, "negative thread count"))?
-        }
+        Some(e) => usize::try_from(int(name, e)?)
+            .ok()
+            .filter(|&n| n <= MAX_THREADS)
+            .ok_or_else(|| {
+                bad(
+                    name,
+                    e,
+                    format!("thread count must lie in 0..={MAX_THREADS}"),
+                )
+            })?,
         None => 0,
     };
     let threads_line = threads_e.map_or(find(sections, name).map_or(0, |s| s.line), |e| e.line);
@@ -607,7 +636,12 @@ pub fn read_str(text: &str) -> Result<Wif, WifError> {
         get(&sections, "WEAVING", key)
             .map(|e| {
                 int("WEAVING", e).and_then(|v| {
-                    usize::try_from(v).map_err(|_| bad("WEAVING", e, "negative count"))
+                    usize::try_from(v)
+                        .ok()
+                        .filter(|&n| n <= MAX_SHAFTS as usize)
+                        .ok_or_else(|| {
+                            bad("WEAVING", e, format!("count must lie in 0..={MAX_SHAFTS}"))
+                        })
                 })
             })
             .transpose()
@@ -883,5 +917,12 @@ mod messy_tests {
         let e =
             read_str("[WIF]\n[THREADING]\n1=1\n[LIFTPLAN]\n1=1\n[WARP]\nThreads=-3\n").unwrap_err();
         assert!(e.to_string().contains("[WARP] threads= at line 7"), "{e}");
+        // absurd numbers are errors, not allocations
+        let e = read_str("[WIF]\n[THREADING]\n1=4000000000\n").unwrap_err();
+        assert!(e.to_string().contains("[THREADING] 1= at line 3"), "{e}");
+        let e = read_str("[WIF]\n[THREADING]\n99999999999=1\n").unwrap_err();
+        assert!(e.to_string().contains("key above"), "{e}");
+        let e = read_str("[WIF]\n[WEAVING]\nShafts=99999999\n").unwrap_err();
+        assert!(e.to_string().contains("[WEAVING] shafts= at line 3"), "{e}");
     }
 }
