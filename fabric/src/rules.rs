@@ -67,6 +67,19 @@ impl Default for Limits {
     }
 }
 
+impl Limits {
+    /// The FabricGen target (paper, section "Weaving draft generation"):
+    /// repeats of at most 16 x 16, woven on 16 shafts and 16 treadles.
+    pub fn target_16() -> Self {
+        Self {
+            shafts: 16,
+            treadles: Some(16),
+            max_repeat: Some(16),
+            ..Self::default()
+        }
+    }
+}
+
 /// A broken rule and where: the end and/or pick concerned (0-based), and a
 /// sentence for people.
 #[derive(Clone, Debug, PartialEq, Eq)]
@@ -470,6 +483,8 @@ mod tests {
         ] {
             let r = check(&spec(s));
             assert!(r.is_ok(), "{s}: {:?}", r.violations);
+            let t = check_with(&spec(s), &Limits::target_16());
+            assert!(t.is_ok(), "{s}: {:?}", t.violations);
         }
     }
 

@@ -30,6 +30,12 @@ pub struct DraftArgs {
     /// Shafts on the loom, for the loomability rule.
     #[arg(long, default_value_t = 16)]
     pub shafts: usize,
+    /// Treadles on the loom (default: a liftplan loom, no limit).
+    #[arg(long)]
+    pub treadles: Option<usize>,
+    /// Largest repeat (ends and picks) to accept, e.g. 16 for the paper's target.
+    #[arg(long)]
+    pub max_repeat: Option<usize>,
     /// Longest allowed float, in threads.
     #[arg(long, default_value_t = 9)]
     pub max_float: usize,
@@ -97,7 +103,8 @@ fn report(d: &Draft, args: &DraftArgs, o: &mut String) -> std::fmt::Result {
     let limits = Limits {
         max_float: args.max_float,
         shafts: args.shafts,
-        ..Limits::default()
+        treadles: args.treadles,
+        max_repeat: args.max_repeat,
     };
     let r = rules::check_with(d, &limits);
     writeln!(o)?;
