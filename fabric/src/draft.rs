@@ -117,6 +117,56 @@ impl Draft {
         d
     }
 
+    /// The `width` x `height` corner (ends `0..width`, picks `0..height`),
+    /// yarn data cropped alike, spec dropped; `None` if empty or larger than
+    /// the draft.
+    pub fn crop(&self, width: usize, height: usize) -> Option<Self> {
+        if width == 0 || height == 0 || width > self.width || height > self.height {
+            return None;
+        }
+        let mut d = Self::from_fn(width, height, |e, p| self.cell(e, p))?;
+        d.warp = self.warp.cropped(width);
+        d.weft = self.weft.cropped(height);
+        Some(d)
+    }
+
+    /// The smallest tile that repeats exactly to this draft
+    /// ([`crate::rules::minimal_repeat`]), keeping the spec when nothing is
+    /// cut. Thread data must repeat too, else the draft is returned whole.
+    pub fn reduce_to_repeat(&self) -> Self {
+        let (w, h) = crate::rules::minimal_repeat(self);
+        if (w, h) == (self.width, self.height) {
+            return self.clone();
+        }
+        let Some(tile) = self.crop(w, h) else {
+            return self.clone();
+        };
+        let same = |t: &crate::Threads, full: &crate::Threads, n: usize| {
+            (0..n).all(|i| t.color(i as i64) == full.color(i as i64))
+                && t.thickness_mm
+                    .as_ref()
+                    .zip(full.thickness_mm.as_ref())
+                    .is_none_or(|(a, b)| {
+                        b.iter()
+                            .enumerate()
+                            .all(|(i, x)| x.to_bits() == a[i % a.len()].to_bits())
+                    })
+                && t.spacing_mm
+                    .as_ref()
+                    .zip(full.spacing_mm.as_ref())
+                    .is_none_or(|(a, b)| {
+                        b.iter()
+                            .enumerate()
+                            .all(|(i, x)| x.to_bits() == a[i % a.len()].to_bits())
+                    })
+        };
+        if same(&tile.warp, &self.warp, self.width) && same(&tile.weft, &self.weft, self.height) {
+            tile
+        } else {
+            self.clone()
+        }
+    }
+
     /// Fraction of cells with the warp on top (0.5 for an even-sided weave).
     pub fn warp_fraction(&self) -> f64 {
         let up = self.cells.iter().filter(|&&c| c).count();
@@ -221,6 +271,16 @@ mod tests {
         assert!(px[3] < 64);
         let c = d.complement();
         assert!(!c.cell(0, 0) && c.cell(1, 0));
+        // a 2 x 2 plain weave tiled 3 x 2 reduces back to the 2 x 2
+        let plain = Draft::from_rows(&[vec![true, false], vec![false, true]]).unwrap();
+        let big = Draft::from_fn(6, 4, |e, p| plain.warp_up(e as i64, p as i64)).unwrap();
+        assert_eq!(big.reduce_to_repeat(), plain);
+        assert_eq!(big.crop(3, 1).unwrap().cells, vec![true, false, true]);
+        assert!(big.crop(7, 1).is_none());
+        // colours that do not repeat keep the whole draft
+        let mut striped = big.clone();
+        striped.warp.colors = Some((0..6).map(|i| [i as f32 / 6.0; 3]).collect());
+        assert_eq!(striped.reduce_to_repeat().width, 6);
         assert_eq!(d.warp_fraction(), 0.5);
     }
 }

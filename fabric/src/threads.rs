@@ -6,6 +6,11 @@
 //! spacing the centre-to-centre pitch (1/sett), both in **millimetres**
 //! (`spec/wif.md` section 3, "Spacing versus Thickness"). Each vector, when
 //! present, has one entry per end (for the warp) or per pick (for the weft).
+//!
+//! Values read from WIF are the file's, converted to mm but not clamped:
+//! some writers put placeholders there (handweaving.net exports 0.0185 cm
+//! spacing, `spec/wif.md` section 3), so consumers should treat them as hints
+//! and clamp to a plausible range.
 
 /// Yarn data for the ends (warp) or the picks (weft) of a draft.
 ///
@@ -34,6 +39,16 @@ impl Threads {
             return None;
         }
         Some(c[i.rem_euclid(c.len() as i64) as usize])
+    }
+
+    /// The first `n` entries of every vector.
+    pub fn cropped(&self, n: usize) -> Self {
+        let cut = |v: &Option<Vec<f32>>| v.as_ref().map(|v| v[..n.min(v.len())].to_vec());
+        Self {
+            colors: self.colors.as_ref().map(|v| v[..n.min(v.len())].to_vec()),
+            thickness_mm: cut(&self.thickness_mm),
+            spacing_mm: cut(&self.spacing_mm),
+        }
     }
 
     /// Keeps every vector only if it has exactly `n` entries (drops the rest).

@@ -24,6 +24,9 @@ pub struct DraftArgs {
     /// Write the draft as a WIF file here.
     #[arg(long, value_name = "OUT.wif")]
     pub wif: Option<PathBuf>,
+    /// Reduce the draft to its smallest exact repeat first.
+    #[arg(long)]
+    pub repeat: bool,
     /// Pixels per cell in the PNG.
     #[arg(long, default_value_t = 8)]
     pub scale: usize,
@@ -64,7 +67,10 @@ fn list(v: impl Iterator<Item = usize>) -> String {
 
 /// Runs the subcommand.
 pub fn run(args: &DraftArgs) -> anyhow::Result<()> {
-    let d = load(&args.spec_or_file)?;
+    let mut d = load(&args.spec_or_file)?;
+    if args.repeat {
+        d = d.reduce_to_repeat();
+    }
     let mut out = String::new();
     report(&d, args, &mut out)?;
     // a closed pipe (`| head`) is not an error

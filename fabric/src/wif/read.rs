@@ -403,12 +403,20 @@ fn unit_mm(word: &str) -> Option<f64> {
 
 /// Everything about the threads of one direction (`WARP` or `WEFT`).
 struct Side {
+    /// `WARP` or `WEFT`.
     name: &'static str,
+    /// `Threads=` (0 when absent).
     threads: usize,
+    /// Line of `Threads=` (or of the header).
     threads_line: usize,
+    /// `Color=` index and its line.
     default_color: Option<(i64, usize)>,
+    /// `[.. COLORS]` per thread: absent key, empty value, or an index.
     colors: Option<Vec<Option<Option<i64>>>>,
+    /// Thickness in mm per thread listed in the per-thread sections, then one
+    /// more entry: the value for every later thread (base x zoom).
     thickness: Option<Vec<f64>>,
+    /// Spacing, laid out as `thickness`.
     spacing: Option<Vec<f64>>,
 }
 
