@@ -221,6 +221,31 @@ fn cyclic_runs(n: usize, get: impl Fn(usize) -> bool) -> Vec<(usize, usize, bool
 pub fn check_with(draft: &Draft, limits: &Limits) -> RulesReport {
     let (w, h) = (draft.width, draft.height);
     let mut v = Vec::new();
+    if w == 0 || h == 0 || draft.cells.len() != w * h {
+        // only reachable through the public fields; nothing else is defined
+        v.push(Violation {
+            rule: Rule::RepeatSize,
+            end: None,
+            pick: None,
+            message: format!(
+                "malformed draft: {w} x {h} with {} cells",
+                draft.cells.len()
+            ),
+        });
+        return RulesReport {
+            limits: *limits,
+            violations: v,
+            end_floats: Vec::new(),
+            pick_floats: Vec::new(),
+            longest_warp_float: Float::default(),
+            longest_weft_float: Float::default(),
+            warp_fraction: 0.0,
+            balance: Balance::EvenSided,
+            shafts_needed: 0,
+            treadles_needed: 0,
+            minimal_repeat: (w, h),
+        };
+    }
 
     // interlacing
     for e in 0..w {
@@ -577,6 +602,17 @@ mod tests {
                 Rule::HangsTogether
             ]
         );
+    }
+
+    #[test]
+    fn malformed_draft_is_reported_not_a_panic() {
+        let d = Draft {
+            width: 0,
+            ..Draft::from_text("#.").unwrap()
+        };
+        let r = check(&d);
+        assert_eq!(r.violations.len(), 1);
+        assert_eq!(r.violations[0].rule, Rule::RepeatSize);
     }
 
     #[test]

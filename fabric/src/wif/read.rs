@@ -100,9 +100,11 @@ fn bad(sec: &str, e: &Entry<'_>, message: impl Into<String>) -> WifError {
     }
 }
 
-/// The value without a trailing `;` comment.
+/// The value without a trailing comment: `;` (the spec's), or `[` (PixeLoom
+/// writes `[<length>]<section name>` after data values, `spec/wif.md`
+/// section 1).
 fn numeric(v: &str) -> &str {
-    v.split(';').next().unwrap_or("").trim()
+    v.split([';', '[']).next().unwrap_or("").trim()
 }
 
 fn int(sec: &str, e: &Entry<'_>) -> Result<i64, WifError> {
@@ -828,6 +830,9 @@ mod tests {
         ))
         .unwrap();
         assert_eq!(w.threading, vec![vec![1], vec![2], vec![]]);
+        let w =
+            read_str(&MINI.replace("2=2\n[LIFTPLAN]", "2=2 [12]THREADING\n[LIFTPLAN]")).unwrap();
+        assert_eq!(w.threading, vec![vec![1], vec![2]]);
     }
 
     #[test]
