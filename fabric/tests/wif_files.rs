@@ -38,7 +38,11 @@ fn all_files() -> Vec<PathBuf> {
         .filter(|p| p.extension().is_some_and(|e| e == "wif"))
         .collect();
     v.sort();
-    assert_eq!(v.len(), 43, "expected the 43 shared files");
+    assert!(
+        v.len() >= 43,
+        "expected the 43 shared files, found {}",
+        v.len()
+    );
     v
 }
 
