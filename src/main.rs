@@ -22,6 +22,9 @@ enum Command {
     Compare(cmd::compare::CompareArgs),
     /// Print the version and the crates' conventions.
     Info,
+    /// Print a weaving draft (spec or WIF file), its rules report and floats;
+    /// optionally draw it as PNG and write it as WIF.
+    Draft(cmd::draft::DraftArgs),
 }
 
 fn main() -> ExitCode {
@@ -30,6 +33,7 @@ fn main() -> ExitCode {
         Command::Render(a) => cmd::render::run(a),
         Command::Compare(a) => cmd::compare::run(a),
         Command::Info => cmd::info::run(),
+        Command::Draft(args) => cmd::draft::run(args),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,
