@@ -13,6 +13,7 @@ Run (from the repository root):
     .venv/bin/python reference/render_references.py [names...]   # render all / named scenes
     .venv/bin/python reference/render_references.py --check       # only verify the files exist
     .venv/bin/python reference/render_references.py --list        # list the scenes
+    .venv/bin/python reference/render_references.py --table       # README metrics table from meta.json
 Options: --variant llvm_ad_rgb|scalar_rgb (default: llvm_ad_rgb if it loads,
 else scalar_rgb), --threads N (total threads incl. the calling one, default 2, minimum 2), --ref-scale F (multiply ref spp, for quick trials).
 
@@ -118,6 +119,18 @@ def metrics(np, a, b):
 
 
 def write_exr(mi, np, path, arr):
+    # Mitsuba 3.9.1 deadlocks in OpenEXR I/O (read and write) when the Dr.Jit
+    # pool has a single worker (dr.set_thread_count(1)): use 2 around the I/O.
+    import drjit as dr
+    saved = dr.thread_count()
+    dr.set_thread_count(max(2, saved))
+    try:
+        _write_exr(mi, np, path, arr)
+    finally:
+        dr.set_thread_count(saved)
+
+
+def _write_exr(mi, np, path, arr):
     arr = np.ascontiguousarray(arr, dtype=np.float32)
     assert arr.ndim == 3 and arr.shape[2] == 3, arr.shape
     bmp = mi.Bitmap(arr, mi.Bitmap.PixelFormat.RGB)
@@ -143,6 +156,7 @@ def main():
     ap.add_argument("names", nargs="*")
     ap.add_argument("--check", action="store_true")
     ap.add_argument("--list", action="store_true")
+    ap.add_argument("--table", action="store_true", help="print the README metrics table from meta.json")
     ap.add_argument("--variant", default=None)
     ap.add_argument("--threads", type=int, default=2)
     ap.add_argument("--ref-scale", type=float, default=1.0)
@@ -158,6 +172,15 @@ def main():
         return 0
     if args.check:
         return check(names)
+    if args.table:
+        for n in names:
+            with open(os.path.join(HERE, n, "meta.json")) as f:
+                m = json.load(f)
+            e = m["metrics_mitsuba_test_vs_ref"]
+            print(f"| {n} | {SCENES[n][3]} | {m['width']}×{m['height']} | {m['test_spp']} | {m['ref_spp']} | "
+                  f"{e['rmse']:.4g} | {e['rel_mse']:.4g} | {e['mae']:.4g} | "
+                  + ", ".join(f"{b:+.4f}" for b in e["bias"]) + " |")
+        return 0
 
     lib = "/lib/x86_64-linux-gnu/libLLVM.so.19.1"
     if "DRJIT_LIBLLVM_PATH" not in os.environ and os.path.exists(lib):
