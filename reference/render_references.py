@@ -14,6 +14,7 @@ Run (from the repository root):
     .venv/bin/python reference/render_references.py --check       # only verify the files exist
     .venv/bin/python reference/render_references.py --list        # list the scenes
     .venv/bin/python reference/render_references.py --table       # README metrics table from meta.json
+    .venv/bin/python reference/render_references.py --index       # rewrite reference/index.json (also done after renders)
 Options: --variant llvm_ad_rgb|scalar_rgb (default: llvm_ad_rgb if it loads,
 else scalar_rgb), --threads N (total threads incl. the calling one, default 2, minimum 2), --ref-scale F (multiply ref spp, for quick trials).
 
@@ -72,6 +73,15 @@ SCENES = {
 
 def scene_path(name):
     return os.path.join(HERE, name, "scene.xml")
+
+
+def write_index():
+    """reference/index.json: every scene with its test spp, ref spp, defines, purpose."""
+    idx = [{"name": n, "scene": f"reference/{n}/scene.xml", "test_spp": t, "ref_spp": r,
+            "defines": d, "isolates": w} for n, (t, r, d, w) in SCENES.items()]
+    with open(os.path.join(HERE, "index.json"), "w") as f:
+        json.dump({"mitsuba_version": MITSUBA_VERSION, "scenes": idx}, f, indent=1)
+        f.write("\n")
 
 
 def check(names):
@@ -157,6 +167,7 @@ def main():
     ap.add_argument("--check", action="store_true")
     ap.add_argument("--list", action="store_true")
     ap.add_argument("--table", action="store_true", help="print the README metrics table from meta.json")
+    ap.add_argument("--index", action="store_true", help="only (re)write reference/index.json")
     ap.add_argument("--variant", default=None)
     ap.add_argument("--threads", type=int, default=2)
     ap.add_argument("--ref-scale", type=float, default=1.0)
@@ -172,6 +183,9 @@ def main():
         return 0
     if args.check:
         return check(names)
+    if args.index:
+        write_index()
+        return 0
     if args.table:
         for n in names:
             with open(os.path.join(HERE, n, "meta.json")) as f:
@@ -258,6 +272,7 @@ def main():
               f"test {test_spp} / ref {per * npass} spp  ref {t_ref:6.1f}s  "
               f"rmse {m['rmse']:.4g} relmse {m['rel_mse']:.4g} "
               f"bias {' '.join(f'{b:+.4f}' for b in m['bias'])}", flush=True)
+    write_index()
     print(f"done in {time.time() - t_all:.1f}s")
     return 0
 
