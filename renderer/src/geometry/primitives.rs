@@ -62,8 +62,12 @@ pub fn cube() -> TriangleMesh {
         for (sa, sb) in [(-1.0, -1.0), (1.0, -1.0), (1.0, 1.0), (-1.0, 1.0)] {
             let p = n + a * sa + b * sb;
             m.positions.push(p);
-            m.normals.as_mut().map(|v| v.push(n));
-            m.uvs.as_mut().map(|v| v.push(uv(p)));
+            if let Some(v) = m.normals.as_mut() {
+                v.push(n);
+            }
+            if let Some(v) = m.uvs.as_mut() {
+                v.push(uv(p));
+            }
         }
         m.indices.push([base, base + 1, base + 2]);
         m.indices.push([base + 2, base + 3, base]);

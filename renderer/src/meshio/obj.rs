@@ -11,7 +11,9 @@ use std::path::Path;
 pub fn read(path: &Path, flip_tex_coords: bool) -> Result<TriangleMesh, MeshFileError> {
     let opts = tobj::LoadOptions { triangulate: true, single_index: true, ignore_points: true, ignore_lines: true };
     let (models, _materials) = tobj::load_obj(path, &opts).map_err(|e| MeshFileError(format!("not a readable OBJ file: {e}")))?;
-    let mut mesh = TriangleMesh { normals: Some(Vec::new()), uvs: Some(Vec::new()), ..Default::default() };
+    let mut mesh = TriangleMesh::default();
+    let mut normals = Vec::new();
+    let mut uvs = Vec::new();
     let mut all_normals = true;
     let mut all_uvs = true;
     for m in &models {
@@ -20,14 +22,13 @@ pub fn read(path: &Path, flip_tex_coords: bool) -> Result<TriangleMesh, MeshFile
         let nv = mm.positions.len() / 3;
         mesh.positions.extend(mm.positions.chunks_exact(3).map(|p| Vec3::new(p[0], p[1], p[2])));
         if mm.normals.len() == mm.positions.len() {
-            mesh.normals.as_mut().map(|n| n.extend(mm.normals.chunks_exact(3).map(|p| Vec3::new(p[0], p[1], p[2]))));
+            normals.extend(mm.normals.chunks_exact(3).map(|p| Vec3::new(p[0], p[1], p[2])));
         } else {
             all_normals = false;
         }
         if mm.texcoords.len() == 2 * nv {
-            mesh.uvs.as_mut().map(|u| {
-                u.extend(mm.texcoords.chunks_exact(2).map(|t| Vec2::new(t[0], if flip_tex_coords { 1.0 - t[1] } else { t[1] })))
-            });
+            let flip = |v: f32| if flip_tex_coords { 1.0 - v } else { v };
+            uvs.extend(mm.texcoords.chunks_exact(2).map(|t| Vec2::new(t[0], flip(t[1]))));
         } else {
             all_uvs = false;
         }
@@ -35,12 +36,8 @@ pub fn read(path: &Path, flip_tex_coords: bool) -> Result<TriangleMesh, MeshFile
             mesh.indices.push([base + t[0], base + t[1], base + t[2]]);
         }
     }
-    if !all_normals || mesh.normals.as_ref().is_some_and(|n| n.is_empty()) {
-        mesh.normals = None;
-    }
-    if !all_uvs || mesh.uvs.as_ref().is_some_and(|u| u.is_empty()) {
-        mesh.uvs = None;
-    }
+    mesh.normals = (all_normals && !normals.is_empty()).then_some(normals);
+    mesh.uvs = (all_uvs && !uvs.is_empty()).then_some(uvs);
     // tobj tolerates leftover data; a file without a single face is not a mesh.
     if mesh.indices.is_empty() {
         return Err(MeshFileError("the OBJ file contains no faces (expected `f` lines)".into()));
