@@ -7,6 +7,11 @@
 //! `eval = pdf = 0` and are reached only through `sample` (whose `pdf` is then
 //! reported as 0 and whose flag says delta).
 
+pub mod sggx;
+pub mod spongecake;
+#[cfg(test)]
+pub mod testing;
+
 use crate::math::Rgb;
 use glam::{Vec2, Vec3};
 

@@ -1,0 +1,384 @@
+//! # SpongeCake: a layered microflake BSDF (`<bsdf type="spongecake">`)
+//!
+//! A stack of up to three homogeneous slabs of SGGX microflakes without
+//! interfaces, lying along the shading surface (`z` = the macro shading normal,
+//! never the yarn normal). Each layer has flakes oriented by an SGGX matrix
+//! (fibre-like around a fibre tangent, or surface-like around a normal), an
+//! optical thickness `T` and an RGB single-scattering albedo `A`. Light is
+//! reflected **and** transmitted:
+//!
+//! - **single scattering** of every layer, in closed form (exact; spec §3, §4.1);
+//! - **multiple scattering**, by one of [`MultipleScattering`]:
+//!   - `Lobe` (default, deterministic, fast): the ASGGX lobe of Tang et al. 2024
+//!     per layer, `A_m D_fiber(m*; α_m) G_{T_m}(x, y) / (2|μi μo|)`, attenuated
+//!     by the other layers like single scattering. It is a fitted appearance
+//!     lobe, reciprocal but not energy-derived; see "Accuracy" below;
+//!   - `RandomWalk { walks }` (quality mode, unbiased): analytic single
+//!     scattering plus the exact 1-D random walk for orders ≥ 2, averaged over
+//!     `walks` walks seeded by `(wo, wi)` (so `eval` is a deterministic function);
+//!   - `None`: single scattering only;
+//! - **unscattered transmission** `τ(ωo) = Π_k exp(−T_k σ_k(ωo)/|μo|)` as a
+//!   delta-transmission lobe (`wi = −wo`), reached only by `sample`.
+//!
+//! ## Parameters (the user manual)
+//!
+//! Per layer ([`Layer::new`], [`Layer::fiber`], [`Layer::surface`], [`Layer::with_ms_lobe`]),
+//! top layer first:
+//!
+//! | name | type | default | meaning |
+//! |---|---|---|---|
+//! | `flakes` | fibre `{axis, alpha}` or surface `{normal, alpha}` | – | flake orientation (unit vector in the local frame, normalised on input) and SGGX roughness α ∈ (0, 1], clamped to ≥ 1e-3; `α = r²` if a UI roughness `r` is wanted |
+//! | `thickness` | f32 ≥ 0 | – | optical thickness `T` = density × geometric thickness (fabric fits use 0.01–5) |
+//! | `albedo` | RGB ∈ [0, 1]³ | – | single-scattering albedo `A` of the flakes (`k_s` of the fabric papers) |
+//! | `ms_alpha` | f32 ∈ (0, 1] | α | roughness `α_m` of the multiple-scattering lobe |
+//! | `ms_thickness` | f32 ≥ 0 | T | thickness `T_m` of the multiple-scattering lobe |
+//! | `ms_weight` | f32 ∈ [0.01, 2] | 1 | `w_m`, lobe albedo `A_m = A^(1/w_m)` |
+//!
+//! For the whole BSDF ([`SpongeCake::new`], [`Options`]):
+//!
+//! | name | type | default | meaning |
+//! |---|---|---|---|
+//! | `layers` | 1–3 [`Layer`]s | – | the stack, top (`+z`) to bottom; e.g. flyaway, front yarn, back yarn |
+//! | `multiple` | [`MultipleScattering`] | `Lobe` | multiple-scattering model |
+//! | `unscattered_transmission` | bool | true | include the delta lobe `τ(ωo)` |
+//!
+//! Invalid values are errors ([`SpongeCakeError`]), never silent defaults.
+//!
+//! ## Sampling
+//!
+//! A lobe is picked with probabilities proportional to (spec §4.3):
+//! layer `k`: `lum(A_k)(1 − τ_k(ωo)) Π_{j above k on ωo's side} τ_j(ωo)`;
+//! multiple scattering: half the same with `A_m` (lobe mode) or `A` (walk mode);
+//! delta: `τ(ωo)`. RGB albedo enters the probabilities through its luminance
+//! only; the RGB ratio stays in the weight `f·|μi|/pdf`, which is computed for
+//! the full continuous BSDF against the full mixture pdf (one-sample MIS). A
+//! layer lobe samples `ωi` by SGGX visible normals around `ωo` (either side of
+//! the sheet); the multiple-scattering lobe by a cosine hemisphere on a side
+//! chosen with probability ½. `pdf` is this mixture's exact density, so MIS
+//! works in every mode. The delta sample has weight `τ(ωo)/P(delta)`.
+//!
+//! ## Accuracy of the default lobe
+//!
+//! Measured against the random walk by `lobe::tests::ms_lobe_error_report`
+//! (hemispherical reflection `R` and transmission `T` of all scattering,
+//! `ωo = normalize(0.3, 0, 0.9)`); see the module docs of [`lobe`].
+//!
+//! ## References
+//!
+//! - B. Wang, W. Jin, M. Hašan, L.-Q. Yan, "SpongeCake: A Layered Microflake
+//!   Surface Appearance Model", ACM TOG 42(1), article 8, 2023.
+//! - E. Heitz, J. Dupuy, C. Crassin, C. Dachsbacher, "The SGGX microflake
+//!   distribution", ACM TOG 34(4), 2015.
+//! - Y. Tang, Z. Li, M. Hašan, J. Yang, B. Wang, "Woven Fabric Capture with a
+//!   Reflection-Transmission Photo Pair", SIGGRAPH 2024 (the ASGGX lobe).
+//! - `spec/spongecake.md` of this project (derivations and reference values).
+//!
+//! ## XML
+//!
+//! ```xml
+//! <bsdf type="spongecake">
+//!     <string name="multiple" value="lobe"/>
+//!     <layer>
+//!         <string name="flakes" value="fiber"/>
+//!         <vector name="axis" x="1" y="0" z="0"/>
+//!         <float name="alpha" value="0.3"/>
+//!         <float name="thickness" value="1"/>
+//!         <rgb name="albedo" value="0.8, 0.6, 0.5"/>
+//!     </layer>
+//!     <layer>
+//!         <string name="flakes" value="surface"/>
+//!         <vector name="normal" x="0" y="0" z="1"/>
+//!         <float name="alpha" value="0.5"/>
+//!         <float name="thickness" value="2"/>
+//!         <rgb name="albedo" value="0.7"/>
+//!     </layer>
+//! </bsdf>
+//! ```
+
+pub mod layer;
+pub mod lobe;
+pub mod stack;
+pub mod walk;
+
+pub use layer::{Flakes, Layer, MsLobe};
+pub use stack::{Stack, MAX_LAYERS};
+
+use crate::bsdf::{Bsdf, BsdfFlags, BsdfSample};
+use crate::math::{luminance, Pcg32, Rgb};
+use glam::{Vec2, Vec3};
+use layer::GRAZING;
+use stack::Attenuation;
+
+/// An invalid SpongeCake parameter.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum SpongeCakeError {
+    /// A parameter outside its range (see the parameter table).
+    #[error("spongecake: parameter `{param}` = {value} is out of range")]
+    Invalid {
+        /// The parameter's name.
+        param: &'static str,
+        /// The offending value (a length for vectors).
+        value: f32,
+    },
+    /// Not 1 to [`MAX_LAYERS`] layers.
+    #[error("spongecake: {0} layers given, 1 to 3 are supported")]
+    LayerCount(usize),
+}
+
+/// How multiple scattering inside the stack is computed.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
+pub enum MultipleScattering {
+    /// Single scattering only (loses energy at high albedo).
+    None,
+    /// The deterministic ASGGX lobe per layer (default).
+    #[default]
+    Lobe,
+    /// Analytic single scattering + random walk for orders ≥ 2, averaged
+    /// over `walks` (≥ 1) walks per `eval`.
+    RandomWalk {
+        /// Walks per evaluation.
+        walks: u32,
+    },
+}
+
+/// Options of the whole BSDF.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Options {
+    /// Multiple-scattering model.
+    pub multiple: MultipleScattering,
+    /// Include the delta lobe of unscattered transmission.
+    pub unscattered_transmission: bool,
+}
+
+impl Default for Options {
+    fn default() -> Self {
+        Self {
+            multiple: MultipleScattering::Lobe,
+            unscattered_transmission: true,
+        }
+    }
+}
+
+/// The SpongeCake BSDF: a plain value (no allocation), built per shading point.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct SpongeCake {
+    stack: Stack,
+    options: Options,
+}
+
+/// Normalised lobe-selection probabilities for one `wo`.
+#[derive(Clone, Copy, Debug)]
+struct Lobes {
+    ss: [f32; MAX_LAYERS],
+    ms: f32,
+    delta: f32,
+}
+
+/// A stable 64-bit hash of two directions (seeds the walks of `eval`).
+fn hash_dirs(a: Vec3, b: Vec3) -> u64 {
+    let mut h: u64 = 0xcbf2_9ce4_8422_2325;
+    for v in [a.x, a.y, a.z, b.x, b.y, b.z] {
+        h ^= v.to_bits() as u64;
+        h = h.wrapping_mul(0x0000_0100_0000_01b3);
+        h ^= h >> 29;
+    }
+    h
+}
+
+impl SpongeCake {
+    /// A SpongeCake BSDF from 1..=3 layers (top first; a `Vec`, array or slice).
+    pub fn new(layers: impl AsRef<[Layer]>, options: Options) -> Result<Self, SpongeCakeError> {
+        let layers = layers.as_ref();
+        if layers.is_empty() || layers.len() > MAX_LAYERS {
+            return Err(SpongeCakeError::LayerCount(layers.len()));
+        }
+        if let MultipleScattering::RandomWalk { walks } = options.multiple {
+            if walks == 0 {
+                return Err(SpongeCakeError::Invalid {
+                    param: "walks",
+                    value: 0.0,
+                });
+            }
+        }
+        Ok(Self {
+            stack: Stack::new(layers),
+            options,
+        })
+    }
+
+    /// The layers, top to bottom.
+    pub fn layers(&self) -> &[Layer] {
+        self.stack.layers()
+    }
+
+    /// The options.
+    pub fn options(&self) -> Options {
+        self.options
+    }
+
+    /// The stack (single scattering, attenuation).
+    pub fn stack(&self) -> &Stack {
+        &self.stack
+    }
+
+    /// Unscattered transmittance `τ(ωo)` of the whole stack.
+    pub fn transmittance(&self, wo: Vec3) -> f32 {
+        self.stack.attenuation(wo).total
+    }
+
+    fn lobes(&self, ao: &Attenuation) -> Option<Lobes> {
+        let mut l = Lobes {
+            ss: [0.0; MAX_LAYERS],
+            ms: 0.0,
+            delta: 0.0,
+        };
+        let mut total = 0.0;
+        for (k, layer) in self.stack.layers().iter().enumerate() {
+            let base = (1.0 - ao.tau[k]) * ao.outside[k];
+            l.ss[k] = luminance(layer.albedo) * base;
+            l.ms += 0.5
+                * base
+                * match self.options.multiple {
+                    MultipleScattering::None => 0.0,
+                    MultipleScattering::Lobe if layer.ms.thickness > 0.0 => luminance(layer.ms.albedo),
+                    MultipleScattering::Lobe => 0.0,
+                    MultipleScattering::RandomWalk { .. } => luminance(layer.albedo),
+                };
+            total += l.ss[k];
+        }
+        total += l.ms;
+        if self.options.unscattered_transmission {
+            l.delta = ao.total;
+            total += l.delta;
+        }
+        if !(total > 0.0 && total.is_finite()) {
+            return None;
+        }
+        let inv = 1.0 / total;
+        l.ss.iter_mut().for_each(|c| *c *= inv);
+        l.ms *= inv;
+        l.delta *= inv;
+        Some(l)
+    }
+
+    /// `f|μi|` of the continuous lobes, given the attenuations.
+    fn eval_inner(&self, wo: Vec3, wi: Vec3, ao: &Attenuation) -> Rgb {
+        let ai = self.stack.attenuation(wi);
+        let mut f = self.stack.single_scatter_cos(wo, wi, ao, &ai);
+        match self.options.multiple {
+            MultipleScattering::None => {}
+            MultipleScattering::Lobe => f += self.stack.ms_lobe_cos(wo, wi, ao, &ai),
+            MultipleScattering::RandomWalk { walks } => {
+                let mut rng = Pcg32::new(hash_dirs(wo, wi), 0x5b0c);
+                let mut ms = Rgb::ZERO;
+                for _ in 0..walks {
+                    ms += walk::eval_walk(self.stack.layers(), wo, wi, true, &mut rng);
+                }
+                f += ms / walks as f32;
+            }
+        }
+        f
+    }
+
+    fn pdf_inner(&self, wo: Vec3, wi: Vec3, lobes: &Lobes) -> f32 {
+        let mut p = 0.0;
+        for (k, layer) in self.stack.layers().iter().enumerate() {
+            if lobes.ss[k] > 0.0 {
+                p += lobes.ss[k] * layer.sggx.phase(wo, wi);
+            }
+        }
+        p + lobes.ms * wi.z.abs() * (0.5 * std::f32::consts::FRAC_1_PI)
+    }
+}
+
+impl Bsdf for SpongeCake {
+    fn flags(&self) -> BsdfFlags {
+        let f = BsdfFlags::GLOSSY_REFLECTION.union(BsdfFlags::GLOSSY_TRANSMISSION);
+        if self.options.unscattered_transmission {
+            f.union(BsdfFlags::DELTA_TRANSMISSION)
+        } else {
+            f
+        }
+    }
+
+    fn eval(&self, wo: Vec3, wi: Vec3) -> Rgb {
+        if wo.z.abs() < GRAZING || wi.z.abs() < GRAZING {
+            return Rgb::ZERO;
+        }
+        let ao = self.stack.attenuation(wo);
+        self.eval_inner(wo, wi, &ao)
+    }
+
+    fn pdf(&self, wo: Vec3, wi: Vec3) -> f32 {
+        if wo.z.abs() < GRAZING || wi.z.abs() < GRAZING {
+            return 0.0;
+        }
+        let ao = self.stack.attenuation(wo);
+        self.lobes(&ao).map_or(0.0, |l| self.pdf_inner(wo, wi, &l))
+    }
+
+    fn sample(&self, wo: Vec3, u_lobe: f32, u: Vec2) -> Option<BsdfSample> {
+        if wo.z.abs() < GRAZING {
+            return None;
+        }
+        let ao = self.stack.attenuation(wo);
+        let lobes = self.lobes(&ao)?;
+        // Pick a lobe
+        let mut acc = 0.0;
+        let mut chosen = None;
+        for (k, layer) in self.stack.layers().iter().enumerate() {
+            acc += lobes.ss[k];
+            if u_lobe < acc {
+                chosen = Some(layer.sggx.sample_phase(wo, u));
+                break;
+            }
+        }
+        let wi = match chosen {
+            Some(wi) => wi,
+            None if u_lobe < acc + lobes.ms || lobes.delta <= 0.0 => {
+                if lobes.ms <= 0.0 {
+                    return None;
+                }
+                // Two-sided cosine: side by u.x
+                let reflect = u.x < 0.5;
+                let ux = if reflect { 2.0 * u.x } else { 2.0 * u.x - 1.0 };
+                let mut wi = crate::math::warp::square_to_cosine_hemisphere(Vec2::new(ux.min(0.999_999_9), u.y));
+                if (wo.z > 0.0) != reflect {
+                    wi.z = -wi.z;
+                }
+                wi
+            }
+            None => {
+                return Some(BsdfSample {
+                    wi: -wo,
+                    weight: Rgb::splat(ao.total / lobes.delta),
+                    pdf: 0.0,
+                    lobe: BsdfFlags::DELTA_TRANSMISSION,
+                    eta: 1.0,
+                });
+            }
+        };
+        if wi.z.abs() < GRAZING || !wi.is_finite() {
+            return None;
+        }
+        let pdf = self.pdf_inner(wo, wi, &lobes);
+        if !(pdf > 0.0) {
+            return None;
+        }
+        let f = self.eval_inner(wo, wi, &ao);
+        Some(BsdfSample {
+            wi,
+            weight: f / pdf,
+            pdf,
+            lobe: if wi.z * wo.z > 0.0 {
+                BsdfFlags::GLOSSY_REFLECTION
+            } else {
+                BsdfFlags::GLOSSY_TRANSMISSION
+            },
+            eta: 1.0,
+        })
+    }
+}
+
+#[cfg(test)]
+mod tests;
