@@ -1,7 +1,221 @@
-//! The fast multiple-scattering default: the ASGGX lobe (Tang et al. 2024,
-//! spec §5.4), evaluated per layer by [`Layer::ms_lobe_cos`](super::Layer::ms_lobe_cos)
-//! and attenuated by the stack like single scattering
-//! ([`Stack::ms_lobe_cos`](super::Stack::ms_lobe_cos)). It is sampled by a
-//! two-sided cosine lobe (side chosen with probability ½).
+//! The fast multiple-scattering default: a deterministic, reciprocal
+//! energy-compensation lobe (spec §5.5, "option D", with analytic fits in
+//! place of tables).
 //!
-//! Measured error against the random walk: see the tests of this module.
+//! `f_ms(ωo, ωi)|μi| = E(A) · w_side · (1 − τ(ωo)) (1 − τ(ωi)) |μi| / (π β(T))`
+//!
+//! - `τ` is the stack's unscattered transmittance, `T = Σ T_k` its nominal
+//!   thickness and `Ā = Σ T_k A_k / T` its thickness-weighted albedo (per channel);
+//! - escape probabilities after the first and after later scatterings,
+//!   `s₁ = 0.3 + 0.7 e^{−0.7 T}` and `s' = 1/(1 + 1.27 T)`, fitted to the
+//!   random walk of the spec's test layers (`s₁` on the safe side, so that
+//!   white stacks do not create energy);
+//! - `E(A) = A² (1 − s₁) s' / (1 − A (1 − s'))`: all orders ≥ 2 of a
+//!   geometric series; at `A = 1` it is `1 − s₁`, the energy single
+//!   scattering leaves;
+//! - `w_R = 1 − ½ e^{−0.15 T}`, `w_T = 1 − w_R` split it between reflection and
+//!   transmission (thick stacks reflect more);
+//! - `β(T) = 1 − 2 E₃(T)` normalises the product lobe (4-point Gauss), the
+//!   hemispherical mean of `1 − τ` for σ = 1. SGGX σ ≤ 1, so the true mean is
+//!   smaller and the lobe never exceeds its target energy.
+//!
+//! It is sampled by a cosine lobe on the reflection side with probability
+//! `w_R` (clamped to [0.05, 0.95]), else on the transmission side.
+//!
+//! The per-layer `ms_*` parameters drive the alternative ASGGX lobe
+//! ([`MultipleScattering::Asggx`](super::MultipleScattering::Asggx), Tang et al.
+//! 2024, spec §5.4, evaluated by [`Layer::ms_lobe_cos`](super::Layer::ms_lobe_cos)).
+//!
+//! Measured error against the random walk: see the crate report and
+//! `tests::ms_lobe_error_report` of this module.
+
+use super::layer::{Layer, GRAZING};
+use crate::math::Rgb;
+use glam::{Vec2, Vec3};
+use std::f32::consts::FRAC_1_PI;
+
+/// The energy-compensation lobe of a stack (computed once per BSDF).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct MsModel {
+    /// `E(Ā)` per channel.
+    pub albedo: Rgb,
+    /// `w_R`.
+    pub reflect: f32,
+    /// `1 / (π β)`.
+    inv_norm: f32,
+}
+
+/// `1 − 2 E₃(t) = 1 − 2 ∫₀¹ μ e^{−t/μ} dμ`, 4-point Gauss-Legendre on μ.
+fn beta(t: f32) -> f32 {
+    const X: [f32; 4] = [0.069_431_845, 0.330_009_48, 0.669_990_5, 0.930_568_2];
+    const W: [f32; 4] = [0.173_927_42, 0.326_072_58, 0.326_072_58, 0.173_927_42];
+    let mut e3 = 0.0;
+    for k in 0..4 {
+        e3 += W[k] * X[k] * (-t / X[k]).exp();
+    }
+    (1.0 - 2.0 * e3).max(1e-6)
+}
+
+impl MsModel {
+    /// The lobe for a stack of layers.
+    pub fn new(layers: &[Layer]) -> Self {
+        let t: f32 = layers.iter().map(|l| l.thickness).sum();
+        if !(t > 0.0) {
+            return Self {
+                albedo: Rgb::ZERO,
+                reflect: 0.5,
+                inv_norm: 0.0,
+            };
+        }
+        let a = layers.iter().map(|l| l.albedo * l.thickness).sum::<Rgb>() / t;
+        let s1 = 0.3 + 0.7 * (-0.7 * t).exp();
+        let s2 = 1.0 / (1.0 + 1.27 * t);
+        let e = |a: f32| a * a * (1.0 - s1) * s2 / (1.0 - a * (1.0 - s2));
+        Self {
+            albedo: Rgb::new(e(a.x), e(a.y), e(a.z)),
+            reflect: 1.0 - 0.5 * (-0.15 * t).exp(),
+            inv_norm: FRAC_1_PI / beta(t),
+        }
+    }
+
+    /// `f_ms |μi|` given the stack transmittances along `wo` and `wi`.
+    #[inline]
+    pub fn eval_cos(&self, wo: Vec3, wi: Vec3, tau_o: f32, tau_i: f32) -> Rgb {
+        if wo.z.abs() < GRAZING || wi.z.abs() < GRAZING {
+            return Rgb::ZERO;
+        }
+        let side = if wo.z * wi.z > 0.0 {
+            self.reflect
+        } else {
+            1.0 - self.reflect
+        };
+        self.albedo * (side * (1.0 - tau_o) * (1.0 - tau_i) * wi.z.abs() * self.inv_norm)
+    }
+
+    fn reflect_prob(&self) -> f32 {
+        self.reflect.clamp(0.05, 0.95)
+    }
+
+    /// Density of [`MsModel::sample_cosine`].
+    #[inline]
+    pub fn cosine_pdf(&self, wo: Vec3, wi: Vec3) -> f32 {
+        let p = self.reflect_prob();
+        let side = if wo.z * wi.z > 0.0 { p } else { 1.0 - p };
+        side * wi.z.abs() * FRAC_1_PI
+    }
+
+    /// Cosine lobe on the reflection side with probability `w_R`, else transmission.
+    #[inline]
+    pub fn sample_cosine(&self, wo: Vec3, u: Vec2) -> Vec3 {
+        let p = self.reflect_prob();
+        let reflect = u.x < p;
+        let ux = if reflect { u.x / p } else { (u.x - p) / (1.0 - p) };
+        let mut wi = crate::math::warp::square_to_cosine_hemisphere(Vec2::new(ux.min(0.999_999_9), u.y));
+        if (wo.z > 0.0) != reflect {
+            wi.z = -wi.z;
+        }
+        wi
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::super::*;
+    use crate::bsdf::testing::checks::random_direction;
+
+    /// `(R, T)` of the continuous lobes (channel x) by uniform sphere sampling of `eval`.
+    fn rt(b: &SpongeCake, wo: Vec3, n: usize, seed: u64) -> (f64, f64) {
+        let mut rng = Pcg32::new(seed, 2);
+        let (mut r, mut t) = (0.0, 0.0);
+        for _ in 0..n {
+            let wi = random_direction(&mut rng);
+            let v = b.eval(wo, wi).x as f64;
+            if wi.z * wo.z > 0.0 {
+                r += v;
+            } else {
+                t += v;
+            }
+        }
+        let s = 4.0 * std::f64::consts::PI / n as f64;
+        (r * s, t * s)
+    }
+
+    /// Relative cos-weighted L2 error of `f` (lobe vs walk) on a direction grid.
+    fn shape_error(lobe: &SpongeCake, walk: &SpongeCake, wo: Vec3) -> f64 {
+        let (mut num, mut den) = (0.0f64, 0.0f64);
+        let (nc, np) = (24, 48);
+        for i in 0..nc {
+            let c = -1.0 + 2.0 * (i as f64 + 0.5) / nc as f64;
+            for j in 0..np {
+                let phi = 2.0 * std::f64::consts::PI * (j as f64 + 0.5) / np as f64;
+                let s = (1.0 - c * c).sqrt();
+                let wi = Vec3::new((s * phi.cos()) as f32, (s * phi.sin()) as f32, c as f32);
+                let (a, b) = (lobe.eval(wo, wi).x as f64, walk.eval(wo, wi).x as f64);
+                num += (a - b).powi(2);
+                den += b * b;
+            }
+        }
+        (num / den).sqrt()
+    }
+
+    /// Measures the default lobe against the random walk and prints a table
+    /// (run with `cargo test -p renderer ms_lobe_error_report -- --ignored --nocapture`).
+    #[test]
+    #[ignore = "measurement, prints a table"]
+    fn ms_lobe_error_report() {
+        let fly = Layer::fiber(Vec3::new(0.4, 0.8, 0.45), 0.6, 0.3, Rgb::ONE).unwrap();
+        let wos = [
+            ("normal 0.95", Vec3::new(0.3, 0.0, 0.9).normalize()),
+            ("grazing 0.15", Vec3::new(0.9, 0.3, 0.15).normalize()),
+        ];
+        for a in [1.0f32, 0.8, 0.5] {
+            let l1 = Layer::fiber(Vec3::X, 0.3, 1.0, Rgb::splat(a)).unwrap();
+            let l2 = Layer::surface(Vec3::Z, 0.5, 2.0, Rgb::splat(a)).unwrap();
+            let fy = Layer { albedo: Rgb::splat(a), ..fly };
+            let fy = fy.with_ms_lobe(0.6, 0.3, 1.0).unwrap();
+            let cases: [(&str, Vec<Layer>); 4] = [
+                ("L1", vec![l1]),
+                ("L2", vec![l2]),
+                ("L1/L2", vec![l1, l2]),
+                ("fly/L1/L2", vec![fy, l1, l2]),
+            ];
+            for (name, layers) in cases {
+                let mk = |m| {
+                    SpongeCake::new(
+                        &layers,
+                        Options {
+                            multiple: m,
+                            unscattered_transmission: true,
+                        },
+                    )
+                    .unwrap()
+                };
+                let (lobe, asggx, walk, none) = (
+                    mk(MultipleScattering::Lobe),
+                    mk(MultipleScattering::Asggx),
+                    mk(MultipleScattering::RandomWalk { walks: 64 }),
+                    mk(MultipleScattering::None),
+                );
+                for (wn, wo) in wos {
+                    let (rl, tl) = rt(&lobe, wo, 400_000, 1);
+                    let (rw, tw) = rt(&walk.with_walks(4), wo, 400_000, 2);
+                    let (rs, ts) = rt(&none, wo, 400_000, 3);
+                    let e = shape_error(&lobe, &walk, wo);
+                    let (ra, ta) = rt(&asggx, wo, 400_000, 4);
+                    let ea = shape_error(&asggx, &walk, wo);
+                    let es = shape_error(&none, &walk, wo);
+                    println!(
+                        "A={a} {name:10} {wn:12} R lobe {rl:.4} walk {rw:.4} ss {rs:.4} | T lobe {tl:.4} walk {tw:.4} ss {ts:.4} | MS R err {:+.1}% T err {:+.1}% | shape L2 lobe {:.3} ss-only {:.3} | ASGGX MS R err {:+.0}% T err {:+.0}% shape {:.3}",
+                        100.0 * (rl - rw) / (rw - rs),
+                        100.0 * (tl - tw) / (tw - ts),
+                        e,
+                        es,
+                        100.0 * (ra - rw) / (rw - rs),
+                        100.0 * (ta - tw) / (tw - ts),
+                        ea
+                    );
+                }
+            }
+        }
+    }
+}

@@ -130,9 +130,13 @@ pub enum SpongeCakeError {
 pub enum MultipleScattering {
     /// Single scattering only (loses energy at high albedo).
     None,
-    /// The deterministic ASGGX lobe per layer (default).
+    /// The deterministic energy-compensation lobe of [`lobe`] (default).
     #[default]
     Lobe,
+    /// The ASGGX lobe of Tang et al. 2024 per layer, with the per-layer
+    /// `ms_alpha`, `ms_thickness`, `ms_weight` (a fitted appearance lobe; not
+    /// energy-checked, see [`lobe`] for its error with default parameters).
+    Asggx,
     /// Analytic single scattering + random walk for orders ≥ 2, averaged
     /// over `walks` (≥ 1) walks per `eval`.
     RandomWalk {
@@ -164,6 +168,7 @@ impl Default for Options {
 pub struct SpongeCake {
     stack: Stack,
     options: Options,
+    ms: lobe::MsModel,
 }
 
 /// Normalised lobe-selection probabilities for one `wo`.
@@ -203,7 +208,16 @@ impl SpongeCake {
         Ok(Self {
             stack: Stack::new(layers),
             options,
+            ms: lobe::MsModel::new(layers),
         })
+    }
+
+    /// The same BSDF with `walks` walks per `eval` if it is in walk mode.
+    pub fn with_walks(mut self, walks: u32) -> Self {
+        if let MultipleScattering::RandomWalk { .. } = self.options.multiple {
+            self.options.multiple = MultipleScattering::RandomWalk { walks: walks.max(1) };
+        }
+        self
     }
 
     /// The layers, top to bottom.
@@ -240,11 +254,15 @@ impl SpongeCake {
                 * base
                 * match self.options.multiple {
                     MultipleScattering::None => 0.0,
-                    MultipleScattering::Lobe if layer.ms.thickness > 0.0 => luminance(layer.ms.albedo),
                     MultipleScattering::Lobe => 0.0,
+                    MultipleScattering::Asggx if layer.ms.thickness > 0.0 => luminance(layer.ms.albedo),
+                    MultipleScattering::Asggx => 0.0,
                     MultipleScattering::RandomWalk { .. } => luminance(layer.albedo),
                 };
             total += l.ss[k];
+        }
+        if self.options.multiple == MultipleScattering::Lobe {
+            l.ms = luminance(self.ms.albedo) * (1.0 - ao.total);
         }
         total += l.ms;
         if self.options.unscattered_transmission {
@@ -267,7 +285,8 @@ impl SpongeCake {
         let mut f = self.stack.single_scatter_cos(wo, wi, ao, &ai);
         match self.options.multiple {
             MultipleScattering::None => {}
-            MultipleScattering::Lobe => f += self.stack.ms_lobe_cos(wo, wi, ao, &ai),
+            MultipleScattering::Lobe => f += self.ms.eval_cos(wo, wi, ao.total, ai.total),
+            MultipleScattering::Asggx => f += self.stack.ms_lobe_cos(wo, wi, ao, &ai),
             MultipleScattering::RandomWalk { walks } => {
                 let mut rng = Pcg32::new(hash_dirs(wo, wi), 0x5b0c);
                 let mut ms = Rgb::ZERO;
@@ -287,7 +306,10 @@ impl SpongeCake {
                 p += lobes.ss[k] * layer.sggx.phase(wo, wi);
             }
         }
-        p + lobes.ms * wi.z.abs() * (0.5 * std::f32::consts::FRAC_1_PI)
+        if lobes.ms > 0.0 {
+            p += lobes.ms * self.ms.cosine_pdf(wo, wi);
+        }
+        p
     }
 }
 
@@ -339,14 +361,7 @@ impl Bsdf for SpongeCake {
                 if lobes.ms <= 0.0 {
                     return None;
                 }
-                // Two-sided cosine: side by u.x
-                let reflect = u.x < 0.5;
-                let ux = if reflect { 2.0 * u.x } else { 2.0 * u.x - 1.0 };
-                let mut wi = crate::math::warp::square_to_cosine_hemisphere(Vec2::new(ux.min(0.999_999_9), u.y));
-                if (wo.z > 0.0) != reflect {
-                    wi.z = -wi.z;
-                }
-                wi
+                self.ms.sample_cosine(wo, u)
             }
             None => {
                 return Some(BsdfSample {

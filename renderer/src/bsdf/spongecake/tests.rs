@@ -1,0 +1,373 @@
+//! The BSDF test suite of SpongeCake: chi-square, consistency, reciprocity,
+//! energy, NaN sweep, for single-layer, two-layer and flyaway stacks, fibre
+//! and surface flakes, rough and near-specular; spec §10.9 (energy by
+//! quadrature, weight bound) and §10.11 (volumetric cross-check).
+
+use super::*;
+use crate::bsdf::testing::checks::{self, random_direction};
+use crate::bsdf::testing::chi2::Chi2Test;
+
+fn wo_ref() -> Vec3 {
+    Vec3::new(0.3, 0.0, 0.9).normalize()
+}
+
+/// Incident directions for the statistical tests: near normal, grazing, from below.
+fn incident() -> [Vec3; 3] {
+    [
+        wo_ref(),
+        Vec3::new(0.9, 0.3, 0.15).normalize(),
+        Vec3::new(-0.2, 0.5, -0.7).normalize(),
+    ]
+}
+
+fn l1(a: Rgb) -> Layer {
+    Layer::fiber(Vec3::X, 0.3, 1.0, a).unwrap()
+}
+fn l2(a: Rgb) -> Layer {
+    Layer::surface(Vec3::Z, 0.5, 2.0, a).unwrap()
+}
+fn flyaway() -> Layer {
+    Layer::fiber(Vec3::new(0.4, 0.8, 0.45), 0.6, 0.3, Rgb::splat(0.9)).unwrap()
+}
+
+const COLOUR: Rgb = Rgb::new(0.9, 0.6, 0.3);
+
+/// The configurations under test, with names.
+fn configs(ms: MultipleScattering) -> Vec<(&'static str, SpongeCake)> {
+    let o = Options {
+        multiple: ms,
+        unscattered_transmission: true,
+    };
+    let fiber_sharp = Layer::fiber(Vec3::new(1.0, 0.2, 0.3), 0.05, 2.0, COLOUR).unwrap();
+    let surface_sharp = Layer::surface(Vec3::new(0.1, -0.1, 1.0), 0.05, 3.0, Rgb::splat(0.8))
+        .unwrap()
+        .with_ms_lobe(0.1, 1.0, 0.5)
+        .unwrap();
+    vec![
+        ("fibre rough", SpongeCake::new([l1(COLOUR)], o).unwrap()),
+        ("fibre near-specular", SpongeCake::new([fiber_sharp], o).unwrap()),
+        ("surface rough", SpongeCake::new([l2(Rgb::splat(0.7))], o).unwrap()),
+        ("surface near-specular", SpongeCake::new([surface_sharp], o).unwrap()),
+        ("two layers", SpongeCake::new([l1(COLOUR), l2(Rgb::splat(0.7))], o).unwrap()),
+        (
+            "flyaway + two layers",
+            SpongeCake::new(vec![flyaway(), l1(COLOUR), l2(Rgb::splat(0.7))], o).unwrap(),
+        ),
+    ]
+}
+
+/// Chi-square tests in this file (Šidák correction).
+const CHI2_TESTS: usize = 6 * 3 + 2 * 3 + 3;
+
+#[test]
+fn chi2_lobe_mode() {
+    for (name, b) in configs(MultipleScattering::Lobe) {
+        for (i, wo) in incident().into_iter().enumerate() {
+            let r = Chi2Test::new(400_000, 1000 + i as u64).run(&b, wo);
+            assert!(r.passes(0.01, CHI2_TESTS), "{name}, wo {wo}: {r:?}");
+            assert_eq!(r.pdf_mismatches, 0, "{name}");
+        }
+    }
+}
+
+#[test]
+fn chi2_walk_and_single_scattering_modes() {
+    let walk = configs(MultipleScattering::RandomWalk { walks: 1 });
+    let none = configs(MultipleScattering::None);
+    for (name, b) in [&walk[0], &walk[4], &none[5]] {
+        for (i, wo) in incident().into_iter().enumerate() {
+            let r = Chi2Test::new(150_000, 2000 + i as u64).run(b, wo);
+            assert!(r.passes(0.01, CHI2_TESTS), "{name}, wo {wo}: {r:?}");
+        }
+    }
+    // Without the delta lobe the continuous pdf integrates to 1
+    let o = Options {
+        multiple: MultipleScattering::Lobe,
+        unscattered_transmission: false,
+    };
+    let b = SpongeCake::new([l1(COLOUR), l2(Rgb::splat(0.7))], o).unwrap();
+    for (i, wo) in incident().into_iter().enumerate() {
+        let r = Chi2Test::new(150_000, 3000 + i as u64).run(&b, wo);
+        assert!(r.passes(0.01, CHI2_TESTS), "no delta, wo {wo}: {r:?}");
+        assert!((r.pdf_integral - 1.0).abs() < 2e-3, "{r:?}");
+    }
+}
+
+#[test]
+fn consistency_reciprocity_energy() {
+    let modes = [
+        MultipleScattering::Lobe,
+        MultipleScattering::None,
+        MultipleScattering::RandomWalk { walks: 2 },
+    ];
+    for ms in modes {
+        for (name, b) in configs(ms) {
+            for (i, wo) in incident().into_iter().enumerate() {
+                checks::check_consistency(&b, wo, 10 + i as u64, 3_000, 2e-4)
+                    .unwrap_or_else(|e| panic!("{name} {ms:?}: {e}"));
+                checks::check_energy(&b, wo, 20 + i as u64, 20_000)
+                    .unwrap_or_else(|e| panic!("{name} {ms:?}: {e}"));
+            }
+            if !matches!(ms, MultipleScattering::RandomWalk { .. }) {
+                checks::check_reciprocity(&b, 30, 20_000, 1e-4, 1e-6)
+                    .unwrap_or_else(|e| panic!("{name} {ms:?}: {e}"));
+            }
+        }
+    }
+}
+
+/// Energy at albedo 1: no configuration may create energy (lobe mode included).
+#[test]
+fn white_albedo_energy_bound_and_furnace() {
+    let o = Options::default();
+    let white = [
+        SpongeCake::new([l1(Rgb::ONE)], o).unwrap(),
+        SpongeCake::new([l2(Rgb::ONE)], o).unwrap(),
+        SpongeCake::new([l1(Rgb::ONE), l2(Rgb::ONE)], o).unwrap(),
+    ];
+    for b in &white {
+        for (i, wo) in incident().into_iter().enumerate() {
+            checks::check_energy(b, wo, 40 + i as u64, 50_000).unwrap();
+        }
+    }
+    // White furnace in walk mode: R + T + τ = 1
+    let walk = Options {
+        multiple: MultipleScattering::RandomWalk { walks: 1 },
+        unscattered_transmission: true,
+    };
+    for layers in [vec![l1(Rgb::ONE)], vec![l1(Rgb::ONE), l2(Rgb::ONE)], vec![flyaway(), l1(Rgb::ONE)]] {
+        let mut layers = layers;
+        for l in &mut layers {
+            *l = Layer { albedo: Rgb::ONE, ..*l };
+        }
+        let b = SpongeCake::new(&layers, walk).unwrap();
+        for (i, wo) in incident().into_iter().enumerate() {
+            checks::check_furnace(&b, wo, 50 + i as u64, 100_000, 1.0, 5e-3).unwrap();
+        }
+    }
+}
+
+/// Spec §10.12 (and the harness's sweep): finite, non-negative everything.
+#[test]
+fn nan_sweep() {
+    for alpha in [1e-3, 1.0] {
+        for t in [0.0, 1e-4, 50.0] {
+            for ms in [MultipleScattering::Lobe, MultipleScattering::RandomWalk { walks: 1 }] {
+                let o = Options {
+                    multiple: ms,
+                    unscattered_transmission: true,
+                };
+                let f = Layer::fiber(Vec3::new(0.3, 0.1, 0.9), alpha, t, Rgb::ONE).unwrap();
+                let s = Layer::surface(Vec3::Z, alpha, t, Rgb::splat(0.5)).unwrap();
+                for b in [
+                    SpongeCake::new([f], o).unwrap(),
+                    SpongeCake::new([s], o).unwrap(),
+                    SpongeCake::new([f, s, f], o).unwrap(),
+                ] {
+                    checks::check_finite(&b).unwrap_or_else(|e| panic!("α {alpha} T {t}: {e}"));
+                }
+            }
+        }
+    }
+}
+
+/// Spec §10.9: weight bound `A(1 − τ(ωo))` for one layer sampled by its own phase function.
+#[test]
+fn single_layer_weight_bound() {
+    let o = Options {
+        multiple: MultipleScattering::None,
+        unscattered_transmission: false,
+    };
+    let mut rng = Pcg32::new(60, 1);
+    for layer in [l1(Rgb::splat(0.8)), l2(Rgb::ONE), Layer::fiber(Vec3::new(0.0, 1.0, 0.2), 0.5, 0.5, Rgb::ONE).unwrap()] {
+        let b = SpongeCake::new([layer], o).unwrap();
+        for _ in 0..200 {
+            let wo = random_direction(&mut rng);
+            let bound = layer.albedo.x * (1.0 - layer.transmittance(wo));
+            for _ in 0..50 {
+                let u = Vec2::new(rng.next_f32(), rng.next_f32());
+                if let Some(s) = b.sample(wo, rng.next_f32(), u) {
+                    assert!(s.weight.x <= bound * (1.0 + 1e-4) + 1e-7, "{} > {bound}", s.weight.x);
+                }
+            }
+        }
+    }
+}
+
+/// Gauss-Legendre nodes and weights on [-1, 1] (Newton on P_n).
+fn gauss_legendre(n: usize) -> Vec<(f64, f64)> {
+    let mut out = Vec::with_capacity(n);
+    for i in 0..n {
+        let mut x = (std::f64::consts::PI * (i as f64 + 0.75) / (n as f64 + 0.5)).cos();
+        let mut dp = 0.0;
+        for _ in 0..100 {
+            let (mut p0, mut p1) = (1.0, x);
+            for k in 2..=n {
+                let p2 = ((2 * k - 1) as f64 * x * p1 - (k - 1) as f64 * p0) / k as f64;
+                p0 = p1;
+                p1 = p2;
+            }
+            dp = n as f64 * (x * p1 - p0) / (x * x - 1.0);
+            let dx = p1 / dp;
+            x -= dx;
+            if dx.abs() < 1e-15 {
+                break;
+            }
+        }
+        out.push((x, 2.0 / ((1.0 - x * x) * dp * dp)));
+    }
+    out
+}
+
+/// `(R, T)` of `f|μi|` integrated over the sphere on a Gauss × uniform polar
+/// grid centred on `−wo` (spec §10.9 quadrature tip).
+fn quadrature_rt(f: impl Fn(Vec3) -> f64, wo: Vec3, n: usize) -> (f64, f64) {
+    let frame = crate::math::Frame::from_normal(-wo);
+    let gl = gauss_legendre(n);
+    let (mut r, mut t) = (0.0, 0.0);
+    for &(x, w) in &gl {
+        let theta = 0.5 * std::f64::consts::PI * (x + 1.0);
+        let (st, ct) = theta.sin_cos();
+        let wt = w * 0.5 * std::f64::consts::PI * st * 2.0 * std::f64::consts::PI / n as f64;
+        for j in 0..n {
+            let phi = 2.0 * std::f64::consts::PI * (j as f64 + 0.5) / n as f64;
+            let d = Vec3::new((st * phi.cos()) as f32, (st * phi.sin()) as f32, ct as f32);
+            let wi = frame.to_world(d).normalize();
+            let v = f(wi) * wt;
+            if wi.z * wo.z > 0.0 {
+                r += v;
+            } else {
+                t += v;
+            }
+        }
+    }
+    (r, t)
+}
+
+/// Spec §10.9: single-scattering energies by quadrature, each sum ≤ 1.
+#[test]
+fn single_scattering_energy_by_quadrature() {
+    let wo = wo_ref();
+    let cases = [
+        (vec![l1(Rgb::ONE)], 0.226884, 0.066954, 0.366049),
+        (vec![l2(Rgb::ONE)], 0.338413, 0.030237, 0.131653),
+        (vec![l1(Rgb::ONE), l2(Rgb::ONE)], 0.261142, 0.016595, 0.048191),
+    ];
+    let o = Options {
+        multiple: MultipleScattering::None,
+        unscattered_transmission: true,
+    };
+    for (layers, r_ref, t_ref, tau_ref) in cases {
+        let b = SpongeCake::new(&layers, o).unwrap();
+        let (r, t) = quadrature_rt(|wi| b.eval(wo, wi).x as f64, wo, 1000);
+        let tau = b.transmittance(wo) as f64;
+        assert!((r - r_ref).abs() < 3e-6, "R_ss {r} vs {r_ref}");
+        assert!((t - t_ref).abs() < 3e-6, "T_ss {t} vs {t_ref}");
+        assert!((tau - tau_ref).abs() < 2e-6, "τ {tau} vs {tau_ref}");
+        assert!(r + t + tau <= 1.0);
+    }
+}
+
+/// A 3-D volumetric path tracer through a laterally unbounded SGGX medium:
+/// layer `k` fills `z ∈ [−(k+1), −k]` with density `T_k`, extinction
+/// `T_k σ_k(d)` per unit length. Returns the exit direction and throughput.
+fn volumetric_path(layers: &[Layer], wo: Vec3, rng: &mut Pcg32) -> Option<(Vec3, Rgb, u32)> {
+    let depth = layers.len() as f32;
+    let mut p = if wo.z > 0.0 { Vec3::ZERO } else { Vec3::new(0.0, 0.0, -depth) };
+    let mut d = -wo;
+    let mut beta = Rgb::ONE;
+    let mut bounces = 0;
+    loop {
+        // Free flight through piecewise-constant density
+        let mut tau = -(1.0 - rng.next_f32()).ln();
+        let mut scattered = None;
+        loop {
+            let k = if d.z < 0.0 { (-p.z + 1e-6).floor() } else { (-p.z - 1e-6).floor() };
+            if k < 0.0 || k >= depth {
+                break;
+            }
+            let l = &layers[k as usize];
+            let z_exit = if d.z < 0.0 { -(k + 1.0) } else { -k };
+            let dist = (z_exit - p.z) / d.z;
+            let sigma_t = l.thickness() * l.sggx().sigma(d);
+            if sigma_t * dist > tau {
+                p += d * (tau / sigma_t);
+                scattered = Some(k as usize);
+                break;
+            }
+            tau -= sigma_t * dist;
+            p += d * dist;
+            p.z = z_exit;
+        }
+        let Some(k) = scattered else {
+            return Some((d, beta, bounces));
+        };
+        bounces += 1;
+        if bounces > 1000 {
+            return None;
+        }
+        beta *= layers[k].albedo();
+        d = layers[k].sggx().sample_phase(-d, Vec2::new(rng.next_f32(), rng.next_f32()));
+    }
+}
+
+/// Spec §10.11: the full layer (walk mode) agrees with volumetric path
+/// tracing of the same slab, per exit-direction bin (side × 5 bins in |cos θ|).
+#[test]
+fn volumetric_cross_check() {
+    let layers = [
+        Layer::fiber(Vec3::new(0.4, 0.8, 0.45), 0.6, 0.3, Rgb::splat(0.95)).unwrap(),
+        l1(Rgb::splat(0.9)),
+        l2(Rgb::splat(0.8)),
+    ];
+    let wo = wo_ref();
+    const BINS: usize = 10;
+    let bin = |wi: Vec3| {
+        let side = if wi.z * wo.z > 0.0 { 0 } else { 5 };
+        side + ((wi.z.abs() * 5.0) as usize).min(4)
+    };
+    // Volumetric tallies
+    let n = 400_000;
+    let mut rng = Pcg32::new(70, 1);
+    let (mut vol, mut vol2) = ([0.0f64; BINS], [0.0f64; BINS]);
+    let mut tau = 0.0;
+    for _ in 0..n {
+        let Some((wi, beta, bounces)) = volumetric_path(&layers, wo, &mut rng) else { continue };
+        if bounces == 0 {
+            tau += 1.0;
+            continue;
+        }
+        let b = bin(wi);
+        vol[b] += beta.x as f64;
+        vol2[b] += (beta.x as f64).powi(2);
+    }
+    let bsdf = SpongeCake::new(
+        layers,
+        Options {
+            multiple: MultipleScattering::RandomWalk { walks: 1 },
+            unscattered_transmission: true,
+        },
+    )
+    .unwrap();
+    let t = bsdf.transmittance(wo) as f64;
+    let tau_est = tau / n as f64;
+    assert!((tau_est - t).abs() < 4.0 * (t * (1.0 - t) / n as f64).sqrt() + 1e-5, "τ {tau_est} vs {t}");
+    // BSDF: ∫_bin eval dω by uniform directions over the sphere
+    let m = 400_000;
+    let (mut bs, mut bs2) = ([0.0f64; BINS], [0.0f64; BINS]);
+    for _ in 0..m {
+        let wi = random_direction(&mut rng);
+        let v = bsdf.eval(wo, wi).x as f64 / crate::math::warp::UNIFORM_SPHERE_PDF as f64;
+        bs[bin(wi)] += v;
+        bs2[bin(wi)] += v * v;
+    }
+    for b in 0..BINS {
+        let (mv, mb) = (vol[b] / n as f64, bs[b] / m as f64);
+        let ev = ((vol2[b] / n as f64 - mv * mv) / n as f64).sqrt();
+        let eb = ((bs2[b] / m as f64 - mb * mb) / m as f64).sqrt();
+        assert!(
+            (mv - mb).abs() < 4.0 * (ev * ev + eb * eb).sqrt() + 2e-4,
+            "bin {b}: volumetric {mv} ± {ev}, BSDF {mb} ± {eb}"
+        );
+    }
+}
