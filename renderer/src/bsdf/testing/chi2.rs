@@ -7,8 +7,8 @@
 //!   seeded uniform numbers; delta lobes and failed samples go to one extra
 //!   "missing mass" bin.
 //! - Expected counts: `pdf(wo, ·)` integrated over each cell by composite
-//!   Simpson quadrature, refined per cell (4 → 8 → … → 64 intervals a side)
-//!   until two orders agree; the missing-mass bin expects `N·(1 − ∫pdf)`.
+//!   Simpson quadrature, refined per cell (4 → 8 → … → 128 intervals a side)
+//!   until two orders agree to 1e-4, then one Richardson step; the missing-mass bin expects `N·(1 − ∫pdf)`.
 //! - Cells expecting fewer than 5 are pooled; a sample in a cell whose
 //!   expected count is 0 fails the test outright.
 //! - p-value from the regularised upper incomplete gamma function; reject at
@@ -167,16 +167,18 @@ impl Chi2Test {
                 let p1 = 2.0 * PI * (j + 1) as f64 / self.phi_res as f64;
                 let mut k = 4;
                 let mut prev = simpson2(&f, c0, c1, p0, p1, k);
-                loop {
+                let value = loop {
                     k *= 2;
                     let cur = simpson2(&f, c0, c1, p0, p1, k);
-                    let done = (cur - prev).abs() * n <= 1e-3 * (cur * n).max(1.0);
-                    prev = cur;
-                    if done || k >= 64 {
-                        break;
+                    // Richardson step for Simpson's h⁴ error
+                    let extrapolated = cur + (cur - prev) / 15.0;
+                    let err = (cur - prev).abs() * n;
+                    if err <= 1e-4 * (cur * n).max(1.0) || k >= 128 {
+                        break extrapolated;
                     }
-                }
-                exp.push(prev.max(0.0) * n);
+                    prev = cur;
+                };
+                exp.push(value.max(0.0) * n);
             }
         }
         exp
