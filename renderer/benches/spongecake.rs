@@ -44,8 +44,15 @@ fn main() {
         .map(|_| (rng.next_f32(), Vec2::new(rng.next_f32(), rng.next_f32())))
         .collect();
     let wo = Vec3::new(0.3, 0.1, 0.9).normalize();
-    println!("{:<22} {:<16} {:>10} {:>10} {:>10} {:>10}", "stack", "multiple", "new ns", "eval ns", "pdf ns", "sample ns");
-    for (name, n) in [("1 fibre layer", 1), ("2 layers", 2), ("flyaway + 2 layers", 3)] {
+    println!(
+        "{:<22} {:<16} {:>10} {:>10} {:>10} {:>10}",
+        "stack", "multiple", "new ns", "eval ns", "pdf ns", "sample ns"
+    );
+    for (name, n) in [
+        ("1 fibre layer", 1),
+        ("2 layers", 2),
+        ("flyaway + 2 layers", 3),
+    ] {
         let ls = layers(n);
         for (mname, ms) in [
             ("lobe (default)", MultipleScattering::Lobe),
@@ -58,7 +65,11 @@ fn main() {
                 multiple: ms,
                 unscattered_transmission: true,
             };
-            let iters = if matches!(ms, MultipleScattering::RandomWalk { .. }) { N / 4 } else { N * 4 };
+            let iters = if matches!(ms, MultipleScattering::RandomWalk { .. }) {
+                N / 4
+            } else {
+                N * 4
+            };
             let t_new = time(iters, |_| {
                 black_box(SpongeCake::new(black_box(&ls[..]), opts).ok());
             });

@@ -206,6 +206,7 @@ pub fn surface_d(c: f32, alpha: f32) -> f32 {
 }
 
 #[cfg(test)]
+#[allow(clippy::excessive_precision)] // reference values kept as the spec prints them
 mod tests {
     use super::*;
     use crate::bsdf::testing::chi2::Chi2Test;

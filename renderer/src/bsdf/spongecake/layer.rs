@@ -66,14 +66,20 @@ pub struct Layer {
 fn unit(v: Vec3, name: &'static str) -> Result<Vec3, SpongeCakeError> {
     let l = v.length();
     if !(l.is_finite() && l > 1e-6) {
-        return Err(SpongeCakeError::Invalid { param: name, value: l });
+        return Err(SpongeCakeError::Invalid {
+            param: name,
+            value: l,
+        });
     }
     Ok(v / l)
 }
 
 fn alpha_ok(a: f32, name: &'static str) -> Result<f32, SpongeCakeError> {
     if !(a > 0.0 && a <= 1.0) {
-        return Err(SpongeCakeError::Invalid { param: name, value: a });
+        return Err(SpongeCakeError::Invalid {
+            param: name,
+            value: a,
+        });
     }
     Ok(a.max(MIN_ALPHA))
 }
@@ -81,7 +87,10 @@ fn alpha_ok(a: f32, name: &'static str) -> Result<f32, SpongeCakeError> {
 fn albedo_ok(a: Rgb, name: &'static str) -> Result<Rgb, SpongeCakeError> {
     for c in 0..3 {
         if !(0.0..=1.0).contains(&a[c]) {
-            return Err(SpongeCakeError::Invalid { param: name, value: a[c] });
+            return Err(SpongeCakeError::Invalid {
+                param: name,
+                value: a[c],
+            });
         }
     }
     Ok(a)
@@ -89,7 +98,10 @@ fn albedo_ok(a: Rgb, name: &'static str) -> Result<Rgb, SpongeCakeError> {
 
 fn thickness_ok(t: f32, name: &'static str) -> Result<f32, SpongeCakeError> {
     if !(t >= 0.0 && t.is_finite()) {
-        return Err(SpongeCakeError::Invalid { param: name, value: t });
+        return Err(SpongeCakeError::Invalid {
+            param: name,
+            value: t,
+        });
     }
     Ok(t)
 }
@@ -125,11 +137,19 @@ impl Layer {
         let (sggx, flakes, alpha) = match flakes {
             Flakes::Fiber { axis, alpha } => {
                 let (axis, alpha) = (unit(axis, "fiber axis")?, alpha_ok(alpha, "alpha")?);
-                (Sggx::fiber(axis, alpha), Flakes::Fiber { axis, alpha }, alpha)
+                (
+                    Sggx::fiber(axis, alpha),
+                    Flakes::Fiber { axis, alpha },
+                    alpha,
+                )
             }
             Flakes::Surface { normal, alpha } => {
                 let (normal, alpha) = (unit(normal, "flake normal")?, alpha_ok(alpha, "alpha")?);
-                (Sggx::surface(normal, alpha), Flakes::Surface { normal, alpha }, alpha)
+                (
+                    Sggx::surface(normal, alpha),
+                    Flakes::Surface { normal, alpha },
+                    alpha,
+                )
             }
         };
         let thickness = thickness_ok(thickness, "thickness")?;
@@ -148,18 +168,33 @@ impl Layer {
     }
 
     /// Fibre-like layer (shorthand for [`Layer::new`] with [`Flakes::Fiber`]).
-    pub fn fiber(axis: Vec3, alpha: f32, thickness: f32, albedo: Rgb) -> Result<Self, SpongeCakeError> {
+    pub fn fiber(
+        axis: Vec3,
+        alpha: f32,
+        thickness: f32,
+        albedo: Rgb,
+    ) -> Result<Self, SpongeCakeError> {
         Self::new(Flakes::Fiber { axis, alpha }, thickness, albedo)
     }
 
     /// Surface-like layer (shorthand for [`Layer::new`] with [`Flakes::Surface`]).
-    pub fn surface(normal: Vec3, alpha: f32, thickness: f32, albedo: Rgb) -> Result<Self, SpongeCakeError> {
+    pub fn surface(
+        normal: Vec3,
+        alpha: f32,
+        thickness: f32,
+        albedo: Rgb,
+    ) -> Result<Self, SpongeCakeError> {
         Self::new(Flakes::Surface { normal, alpha }, thickness, albedo)
     }
 
     /// Sets the multiple-scattering lobe: roughness `α_m ∈ (0, 1]`, thickness
     /// `T_m ≥ 0`, weight `w_m ∈ [0.01, 2]` (`A_m = A^(1/w_m)`).
-    pub fn with_ms_lobe(mut self, alpha_m: f32, thickness_m: f32, weight_m: f32) -> Result<Self, SpongeCakeError> {
+    pub fn with_ms_lobe(
+        mut self,
+        alpha_m: f32,
+        thickness_m: f32,
+        weight_m: f32,
+    ) -> Result<Self, SpongeCakeError> {
         if !(0.01..=2.0).contains(&weight_m) {
             return Err(SpongeCakeError::Invalid {
                 param: "ms_weight",
@@ -170,7 +205,11 @@ impl Layer {
         self.ms = MsLobe {
             alpha: alpha_ok(alpha_m, "ms_alpha")?,
             thickness: thickness_ok(thickness_m, "ms_thickness")?,
-            albedo: Rgb::new(self.albedo.x.powf(e), self.albedo.y.powf(e), self.albedo.z.powf(e)),
+            albedo: Rgb::new(
+                self.albedo.x.powf(e),
+                self.albedo.y.powf(e),
+                self.albedo.z.powf(e),
+            ),
         };
         Ok(self)
     }
@@ -257,6 +296,7 @@ impl Layer {
 }
 
 #[cfg(test)]
+#[allow(clippy::excessive_precision)] // reference values kept as the spec prints them
 mod tests {
     use super::*;
 
@@ -356,7 +396,10 @@ mod tests {
     fn thin_thick_and_flat_limits() {
         let (o, r, t) = (wo(), wr(), wt());
         let base = l1();
-        let thin = |tt: f32| Layer { thickness: tt, ..base };
+        let thin = |tt: f32| Layer {
+            thickness: tt,
+            ..base
+        };
         for wi in [r, t] {
             let f1 = thin(1e-4).single_scatter(o, wi).x;
             let f2 = thin(2e-4).single_scatter(o, wi).x;
@@ -376,7 +419,11 @@ mod tests {
         let a2 = 1e-6f32;
         let ggx = a2 / (std::f32::consts::PI * (h.z * h.z * (a2 - 1.0) + 1.0).powi(2));
         let f = flat.single_scatter(o, w2).x;
-        assert!(rel(f, ggx / (8.0 * o.z * w2.z)) < 1e-2, "{f} vs {}", ggx / (8.0 * o.z * w2.z));
+        assert!(
+            rel(f, ggx / (8.0 * o.z * w2.z)) < 1e-2,
+            "{f} vs {}",
+            ggx / (8.0 * o.z * w2.z)
+        );
     }
 
     #[test]
@@ -390,6 +437,12 @@ mod tests {
         assert!(l1().with_ms_lobe(0.3, 1.0, 5.0).is_err());
         let l = l1().with_ms_lobe(0.4, 0.8, 0.5).unwrap();
         assert_eq!(l.ms.albedo, Rgb::ONE);
-        assert!(Layer::fiber(Vec3::X * 3.0, 1e-5, 1.0, Rgb::ONE).unwrap().sggx.sigma(Vec3::X) > 0.0);
+        assert!(
+            Layer::fiber(Vec3::X * 3.0, 1e-5, 1.0, Rgb::ONE)
+                .unwrap()
+                .sggx
+                .sigma(Vec3::X)
+                > 0.0
+        );
     }
 }

@@ -47,7 +47,7 @@ pub struct MsModel {
 
 /// `1 − 2 E₃(t) = 1 − 2 ∫₀¹ μ e^{−t/μ} dμ`, 4-point Gauss-Legendre on μ.
 fn beta(t: f32) -> f32 {
-    const X: [f32; 4] = [0.069_431_845, 0.330_009_48, 0.669_990_5, 0.930_568_2];
+    const X: [f32; 4] = [0.069_431_84, 0.330_009_5, 0.669_990_5, 0.930_568_2];
     const W: [f32; 4] = [0.173_927_42, 0.326_072_58, 0.326_072_58, 0.173_927_42];
     let mut e3 = 0.0;
     for k in 0..4 {
@@ -60,7 +60,7 @@ impl MsModel {
     /// The lobe for a stack of layers.
     pub fn new(layers: &[Layer]) -> Self {
         let t: f32 = layers.iter().map(|l| l.thickness).sum();
-        if !(t > 0.0) {
+        if t.is_nan() || t <= 0.0 {
             return Self {
                 albedo: Rgb::ZERO,
                 reflect: 0.5,
@@ -109,8 +109,13 @@ impl MsModel {
     pub fn sample_cosine(&self, wo: Vec3, u: Vec2) -> Vec3 {
         let p = self.reflect_prob();
         let reflect = u.x < p;
-        let ux = if reflect { u.x / p } else { (u.x - p) / (1.0 - p) };
-        let mut wi = crate::math::warp::square_to_cosine_hemisphere(Vec2::new(ux.min(0.999_999_9), u.y));
+        let ux = if reflect {
+            u.x / p
+        } else {
+            (u.x - p) / (1.0 - p)
+        };
+        let mut wi =
+            crate::math::warp::square_to_cosine_hemisphere(Vec2::new(ux.min(0.999_999_9), u.y));
         if (wo.z > 0.0) != reflect {
             wi.z = -wi.z;
         }
@@ -119,6 +124,7 @@ impl MsModel {
 }
 
 #[cfg(test)]
+#[allow(clippy::excessive_precision)] // reference values kept as the spec prints them
 mod tests {
     use super::super::*;
     use crate::bsdf::testing::checks::random_direction;
@@ -171,7 +177,10 @@ mod tests {
         for a in [1.0f32, 0.8, 0.5] {
             let l1 = Layer::fiber(Vec3::X, 0.3, 1.0, Rgb::splat(a)).unwrap();
             let l2 = Layer::surface(Vec3::Z, 0.5, 2.0, Rgb::splat(a)).unwrap();
-            let fy = Layer { albedo: Rgb::splat(a), ..fly };
+            let fy = Layer {
+                albedo: Rgb::splat(a),
+                ..fly
+            };
             let fy = fy.with_ms_lobe(0.6, 0.3, 1.0).unwrap();
             let cases: [(&str, Vec<Layer>); 4] = [
                 ("L1", vec![l1]),

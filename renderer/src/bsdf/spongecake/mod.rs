@@ -215,7 +215,9 @@ impl SpongeCake {
     /// The same BSDF with `walks` walks per `eval` if it is in walk mode.
     pub fn with_walks(mut self, walks: u32) -> Self {
         if let MultipleScattering::RandomWalk { .. } = self.options.multiple {
-            self.options.multiple = MultipleScattering::RandomWalk { walks: walks.max(1) };
+            self.options.multiple = MultipleScattering::RandomWalk {
+                walks: walks.max(1),
+            };
         }
         self
     }
@@ -255,7 +257,9 @@ impl SpongeCake {
                 * match self.options.multiple {
                     MultipleScattering::None => 0.0,
                     MultipleScattering::Lobe => 0.0,
-                    MultipleScattering::Asggx if layer.ms.thickness > 0.0 => luminance(layer.ms.albedo),
+                    MultipleScattering::Asggx if layer.ms.thickness > 0.0 => {
+                        luminance(layer.ms.albedo)
+                    }
                     MultipleScattering::Asggx => 0.0,
                     MultipleScattering::RandomWalk { .. } => luminance(layer.albedo),
                 };
@@ -377,7 +381,7 @@ impl Bsdf for SpongeCake {
             return None;
         }
         let pdf = self.pdf_inner(wo, wi, &lobes);
-        if !(pdf > 0.0) {
+        if pdf.is_nan() || pdf <= 0.0 {
             return None;
         }
         let f = self.eval_inner(wo, wi, &ao);
@@ -396,4 +400,5 @@ impl Bsdf for SpongeCake {
 }
 
 #[cfg(test)]
+#[allow(clippy::excessive_precision)] // reference values kept as the spec prints them
 mod tests;

@@ -68,12 +68,22 @@ impl Stack {
             }
         }
         let total = tau[..n].iter().product();
-        Attenuation { tau, outside, total }
+        Attenuation {
+            tau,
+            outside,
+            total,
+        }
     }
 
     /// `f_ss(wo, wi) |μi|` (spec §4.1), given both attenuations.
     #[inline]
-    pub fn single_scatter_cos(&self, wo: Vec3, wi: Vec3, ao: &Attenuation, ai: &Attenuation) -> Rgb {
+    pub fn single_scatter_cos(
+        &self,
+        wo: Vec3,
+        wi: Vec3,
+        ao: &Attenuation,
+        ai: &Attenuation,
+    ) -> Rgb {
         let mut f = Rgb::ZERO;
         for (k, l) in self.layers().iter().enumerate() {
             let w = ao.outside[k] * ai.outside[k];
@@ -108,6 +118,7 @@ impl Stack {
 }
 
 #[cfg(test)]
+#[allow(clippy::excessive_precision)] // reference values kept as the spec prints them
 mod tests {
     use super::super::layer::Layer;
     use super::*;
@@ -153,7 +164,10 @@ mod tests {
             let a = crate::bsdf::testing::checks::random_direction(&mut rng);
             let b = crate::bsdf::testing::checks::random_direction(&mut rng);
             let (x, y) = (s.single_scatter(a, b), s.single_scatter(b, a));
-            assert!((x - y).abs().max_element() <= 1e-6 * x.max_element().max(1e-3), "{x} {y}");
+            assert!(
+                (x - y).abs().max_element() <= 1e-6 * x.max_element().max(1e-3),
+                "{x} {y}"
+            );
         }
     }
 }

@@ -45,10 +45,22 @@ fn configs(ms: MultipleScattering) -> Vec<(&'static str, SpongeCake)> {
         .unwrap();
     vec![
         ("fibre rough", SpongeCake::new([l1(COLOUR)], o).unwrap()),
-        ("fibre near-specular", SpongeCake::new([fiber_sharp], o).unwrap()),
-        ("surface rough", SpongeCake::new([l2(Rgb::splat(0.7))], o).unwrap()),
-        ("surface near-specular", SpongeCake::new([surface_sharp], o).unwrap()),
-        ("two layers", SpongeCake::new([l1(COLOUR), l2(Rgb::splat(0.7))], o).unwrap()),
+        (
+            "fibre near-specular",
+            SpongeCake::new([fiber_sharp], o).unwrap(),
+        ),
+        (
+            "surface rough",
+            SpongeCake::new([l2(Rgb::splat(0.7))], o).unwrap(),
+        ),
+        (
+            "surface near-specular",
+            SpongeCake::new([surface_sharp], o).unwrap(),
+        ),
+        (
+            "two layers",
+            SpongeCake::new([l1(COLOUR), l2(Rgb::splat(0.7))], o).unwrap(),
+        ),
         (
             "flyaway + two layers",
             SpongeCake::new(vec![flyaway(), l1(COLOUR), l2(Rgb::splat(0.7))], o).unwrap(),
@@ -135,10 +147,17 @@ fn white_albedo_energy_bound_and_furnace() {
         multiple: MultipleScattering::RandomWalk { walks: 1 },
         unscattered_transmission: true,
     };
-    for layers in [vec![l1(Rgb::ONE)], vec![l1(Rgb::ONE), l2(Rgb::ONE)], vec![flyaway(), l1(Rgb::ONE)]] {
+    for layers in [
+        vec![l1(Rgb::ONE)],
+        vec![l1(Rgb::ONE), l2(Rgb::ONE)],
+        vec![flyaway(), l1(Rgb::ONE)],
+    ] {
         let mut layers = layers;
         for l in &mut layers {
-            *l = Layer { albedo: Rgb::ONE, ..*l };
+            *l = Layer {
+                albedo: Rgb::ONE,
+                ..*l
+            };
         }
         let b = SpongeCake::new(&layers, walk).unwrap();
         for (i, wo) in incident().into_iter().enumerate() {
@@ -152,7 +171,10 @@ fn white_albedo_energy_bound_and_furnace() {
 fn nan_sweep() {
     for alpha in [1e-3, 1.0] {
         for t in [0.0, 1e-4, 50.0] {
-            for ms in [MultipleScattering::Lobe, MultipleScattering::RandomWalk { walks: 1 }] {
+            for ms in [
+                MultipleScattering::Lobe,
+                MultipleScattering::RandomWalk { walks: 1 },
+            ] {
                 let o = Options {
                     multiple: ms,
                     unscattered_transmission: true,
@@ -179,7 +201,11 @@ fn single_layer_weight_bound() {
         unscattered_transmission: false,
     };
     let mut rng = Pcg32::new(60, 1);
-    for layer in [l1(Rgb::splat(0.8)), l2(Rgb::ONE), Layer::fiber(Vec3::new(0.0, 1.0, 0.2), 0.5, 0.5, Rgb::ONE).unwrap()] {
+    for layer in [
+        l1(Rgb::splat(0.8)),
+        l2(Rgb::ONE),
+        Layer::fiber(Vec3::new(0.0, 1.0, 0.2), 0.5, 0.5, Rgb::ONE).unwrap(),
+    ] {
         let b = SpongeCake::new([layer], o).unwrap();
         for _ in 0..200 {
             let wo = random_direction(&mut rng);
@@ -187,7 +213,11 @@ fn single_layer_weight_bound() {
             for _ in 0..50 {
                 let u = Vec2::new(rng.next_f32(), rng.next_f32());
                 if let Some(s) = b.sample(wo, rng.next_f32(), u) {
-                    assert!(s.weight.x <= bound * (1.0 + 1e-4) + 1e-7, "{} > {bound}", s.weight.x);
+                    assert!(
+                        s.weight.x <= bound * (1.0 + 1e-4) + 1e-7,
+                        "{} > {bound}",
+                        s.weight.x
+                    );
                 }
             }
         }
@@ -251,7 +281,12 @@ fn single_scattering_energy_by_quadrature() {
     let cases = [
         (vec![l1(Rgb::ONE)], 0.226884, 0.066954, 0.366049),
         (vec![l2(Rgb::ONE)], 0.338413, 0.030237, 0.131653),
-        (vec![l1(Rgb::ONE), l2(Rgb::ONE)], 0.261142, 0.016595, 0.048191),
+        (
+            vec![l1(Rgb::ONE), l2(Rgb::ONE)],
+            0.261142,
+            0.016595,
+            0.048191,
+        ),
     ];
     let o = Options {
         multiple: MultipleScattering::None,
@@ -273,7 +308,11 @@ fn single_scattering_energy_by_quadrature() {
 /// `T_k σ_k(d)` per unit length. Returns the exit direction and throughput.
 fn volumetric_path(layers: &[Layer], wo: Vec3, rng: &mut Pcg32) -> Option<(Vec3, Rgb, u32)> {
     let depth = layers.len() as f32;
-    let mut p = if wo.z > 0.0 { Vec3::ZERO } else { Vec3::new(0.0, 0.0, -depth) };
+    let mut p = if wo.z > 0.0 {
+        Vec3::ZERO
+    } else {
+        Vec3::new(0.0, 0.0, -depth)
+    };
     let mut d = -wo;
     let mut beta = Rgb::ONE;
     let mut bounces = 0;
@@ -282,7 +321,11 @@ fn volumetric_path(layers: &[Layer], wo: Vec3, rng: &mut Pcg32) -> Option<(Vec3,
         let mut tau = -(1.0 - rng.next_f32()).ln();
         let mut scattered = None;
         loop {
-            let k = if d.z < 0.0 { (-p.z + 1e-6).floor() } else { (-p.z - 1e-6).floor() };
+            let k = if d.z < 0.0 {
+                (-p.z + 1e-6).floor()
+            } else {
+                (-p.z - 1e-6).floor()
+            };
             if k < 0.0 || k >= depth {
                 break;
             }
@@ -307,7 +350,9 @@ fn volumetric_path(layers: &[Layer], wo: Vec3, rng: &mut Pcg32) -> Option<(Vec3,
             return None;
         }
         beta *= layers[k].albedo();
-        d = layers[k].sggx().sample_phase(-d, Vec2::new(rng.next_f32(), rng.next_f32()));
+        d = layers[k]
+            .sggx()
+            .sample_phase(-d, Vec2::new(rng.next_f32(), rng.next_f32()));
     }
 }
 
@@ -332,7 +377,9 @@ fn volumetric_cross_check() {
     let (mut vol, mut vol2) = ([0.0f64; BINS], [0.0f64; BINS]);
     let mut tau = 0.0;
     for _ in 0..n {
-        let Some((wi, beta, bounces)) = volumetric_path(&layers, wo, &mut rng) else { continue };
+        let Some((wi, beta, bounces)) = volumetric_path(&layers, wo, &mut rng) else {
+            continue;
+        };
         if bounces == 0 {
             tau += 1.0;
             continue;
@@ -351,7 +398,10 @@ fn volumetric_cross_check() {
     .unwrap();
     let t = bsdf.transmittance(wo) as f64;
     let tau_est = tau / n as f64;
-    assert!((tau_est - t).abs() < 4.0 * (t * (1.0 - t) / n as f64).sqrt() + 1e-5, "τ {tau_est} vs {t}");
+    assert!(
+        (tau_est - t).abs() < 4.0 * (t * (1.0 - t) / n as f64).sqrt() + 1e-5,
+        "τ {tau_est} vs {t}"
+    );
     // BSDF: ∫_bin eval dω by uniform directions over the sphere
     let m = 400_000;
     let (mut bs, mut bs2) = ([0.0f64; BINS], [0.0f64; BINS]);

@@ -144,7 +144,9 @@ pub fn sample_walk(layers: &[Layer], wo: Vec3, rng: &mut Pcg32) -> Option<WalkEx
                 let l = &layers[k];
                 beta *= l.albedo;
                 bounces += 1;
-                d = l.sggx.sample_phase(-d, Vec2::new(rng.next_f32(), rng.next_f32()));
+                d = l
+                    .sggx
+                    .sample_phase(-d, Vec2::new(rng.next_f32(), rng.next_f32()));
                 if d.z.abs() < GRAZING {
                     return None;
                 }
@@ -184,7 +186,9 @@ pub fn eval_walk(layers: &[Layer], wo: Vec3, wi: Vec3, skip_first: bool, rng: &m
                     }
                 }
                 bounces += 1;
-                d = l.sggx.sample_phase(back, Vec2::new(rng.next_f32(), rng.next_f32()));
+                d = l
+                    .sggx
+                    .sample_phase(back, Vec2::new(rng.next_f32(), rng.next_f32()));
                 if d.z.abs() < GRAZING || luminance(beta) <= 0.0 {
                     return sum;
                 }
@@ -194,6 +198,7 @@ pub fn eval_walk(layers: &[Layer], wo: Vec3, wi: Vec3, skip_first: bool, rng: &m
 }
 
 #[cfg(test)]
+#[allow(clippy::excessive_precision)] // reference values kept as the spec prints them
 mod tests {
     use super::*;
     use crate::bsdf::spongecake::stack::Stack;
@@ -235,7 +240,9 @@ mod tests {
                 a[1] += v * v;
             };
             for _ in 0..n {
-                let Some(e) = sample_walk(layers, wo, &mut rng) else { continue };
+                let Some(e) = sample_walk(layers, wo, &mut rng) else {
+                    continue;
+                };
                 let w = e.weight.x as f64;
                 if e.bounces == 0 {
                     t.tau += w;
@@ -298,7 +305,10 @@ mod tests {
     /// stochastic eval over the sphere; the first vertex alone is `f_ss|μi|`.
     #[test]
     fn eval_walk_integrates_to_totals() {
-        for (layers, r_ref, t_ref) in [(vec![l1()], 0.4042, 0.2298), (vec![l1(), l2()], 0.6919, 0.2599)] {
+        for (layers, r_ref, t_ref) in [
+            (vec![l1()], 0.4042, 0.2298),
+            (vec![l1(), l2()], 0.6919, 0.2599),
+        ] {
             let mut rng = Pcg32::new(8, 8);
             let n = 200_000;
             let (mut r, mut t) = ([0.0f64; 2], [0.0f64; 2]);
@@ -306,7 +316,9 @@ mod tests {
             for _ in 0..n {
                 let wi = random_direction(&mut rng);
                 let ss = stack.single_scatter(wo(), wi).x * wi.z.abs();
-                let v = (ss + eval_walk(&layers, wo(), wi, true, &mut rng).x) as f64 * 4.0 * std::f64::consts::PI;
+                let v = (ss + eval_walk(&layers, wo(), wi, true, &mut rng).x) as f64
+                    * 4.0
+                    * std::f64::consts::PI;
                 let a = if wi.z > 0.0 { &mut r } else { &mut t };
                 a[0] += v;
                 a[1] += v * v;
@@ -314,7 +326,10 @@ mod tests {
             for (acc, reference) in [(r, r_ref), (t, t_ref)] {
                 let m = acc[0] / n as f64;
                 let se = ((acc[1] / n as f64 - m * m) / n as f64).sqrt();
-                assert!((m - reference).abs() <= 4.0 * se + 5e-4, "{m} ± {se} vs {reference}");
+                assert!(
+                    (m - reference).abs() <= 4.0 * se + 5e-4,
+                    "{m} ± {se} vs {reference}"
+                );
             }
         }
         // First vertex only = analytic single scattering
@@ -336,7 +351,10 @@ mod tests {
         let m = s / n as f64;
         let se = ((s2 / n as f64 - m * m) / n as f64).sqrt();
         let ss = (stack.single_scatter(wo(), wi).x * wi.z) as f64;
-        assert!((m - ss).abs() < 4.0 * se, "first vertex {m} ± {se} vs analytic {ss}");
+        assert!(
+            (m - ss).abs() < 4.0 * se,
+            "first vertex {m} ± {se} vs analytic {ss}"
+        );
     }
 
     /// Spec §10.8 for the estimator: `f(wo, wi) = f(wi, wo)` within MC error.
@@ -359,7 +377,10 @@ mod tests {
             };
             let (f1, e1) = est(x, y, &mut rng);
             let (f2, e2) = est(y, x, &mut rng);
-            assert!((f1 - f2).abs() < 4.0 * (e1 * e1 + e2 * e2).sqrt(), "{f1} ± {e1} vs {f2} ± {e2}");
+            assert!(
+                (f1 - f2).abs() < 4.0 * (e1 * e1 + e2 * e2).sqrt(),
+                "{f1} ± {e1} vs {f2} ± {e2}"
+            );
         }
     }
 }

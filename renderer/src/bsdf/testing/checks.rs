@@ -19,12 +19,20 @@ pub fn random_direction(rng: &mut Pcg32) -> Vec3 {
 /// For `n` samples from `wo`: the weight equals `eval/pdf`, the reported pdf
 /// equals `pdf(wo, wi)` (both to `rel`), `wi` is unit, everything finite and
 /// non-negative. Delta samples (pdf 0) are only checked for finiteness.
-pub fn check_consistency(bsdf: &impl Bsdf, wo: Vec3, seed: u64, n: usize, rel: f32) -> Result<(), String> {
+pub fn check_consistency(
+    bsdf: &impl Bsdf,
+    wo: Vec3,
+    seed: u64,
+    n: usize,
+    rel: f32,
+) -> Result<(), String> {
     let mut rng = Pcg32::new(seed, 11);
     for k in 0..n {
         let ul = rng.next_f32();
         let u = Vec2::new(rng.next_f32(), rng.next_f32());
-        let Some(s) = bsdf.sample(wo, ul, u) else { continue };
+        let Some(s) = bsdf.sample(wo, ul, u) else {
+            continue;
+        };
         if !(s.weight.is_finite() && s.weight.min_element() >= 0.0 && s.pdf >= 0.0) {
             return Err(format!("sample {k}: bad weight/pdf {s:?} for wo {wo}"));
         }
@@ -37,7 +45,10 @@ pub fn check_consistency(bsdf: &impl Bsdf, wo: Vec3, seed: u64, n: usize, rel: f
         let pdf = bsdf.pdf(wo, s.wi);
         let f = bsdf.eval(wo, s.wi);
         if !rel_close(s.pdf, pdf, rel) {
-            return Err(format!("sample {k}: pdf {} vs pdf() {pdf}, wo {wo} wi {}", s.pdf, s.wi));
+            return Err(format!(
+                "sample {k}: pdf {} vs pdf() {pdf}, wo {wo} wi {}",
+                s.pdf, s.wi
+            ));
         }
         let w = f / pdf;
         for c in 0..3 {
@@ -54,7 +65,13 @@ pub fn check_consistency(bsdf: &impl Bsdf, wo: Vec3, seed: u64, n: usize, rel: f
 
 /// Reciprocity of `f = eval/|cos θi|`: `f(wo, wi) = f(wi, wo)` to `rel`
 /// (plus `abs`) for `n` random pairs over the whole sphere.
-pub fn check_reciprocity(bsdf: &impl Bsdf, seed: u64, n: usize, rel: f32, abs: f32) -> Result<(), String> {
+pub fn check_reciprocity(
+    bsdf: &impl Bsdf,
+    seed: u64,
+    n: usize,
+    rel: f32,
+    abs: f32,
+) -> Result<(), String> {
     let mut rng = Pcg32::new(seed, 12);
     for _ in 0..n {
         let (a, b) = (random_direction(&mut rng), random_direction(&mut rng));
@@ -146,7 +163,7 @@ pub fn albedo_by_eval(bsdf: &impl Bsdf, wo: Vec3, seed: u64, n: usize) -> Estima
 pub fn check_energy(bsdf: &impl Bsdf, wo: Vec3, seed: u64, n: usize) -> Result<Estimate, String> {
     let e = albedo_by_sampling(bsdf, wo, seed, n);
     for c in 0..3 {
-        if !(e.mean[c] <= 1.0 + 4.0 * e.std_err[c] + 1e-4) {
+        if e.mean[c].is_nan() || e.mean[c] > 1.0 + 4.0 * e.std_err[c] + 1e-4 {
             return Err(format!("albedo {:?} > 1 for wo {wo}", e));
         }
     }
@@ -155,7 +172,14 @@ pub fn check_energy(bsdf: &impl Bsdf, wo: Vec3, seed: u64, n: usize) -> Result<E
 
 /// White furnace: the sampled albedo equals `expected` within 4 standard
 /// errors plus `tol`.
-pub fn check_furnace(bsdf: &impl Bsdf, wo: Vec3, seed: u64, n: usize, expected: f32, tol: f32) -> Result<Estimate, String> {
+pub fn check_furnace(
+    bsdf: &impl Bsdf,
+    wo: Vec3,
+    seed: u64,
+    n: usize,
+    expected: f32,
+    tol: f32,
+) -> Result<Estimate, String> {
     let e = albedo_by_sampling(bsdf, wo, seed, n);
     let m = luminance(e.mean);
     let se = luminance(e.std_err);
@@ -214,6 +238,7 @@ pub fn check_finite(bsdf: &impl Bsdf) -> Result<(), String> {
 }
 
 #[cfg(test)]
+#[allow(clippy::excessive_precision)] // reference values kept as the spec prints them
 mod tests {
     use super::*;
     use crate::bsdf::testing::fixtures::Lambert;

@@ -324,10 +324,11 @@ pub fn chi2_sf(x: f64, dof: f64) -> f64 {
 }
 
 #[cfg(test)]
+#[allow(clippy::excessive_precision)] // reference values kept as the spec prints them
 mod tests {
     use super::*;
-    use crate::bsdf::{BsdfFlags, BsdfSample};
     use crate::bsdf::testing::fixtures::Lambert;
+    use crate::bsdf::{BsdfFlags, BsdfSample};
     use crate::math::Rgb;
 
     fn close(a: f64, b: f64, rel: f64) -> bool {
@@ -343,13 +344,17 @@ mod tests {
         assert!(close(ln_gamma(0.1), 2.252_712_651_734_206, 1e-12));
         // Q(1, x) = e^-x; Q(1/2, x) = erfc(√x)
         for x in [0.01, 0.5, 1.0, 3.0, 20.0, 100.0] {
-            assert!(close(gamma_q(1.0, x), (-x as f64).exp(), 1e-12), "{x}");
+            assert!(close(gamma_q(1.0, x), (-x).exp(), 1e-12), "{x}");
         }
         assert!(close(gamma_q(0.5, 1.0), 0.157_299_207_050_285_13, 1e-12));
         assert!(close(gamma_q(0.5, 4.0), 4.677_734_981_047_266e-3, 1e-11));
         // Q(3, x) = e^-x (1 + x + x²/2)
         let x = 2.5f64;
-        assert!(close(gamma_q(3.0, x), (-x).exp() * (1.0 + x + x * x / 2.0), 1e-12));
+        assert!(close(
+            gamma_q(3.0, x),
+            (-x).exp() * (1.0 + x + x * x / 2.0),
+            1e-12
+        ));
         assert!(close(gamma_p(3.0, x) + gamma_q(3.0, x), 1.0, 1e-15));
         // χ² critical values (tables)
         assert!(close(chi2_sf(3.841_458_820_694_124, 1.0), 0.05, 1e-9));
@@ -369,7 +374,11 @@ mod tests {
             BsdfFlags::DIFFUSE_REFLECTION
         }
         fn eval(&self, _: Vec3, wi: Vec3) -> Rgb {
-            Rgb::splat(if wi.z > 0.0 { wi.z / std::f32::consts::PI } else { 0.0 })
+            Rgb::splat(if wi.z > 0.0 {
+                wi.z / std::f32::consts::PI
+            } else {
+                0.0
+            })
         }
         fn pdf(&self, _: Vec3, wi: Vec3) -> f32 {
             if wi.z > 0.0 {
