@@ -7,9 +7,11 @@
 //! - `τ` is the stack's unscattered transmittance, `T = Σ T_k` its nominal
 //!   thickness and `Ā = Σ T_k A_k / T` its thickness-weighted albedo (per channel);
 //! - escape probabilities after the first and after later scatterings,
-//!   `s₁ = 0.3 + 0.7 e^{−0.7 T}` and `s' = 1/(1 + 1.27 T)`, fitted to the
+//!   `s₁ = 0.33 + 0.67 e^{−1.25 T_e}` and `s' = 1/(1 + 1.27 T)`, fitted to the
 //!   random walk of the spec's test layers (`s₁` on the safe side, so that
-//!   white stacks do not create energy);
+//!   white stacks do not create energy); `T_e` counts surface-flake layers
+//!   with thickness `α T` and fibre layers with `min(1, 0.7 + α) T` (smooth
+//!   flakes send more light out after one scattering);
 //! - `E(A) = A² (1 − s₁) s' / (1 − A (1 − s'))`: all orders ≥ 2 of a
 //!   geometric series; at `A = 1` it is `1 − s₁`, the energy single
 //!   scattering leaves;
@@ -29,7 +31,7 @@
 //! Measured error against the random walk: see the crate report and
 //! `tests::ms_lobe_error_report` of this module.
 
-use super::layer::{Layer, GRAZING};
+use super::layer::{Flakes, Layer, GRAZING};
 use crate::math::Rgb;
 use glam::{Vec2, Vec3};
 use std::f32::consts::FRAC_1_PI;
@@ -68,7 +70,16 @@ impl MsModel {
             };
         }
         let a = layers.iter().map(|l| l.albedo * l.thickness).sum::<Rgb>() / t;
-        let s1 = 0.3 + 0.7 * (-0.7 * t).exp();
+        // Surface flakes send more light out after one scattering, the more so
+        // the smoother they are: their layers count with thickness α·T
+        let t_eff: f32 = layers
+            .iter()
+            .map(|l| match l.flakes {
+                Flakes::Fiber { alpha, .. } => (0.7 + alpha).min(1.0) * l.thickness,
+                Flakes::Surface { alpha, .. } => alpha * l.thickness,
+            })
+            .sum();
+        let s1 = 0.33 + 0.67 * (-1.25 * t_eff).exp();
         let s2 = 1.0 / (1.0 + 1.27 * t);
         let e = |a: f32| a * a * (1.0 - s1) * s2 / (1.0 - a * (1.0 - s2));
         Self {
@@ -182,8 +193,10 @@ mod tests {
                 ..fly
             };
             let fy = fy.with_ms_lobe(0.6, 0.3, 1.0).unwrap();
-            let cases: [(&str, Vec<Layer>); 4] = [
+            let sharp = Layer::surface(Vec3::Z, 0.05, 3.0, Rgb::splat(a)).unwrap();
+            let cases: [(&str, Vec<Layer>); 5] = [
                 ("L1", vec![l1]),
+                ("surf 0.05", vec![sharp]),
                 ("L2", vec![l2]),
                 ("L1/L2", vec![l1, l2]),
                 ("fly/L1/L2", vec![fy, l1, l2]),

@@ -136,10 +136,40 @@ fn white_albedo_energy_bound_and_furnace() {
         SpongeCake::new([l1(Rgb::ONE)], o).unwrap(),
         SpongeCake::new([l2(Rgb::ONE)], o).unwrap(),
         SpongeCake::new([l1(Rgb::ONE), l2(Rgb::ONE)], o).unwrap(),
+        SpongeCake::new(
+            [
+                Layer {
+                    albedo: Rgb::ONE,
+                    ..flyaway()
+                },
+                l1(Rgb::ONE),
+                l2(Rgb::ONE),
+            ],
+            o,
+        )
+        .unwrap(),
+        SpongeCake::new(
+            [Layer::surface(Vec3::new(0.1, -0.1, 1.0), 0.05, 3.0, Rgb::ONE).unwrap()],
+            o,
+        )
+        .unwrap(),
+        SpongeCake::new(
+            [Layer::fiber(Vec3::new(1.0, 0.2, 0.3), 0.05, 2.0, Rgb::ONE).unwrap()],
+            o,
+        )
+        .unwrap(),
+        SpongeCake::new(
+            [Layer::fiber(Vec3::new(0.0, 0.3, 1.0), 0.3, 1.0, Rgb::ONE).unwrap()],
+            o,
+        )
+        .unwrap(),
+        SpongeCake::new([Layer::fiber(Vec3::X, 0.5, 5.0, Rgb::ONE).unwrap()], o).unwrap(),
+        SpongeCake::new([Layer::surface(Vec3::Z, 1.0, 0.5, Rgb::ONE).unwrap()], o).unwrap(),
     ];
     for b in &white {
         for (i, wo) in incident().into_iter().enumerate() {
-            checks::check_energy(b, wo, 40 + i as u64, 50_000).unwrap();
+            checks::check_energy(b, wo, 40 + i as u64, 50_000)
+                .unwrap_or_else(|e| panic!("{:?}: {e}", b.layers()));
         }
     }
     // White furnace in walk mode: R + T + τ = 1
