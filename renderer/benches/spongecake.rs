@@ -45,6 +45,11 @@ fn main() {
         .collect();
     let wo = Vec3::new(0.3, 0.1, 0.9).normalize();
     println!(
+        "size_of::<SpongeCake>() = {} bytes, size_of::<Layer>() = {} bytes",
+        std::mem::size_of::<SpongeCake>(),
+        std::mem::size_of::<Layer>()
+    );
+    println!(
         "{:<22} {:<16} {:>10} {:>10} {:>10} {:>10}",
         "stack", "multiple", "new ns", "eval ns", "pdf ns", "sample ns"
     );

@@ -28,8 +28,9 @@
 //! ([`MultipleScattering::Asggx`](super::MultipleScattering::Asggx), Tang et al.
 //! 2024, spec §5.4, evaluated by [`Layer::ms_lobe_cos`](super::Layer::ms_lobe_cos)).
 //!
-//! Measured error against the random walk: see the crate report and
-//! `tests::ms_lobe_error_report` of this module.
+//! Its measured error against the random walk is summarised in the
+//! [module docs of SpongeCake](super) ("Accuracy of the default lobe") and
+//! printed by `tests::ms_lobe_error_report` of this module.
 
 use super::layer::{Flakes, Layer, GRAZING};
 use crate::math::Rgb;

@@ -9,10 +9,12 @@
 //!
 //! - **single scattering** of every layer, in closed form (exact; spec §3, §4.1);
 //! - **multiple scattering**, by one of [`MultipleScattering`]:
-//!   - `Lobe` (default, deterministic, fast): the ASGGX lobe of Tang et al. 2024
-//!     per layer, `A_m D_fiber(m*; α_m) G_{T_m}(x, y) / (2|μi μo|)`, attenuated
-//!     by the other layers like single scattering. It is a fitted appearance
-//!     lobe, reciprocal but not energy-derived; see "Accuracy" below;
+//!   - `Lobe` (default, deterministic, fast): a reciprocal energy-compensation
+//!     lobe `∝ (1 − τ(ωo))(1 − τ(ωi))` whose albedo follows a geometric series
+//!     of escape probabilities fitted to the walk ([`lobe`]); see "Accuracy";
+//!   - `Asggx`: the ASGGX lobe of Tang et al. 2024 per layer,
+//!     `A_m D_fiber(m*; α_m) G_{T_m}(x, y) / (2|μi μo|)`, attenuated by the other
+//!     layers like single scattering (a fitted appearance lobe, not energy-derived);
 //!   - `RandomWalk { walks }` (quality mode, unbiased): analytic single
 //!     scattering plus the exact 1-D random walk for orders ≥ 2, averaged over
 //!     `walks` walks seeded by `(wo, wi)` (so `eval` is a deterministic function);
@@ -30,16 +32,16 @@
 //! | `flakes` | fibre `{axis, alpha}` or surface `{normal, alpha}` | – | flake orientation (unit vector in the local frame, normalised on input) and SGGX roughness α ∈ (0, 1], clamped to ≥ 1e-3; `α = r²` if a UI roughness `r` is wanted |
 //! | `thickness` | f32 ≥ 0 | – | optical thickness `T` = density × geometric thickness (fabric fits use 0.01–5) |
 //! | `albedo` | RGB ∈ [0, 1]³ | – | single-scattering albedo `A` of the flakes (`k_s` of the fabric papers) |
-//! | `ms_alpha` | f32 ∈ (0, 1] | α | roughness `α_m` of the multiple-scattering lobe |
-//! | `ms_thickness` | f32 ≥ 0 | T | thickness `T_m` of the multiple-scattering lobe |
-//! | `ms_weight` | f32 ∈ [0.01, 2] | 1 | `w_m`, lobe albedo `A_m = A^(1/w_m)` |
+//! | `ms_alpha` | f32 ∈ (0, 1] | α | roughness `α_m` of the ASGGX lobe (`multiple = asggx` only) |
+//! | `ms_thickness` | f32 ≥ 0 | T | thickness `T_m` of the ASGGX lobe (`asggx` only) |
+//! | `ms_weight` | f32 ∈ [0.01, 2] | 1 | `w_m`, ASGGX albedo `A_m = A^(1/w_m)` (`asggx` only) |
 //!
 //! For the whole BSDF ([`SpongeCake::new`], [`Options`]):
 //!
 //! | name | type | default | meaning |
 //! |---|---|---|---|
 //! | `layers` | 1–3 [`Layer`]s | – | the stack, top (`+z`) to bottom; e.g. flyaway, front yarn, back yarn |
-//! | `multiple` | [`MultipleScattering`] | `Lobe` | multiple-scattering model |
+//! | `multiple` | [`MultipleScattering`] | `Lobe` | multiple-scattering model: `lobe`, `asggx`, `walk` (with `walks`, ≥ 1), `none` |
 //! | `unscattered_transmission` | bool | true | include the delta lobe `τ(ωo)` |
 //!
 //! Invalid values are errors ([`SpongeCakeError`]), never silent defaults.
@@ -48,20 +50,38 @@
 //!
 //! A lobe is picked with probabilities proportional to (spec §4.3):
 //! layer `k`: `lum(A_k)(1 − τ_k(ωo)) Π_{j above k on ωo's side} τ_j(ωo)`;
-//! multiple scattering: half the same with `A_m` (lobe mode) or `A` (walk mode);
+//! multiple scattering: `lum(E(Ā))(1 − τ(ωo))` (lobe mode, see [`lobe`]), or
+//! half the layer weight with `A_m` (ASGGX) or `A` (walk mode);
 //! delta: `τ(ωo)`. RGB albedo enters the probabilities through its luminance
 //! only; the RGB ratio stays in the weight `f·|μi|/pdf`, which is computed for
 //! the full continuous BSDF against the full mixture pdf (one-sample MIS). A
 //! layer lobe samples `ωi` by SGGX visible normals around `ωo` (either side of
-//! the sheet); the multiple-scattering lobe by a cosine hemisphere on a side
-//! chosen with probability ½. `pdf` is this mixture's exact density, so MIS
+//! the sheet); the multiple-scattering lobe by a cosine hemisphere on the
+//! reflection side with probability `w_R` of [`lobe`], else the other side. `pdf` is this mixture's exact density, so MIS
 //! works in every mode. The delta sample has weight `τ(ωo)/P(delta)`.
 //!
 //! ## Accuracy of the default lobe
 //!
-//! Measured against the random walk by `lobe::tests::ms_lobe_error_report`
-//! (hemispherical reflection `R` and transmission `T` of all scattering,
-//! `ωo = normalize(0.3, 0, 0.9)`); see the module docs of [`lobe`].
+//! Measured against the random walk (64 walks per eval) by
+//! `lobe::tests::ms_lobe_error_report` (`cargo test -p renderer
+//! ms_lobe_error_report -- --ignored --nocapture`), for the spec's layers L1
+//! (fibre α 0.3, T 1), L2 (surface α 0.5, T 2), L1/L2, flyaway/L1/L2 and a
+//! near-specular surface layer (α 0.05, T 3), A ∈ {1, 0.8, 0.5}, at
+//! `μo = 0.95` and `μo = 0.15`:
+//!
+//! - whole-BSDF cos-weighted relative L2 error over the sphere: 0.06–0.30
+//!   (single scattering alone: 0.18–0.73) for the rough stacks;
+//! - hemispherical reflection: −2 % to −15 %; transmission: −29 % to +9 %
+//!   at `μo = 0.95`; at grazing `μo = 0.15` thick stacks over-transmit
+//!   (+48 % to +77 % of a small T, ≤ 0.026 absolute);
+//! - the multiple-scattered part alone: −8 % to −33 % (R) at normal incidence;
+//! - near-specular surface flakes are served poorly: their multiple scattering
+//!   is 73–97 % too low (the lobe is kept conservative so that white stacks
+//!   never exceed an albedo of 1); use the walk where that matters.
+//!
+//! The ASGGX lobe with its default parameters (`α_m = α`, `T_m = T`, `w_m = 1`)
+//! overshoots the multiple scattering by +28 % to +2300 % and exceeds an
+//! albedo of 1 for white layers; it is kept for matching published fits.
 //!
 //! ## References
 //!
