@@ -2,7 +2,8 @@
 //! and `sample`, for one fibre layer, two layers and flyaway + two layers,
 //! with the default lobe, ASGGX, and the random walk (quality mode).
 //!
-//! Run with `cargo bench -p renderer --bench spongecake`.
+//! Run with `cargo bench -p renderer --bench spongecake`. Each figure is the
+//! fastest of five rounds (the build machine is shared).
 
 use glam::{Vec2, Vec3};
 use renderer::bsdf::spongecake::{Layer, MultipleScattering, Options, SpongeCake};
@@ -22,16 +23,21 @@ fn layers(n: usize) -> Vec<Layer> {
     }
 }
 
-/// Runs `f` `n` times and returns ns per call.
+/// Runs `f` `n` times, five rounds, and returns the fastest round's ns per
+/// call (the machine is shared: the minimum is the least disturbed).
 fn time(n: usize, mut f: impl FnMut(usize)) -> f64 {
     for i in 0..n / 10 {
         f(i);
     }
-    let t = Instant::now();
-    for i in 0..n {
-        f(i);
+    let mut best = f64::INFINITY;
+    for _ in 0..5 {
+        let t = Instant::now();
+        for i in 0..n {
+            f(i);
+        }
+        best = best.min(t.elapsed().as_nanos() as f64 / n as f64);
     }
-    t.elapsed().as_nanos() as f64 / n as f64
+    best
 }
 
 fn main() {
@@ -49,6 +55,14 @@ fn main() {
         std::mem::size_of::<SpongeCake>(),
         std::mem::size_of::<Layer>()
     );
+    let axes: Vec<Vec3> = dirs
+        .iter()
+        .map(|d| Vec3::new(d.x, d.y, 0.2 * d.z))
+        .collect();
+    let t_layer = time(N * 4, |i| {
+        black_box(Layer::fiber(black_box(axes[i % N]), 0.3, 1.0, Rgb::splat(0.8)).ok());
+    });
+    println!("Layer::fiber: {t_layer:.1} ns");
     println!(
         "{:<22} {:<16} {:>10} {:>10} {:>10} {:>10}",
         "stack", "multiple", "new ns", "eval ns", "pdf ns", "sample ns"

@@ -60,15 +60,20 @@ fn beta(t: f32) -> f32 {
 }
 
 impl MsModel {
+    /// No multiple scattering (and an even split for the cosine proxy).
+    pub fn zero() -> Self {
+        Self {
+            albedo: Rgb::ZERO,
+            reflect: 0.5,
+            inv_norm: 0.0,
+        }
+    }
+
     /// The lobe for a stack of layers.
     pub fn new(layers: &[Layer]) -> Self {
         let t: f32 = layers.iter().map(|l| l.thickness).sum();
         if t.is_nan() || t <= 0.0 {
-            return Self {
-                albedo: Rgb::ZERO,
-                reflect: 0.5,
-                inv_norm: 0.0,
-            };
+            return Self::zero();
         }
         let a = layers.iter().map(|l| l.albedo * l.thickness).sum::<Rgb>() / t;
         // Surface flakes send more light out after one scattering, the more so

@@ -228,7 +228,11 @@ impl SpongeCake {
         Ok(Self {
             stack: Stack::new(layers),
             options,
-            ms: lobe::MsModel::new(layers),
+            ms: if options.multiple == MultipleScattering::Lobe {
+                lobe::MsModel::new(layers)
+            } else {
+                lobe::MsModel::zero()
+            },
         })
     }
 
