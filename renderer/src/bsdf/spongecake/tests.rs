@@ -69,7 +69,7 @@ fn configs(ms: MultipleScattering) -> Vec<(&'static str, SpongeCake)> {
 }
 
 /// Chi-square tests in this file (Šidák correction).
-const CHI2_TESTS: usize = 6 * 3 + 2 * 3 + 3;
+const CHI2_TESTS: usize = 6 * 3 + 3 * 3 + 3 + 3;
 
 #[test]
 fn chi2_lobe_mode() {
@@ -86,7 +86,8 @@ fn chi2_lobe_mode() {
 fn chi2_walk_and_single_scattering_modes() {
     let walk = configs(MultipleScattering::RandomWalk { walks: 1 });
     let none = configs(MultipleScattering::None);
-    for (name, b) in [&walk[0], &walk[4], &none[5]] {
+    let asggx = configs(MultipleScattering::Asggx);
+    for (name, b) in [&walk[0], &walk[4], &none[5], &asggx[5]] {
         for (i, wo) in incident().into_iter().enumerate() {
             let r = Chi2Test::new(150_000, 2000 + i as u64).run(b, wo);
             assert!(r.passes(0.01, CHI2_TESTS), "{name}, wo {wo}: {r:?}");
@@ -111,14 +112,18 @@ fn consistency_reciprocity_energy() {
         MultipleScattering::Lobe,
         MultipleScattering::None,
         MultipleScattering::RandomWalk { walks: 2 },
+        MultipleScattering::Asggx,
     ];
     for ms in modes {
         for (name, b) in configs(ms) {
             for (i, wo) in incident().into_iter().enumerate() {
                 checks::check_consistency(&b, wo, 10 + i as u64, 3_000, 2e-4)
                     .unwrap_or_else(|e| panic!("{name} {ms:?}: {e}"));
-                checks::check_energy(&b, wo, 20 + i as u64, 20_000)
-                    .unwrap_or_else(|e| panic!("{name} {ms:?}: {e}"));
+                // ASGGX is an appearance fit and may exceed 1 (see the module docs)
+                if ms != MultipleScattering::Asggx {
+                    checks::check_energy(&b, wo, 20 + i as u64, 20_000)
+                        .unwrap_or_else(|e| panic!("{name} {ms:?}: {e}"));
+                }
             }
             if !matches!(ms, MultipleScattering::RandomWalk { .. }) {
                 checks::check_reciprocity(&b, 30, 20_000, 1e-4, 1e-6)
