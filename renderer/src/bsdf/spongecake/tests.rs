@@ -400,14 +400,19 @@ fn volumetric_cross_check() {
         l1(Rgb::splat(0.9)),
         l2(Rgb::splat(0.8)),
     ];
-    let wo = wo_ref();
+    for wo in [wo_ref(), Vec3::new(-0.2, 0.5, -0.7).normalize()] {
+        volumetric_cross_check_from(&layers, wo);
+    }
+}
+
+fn volumetric_cross_check_from(layers: &[Layer], wo: Vec3) {
     const BINS: usize = 10;
     let bin = |wi: Vec3| {
         let side = if wi.z * wo.z > 0.0 { 0 } else { 5 };
         side + ((wi.z.abs() * 5.0) as usize).min(4)
     };
     // Volumetric tallies
-    let n = 400_000;
+    let n = 300_000;
     let mut rng = Pcg32::new(70, 1);
     let (mut vol, mut vol2) = ([0.0f64; BINS], [0.0f64; BINS]);
     let mut tau = 0.0;
@@ -432,13 +437,14 @@ fn volumetric_cross_check() {
     )
     .unwrap();
     let t = bsdf.transmittance(wo) as f64;
+    assert!(t > 1e-3, "the test needs unscattered light to check τ");
     let tau_est = tau / n as f64;
     assert!(
         (tau_est - t).abs() < 4.0 * (t * (1.0 - t) / n as f64).sqrt() + 1e-5,
         "τ {tau_est} vs {t}"
     );
     // BSDF: ∫_bin eval dω by uniform directions over the sphere
-    let m = 400_000;
+    let m = 300_000;
     let (mut bs, mut bs2) = ([0.0f64; BINS], [0.0f64; BINS]);
     for _ in 0..m {
         let wi = random_direction(&mut rng);
@@ -452,7 +458,7 @@ fn volumetric_cross_check() {
         let eb = ((bs2[b] / m as f64 - mb * mb) / m as f64).sqrt();
         assert!(
             (mv - mb).abs() < 4.0 * (ev * ev + eb * eb).sqrt() + 2e-4,
-            "bin {b}: volumetric {mv} ± {ev}, BSDF {mb} ± {eb}"
+            "wo {wo} bin {b}: volumetric {mv} ± {ev}, BSDF {mb} ± {eb}"
         );
     }
 }
