@@ -417,7 +417,7 @@ fn volumetric_cross_check_from(layers: &[Layer], wo: Vec3) {
     let (mut vol, mut vol2) = ([0.0f64; BINS], [0.0f64; BINS]);
     let mut tau = 0.0;
     for _ in 0..n {
-        let Some((wi, beta, bounces)) = volumetric_path(&layers, wo, &mut rng) else {
+        let Some((wi, beta, bounces)) = volumetric_path(layers, wo, &mut rng) else {
             continue;
         };
         if bounces == 0 {
