@@ -14,3 +14,6 @@
 pub mod draft;
 
 pub use draft::Draft;
+pub mod woven;
+
+pub use woven::{LayerSample, System, WovenModel, YarnParams, YarnSample};

@@ -1,0 +1,541 @@
+//! # The procedural woven model: yarn microstructure queried at any point
+//!
+//! A point `(U, V)` on the cloth maps to fabric coordinates `X = U·R_U·E`,
+//! `Y = V·R_V·P` (cells), to the float of the draft cell it falls in
+//! ([`floats`]), and from there analytically to the geometry of the yarn, ply
+//! and fibre under it: the curved cylinder ([`cylinder`], Irawan & Marschner
+//! 2012) for one ply or the curved helix ([`helix`], FabricGen eqs. 1-5) for
+//! several, with fibre twist ([`twist`]), yarn sliding ([`sliding`], FabricGen
+//! eqs. 6-7) and flyaway fibres ([`flyaway`]). Nothing is baked: a close-up
+//! at any magnification stays sharp and costs no memory
+//! (`spec/woven-model.md`, FabricGen CVPR 2026 sections 4.1-4.2).
+//!
+//! ## Frames and outputs
+//! All vectors are in the **local shading frame**: `x̂ = normalize(∂P/∂U)`
+//! (+X, along the weft), `ŷ = N × x̂` (+Y, along the warp), `z = N` the macro
+//! normal. A yarn-local vector `(l_a, l_b, l_z)` maps to `(l_a, l_b, l_z)`
+//! for a weft and `(−l_b, l_a, l_z)` for a warp (spec section 1): both are
+//! proper rotations, so ψ has the same handedness for warp and weft.
+//!
+//! [`WovenModel::query`] returns a [`YarnSample`]: the face layer, the back
+//! layer (the complement draft with `u → −u`, spec section 2.2) and the
+//! flyaway fibre, each `None` where absent. `front == None` is a gap between
+//! yarns (or between plies); front and back both `None` is a hole.
+//!
+//! ## Heights [I]
+//! Heights are in cells above the fabric mid-plane, where the spines of face and
+//! back yarns cross at the interlacings: a face yarn has
+//! `h = r cos φ + cos u (R + r_ply cos v) − R cos u_max` (eq. 4 shifted), a back
+//! yarn's spine is the mirror image below the plane,
+//! `h = r cos φ + cos u·r_ply cos v − (R cos u − R cos u_max)`. The
+//! height-field scaling `s_h` (spec section 3.2) multiplies h and tilts n, t.
+//!
+//! ## Ply phase [I, improves on spec section 4.2 item 3]
+//! The phase advances along the yarn at `ν = α_p R u_max/(L/2)` per cell in each
+//! segment (face or back), accumulated along the yarn through every float and
+//! under-pass, so the plies are continuous along the whole yarn even where
+//! floats of different length alternate. To keep the texture seamless over the
+//! UV tile the per-yarn turn over one repeat, `Φ`, is rescaled so that
+//! `R·Φ = 2π m` (m the nearest non-zero integer); over many repeats the
+//! change to `α_p` is negligible.
+//!
+//! ## Periodicity
+//! Geometry repeats with the draft (`X → X + E`, `Y → Y + P`). Sliding and
+//! flyaway noise repeat over the whole UV tile (`R_U·E × R_V·P` cells), so
+//! `query(uv) == query(uv + k)` for integer k and any tiling is seamless.
+//!
+//! ## Usage
+//! ```
+//! use fabric::{Draft, woven::{WovenModel, YarnParams}};
+//! let plain = Draft::from_rows(&[vec![true, false], vec![false, true]]).unwrap();
+//! let model = WovenModel::new(&plain, &YarnParams::new()).unwrap();
+//! let s = model.query(glam::Vec2::new(0.3, 0.7));
+//! let top = s.front.expect("W = 1 covers the face");
+//! assert!((top.normal.length() - 1.0).abs() < 1e-5);
+//! ```
+
+pub mod cylinder;
+pub mod error;
+pub mod floats;
+pub mod flyaway;
+pub mod helix;
+pub mod maps;
+pub mod noise;
+pub mod params;
+pub mod presets;
+pub mod sliding;
+pub mod trig;
+pub mod twist;
+
+pub use error::WovenError;
+pub use floats::{FloatCell, FloatTable, Side};
+pub use flyaway::FlyawaySample;
+pub use params::{FlyawayParams, SystemParams, YarnParams};
+
+use crate::Draft;
+use glam::{DVec2, Vec2, Vec3};
+use helix::Helix;
+use sliding::SlidingNoise;
+use std::f32::consts::TAU;
+use twist::Twist;
+
+/// A yarn system.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum System {
+    /// Warp ends, running along +Y.
+    Warp,
+    /// Weft picks, running along +X.
+    Weft,
+}
+
+impl std::fmt::Display for System {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(match self {
+            System::Warp => "warp end",
+            System::Weft => "weft pick",
+        })
+    }
+}
+
+/// Which yarn (and ply) lies under a point.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct YarnRef {
+    /// Warp or weft.
+    pub system: System,
+    /// End index (warp) or pick index (weft) within the draft repeat, for
+    /// per-yarn colour look-ups.
+    pub index: u32,
+    /// Visible ply, `0..plies` (0 for a single-ply yarn).
+    pub ply: u32,
+}
+
+/// One yarn layer at a point.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct LayerSample {
+    /// Unit shading normal (n_z ≥ 0), shading frame.
+    pub normal: Vec3,
+    /// Unit fibre direction, shading frame (sign arbitrary: fibre SGGX is even).
+    pub tangent: Vec3,
+    /// Height above the mid-plane, cells.
+    pub height: f32,
+    /// The yarn.
+    pub yarn: YarnRef,
+}
+
+/// Everything the model knows at a point; plain data.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct YarnSample {
+    /// The face yarn, `None` in a gap.
+    pub front: Option<LayerSample>,
+    /// The back yarn seen through the face, `None` in a gap.
+    pub back: Option<LayerSample>,
+    /// The flyaway fibre on top, if any.
+    pub flyaway: Option<FlyawaySample>,
+}
+
+impl YarnSample {
+    /// The point falls in a gap between face yarns (or plies).
+    pub fn is_gap(&self) -> bool {
+        self.front.is_none()
+    }
+
+    /// No yarn at all: light passes (spongecake.md section 7).
+    pub fn is_hole(&self) -> bool {
+        self.front.is_none() && self.back.is_none()
+    }
+
+    /// The topmost yarn layer: the face, else the back.
+    pub fn visible(&self) -> Option<&LayerSample> {
+        self.front.as_ref().or(self.back.as_ref())
+    }
+}
+
+/// Constants of one yarn system.
+#[derive(Clone, Copy, Debug)]
+struct SystemConst {
+    r_y: f32,
+    pi_over_w: f32,
+    twist: Twist,
+    helix: Helix,
+    cylinder: bool,
+    ply_phase: f32,
+    sliding: f32,
+    noise: SlidingNoise,
+    height_scale: f32,
+}
+
+/// Precomputed float of one cell on one side, with the system's arc constants.
+#[derive(Clone, Copy, Debug)]
+struct CellLayer {
+    system: System,
+    yarn: u32,
+    a0: f32,
+    /// `±u_max/(L/2)`, negative on the back (`u → −u`); 0 for a straight yarn.
+    u_scale: f32,
+    r_spine: f32,
+    /// `R cos u_max`, the spine height of the float ends above the arc centre.
+    spine_end: f32,
+    back: bool,
+    /// Ply phase at the float centre (this tile's instance), before `ply_phase`.
+    phase: f32,
+    /// Phase advance per cell along the yarn.
+    nu: f32,
+    /// Phase turn per repeat of this yarn.
+    turn: f32,
+}
+
+/// The procedural woven microstructure of one draft.
+#[derive(Clone, Debug)]
+pub struct WovenModel {
+    ends: u32,
+    picks: u32,
+    repeats: (u32, u32),
+    tile: DVec2,
+    face: Vec<CellLayer>,
+    back: Vec<CellLayer>,
+    face_floats: FloatTable,
+    back_floats: FloatTable,
+    warp: SystemConst,
+    weft: SystemConst,
+    flyaway: Option<flyaway::Flyaway>,
+}
+
+impl SystemConst {
+    fn new(p: &SystemParams, orthogonalize: bool, noise: SlidingNoise) -> Self {
+        let w = p.relative_width();
+        Self {
+            r_y: 0.5 * w,
+            pi_over_w: std::f32::consts::PI / w,
+            twist: Twist::new(p.psi),
+            helix: Helix::new(p.plies, p.ply_offset(), p.resolved_ply_radius(), p.helix_speed, orthogonalize),
+            cylinder: p.plies == 1,
+            ply_phase: p.ply_phase,
+            sliding: p.sliding,
+            noise,
+            height_scale: p.height_scale,
+        }
+    }
+}
+
+impl WovenModel {
+    /// Builds the model; validates `params` and rejects drafts with a yarn that
+    /// never interlaces.
+    pub fn new(draft: &Draft, params: &YarnParams) -> Result<Self, WovenError> {
+        params.validate()?;
+        let build = if params.allow_endless_floats {
+            FloatTable::build_lenient
+        } else {
+            FloatTable::build
+        };
+        let face_floats = build(draft, Side::Face)?;
+        let back_floats = build(draft, Side::Back)?;
+        let (e, p) = (draft.width as u32, draft.height as u32);
+        let (ru, rv) = (params.repeats_u, params.repeats_v);
+        let tile_x = e.checked_mul(ru).ok_or(WovenError::InvalidParameter {
+            name: "repeats_u",
+            value: f64::from(ru),
+            reason: "repeats x draft width overflows",
+        })?;
+        let tile_y = p.checked_mul(rv).ok_or(WovenError::InvalidParameter {
+            name: "repeats_v",
+            value: f64::from(rv),
+            reason: "repeats x draft height overflows",
+        })?;
+        let seed = params.seed;
+        // warp: along Y, tile_x yarns in the tile; weft: along X, tile_y yarns
+        let warp_noise = SlidingNoise::new(tile_y, tile_x, params.warp.sliding_wavelength, noise::hash3(seed, 1, 77));
+        let weft_noise = SlidingNoise::new(tile_x, tile_y, params.weft.sliding_wavelength, noise::hash3(seed, 2, 77));
+        let warp = SystemConst::new(&params.warp, params.orthogonalize_ply, warp_noise);
+        let weft = SystemConst::new(&params.weft, params.orthogonalize_ply, weft_noise);
+        let layer = |fc: &FloatCell, back: bool| {
+            let sp = match fc.system {
+                System::Warp => &params.warp,
+                System::Weft => &params.weft,
+            };
+            let len = fc.len as f32;
+            let arc = if fc.endless {
+                None
+            } else {
+                cylinder::spine_radius(len, sp.u_max, sp.relative_width())
+            };
+            let (u_scale, r_spine, spine_end) = match arc {
+                Some(r) => (sp.u_max / (0.5 * len), r, r * sp.u_max.cos()),
+                None => (0.0, 0.0, 0.0),
+            };
+            CellLayer {
+                system: fc.system,
+                yarn: fc.yarn,
+                a0: fc.a0,
+                u_scale: if back { -u_scale } else { u_scale },
+                r_spine,
+                spine_end,
+                back,
+                phase: 0.0,
+                nu: 0.0,
+                turn: 0.0,
+            }
+        };
+        let mut face: Vec<CellLayer> = face_floats.cells.iter().map(|c| layer(c, false)).collect();
+        let mut back: Vec<CellLayer> = back_floats.cells.iter().map(|c| layer(c, true)).collect();
+        Self::ply_phases(draft, params, &mut face, &mut back);
+        let flyaway = flyaway::Flyaway::new(&params.flyaway, (tile_x, tile_y), noise::hash3(seed, 3, 77));
+        Ok(Self {
+            ends: e,
+            picks: p,
+            repeats: (ru, rv),
+            tile: DVec2::new(f64::from(tile_x), f64::from(tile_y)),
+            face,
+            back,
+            face_floats,
+            back_floats,
+            warp,
+            weft,
+            flyaway,
+        })
+    }
+
+    /// Accumulates the ply phase along every yarn through its face and back
+    /// segments (module docs, "Ply phase").
+    fn ply_phases(draft: &Draft, params: &YarnParams, face: &mut [CellLayer], back: &mut [CellLayer]) {
+        let (w, h) = (draft.width, draft.height);
+        for system in [System::Warp, System::Weft] {
+            let (sp, yarns, n, reps) = match system {
+                System::Warp => (&params.warp, w, h, params.repeats_v),
+                System::Weft => (&params.weft, h, w, params.repeats_u),
+            };
+            let nu_of = |len: u32| {
+                let l = len as f32;
+                match cylinder::spine_radius(l, sp.u_max, sp.relative_width()) {
+                    Some(r) => sp.helix_speed * r * sp.u_max / (0.5 * l),
+                    None => sp.helix_speed,
+                }
+            };
+            for yarn in 0..yarns {
+                // cell index and side of along-position q of this yarn
+                let at = |q: usize| {
+                    let q = q % n;
+                    let (e, p) = match system {
+                        System::Warp => (yarn, q),
+                        System::Weft => (q, yarn),
+                    };
+                    let warp_up = draft.cells[p * w + e];
+                    let on_face = warp_up == (system == System::Warp);
+                    (p * w + e, on_face)
+                };
+                // the first cell of a segment: the previous position is on the other side
+                let Some(q0) = (0..n).find(|&q| at(q + n - 1).1 != at(q).1) else {
+                    // an endless (straight) yarn: φ = ν·q with ν = α_p, closed over the tile
+                    let turn = closure(sp.helix_speed * n as f32, reps);
+                    let nu = turn / n as f32;
+                    for q in 0..n {
+                        let (idx, on_face) = at(q);
+                        let cl = if on_face { &mut face[idx] } else { &mut back[idx] };
+                        (cl.phase, cl.nu, cl.turn) = (nu * 0.5 * n as f32, nu, turn);
+                    }
+                    continue;
+                };
+                // L from the first cell of a segment, where a0 = −L/2
+                let len_at = |q: usize, face: &[CellLayer], back: &[CellLayer]| -> u32 {
+                    let (i, on_face) = at(q);
+                    let a0 = if on_face { face[i].a0 } else { back[i].a0 };
+                    (-2.0 * a0).round() as u32
+                };
+                let mut q = q0;
+                let mut acc = 0.0f32;
+                let mut segs: Vec<(usize, f32, f32, f32)> = Vec::new(); // q start, len, nu, centre phase
+                while q < q0 + n {
+                    let len = len_at(q, face, back).max(1);
+                    let nu = nu_of(len);
+                    let tau = nu * len as f32;
+                    segs.push((q, len as f32, nu, acc + 0.5 * tau));
+                    acc += tau;
+                    q += len as usize;
+                }
+                let turn = closure(acc, reps);
+                let scale = if acc != 0.0 { turn / acc } else { 1.0 };
+                for &(start, len, nu, centre) in &segs {
+                    for i in 0..len as usize {
+                        let qq = start + i;
+                        let shift = (qq / n) as f32;
+                        let (idx, on_face) = at(qq);
+                        let cl = if on_face { &mut face[idx] } else { &mut back[idx] };
+                        cl.phase = (centre * scale - shift * turn).rem_euclid(TAU);
+                        cl.nu = nu * scale;
+                        cl.turn = turn;
+                    }
+                }
+            }
+        }
+    }
+
+    /// Ends E and picks P of the draft repeat.
+    pub fn repeat(&self) -> (u32, u32) {
+        (self.ends, self.picks)
+    }
+
+    /// Pattern repeats `(R_U, R_V)` across UV [0, 1].
+    pub fn repeats(&self) -> (u32, u32) {
+        self.repeats
+    }
+
+    /// The float table of one side (what the model sees of the draft).
+    pub fn floats(&self, side: Side) -> &FloatTable {
+        match side {
+            Side::Face => &self.face_floats,
+            Side::Back => &self.back_floats,
+        }
+    }
+
+    /// Ply phase advance per cell of the float at cell `(e, p)` on `side`.
+    pub fn ply_phase_rate(&self, e: usize, p: usize, side: Side) -> f32 {
+        let i = (p % self.picks as usize) * self.ends as usize + e % self.ends as usize;
+        match side {
+            Side::Face => self.face[i].nu,
+            Side::Back => self.back[i].nu,
+        }
+    }
+
+    /// Everything at surface coordinates `uv`; periodic with period 1 in u and v.
+    #[inline]
+    pub fn query(&self, uv: Vec2) -> YarnSample {
+        let (u, v) = (f64::from(uv.x), f64::from(uv.y));
+        self.query_xy(u.rem_euclid(1.0) * self.tile.x, v.rem_euclid(1.0) * self.tile.y)
+    }
+
+    /// The face layer only (cheaper), at `uv`.
+    #[inline]
+    pub fn query_front(&self, uv: Vec2) -> Option<LayerSample> {
+        let (u, v) = (f64::from(uv.x), f64::from(uv.y));
+        let (x, y) = (u.rem_euclid(1.0) * self.tile.x, v.rem_euclid(1.0) * self.tile.y);
+        let c = self.locate(x, y);
+        self.layer(&self.face[c.idx], &c)
+    }
+
+    /// Everything at fabric coordinates `(x, y)` in cells (`X = U·R_U·E`).
+    #[inline]
+    pub fn query_xy(&self, x: f64, y: f64) -> YarnSample {
+        let c = self.locate(x, y);
+        YarnSample {
+            front: self.layer(&self.face[c.idx], &c),
+            back: self.layer(&self.back[c.idx], &c),
+            flyaway: self.flyaway.as_ref().and_then(|f| f.eval(c.x, c.y)),
+        }
+    }
+
+    #[inline(always)]
+    fn locate(&self, x: f64, y: f64) -> Located {
+        let x = x.rem_euclid(self.tile.x);
+        let y = y.rem_euclid(self.tile.y);
+        let (x0, y0) = (x.floor(), y.floor());
+        let (ci, cj) = (x0 as u32, y0 as u32);
+        let (e, p) = (ci % self.ends, cj % self.picks);
+        Located {
+            x,
+            y,
+            fx: ((x - x0) as f32).min(1.0),
+            fy: ((y - y0) as f32).min(1.0),
+            ci,
+            cj,
+            idx: (p * self.ends + e) as usize,
+            tile_u: ci / self.ends,
+            tile_v: cj / self.picks,
+        }
+    }
+
+    #[inline(always)]
+    fn layer(&self, cl: &CellLayer, c: &Located) -> Option<LayerSample> {
+        let (sc, along, g, yarn_global, tile_j, mut b) = match cl.system {
+            System::Warp => (&self.warp, c.fy, c.y, c.ci, c.tile_v, 0.5 - c.fx),
+            System::Weft => (&self.weft, c.fx, c.x, c.cj, c.tile_u, c.fy - 0.5),
+        };
+        let a = cl.a0 + along;
+        // sliding: inverse query on the across coordinate (section 5.2)
+        if sc.sliding > 0.0 {
+            let pn = sc.noise.eval(i64::from(yarn_global), g);
+            let y = sliding::inverse(b + 0.5, sc.sliding, pn);
+            if !(0.0..=1.0).contains(&y) {
+                return None;
+            }
+            b = y - 0.5;
+        }
+        // gap test (section 2.3); |b| = W/2 counts as covered so W = 1 has no gaps
+        if b.abs() > sc.r_y {
+            return None;
+        }
+        let u = cl.u_scale * a;
+        let (pt, ply) = if sc.cylinder {
+            (cylinder::eval(u, sc.pi_over_w * b, cl.r_spine, sc.r_y, sc.twist), 0)
+        } else {
+            let phase = sc.ply_phase + cl.phase + cl.nu * a + tile_j as f32 * cl.turn;
+            sc.helix.eval(u, b, phase, cl.r_spine, sc.twist)?
+        };
+        // heights above the mid-plane
+        let mut height = if cl.back {
+            let cu = trig::sin_cos_small(u).1;
+            pt.height - 2.0 * cl.r_spine * cu + cl.spine_end
+        } else {
+            pt.height - cl.spine_end
+        };
+        // yarn-local to shading frame
+        let (mut normal, mut tangent) = match cl.system {
+            System::Weft => (pt.normal, pt.tangent),
+            System::Warp => (
+                Vec3::new(-pt.normal.y, pt.normal.x, pt.normal.z),
+                Vec3::new(-pt.tangent.y, pt.tangent.x, pt.tangent.z),
+            ),
+        };
+        if sc.height_scale != 1.0 {
+            (normal, tangent) = scale_height(normal, tangent, sc.height_scale);
+            height *= sc.height_scale;
+        }
+        debug_assert!(normal.is_finite() && tangent.is_finite());
+        Some(LayerSample {
+            normal,
+            tangent,
+            height,
+            yarn: YarnRef {
+                system: cl.system,
+                index: cl.yarn,
+                ply,
+            },
+        })
+    }
+}
+
+/// The turn per repeat closest to `acc` with `reps·turn = 2π m`, m ≠ 0 unless `acc = 0`.
+fn closure(acc: f32, reps: u32) -> f32 {
+    if acc == 0.0 {
+        return 0.0;
+    }
+    let m = (reps as f32 * acc / TAU).round();
+    let m = if m == 0.0 { acc.signum() } else { m };
+    TAU * m / reps as f32
+}
+
+/// Height-field scaling (spec section 3.2): `n ← normalize(s n_x, s n_y, n_z)`,
+/// `t_xy ← k t_xy` with `k = −n_z t_z/(n_xy·t_xy)` (new n; k = 1 if the
+/// denominator vanishes), `t ← normalize(t)`. For `t ⟂ n` this is `k = 1/s`.
+pub fn scale_height(n: Vec3, t: Vec3, s: f32) -> (Vec3, Vec3) {
+    let n2 = Vec3::new(s * n.x, s * n.y, n.z).normalize();
+    let den = n2.x * t.x + n2.y * t.y;
+    let k = if den.abs() > 1e-12 { -n2.z * t.z / den } else { 1.0 };
+    let k = if k.is_finite() { k } else { 1.0 };
+    let t2 = Vec3::new(k * t.x, k * t.y, t.z).normalize_or(t);
+    (n2, t2)
+}
+
+/// Where a point falls: fabric coordinates reduced to the tile, cell fractions.
+struct Located {
+    x: f64,
+    y: f64,
+    fx: f32,
+    fy: f32,
+    ci: u32,
+    cj: u32,
+    idx: usize,
+    tile_u: u32,
+    tile_v: u32,
+}
+
+#[cfg(test)]
+mod tests;
