@@ -17,7 +17,7 @@
 //! Irawan's spine curvature κ only changes R(u) for his BRDF, so it is
 //! ignored here (spec section 3, [I]).
 
-use super::trig::sin_cos_small;
+use super::fastmath::sin_cos_small;
 use super::twist::{twist_orthogonal, Twist};
 use glam::Vec3;
 

@@ -79,7 +79,7 @@ impl Flyaway {
         let (n1, g1) = perlin2(x * self.f1.0, y * self.f1.1, self.p1, self.seed ^ 0x00f1_7a4a);
         let q = self.levels * n1;
         let grad = Vec2::new(g1.x * self.f1.0 as f32, g1.y * self.f1.1 as f32) * self.levels;
-        let level = q.round();
+        let level = super::fastmath::round32(q);
         if unit(hash3(level as i32 as u32, self.seed, 0x1e7e_15ed)) >= self.density {
             return None;
         }

@@ -20,7 +20,7 @@
 //! (`n' = normalize(n − (n·ô)ô)`), default off as in the paper.
 
 use super::cylinder::YarnPoint;
-use super::trig::{sin_cos_any, sin_cos_small};
+use super::fastmath::{cos_small, sin_cos_any, sin_cos_small};
 use super::twist::{twist, Twist};
 use glam::Vec3;
 
@@ -61,25 +61,27 @@ impl Helix {
     pub fn eval(&self, u: f32, b: f32, phase: f32, r_spine: f32, tw: Twist) -> Option<(YarnPoint, u32)> {
         let (su, cu) = sin_cos_small(u);
         let (mut sp, mut cp) = sin_cos_any(phase);
-        let inv_rp = 1.0 / self.ply_radius;
-        let mut best: Option<(f32, u32, f32, f32, f32, f32)> = None; // h, k, sin v, cos v, sin φ, cos φ
+        let v_scale = std::f32::consts::FRAC_PI_2 / self.ply_radius;
+        let (cs, ss) = self.step;
+        // visible ply: the covering one of largest h (branch-free selection)
+        let (mut best_h, mut k_best, mut v_best, mut s_best, mut c_best) = (f32::NEG_INFINITY, 0u32, 0.0f32, 0.0f32, 0.0f32);
         for k in 0..self.plies {
-            let c = -self.offset * sp;
-            let d = b - c;
-            if d.abs() <= self.ply_radius {
-                let v = std::f32::consts::FRAC_PI_2 * d * inv_rp;
-                let (sv, cv) = sin_cos_small(v);
-                let cv = cv.max(0.0);
-                let h = self.offset * cp + cu * (r_spine + self.ply_radius * cv);
-                if best.is_none_or(|bst| h > bst.0) {
-                    best = Some((h, k, sv, cv, sp, cp));
-                }
+            let d = b + self.offset * sp; // b − c_k, c_k = −r sin φ_k
+            let v = v_scale * d;
+            let h = self.offset * cp + cu * (r_spine + self.ply_radius * cos_small(v).max(0.0));
+            let h = if d.abs() <= self.ply_radius { h } else { f32::NEG_INFINITY };
+            if h > best_h {
+                (best_h, k_best, v_best, s_best, c_best) = (h, k, v, sp, cp);
             }
             // next ply: φ + 2π/N
-            let (cs, ss) = self.step;
             (sp, cp) = (sp * cs + cp * ss, cp * cs - sp * ss);
         }
-        let (h, k, sv, cv, sphi, cphi) = best?;
+        if best_h == f32::NEG_INFINITY {
+            return None;
+        }
+        let (h, k, sphi, cphi) = (best_h, k_best, s_best, c_best);
+        let (sv, cv) = sin_cos_small(v_best);
+        let cv = cv.max(0.0);
         let mut normal = Vec3::new(su * cv, sv, cu * cv);
         let o = Vec3::new(cu, -self.r_alpha * cphi, -su - self.r_alpha * sphi).normalize();
         if self.orthogonalize {

@@ -64,7 +64,7 @@ pub mod noise;
 pub mod params;
 pub mod presets;
 pub mod sliding;
-pub mod trig;
+pub mod fastmath;
 pub mod twist;
 
 pub use error::WovenError;
@@ -191,6 +191,8 @@ pub struct WovenModel {
     picks: u32,
     repeats: (u32, u32),
     tile: DVec2,
+    /// `(1/E, 1/P)`.
+    inv: DVec2,
     face: Vec<CellLayer>,
     back: Vec<CellLayer>,
     face_floats: FloatTable,
@@ -284,6 +286,7 @@ impl WovenModel {
             picks: p,
             repeats: (ru, rv),
             tile: DVec2::new(f64::from(tile_x), f64::from(tile_y)),
+            inv: DVec2::new(1.0 / f64::from(e), 1.0 / f64::from(p)),
             face,
             back,
             face_floats,
@@ -399,14 +402,14 @@ impl WovenModel {
     #[inline]
     pub fn query(&self, uv: Vec2) -> YarnSample {
         let (u, v) = (f64::from(uv.x), f64::from(uv.y));
-        self.query_xy(u.rem_euclid(1.0) * self.tile.x, v.rem_euclid(1.0) * self.tile.y)
+        self.query_xy(fract(u) * self.tile.x, fract(v) * self.tile.y)
     }
 
     /// The face layer only (cheaper), at `uv`.
     #[inline]
     pub fn query_front(&self, uv: Vec2) -> Option<LayerSample> {
         let (u, v) = (f64::from(uv.x), f64::from(uv.y));
-        let (x, y) = (u.rem_euclid(1.0) * self.tile.x, v.rem_euclid(1.0) * self.tile.y);
+        let (x, y) = (fract(u) * self.tile.x, fract(v) * self.tile.y);
         let c = self.locate(x, y);
         self.layer(&self.face[c.idx], &c)
     }
@@ -424,11 +427,13 @@ impl WovenModel {
 
     #[inline(always)]
     fn locate(&self, x: f64, y: f64) -> Located {
-        let x = x.rem_euclid(self.tile.x);
-        let y = y.rem_euclid(self.tile.y);
-        let (x0, y0) = (x.floor(), y.floor());
+        let x = wrap(x, self.tile.x);
+        let y = wrap(y, self.tile.y);
+        let (x0, y0) = (fastmath::floor64(x), fastmath::floor64(y));
         let (ci, cj) = (x0 as u32, y0 as u32);
-        let (e, p) = (ci % self.ends, cj % self.picks);
+        // ci / E and ci % E without integer division (slow on the hot path)
+        let (tile_u, e) = div_rem(ci, self.ends, self.inv.x);
+        let (tile_v, p) = div_rem(cj, self.picks, self.inv.y);
         Located {
             x,
             y,
@@ -437,8 +442,8 @@ impl WovenModel {
             ci,
             cj,
             idx: (p * self.ends + e) as usize,
-            tile_u: ci / self.ends,
-            tile_v: cj / self.picks,
+            tile_u,
+            tile_v,
         }
     }
 
@@ -451,7 +456,7 @@ impl WovenModel {
         let a = cl.a0 + along;
         // sliding: inverse query on the across coordinate (section 5.2)
         if sc.sliding > 0.0 {
-            let pn = sc.noise.eval(i64::from(yarn_global), g);
+            let pn = sc.noise.eval(yarn_global, g);
             let y = sliding::inverse(b + 0.5, sc.sliding, pn);
             if !(0.0..=1.0).contains(&y) {
                 return None;
@@ -471,7 +476,7 @@ impl WovenModel {
         };
         // heights above the mid-plane
         let mut height = if cl.back {
-            let cu = trig::sin_cos_small(u).1;
+            let cu = fastmath::sin_cos_small(u).1;
             pt.height - 2.0 * cl.r_spine * cu + cl.spine_end
         } else {
             pt.height - cl.spine_end
@@ -500,6 +505,41 @@ impl WovenModel {
             },
         })
     }
+}
+
+/// `(i / n, i % n)` through a float reciprocal, corrected to be exact.
+#[inline(always)]
+fn div_rem(i: u32, n: u32, inv: f64) -> (u32, u32) {
+    let mut q = (f64::from(i) * inv) as u32;
+    let mut r = i.wrapping_sub(q.wrapping_mul(n));
+    if r >= n {
+        // the reciprocal was a hair too small or too large
+        if (r as i32) < 0 {
+            q -= 1;
+            r = r.wrapping_add(n);
+        } else {
+            q += 1;
+            r -= n;
+        }
+    }
+    (q, r)
+}
+
+/// `x − floor(x)` (exact for f64; no `fmod` call), in `[0, 1)`.
+#[inline(always)]
+fn fract(x: f64) -> f64 {
+    let f = x - fastmath::floor64(x);
+    if f < 1.0 { f } else { 0.0 }
+}
+
+/// `x` reduced to `[0, t)`; the identity when it already lies there.
+#[inline(always)]
+fn wrap(x: f64, t: f64) -> f64 {
+    if (0.0..t).contains(&x) {
+        return x;
+    }
+    let r = x - fastmath::floor64(x / t) * t;
+    if (0.0..t).contains(&r) { r } else { 0.0 }
 }
 
 /// The turn per repeat closest to `acc` with `reps·turn = 2π m`, m ≠ 0 unless `acc = 0`.
@@ -539,3 +579,16 @@ struct Located {
 
 #[cfg(test)]
 mod tests;
+
+#[cfg(test)]
+mod div_tests {
+    #[test]
+    fn div_rem_is_exact() {
+        for n in 1..40u32 {
+            let inv = 1.0 / f64::from(n);
+            for i in (0..200_000u32).chain([u32::MAX / 2, 16_777_215, 16_777_216, 99_999_999]) {
+                assert_eq!(super::div_rem(i, n, inv), (i / n, i % n), "{i} / {n}");
+            }
+        }
+    }
+}

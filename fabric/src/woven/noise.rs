@@ -53,19 +53,24 @@ fn fade_d(f: f32) -> f32 {
 /// Splits `x` into a lattice index modulo `period` and the fraction in `[0, 1)`.
 #[inline(always)]
 fn split(x: f64, period: u32) -> (u32, f32) {
-    let i = x.floor();
+    let i = super::fastmath::floor64(x);
     let f = ((x - i) as f32).clamp(0.0, 1.0);
     let p = i64::from(period.max(1));
-    ((i as i64).rem_euclid(p) as u32, f)
+    let i = i as i64;
+    // the model's arguments already lie in one period: skip the 64-bit division
+    let i = if (0..p).contains(&i) { i } else { i.rem_euclid(p) };
+    (i as u32, f)
 }
 
 /// Periodic 1-D Perlin noise with range `[−0.5, 0.5]`: `perlin1(x + period) = perlin1(x)`.
+/// `seed` should itself be a hash (gradients are `pcg(seed ^ i·φ32)`).
 #[inline]
 pub fn perlin1(x: f64, period: u32, seed: u32) -> f32 {
     let (i0, f) = split(x, period);
     let i1 = if i0 + 1 >= period.max(1) { 0 } else { i0 + 1 };
-    let g0 = unit(hash3(i0, seed, 0x51ed_270b)) * 2.0 - 1.0;
-    let g1 = unit(hash3(i1, seed, 0x51ed_270b)) * 2.0 - 1.0;
+    // one hash per gradient: `seed` is already a hash of (yarn, seed)
+    let g0 = unit(pcg(seed ^ i0.wrapping_mul(0x9e37_79b9))) * 2.0 - 1.0;
+    let g1 = unit(pcg(seed ^ i1.wrapping_mul(0x9e37_79b9))) * 2.0 - 1.0;
     let a = g0 * f;
     let b = g1 * (f - 1.0);
     a + fade(f) * (b - a)
@@ -126,11 +131,11 @@ mod tests {
         let mut hi = f32::MIN;
         for i in 0..20_000 {
             let x = i as f64 * 0.0037;
-            let n = perlin1(x, 17, 5);
+            let n = perlin1(x, 17, pcg(5));
             lo = lo.min(n);
             hi = hi.max(n);
-            assert_eq!(n, perlin1(x + 17.0, 17, 5));
-            assert!(perlin1(i as f64, 17, 5).abs() < 1e-7, "zero at lattice points");
+            assert_eq!(n, perlin1(x + 17.0, 17, pcg(5)));
+            assert!(perlin1(i as f64, 17, pcg(5)).abs() < 1e-7, "zero at lattice points");
         }
         assert!(lo >= -0.5 && hi <= 0.5, "range [{lo}, {hi}]");
         assert!(hi - lo > 0.4, "noise too flat: [{lo}, {hi}]");

@@ -18,7 +18,8 @@
 //! tile every yarn still gets its own noise, so no repeat of the draft is seen,
 //! and `query(uv) = query(uv + k)` holds exactly.
 
-use super::noise::{hash3, perlin1};
+use super::fastmath::{exp2, log2};
+use super::noise::{pcg, perlin1};
 
 /// Forward map `y → y_r` (eqs. 6-7).
 #[inline]
@@ -30,7 +31,15 @@ pub fn forward(y: f32, k: f32, p: f32) -> f32 {
 /// Inverse map `y_r → y` (spec section 5.2).
 #[inline]
 pub fn inverse(yr: f32, k: f32, p: f32) -> f32 {
-    let ys = yr.max(0.0).powf((-k * p).exp());
+    // y^e as 2^(e·log2 y) with the fast exp2/log2: round trip < 1e-5
+    let e = exp2(-k * p * std::f32::consts::LOG2_E);
+    let ys = if e == 1.0 {
+        yr
+    } else if yr > 0.0 {
+        exp2(e * log2(yr))
+    } else {
+        0.0
+    };
     0.5 + (ys - 0.5) / (1.0 - k * p.abs())
 }
 
@@ -66,9 +75,9 @@ impl SlidingNoise {
 
     /// `P_j(g) ∈ [−1, 1]` for the global yarn index `j` at along-yarn coordinate `g`.
     #[inline]
-    pub fn eval(&self, yarn: i64, g: f64) -> f32 {
-        let j = yarn.rem_euclid(i64::from(self.yarns)) as u32;
-        2.0 * perlin1(g * self.frequency, self.period, hash3(j, self.seed, 0x0b5e_55ed))
+    pub fn eval(&self, yarn: u32, g: f64) -> f32 {
+        let j = if yarn < self.yarns { yarn } else { yarn % self.yarns };
+        2.0 * perlin1(g * self.frequency, self.period, pcg(j ^ self.seed))
     }
 }
 

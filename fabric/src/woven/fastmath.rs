@@ -1,0 +1,149 @@
+//! Fast elementary functions for the hot path of the yarn model: `sin`/`cos`
+//! of bounded angles, `floor`/`round` without libm calls, `exp2`/`log2`.
+//!
+//! The yarn-space angles `u ∈ [−u_max, u_max]` and `v ∈ [−π/2, π/2]` never
+//! leave `[−π/2, π/2]`, so a Taylor polynomial to degree 13 (sin) and 14 (cos)
+//! is accurate to about 1e-7 there, three to five times cheaper than libm.
+//! Arbitrary angles (ply phases) go through [`sin_cos_any`], which reduces to
+//! `[−π, π]` and uses the half-angle identities.
+
+use std::f32::consts::{PI, TAU};
+
+/// `sin x` for `|x| ≤ π/2`: Taylor to x¹¹ (error ≤ 6e-8), Estrin evaluation
+/// (short dependency chains matter more than the operation count here).
+#[inline(always)]
+pub fn sin_small(x: f32) -> f32 {
+    let x2 = x * x;
+    let x4 = x2 * x2;
+    let x8 = x4 * x4;
+    let p01 = 1.0 - x2 * (1.0 / 6.0);
+    let p23 = 1.0 / 120.0 - x2 * (1.0 / 5040.0);
+    let p45 = 1.0 / 362_880.0 - x2 * (1.0 / 39_916_800.0);
+    x * (p01 + x4 * p23 + x8 * p45)
+}
+
+/// `cos x` for `|x| ≤ π/2`: Taylor to x¹² (error ≤ 7e-9), Estrin evaluation.
+#[inline(always)]
+pub fn cos_small(x: f32) -> f32 {
+    let x2 = x * x;
+    let x4 = x2 * x2;
+    let x8 = x4 * x4;
+    let p01 = 1.0 - x2 * 0.5;
+    let p23 = 1.0 / 24.0 - x2 * (1.0 / 720.0);
+    let p456 = 1.0 / 40_320.0 - x2 * (1.0 / 3_628_800.0) + x4 * (1.0 / 479_001_600.0);
+    p01 + x4 * p23 + x8 * p456
+}
+
+/// `(sin x, cos x)` for `|x| ≤ π/2` (accurate to ~1e-7; usable a little beyond).
+#[inline(always)]
+pub fn sin_cos_small(x: f32) -> (f32, f32) {
+    (sin_small(x), cos_small(x))
+}
+
+/// `floor(x)` without a libm call (x86-64 before SSE4.1 has no rounding
+/// instruction, and `f64::floor` becomes a function call). Exact for
+/// `|x| < 2⁶³`; NaN gives 0.
+#[inline(always)]
+pub fn floor64(x: f64) -> f64 {
+    let f = (x as i64) as f64;
+    if f > x {
+        f - 1.0
+    } else {
+        f
+    }
+}
+
+/// `round(x)` (half away from zero) without a libm call, for `|x| < 2³¹`.
+#[inline(always)]
+pub fn round32(x: f32) -> f32 {
+    (x + 0.5f32.copysign(x)) as i32 as f32
+}
+
+/// `(sin x, cos x)` for any finite `x` (absolute error ~3e-7).
+#[inline(always)]
+pub fn sin_cos_any(x: f32) -> (f32, f32) {
+    // reduce to [−π, π], then half angle h ∈ [−π/2, π/2]
+    let r = x - TAU * round32(x * (1.0 / TAU));
+    let r = r.clamp(-PI, PI);
+    let (s, c) = sin_cos_small(0.5 * r);
+    (2.0 * s * c, 1.0 - 2.0 * s * s)
+}
+
+/// `2^y` for `|y| < 126`: `2^round(y)` from the exponent bits times a degree-6
+/// Taylor polynomial of `2^f`, `|f| ≤ 1/2` (relative error ≤ 2e-7).
+#[inline(always)]
+pub fn exp2(y: f32) -> f32 {
+    let y = y.clamp(-125.0, 125.0);
+    let i = round32(y);
+    let f = (y - i) * std::f32::consts::LN_2;
+    let f2 = f * f;
+    let p = (1.0 + f) + f2 * (0.5 + f * (1.0 / 6.0)) + f2 * f2 * (1.0 / 24.0 + f * (1.0 / 120.0) + f2 * (1.0 / 720.0));
+    p * f32::from_bits(((i as i32 + 127) as u32) << 23)
+}
+
+/// `log2 x` for finite `x > 0` (absolute error ≤ 1e-7 plus rounding): exponent
+/// bits plus `2/ln 2·atanh t`, `t = (m − 1)/(m + 1)`, `m ∈ [√½, √2)`.
+#[inline(always)]
+pub fn log2(x: f32) -> f32 {
+    let bits = x.to_bits();
+    let mut e = ((bits >> 23) & 0xff) as i32 - 127;
+    let mut m = f32::from_bits((bits & 0x007f_ffff) | 0x3f80_0000);
+    if m > std::f32::consts::SQRT_2 {
+        m *= 0.5;
+        e += 1;
+    }
+    let t = (m - 1.0) / (m + 1.0);
+    let t2 = t * t;
+    let s = t * (1.0 + t2 * (1.0 / 3.0 + t2 * (1.0 / 5.0 + t2 * (1.0 / 7.0 + t2 * (1.0 / 9.0)))));
+    e as f32 + s * (2.0 * std::f32::consts::LOG2_E)
+}
+
+#[cfg(test)]
+mod tests {
+    #[test]
+    fn exp2_and_log2_match_std() {
+        for i in 0..4000 {
+            let y = -20.0 + 40.0 * i as f32 / 4000.0;
+            let (a, b) = (super::exp2(y), y.exp2());
+            assert!((a - b).abs() <= 3e-7 * b, "exp2({y}): {a} vs {b}");
+            let x = 1e-6 + i as f32 * 0.0137;
+            assert!((super::log2(x) - x.log2()).abs() < 3e-7 * (1.0 + x.log2().abs()), "log2({x})");
+        }
+    }
+
+    use super::*;
+
+    #[test]
+    fn small_matches_libm() {
+        let mut worst = 0.0f32;
+        for i in 0..=2000 {
+            let x = -std::f32::consts::FRAC_PI_2 + PI * i as f32 / 2000.0;
+            let (s, c) = sin_cos_small(x);
+            worst = worst.max((s - x.sin()).abs()).max((c - x.cos()).abs());
+        }
+        assert!(worst < 5e-7, "worst error {worst}");
+    }
+
+    #[test]
+    fn floor_and_round_match_std() {
+        for i in -3000..3000 {
+            let x = i as f64 * 0.37 + 1e-9 * i as f64;
+            assert_eq!(floor64(x), x.floor(), "{x}");
+            let y = i as f32 * 0.25;
+            assert_eq!(round32(y), y.round(), "{y}");
+        }
+        assert_eq!(floor64(-0.0), 0.0);
+        assert_eq!(floor64(f64::NAN), 0.0);
+    }
+
+    #[test]
+    fn any_matches_libm() {
+        let mut worst = 0.0f32;
+        for i in 0..=4000 {
+            let x = -40.0 + 80.0 * i as f32 / 4000.0;
+            let (s, c) = sin_cos_any(x);
+            worst = worst.max((s - x.sin()).abs()).max((c - x.cos()).abs());
+        }
+        assert!(worst < 2e-6, "worst error {worst}");
+    }
+}
