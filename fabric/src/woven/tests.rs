@@ -503,11 +503,8 @@ fn invalid_input_is_an_error_not_a_panic() {
         WovenModel::new(&plain(), &p),
         Err(WovenError::InvalidParameter { name: "weft.psi", .. })
     ));
-    let bad = Draft {
-        width: 2,
-        height: 2,
-        cells: vec![true],
-    };
+    let mut bad = plain();
+    bad.cells.pop();
     assert!(matches!(
         WovenModel::new(&bad, &YarnParams::new()),
         Err(WovenError::MalformedDraft { .. })
