@@ -21,6 +21,9 @@ enum Command {
     /// Print a weaving draft (spec or WIF file), its rules report and floats;
     /// optionally draw it as PNG and write it as WIF.
     Draft(cmd::draft::DraftArgs),
+    /// Write the normal, tangent, height and yarn-id maps of the procedural
+    /// woven model (EXR and PNG) for a draft.
+    Maps(cmd::maps::MapsArgs),
 }
 
 fn main() -> ExitCode {
@@ -28,6 +31,7 @@ fn main() -> ExitCode {
     let result = match &cli.command {
         Command::Info => cmd::info::run(),
         Command::Draft(args) => cmd::draft::run(args),
+        Command::Maps(args) => cmd::maps::run(args),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

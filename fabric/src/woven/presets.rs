@@ -200,6 +200,28 @@ pub fn by_name(name: &str) -> Option<&'static IrawanPreset> {
     ALL.iter().find(|p| p.name == name)
 }
 
+/// A 3-ply yarn for figure-5-style maps [I: FabricGen's parameters are in
+/// its unavailable supplement]: touching plies, W = 0.9, u_max = 22°, ply
+/// helix angle 25° (S-plied, `α_p < 0`), fibre twist ψ = −30° (Z singles).
+pub fn three_ply_yarn() -> SystemParams {
+    SystemParams {
+        plies: 3,
+        width: 0.9,
+        psi: (-30f32).to_radians(),
+        ..SystemParams::default()
+    }
+    .with_helix_angle((-25f32).to_radians())
+}
+
+/// A staple single-ply yarn as in Irawan's cotton presets: W = 0.9, u_max = 22°, ψ = −30°.
+pub fn cotton_yarn() -> SystemParams {
+    SystemParams {
+        width: 0.9,
+        psi: (-30f32).to_radians(),
+        ..SystemParams::default()
+    }
+}
+
 /// Result of Irawan's lookup at one point (spec section 2.5).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct IrawanHit {
