@@ -15,7 +15,12 @@ use std::hint::black_box;
 use std::time::Instant;
 
 fn twill() -> Draft {
-    let rows = [[true, true, false, false], [false, true, true, false], [false, false, true, true], [true, false, false, true]];
+    let rows = [
+        [true, true, false, false],
+        [false, true, true, false],
+        [false, false, true, true],
+        [true, false, false, true],
+    ];
     Draft::from_rows(&rows.iter().map(|r| r.to_vec()).collect::<Vec<_>>()).expect("static draft")
 }
 
@@ -72,26 +77,59 @@ fn time(name: &str, model: &WovenModel, pts: &[Vec2]) {
         Some(c) => format!("{c:6.1} ns (wall {w:6.1})"),
         None => format!("{w:6.1} ns (wall)"),
     };
-    println!("{name:<32} query {}   query_front {}", show(full), show(front));
+    println!(
+        "{name:<32} query {}   query_front {}",
+        show(full),
+        show(front)
+    );
 }
+
+/// A building block timed on its own.
+type Component = Box<dyn Fn(Vec2) -> f32>;
 
 /// Per-call cost of the building blocks, for finding where the time goes.
 fn components(pts: &[Vec2]) {
     use fabric::woven::{fastmath, noise, sliding};
     let noise = sliding::SlidingNoise::new(400, 400, 8.0, 1);
-    let rows: [(&str, Box<dyn Fn(Vec2) -> f32>); 5] = [
-        ("perlin1 (sliding noise)", Box::new(move |uv: Vec2| noise.eval((uv.x * 399.0) as u32, f64::from(uv.y) * 400.0))),
-        ("sliding::inverse", Box::new(|uv: Vec2| sliding::inverse(uv.x, 0.5, uv.y * 2.0 - 1.0))),
-        ("sin_cos_small", Box::new(|uv: Vec2| {
-            let (s, c) = fastmath::sin_cos_small(uv.x * 3.0 - 1.5);
-            s + c
-        })),
-        ("exp2 + log2", Box::new(|uv: Vec2| fastmath::exp2(uv.y * 4.0 * fastmath::log2(uv.x + 1e-3)))),
-        ("perlin2 (flyaway noise)", Box::new(|uv: Vec2| noise::perlin2(f64::from(uv.x) * 100.0, f64::from(uv.y) * 100.0, (100, 100), 7).0)),
+    let rows: [(&str, Component); 5] = [
+        (
+            "perlin1 (sliding noise)",
+            Box::new(move |uv: Vec2| noise.eval((uv.x * 399.0) as u32, f64::from(uv.y) * 400.0)),
+        ),
+        (
+            "sliding::inverse",
+            Box::new(|uv: Vec2| sliding::inverse(uv.x, 0.5, uv.y * 2.0 - 1.0)),
+        ),
+        (
+            "sin_cos_small",
+            Box::new(|uv: Vec2| {
+                let (s, c) = fastmath::sin_cos_small(uv.x * 3.0 - 1.5);
+                s + c
+            }),
+        ),
+        (
+            "exp2 + log2",
+            Box::new(|uv: Vec2| fastmath::exp2(uv.y * 4.0 * fastmath::log2(uv.x + 1e-3))),
+        ),
+        (
+            "perlin2 (flyaway noise)",
+            Box::new(|uv: Vec2| {
+                noise::perlin2(
+                    f64::from(uv.x) * 100.0,
+                    f64::from(uv.y) * 100.0,
+                    (100, 100),
+                    7,
+                )
+                .0
+            }),
+        ),
     ];
     for (name, f) in rows {
-        let (w, c) = best_of(pts, |uv| f(uv));
-        println!("  component {name:<26} {:6.1} ns (wall {w:6.1})", c.unwrap_or(w));
+        let (w, c) = best_of(pts, &f);
+        println!(
+            "  component {name:<26} {:6.1} ns (wall {w:6.1})",
+            c.unwrap_or(w)
+        );
     }
 }
 
@@ -108,11 +146,7 @@ fn main() {
         width: 0.9,
         ..SystemParams::default()
     };
-    let helix = SystemParams {
-        plies: 3,
-        ..cyl
-    }
-    .with_helix_angle(25f32.to_radians());
+    let helix = SystemParams { plies: 3, ..cyl }.with_helix_angle(25f32.to_radians());
     let sliding = SystemParams {
         sliding: 0.5,
         ..helix
@@ -124,18 +158,51 @@ fn main() {
     };
     fly.flyaway.density = 0.3;
     let variants = [
-        ("cylinder", YarnParams { warp: cyl, weft: cyl, ..base }),
-        ("cylinder + sliding", YarnParams {
-            warp: SystemParams { sliding: 0.5, ..cyl },
-            weft: SystemParams { sliding: 0.5, ..cyl },
-            ..base
-        }),
-        ("helix 3-ply", YarnParams { warp: helix, weft: helix, ..base }),
-        ("helix 3-ply + sliding", YarnParams { warp: sliding, weft: sliding, ..base }),
+        (
+            "cylinder",
+            YarnParams {
+                warp: cyl,
+                weft: cyl,
+                ..base
+            },
+        ),
+        (
+            "cylinder + sliding",
+            YarnParams {
+                warp: SystemParams {
+                    sliding: 0.5,
+                    ..cyl
+                },
+                weft: SystemParams {
+                    sliding: 0.5,
+                    ..cyl
+                },
+                ..base
+            },
+        ),
+        (
+            "helix 3-ply",
+            YarnParams {
+                warp: helix,
+                weft: helix,
+                ..base
+            },
+        ),
+        (
+            "helix 3-ply + sliding",
+            YarnParams {
+                warp: sliding,
+                weft: sliding,
+                ..base
+            },
+        ),
         ("helix 3-ply + sliding + flyaway", fly),
     ];
     components(&pts);
-    println!("yarn_query: {} queries x 40 passes, one thread; on-CPU mean (wall best)", pts.len());
+    println!(
+        "yarn_query: {} queries x 40 passes, one thread; on-CPU mean (wall best)",
+        pts.len()
+    );
     for (name, p) in variants {
         match WovenModel::new(&draft, &p) {
             Ok(m) => time(name, &m, &pts),

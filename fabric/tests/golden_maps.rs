@@ -21,7 +21,11 @@ const SIZE: usize = 64;
 
 /// Rows top pick first (pick 0 at the bottom, as drafts are drawn).
 fn draft(rows: &[&str]) -> Draft {
-    let rows: Vec<Vec<bool>> = rows.iter().rev().map(|r| r.chars().map(|c| c == '1').collect()).collect();
+    let rows: Vec<Vec<bool>> = rows
+        .iter()
+        .rev()
+        .map(|r| r.chars().map(|c| c == '1').collect())
+        .collect();
     Draft::from_rows(&rows).expect("test draft")
 }
 
@@ -36,7 +40,9 @@ fn cases() -> Vec<(&'static str, Draft, YarnParams)> {
 }
 
 fn golden_dir() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR")).join("tests").join("golden")
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("tests")
+        .join("golden")
 }
 
 /// Compares `got` with the golden PNG; returns a failure message.
@@ -62,7 +68,12 @@ fn compare(name: &str, got: &[u8], channels: usize) -> Option<String> {
     let want = match image::open(&path) {
         Ok(img) if channels == 1 => img.to_luma8().into_raw(),
         Ok(img) => img.to_rgb8().into_raw(),
-        Err(e) => return Some(format!("{name}: cannot read {}: {e} (bless with FABRICGEN_BLESS=1)", path.display())),
+        Err(e) => {
+            return Some(format!(
+                "{name}: cannot read {}: {e} (bless with FABRICGEN_BLESS=1)",
+                path.display()
+            ))
+        }
     };
     if want.len() != got.len() {
         return Some(format!("{name}: size differs"));
@@ -70,7 +81,12 @@ fn compare(name: &str, got: &[u8], channels: usize) -> Option<String> {
     let mut bad_pixels = 0;
     let mut err = vec![0u8; SIZE * SIZE];
     for (i, (a, b)) in got.chunks(channels).zip(want.chunks(channels)).enumerate() {
-        let d = a.iter().zip(b).map(|(x, y)| x.abs_diff(*y)).max().unwrap_or(0);
+        let d = a
+            .iter()
+            .zip(b)
+            .map(|(x, y)| x.abs_diff(*y))
+            .max()
+            .unwrap_or(0);
         err[i] = d.saturating_mul(8);
         if d > 3 {
             bad_pixels += 1;

@@ -121,7 +121,11 @@ fn apply(s: &mut SystemParams, a: &MapsArgs, u_max_own: Option<f32>) {
     if let Some(h) = a.height_scale {
         s.height_scale = h;
     }
-    let helix = a.helix_angle.or(if s.plies > 1 && a.plies.is_some() { Some(-25.0) } else { None });
+    let helix = a.helix_angle.or(if s.plies > 1 && a.plies.is_some() {
+        Some(-25.0)
+    } else {
+        None
+    });
     if let Some(t) = helix {
         *s = s.with_helix_angle(t.to_radians());
     }
@@ -186,7 +190,11 @@ pub fn run(a: &MapsArgs) -> anyhow::Result<()> {
     save_png(&o("yarn_id.png"), n, maps.yarn_id_rgb8(), false)?;
     save_exr(&o("normal.exr"), n, flat(&maps.normal))?;
     save_exr(&o("tangent.exr"), n, flat(&maps.tangent))?;
-    save_exr(&o("height.exr"), n, maps.height.iter().flat_map(|&h| [h, h, h]).collect())?;
+    save_exr(
+        &o("height.exr"),
+        n,
+        maps.height.iter().flat_map(|&h| [h, h, h]).collect(),
+    )?;
     save_exr(&o("yarn_id.exr"), n, flat(&maps.yarn_id))?;
     let (e, pk) = model.repeat();
     println!(

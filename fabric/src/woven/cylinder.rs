@@ -67,7 +67,7 @@ mod tests {
         for i in 0..41 {
             for j in 0..41 {
                 let u = -0.7 + 1.4 * i as f32 / 40.0;
-                let v = -1.5707 + 3.1414 * j as f32 / 40.0;
+                let v = (-1.0 + 2.0 * j as f32 / 40.0) * std::f32::consts::FRAC_PI_2;
                 let p = eval(u, v, 1.0, 0.5, Twist::new(-0.52));
                 assert!((p.normal.length() - 1.0).abs() < 1e-6);
                 assert!((p.tangent.length() - 1.0).abs() < 1e-6);

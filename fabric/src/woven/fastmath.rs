@@ -77,7 +77,9 @@ pub fn exp2(y: f32) -> f32 {
     let i = round32(y);
     let f = (y - i) * std::f32::consts::LN_2;
     let f2 = f * f;
-    let p = (1.0 + f) + f2 * (0.5 + f * (1.0 / 6.0)) + f2 * f2 * (1.0 / 24.0 + f * (1.0 / 120.0) + f2 * (1.0 / 720.0));
+    let p = (1.0 + f)
+        + f2 * (0.5 + f * (1.0 / 6.0))
+        + f2 * f2 * (1.0 / 24.0 + f * (1.0 / 120.0) + f2 * (1.0 / 720.0));
     p * f32::from_bits(((i as i32 + 127) as u32) << 23)
 }
 
@@ -107,7 +109,10 @@ mod tests {
             let (a, b) = (super::exp2(y), y.exp2());
             assert!((a - b).abs() <= 3e-7 * b, "exp2({y}): {a} vs {b}");
             let x = 1e-6 + i as f32 * 0.0137;
-            assert!((super::log2(x) - x.log2()).abs() < 3e-7 * (1.0 + x.log2().abs()), "log2({x})");
+            assert!(
+                (super::log2(x) - x.log2()).abs() < 3e-7 * (1.0 + x.log2().abs()),
+                "log2({x})"
+            );
         }
     }
 

@@ -179,7 +179,12 @@ pub(crate) mod tests {
         let rows: Vec<Vec<bool>> = rows
             .iter()
             .rev()
-            .map(|r| r.chars().filter(|c| !c.is_whitespace()).map(|c| c == '1').collect())
+            .map(|r| {
+                r.chars()
+                    .filter(|c| !c.is_whitespace())
+                    .map(|c| c == '1')
+                    .collect()
+            })
             .collect();
         Draft::from_rows(&rows).expect("test draft")
     }
@@ -206,7 +211,9 @@ pub(crate) mod tests {
     fn sateen_weft_floats_are_n_minus_one() {
         // 5-end sateen, counter 2, warp-faced singles: one warp up per pick
         let n = 5;
-        let rows: Vec<Vec<bool>> = (0..n).map(|p| (0..n).map(|e| e == (2 * p) % n).collect()).collect();
+        let rows: Vec<Vec<bool>> = (0..n)
+            .map(|p| (0..n).map(|e| e == (2 * p) % n).collect())
+            .collect();
         let d = Draft::from_rows(&rows).unwrap();
         let t = FloatTable::build(&d, Side::Face).unwrap();
         for c in &t.cells {
@@ -220,7 +227,8 @@ pub(crate) mod tests {
     #[test]
     fn floats_wrap_cyclically() {
         // column 0 is up at picks 0 and 2 of 3: the float {2, 0} wraps
-        let d = Draft::from_rows(&[vec![true, false], vec![false, true], vec![true, false]]).unwrap();
+        let d =
+            Draft::from_rows(&[vec![true, false], vec![false, true], vec![true, false]]).unwrap();
         let t = FloatTable::build(&d, Side::Face).unwrap();
         let top = t.get(0, 2);
         let bottom = t.get(0, 0);
@@ -235,7 +243,11 @@ pub(crate) mod tests {
         let d = draft_top_first(&["11", "01"]);
         assert!(matches!(
             FloatTable::build(&d, Side::Face),
-            Err(WovenError::EndlessFloat { system: System::Warp, index: 1, side: "face" })
+            Err(WovenError::EndlessFloat {
+                system: System::Warp,
+                index: 1,
+                side: "face"
+            })
         ));
         // a row of ones is an endless weft float on the back
         assert!(FloatTable::build(&d, Side::Back).is_err());
@@ -266,7 +278,13 @@ pub(crate) mod tests {
         }
         centres.sort();
         centres.dedup();
-        let want = [(1667, -2500), (1667, 7500), (5000, 833), (5000, 10833), (8333, 4167)];
+        let want = [
+            (1667, -2500),
+            (1667, 7500),
+            (5000, 833),
+            (5000, 10833),
+            (8333, 4167),
+        ];
         assert_eq!(centres, want);
     }
 }

@@ -76,7 +76,12 @@ impl Flyaway {
     /// The flyaway fibre at fabric coordinates `(x, y)` (cells), if any.
     #[inline]
     pub fn eval(&self, x: f64, y: f64) -> Option<FlyawaySample> {
-        let (n1, g1) = perlin2(x * self.f1.0, y * self.f1.1, self.p1, self.seed ^ 0x00f1_7a4a);
+        let (n1, g1) = perlin2(
+            x * self.f1.0,
+            y * self.f1.1,
+            self.p1,
+            self.seed ^ 0x00f1_7a4a,
+        );
         let q = self.levels * n1;
         let grad = Vec2::new(g1.x * self.f1.0 as f32, g1.y * self.f1.1 as f32) * self.levels;
         let level = super::fastmath::round32(q);
@@ -90,7 +95,12 @@ impl Flyaway {
             return None;
         }
         let th = Vec2::new(-grad.y, grad.x) / g;
-        let (n2, _) = perlin2(x * self.f2.0, y * self.f2.1, self.p2, self.seed ^ 0x7117_0002);
+        let (n2, _) = perlin2(
+            x * self.f2.0,
+            y * self.f2.1,
+            self.p2,
+            self.seed ^ 0x7117_0002,
+        );
         let (s, c) = (self.theta_max * n2).sin_cos();
         Some(FlyawaySample {
             tangent: Vec3::new(c * th.x, c * th.y, s),
@@ -125,7 +135,10 @@ mod tests {
             let mut hit = 0;
             for i in 0..n {
                 for j in 0..n {
-                    let (x, y) = ((i as f64 + 0.5) * 64.0 / n as f64, (j as f64 + 0.5) * 64.0 / n as f64);
+                    let (x, y) = (
+                        (i as f64 + 0.5) * 64.0 / n as f64,
+                        (j as f64 + 0.5) * 64.0 / n as f64,
+                    );
                     if f.eval(x, y).is_some() {
                         hit += 1;
                     }
@@ -151,7 +164,12 @@ mod tests {
             let step = 1e-3;
             let (xn, yn) = (x + step * s.tangent.x as f64, y + step * s.tangent.y as f64);
             if let Some(t) = f.eval(xn, yn) {
-                assert!(s.tangent.dot(t.tangent) > 0.99, "jump {:?} -> {:?}", s.tangent, t.tangent);
+                assert!(
+                    s.tangent.dot(t.tangent) > 0.99,
+                    "jump {:?} -> {:?}",
+                    s.tangent,
+                    t.tangent
+                );
             }
         }
         assert!(found > 50);

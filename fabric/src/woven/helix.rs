@@ -43,13 +43,23 @@ pub struct Helix {
 
 impl Helix {
     /// A layout of `plies` plies, offset `r`, radius `r_ply`, speed `α_p`.
-    pub fn new(plies: u32, offset: f32, ply_radius: f32, helix_speed: f32, orthogonalize: bool) -> Self {
+    pub fn new(
+        plies: u32,
+        offset: f32,
+        ply_radius: f32,
+        helix_speed: f32,
+        orthogonalize: bool,
+    ) -> Self {
         let a = std::f32::consts::TAU / plies.max(1) as f32;
         Self {
             plies: plies.max(1),
             offset,
             ply_radius,
-            r_alpha: if plies <= 1 { 0.0 } else { offset * helix_speed },
+            r_alpha: if plies <= 1 {
+                0.0
+            } else {
+                offset * helix_speed
+            },
             step: (a.cos(), a.sin()),
             orthogonalize,
         }
@@ -58,18 +68,30 @@ impl Helix {
     /// Evaluates the visible ply at `(u, b)` for ply-0 phase `phase`; returns
     /// the point (height as eq. 4) and the ply index, or `None` between plies.
     #[inline(always)]
-    pub fn eval(&self, u: f32, b: f32, phase: f32, r_spine: f32, tw: Twist) -> Option<(YarnPoint, u32)> {
+    pub fn eval(
+        &self,
+        u: f32,
+        b: f32,
+        phase: f32,
+        r_spine: f32,
+        tw: Twist,
+    ) -> Option<(YarnPoint, u32)> {
         let (su, cu) = sin_cos_small(u);
         let (mut sp, mut cp) = sin_cos_any(phase);
         let v_scale = std::f32::consts::FRAC_PI_2 / self.ply_radius;
         let (cs, ss) = self.step;
         // visible ply: the covering one of largest h (branch-free selection)
-        let (mut best_h, mut k_best, mut v_best, mut s_best, mut c_best) = (f32::NEG_INFINITY, 0u32, 0.0f32, 0.0f32, 0.0f32);
+        let (mut best_h, mut k_best, mut v_best, mut s_best, mut c_best) =
+            (f32::NEG_INFINITY, 0u32, 0.0f32, 0.0f32, 0.0f32);
         for k in 0..self.plies {
             let d = b + self.offset * sp; // b − c_k, c_k = −r sin φ_k
             let v = v_scale * d;
             let h = self.offset * cp + cu * (r_spine + self.ply_radius * cos_small(v).max(0.0));
-            let h = if d.abs() <= self.ply_radius { h } else { f32::NEG_INFINITY };
+            let h = if d.abs() <= self.ply_radius {
+                h
+            } else {
+                f32::NEG_INFINITY
+            };
             if h > best_h {
                 (best_h, k_best, v_best, s_best, c_best) = (h, k, v, sp, cp);
             }
@@ -114,7 +136,9 @@ mod tests {
                     let b = -0.499 + 0.998 * j as f32 / 29.0;
                     let v = std::f32::consts::PI * b / 1.0;
                     let c = cylinder::eval(u, v, 0.83, 0.5, tw);
-                    let (h, k) = hx.eval(u, b, 1.3, 0.83, tw).expect("one ply covers |b| < W/2");
+                    let (h, k) = hx
+                        .eval(u, b, 1.3, 0.83, tw)
+                        .expect("one ply covers |b| < W/2");
                     assert_eq!(k, 0);
                     assert!((c.normal - h.normal).length() < 1e-6);
                     assert!((c.tangent - h.tangent).length() < 1e-6);

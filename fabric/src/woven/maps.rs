@@ -46,7 +46,10 @@ impl MicroMaps {
         let mut holes = Vec::new();
         for j in 0..size {
             for i in 0..size {
-                let uv = Vec2::new((i as f32 + 0.5) / size as f32, 1.0 - (j as f32 + 0.5) / size as f32);
+                let uv = Vec2::new(
+                    (i as f32 + 0.5) / size as f32,
+                    1.0 - (j as f32 + 0.5) / size as f32,
+                );
                 let s = model.query(uv);
                 match s.visible() {
                     Some(l) => {
@@ -57,7 +60,8 @@ impl MicroMaps {
                             System::Warp => 1.0,
                             System::Weft => 2.0,
                         };
-                        m.yarn_id.push(Vec3::new(sys, l.yarn.index as f32, l.yarn.ply as f32));
+                        m.yarn_id
+                            .push(Vec3::new(sys, l.yarn.index as f32, l.yarn.ply as f32));
                     }
                     None => {
                         holes.push(m.height.len());
@@ -89,9 +93,16 @@ impl MicroMaps {
     /// 8-bit grey of the height map, normalised to the tile's range.
     pub fn height_gray8(&self) -> Vec<u8> {
         let lo = self.height.iter().copied().fold(f32::INFINITY, f32::min);
-        let hi = self.height.iter().copied().fold(f32::NEG_INFINITY, f32::max);
+        let hi = self
+            .height
+            .iter()
+            .copied()
+            .fold(f32::NEG_INFINITY, f32::max);
         let span = (hi - lo).max(1e-6);
-        self.height.iter().map(|h| quantise((h - lo) / span)).collect()
+        self.height
+            .iter()
+            .map(|h| quantise((h - lo) / span))
+            .collect()
     }
 
     /// 8-bit RGB of the yarn id map.

@@ -56,6 +56,7 @@
 
 pub mod cylinder;
 pub mod error;
+pub mod fastmath;
 pub mod floats;
 pub mod flyaway;
 pub mod helix;
@@ -64,7 +65,6 @@ pub mod noise;
 pub mod params;
 pub mod presets;
 pub mod sliding;
-pub mod fastmath;
 pub mod twist;
 
 pub use error::WovenError;
@@ -209,7 +209,13 @@ impl SystemConst {
             r_y: 0.5 * w,
             pi_over_w: std::f32::consts::PI / w,
             twist: Twist::new(p.psi),
-            helix: Helix::new(p.plies, p.ply_offset(), p.resolved_ply_radius(), p.helix_speed, orthogonalize),
+            helix: Helix::new(
+                p.plies,
+                p.ply_offset(),
+                p.resolved_ply_radius(),
+                p.helix_speed,
+                orthogonalize,
+            ),
             cylinder: p.plies == 1,
             ply_phase: p.ply_phase,
             sliding: p.sliding,
@@ -245,8 +251,18 @@ impl WovenModel {
         })?;
         let seed = params.seed;
         // warp: along Y, tile_x yarns in the tile; weft: along X, tile_y yarns
-        let warp_noise = SlidingNoise::new(tile_y, tile_x, params.warp.sliding_wavelength, noise::hash3(seed, 1, 77));
-        let weft_noise = SlidingNoise::new(tile_x, tile_y, params.weft.sliding_wavelength, noise::hash3(seed, 2, 77));
+        let warp_noise = SlidingNoise::new(
+            tile_y,
+            tile_x,
+            params.warp.sliding_wavelength,
+            noise::hash3(seed, 1, 77),
+        );
+        let weft_noise = SlidingNoise::new(
+            tile_x,
+            tile_y,
+            params.weft.sliding_wavelength,
+            noise::hash3(seed, 2, 77),
+        );
         let warp = SystemConst::new(&params.warp, params.orthogonalize_ply, warp_noise);
         let weft = SystemConst::new(&params.weft, params.orthogonalize_ply, weft_noise);
         let layer = |fc: &FloatCell, back: bool| {
@@ -280,7 +296,8 @@ impl WovenModel {
         let mut face: Vec<CellLayer> = face_floats.cells.iter().map(|c| layer(c, false)).collect();
         let mut back: Vec<CellLayer> = back_floats.cells.iter().map(|c| layer(c, true)).collect();
         Self::ply_phases(draft, params, &mut face, &mut back);
-        let flyaway = flyaway::Flyaway::new(&params.flyaway, (tile_x, tile_y), noise::hash3(seed, 3, 77));
+        let flyaway =
+            flyaway::Flyaway::new(&params.flyaway, (tile_x, tile_y), noise::hash3(seed, 3, 77));
         Ok(Self {
             ends: e,
             picks: p,
@@ -299,7 +316,12 @@ impl WovenModel {
 
     /// Accumulates the ply phase along every yarn through its face and back
     /// segments (module docs, "Ply phase").
-    fn ply_phases(draft: &Draft, params: &YarnParams, face: &mut [CellLayer], back: &mut [CellLayer]) {
+    fn ply_phases(
+        draft: &Draft,
+        params: &YarnParams,
+        face: &mut [CellLayer],
+        back: &mut [CellLayer],
+    ) {
         let (w, h) = (draft.width, draft.height);
         for system in [System::Warp, System::Weft] {
             let (sp, yarns, n, reps) = match system {
@@ -332,7 +354,11 @@ impl WovenModel {
                     let nu = turn / n as f32;
                     for q in 0..n {
                         let (idx, on_face) = at(q);
-                        let cl = if on_face { &mut face[idx] } else { &mut back[idx] };
+                        let cl = if on_face {
+                            &mut face[idx]
+                        } else {
+                            &mut back[idx]
+                        };
                         (cl.phase, cl.nu, cl.turn) = (nu * 0.5 * n as f32, nu, turn);
                     }
                     continue;
@@ -361,7 +387,11 @@ impl WovenModel {
                         let qq = start + i;
                         let shift = (qq / n) as f32;
                         let (idx, on_face) = at(qq);
-                        let cl = if on_face { &mut face[idx] } else { &mut back[idx] };
+                        let cl = if on_face {
+                            &mut face[idx]
+                        } else {
+                            &mut back[idx]
+                        };
                         cl.phase = (centre * scale - shift * turn).rem_euclid(TAU);
                         cl.nu = nu * scale;
                         cl.turn = turn;
@@ -469,7 +499,10 @@ impl WovenModel {
         }
         let u = cl.u_scale * a;
         let (pt, ply) = if sc.cylinder {
-            (cylinder::eval(u, sc.pi_over_w * b, cl.r_spine, sc.r_y, sc.twist), 0)
+            (
+                cylinder::eval(u, sc.pi_over_w * b, cl.r_spine, sc.r_y, sc.twist),
+                0,
+            )
         } else {
             let phase = sc.ply_phase + cl.phase + cl.nu * a + tile_j as f32 * cl.turn;
             sc.helix.eval(u, b, phase, cl.r_spine, sc.twist)?
@@ -529,7 +562,11 @@ fn div_rem(i: u32, n: u32, inv: f64) -> (u32, u32) {
 #[inline(always)]
 fn fract(x: f64) -> f64 {
     let f = x - fastmath::floor64(x);
-    if f < 1.0 { f } else { 0.0 }
+    if f < 1.0 {
+        f
+    } else {
+        0.0
+    }
 }
 
 /// `x` reduced to `[0, t)`; the identity when it already lies there.
@@ -539,7 +576,11 @@ fn wrap(x: f64, t: f64) -> f64 {
         return x;
     }
     let r = x - fastmath::floor64(x / t) * t;
-    if (0.0..t).contains(&r) { r } else { 0.0 }
+    if (0.0..t).contains(&r) {
+        r
+    } else {
+        0.0
+    }
 }
 
 /// The turn per repeat closest to `acc` with `reps·turn = 2π m`, m ≠ 0 unless `acc = 0`.
@@ -558,7 +599,11 @@ fn closure(acc: f32, reps: u32) -> f32 {
 pub fn scale_height(n: Vec3, t: Vec3, s: f32) -> (Vec3, Vec3) {
     let n2 = Vec3::new(s * n.x, s * n.y, n.z).normalize();
     let den = n2.x * t.x + n2.y * t.y;
-    let k = if den.abs() > 1e-12 { -n2.z * t.z / den } else { 1.0 };
+    let k = if den.abs() > 1e-12 {
+        -n2.z * t.z / den
+    } else {
+        1.0
+    };
     let k = if k.is_finite() { k } else { 1.0 };
     let t2 = Vec3::new(k * t.x, k * t.y, t.z).normalize_or(t);
     (n2, t2)

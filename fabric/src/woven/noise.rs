@@ -58,7 +58,11 @@ fn split(x: f64, period: u32) -> (u32, f32) {
     let p = i64::from(period.max(1));
     let i = i as i64;
     // the model's arguments already lie in one period: skip the 64-bit division
-    let i = if (0..p).contains(&i) { i } else { i.rem_euclid(p) };
+    let i = if (0..p).contains(&i) {
+        i
+    } else {
+        i.rem_euclid(p)
+    };
     (i as u32, f)
 }
 
@@ -99,8 +103,16 @@ fn grad2(h: u32) -> Vec2 {
 pub fn perlin2(x: f64, y: f64, period: (u32, u32), seed: u32) -> (f32, Vec2) {
     let (ix0, fx) = split(x, period.0);
     let (iy0, fy) = split(y, period.1);
-    let ix1 = if ix0 + 1 >= period.0.max(1) { 0 } else { ix0 + 1 };
-    let iy1 = if iy0 + 1 >= period.1.max(1) { 0 } else { iy0 + 1 };
+    let ix1 = if ix0 + 1 >= period.0.max(1) {
+        0
+    } else {
+        ix0 + 1
+    };
+    let iy1 = if iy0 + 1 >= period.1.max(1) {
+        0
+    } else {
+        iy0 + 1
+    };
     let h = |i: u32, j: u32| grad2(hash3(i, j, seed));
     let (g00, g10, g01, g11) = (h(ix0, iy0), h(ix1, iy0), h(ix0, iy1), h(ix1, iy1));
     let d00 = g00.dot(Vec2::new(fx, fy));
@@ -135,7 +147,10 @@ mod tests {
             lo = lo.min(n);
             hi = hi.max(n);
             assert_eq!(n, perlin1(x + 17.0, 17, pcg(5)));
-            assert!(perlin1(i as f64, 17, pcg(5)).abs() < 1e-7, "zero at lattice points");
+            assert!(
+                perlin1(i as f64, 17, pcg(5)).abs() < 1e-7,
+                "zero at lattice points"
+            );
         }
         assert!(lo >= -0.5 && hi <= 0.5, "range [{lo}, {hi}]");
         assert!(hi - lo > 0.4, "noise too flat: [{lo}, {hi}]");
@@ -162,9 +177,14 @@ mod tests {
             let (n2, _) = perlin2(x + 7.0, y - 10.0, (7, 5), 3);
             assert!((n - n2).abs() < 1e-6);
             let e = 1e-3;
-            let gx = (perlin2(x + e, y, (7, 5), 3).0 - perlin2(x - e, y, (7, 5), 3).0) / (2.0 * e as f32);
-            let gy = (perlin2(x, y + e, (7, 5), 3).0 - perlin2(x, y - e, (7, 5), 3).0) / (2.0 * e as f32);
-            assert!((g - Vec2::new(gx, gy)).length() < 2e-2, "grad {g} vs fd ({gx}, {gy})");
+            let gx = (perlin2(x + e, y, (7, 5), 3).0 - perlin2(x - e, y, (7, 5), 3).0)
+                / (2.0 * e as f32);
+            let gy = (perlin2(x, y + e, (7, 5), 3).0 - perlin2(x, y - e, (7, 5), 3).0)
+                / (2.0 * e as f32);
+            assert!(
+                (g - Vec2::new(gx, gy)).length() < 2e-2,
+                "grad {g} vs fd ({gx}, {gy})"
+            );
         }
         assert!(hi <= 1.0 + 1e-5 && hi > 0.5, "max |n| = {hi}");
     }

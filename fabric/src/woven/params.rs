@@ -150,7 +150,11 @@ impl SystemParams {
         }
         if let Some(r) = self.ply_radius {
             if !r.is_finite() || r <= 0.0 || (self.plies > 1 && r >= 0.5 * w) || r > 0.5 * w {
-                return Err(bad(4, r, "must satisfy 0 < ply_radius < width/2 (relative)"));
+                return Err(bad(
+                    4,
+                    r,
+                    "must satisfy 0 < ply_radius < width/2 (relative)",
+                ));
             }
         }
         if self.psi.abs() >= std::f32::consts::FRAC_PI_2 {
@@ -291,7 +295,11 @@ impl YarnParams {
             }
         }
         if !(0.0..std::f32::consts::FRAC_PI_2).contains(&f.theta_max) {
-            return Err(bad("flyaway.theta_max", f.theta_max, "must lie in [0, pi/2)"));
+            return Err(bad(
+                "flyaway.theta_max",
+                f.theta_max,
+                "must lie in [0, pi/2)",
+            ));
         }
         for (name, r) in [("repeats_u", self.repeats_u), ("repeats_v", self.repeats_v)] {
             if r == 0 || r > 1 << 16 {
@@ -350,7 +358,9 @@ mod tests {
             plies: 2,
             ..SystemParams::default()
         };
-        assert!((s.ply_offset() - 0.25).abs() < 1e-6 && (s.resolved_ply_radius() - 0.25).abs() < 1e-6);
+        assert!(
+            (s.ply_offset() - 0.25).abs() < 1e-6 && (s.resolved_ply_radius() - 0.25).abs() < 1e-6
+        );
         let s = SystemParams {
             plies: 3,
             ..SystemParams::default()

@@ -53,7 +53,17 @@ pub struct IrawanPreset {
     pub yarns: &'static [IrawanYarn],
 }
 
-const fn y(warp: bool, psi: f32, u_max: f32, kappa: f32, width: f32, length: f32, cu: f32, cv: f32) -> IrawanYarn {
+#[allow(clippy::too_many_arguments)] // one table row: (type, ψ, u_max, κ, w, l, centerU, centerV)
+const fn y(
+    warp: bool,
+    psi: f32,
+    u_max: f32,
+    kappa: f32,
+    width: f32,
+    length: f32,
+    cu: f32,
+    cv: f32,
+) -> IrawanYarn {
     IrawanYarn {
         warp,
         psi,
@@ -90,8 +100,8 @@ pub const SILK_CHARMEUSE: IrawanPreset = IrawanPreset {
     tile_w: 5,
     tile_h: 10,
     pattern: &[
-        10, 2, 4, 6, 8, 1, 2, 4, 6, 8, 1, 2, 4, 13, 8, 1, 2, 4, 7, 8, 1, 11, 4, 7, 8, 1, 3, 4, 7, 8, 1, 3, 4, 7, 14, 1, 3,
-        4, 7, 9, 1, 3, 12, 7, 9, 1, 3, 5, 7, 9,
+        10, 2, 4, 6, 8, 1, 2, 4, 6, 8, 1, 2, 4, 13, 8, 1, 2, 4, 7, 8, 1, 11, 4, 7, 8, 1, 3, 4, 7,
+        8, 1, 3, 4, 7, 14, 1, 3, 4, 7, 9, 1, 3, 12, 7, 9, 1, 3, 5, 7, 9,
     ],
     yarns: &[
         y(true, 0.0, 40.0, 2.0, 1.0, 9.0, 0.1, 0.45),
@@ -117,7 +127,8 @@ pub const COTTON_TWILL: IrawanPreset = IrawanPreset {
     tile_w: 4,
     tile_h: 8,
     pattern: &[
-        7, 2, 4, 6, 7, 2, 4, 6, 1, 8, 4, 6, 1, 8, 4, 6, 1, 3, 9, 6, 1, 3, 9, 6, 1, 3, 5, 10, 1, 3, 5, 10,
+        7, 2, 4, 6, 7, 2, 4, 6, 1, 8, 4, 6, 1, 8, 4, 6, 1, 3, 9, 6, 1, 3, 9, 6, 1, 3, 5, 10, 1, 3,
+        5, 10,
     ],
     yarns: &[
         y(true, -30.0, 24.0, 0.0, 1.0, 6.0, 0.125, 0.375),
@@ -139,8 +150,8 @@ pub const WOOL_GABARDINE: IrawanPreset = IrawanPreset {
     tile_w: 6,
     tile_h: 9,
     pattern: &[
-        1, 1, 2, 2, 7, 7, 1, 1, 2, 2, 7, 7, 1, 1, 2, 2, 7, 7, 1, 1, 6, 6, 4, 4, 1, 1, 6, 6, 4, 4, 1, 1, 6, 6, 4, 4, 5, 5,
-        3, 3, 4, 4, 5, 5, 3, 3, 4, 4, 5, 5, 3, 3, 4, 4,
+        1, 1, 2, 2, 7, 7, 1, 1, 2, 2, 7, 7, 1, 1, 2, 2, 7, 7, 1, 1, 6, 6, 4, 4, 1, 1, 6, 6, 4, 4,
+        1, 1, 6, 6, 4, 4, 5, 5, 3, 3, 4, 4, 5, 5, 3, 3, 4, 4, 5, 5, 3, 3, 4, 4,
     ],
     yarns: &[
         y(true, 30.0, 30.0, 0.0, 2.0, 6.0, 0.167, 0.667),
@@ -173,8 +184,8 @@ pub const SILK_SHANTUNG: IrawanPreset = IrawanPreset {
     tile_w: 6,
     tile_h: 8,
     pattern: &[
-        3, 3, 3, 3, 2, 2, 3, 3, 3, 3, 2, 2, 3, 3, 3, 3, 2, 2, 3, 3, 3, 3, 2, 2, 4, 1, 1, 5, 5, 5, 4, 1, 1, 5, 5, 5, 4, 1,
-        1, 5, 5, 5, 4, 1, 1, 5, 5, 5,
+        3, 3, 3, 3, 2, 2, 3, 3, 3, 3, 2, 2, 3, 3, 3, 3, 2, 2, 3, 3, 3, 3, 2, 2, 4, 1, 1, 5, 5, 5,
+        4, 1, 1, 5, 5, 5, 4, 1, 1, 5, 5, 5, 4, 1, 1, 5, 5, 5,
     ],
     yarns: &[
         y(true, 0.0, 50.0, -0.5, 2.0, 4.0, 0.3333, 0.25),
@@ -276,7 +287,12 @@ impl IrawanPreset {
     /// ψ, u_max, and `width = min(w, 1)` per cell.
     pub fn yarn_params(&self) -> YarnParams {
         let sys = |warp: bool| {
-            let y = self.yarns.iter().find(|y| y.warp == warp).copied().unwrap_or(self.yarns[0]);
+            let y = self
+                .yarns
+                .iter()
+                .find(|y| y.warp == warp)
+                .copied()
+                .unwrap_or(self.yarns[0]);
             SystemParams {
                 psi: y.psi.to_radians(),
                 u_max: y.u_max.to_radians(),
@@ -312,11 +328,27 @@ mod tests {
                     let hit = p.lookup(x, yy).unwrap();
                     let yarn = p.yarns[hit.yarn];
                     let fc = t.get(end as i64, pick as i64);
-                    assert_eq!(fc.system == System::Warp, yarn.warp, "{} cell ({end}, {pick})", p.name);
-                    assert_eq!(fc.len as f32, yarn.length, "{} cell ({end}, {pick})", p.name);
+                    assert_eq!(
+                        fc.system == System::Warp,
+                        yarn.warp,
+                        "{} cell ({end}, {pick})",
+                        p.name
+                    );
+                    assert_eq!(
+                        fc.len as f32, yarn.length,
+                        "{} cell ({end}, {pick})",
+                        p.name
+                    );
                     let (cx, cy) = fc.centre_in_cell();
-                    let (dx, dy) = (end as f32 + cx - hit.centre.0, pick as f32 + cy - hit.centre.1);
-                    assert!(dx.abs() < 2e-3 && dy.abs() < 2e-3, "{} cell ({end}, {pick}): d = ({dx}, {dy})", p.name);
+                    let (dx, dy) = (
+                        end as f32 + cx - hit.centre.0,
+                        pick as f32 + cy - hit.centre.1,
+                    );
+                    assert!(
+                        dx.abs() < 2e-3 && dy.abs() < 2e-3,
+                        "{} cell ({end}, {pick}): d = ({dx}, {dy})",
+                        p.name
+                    );
                 }
             }
         }
@@ -330,9 +362,12 @@ mod tests {
         let mut mismatches = 0;
         for pick in 0..8 {
             for end in 0..4 {
-                let hit = COTTON_TWILL.lookup(end as f32 + 0.5, pick as f32 + 0.5).unwrap();
+                let hit = COTTON_TWILL
+                    .lookup(end as f32 + 0.5, pick as f32 + 0.5)
+                    .unwrap();
                 let (cx, cy) = t.get(end, pick).centre_in_cell();
-                let d = (end as f32 + cx - hit.centre.0).abs() + (pick as f32 + cy - hit.centre.1).abs();
+                let d = (end as f32 + cx - hit.centre.0).abs()
+                    + (pick as f32 + cy - hit.centre.1).abs();
                 if d > 1e-2 {
                     mismatches += 1;
                 }

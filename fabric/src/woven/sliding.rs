@@ -76,7 +76,11 @@ impl SlidingNoise {
     /// `P_j(g) ∈ [−1, 1]` for the global yarn index `j` at along-yarn coordinate `g`.
     #[inline]
     pub fn eval(&self, yarn: u32, g: f64) -> f32 {
-        let j = if yarn < self.yarns { yarn } else { yarn % self.yarns };
+        let j = if yarn < self.yarns {
+            yarn
+        } else {
+            yarn % self.yarns
+        };
         2.0 * perlin1(g * self.frequency, self.period, pcg(j ^ self.seed))
     }
 }
@@ -117,9 +121,16 @@ mod tests {
 
     #[test]
     fn image_matches_the_spec_values() {
-        for (p, lo, hi) in [(-0.9f32, 0.466f32, 0.832f32), (0.4, 0.068, 0.850), (0.95, 0.109, 0.553)] {
+        for (p, lo, hi) in [
+            (-0.9f32, 0.466f32, 0.832f32),
+            (0.4, 0.068, 0.850),
+            (0.95, 0.109, 0.553),
+        ] {
             let (a, b) = image(0.6, p);
-            assert!((a - lo).abs() < 1e-3 && (b - hi).abs() < 1e-3, "P = {p}: ({a}, {b})");
+            assert!(
+                (a - lo).abs() < 1e-3 && (b - hi).abs() < 1e-3,
+                "P = {p}: ({a}, {b})"
+            );
         }
         // points outside the image are not on the yarn
         assert!(inverse(0.3, 0.6, -0.9) < 0.0 && inverse(0.9, 0.6, -0.9) > 1.0);

@@ -17,7 +17,9 @@ pub(crate) fn denim31() -> Draft {
     draft_top_first(&["0111", "1110", "1101", "1011"])
 }
 pub(crate) fn sateen5() -> Draft {
-    let rows: Vec<Vec<bool>> = (0..5).map(|p| (0..5).map(|e| e == (2 * p) % 5).collect()).collect();
+    let rows: Vec<Vec<bool>> = (0..5)
+        .map(|p| (0..5).map(|e| e == (2 * p) % 5).collect())
+        .collect();
     Draft::from_rows(&rows).unwrap()
 }
 
@@ -57,14 +59,23 @@ fn variants() -> Vec<(&'static str, YarnParams)> {
     let mut scaled = cyl;
     scaled.warp.height_scale = 0.5;
     scaled.weft.height_scale = 1.7;
-    vec![("cylinder", cyl), ("helix", helix), ("sliding", slide), ("flyaway", fly), ("scaled", scaled)]
+    vec![
+        ("cylinder", cyl),
+        ("helix", helix),
+        ("sliding", slide),
+        ("flyaway", fly),
+        ("scaled", scaled),
+    ]
 }
 
 /// A deterministic low-discrepancy UV sequence (R2).
 fn uvs(n: usize) -> impl Iterator<Item = Vec2> {
     (0..n).map(|i| {
         let (a, b) = (0.754_877_7f64, 0.569_840_3f64);
-        Vec2::new((0.5 + a * i as f64).fract() as f32, (0.5 + b * i as f64).fract() as f32)
+        Vec2::new(
+            (0.5 + a * i as f64).fract() as f32,
+            (0.5 + b * i as f64).fract() as f32,
+        )
     })
 }
 
@@ -82,17 +93,28 @@ fn normals_and_tangents_are_unit_and_orthogonal() {
                 let s = m.query(uv);
                 for l in layers(&s) {
                     count += 1;
-                    assert!((l.normal.length() - 1.0).abs() < 1e-5, "{dn}/{vn} |n| at {uv}");
-                    assert!((l.tangent.length() - 1.0).abs() < 1e-5, "{dn}/{vn} |t| at {uv}");
+                    assert!(
+                        (l.normal.length() - 1.0).abs() < 1e-5,
+                        "{dn}/{vn} |n| at {uv}"
+                    );
+                    assert!(
+                        (l.tangent.length() - 1.0).abs() < 1e-5,
+                        "{dn}/{vn} |t| at {uv}"
+                    );
                     assert!(l.normal.z >= 0.0, "{dn}/{vn} n_z < 0");
                     assert!(l.height.is_finite());
                     if vn != "helix" && vn != "sliding" && vn != "flyaway" {
                         // section 3 and 3.2: n·t = 0 (the printed helix normal is not ⟂ o_ply)
-                        assert!(l.normal.dot(l.tangent).abs() < 1e-5, "{dn}/{vn} n·t at {uv}");
+                        assert!(
+                            l.normal.dot(l.tangent).abs() < 1e-5,
+                            "{dn}/{vn} n·t at {uv}"
+                        );
                     }
                 }
                 if let Some(f) = s.flyaway {
-                    assert!((f.tangent.length() - 1.0).abs() < 1e-5 && f.mask > 0.0 && f.mask <= 1.0);
+                    assert!(
+                        (f.tangent.length() - 1.0).abs() < 1e-5 && f.mask > 0.0 && f.mask <= 1.0
+                    );
                 }
             }
             assert!(count > 4000, "{dn}/{vn}: only {count} layers");
@@ -245,8 +267,15 @@ fn continuous_across_cell_borders_inside_a_float() {
                     for s in 1..16 {
                         let t = s as f64 / 16.0;
                         let (x0, y0, x1, y1) = match c.system {
-                            System::Warp => (e as f64 + t, p2 as f64 - eps, e as f64 + t, p2 as f64 + eps),
-                            System::Weft => (e2 as f64 - eps, pk as f64 + t, e2 as f64 + eps, pk as f64 + t),
+                            System::Warp => {
+                                (e as f64 + t, p2 as f64 - eps, e as f64 + t, p2 as f64 + eps)
+                            }
+                            System::Weft => (
+                                e2 as f64 - eps,
+                                pk as f64 + t,
+                                e2 as f64 + eps,
+                                pk as f64 + t,
+                            ),
                         };
                         let (a, b) = (m.query_xy(x0, y0).front, m.query_xy(x1, y1).front);
                         if let (Some(a), Some(b)) = (a, b) {
@@ -254,9 +283,17 @@ fn continuous_across_cell_borders_inside_a_float() {
                                 continue;
                             }
                             checked += 1;
-                            assert!((a.normal - b.normal).length() < 1e-2, "{dn}/{vn} n at ({x0}, {y0})");
+                            assert!(
+                                (a.normal - b.normal).length() < 1e-2,
+                                "{dn}/{vn} n at ({x0}, {y0})"
+                            );
                             assert!((a.tangent - b.tangent).length() < 1e-2, "{dn}/{vn} t");
-                            assert!((a.height - b.height).abs() < 1e-3, "{dn}/{vn} h {} {}", a.height, b.height);
+                            assert!(
+                                (a.height - b.height).abs() < 1e-3,
+                                "{dn}/{vn} h {} {}",
+                                a.height,
+                                b.height
+                            );
                         }
                     }
                 }
@@ -298,7 +335,10 @@ fn ply_phase_is_continuous_along_the_whole_yarn() {
             }
         }
     }
-    assert!(checked > 20, "plies continue through the interlacing: {checked}");
+    assert!(
+        checked > 20,
+        "plies continue through the interlacing: {checked}"
+    );
 }
 
 #[test]
@@ -311,16 +351,23 @@ fn visible_ply_map_period_along_the_yarn() {
     let mut p = YarnParams::symmetric(sp);
     p.repeats_u = 64;
     // 8-end sateen: weft floats of 7 cells
-    let rows: Vec<Vec<bool>> = (0..8).map(|pk| (0..8).map(|e| e == (3 * pk) % 8).collect()).collect();
+    let rows: Vec<Vec<bool>> = (0..8)
+        .map(|pk| (0..8).map(|e| e == (3 * pk) % 8).collect())
+        .collect();
     let d = Draft::from_rows(&rows).unwrap();
     let m = WovenModel::new(&d, &p).unwrap();
     let nu = m.ply_phase_rate(1, 0, Side::Face);
     let r = cylinder::spine_radius(7.0, sp.u_max, sp.relative_width()).unwrap();
     let nu_formula = sp.helix_speed * r * sp.u_max / 3.5;
-    assert!((nu - nu_formula).abs() < 0.02 * nu_formula, "ν {nu} vs {nu_formula}");
+    assert!(
+        (nu - nu_formula).abs() < 0.02 * nu_formula,
+        "ν {nu} vs {nu_formula}"
+    );
     let period = f64::from(TAU / (n as f32 * nu));
     assert!(period < 2.0, "period {period} must fit in the float");
-    let start = (0..8).find(|&e| !rows[0][e] && !rows[0][(e + 1) % 8]).unwrap() as f64;
+    let start = (0..8)
+        .find(|&e| !rows[0][e] && !rows[0][(e + 1) % 8])
+        .unwrap() as f64;
     let (mut same, mut total) = (0, 0);
     for i in 0..200 {
         let x = start + 0.3 + 4.0 * i as f64 / 200.0;
@@ -340,7 +387,10 @@ fn visible_ply_map_period_along_the_yarn() {
             }
         }
     }
-    assert!(total > 200 && same as f64 > 0.97 * total as f64, "{same}/{total}");
+    assert!(
+        total > 200 && same as f64 > 0.97 * total as f64,
+        "{same}/{total}"
+    );
 }
 
 #[test]
@@ -349,7 +399,7 @@ fn one_ply_helix_with_zero_twist_is_the_cylinder_in_the_model() {
     let m = WovenModel::new(&twill22(), &YarnParams::symmetric(cyl)).unwrap();
     let mut hp = YarnParams::symmetric(cyl);
     hp.warp.helix_speed = 2.0; // ignored for N = 1 (r α_p = 0)
-    // force the helix code path with one ply
+                               // force the helix code path with one ply
     let mut hm = WovenModel::new(&twill22(), &hp).unwrap();
     hm.warp.cylinder = false;
     hm.weft.cylinder = false;
@@ -374,25 +424,34 @@ fn rotated_draft_gives_rotated_normal_map() {
     for (dn, d) in drafts() {
         let (w, h) = (d.width, d.height);
         // D'[p' = e][e' = P − 1 − p] = !D[p][e]
-        let mut rows = vec![vec![false; h]; w];
-        for pk in 0..h {
-            for e in 0..w {
-                rows[e][h - 1 - pk] = !d.cells[pk * w + e];
-            }
-        }
+        let rows: Vec<Vec<bool>> = (0..w)
+            .map(|e| (0..h).map(|q| !d.cells[(h - 1 - q) * w + e]).collect())
+            .collect();
         let dr = Draft::from_rows(&rows).unwrap();
-        let (m, mr) = (WovenModel::new(&d, &p).unwrap(), WovenModel::new(&dr, &p).unwrap());
+        let (m, mr) = (
+            WovenModel::new(&d, &p).unwrap(),
+            WovenModel::new(&dr, &p).unwrap(),
+        );
         for uv in uvs(2000) {
             let (x, y) = (f64::from(uv.x) * w as f64, f64::from(uv.y) * h as f64);
             let near_border = |t: f64| (t - t.round()).abs() < 1e-3;
             if near_border(x) || near_border(y) {
                 continue; // on a cell border the two drafts may pick different cells
             }
-            let (a, b) = (m.query_xy(x, y).front.unwrap(), mr.query_xy(h as f64 - y, x).front.unwrap());
+            let (a, b) = (
+                m.query_xy(x, y).front.unwrap(),
+                mr.query_xy(h as f64 - y, x).front.unwrap(),
+            );
             let rot = |v: Vec3| Vec3::new(-v.y, v.x, v.z);
-            assert!((rot(a.normal) - b.normal).length() < 1e-4, "{dn} at ({x}, {y})");
+            assert!(
+                (rot(a.normal) - b.normal).length() < 1e-4,
+                "{dn} at ({x}, {y})"
+            );
             // same handedness of twist: t rotates too (up to the even sign)
-            assert!(rot(a.tangent).dot(b.tangent).abs() > 1.0 - 1e-4, "{dn} t at ({x}, {y})");
+            assert!(
+                rot(a.tangent).dot(b.tangent).abs() > 1.0 - 1e-4,
+                "{dn} t at ({x}, {y})"
+            );
             assert!((a.height - b.height).abs() < 1e-4);
             assert_ne!(a.yarn.system, b.yarn.system);
         }
@@ -410,7 +469,10 @@ fn warp_and_weft_highlights_are_mirror_consistent() {
     let m = WovenModel::new(&plain(), &p).unwrap();
     let weft = m.query_xy(0.5, 0.5).front.unwrap(); // cell (0, 0): weft
     let warp = m.query_xy(1.5, 0.5).front.unwrap(); // cell (1, 0): warp
-    assert_eq!((weft.yarn.system, warp.yarn.system), (System::Weft, System::Warp));
+    assert_eq!(
+        (weft.yarn.system, warp.yarn.system),
+        (System::Weft, System::Warp)
+    );
     let weft_tilt = weft.tangent.y / weft.tangent.x; // t_b / t_a, â = x̂, b̂ = ŷ
     let warp_tilt = -warp.tangent.x / warp.tangent.y; // â = ŷ, b̂ = −x̂
     assert!((weft_tilt - 0.4f32.tan()).abs() < 1e-4 && (warp_tilt - weft_tilt).abs() < 1e-4);
@@ -475,7 +537,10 @@ fn height_scaling_keeps_orthogonality_and_divides_k() {
         assert!(n2.dot(t2).abs() < 1e-5, "s_h = {s}");
         // k = 1/s_h: t_xy/t_z scales by 1/s_h
         let ratio = (t2.x / t2.z) / (t.x / t.z);
-        assert!((ratio - 1.0 / s).abs() < 1e-3 * (1.0 / s), "k = {ratio} for s_h = {s}");
+        assert!(
+            (ratio - 1.0 / s).abs() < 1e-3 * (1.0 / s),
+            "k = {ratio} for s_h = {s}"
+        );
     }
 }
 
@@ -501,7 +566,10 @@ fn invalid_input_is_an_error_not_a_panic() {
     p.weft.psi = f32::NAN;
     assert!(matches!(
         WovenModel::new(&plain(), &p),
-        Err(WovenError::InvalidParameter { name: "weft.psi", .. })
+        Err(WovenError::InvalidParameter {
+            name: "weft.psi",
+            ..
+        })
     ));
     let mut bad = plain();
     bad.cells.pop();
@@ -513,7 +581,11 @@ fn invalid_input_is_an_error_not_a_panic() {
     assert!(WovenModel::new(&endless, &YarnParams::new()).is_err());
     // absurd but finite UVs do not panic
     let m = WovenModel::new(&plain(), &YarnParams::new()).unwrap();
-    for uv in [Vec2::new(-1e9, 3e7), Vec2::new(f32::MAX, f32::MIN), Vec2::new(0.9999999, 1.0)] {
+    for uv in [
+        Vec2::new(-1e9, 3e7),
+        Vec2::new(f32::MAX, f32::MIN),
+        Vec2::new(0.9999999, 1.0),
+    ] {
         let _ = m.query(uv);
     }
 }

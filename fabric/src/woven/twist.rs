@@ -57,7 +57,9 @@ mod tests {
                     let n = [u.sin() * v.cos(), v.sin(), u.cos() * v.cos()];
                     let t = [u.cos(), 0.0, -u.sin()];
                     let nxt = [-u.sin() * v.sin(), v.cos(), -u.cos() * v.sin()];
-                    let closed: Vec<f64> = (0..3).map(|k| t[k] * psi.cos() + nxt[k] * psi.sin()).collect();
+                    let closed: Vec<f64> = (0..3)
+                        .map(|k| t[k] * psi.cos() + nxt[k] * psi.sin())
+                        .collect();
                     let cross = [
                         n[1] * t[2] - n[2] * t[1],
                         n[2] * t[0] - n[0] * t[2],
@@ -65,7 +67,9 @@ mod tests {
                     ];
                     let dot: f64 = (0..3).map(|k| n[k] * t[k]).sum();
                     for k in 0..3 {
-                        let rod = t[k] * psi.cos() + cross[k] * psi.sin() + n[k] * dot * (1.0 - psi.cos());
+                        let rod = t[k] * psi.cos()
+                            + cross[k] * psi.sin()
+                            + n[k] * dot * (1.0 - psi.cos());
                         assert!((rod - closed[k]).abs() < 1e-12);
                         assert!((cross[k] - nxt[k]).abs() < 1e-12, "n x T formula");
                     }
