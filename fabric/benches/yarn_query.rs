@@ -198,12 +198,22 @@ fn main() {
         ),
         ("helix 3-ply + sliding + flyaway", fly),
     ];
-    components(&pts);
+    // an optional argument keeps only the variants whose name contains it
+    let filter = std::env::args()
+        .skip(1)
+        .find(|a| !a.starts_with('-'))
+        .unwrap_or_default();
+    if filter.is_empty() {
+        components(&pts);
+    }
     println!(
         "yarn_query: {} queries x 40 passes, one thread; on-CPU mean (wall best)",
         pts.len()
     );
     for (name, p) in variants {
+        if !name.contains(filter.as_str()) {
+            continue;
+        }
         match WovenModel::new(&draft, &p) {
             Ok(m) => time(name, &m, &pts),
             Err(e) => println!("{name}: {e}"),

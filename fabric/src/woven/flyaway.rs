@@ -126,29 +126,44 @@ mod tests {
         assert!(Flyaway::new(&FlyawayParams::default(), (8, 8), 0).is_none());
     }
 
-    /// Regression value for spec check 11.10: the masked area fraction. The
-    /// expected fraction is ρ_f·(2/3)·w_f·(mean level-line length per area).
+    /// Spec check 11.10: with every level kept, the area with `m > 0` is the
+    /// fibre width times the level-line length per area, which by the co-area
+    /// formula is the mean `|∇q|` (one level per unit of q). With ρ_f < 1 the
+    /// fraction is a seeded regression value.
     #[test]
-    fn masked_fraction_scales_with_density() {
-        let n = 400;
-        let frac = |f: &Flyaway| {
-            let mut hit = 0;
+    fn masked_fraction_matches_the_level_line_density() {
+        let n = 500;
+        let measure = |f: &Flyaway| {
+            let (mut hit, mut grad) = (0usize, 0.0f64);
             for i in 0..n {
                 for j in 0..n {
                     let (x, y) = (
                         (i as f64 + 0.5) * 64.0 / n as f64,
                         (j as f64 + 0.5) * 64.0 / n as f64,
                     );
-                    if f.eval(x, y).is_some() {
-                        hit += 1;
-                    }
+                    hit += f.eval(x, y).is_some() as usize;
+                    let (_, g) = perlin2(x * f.f1.0, y * f.f1.1, f.p1, f.seed ^ 0x00f1_7a4a);
+                    grad += f64::from(
+                        (Vec2::new(g.x * f.f1.0 as f32, g.y * f.f1.1 as f32) * f.levels).length(),
+                    );
                 }
             }
-            hit as f64 / (n * n) as f64
+            let cells = (n * n) as f64;
+            (hit as f64 / cells, grad / cells)
         };
-        let (a, b) = (frac(&field(0.3)), frac(&field(0.9)));
-        assert!(a > 0.002 && a < 0.05, "fraction at rho 0.3: {a}");
-        assert!(b > 2.0 * a && b < 4.5 * a, "fraction {b} vs {a}");
+        let (all, mean_grad) = measure(&field(1.0));
+        let expected = 2.0 * f64::from(field(1.0).half_width) * mean_grad;
+        assert!(
+            (all - expected).abs() < 0.15 * expected,
+            "fraction {all} vs w_f·E|∇q| = {expected}"
+        );
+        // seeded regression value for ρ_f = 0.3 (seed 11, 64×64 tile)
+        let (part, _) = measure(&field(0.3));
+        assert!(part < all, "fraction {part} at rho 0.3 vs {all}");
+        assert!(
+            (part - 0.011756).abs() < 2e-4,
+            "fraction at rho 0.3: {part}"
+        );
     }
 
     #[test]

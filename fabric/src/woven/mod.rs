@@ -44,6 +44,34 @@
 //! flyaway noise repeat over the whole UV tile (`R_U·E × R_V·P` cells), so
 //! `query(uv) == query(uv + k)` for integer k and any tiling is seamless.
 //!
+//! ## Parameters
+//! See [`params`] for the table (name, type, default, meaning) of
+//! [`YarnParams`] / [`SystemParams`] / [`FlyawayParams`]; [`presets`] holds
+//! Irawan & Marschner's six fabrics and the figure-5 yarns.
+//!
+//! ## What is ours rather than the paper's
+//! Items the spec marks [I] and how they are resolved here: the ply layout
+//! (touching plies) and visible-ply rule, the ply phase accumulated along the
+//! yarn with tile closure (above), heights above the mid-plane and the back
+//! layer's mirrored spine (above), the sliding noise (periodic over the UV tile,
+//! [`sliding`]), the whole flyaway construction ([`flyaway`]), the coverage
+//! rule `|b| ≤ W/2` (so W = 1 leaves no gap), never-interlacing yarns (an
+//! error, or straight yarns with `allow_endless_floats`), and κ ignored.
+//!
+//! ## References
+//! - Tang, Luo, Wang, Ling, Yang, Wang, "FabricGen: Microstructure-Aware Woven
+//!   Fabric Generation", CVPR 2026: section 4.1 eqs. 1-5 (curved helix),
+//!   section 4.2 eqs. 6-7 (sliding) and flyaways; figure 5 (maps).
+//! - Irawan & Marschner, "Specular Reflection from Woven Cloth", ACM TOG 31(1), 2012
+//!   (curved cylinder, u/v mapping, presets).
+//! - Jin, Wang, Hašan, Guo, Marschner, Yan, "Woven Fabric Capture from a Single
+//!   Photo", SIGGRAPH Asia 2022 (the cylinder model with SpongeCake).
+//! - `spec/woven-model.md` (this crate's implementation spec), sections 1-9, checks in 11.
+//!
+//! ## Command line
+//! `fabricgen maps "basket 2" --plies 3 --size 512 -o out/` writes the maps of
+//! one tile (see `src/cmd/maps.rs`).
+//!
 //! ## Usage
 //! ```
 //! use fabric::{Draft, woven::{WovenModel, YarnParams}};

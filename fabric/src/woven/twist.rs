@@ -29,11 +29,11 @@ impl Twist {
     }
 }
 
-/// Rodrigues rotation of `o` about the unit axis `n`, normalised.
+/// Rodrigues rotation of `o` about the unit axis `n`. A rotation keeps the
+/// length, so a unit `o` gives a unit `t` (to rounding; no normalisation).
 #[inline(always)]
 pub fn twist(o: Vec3, n: Vec3, tw: Twist) -> Vec3 {
-    let t = o * tw.cos + n.cross(o) * tw.sin + n * (n.dot(o) * (1.0 - tw.cos));
-    t.normalize()
+    o * tw.cos + n.cross(o) * tw.sin + n * (n.dot(o) * (1.0 - tw.cos))
 }
 
 /// The same for `o ⟂ n` (no normalisation needed when both are unit).
