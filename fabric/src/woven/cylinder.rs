@@ -11,11 +11,11 @@
 //! - height `h = (R + R_y cos v) cos u`, `R_y = W/2`, spine radius
 //!   `R = L/(2 sin u_max) − R_y`, valid when `W sin u_max < L`.
 //!
-//! The model reports heights above the fabric mid-plane [I]: the spine meets
+//! The model reports heights above the fabric mid-plane \[I\]: the spine meets
 //! the mid-plane at the float ends, so `h_mid = h − R cos u_max` for a face
 //! yarn (section 4 glue, see [`WovenModel`](super::WovenModel)).
 //! Irawan's spine curvature κ only changes R(u) for his BRDF, so it is
-//! ignored here (spec section 3, [I]).
+//! ignored here (spec section 3, \[I\]).
 
 use super::fastmath::sin_cos_small;
 use super::twist::{twist_orthogonal, Twist};

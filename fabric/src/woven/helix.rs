@@ -10,7 +10,7 @@
 //! - `t = rotate(o_ply, n, ψ)`, Rodrigues (eq. 3);
 //! - `h = r cos φ + cos u (R + r_ply cos v)` (eq. 4), `φ(u) = φ(0) + u R α_p` (eq. 5).
 //!
-//! Glue [I] (spec section 4.2): ply k has phase `φ_k = φ + 2πk/N` and lateral
+//! Glue \[I\] (spec section 4.2): ply k has phase `φ_k = φ + 2πk/N` and lateral
 //! centre `c_k = −r sin φ_k`; it covers the point if `|b − c_k| ≤ r_ply`, with
 //! `v_k = (π/2)(b − c_k)/r_ply`; the visible ply is the covering one of largest
 //! `h_k`. No covering ply means the point lies between plies (not covered).

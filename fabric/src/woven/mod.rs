@@ -22,7 +22,7 @@
 //! flyaway fibre, each `None` where absent. `front == None` is a gap between
 //! yarns (or between plies); front and back both `None` is a hole.
 //!
-//! ## Heights [I]
+//! ## Heights \[I\]
 //! Heights are in cells above the fabric mid-plane, where the spines of face and
 //! back yarns cross at the interlacings: a face yarn has
 //! `h = r cos φ + cos u (R + r_ply cos v) − R cos u_max` (eq. 4 shifted), a back
@@ -30,7 +30,7 @@
 //! `h = r cos φ + cos u·r_ply cos v − (R cos u − R cos u_max)`. The
 //! height-field scaling `s_h` (spec section 3.2) multiplies h and tilts n, t.
 //!
-//! ## Ply phase [I, improves on spec section 4.2 item 3]
+//! ## Ply phase \[I, improves on spec section 4.2 item 3\]
 //! The phase advances along the yarn at `ν = α_p R u_max/(L/2)` per cell in each
 //! segment (face or back), accumulated along the yarn through every float and
 //! under-pass, so the plies are continuous along the whole yarn even where
@@ -50,7 +50,7 @@
 //! Irawan & Marschner's six fabrics and the figure-5 yarns.
 //!
 //! ## What is ours rather than the paper's
-//! Items the spec marks [I] and how they are resolved here: the ply layout
+//! Items the spec marks \[I\] and how they are resolved here: the ply layout
 //! (touching plies) and visible-ply rule, the ply phase accumulated along the
 //! yarn with tile closure (above), heights above the mid-plane and the back
 //! layer's mirrored spine (above), the sliding noise (periodic over the UV tile,

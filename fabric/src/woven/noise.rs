@@ -1,6 +1,6 @@
 //! Hashes and periodic gradient noise (1-D and 2-D Perlin).
 //!
-//! - **Hash** [I, `spec/woven-model.md` section 7]: the PCG hash of Jarzynski
+//! - **Hash** \[I, `spec/woven-model.md` section 7\]: the PCG hash of Jarzynski
 //!   and Olano, "Hash Functions for GPU Rendering", JCGT 2020:
 //!   `s = v·747796405 + 2891336453`, `w = ((s >> ((s >> 28) + 4)) ^ s)·277803737`,
 //!   `h = (w >> 22) ^ w` (wrapping u32), combined as `hash(x ^ hash(y ^ hash(z)))`.
@@ -11,7 +11,7 @@
 //!   8 unit gradients at `k·45°`; the raw range `±√2/2` is scaled by `√2` to `[−1, 1]`.
 //!   The analytic gradient uses `F'(f) = 30 f² (f − 1)²`.
 //!
-//! **Periodicity** [I, our choice]: every lattice index is taken modulo a
+//! **Periodicity** \[I, our choice\]: every lattice index is taken modulo a
 //! period (in lattice cells) before hashing, so a noise with period `n` satisfies
 //! `N(x + n) = N(x)` exactly. The woven model picks `n` so that one period
 //! spans the whole UV tile, which makes the texture seamless under `uv → uv + k`.

@@ -10,7 +10,7 @@
 //! | `spacing` | f32 | 1.0 | yarn pitch (centre to centre); `W = width/spacing ∈ (0, 1]` |
 //! | `u_max` | f32 | 22° | max inclination of the spine arc (Irawan's `u_max`) |
 //! | `plies` | u32 | 1 | ply count N (1 = curved cylinder, 2..=8 = curved helix) |
-//! | `ply_radius` | Option<f32> | None | ply radius `r_ply` in cells; None = touching plies, `r_ply = R_y sin(π/N)/(1+sin(π/N))` |
+//! | `ply_radius` | `Option<f32>` | None | ply radius `r_ply` in cells; None = touching plies, `r_ply = R_y sin(π/N)/(1+sin(π/N))` |
 //! | `helix_speed` | f32 | 0 | ply rotation speed `α_p`, rad per unit arc length; sign = twist (>0 Z, <0 S) |
 //! | `ply_phase` | f32 | 0 | initial phase `φ(0)` of ply 0 |
 //! | `psi` | f32 | 0 | fibre twist angle ψ (>0 S-like tilt, <0 Z; Irawan cotton −30°) |
@@ -23,7 +23,7 @@
 //! | `flyaway.levels` | f32 | 4 | K, level lines per noise unit |
 //! | `flyaway.theta_max` | f32 | 30° | max elevation of a flyaway fibre |
 //! | `flyaway.tilt_frequency` | f32 | 0.5 | s2, frequency of the elevation noise, per cell |
-//! | `repeats_u`, `repeats_v` | u32 | 1 | pattern repeats across UV [0,1] (R_U, R_V) |
+//! | `repeats_u`, `repeats_v` | u32 | 1 | pattern repeats across UV `[0, 1]` (R_U, R_V) |
 //! | `seed` | u32 | 0 | seed of every noise |
 //! | `orthogonalize_ply` | bool | false | make the ply normal ⟂ the ply direction (spec section 4.1) |
 //! | `allow_endless_floats` | bool | false | a yarn that never interlaces is straight instead of an error |
@@ -173,7 +173,7 @@ impl SystemParams {
     }
 }
 
-/// The flyaway fibre layer (spec section 7); all values [I].
+/// The flyaway fibre layer (spec section 7); all values \[I\].
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct FlyawayParams {
     /// Kept fraction ρ_f of the noise level lines, `[0, 1]`; 0 disables the layer.

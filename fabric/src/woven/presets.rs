@@ -10,7 +10,7 @@
 //! charmeuse) it agrees with the draft lookup of [`floats`](super::floats),
 //! which is what lets the draft-based model be checked against published data.
 //! [`IrawanPreset::yarn_params`] gives the draft model the first warp and weft
-//! yarn's ψ, u_max and width; κ is ignored (spec section 3, [I]).
+//! yarn's ψ, u_max and width; κ is ignored (spec section 3, \[I\]).
 //!
 //! Usage: `fabricgen maps denim --preset cotton-denim --size 128 -o out/`.
 

@@ -8,7 +8,7 @@
 //! evaluates the exact inverse `y_s = y_r^(e^{−kP})`, `y = 0.5 + (y_s − 0.5)/(1 − k|P|)`;
 //! `y ∉ [0, 1]` means the point is not on this yarn.
 //!
-//! **Noise** [I, spec section 5.3]: `P_j(g) = 2·perlin1(g/λ + ·)` in `[−1, 1]`,
+//! **Noise** \[I, spec section 5.3\]: `P_j(g) = 2·perlin1(g/λ + ·)` in `[−1, 1]`,
 //! `g` the global along-yarn coordinate (Y for a warp, X for a weft, in cells),
 //! a separate gradient sequence per yarn. **Periodicity** (our resolution of
 //! the spec's "intentionally aperiodic" against the seamless tiling):
