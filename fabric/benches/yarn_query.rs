@@ -48,10 +48,10 @@ fn cpu_ns() -> Option<u64> {
 
 /// Passes of `f` over `pts`: (best wall ns, mean on-CPU ns) per query.
 fn best_of(pts: &[Vec2], mut f: impl FnMut(Vec2) -> f32) -> (f64, Option<f64>) {
-    const PASSES: usize = 40;
+    let passes: usize = std::env::var("YARN_BENCH_PASSES").ok().and_then(|v| v.parse().ok()).unwrap_or(40);
     let mut wall = f64::INFINITY;
     let c0 = cpu_ns();
-    for _ in 0..PASSES {
+    for _ in 0..passes {
         let t = Instant::now();
         let mut acc = 0.0f32;
         for &uv in pts {
@@ -61,7 +61,7 @@ fn best_of(pts: &[Vec2], mut f: impl FnMut(Vec2) -> f32) -> (f64, Option<f64>) {
         wall = wall.min(t.elapsed().as_secs_f64() * 1e9 / pts.len() as f64);
     }
     let cpu = match (c0, cpu_ns()) {
-        (Some(a), Some(b)) => Some((b - a) as f64 / (PASSES * pts.len()) as f64),
+        (Some(a), Some(b)) => Some((b - a) as f64 / (passes * pts.len()) as f64),
         _ => None,
     };
     (wall, cpu)
@@ -91,7 +91,12 @@ type Component = Box<dyn Fn(Vec2) -> f32>;
 fn components(pts: &[Vec2]) {
     use fabric::woven::{fastmath, noise, sliding};
     let noise = sliding::SlidingNoise::new(400, 400, 8.0, 1);
-    let rows: [(&str, Component); 5] = [
+    use fabric::woven::{cylinder, helix::Helix, twist::Twist};
+    let hx = Helix::new(3, 0.2, 0.23, 2.0, false);
+    let tw = Twist::new(-0.5);
+    let rows: [(&str, Component); 7] = [
+        ("cylinder::eval", Box::new(move |uv: Vec2| cylinder::eval(uv.x - 0.5, uv.y * 3.0 - 1.5, 1.0, 0.45, tw).height)),
+        ("Helix::eval (3 plies)", Box::new(move |uv: Vec2| hx.eval(uv.x - 0.5, uv.y * 0.9 - 0.45, uv.x * 7.0, 1.0, tw).map_or(0.0, |p| p.0.height))),
         (
             "perlin1 (sliding noise)",
             Box::new(move |uv: Vec2| noise.eval((uv.x * 399.0) as u32, f64::from(uv.y) * 400.0)),
@@ -199,6 +204,7 @@ fn main() {
         ("helix 3-ply + sliding + flyaway", fly),
     ];
     // an optional argument keeps only the variants whose name contains it
+    // (`NAME$`: exactly that variant)
     let filter = std::env::args()
         .skip(1)
         .find(|a| !a.starts_with('-'))
@@ -211,7 +217,11 @@ fn main() {
         pts.len()
     );
     for (name, p) in variants {
-        if !name.contains(filter.as_str()) {
+        let keep = match filter.strip_suffix('$') {
+            Some(exact) => name == exact,
+            None => name.contains(filter.as_str()),
+        };
+        if !keep {
             continue;
         }
         match WovenModel::new(&draft, &p) {

@@ -30,6 +30,8 @@ pub struct YarnPoint {
     pub tangent: Vec3,
     /// Height relative to the spine arc centre (before the mid-plane offset).
     pub height: f32,
+    /// `cos u`, for the back layer's mirrored spine.
+    pub cos_u: f32,
 }
 
 /// Spine radius `R = L/(2 sin u_max) − R_y`, or `None` where the arc is invalid
@@ -55,6 +57,7 @@ pub fn eval(u: f32, v: f32, r_spine: f32, r_y: f32, tw: Twist) -> YarnPoint {
         normal,
         tangent: twist_orthogonal(spine, normal, tw),
         height: (r_spine + r_y * cv) * cu,
+        cos_u: cu,
     }
 }
 

@@ -196,6 +196,10 @@ struct SystemConst {
 #[derive(Clone, Copy, Debug)]
 struct CellLayer {
     system: System,
+    /// 0 for a warp, 1 for a weft (index into `systems`).
+    sys: usize,
+    /// 1.0 for a warp, 0.0 for a weft.
+    warp: f32,
     yarn: u32,
     a0: f32,
     /// `±u_max/(L/2)`, negative on the back (`u → −u`); 0 for a straight yarn.
@@ -203,7 +207,8 @@ struct CellLayer {
     r_spine: f32,
     /// `R cos u_max`, the spine height of the float ends above the arc centre.
     spine_end: f32,
-    back: bool,
+    /// 1.0 on the back, 0.0 on the face.
+    back: f32,
     /// Ply phase at the float centre (this tile's instance), before `ply_phase`.
     phase: f32,
     /// Phase advance per cell along the yarn.
@@ -225,8 +230,8 @@ pub struct WovenModel {
     back: Vec<CellLayer>,
     face_floats: FloatTable,
     back_floats: FloatTable,
-    warp: SystemConst,
-    weft: SystemConst,
+    /// Warp, weft.
+    systems: [SystemConst; 2],
     flyaway: Option<flyaway::Flyaway>,
 }
 
@@ -310,12 +315,14 @@ impl WovenModel {
             };
             CellLayer {
                 system: fc.system,
+                sys: if fc.system == System::Warp { 0 } else { 1 },
+                warp: if fc.system == System::Warp { 1.0 } else { 0.0 },
                 yarn: fc.yarn,
                 a0: fc.a0,
                 u_scale: if back { -u_scale } else { u_scale },
                 r_spine,
                 spine_end,
-                back,
+                back: if back { 1.0 } else { 0.0 },
                 phase: 0.0,
                 nu: 0.0,
                 turn: 0.0,
@@ -336,8 +343,7 @@ impl WovenModel {
             back,
             face_floats,
             back_floats,
-            warp,
-            weft,
+            systems: [warp, weft],
             flyaway,
         })
     }
@@ -507,13 +513,17 @@ impl WovenModel {
 
     #[inline(always)]
     fn layer(&self, cl: &CellLayer, c: &Located) -> Option<LayerSample> {
-        let (sc, along, g, yarn_global, tile_j, mut b) = match cl.system {
-            System::Warp => (&self.warp, c.fy, c.y, c.ci, c.tile_v, 0.5 - c.fx),
-            System::Weft => (&self.weft, c.fx, c.x, c.cj, c.tile_u, c.fy - 0.5),
-        };
+        // warp/weft selection by arithmetic, not branches: the system changes
+        // from cell to cell at random, and mispredictions dominated the cost
+        let w = cl.warp; // 1 for a warp, 0 for a weft
+        let sc = &self.systems[cl.sys];
+        let along = c.fx + w * (c.fy - c.fx);
+        let mut b = (c.fy - 0.5) + w * ((0.5 - c.fx) - (c.fy - 0.5));
         let a = cl.a0 + along;
         // sliding: inverse query on the across coordinate (section 5.2)
         if sc.sliding > 0.0 {
+            let g = if cl.sys == 0 { c.y } else { c.x };
+            let yarn_global = select(cl.sys == 0, c.ci, c.cj);
             let pn = sc.noise.eval(yarn_global, g);
             let y = sliding::inverse(b + 0.5, sc.sliding, pn);
             if !(0.0..=1.0).contains(&y) {
@@ -532,24 +542,15 @@ impl WovenModel {
                 0,
             )
         } else {
+            let tile_j = select(cl.sys == 0, c.tile_v, c.tile_u);
             let phase = sc.ply_phase + cl.phase + cl.nu * a + tile_j as f32 * cl.turn;
             sc.helix.eval(u, b, phase, cl.r_spine, sc.twist)?
         };
-        // heights above the mid-plane
-        let mut height = if cl.back {
-            let cu = fastmath::sin_cos_small(u).1;
-            pt.height - 2.0 * cl.r_spine * cu + cl.spine_end
-        } else {
-            pt.height - cl.spine_end
-        };
-        // yarn-local to shading frame
-        let (mut normal, mut tangent) = match cl.system {
-            System::Weft => (pt.normal, pt.tangent),
-            System::Warp => (
-                Vec3::new(-pt.normal.y, pt.normal.x, pt.normal.z),
-                Vec3::new(-pt.tangent.y, pt.tangent.x, pt.tangent.z),
-            ),
-        };
+        // heights above the mid-plane: face h − R cos u_max; back h − 2R cos u + R cos u_max
+        let mut height = pt.height - cl.spine_end + cl.back * 2.0 * (cl.spine_end - cl.r_spine * pt.cos_u);
+        // yarn-local to shading frame: weft (l_a, l_b, l_z), warp (−l_b, l_a, l_z)
+        let frame = |l: Vec3| Vec3::new(l.x + w * (-l.y - l.x), l.y + w * (l.x - l.y), l.z);
+        let (mut normal, mut tangent) = (frame(pt.normal), frame(pt.tangent));
         if sc.height_scale != 1.0 {
             (normal, tangent) = scale_height(normal, tangent, sc.height_scale);
             height *= sc.height_scale;
@@ -566,6 +567,13 @@ impl WovenModel {
             },
         })
     }
+}
+
+/// `if c { a } else { b }` for integers, as a mask (no branch).
+#[inline(always)]
+fn select(c: bool, a: u32, b: u32) -> u32 {
+    let m = 0u32.wrapping_sub(u32::from(c));
+    (a & m) | (b & !m)
 }
 
 /// `(i / n, i % n)` through a float reciprocal, corrected to be exact.

@@ -401,8 +401,8 @@ fn one_ply_helix_with_zero_twist_is_the_cylinder_in_the_model() {
     hp.warp.helix_speed = 2.0; // ignored for N = 1 (r α_p = 0)
                                // force the helix code path with one ply
     let mut hm = WovenModel::new(&twill22(), &hp).unwrap();
-    hm.warp.cylinder = false;
-    hm.weft.cylinder = false;
+    hm.systems[0].cylinder = false;
+    hm.systems[1].cylinder = false;
     for uv in uvs(3000) {
         let (a, b) = (m.query(uv), hm.query(uv));
         for (a, b) in [(a.front, b.front), (a.back, b.back)] {
