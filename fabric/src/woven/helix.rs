@@ -114,6 +114,7 @@ impl Helix {
                 normal,
                 tangent: twist(o, normal, tw),
                 height: h,
+                cos_u: cu,
             },
             k,
         ))
