@@ -48,7 +48,10 @@ fn cpu_ns() -> Option<u64> {
 
 /// Passes of `f` over `pts`: (best wall ns, mean on-CPU ns) per query.
 fn best_of(pts: &[Vec2], mut f: impl FnMut(Vec2) -> f32) -> (f64, Option<f64>) {
-    let passes: usize = std::env::var("YARN_BENCH_PASSES").ok().and_then(|v| v.parse().ok()).unwrap_or(40);
+    let passes: usize = std::env::var("YARN_BENCH_PASSES")
+        .ok()
+        .and_then(|v| v.parse().ok())
+        .unwrap_or(40);
     let mut wall = f64::INFINITY;
     let c0 = cpu_ns();
     for _ in 0..passes {
@@ -95,8 +98,19 @@ fn components(pts: &[Vec2]) {
     let hx = Helix::new(3, 0.2, 0.23, 2.0, false);
     let tw = Twist::new(-0.5);
     let rows: [(&str, Component); 7] = [
-        ("cylinder::eval", Box::new(move |uv: Vec2| cylinder::eval(uv.x - 0.5, uv.y * 3.0 - 1.5, 1.0, 0.45, tw).height)),
-        ("Helix::eval (3 plies)", Box::new(move |uv: Vec2| hx.eval(uv.x - 0.5, uv.y * 0.9 - 0.45, uv.x * 7.0, 1.0, tw).map_or(0.0, |p| p.0.height))),
+        (
+            "cylinder::eval",
+            Box::new(move |uv: Vec2| {
+                cylinder::eval(uv.x - 0.5, uv.y * 3.0 - 1.5, 1.0, 0.45, tw).height
+            }),
+        ),
+        (
+            "Helix::eval (3 plies)",
+            Box::new(move |uv: Vec2| {
+                hx.eval(uv.x - 0.5, uv.y * 0.9 - 0.45, uv.x * 7.0, 1.0, tw)
+                    .map_or(0.0, |p| p.0.height)
+            }),
+        ),
         (
             "perlin1 (sliding noise)",
             Box::new(move |uv: Vec2| noise.eval((uv.x * 399.0) as u32, f64::from(uv.y) * 400.0)),

@@ -91,6 +91,7 @@ pub mod helix;
 pub mod maps;
 pub mod noise;
 pub mod params;
+mod phase;
 pub mod presets;
 pub mod sliding;
 pub mod twist;
@@ -104,7 +105,6 @@ use crate::Draft;
 use glam::{DVec2, Vec2, Vec3};
 use helix::Helix;
 use sliding::SlidingNoise;
-use std::f32::consts::TAU;
 use twist::Twist;
 
 /// A yarn system.
@@ -330,7 +330,7 @@ impl WovenModel {
         };
         let mut face: Vec<CellLayer> = face_floats.cells.iter().map(|c| layer(c, false)).collect();
         let mut back: Vec<CellLayer> = back_floats.cells.iter().map(|c| layer(c, true)).collect();
-        Self::ply_phases(draft, params, &mut face, &mut back);
+        phase::accumulate(draft, params, &mut face, &mut back);
         let flyaway =
             flyaway::Flyaway::new(&params.flyaway, (tile_x, tile_y), noise::hash3(seed, 3, 77));
         Ok(Self {
@@ -346,93 +346,6 @@ impl WovenModel {
             systems: [warp, weft],
             flyaway,
         })
-    }
-
-    /// Accumulates the ply phase along every yarn through its face and back
-    /// segments (module docs, "Ply phase").
-    fn ply_phases(
-        draft: &Draft,
-        params: &YarnParams,
-        face: &mut [CellLayer],
-        back: &mut [CellLayer],
-    ) {
-        let (w, h) = (draft.width, draft.height);
-        for system in [System::Warp, System::Weft] {
-            let (sp, yarns, n, reps) = match system {
-                System::Warp => (&params.warp, w, h, params.repeats_v),
-                System::Weft => (&params.weft, h, w, params.repeats_u),
-            };
-            let nu_of = |len: u32| {
-                let l = len as f32;
-                match cylinder::spine_radius(l, sp.u_max, sp.relative_width()) {
-                    Some(r) => sp.helix_speed * r * sp.u_max / (0.5 * l),
-                    None => sp.helix_speed,
-                }
-            };
-            for yarn in 0..yarns {
-                // cell index and side of along-position q of this yarn
-                let at = |q: usize| {
-                    let q = q % n;
-                    let (e, p) = match system {
-                        System::Warp => (yarn, q),
-                        System::Weft => (q, yarn),
-                    };
-                    let warp_up = draft.cells[p * w + e];
-                    let on_face = warp_up == (system == System::Warp);
-                    (p * w + e, on_face)
-                };
-                // the first cell of a segment: the previous position is on the other side
-                let Some(q0) = (0..n).find(|&q| at(q + n - 1).1 != at(q).1) else {
-                    // an endless (straight) yarn: φ = ν·q with ν = α_p, closed over the tile
-                    let turn = closure(sp.helix_speed * n as f32, reps);
-                    let nu = turn / n as f32;
-                    for q in 0..n {
-                        let (idx, on_face) = at(q);
-                        let cl = if on_face {
-                            &mut face[idx]
-                        } else {
-                            &mut back[idx]
-                        };
-                        (cl.phase, cl.nu, cl.turn) = (nu * 0.5 * n as f32, nu, turn);
-                    }
-                    continue;
-                };
-                // L from the first cell of a segment, where a0 = −L/2
-                let len_at = |q: usize, face: &[CellLayer], back: &[CellLayer]| -> u32 {
-                    let (i, on_face) = at(q);
-                    let a0 = if on_face { face[i].a0 } else { back[i].a0 };
-                    (-2.0 * a0).round() as u32
-                };
-                let mut q = q0;
-                let mut acc = 0.0f32;
-                let mut segs: Vec<(usize, f32, f32, f32)> = Vec::new(); // q start, len, nu, centre phase
-                while q < q0 + n {
-                    let len = len_at(q, face, back).max(1);
-                    let nu = nu_of(len);
-                    let tau = nu * len as f32;
-                    segs.push((q, len as f32, nu, acc + 0.5 * tau));
-                    acc += tau;
-                    q += len as usize;
-                }
-                let turn = closure(acc, reps);
-                let scale = if acc != 0.0 { turn / acc } else { 1.0 };
-                for &(start, len, nu, centre) in &segs {
-                    for i in 0..len as usize {
-                        let qq = start + i;
-                        let shift = (qq / n) as f32;
-                        let (idx, on_face) = at(qq);
-                        let cl = if on_face {
-                            &mut face[idx]
-                        } else {
-                            &mut back[idx]
-                        };
-                        cl.phase = (centre * scale - shift * turn).rem_euclid(TAU);
-                        cl.nu = nu * scale;
-                        cl.turn = turn;
-                    }
-                }
-            }
-        }
     }
 
     /// Ends E and picks P of the draft repeat.
@@ -547,7 +460,8 @@ impl WovenModel {
             sc.helix.eval(u, b, phase, cl.r_spine, sc.twist)?
         };
         // heights above the mid-plane: face h − R cos u_max; back h − 2R cos u + R cos u_max
-        let mut height = pt.height - cl.spine_end + cl.back * 2.0 * (cl.spine_end - cl.r_spine * pt.cos_u);
+        let mut height =
+            pt.height - cl.spine_end + cl.back * 2.0 * (cl.spine_end - cl.r_spine * pt.cos_u);
         // yarn-local to shading frame: weft (l_a, l_b, l_z), warp (−l_b, l_a, l_z)
         let frame = |l: Vec3| Vec3::new(l.x + w * (-l.y - l.x), l.y + w * (l.x - l.y), l.z);
         let (mut normal, mut tangent) = (frame(pt.normal), frame(pt.tangent));
@@ -617,16 +531,6 @@ fn wrap(x: f64, t: f64) -> f64 {
     } else {
         0.0
     }
-}
-
-/// The turn per repeat closest to `acc` with `reps·turn = 2π m`, m ≠ 0 unless `acc = 0`.
-fn closure(acc: f32, reps: u32) -> f32 {
-    if acc == 0.0 {
-        return 0.0;
-    }
-    let m = (reps as f32 * acc / TAU).round();
-    let m = if m == 0.0 { acc.signum() } else { m };
-    TAU * m / reps as f32
 }
 
 /// Height-field scaling (spec section 3.2): `n ← normalize(s n_x, s n_y, n_z)`,

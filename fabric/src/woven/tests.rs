@@ -3,6 +3,7 @@
 
 use super::*;
 use crate::woven::floats::tests::draft_top_first;
+use std::f32::consts::TAU;
 
 pub(crate) fn plain() -> Draft {
     draft_top_first(&["10", "01"])
