@@ -594,7 +594,15 @@ fn invalid_input_is_an_error_not_a_panic() {
 #[test]
 fn floats_agree_with_the_weaving_rules_report() {
     // the drafts module measures floats independently (rules::check)
-    for spec in ["plain", "twill 2/2 Z", "twill 3/1 S", "satin 5", "sateen 8", "basket 2", "herringbone"] {
+    for spec in [
+        "plain",
+        "twill 2/2 Z",
+        "twill 3/1 S",
+        "satin 5",
+        "sateen 8",
+        "basket 2",
+        "herringbone",
+    ] {
         let Ok(d) = crate::load_draft(spec) else {
             panic!("library weave `{spec}` should parse");
         };
@@ -610,12 +618,28 @@ fn floats_agree_with_the_weaving_rules_report() {
                 .unwrap_or(0)
         };
         for (e, f) in r.end_floats.iter().enumerate() {
-            assert_eq!(longest(Side::Face, System::Warp, e), f.face, "{spec} end {e}");
-            assert_eq!(longest(Side::Back, System::Warp, e), f.back, "{spec} end {e}");
+            assert_eq!(
+                longest(Side::Face, System::Warp, e),
+                f.face,
+                "{spec} end {e}"
+            );
+            assert_eq!(
+                longest(Side::Back, System::Warp, e),
+                f.back,
+                "{spec} end {e}"
+            );
         }
         for (p, f) in r.pick_floats.iter().enumerate() {
-            assert_eq!(longest(Side::Face, System::Weft, p), f.face, "{spec} pick {p}");
-            assert_eq!(longest(Side::Back, System::Weft, p), f.back, "{spec} pick {p}");
+            assert_eq!(
+                longest(Side::Face, System::Weft, p),
+                f.face,
+                "{spec} pick {p}"
+            );
+            assert_eq!(
+                longest(Side::Back, System::Weft, p),
+                f.back,
+                "{spec} pick {p}"
+            );
         }
     }
 }
