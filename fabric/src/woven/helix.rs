@@ -87,14 +87,18 @@ impl Helix {
             let d = b + self.offset * sp; // b − c_k, c_k = −r sin φ_k
             let v = v_scale * d;
             let h = self.offset * cp + cu * (r_spine + self.ply_radius * cos_small(v).max(0.0));
-            let h = if d.abs() <= self.ply_radius {
-                h
-            } else {
-                f32::NEG_INFINITY
-            };
-            if h > best_h {
-                (best_h, k_best, v_best, s_best, c_best) = (h, k, v, sp, cp);
-            }
+            // masks instead of branches: which ply wins is random from point to point
+            let take = d.abs() <= self.ply_radius && h > best_h;
+            let m = 0u32.wrapping_sub(u32::from(take));
+            let pick =
+                |new: f32, old: f32| f32::from_bits((new.to_bits() & m) | (old.to_bits() & !m));
+            (best_h, v_best, s_best, c_best) = (
+                pick(h, best_h),
+                pick(v, v_best),
+                pick(sp, s_best),
+                pick(cp, c_best),
+            );
+            k_best = (k & m) | (k_best & !m);
             // next ply: φ + 2π/N
             (sp, cp) = (sp * cs + cp * ss, cp * cs - sp * ss);
         }
