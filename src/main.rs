@@ -25,6 +25,9 @@ enum Command {
     /// Print a weaving draft (spec or WIF file), its rules report and floats;
     /// optionally draw it as PNG and write it as WIF.
     Draft(cmd::draft::DraftArgs),
+    /// Write the normal, tangent, height and yarn-id maps of the procedural
+    /// woven model (EXR and PNG) for a draft.
+    Maps(cmd::maps::MapsArgs),
 }
 
 fn main() -> ExitCode {
@@ -34,6 +37,7 @@ fn main() -> ExitCode {
         Command::Compare(a) => cmd::compare::run(a),
         Command::Info => cmd::info::run(),
         Command::Draft(args) => cmd::draft::run(args),
+        Command::Maps(args) => cmd::maps::run(args),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

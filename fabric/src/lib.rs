@@ -22,6 +22,8 @@
 //! - [`rules`]: weaving rules (interlacing, floats, balance, loomability).
 //! - [`wif`]: reading and writing WIF 1.1 files.
 //! - [`load_draft`]: a spec or a `.wif` path to a draft.
+//! - [`woven`]: the procedural yarn model, [`WovenModel`]: a UV point to the
+//!   normal, fibre tangent, height and yarn id of the microstructure under it.
 
 pub mod color;
 pub mod draft;
@@ -32,9 +34,11 @@ pub mod spec;
 pub mod threads;
 pub mod weaves;
 pub mod wif;
+pub mod woven;
 
 pub use draft::Draft;
 pub use error::{DraftError, FabricError, WifError};
 pub use load::load_draft;
 pub use threads::Threads;
 pub use weaves::{Direction, Weave};
+pub use woven::{LayerSample, System, WovenModel, YarnParams, YarnSample};

@@ -3,4 +3,5 @@
 pub mod compare;
 pub mod draft;
 pub mod info;
+pub mod maps;
 pub mod render;
