@@ -438,11 +438,8 @@ impl WovenModel {
             let g = if cl.sys == 0 { c.y } else { c.x };
             let yarn_global = select(cl.sys == 0, c.ci, c.cj);
             let pn = sc.noise.eval(yarn_global, g);
-            let y = sliding::inverse(b + 0.5, sc.sliding, pn);
-            if !(0.0..=1.0).contains(&y) {
-                return None;
-            }
-            b = y - 0.5;
+            // y ∉ [0, 1] (off this yarn) is caught by the gap test below, as W/2 ≤ 1/2
+            b = sliding::inverse(b + 0.5, sc.sliding, pn) - 0.5;
         }
         // gap test (section 2.3); |b| = W/2 counts as covered so W = 1 has no gaps
         if b.abs() > sc.r_y {
