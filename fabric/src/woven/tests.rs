@@ -580,15 +580,24 @@ fn invalid_input_is_an_error_not_a_panic() {
     ));
     let endless = draft_top_first(&["11", "01"]);
     assert!(WovenModel::new(&endless, &YarnParams::new()).is_err());
-    // absurd but finite UVs do not panic
+    // absurd, infinite and NaN UVs neither panic nor give non-finite values
     let m = WovenModel::new(&plain(), &YarnParams::new()).unwrap();
     for uv in [
         Vec2::new(-1e9, 3e7),
         Vec2::new(f32::MAX, f32::MIN),
         Vec2::new(0.9999999, 1.0),
+        Vec2::new(f32::NAN, 0.5),
+        Vec2::new(f32::INFINITY, f32::NEG_INFINITY),
     ] {
-        let _ = m.query(uv);
+        let s = m.query(uv);
+        for l in layers(&s) {
+            assert!(
+                l.normal.is_finite() && l.tangent.is_finite() && l.height.is_finite(),
+                "{uv}"
+            );
+        }
     }
+    assert!(m.query_xy(f64::NAN, -1e300).front.is_some());
 }
 
 #[test]
