@@ -73,7 +73,10 @@ fn best_of(pts: &[Vec2], mut f: impl FnMut(Vec2) -> f32) -> (f64, Option<f64>) {
 fn time(name: &str, model: &WovenModel, pts: &[Vec2]) {
     let full = best_of(pts, |uv| {
         let s = model.query(uv);
-        s.front.map_or(0.0, |l| l.normal.z) + s.back.map_or(0.0, |l| l.height)
+        // use every layer, so none is optimised away
+        s.front.map_or(0.0, |l| l.normal.z)
+            + s.back.map_or(0.0, |l| l.height)
+            + s.flyaway.map_or(0.0, |f| f.mask)
     });
     let front = best_of(pts, |uv| model.query_front(uv).map_or(0.0, |l| l.tangent.x));
     let show = |(w, c): (f64, Option<f64>)| match c {
