@@ -88,12 +88,12 @@ pub fn exp2(y: f32) -> f32 {
 #[inline(always)]
 pub fn log2(x: f32) -> f32 {
     let bits = x.to_bits();
-    let mut e = ((bits >> 23) & 0xff) as i32 - 127;
-    let mut m = f32::from_bits((bits & 0x007f_ffff) | 0x3f80_0000);
-    if m > std::f32::consts::SQRT_2 {
-        m *= 0.5;
-        e += 1;
-    }
+    let e = ((bits >> 23) & 0xff) as i32 - 127;
+    let m = f32::from_bits((bits & 0x007f_ffff) | 0x3f80_0000);
+    // m > √2: halve m, bump e (arithmetic, not a branch: it is a coin toss)
+    let big = m > std::f32::consts::SQRT_2;
+    let m = m * (1.0 - 0.5 * f32::from(u8::from(big)));
+    let e = e + i32::from(big);
     let t = (m - 1.0) / (m + 1.0);
     let t2 = t * t;
     let s = t * (1.0 + t2 * (1.0 / 3.0 + t2 * (1.0 / 5.0 + t2 * (1.0 / 7.0 + t2 * (1.0 / 9.0)))));

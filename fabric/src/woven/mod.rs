@@ -435,7 +435,8 @@ impl WovenModel {
         let a = cl.a0 + along;
         // sliding: inverse query on the across coordinate (section 5.2)
         if sc.sliding > 0.0 {
-            let g = if cl.sys == 0 { c.y } else { c.x };
+            let m = 0u64.wrapping_sub(u64::from(cl.sys == 0));
+            let g = f64::from_bits((c.y.to_bits() & m) | (c.x.to_bits() & !m));
             let yarn_global = select(cl.sys == 0, c.ci, c.cj);
             let pn = sc.noise.eval(yarn_global, g);
             // y ∉ [0, 1] (off this yarn) is caught by the gap test below, as W/2 ≤ 1/2

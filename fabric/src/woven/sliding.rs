@@ -31,16 +31,13 @@ pub fn forward(y: f32, k: f32, p: f32) -> f32 {
 /// Inverse map `y_r → y` (spec section 5.2).
 #[inline]
 pub fn inverse(yr: f32, k: f32, p: f32) -> f32 {
-    // y^e as 2^(e·log2 y) with the fast exp2/log2: round trip < 1e-5
+    // y^e as 2^(e·log2 y) with the fast exp2/log2: round trip < 1e-5. The
+    // reciprocal and log2(y_r) do not wait for each other or for e.
+    let inv = 1.0 / (1.0 - k * p.abs());
+    let l = log2(yr.max(f32::MIN_POSITIVE));
     let e = exp2(-k * p * std::f32::consts::LOG2_E);
-    let ys = if e == 1.0 {
-        yr
-    } else if yr > 0.0 {
-        exp2(e * log2(yr))
-    } else {
-        0.0
-    };
-    0.5 + (ys - 0.5) / (1.0 - k * p.abs())
+    let ys = if e == 1.0 { yr } else { exp2(e * l) };
+    0.5 + (ys - 0.5) * inv
 }
 
 /// The image `(y_r(0), y_r(1))` of the yarn inside its strip.
