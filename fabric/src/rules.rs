@@ -67,6 +67,19 @@ impl Default for Limits {
     }
 }
 
+impl Limits {
+    /// The FabricGen target (paper, section "Weaving draft generation"):
+    /// repeats of at most 16 x 16, woven on 16 shafts and 16 treadles.
+    pub fn target_16() -> Self {
+        Self {
+            shafts: 16,
+            treadles: Some(16),
+            max_repeat: Some(16),
+            ..Self::default()
+        }
+    }
+}
+
 /// A broken rule and where: the end and/or pick concerned (0-based), and a
 /// sentence for people.
 #[derive(Clone, Debug, PartialEq, Eq)]
@@ -171,6 +184,18 @@ pub fn check(draft: &Draft) -> RulesReport {
     check_with(draft, &Limits::default())
 }
 
+/// The number of distinct end columns: the shafts a loom needs for `draft`.
+pub fn shafts_needed(draft: &Draft) -> usize {
+    let cols: std::collections::HashSet<Vec<bool>> =
+        (0..draft.width).map(|e| draft.column(e)).collect();
+    cols.len()
+}
+
+/// Whether a loom with `shafts` shafts (and a liftplan) can weave `draft`.
+pub fn can_weave_on(draft: &Draft, shafts: usize) -> bool {
+    shafts_needed(draft) <= shafts
+}
+
 /// Runs of a cyclic sequence of `n` values: `(start, length, value)`. A
 /// constant sequence is one run of length `n` starting at 0.
 fn cyclic_runs(n: usize, get: impl Fn(usize) -> bool) -> Vec<(usize, usize, bool)> {
@@ -196,6 +221,31 @@ fn cyclic_runs(n: usize, get: impl Fn(usize) -> bool) -> Vec<(usize, usize, bool
 pub fn check_with(draft: &Draft, limits: &Limits) -> RulesReport {
     let (w, h) = (draft.width, draft.height);
     let mut v = Vec::new();
+    if w == 0 || h == 0 || draft.cells.len() != w * h {
+        // only reachable through the public fields; nothing else is defined
+        v.push(Violation {
+            rule: Rule::RepeatSize,
+            end: None,
+            pick: None,
+            message: format!(
+                "malformed draft: {w} x {h} with {} cells",
+                draft.cells.len()
+            ),
+        });
+        return RulesReport {
+            limits: *limits,
+            violations: v,
+            end_floats: Vec::new(),
+            pick_floats: Vec::new(),
+            longest_warp_float: Float::default(),
+            longest_weft_float: Float::default(),
+            warp_fraction: 0.0,
+            balance: Balance::EvenSided,
+            shafts_needed: 0,
+            treadles_needed: 0,
+            minimal_repeat: (w, h),
+        };
+    }
 
     // interlacing
     for e in 0..w {
@@ -458,6 +508,8 @@ mod tests {
         ] {
             let r = check(&spec(s));
             assert!(r.is_ok(), "{s}: {:?}", r.violations);
+            let t = check_with(&spec(s), &Limits::target_16());
+            assert!(t.is_ok(), "{s}: {:?}", t.violations);
         }
     }
 
@@ -476,6 +528,10 @@ mod tests {
             .all(|f| *f == Floats { face: 1, back: 3 }));
         assert_eq!(r.balance, Balance::WarpFaced);
         assert_eq!(r.shafts_needed, 4);
+        assert!(can_weave_on(&spec("twill 3/1 Z"), 4));
+        assert!(!can_weave_on(&spec("goose-eye"), 3));
+        assert_eq!(shafts_needed(&spec("goose-eye")), 4);
+        assert_eq!(shafts_needed(&spec("satin 8/3")), 8);
         assert_eq!(check(&spec("twill 2/2 Z")).balance, Balance::EvenSided);
         assert_eq!(check(&spec("sateen 5/2")).balance, Balance::WeftFaced);
         assert_eq!(check(&spec("waffle 4")).longest_weft_float.length, 5);
@@ -546,6 +602,17 @@ mod tests {
                 Rule::HangsTogether
             ]
         );
+    }
+
+    #[test]
+    fn malformed_draft_is_reported_not_a_panic() {
+        let d = Draft {
+            width: 0,
+            ..Draft::from_text("#.").unwrap()
+        };
+        let r = check(&d);
+        assert_eq!(r.violations.len(), 1);
+        assert_eq!(r.violations[0].rule, Rule::RepeatSize);
     }
 
     #[test]

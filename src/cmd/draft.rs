@@ -24,12 +24,21 @@ pub struct DraftArgs {
     /// Write the draft as a WIF file here.
     #[arg(long, value_name = "OUT.wif")]
     pub wif: Option<PathBuf>,
+    /// Reduce the draft to its smallest exact repeat first.
+    #[arg(long)]
+    pub repeat: bool,
     /// Pixels per cell in the PNG.
     #[arg(long, default_value_t = 8)]
     pub scale: usize,
     /// Shafts on the loom, for the loomability rule.
     #[arg(long, default_value_t = 16)]
     pub shafts: usize,
+    /// Treadles on the loom (default: a liftplan loom, no limit).
+    #[arg(long)]
+    pub treadles: Option<usize>,
+    /// Largest repeat (ends and picks) to accept, e.g. 16 for the paper's target.
+    #[arg(long)]
+    pub max_repeat: Option<usize>,
     /// Longest allowed float, in threads.
     #[arg(long, default_value_t = 9)]
     pub max_float: usize,
@@ -58,7 +67,10 @@ fn list(v: impl Iterator<Item = usize>) -> String {
 
 /// Runs the subcommand.
 pub fn run(args: &DraftArgs) -> anyhow::Result<()> {
-    let d = load(&args.spec_or_file)?;
+    let mut d = load(&args.spec_or_file)?;
+    if args.repeat {
+        d = d.reduce_to_repeat();
+    }
     let mut out = String::new();
     report(&d, args, &mut out)?;
     // a closed pipe (`| head`) is not an error
@@ -97,7 +109,8 @@ fn report(d: &Draft, args: &DraftArgs, o: &mut String) -> std::fmt::Result {
     let limits = Limits {
         max_float: args.max_float,
         shafts: args.shafts,
-        ..Limits::default()
+        treadles: args.treadles,
+        max_repeat: args.max_repeat,
     };
     let r = rules::check_with(d, &limits);
     writeln!(o)?;

@@ -100,9 +100,11 @@ fn bad(sec: &str, e: &Entry<'_>, message: impl Into<String>) -> WifError {
     }
 }
 
-/// The value without a trailing `;` comment.
+/// The value without a trailing comment: `;` (the spec's), or `[` (PixeLoom
+/// writes `[<length>]<section name>` after data values, `spec/wif.md`
+/// section 1).
 fn numeric(v: &str) -> &str {
-    v.split(';').next().unwrap_or("").trim()
+    v.split([';', '[']).next().unwrap_or("").trim()
 }
 
 fn int(sec: &str, e: &Entry<'_>) -> Result<i64, WifError> {
@@ -153,6 +155,13 @@ fn list(sec: &str, e: &Entry<'_>) -> Result<Vec<u32>, WifError> {
                 format!("expected a list of non-negative integers, found {p:?} in it"),
             )
         })?;
+        if n > MAX_SHAFTS {
+            return Err(bad(
+                sec,
+                e,
+                format!("{n} is above the supported {MAX_SHAFTS} shafts or treadles"),
+            ));
+        }
         if n != 0 && !out.contains(&n) {
             out.push(n);
         }
@@ -173,6 +182,14 @@ fn first_int(sec: &str, e: &Entry<'_>) -> Result<Option<i64>, WifError> {
         .map(Some)
         .map_err(|_| bad(sec, e, format!("expected an index, found {first:?}")))
 }
+
+/// Largest shaft or treadle number accepted (real looms have at most a few
+/// dozen; the cap keeps a corrupt number from allocating gigabytes).
+pub const MAX_SHAFTS: u32 = 1024;
+/// Largest thread count, data key or colour index accepted.
+pub const MAX_THREADS: usize = 100_000;
+/// Largest drawdown accepted, in cells.
+pub const MAX_CELLS: usize = 64 << 20;
 
 fn find<'s, 'a>(sections: &'s [Section<'a>], name: &str) -> Option<&'s Section<'a>> {
     sections.iter().find(|s| s.name == name)
@@ -207,6 +224,13 @@ fn keyed<'s, 'a>(
                 format!("expected a numeric key, found {:?}", e.key),
             )
         })?;
+        if key > MAX_THREADS {
+            return Err(bad(
+                &sec.name,
+                e,
+                format!("key above the supported {MAX_THREADS}"),
+            ));
+        }
         zero_based |= key == 0;
         out.push((key, e));
     }
@@ -381,12 +405,20 @@ fn unit_mm(word: &str) -> Option<f64> {
 
 /// Everything about the threads of one direction (`WARP` or `WEFT`).
 struct Side {
+    /// `WARP` or `WEFT`.
     name: &'static str,
+    /// `Threads=` (0 when absent).
     threads: usize,
+    /// Line of `Threads=` (or of the header).
     threads_line: usize,
+    /// `Color=` index and its line.
     default_color: Option<(i64, usize)>,
+    /// `[.. COLORS]` per thread: absent key, empty value, or an index.
     colors: Option<Vec<Option<Option<i64>>>>,
+    /// Thickness in mm per thread listed in the per-thread sections, then one
+    /// more entry: the value for every later thread (base x zoom).
     thickness: Option<Vec<f64>>,
+    /// Spacing, laid out as `thickness`.
     spacing: Option<Vec<f64>>,
 }
 
@@ -397,9 +429,16 @@ fn side(
 ) -> Result<Side, WifError> {
     let threads_e = get(sections, name, "threads");
     let threads = match threads_e {
-        Some(e) => {
-            usize::try_from(int(name, e)?).map_err(|_| bad(name, e, "negative thread count"))?
-        }
+        Some(e) => usize::try_from(int(name, e)?)
+            .ok()
+            .filter(|&n| n <= MAX_THREADS)
+            .ok_or_else(|| {
+                bad(
+                    name,
+                    e,
+                    format!("thread count must lie in 0..={MAX_THREADS}"),
+                )
+            })?,
         None => 0,
     };
     let threads_line = threads_e.map_or(find(sections, name).map_or(0, |s| s.line), |e| e.line);
@@ -607,7 +646,12 @@ pub fn read_str(text: &str) -> Result<Wif, WifError> {
         get(&sections, "WEAVING", key)
             .map(|e| {
                 int("WEAVING", e).and_then(|v| {
-                    usize::try_from(v).map_err(|_| bad("WEAVING", e, "negative count"))
+                    usize::try_from(v)
+                        .ok()
+                        .filter(|&n| n <= MAX_SHAFTS as usize)
+                        .ok_or_else(|| {
+                            bad("WEAVING", e, format!("count must lie in 0..={MAX_SHAFTS}"))
+                        })
                 })
             })
             .transpose()
@@ -786,6 +830,9 @@ mod tests {
         ))
         .unwrap();
         assert_eq!(w.threading, vec![vec![1], vec![2], vec![]]);
+        let w =
+            read_str(&MINI.replace("2=2\n[LIFTPLAN]", "2=2 [12]THREADING\n[LIFTPLAN]")).unwrap();
+        assert_eq!(w.threading, vec![vec![1], vec![2]]);
     }
 
     #[test]
@@ -883,5 +930,12 @@ mod messy_tests {
         let e =
             read_str("[WIF]\n[THREADING]\n1=1\n[LIFTPLAN]\n1=1\n[WARP]\nThreads=-3\n").unwrap_err();
         assert!(e.to_string().contains("[WARP] threads= at line 7"), "{e}");
+        // absurd numbers are errors, not allocations
+        let e = read_str("[WIF]\n[THREADING]\n1=4000000000\n").unwrap_err();
+        assert!(e.to_string().contains("[THREADING] 1= at line 3"), "{e}");
+        let e = read_str("[WIF]\n[THREADING]\n99999999999=1\n").unwrap_err();
+        assert!(e.to_string().contains("key above"), "{e}");
+        let e = read_str("[WIF]\n[WEAVING]\nShafts=99999999\n").unwrap_err();
+        assert!(e.to_string().contains("[WEAVING] shafts= at line 3"), "{e}");
     }
 }
