@@ -36,9 +36,28 @@ fn maps_writes_all_files() {
 #[test]
 fn maps_accepts_presets_and_rejects_bad_input() {
     let out = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join("maps_cli_denim");
+    let _ = std::fs::remove_dir_all(&out); // a fresh folder: the flyaway map must not exist yet
     let o = out.to_string_lossy().to_string();
     let r = run(&["maps", "cotton-denim", "--size", "16", "-o", &o]);
     assert!(r.status.success(), "{}", String::from_utf8_lossy(&r.stderr));
+    assert!(!out.join("flyaway.png").exists());
+    let r = run(&[
+        "maps",
+        "twill 2/2 Z",
+        "--flyaway",
+        "1",
+        "--tiles",
+        "4",
+        "--size",
+        "64",
+        "-o",
+        &o,
+    ]);
+    assert!(r.status.success(), "{}", String::from_utf8_lossy(&r.stderr));
+    let fly = image::open(out.join("flyaway.exr"))
+        .expect("flyaway map")
+        .to_rgba32f();
+    assert!(fly.pixels().any(|p| p[3] > 0.0), "no flyaway pixel");
     let r = run(&["maps", "plain", "--sliding", "1.5", "-o", &o]);
     assert_eq!(r.status.code(), Some(1));
     assert!(String::from_utf8_lossy(&r.stderr).contains("sliding"));

@@ -14,7 +14,9 @@
 //! Files written to DIR: `normal.{exr,png}`, `tangent.{exr,png}`,
 //! `height.{exr,png}` (EXR: cells above the mid-plane; PNG: normalised to the
 //! tile), `yarn_id.{exr,png}` (EXR: R = system 0 hole / 1 warp / 2 weft,
-//! G = yarn index in the repeat, B = ply; PNG: a colour per yarn).
+//! G = yarn index in the repeat, B = ply; PNG: a colour per yarn), and with
+//! `--flyaway` also `flyaway.{exr,png}` (EXR: RGBA = fibre tangent and mask;
+//! PNG: the mask).
 //!
 //! Example: `fabricgen maps "basket 2" --plies 3 --size 512 -o out/basket`.
 
@@ -196,6 +198,14 @@ pub fn run(a: &MapsArgs) -> anyhow::Result<()> {
         maps.height.iter().flat_map(|&h| [h, h, h]).collect(),
     )?;
     save_exr(&o("yarn_id.exr"), n, flat(&maps.yarn_id))?;
+    if p.flyaway.density > 0.0 {
+        save_png(&o("flyaway.png"), n, maps.flyaway_gray8(), true)?;
+        let rgba: Vec<f32> = maps.flyaway.iter().flat_map(|f| f.to_array()).collect();
+        image::Rgba32FImage::from_raw(n, n, rgba)
+            .context("image buffer")?
+            .save(o("flyaway.exr"))
+            .context("writing flyaway.exr")?;
+    }
     let (e, pk) = model.repeat();
     println!(
         "wrote normal, tangent, height and yarn_id maps ({n}x{n}, {e}x{pk} draft, {t}x{t} tiles) to {}",

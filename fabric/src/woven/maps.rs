@@ -13,9 +13,10 @@
 //! | tangent | shading-frame t | `255·(t/2 + ½)` |
 //! | height | cells above the mid-plane | normalised to the tile's range |
 //! | yarn id | `(system, index, ply)`, system 0 hole, 1 warp, 2 weft | a colour per yarn: warps red-yellow, wefts blue-cyan, plies by brightness |
+//! | flyaway | `(t, mask)` of the flyaway layer, 0 where absent | the mask |
 
 use super::{System, WovenModel};
-use glam::{Vec2, Vec3};
+use glam::{Vec2, Vec3, Vec4};
 
 /// The four maps of one tile, row-major, row 0 at the top.
 #[derive(Clone, Debug, PartialEq)]
@@ -30,6 +31,8 @@ pub struct MicroMaps {
     pub height: Vec<f32>,
     /// `(system, index, ply)` as floats; system 0 = hole, 1 = warp, 2 = weft.
     pub yarn_id: Vec<Vec3>,
+    /// Flyaway fibre `(tangent, mask)`, zero where there is none.
+    pub flyaway: Vec<Vec4>,
 }
 
 impl MicroMaps {
@@ -42,6 +45,7 @@ impl MicroMaps {
             tangent: Vec::with_capacity(n),
             height: Vec::with_capacity(n),
             yarn_id: Vec::with_capacity(n),
+            flyaway: Vec::with_capacity(n),
         };
         let mut holes = Vec::new();
         for j in 0..size {
@@ -51,6 +55,8 @@ impl MicroMaps {
                     1.0 - (j as f32 + 0.5) / size as f32,
                 );
                 let s = model.query(uv);
+                m.flyaway
+                    .push(s.flyaway.map_or(Vec4::ZERO, |f| f.tangent.extend(f.mask)));
                 match s.visible() {
                     Some(l) => {
                         m.normal.push(l.normal);
@@ -103,6 +109,11 @@ impl MicroMaps {
             .iter()
             .map(|h| quantise((h - lo) / span))
             .collect()
+    }
+
+    /// 8-bit grey of the flyaway mask.
+    pub fn flyaway_gray8(&self) -> Vec<u8> {
+        self.flyaway.iter().map(|f| quantise(f.w)).collect()
     }
 
     /// 8-bit RGB of the yarn id map.
