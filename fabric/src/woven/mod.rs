@@ -435,14 +435,12 @@ impl WovenModel {
         let a = cl.a0 + along;
         // sliding: inverse query on the across coordinate (section 5.2)
         if sc.sliding > 0.0 {
-            let g = if cl.sys == 0 { c.y } else { c.x };
+            let m = 0u64.wrapping_sub(u64::from(cl.sys == 0));
+            let g = f64::from_bits((c.y.to_bits() & m) | (c.x.to_bits() & !m));
             let yarn_global = select(cl.sys == 0, c.ci, c.cj);
             let pn = sc.noise.eval(yarn_global, g);
-            let y = sliding::inverse(b + 0.5, sc.sliding, pn);
-            if !(0.0..=1.0).contains(&y) {
-                return None;
-            }
-            b = y - 0.5;
+            // y ∉ [0, 1] (off this yarn) is caught by the gap test below, as W/2 ≤ 1/2
+            b = sliding::inverse(b + 0.5, sc.sliding, pn) - 0.5;
         }
         // gap test (section 2.3); |b| = W/2 counts as covered so W = 1 has no gaps
         if b.abs() > sc.r_y {
