@@ -156,30 +156,32 @@ impl Accel {
         if self.records.is_empty() {
             return None;
         }
-        let bray = bvh_ray(ray);
         let mut hit = obvhs::ray::RayHit::none();
-        let mut r = *ray;
-        let found = self.bvh.ray_traverse(bray, &mut hit, |br, id| {
-            r.tmax = br.tmax;
-            self.test(shapes, &self.records[id], &r)
+        let mut bary = Vec2::ZERO;
+        let found = self.bvh.ray_traverse(bvh_ray(ray), &mut hit, |br, id| {
+            let rec = &self.records[id];
+            match rec.geom {
+                // Barycentrics of the closest triangle so far are kept, so
+                // the winner needs no second intersection test.
+                Geom::Triangle { p0, e1, e2 } => match intersect_triangle(ray.o, ray.d, br.tmax, p0, e1, e2) {
+                    Some((t, u, v)) => {
+                        bary = Vec2::new(u, v);
+                        t
+                    }
+                    None => f32::INFINITY,
+                },
+                Geom::Analytic => {
+                    let r = Ray { tmax: br.tmax, ..*ray };
+                    self.test(shapes, rec, &r)
+                }
+            }
         });
         if !found {
             return None;
         }
         let rec = self.records[hit.primitive_id as usize];
-        let bary = match rec.geom {
-            Geom::Triangle { p0, e1, e2 } => {
-                intersect_triangle(ray.o, ray.d, f32::INFINITY, p0, e1, e2)
-                    .map_or(Vec2::ZERO, |(_, u, v)| Vec2::new(u, v))
-            }
-            Geom::Analytic => Vec2::ZERO,
-        };
-        Some(Hit {
-            t: hit.t,
-            shape: rec.shape,
-            prim: rec.prim,
-            bary,
-        })
+        let bary = if matches!(rec.geom, Geom::Triangle { .. }) { bary } else { Vec2::ZERO };
+        Some(Hit { t: hit.t, shape: rec.shape, prim: rec.prim, bary })
     }
 
     /// Whether anything blocks `ray` before `ray.tmax`.
