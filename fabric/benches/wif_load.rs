@@ -8,20 +8,7 @@ use std::path::PathBuf;
 use std::time::Instant;
 
 fn main() {
-    // FABRICGEN_SHARED, else shared/ beside the repository (CI), else
-    // shared/ inside it
-    let candidates: Vec<PathBuf> = match std::env::var_os("FABRICGEN_SHARED") {
-        Some(v) => vec![v.into()],
-        None => vec![
-            concat!(env!("CARGO_MANIFEST_DIR"), "/../../shared").into(),
-            concat!(env!("CARGO_MANIFEST_DIR"), "/../shared").into(),
-        ],
-    };
-    let dir = candidates
-        .iter()
-        .map(|r| r.join("data/wif"))
-        .find(|d| d.is_dir())
-        .unwrap_or_else(|| candidates[0].join("data/wif"));
+    let dir = fabric::wif::shared_data_dir().unwrap_or_else(|| PathBuf::from("shared/data/wif"));
     let Ok(entries) = std::fs::read_dir(&dir) else {
         eprintln!(
             "no WIF data at {}; set FABRICGEN_SHARED to the shared/ folder",

@@ -9,26 +9,8 @@ use fabric::{Draft, WifError};
 use std::path::PathBuf;
 
 fn data_dir() -> PathBuf {
-    // FABRICGEN_SHARED, else shared/ beside the repository (CI), else
-    // shared/ inside it
-    let candidates: Vec<PathBuf> = match std::env::var_os("FABRICGEN_SHARED") {
-        Some(v) => vec![v.into()],
-        None => vec![
-            concat!(env!("CARGO_MANIFEST_DIR"), "/../../shared").into(),
-            concat!(env!("CARGO_MANIFEST_DIR"), "/../shared").into(),
-        ],
-    };
-    let dir = candidates
-        .iter()
-        .map(|r| r.join("data/wif"))
-        .find(|d| d.is_dir())
-        .unwrap_or_else(|| candidates[0].join("data/wif"));
-    assert!(
-        dir.is_dir(),
-        "shared WIF data not found at {}; set FABRICGEN_SHARED",
-        dir.display()
-    );
-    dir
+    fabric::wif::shared_data_dir()
+        .expect("shared WIF data not found; set FABRICGEN_SHARED to the shared/ folder")
 }
 
 fn all_files() -> Vec<PathBuf> {

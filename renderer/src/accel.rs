@@ -163,15 +163,20 @@ impl Accel {
             match rec.geom {
                 // Barycentrics of the closest triangle so far are kept, so
                 // the winner needs no second intersection test.
-                Geom::Triangle { p0, e1, e2 } => match intersect_triangle(ray.o, ray.d, br.tmax, p0, e1, e2) {
-                    Some((t, u, v)) => {
-                        bary = Vec2::new(u, v);
-                        t
+                Geom::Triangle { p0, e1, e2 } => {
+                    match intersect_triangle(ray.o, ray.d, br.tmax, p0, e1, e2) {
+                        Some((t, u, v)) => {
+                            bary = Vec2::new(u, v);
+                            t
+                        }
+                        None => f32::INFINITY,
                     }
-                    None => f32::INFINITY,
-                },
+                }
                 Geom::Analytic => {
-                    let r = Ray { tmax: br.tmax, ..*ray };
+                    let r = Ray {
+                        tmax: br.tmax,
+                        ..*ray
+                    };
                     self.test(shapes, rec, &r)
                 }
             }
@@ -180,8 +185,17 @@ impl Accel {
             return None;
         }
         let rec = self.records[hit.primitive_id as usize];
-        let bary = if matches!(rec.geom, Geom::Triangle { .. }) { bary } else { Vec2::ZERO };
-        Some(Hit { t: hit.t, shape: rec.shape, prim: rec.prim, bary })
+        let bary = if matches!(rec.geom, Geom::Triangle { .. }) {
+            bary
+        } else {
+            Vec2::ZERO
+        };
+        Some(Hit {
+            t: hit.t,
+            shape: rec.shape,
+            prim: rec.prim,
+            bary,
+        })
     }
 
     /// Whether anything blocks `ray` before `ray.tmax`.

@@ -99,12 +99,11 @@ impl fmt::Display for WifWarning {
     }
 }
 
-/// The shared test data folder, `shared/data/wif`, beside the repository
-/// (`CARGO_MANIFEST_DIR/../../shared`), or where `FABRICGEN_SHARED` points.
-#[cfg(test)]
-pub(crate) fn test_data_dir() -> std::path::PathBuf {
-    // FABRICGEN_SHARED, else shared/ beside the repository (CI), else
-    // shared/ inside it
+/// The project's shared WIF collection, `shared/data/wif`: under
+/// `FABRICGEN_SHARED` if set, else `shared/` beside the repository (where CI
+/// puts it), else inside it. For tests and benches; `None` if absent.
+#[doc(hidden)]
+pub fn shared_data_dir() -> Option<std::path::PathBuf> {
     let candidates: Vec<std::path::PathBuf> = match std::env::var_os("FABRICGEN_SHARED") {
         Some(v) => vec![v.into()],
         None => vec![
@@ -112,15 +111,15 @@ pub(crate) fn test_data_dir() -> std::path::PathBuf {
             concat!(env!("CARGO_MANIFEST_DIR"), "/../shared").into(),
         ],
     };
-    let dir = candidates
+    candidates
         .iter()
         .map(|r| r.join("data/wif"))
         .find(|d| d.is_dir())
-        .unwrap_or_else(|| candidates[0].join("data/wif"));
-    assert!(
-        dir.is_dir(),
-        "shared WIF data not found at {}; set FABRICGEN_SHARED to the shared/ folder",
-        dir.display()
-    );
-    dir
+}
+
+/// [`shared_data_dir`], required: tests fail with a clear message without it.
+#[cfg(test)]
+pub(crate) fn test_data_dir() -> std::path::PathBuf {
+    shared_data_dir()
+        .expect("shared WIF data not found; set FABRICGEN_SHARED to the shared/ folder")
 }
