@@ -67,6 +67,12 @@ SCENES = {
     "path_depth2":      (32, 4096, {}, "path max_depth=2 (direct only) in a Cornell box with boxes"),
     "path_depth3":      (32, 4096, {}, "path max_depth=3 with rr_depth=1 (Russian roulette at every bounce)"),
     "direct_samples":   (16, 2048, {}, "direct integrator, emitter_samples=3, bsdf_samples=2"),
+    "envmap":           (16, 2048, {}, "envmap.exr (512x256) with to_world rotation and scale 1.5, visible background, diffuse + mirror spheres: importance sampling and MIS of the map, path max_depth 3"),
+    "spot_directional": (32, 2048, {}, "spot (cutoff/beam_width falloff), spot with a projected bitmap texture, directional (direction, rgb irradiance); path max_depth 3"),
+    "thinlens":         (32, 2048, {}, "thinlens: aperture_radius 0.12, focus_distance 5, fov_axis y on a 96x72 film; depth of field in front of and behind the focal plane"),
+    "orthographic":     (32, 2048, {}, "orthographic with a scaled to_world (extent) and lookat, near/far clip; area sphere light"),
+    "checkerboard":     (32, 2048, {}, "checkerboard (to_uv, defaults, nested bitmap color1); EXR bitmap (clamp) and HDR/RGBE bitmap (nearest, mirror, to_uv)"),
+    "textured_area_light": (32, 2048, {}, "area lights with checkerboard radiance on a rectangle, an obj quad (vt) and a disk ((r, phi) uv); path max_depth 3"),
     "xml_features":     (32, 4096, {}, "XML: default/$, id/ref, include, matrix, value= forms of translate/rotate/scale/point, single-number rgb"),
 }
 
@@ -217,7 +223,14 @@ def main():
         if args.ref_scale != 1.0:
             ref_spp = max(1, int(round(ref_spp * args.ref_scale)))
         t0 = time.time()
-        scene = mi.load_file(scene_path(n), **defines)
+        # Loading reads EXR files (envmaps, textures): the same single-worker
+        # OpenEXR deadlock as in write_exr, so load with at least 2 workers.
+        saved = dr.thread_count()
+        dr.set_thread_count(max(2, saved))
+        try:
+            scene = mi.load_file(scene_path(n), **defines)
+        finally:
+            dr.set_thread_count(saved)
         film = scene.sensors()[0].film()
         # reference: passes of PASS_SPP, seeds 0, 1000, 2000, ...
         npass = max(1, -(-ref_spp // PASS_SPP))

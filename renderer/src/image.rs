@@ -74,8 +74,13 @@ impl Image {
         if ext == "exr" {
             return Self::read_exr(path);
         }
-        let img = image::ImageReader::open(path)
-            .map_err(|e| file_err(path, e))?
+        let mut bytes = std::fs::read(path).map_err(|e| file_err(path, e))?;
+        // Radiance files may start with `#?RGBE` (as Mitsuba writes them) instead
+        // of `#?RADIANCE`; the `image` crate only accepts the latter.
+        if bytes.starts_with(b"#?RGBE\n") {
+            bytes.splice(0..6, b"#?RADIANCE".iter().copied());
+        }
+        let img = image::ImageReader::new(std::io::Cursor::new(bytes))
             .with_guessed_format()
             .map_err(|e| file_err(path, e))?
             .decode()

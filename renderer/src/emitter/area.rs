@@ -3,7 +3,10 @@
 //! Meshes and disks sample a position uniformly by area and convert the
 //! density to solid angle, `pdf_A · dist² / |n·d|`. Spheres seen from
 //! outside sample the cone of directions they subtend uniformly,
-//! `pdf = 1 / (2π(1 − cos θ_max))`, as Mitsuba's `sphere` does.
+//! `pdf = 1 / (2π(1 − cos θ_max))`, as Mitsuba's `sphere` does. The UV of
+//! the sampled point (mesh texcoords or barycentrics, disk and sphere
+//! parameterisations) is returned so textured `radiance` is evaluated where
+//! the hit interaction would evaluate it.
 
 use super::DirectionSample;
 use crate::geometry::Shape;
@@ -52,13 +55,29 @@ pub fn sample_direction(shape: &Shape, ref_p: Vec3, u: Vec2) -> Option<(Directio
             return Some((ds, sphere_uv(s, p)));
         }
     }
-    let ps = shape.sample_position(u);
-    let ds = from_position(ref_p, ps.p, ps.n, ps.pdf)?;
-    let uv = match shape {
-        Shape::Sphere(s) => sphere_uv(s, ps.p),
-        _ => Vec2::ZERO,
+    let (ps, uv) = match shape {
+        Shape::Mesh(m) => m.sample_position_uv(u),
+        Shape::Sphere(s) => {
+            let ps = s.sample_position(u);
+            (ps, sphere_uv(s, ps.p))
+        }
+        Shape::Disk(d) => {
+            let ps = d.sample_position(u);
+            (ps, disk_uv(d, ps.p))
+        }
     };
+    let ds = from_position(ref_p, ps.p, ps.n, ps.pdf)?;
     Some((ds, uv))
+}
+
+/// The disk's `(r, φ/2π)` parameterisation, as its hit interaction reports.
+fn disk_uv(d: &crate::geometry::disk::Disk, p: Vec3) -> Vec2 {
+    let l = d.to_object.transform_point3(p);
+    let mut v = l.y.atan2(l.x) / (2.0 * PI);
+    if v < 0.0 {
+        v += 1.0;
+    }
+    Vec2::new(Vec2::new(l.x, l.y).length(), v)
 }
 
 fn sphere_uv(s: &crate::geometry::sphere::Sphere, p: Vec3) -> Vec2 {

@@ -1,12 +1,21 @@
 //! Emitters. Conventions follow Mitsuba 3: an area light radiates from the
 //! front side only (`cos θ > 0` against the shading normal), a point light
 //! has intensity in W/sr, the `constant` emitter is uniform over the sphere
-//! and visible as the background.
+//! and visible as the background, `envmap` is an importance-sampled
+//! lat-long image ([`envmap`]), `spot` a point light with an angular falloff
+//! ([`spot`]) and `directional` a delta in direction ([`directional`]).
 //!
 //! Direction sampling returns the sampled point, the solid-angle density
 //! (1 for delta lights) and the weight `L / pdf`; visibility is the scene's job.
 
 pub mod area;
+pub mod directional;
+pub mod envmap;
+pub mod spot;
+
+pub use directional::Directional;
+pub use envmap::Envmap;
+pub use spot::Spot;
 
 use crate::geometry::{Shape, SurfaceInteraction};
 use crate::math::{warp, Rgb};
@@ -52,12 +61,18 @@ pub enum Emitter {
         /// Emitted radiance.
         radiance: Rgb,
     },
+    /// An importance-sampled lat-long environment map.
+    Envmap(std::sync::Arc<Envmap>),
+    /// A spot light.
+    Spot(Box<Spot>),
+    /// A directional light.
+    Directional(Directional),
 }
 
 impl Emitter {
     /// Whether this is an environment (infinitely distant) emitter.
     pub fn is_environment(&self) -> bool {
-        matches!(self, Emitter::Constant { .. })
+        matches!(self, Emitter::Constant { .. } | Emitter::Envmap(_))
     }
 
     /// Samples a direction from `ref_p` toward the emitter. Returns the
@@ -92,6 +107,31 @@ impl Emitter {
                 };
                 Some((ds, *radiance / warp::UNIFORM_SPHERE_PDF))
             }
+            Emitter::Envmap(m) => {
+                let (d, pdf, weight) = m.sample(u)?;
+                let ds = DirectionSample { p: ref_p + d, n: -d, d, dist: f32::INFINITY, pdf, delta: false };
+                Some((ds, weight))
+            }
+            Emitter::Spot(s) => {
+                let v = s.position - ref_p;
+                let dist2 = v.length_squared();
+                let dist = dist2.sqrt();
+                if !(dist > 0.0) {
+                    return None;
+                }
+                let d = v / dist;
+                let i = s.intensity_toward(-d);
+                if i == Rgb::ZERO {
+                    return None;
+                }
+                let ds = DirectionSample { p: s.position, n: Vec3::ZERO, d, dist, pdf: 1.0, delta: true };
+                Some((ds, i / dist2))
+            }
+            Emitter::Directional(l) => {
+                let d = -l.direction;
+                let ds = DirectionSample { p: ref_p + d, n: l.direction, d, dist: f32::INFINITY, pdf: 1.0, delta: true };
+                Some((ds, l.irradiance))
+            }
         }
     }
 
@@ -105,8 +145,9 @@ impl Emitter {
                 }
                 area::pdf_direction(&shapes[*shape as usize], ref_p, ds)
             }
-            Emitter::Point { .. } => 0.0,
+            Emitter::Point { .. } | Emitter::Spot(_) | Emitter::Directional(_) => 0.0,
             Emitter::Constant { .. } => warp::UNIFORM_SPHERE_PDF,
+            Emitter::Envmap(m) => m.pdf(ds.d),
         }
     }
 
@@ -122,9 +163,10 @@ impl Emitter {
 
     /// Radiance arriving from direction `d` for environment emitters.
     #[inline]
-    pub fn eval_environment(&self, _d: Vec3) -> Rgb {
+    pub fn eval_environment(&self, d: Vec3) -> Rgb {
         match self {
             Emitter::Constant { radiance } => *radiance,
+            Emitter::Envmap(m) => m.eval(d),
             _ => Rgb::ZERO,
         }
     }

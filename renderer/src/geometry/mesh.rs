@@ -258,6 +258,13 @@ impl TriangleMesh {
     /// A point uniformly distributed over the mesh area: a triangle chosen by
     /// area with `u.x` (then reused), a uniform point inside it.
     pub fn sample_position(&self, u: Vec2) -> PositionSample {
+        self.sample_position_uv(u).0
+    }
+
+    /// As [`TriangleMesh::sample_position`], also returning the UV of the
+    /// point (interpolated texcoords, or the barycentrics `(b1, b2)` without
+    /// them, as [`TriangleMesh::interaction`] reports).
+    pub fn sample_position_uv(&self, u: Vec2) -> (PositionSample, Vec2) {
         let target = u.x * self.area_total;
         let i = self
             .area_cdf
@@ -285,11 +292,21 @@ impl TriangleMesh {
         if self.flip_normals {
             n = -n;
         }
-        PositionSample {
-            p,
-            n,
-            pdf: 1.0 / self.area_total,
-        }
+        let uv = match &self.uvs {
+            Some(uvs) => {
+                let [t0, t1, t2] = idx.map(|v| uvs[v as usize]);
+                t0 * b0 + t1 * b.x + t2 * b.y
+            }
+            None => b,
+        };
+        (
+            PositionSample {
+                p,
+                n,
+                pdf: 1.0 / self.area_total,
+            },
+            uv,
+        )
     }
 }
 

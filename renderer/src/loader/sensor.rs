@@ -2,7 +2,7 @@
 
 use super::Builder;
 use crate::camera::perspective::{x_fov, FovAxis};
-use crate::camera::{Camera, Perspective};
+use crate::camera::{Camera, Orthographic, Perspective, ThinLens};
 use crate::error::SceneError;
 use crate::film::{Film, Filter};
 use crate::scene::SamplerSettings;
@@ -55,45 +55,48 @@ pub(crate) fn build(b: &mut Builder, node: &Node) -> Result<Sensor, SceneError> 
         "perspective" => {
             let to_world = p.transform("to_world")?;
             check_rigid(to_world, &p)?;
-            let (w, h) = (film.width as f32, film.height as f32);
-            let axis_name = p.string("fov_axis", "x")?;
-            let axis = FovAxis::parse(&axis_name).ok_or_else(|| {
-                SceneError::bad_value(p.loc_of("fov_axis"), "fov_axis", axis_name.clone(), "one of x, y, diagonal, smaller, larger")
-            })?;
-            let fov = match (p.float_opt("fov")?, p.string_opt("focal_length")?) {
-                (Some(_), Some(_)) => return Err(SceneError::invalid(node.loc.clone(), "give either fov or focal_length, not both")),
-                (Some(f), None) => {
-                    if !(f > 0.0 && f < 180.0) {
-                        return Err(SceneError::bad_value(p.loc_of("fov"), "fov", f.to_string(), "an angle in (0, 180) degrees"));
-                    }
-                    x_fov(f, axis, w, h)
-                }
-                (None, focal) => {
-                    let text = focal.unwrap_or_else(|| "50mm".into());
-                    let mm: f32 = text.trim().trim_end_matches("mm").trim().parse().map_err(|_| {
-                        SceneError::bad_value(p.loc_of("focal_length"), "focal_length", text.clone(), "a length such as \"50mm\"")
-                    })?;
-                    if !(mm > 0.0) {
-                        return Err(SceneError::bad_value(p.loc_of("focal_length"), "focal_length", text, "a positive length"));
-                    }
-                    // 35 mm film equivalent: the diagonal of 36 × 24 mm.
-                    let diag = (36.0f32 * 36.0 + 24.0 * 24.0).sqrt();
-                    x_fov(2.0 * (diag / (2.0 * mm)).atan().to_degrees(), FovAxis::Diagonal, w, h)
-                }
+            let (fov, near, far) = projective(&p, node, &film)?;
+            let size = Vec2::new(film.width as f32, film.height as f32);
+            Camera::Perspective(Perspective::new(to_world, fov, size, near, far))
+        }
+        "thinlens" => {
+            let to_world = p.transform("to_world")?;
+            check_rigid(to_world, &p)?;
+            let (fov, near, far) = projective(&p, node, &film)?;
+            let Some(mut aperture_radius) = p.float_opt("aperture_radius")? else {
+                return Err(SceneError::missing_property(node.loc.clone(), node.describe(), "aperture_radius", "a lens radius"));
             };
+            if !(aperture_radius >= 0.0 && aperture_radius.is_finite()) {
+                return Err(SceneError::bad_value(p.loc_of("aperture_radius"), "aperture_radius", aperture_radius.to_string(), "a finite number ≥ 0"));
+            }
+            if aperture_radius == 0.0 {
+                aperture_radius = f32::EPSILON;
+            }
+            let focus_distance = positive(&p, "focus_distance", far)?;
+            let size = Vec2::new(film.width as f32, film.height as f32);
+            Camera::ThinLens(ThinLens {
+                to_world,
+                tan_half_x: (fov.to_radians() * 0.5).tan(),
+                film_size: size,
+                near_clip: near,
+                far_clip: far,
+                aperture_radius,
+                focus_distance,
+            })
+        }
+        "orthographic" => {
+            let to_world = p.transform("to_world")?;
             let near = positive(&p, "near_clip", 0.01)?;
             let far = positive(&p, "far_clip", 10000.0)?;
             if far <= near {
                 return Err(SceneError::invalid(p.loc_of("far_clip"), "far_clip must be larger than near_clip"));
             }
-            for name in ["principal_point_offset_x", "principal_point_offset_y"] {
-                if p.float(name, 0.0)? != 0.0 {
-                    return Err(SceneError::invalid(p.loc_of(name), format!("{name} other than 0 is not supported")));
-                }
+            if to_world.determinant().abs() < 1e-12 || !to_world.is_finite() {
+                return Err(SceneError::invalid(p.loc_of("to_world"), "the sensor's to_world is singular"));
             }
-            Camera::Perspective(Perspective::new(to_world, fov, Vec2::new(w, h), near, far))
+            Camera::Orthographic(Orthographic { to_world, film_size: Vec2::new(film.width as f32, film.height as f32), near_clip: near, far_clip: far })
         }
-        other => return Err(SceneError::unknown_plugin(node.loc.clone(), "sensor", other, &["perspective"])),
+        other => return Err(SceneError::unknown_plugin(node.loc.clone(), "sensor", other, &["perspective", "thinlens", "orthographic"])),
     };
     p.finish(&["focus_distance", "shutter_open", "shutter_close", "srf"], &mut b.warnings)?;
     Ok(Sensor { camera, film, sampler })
@@ -180,4 +183,46 @@ fn sampler(b: &mut Builder, node: &Node) -> Result<SamplerSettings, SceneError> 
     let seed = p.int("seed", 0)?;
     p.finish(&[], &mut b.warnings)?;
     Ok(SamplerSettings { spp: spp as u32, seed: seed as u64 })
+}
+
+/// Field of view and clip planes shared by `perspective` and `thinlens`:
+/// `(x_fov in degrees, near_clip, far_clip)`.
+fn projective(p: &Props, node: &Node, film: &Film) -> Result<(f32, f32, f32), SceneError> {
+    let (w, h) = (film.width as f32, film.height as f32);
+    let axis_name = p.string("fov_axis", "x")?;
+    let axis = FovAxis::parse(&axis_name).ok_or_else(|| {
+        SceneError::bad_value(p.loc_of("fov_axis"), "fov_axis", axis_name.clone(), "one of x, y, diagonal, smaller, larger")
+    })?;
+    let fov = match (p.float_opt("fov")?, p.string_opt("focal_length")?) {
+        (Some(_), Some(_)) => return Err(SceneError::invalid(node.loc.clone(), "give either fov or focal_length, not both")),
+        (Some(f), None) => {
+            if !(f > 0.0 && f < 180.0) {
+                return Err(SceneError::bad_value(p.loc_of("fov"), "fov", f.to_string(), "an angle in (0, 180) degrees"));
+            }
+            x_fov(f, axis, w, h)
+        }
+        (None, focal) => {
+            let text = focal.unwrap_or_else(|| "50mm".into());
+            let mm: f32 = text.trim().trim_end_matches("mm").trim().parse().map_err(|_| {
+                SceneError::bad_value(p.loc_of("focal_length"), "focal_length", text.clone(), "a length such as \"50mm\"")
+            })?;
+            if !(mm > 0.0) {
+                return Err(SceneError::bad_value(p.loc_of("focal_length"), "focal_length", text, "a positive length"));
+            }
+            // 35 mm film equivalent: the diagonal of 36 × 24 mm.
+            let diag = (36.0f32 * 36.0 + 24.0 * 24.0).sqrt();
+            x_fov(2.0 * (diag / (2.0 * mm)).atan().to_degrees(), FovAxis::Diagonal, w, h)
+        }
+    };
+    let near = positive(p, "near_clip", 0.01)?;
+    let far = positive(p, "far_clip", 10000.0)?;
+    if far <= near {
+        return Err(SceneError::invalid(p.loc_of("far_clip"), "far_clip must be larger than near_clip"));
+    }
+    for name in ["principal_point_offset_x", "principal_point_offset_y"] {
+        if p.float(name, 0.0)? != 0.0 {
+            return Err(SceneError::invalid(p.loc_of(name), format!("{name} other than 0 is not supported")));
+        }
+    }
+    Ok((fov, near, far))
 }

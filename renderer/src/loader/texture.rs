@@ -1,10 +1,11 @@
-//! `<texture>`: `bitmap`, and colour parameters that may be an rgb value or a texture.
+//! `<texture>`: `bitmap`, `checkerboard`, and colour parameters that may be an rgb value or a texture.
 
 use super::{required_file, Builder};
 use crate::error::SceneError;
 use crate::image::Image;
 use crate::math::Rgb;
-use crate::texture::{bitmap::uv_transform, BitmapTexture, FilterType, Texture, WrapMode};
+use crate::texture::{bitmap::uv_transform, BitmapTexture, Checkerboard, FilterType, Texture, WrapMode};
+use std::path::Path;
 use crate::xml::{Node, Props};
 use std::sync::Arc;
 
@@ -37,23 +38,32 @@ pub(crate) fn build(b: &mut Builder, node: &Node) -> Result<Texture, SceneError>
                 other => return Err(SceneError::bad_value(p.loc_of("wrap_mode"), "wrap_mode", other, "repeat, mirror or clamp")),
             };
             let to_uv = uv_transform(p.transform("to_uv")?);
-            let key = (path.clone(), raw);
-            let image = match b.images.get(&key) {
-                Some(i) => i.clone(),
-                None => {
-                    let img = Image::read(&path, raw).map_err(|e| SceneError::invalid(p.loc_of("filename"), e.to_string()))?;
-                    if img.pixels.iter().any(|v| !v.is_finite()) {
-                        return Err(SceneError::invalid(p.loc_of("filename"), format!("{}: texture holds NaN or infinite texels", path.display())));
-                    }
-                    let img = Arc::new(img);
-                    b.images.insert(key, img.clone());
-                    img
-                }
-            };
+            let image = load_image(b, &p, &path, raw)?;
             Texture::Bitmap(Arc::new(BitmapTexture { image: (*image).clone(), filter, wrap, to_uv }))
         }
-        other => return Err(SceneError::unknown_plugin(node.loc.clone(), "texture", other, &["bitmap"])),
+        "checkerboard" => {
+            let color0 = color_param(b, &p, "color0", Rgb::splat(0.4))?;
+            let color1 = color_param(b, &p, "color1", Rgb::splat(0.2))?;
+            let to_uv = uv_transform(p.transform("to_uv")?);
+            Texture::Checkerboard(Arc::new(Checkerboard { color0, color1, to_uv }))
+        }
+        other => return Err(SceneError::unknown_plugin(node.loc.clone(), "texture", other, &["bitmap", "checkerboard"])),
     };
     p.finish(&["format"], &mut b.warnings)?;
     Ok(tex)
+}
+
+/// Reads an image once per (file, raw) and rejects non-finite texels.
+pub(crate) fn load_image(b: &mut Builder, p: &Props, path: &Path, raw: bool) -> Result<Arc<Image>, SceneError> {
+    let key = (path.to_path_buf(), raw);
+    if let Some(i) = b.images.get(&key) {
+        return Ok(i.clone());
+    }
+    let img = Image::read(path, raw).map_err(|e| SceneError::invalid(p.loc_of("filename"), e.to_string()))?;
+    if img.pixels.iter().any(|v| !v.is_finite()) {
+        return Err(SceneError::invalid(p.loc_of("filename"), format!("{}: image holds NaN or infinite texels", path.display())));
+    }
+    let img = Arc::new(img);
+    b.images.insert(key, img.clone());
+    Ok(img)
 }

@@ -1,8 +1,10 @@
 //! Textures: anything a float or colour parameter can be bound to.
 
 pub mod bitmap;
+pub mod checkerboard;
 
 pub use bitmap::{BitmapTexture, FilterType, WrapMode};
+pub use checkerboard::Checkerboard;
 
 use crate::math::Rgb;
 use glam::Vec2;
@@ -15,6 +17,8 @@ pub enum Texture {
     Constant(Rgb),
     /// An image lookup.
     Bitmap(Arc<BitmapTexture>),
+    /// Two textures alternating on a grid.
+    Checkerboard(Arc<Checkerboard>),
 }
 
 impl Texture {
@@ -24,6 +28,7 @@ impl Texture {
         match self {
             Texture::Constant(c) => *c,
             Texture::Bitmap(b) => b.eval(uv),
+            Texture::Checkerboard(c) => c.eval(uv),
         }
     }
 }
