@@ -73,6 +73,7 @@ SCENES = {
     "orthographic":     (32, 2048, {}, "orthographic with a scaled to_world (extent) and lookat, near/far clip; area sphere light"),
     "checkerboard":     (32, 2048, {}, "checkerboard (to_uv, defaults, nested bitmap color1); EXR bitmap (clamp) and HDR/RGBE bitmap (nearest, mirror, to_uv)"),
     "textured_area_light": (32, 2048, {}, "area lights with checkerboard radiance on a rectangle, an obj quad (vt) and a disk ((r, phi) uv); path max_depth 3"),
+    "bitmap_area_light": (32, 2048, {}, "area lights with a bitmap (sRGB PNG) radiance on a rectangle and an obj quad (vt); Mitsuba samples them by texel luminance, we by area"),
     "xml_features":     (32, 4096, {}, "XML: default/$, id/ref, include, matrix, value= forms of translate/rotate/scale/point, single-number rgb"),
 }
 

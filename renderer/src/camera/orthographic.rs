@@ -46,7 +46,11 @@ impl Orthographic {
     #[inline]
     pub fn generate_ray(&self, film: Vec2) -> Ray {
         let (w, h) = (self.film_size.x, self.film_size.y);
-        let o = Vec3::new(1.0 - 2.0 * film.x / w, (1.0 - 2.0 * film.y / h) * h / w, self.near_clip);
+        let o = Vec3::new(
+            1.0 - 2.0 * film.x / w,
+            (1.0 - 2.0 * film.y / h) * h / w,
+            self.near_clip,
+        );
         Ray {
             o: self.to_world.transform_point3(o),
             d: self.to_world.transform_vector3(Vec3::Z).normalize(),
@@ -61,7 +65,12 @@ mod tests {
 
     #[test]
     fn extent_follows_scale() {
-        let cam = Orthographic { to_world: Mat4::from_scale(Vec3::new(2.0, 2.0, 1.0)), film_size: Vec2::new(100.0, 50.0), near_clip: 0.01, far_clip: 100.0 };
+        let cam = Orthographic {
+            to_world: Mat4::from_scale(Vec3::new(2.0, 2.0, 1.0)),
+            film_size: Vec2::new(100.0, 50.0),
+            near_clip: 0.01,
+            far_clip: 100.0,
+        };
         let left_top = cam.generate_ray(Vec2::ZERO);
         assert!((left_top.o - Vec3::new(2.0, 1.0, 0.01)).length() < 1e-6);
         assert!((left_top.d - Vec3::Z).length() < 1e-6);

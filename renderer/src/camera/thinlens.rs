@@ -59,13 +59,21 @@ impl ThinLens {
     pub fn generate_ray(&self, film: Vec2, lens: Vec2) -> Ray {
         let (w, h) = (self.film_size.x, self.film_size.y);
         // Pinhole direction with z = 1: the focus point is it times the focal depth.
-        let dir = Vec3::new((1.0 - 2.0 * film.x / w) * self.tan_half_x, (1.0 - 2.0 * film.y / h) * self.tan_half_x * h / w, 1.0);
+        let dir = Vec3::new(
+            (1.0 - 2.0 * film.x / w) * self.tan_half_x,
+            (1.0 - 2.0 * film.y / h) * self.tan_half_x * h / w,
+            1.0,
+        );
         let a = (self.aperture_radius * warp::square_to_uniform_disk_concentric(lens)).extend(0.0);
         let f = dir * self.focus_distance;
         let d = (f - a).normalize();
         let (near_t, far_t) = (self.near_clip / d.z, self.far_clip / d.z);
         let dw = self.to_world.transform_vector3(d).normalize();
-        Ray { o: self.to_world.transform_point3(a) + dw * near_t, d: dw, tmax: far_t - near_t }
+        Ray {
+            o: self.to_world.transform_point3(a) + dw * near_t,
+            d: dw,
+            tmax: far_t - near_t,
+        }
     }
 }
 
@@ -91,13 +99,24 @@ mod tests {
             r.o + r.d * t
         };
         let p0 = hit(Vec2::new(0.5, 0.5));
-        for lens in [Vec2::new(0.1, 0.9), Vec2::new(0.8, 0.3), Vec2::new(0.99, 0.01)] {
+        for lens in [
+            Vec2::new(0.1, 0.9),
+            Vec2::new(0.8, 0.3),
+            Vec2::new(0.99, 0.01),
+        ] {
             assert!((hit(lens) - p0).length() < 1e-4);
         }
         // The centre of the lens gives the pinhole ray, starting on the near plane.
         let r = cam.generate_ray(film, Vec2::splat(0.5));
         assert!((r.o.z - 3.1).abs() < 1e-5);
-        let pin = super::super::Perspective::new(cam.to_world, 2.0 * 0.5f32.atan().to_degrees(), cam.film_size, 0.1, 100.0).generate_ray(film);
+        let pin = super::super::Perspective::new(
+            cam.to_world,
+            2.0 * 0.5f32.atan().to_degrees(),
+            cam.film_size,
+            0.1,
+            100.0,
+        )
+        .generate_ray(film);
         assert!((pin.d - r.d).length() < 1e-5 && (pin.o - r.o).length() < 1e-5);
         // Off-centre lens points start off the axis.
         let r2 = cam.generate_ray(film, Vec2::new(0.99, 0.5));

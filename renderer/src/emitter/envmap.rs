@@ -22,10 +22,14 @@
 //! | `filename` | string | — | lat-long image: EXR or HDR (linear), PNG/JPEG (sRGB-decoded) |
 //! | `scale` | float | 1 | factor on the radiance |
 //! | `to_world` | transform | identity | emitter to world (a rotation) |
+//! | `mis_compensation` | boolean | false | sample by `max(L − mean L, 0)` (Karlík et al. 2019) |
 //!
 //! References: M. Pharr, W. Jakob, G. Humphreys, *Physically Based Rendering*,
 //! 4th ed. (2023), §12.5 (image infinite lights) and §A.5 (`SampleBilinear`,
-//! `SampleLinear`); W. Jakob et al., Mitsuba 3 `src/emitters/envmap.cpp`.
+//! `SampleLinear`); O. Karlík, M. Šik, P. Vévoda, T. Skřivan, J. Křivánek,
+//! "MIS compensation: optimizing sampling techniques in multiple importance
+//! sampling", ACM TOG 38(6) (SIGGRAPH Asia 2019), §4; W. Jakob et al.,
+//! Mitsuba 3 `src/emitters/envmap.cpp`.
 //!
 //! ```xml
 //! <emitter type="envmap">
@@ -78,7 +82,10 @@ impl Bilinear2D {
         for j in 0..cy {
             let mut acc = 0.0f64;
             for i in 0..cx {
-                let c = values[j * nx + i] + values[j * nx + i + 1] + values[(j + 1) * nx + i] + values[(j + 1) * nx + i + 1];
+                let c = values[j * nx + i]
+                    + values[j * nx + i + 1]
+                    + values[(j + 1) * nx + i]
+                    + values[(j + 1) * nx + i + 1];
                 acc += c as f64;
                 row_cdf.push(acc as f32);
             }
@@ -87,8 +94,19 @@ impl Bilinear2D {
         }
         // Each cell's integral is the mean of its corners times its area.
         let integral = total / (4.0 * cx as f64 * cy as f64);
-        let inv_integral = if integral > 0.0 { (1.0 / integral) as f32 } else { 0.0 };
-        Self { nx, ny, values, row_cdf, marginal, inv_integral }
+        let inv_integral = if integral > 0.0 {
+            (1.0 / integral) as f32
+        } else {
+            0.0
+        };
+        Self {
+            nx,
+            ny,
+            values,
+            row_cdf,
+            marginal,
+            inv_integral,
+        }
     }
 
     /// Picks an index from a cumulative table and returns it with the rescaled sample.
@@ -99,7 +117,11 @@ impl Bilinear2D {
         let i = cdf.partition_point(|&c| c <= target).min(cdf.len() - 1);
         let lo = if i == 0 { 0.0 } else { cdf[i - 1] };
         let w = cdf[i] - lo;
-        let r = if w > 0.0 { ((target - lo) / w).clamp(0.0, 1.0 - f32::EPSILON) } else { 0.5 };
+        let r = if w > 0.0 {
+            ((target - lo) / w).clamp(0.0, 1.0 - f32::EPSILON)
+        } else {
+            0.5
+        };
         (i, r)
     }
 
@@ -159,18 +181,36 @@ pub struct Envmap {
 
 impl Envmap {
     /// Builds the emitter and its sampling density (`image` at least 1×2).
-    pub fn new(image: Image, scale: f32, to_world: Mat3) -> Self {
+    /// With `mis_compensation` the mean luminance is subtracted from the
+    /// sampling weights first (Karlík et al. 2019), unless the map is
+    /// nearly uniform (mean − min ≤ 1 % of the mean), as Mitsuba does.
+    pub fn new(image: Image, scale: f32, to_world: Mat3, mis_compensation: bool) -> Self {
         let (w, h) = (image.width as usize, image.height as usize);
         assert!(w >= 1 && h >= 2);
+        let lum: Vec<f32> = image.pixels.iter().map(|&c| luminance(c)).collect();
+        let mut offset = 0.0f32;
+        if mis_compensation {
+            let min = lum.iter().copied().fold(f32::INFINITY, f32::min);
+            let mean = (lum.iter().map(|&l| l as f64).sum::<f64>() / lum.len() as f64) as f32;
+            if mean - min > 0.01 * mean {
+                offset = mean;
+            }
+        }
         let mut values = Vec::with_capacity((w + 1) * h);
         for y in 0..h {
             let sin_theta = (y as f32 * PI / (h - 1) as f32).sin().max(0.0);
             for x in 0..=w {
-                values.push(luminance(image.pixels[y * w + x % w]).max(0.0) * sin_theta);
+                values.push((lum[y * w + x % w] - offset).max(0.0) * sin_theta);
             }
         }
         let distribution = Bilinear2D::new(values, w + 1, h);
-        Self { image, scale, to_local: to_world.inverse(), to_world, distribution }
+        Self {
+            image,
+            scale,
+            to_local: to_world.inverse(),
+            to_world,
+            distribution,
+        }
     }
 
     #[inline]
@@ -188,7 +228,8 @@ impl Envmap {
         let (x0, y0) = (x.floor(), y.floor());
         let (fx, fy) = (x - x0, y - y0);
         let (i, j) = (x0 as i64, (y0 as i64).min(h - 1));
-        let texel = |a: i64, b: i64| self.image.pixels[(b.clamp(0, h - 1) * w + a.rem_euclid(w)) as usize];
+        let texel =
+            |a: i64, b: i64| self.image.pixels[(b.clamp(0, h - 1) * w + a.rem_euclid(w)) as usize];
         let top = texel(i, j).lerp(texel(i + 1, j), fx);
         let bottom = texel(i, j + 1).lerp(texel(i + 1, j + 1), fx);
         top.lerp(bottom, fy) * self.scale
@@ -243,15 +284,21 @@ mod tests {
         let mut image = Image::new(w, h);
         let mut rng = Pcg32::new(7, 3);
         for p in image.pixels.iter_mut() {
-            *p = Vec3::new(rng.next_f32(), rng.next_f32(), rng.next_f32()) * 4.0 + Vec3::splat(0.05);
+            *p =
+                Vec3::new(rng.next_f32(), rng.next_f32(), rng.next_f32()) * 4.0 + Vec3::splat(0.05);
         }
         image.pixels[2 * 8 + 3] = Vec3::splat(60.0);
-        Envmap::new(image, 1.5, Mat3::from_rotation_y(0.7) * Mat3::from_rotation_x(0.3))
+        Envmap::new(
+            image,
+            1.5,
+            Mat3::from_rotation_y(0.7) * Mat3::from_rotation_x(0.3),
+            false,
+        )
     }
 
     #[test]
     fn mapping_matches_spec() {
-        let m = Envmap::new(Image::new(4, 3), 1.0, Mat3::IDENTITY);
+        let m = Envmap::new(Image::new(4, 3), 1.0, Mat3::IDENTITY, false);
         let uv = |d: Vec3| Envmap::direction_to_uv(d);
         assert!((uv(Vec3::Z) - Vec2::new(0.5, 0.5)).length() < 1e-6);
         assert!((uv(Vec3::X) - Vec2::new(0.25, 0.5)).length() < 1e-6);
@@ -261,13 +308,16 @@ mod tests {
         let mut img = Image::new(4, 3);
         img.pixels[1] = Vec3::ONE;
         img.pixels[9] = Vec3::splat(2.0);
-        let e = Envmap { image: img.clone(), ..m };
+        let e = Envmap {
+            image: img.clone(),
+            ..m
+        };
         assert!((e.eval_uv(Vec2::new(1.5 / 4.0, 0.0)) - Vec3::ONE).length() < 1e-6);
         assert!((e.eval_uv(Vec2::new(1.5 / 4.0, 1.0)) - Vec3::splat(2.0)).length() < 1e-6);
         // Periodic in u: u = 0 is halfway between the last and the first column.
         let mut img = Image::new(4, 3);
         img.pixels[3] = Vec3::ONE;
-        let e = Envmap::new(img, 1.0, Mat3::IDENTITY);
+        let e = Envmap::new(img, 1.0, Mat3::IDENTITY, false);
         assert!((e.eval_uv(Vec2::new(0.0, 0.0)) - Vec3::splat(0.5)).length() < 1e-6);
     }
 
@@ -285,11 +335,19 @@ mod tests {
         let mean = sum / n as f64;
         assert!((mean - 1.0).abs() < 0.01, "∫pdf = {mean}");
         for _ in 0..10_000 {
-            let Some((d, pdf, w)) = m.sample(Vec2::new(rng.next_f32(), rng.next_f32())) else { continue };
+            let Some((d, pdf, w)) = m.sample(Vec2::new(rng.next_f32(), rng.next_f32())) else {
+                continue;
+            };
             let p2 = m.pdf(d);
-            assert!((pdf - p2).abs() <= 2e-3 * pdf.max(1e-3), "sample pdf {pdf} vs pdf {p2} at {d}");
+            assert!(
+                (pdf - p2).abs() <= 2e-3 * pdf.max(1e-3),
+                "sample pdf {pdf} vs pdf {p2} at {d}"
+            );
             let l = m.eval(d);
-            assert!((w * pdf - l).length() <= 2e-3 * l.length().max(1e-3), "{w} {pdf} {l}");
+            assert!(
+                (w * pdf - l).length() <= 2e-3 * l.length().max(1e-3),
+                "{w} {pdf} {l}"
+            );
         }
     }
 
@@ -319,8 +377,10 @@ mod tests {
                     let mut s = 0.0f64;
                     for a in 0..k {
                         for b in 0..k {
-                            let phi = (i as f32 + (a as f32 + 0.5) / k as f32) / nphi as f32 * 2.0 * PI;
-                            let z = (j as f32 + (b as f32 + 0.5) / k as f32) / ncos as f32 * 2.0 - 1.0;
+                            let phi =
+                                (i as f32 + (a as f32 + 0.5) / k as f32) / nphi as f32 * 2.0 * PI;
+                            let z =
+                                (j as f32 + (b as f32 + 0.5) / k as f32) / ncos as f32 * 2.0 - 1.0;
                             let r = (1.0 - z * z).max(0.0).sqrt();
                             s += pdf(Vec3::new(r * phi.cos(), r * phi.sin(), z)) as f64;
                         }
@@ -349,7 +409,30 @@ mod tests {
         };
         assert!(c < q(dof), "chi2 {c} over {dof} dof (limit {})", q(dof));
         let (cw, dofw) = chi2(&expected(&|_| warp::UNIFORM_SPHERE_PDF));
-        assert!(cw > q(dofw), "a uniform pdf should be rejected: chi2 {cw} over {dofw}");
+        assert!(
+            cw > q(dofw),
+            "a uniform pdf should be rejected: chi2 {cw} over {dofw}"
+        );
+    }
+
+    /// With MIS compensation the dim texels get no samples and the density stays normalised.
+    #[test]
+    fn mis_compensation_zeroes_dim_texels() {
+        let mut image = Image::new(4, 3);
+        image.pixels.fill(Vec3::splat(0.1));
+        image.pixels[5] = Vec3::splat(10.0);
+        let m = Envmap::new(image.clone(), 1.0, Mat3::IDENTITY, true);
+        let plain = Envmap::new(image, 1.0, Mat3::IDENTITY, false);
+        let mut rng = Pcg32::new(3, 4);
+        let (mut sum, mut zero, n) = (0.0f64, 0usize, 200_000);
+        for _ in 0..n {
+            let d = warp::square_to_uniform_sphere(Vec2::new(rng.next_f32(), rng.next_f32()));
+            let p = m.pdf(d);
+            sum += (p / warp::UNIFORM_SPHERE_PDF) as f64;
+            zero += usize::from(p == 0.0 && plain.pdf(d) > 0.0);
+        }
+        assert!((sum / n as f64 - 1.0).abs() < 0.02, "{}", sum / n as f64);
+        assert!(zero > n / 4, "{zero}");
     }
 
     #[test]
@@ -359,7 +442,10 @@ mod tests {
         let mut s = 0.0;
         for a in 0..k {
             for b in 0..k {
-                s += d.eval(Vec2::new((a as f32 + 0.5) / k as f32, (b as f32 + 0.5) / k as f32)) as f64;
+                s += d.eval(Vec2::new(
+                    (a as f32 + 0.5) / k as f32,
+                    (b as f32 + 0.5) / k as f32,
+                )) as f64;
             }
         }
         assert!((s / (k * k) as f64 - 1.0).abs() < 1e-3);

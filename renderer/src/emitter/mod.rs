@@ -77,7 +77,12 @@ impl Emitter {
 
     /// Samples a direction from `ref_p` toward the emitter. Returns the
     /// sample and its weight `L/pdf`, or `None` if nothing can be sampled.
-    pub fn sample_direction(&self, shapes: &[Shape], ref_p: Vec3, u: Vec2) -> Option<(DirectionSample, Rgb)> {
+    pub fn sample_direction(
+        &self,
+        shapes: &[Shape],
+        ref_p: Vec3,
+        u: Vec2,
+    ) -> Option<(DirectionSample, Rgb)> {
         match self {
             Emitter::Area { shape, radiance } => {
                 let (ds, uv) = area::sample_direction(&shapes[*shape as usize], ref_p, u)?;
@@ -86,12 +91,22 @@ impl Emitter {
                 }
                 Some((ds, radiance.eval(uv) / ds.pdf))
             }
-            Emitter::Point { position, intensity } => {
+            Emitter::Point {
+                position,
+                intensity,
+            } => {
                 let v = *position - ref_p;
                 let dist2 = v.length_squared();
                 let dist = dist2.sqrt();
                 (dist > 0.0).then(|| {
-                    let ds = DirectionSample { p: *position, n: Vec3::ZERO, d: v / dist, dist, pdf: 1.0, delta: true };
+                    let ds = DirectionSample {
+                        p: *position,
+                        n: Vec3::ZERO,
+                        d: v / dist,
+                        dist,
+                        pdf: 1.0,
+                        delta: true,
+                    };
                     (ds, *intensity / dist2)
                 })
             }
@@ -109,7 +124,14 @@ impl Emitter {
             }
             Emitter::Envmap(m) => {
                 let (d, pdf, weight) = m.sample(u)?;
-                let ds = DirectionSample { p: ref_p + d, n: -d, d, dist: f32::INFINITY, pdf, delta: false };
+                let ds = DirectionSample {
+                    p: ref_p + d,
+                    n: -d,
+                    d,
+                    dist: f32::INFINITY,
+                    pdf,
+                    delta: false,
+                };
                 Some((ds, weight))
             }
             Emitter::Spot(s) => {
@@ -124,12 +146,26 @@ impl Emitter {
                 if i == Rgb::ZERO {
                     return None;
                 }
-                let ds = DirectionSample { p: s.position, n: Vec3::ZERO, d, dist, pdf: 1.0, delta: true };
+                let ds = DirectionSample {
+                    p: s.position,
+                    n: Vec3::ZERO,
+                    d,
+                    dist,
+                    pdf: 1.0,
+                    delta: true,
+                };
                 Some((ds, i / dist2))
             }
             Emitter::Directional(l) => {
                 let d = -l.direction;
-                let ds = DirectionSample { p: ref_p + d, n: l.direction, d, dist: f32::INFINITY, pdf: 1.0, delta: true };
+                let ds = DirectionSample {
+                    p: ref_p + d,
+                    n: l.direction,
+                    d,
+                    dist: f32::INFINITY,
+                    pdf: 1.0,
+                    delta: true,
+                };
                 Some((ds, l.irradiance))
             }
         }

@@ -54,7 +54,13 @@ pub struct Spot {
 
 impl Spot {
     /// A spot light; angles in degrees, `0 < beam_width ≤ cutoff < 90` checked by the loader.
-    pub fn new(to_world: Mat4, intensity: Rgb, texture: Option<Texture>, cutoff_deg: f32, beam_deg: f32) -> Self {
+    pub fn new(
+        to_world: Mat4,
+        intensity: Rgb,
+        texture: Option<Texture>,
+        cutoff_deg: f32,
+        beam_deg: f32,
+    ) -> Self {
         let (cutoff, beam) = (cutoff_deg.to_radians(), beam_deg.to_radians());
         Self {
             position: to_world.transform_point3(Vec3::ZERO),
@@ -76,10 +82,17 @@ impl Spot {
         if !(cos > self.cos_cutoff) {
             return Rgb::ZERO;
         }
-        let falloff = if cos >= self.cos_beam { 1.0 } else { ((self.cutoff - cos.min(1.0).acos()) * self.inv_transition).max(0.0) };
+        let falloff = if cos >= self.cos_beam {
+            1.0
+        } else {
+            ((self.cutoff - cos.min(1.0).acos()) * self.inv_transition).max(0.0)
+        };
         let mut i = self.intensity * falloff;
         if let Some(t) = &self.texture {
-            let uv = Vec2::new(0.5 + 0.5 * l.x / (l.z * self.uv_factor), 0.5 + 0.5 * l.y / (l.z * self.uv_factor));
+            let uv = Vec2::new(
+                0.5 + 0.5 * l.x / (l.z * self.uv_factor),
+                0.5 + 0.5 * l.y / (l.z * self.uv_factor),
+            );
             i *= t.eval(uv);
         }
         i

@@ -60,13 +60,20 @@ mod tests {
 
     #[test]
     fn tiles_as_mitsuba() {
-        let c = Checkerboard { color0: Texture::Constant(Vec3::ONE), color1: Texture::Constant(Vec3::ZERO), to_uv: Mat3::IDENTITY };
+        let c = Checkerboard {
+            color0: Texture::Constant(Vec3::ONE),
+            color1: Texture::Constant(Vec3::ZERO),
+            to_uv: Mat3::IDENTITY,
+        };
         assert_eq!(c.eval(Vec2::new(0.25, 0.25)), Vec3::ONE);
         assert_eq!(c.eval(Vec2::new(0.75, 0.75)), Vec3::ONE);
         assert_eq!(c.eval(Vec2::new(0.75, 0.25)), Vec3::ZERO);
         assert_eq!(c.eval(Vec2::new(0.25, 0.75)), Vec3::ZERO);
         assert_eq!(c.eval(Vec2::new(-0.25, 0.25)), Vec3::ZERO);
-        let s = Checkerboard { to_uv: uv_transform(Mat4::from_scale(Vec3::new(2.0, 2.0, 1.0))), ..c };
+        let s = Checkerboard {
+            to_uv: uv_transform(Mat4::from_scale(Vec3::new(2.0, 2.0, 1.0))),
+            ..c
+        };
         assert_eq!(s.eval(Vec2::new(0.375, 0.125)), Vec3::ZERO);
     }
 }
