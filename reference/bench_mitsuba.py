@@ -38,7 +38,10 @@ a = json.loads(sys.argv[1])
 mi.set_variant(a["variant"])
 dr.set_thread_count(max(1, a["threads"] - 1))  # + the calling thread = threads
 mi.set_log_level(mi.LogLevel.Error)
+# Loading EXR files (envmaps) deadlocks with a single-worker pool in 3.9.1: load with >= 2.
+dr.set_thread_count(max(2, a["threads"] - 1))
 t = time.perf_counter(); scene = mi.load_file(a["scene"], **a["defines"]); load = time.perf_counter() - t
+dr.set_thread_count(max(1, a["threads"] - 1))
 out = {"load_s": load, "version": mi.__version__}
 t = time.perf_counter(); img = np.array(mi.render(scene, spp=a["spp"], seed=a["seed"])); out["first_s"] = time.perf_counter() - t
 out["height"], out["width"] = int(img.shape[0]), int(img.shape[1])

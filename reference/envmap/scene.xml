@@ -5,13 +5,14 @@
      test spp 16 -->
 <scene version="3.0.0">
     <default name="spp" value="16"/>
+    <default name="res" value="96"/>
     <integrator type="path"><integer name="max_depth" value="3"/></integrator>
     <sensor type="perspective">
         <float name="fov" value="50"/>
         <transform name="to_world"><lookat origin="0, 1.6, 4.5" target="0, 0.4, 0" up="0, 1, 0"/></transform>
         <sampler type="independent"><integer name="sample_count" value="$spp"/></sampler>
         <film type="hdrfilm">
-            <integer name="width" value="96"/><integer name="height" value="96"/>
+            <integer name="width" value="$res"/><integer name="height" value="$res"/>
             <string name="component_format" value="float32"/>
         </film>
     </sensor>
