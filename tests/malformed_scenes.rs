@@ -252,3 +252,89 @@ fn a_valid_scene_renders() {
     );
     assert!(out.is_file());
 }
+
+#[test]
+fn bad_emitter_sensor_and_texture_parameters() {
+    let env = |extra: &str| {
+        scene(&format!(
+            r#"<emitter type="envmap"><string name="filename" value="e.hdr"/>{extra}</emitter>"#
+        ))
+    };
+    // A tiny valid 2x2 Radiance file (flat RGBE scanlines).
+    let mut hdr = b"#?RADIANCE\nFORMAT=32-bit_rle_rgbe\n\n-Y 2 +X 2\n".to_vec();
+    hdr.extend_from_slice(&[128, 128, 128, 129].repeat(4));
+    let scaled = env(r#"<transform name="to_world"><scale value="2"/></transform>"#);
+    fails(
+        "envmap_scaled",
+        &[("s.xml", scaled.as_bytes()), ("e.hdr", &hdr)],
+        &["s.xml:4:", "rotation"],
+    );
+    let neg = env(r#"<float name="scale" value="-1"/>"#);
+    fails(
+        "envmap_scale",
+        &[("s.xml", neg.as_bytes()), ("e.hdr", &hdr)],
+        &["s.xml:4:", "scale"],
+    );
+    let missing =
+        scene(r#"<emitter type="envmap"><string name="filename" value="none.exr"/></emitter>"#);
+    fails(
+        "envmap_missing",
+        &[("s.xml", missing.as_bytes())],
+        &["s.xml:4:", "none.exr"],
+    );
+    let beam = scene(
+        r#"<emitter type="spot"><float name="cutoff_angle" value="20"/><float name="beam_width" value="30"/></emitter>"#,
+    );
+    fails(
+        "spot_beam",
+        &[("s.xml", beam.as_bytes())],
+        &["s.xml:4:", "beam_width"],
+    );
+    let tex = scene(r#"<emitter type="spot"><rgb name="texture" value="0.5"/></emitter>"#);
+    fails(
+        "spot_texture",
+        &[("s.xml", tex.as_bytes())],
+        &["s.xml:4:", "spatially varying"],
+    );
+    let both = scene(
+        r#"<emitter type="directional"><vector name="direction" value="0,0,-1"/><transform name="to_world"><rotate x="1" angle="10"/></transform></emitter>"#,
+    );
+    fails(
+        "directional_both",
+        &[("s.xml", both.as_bytes())],
+        &["s.xml:4:", "direction"],
+    );
+    let zero =
+        scene(r#"<emitter type="directional"><vector name="direction" value="0,0,0"/></emitter>"#);
+    fails(
+        "directional_zero",
+        &[("s.xml", zero.as_bytes())],
+        &["s.xml:4:", "non-zero"],
+    );
+    let cb = scene(
+        r#"<shape type="sphere"><bsdf type="diffuse"><texture type="checkerboard" name="reflectance"><rgb name="colour0" value="1"/></texture></bsdf></shape>"#,
+    );
+    fails(
+        "checkerboard_misspelt",
+        &[("s.xml", cb.as_bytes())],
+        &["s.xml:4:", "colour0"],
+    );
+    let thin = "<scene version=\"3.0.0\">\n<sensor type=\"thinlens\"><float name=\"fov\" value=\"40\"/></sensor>\n</scene>\n";
+    fails(
+        "thinlens_aperture",
+        &[("s.xml", thin.as_bytes())],
+        &["s.xml:2:", "aperture_radius"],
+    );
+    let thin = "<scene version=\"3.0.0\">\n<sensor type=\"thinlens\"><float name=\"fov\" value=\"40\"/><float name=\"aperture_radius\" value=\"0.1\"/><float name=\"focus_distance\" value=\"-1\"/></sensor>\n</scene>\n";
+    fails(
+        "thinlens_focus",
+        &[("s.xml", thin.as_bytes())],
+        &["s.xml:2:", "focus_distance"],
+    );
+    let ortho = "<scene version=\"3.0.0\">\n<sensor type=\"orthographic\"><transform name=\"to_world\"><scale x=\"0\"/></transform></sensor>\n</scene>\n";
+    fails(
+        "ortho_singular",
+        &[("s.xml", ortho.as_bytes())],
+        &["s.xml:2:", "singular"],
+    );
+}
