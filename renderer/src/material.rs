@@ -4,8 +4,13 @@
 //! `twosided` is handled here: the side is chosen by the sign of `wo` in the
 //! shading frame, and a back-side BSDF sees `wo` and `wi` with z negated
 //! (Mitsuba `twosided`).
+//!
+//! `spongecake` holds a constant SpongeCake BSDF (layers in the local frame);
+//! `fabric` ([`fabric::FabricMaterial`]) builds one per hit from the woven model.
 
-use crate::bsdf::{AnyBsdf, Bsdf, BsdfFlags, BsdfSample, Conductor, Dielectric, Diffuse};
+pub mod fabric;
+
+use crate::bsdf::{AnyBsdf, Bsdf, BsdfFlags, BsdfSample, Conductor, Dielectric, Diffuse, SpongeCake};
 use crate::geometry::SurfaceInteraction;
 use crate::math::{Frame, Rgb};
 use crate::texture::Texture;
@@ -37,6 +42,10 @@ pub enum Material {
         /// Transmission multiplier.
         specular_transmittance: Texture,
     },
+    /// A layered microflake BSDF with constant layers (`spongecake`).
+    SpongeCake(SpongeCake),
+    /// Woven fabric: the yarn model queried per hit, shaded with SpongeCake (`fabric`).
+    Fabric(Box<fabric::FabricMaterial>),
     /// Different (or the same) materials on the two sides.
     TwoSided {
         /// Front side (shading normal side).
@@ -117,6 +126,12 @@ impl Material {
                 specular_reflectance: specular_reflectance.eval(si.uv),
                 specular_transmittance: specular_transmittance.eval(si.uv),
             }),
+            Material::SpongeCake(b) => AnyBsdf::SpongeCake(*b),
+            Material::Fabric(f) => match f.bsdf(si.uv) {
+                Ok(b) => AnyBsdf::SpongeCake(b),
+                // parameters are validated at load time; unreachable in practice
+                Err(_) => AnyBsdf::Diffuse(Diffuse { reflectance: Rgb::ZERO }),
+            },
             // Nested two-sided materials are rejected at load time.
             Material::TwoSided { .. } => AnyBsdf::Diffuse(Diffuse { reflectance: Rgb::ZERO }),
         };

@@ -87,6 +87,7 @@ pub mod fresnel;
 pub use conductor::Conductor;
 pub use dielectric::Dielectric;
 pub use diffuse::Diffuse;
+pub use spongecake::SpongeCake;
 
 /// The closed set of BSDFs built at a shading point (pbrt's tagged dispatch).
 #[derive(Clone, Copy, Debug)]
@@ -97,6 +98,8 @@ pub enum AnyBsdf {
     Conductor(Conductor),
     /// Smooth dielectric.
     Dielectric(Dielectric),
+    /// Layered microflake BSDF (`spongecake`, and `fabric` per hit).
+    SpongeCake(SpongeCake),
 }
 
 macro_rules! dispatch {
@@ -105,6 +108,7 @@ macro_rules! dispatch {
             AnyBsdf::Diffuse($b) => $e,
             AnyBsdf::Conductor($b) => $e,
             AnyBsdf::Dielectric($b) => $e,
+            AnyBsdf::SpongeCake($b) => $e,
         }
     };
 }

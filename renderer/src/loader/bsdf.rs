@@ -1,4 +1,4 @@
-//! `<bsdf>`: `diffuse`, `twosided`, `conductor`, `dielectric`.
+//! `<bsdf>`: `diffuse`, `twosided`, `conductor`, `dielectric`, `spongecake`, `fabric` (the last two in [`super::fabric`]).
 
 use super::{texture::color_param, Builder};
 use crate::bsdf::{conductor::conductor_preset, dielectric::ior_preset};
@@ -7,7 +7,7 @@ use crate::material::Material;
 use crate::xml::{Node, Props, Value};
 use glam::Vec3;
 
-const PLUGINS: &[&str] = &["diffuse", "twosided", "conductor", "dielectric"];
+const PLUGINS: &[&str] = &["diffuse", "twosided", "conductor", "dielectric", "spongecake", "fabric"];
 
 /// An IOR given as a number or one of Mitsuba's names.
 fn ior(p: &Props, name: &str, default: f32) -> Result<f32, SceneError> {
@@ -67,6 +67,8 @@ pub(crate) fn build(b: &mut Builder, node: &Node) -> Result<Material, SceneError
                 specular_transmittance: color_param(b, &p, "specular_transmittance", Vec3::ONE)?,
             }
         }
+        "spongecake" => super::fabric::spongecake(&p)?,
+        "fabric" => super::fabric::fabric(b, &p)?,
         other => return Err(SceneError::unknown_plugin(node.loc.clone(), "bsdf", other, PLUGINS)),
     };
     p.finish(&[], &mut b.warnings)?;

@@ -9,6 +9,7 @@
 
 mod bsdf;
 mod emitter;
+mod fabric;
 mod integrator;
 mod sensor;
 mod shape;

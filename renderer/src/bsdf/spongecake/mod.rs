@@ -95,23 +95,28 @@
 //!
 //! ## XML
 //!
+//! Layers are written as indexed parameters `layerK_<name>`, `K = 1` (top)
+//! to 3: `layerK_flakes` (`fiber` (default) or `surface`), `layerK_axis`
+//! (fibre, vector, default x) or `layerK_normal` (surface, default z),
+//! `layerK_alpha` (0.3), `layerK_thickness` (1), `layerK_albedo` (0.8) and
+//! optionally `layerK_ms_alpha`, `layerK_ms_thickness`, `layerK_ms_weight`;
+//! the whole BSDF takes `multiple` (`lobe`, `asggx`, `walk`, `none`), `walks`
+//! (1) and `unscattered_transmission` (true). Directions are in the local
+//! shading frame (x along ∂P/∂u, z the shading normal).
+//!
 //! ```xml
 //! <bsdf type="spongecake">
 //!     <string name="multiple" value="lobe"/>
-//!     <layer>
-//!         <string name="flakes" value="fiber"/>
-//!         <vector name="axis" x="1" y="0" z="0"/>
-//!         <float name="alpha" value="0.3"/>
-//!         <float name="thickness" value="1"/>
-//!         <rgb name="albedo" value="0.8, 0.6, 0.5"/>
-//!     </layer>
-//!     <layer>
-//!         <string name="flakes" value="surface"/>
-//!         <vector name="normal" x="0" y="0" z="1"/>
-//!         <float name="alpha" value="0.5"/>
-//!         <float name="thickness" value="2"/>
-//!         <rgb name="albedo" value="0.7"/>
-//!     </layer>
+//!     <string name="layer1_flakes" value="fiber"/>
+//!     <vector name="layer1_axis" x="1" y="0" z="0"/>
+//!     <float name="layer1_alpha" value="0.3"/>
+//!     <float name="layer1_thickness" value="1"/>
+//!     <rgb name="layer1_albedo" value="0.8, 0.6, 0.5"/>
+//!     <string name="layer2_flakes" value="surface"/>
+//!     <vector name="layer2_normal" x="0" y="0" z="1"/>
+//!     <float name="layer2_alpha" value="0.5"/>
+//!     <float name="layer2_thickness" value="2"/>
+//!     <rgb name="layer2_albedo" value="0.7"/>
 //! </bsdf>
 //! ```
 

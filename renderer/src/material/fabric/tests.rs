@@ -1,0 +1,231 @@
+//! The fabric material: layers follow the model, gaps and holes, per-yarn
+//! colours, the BSDF suite on BSDFs built at random points, and the loader.
+
+use super::*;
+use crate::bsdf::testing::checks;
+use crate::bsdf::testing::chi2::Chi2Test;
+use crate::bsdf::Bsdf;
+use crate::material::Material;
+use crate::math::Pcg32;
+use fabric::woven::{presets, SystemParams, YarnParams};
+use fabric::Draft;
+
+fn material(draft: &str, yp: YarnParams) -> FabricMaterial {
+    let d = Draft::parse_spec(draft).unwrap();
+    FabricMaterial {
+        model: WovenModel::new(&d, &yp).unwrap(),
+        uv_scale: Vec2::ONE,
+        uv_offset: Vec2::ZERO,
+        optics: [
+            SystemOptics { albedo: Texture::Constant(Rgb::new(0.9, 0.3, 0.2)), alpha: 0.3, thickness: 2.0 },
+            SystemOptics { albedo: Texture::Constant(Rgb::new(0.2, 0.4, 0.9)), alpha: 0.5, thickness: 1.0 },
+        ],
+        yarn_colors: None,
+        albedo_exponent: 1.0,
+        flyaway: FlyawayOptics { alpha: 0.2, thickness: 1.0, albedo: None },
+        options: Options::default(),
+    }
+}
+
+fn twill() -> FabricMaterial {
+    let mut yp = YarnParams::symmetric(presets::three_ply_yarn());
+    yp.repeats_u = 4;
+    yp.repeats_v = 4;
+    yp.flyaway.density = 0.5;
+    yp.flyaway.fibre_width = 0.3;
+    material("twill 2/2 Z", yp)
+}
+
+fn uv(rng: &mut Pcg32) -> Vec2 {
+    Vec2::new(rng.next_f32(), rng.next_f32())
+}
+
+/// Every layer is a fibre layer along the model's tangent (never along the
+/// yarn normal), with its system's α, T and albedo, in the order flyaway, front, back.
+#[test]
+fn layers_follow_the_yarn_model() {
+    let m = twill();
+    let mut rng = Pcg32::new(7, 1);
+    let (mut fly, mut gaps, mut full) = (0, 0, 0);
+    for _ in 0..4000 {
+        let p = uv(&mut rng);
+        let q = m.model.query(p);
+        let (layers, n) = m.layers(p).unwrap();
+        let mut expect = Vec::new();
+        if let Some(f) = q.flyaway {
+            let a = q.visible().map_or(Rgb::splat(0.8), |y| m.albedo(y, p));
+            expect.push(Layer::fiber(f.tangent, 0.2, f.mask, a).unwrap());
+            fly += 1;
+        }
+        for y in [q.front, q.back].iter().flatten() {
+            let (alpha, t, a) = match y.yarn.system {
+                System::Warp => (0.3, 2.0, Rgb::new(0.9, 0.3, 0.2)),
+                System::Weft => (0.5, 1.0, Rgb::new(0.2, 0.4, 0.9)),
+            };
+            expect.push(Layer::fiber(y.tangent, alpha, t, a).unwrap());
+        }
+        if q.front.is_none() {
+            gaps += 1;
+        }
+        if q.front.is_some() && q.back.is_some() {
+            full += 1;
+        }
+        if expect.is_empty() {
+            // a hole: one empty layer
+            assert!(n == 1 && layers[0].thickness() == 0.0);
+            continue;
+        }
+        assert_eq!(n, expect.len());
+        assert_eq!(&layers[..n], &expect[..]);
+    }
+    assert!(fly > 100 && gaps > 100 && full > 1000, "coverage of the cases: {fly} {gaps} {full}");
+}
+
+/// A hole (W = 0.5: gaps in both layers) transmits everything, unscattered.
+#[test]
+fn holes_are_delta_transmission_of_weight_one() {
+    let yp = YarnParams::symmetric(SystemParams { width: 0.5, ..SystemParams::default() });
+    let m = material("plain", yp);
+    // cell corner: between warp and weft yarns
+    let p = Vec2::new(0.02, 0.02);
+    let q = m.model.query(p);
+    assert!(q.is_hole());
+    let b = m.bsdf(p).unwrap();
+    let wo = Vec3::new(0.3, 0.2, 0.9).normalize();
+    assert_eq!(b.transmittance(wo), 1.0);
+    assert_eq!(b.eval(wo, -wo), Rgb::ZERO);
+    let s = b.sample(wo, 0.5, Vec2::new(0.3, 0.3)).unwrap();
+    assert_eq!(s.wi, -wo);
+    assert_eq!(s.weight, Rgb::ONE);
+    assert!(s.lobe.has(BsdfFlagsAlias::DELTA_TRANSMISSION));
+    // and in a face gap only the back yarn is there
+    let mut rng = Pcg32::new(3, 3);
+    let mut seen = 0;
+    for _ in 0..2000 {
+        let p = uv(&mut rng);
+        let q = m.model.query(p);
+        if q.front.is_none() && q.back.is_some() {
+            assert_eq!(m.layers(p).unwrap().1, 1);
+            seen += 1;
+        }
+    }
+    assert!(seen > 10);
+}
+
+use crate::bsdf::BsdfFlags as BsdfFlagsAlias;
+
+/// `albedo = "yarn"`: each layer takes its thread's colour.
+#[test]
+fn per_yarn_colours() {
+    let mut m = twill();
+    m.model = WovenModel::new(&Draft::parse_spec("twill 2/2 Z").unwrap(), &YarnParams::new()).unwrap();
+    let warp: Vec<Rgb> = (0..4).map(|i| Rgb::new(0.1 * i as f32, 0.5, 0.5)).collect();
+    let weft: Vec<Rgb> = (0..4).map(|i| Rgb::new(0.5, 0.1 * i as f32, 0.5)).collect();
+    m.yarn_colors = Some([warp.clone(), weft.clone()]);
+    let mut rng = Pcg32::new(5, 5);
+    for _ in 0..500 {
+        let p = uv(&mut rng);
+        let q = m.model.query(p);
+        let (layers, _) = m.layers(p).unwrap();
+        let y = q.front.unwrap();
+        let want = match y.yarn.system {
+            System::Warp => warp[y.yarn.index as usize],
+            System::Weft => weft[y.yarn.index as usize],
+        };
+        assert_eq!(layers[0].albedo(), want);
+    }
+}
+
+/// The BSDF suite on BSDFs built at random points of a 3-ply twill with
+/// flyaways: chi-square of sample against pdf, eval/pdf/sample consistency,
+/// reciprocity, no NaN at grazing angles, energy ≤ 1.
+#[test]
+fn built_bsdfs_pass_the_bsdf_suite() {
+    let m = twill();
+    let mut rng = Pcg32::new(11, 2);
+    let wos = [Vec3::new(0.3, 0.1, 0.9).normalize(), Vec3::new(-0.5, 0.6, -0.4).normalize()];
+    const TESTS: usize = 8;
+    let mut built = 0;
+    while built < TESTS / 2 {
+        let p = uv(&mut rng);
+        let b = m.bsdf(p).unwrap();
+        if b.layers().len() < 2 {
+            continue; // the interesting points have two or three layers
+        }
+        for (j, &wo) in wos.iter().enumerate() {
+            let r = Chi2Test::new(200_000, 100 + (2 * built + j) as u64).run(&b, wo);
+            assert!(r.passes(0.01, TESTS), "uv {p}, wo {wo}: {r:?}");
+            checks::check_consistency(&b, wo, 17, 2000, 2e-4).unwrap();
+            checks::check_energy(&b, wo, 19, 20_000).unwrap();
+        }
+        checks::check_reciprocity(&b, 23, 5000, 1e-4, 1e-6).unwrap();
+        checks::check_finite(&b).unwrap();
+        built += 1;
+    }
+}
+
+fn load(body: &str) -> Result<crate::loader::LoadedScene, crate::error::SceneError> {
+    let xml = format!(
+        r#"<scene version="3.0.0">{body}<shape type="rectangle"><ref id="m"/></shape>
+        <sensor type="perspective"><film type="hdrfilm"><integer name="width" value="8"/><integer name="height" value="8"/></film></sensor></scene>"#
+    );
+    crate::loader::load_scene_str(&xml, std::path::Path::new("virtual/test.xml"), &[])
+}
+
+#[test]
+fn loader_builds_spongecake_and_fabric() {
+    let s = load(
+        r#"<bsdf type="spongecake" id="m">
+            <string name="multiple" value="walk"/><integer name="walks" value="2"/>
+            <string name="layer1_flakes" value="fiber"/><vector name="layer1_axis" x="0" y="1" z="0"/>
+            <float name="layer1_alpha" value="0.4"/><float name="layer1_thickness" value="1.5"/><rgb name="layer1_albedo" value="0.7"/>
+            <string name="layer2_flakes" value="surface"/><float name="layer2_alpha" value="1"/><float name="layer2_thickness" value="0.5"/>
+        </bsdf>"#,
+    )
+    .unwrap();
+    let Material::SpongeCake(b) = &s.scene.materials[0] else { panic!("not a spongecake") };
+    assert_eq!(b.layers().len(), 2);
+    assert_eq!(b.layers()[0], Layer::fiber(Vec3::Y, 0.4, 1.5, Rgb::splat(0.7)).unwrap());
+    assert_eq!(b.options().multiple, crate::bsdf::spongecake::MultipleScattering::RandomWalk { walks: 2 });
+
+    let s = load(
+        r#"<bsdf type="fabric" id="m">
+            <string name="draft" value="satin 5/2"/><string name="preset" value="three-ply"/>
+            <integer name="repeat_u" value="20"/><integer name="repeat_v" value="10"/>
+            <rgb name="warp_albedo" value="0.8, 0.1, 0.1"/><float name="weft_alpha" value="0.5"/>
+            <float name="flyaway_density" value="0.3"/><float name="psi" value="-20"/>
+        </bsdf>"#,
+    )
+    .unwrap();
+    let Material::Fabric(f) = &s.scene.materials[0] else { panic!("not a fabric") };
+    assert_eq!(f.model.repeats(), (20, 10));
+    assert_eq!(f.optics[1].alpha, 0.5);
+    assert_eq!(f.optics[0].alpha, 0.3);
+}
+
+#[test]
+fn loader_rejects_bad_parameters_with_their_location() {
+    for (body, needle) in [
+        (r#"<bsdf type="fabric" id="m"><float name="alpah" value="0.3"/></bsdf>"#, "alpah"),
+        (r#"<bsdf type="fabric" id="m"><float name="weft_alpha" value="1.5"/></bsdf>"#, "weft_alpha"),
+        (r#"<bsdf type="fabric" id="m"><float name="warp_u_max" value="95"/></bsdf>"#, "u_max"),
+        (r#"<bsdf type="fabric" id="m"><string name="draft" value="twill 9/Q"/></bsdf>"#, "draft"),
+        (r#"<bsdf type="fabric" id="m"><string name="draft" value="missing.wif"/></bsdf>"#, "missing.wif"),
+        (r#"<bsdf type="fabric" id="m"><string name="albedo" value="yarn"/></bsdf>"#, "colour"),
+        (r#"<bsdf type="fabric" id="m"><string name="preset" value="linen"/></bsdf>"#, "preset"),
+        (r#"<bsdf type="fabric" id="m"><integer name="plies" value="9"/></bsdf>"#, "plies"),
+        (r#"<bsdf type="spongecake" id="m"><float name="layer1_alpha" value="0"/></bsdf>"#, "layer1_alpha"),
+        (r#"<bsdf type="spongecake" id="m"><float name="layer1_thickness" value="-1"/></bsdf>"#, "layer1_thickness"),
+        (r#"<bsdf type="spongecake" id="m"><string name="multiple" value="many"/></bsdf>"#, "multiple"),
+        (r#"<bsdf type="spongecake" id="m"></bsdf>"#, "layer1"),
+    ] {
+        let e = match load(body) {
+            Ok(_) => panic!("{body} loaded"),
+            Err(e) => e,
+        };
+        let msg = format!("{e} {e:?}");
+        assert!(msg.contains(needle), "{body}: {msg}");
+        let loc = e.location().expect("a location");
+        assert!(loc.line >= 1, "{loc:?}");
+    }
+}
