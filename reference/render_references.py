@@ -68,11 +68,23 @@ SCENES = {
     "path_depth3":      (32, 4096, {}, "path max_depth=3 with rr_depth=1 (Russian roulette at every bounce)"),
     "direct_samples":   (16, 2048, {}, "direct integrator, emitter_samples=3, bsdf_samples=2"),
     "xml_features":     (32, 4096, {}, "XML: default/$, id/ref, include, matrix, value= forms of translate/rotate/scale/point, single-number rgb"),
+    "spongecake_volpath": (32, 2048, {}, "spongecake (one layer of isotropic flakes, T 1, random-walk multiple scattering) on a rectangle vs Mitsuba volpath through a thin homogeneous medium with the sggx phase (S = I) in a null cube (mitsuba_scene.xml)"),
+}
+
+# Scenes whose Mitsuba side is a different file in the scene's folder (ours uses
+# plugins Mitsuba lacks); our renderer always reads scene.xml.
+MITSUBA_SIDE = {
+    "spongecake_volpath": "mitsuba_scene.xml",
 }
 
 
 def scene_path(name):
     return os.path.join(HERE, name, "scene.xml")
+
+
+def mitsuba_scene_path(name):
+    """The file Mitsuba renders: scene.xml, or the scene's MITSUBA_SIDE file."""
+    return os.path.join(HERE, name, MITSUBA_SIDE.get(name, "scene.xml"))
 
 
 def write_index():
@@ -217,7 +229,7 @@ def main():
         if args.ref_scale != 1.0:
             ref_spp = max(1, int(round(ref_spp * args.ref_scale)))
         t0 = time.time()
-        scene = mi.load_file(scene_path(n), **defines)
+        scene = mi.load_file(mitsuba_scene_path(n), **defines)
         film = scene.sensors()[0].film()
         # reference: passes of PASS_SPP, seeds 0, 1000, 2000, ...
         npass = max(1, -(-ref_spp // PASS_SPP))
@@ -241,6 +253,7 @@ def main():
             "name": n,
             "isolates": what,
             "scene": f"reference/{n}/scene.xml",
+            "mitsuba_scene": f"reference/{n}/{MITSUBA_SIDE.get(n, 'scene.xml')}",
             "mitsuba_version": mi.__version__,
             "variant": variant,
             "defines": defines,
