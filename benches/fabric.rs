@@ -1,7 +1,7 @@
 //! Shading cost of the `fabric` material and the render time of a fabric scene.
 //!
 //! At random shading points (UV uniform over the cloth, `wo`, `wi` uniform on
-//! the sphere) it times, per call: the per-hit BSDF build (woven-model query +
+//! the sphere) it times, per call: the woven-model query alone, the per-hit BSDF build (woven-model query +
 //! SpongeCake layers), build + `eval`, build + `pdf`, build + `sample`, and
 //! `eval` / `sample` of an already built BSDF. Then it renders the scene at a
 //! fixed spp (median of `BENCH_RUNS`).
@@ -22,7 +22,10 @@ use std::path::{Path, PathBuf};
 use std::time::Instant;
 
 fn env_or<T: std::str::FromStr>(name: &str, default: T) -> T {
-    std::env::var(name).ok().and_then(|v| v.parse().ok()).unwrap_or(default)
+    std::env::var(name)
+        .ok()
+        .and_then(|v| v.parse().ok())
+        .unwrap_or(default)
 }
 
 fn sphere(rng: &mut Pcg32) -> glam::Vec3 {
@@ -44,11 +47,15 @@ fn time_ns(n: usize, mut f: impl FnMut(usize) -> f32) -> f64 {
 
 fn main() {
     let root = Path::new(env!("CARGO_MANIFEST_DIR"));
-    let scene_path: PathBuf = root.join(std::env::var("BENCH_SCENE").unwrap_or_else(|_| "scenes/fabric_twill.xml".into()));
+    let scene_path: PathBuf = root
+        .join(std::env::var("BENCH_SCENE").unwrap_or_else(|_| "scenes/fabric_twill.xml".into()));
     let spp: u32 = env_or("BENCH_SPP", 16);
     let runs: usize = env_or("BENCH_RUNS", 3);
     let n: usize = env_or("BENCH_POINTS", 200_000);
-    let threads: usize = env_or("BENCH_THREADS", std::thread::available_parallelism().map_or(2, |n| n.get()));
+    let threads: usize = env_or(
+        "BENCH_THREADS",
+        std::thread::available_parallelism().map_or(2, |n| n.get()),
+    );
     let loaded = renderer::loader::load_scene(&scene_path, &[]).expect("scene loads");
     let fabric = loaded
         .scene
@@ -66,14 +73,33 @@ fn main() {
         .map(|_| {
             let uv = glam::Vec2::new(rng.next_f32(), rng.next_f32());
             let (wo, wi) = (sphere(&mut rng), sphere(&mut rng));
-            (uv, wo, wi, rng.next_f32(), glam::Vec2::new(rng.next_f32(), rng.next_f32()))
+            (
+                uv,
+                wo,
+                wi,
+                rng.next_f32(),
+                glam::Vec2::new(rng.next_f32(), rng.next_f32()),
+            )
         })
         .collect();
-    let built: Vec<_> = pts.iter().map(|p| fabric.bsdf(p.0).expect("valid")).collect();
+    let built: Vec<_> = pts
+        .iter()
+        .map(|p| fabric.bsdf(p.0).expect("valid"))
+        .collect();
     let layers: f64 = built.iter().map(|b| b.layers().len() as f64).sum::<f64>() / n as f64;
 
-    println!("fabric shading, {} ({n} random points, mean {layers:.2} layers, 1 thread)", scene_path.display());
-    let build = time_ns(n, |i| fabric.bsdf(pts[i].0).map_or(0.0, |b| b.transmittance(pts[i].1)));
+    println!(
+        "fabric shading, {} ({n} random points, mean {layers:.2} layers, 1 thread)",
+        scene_path.display()
+    );
+    let query = time_ns(n, |i| {
+        fabric.model.query(pts[i].0).front.map_or(0.0, |y| y.height)
+    });
+    let build = time_ns(n, |i| {
+        fabric
+            .bsdf(pts[i].0)
+            .map_or(0.0, |b| b.transmittance(pts[i].1))
+    });
     let build_eval = time_ns(n, |i| {
         let p = &pts[i];
         fabric.bsdf(p.0).map_or(0.0, |b| b.eval(p.1, p.2).x)
@@ -84,10 +110,19 @@ fn main() {
     });
     let build_sample = time_ns(n, |i| {
         let p = &pts[i];
-        fabric.bsdf(p.0).ok().and_then(|b| b.sample(p.1, p.3, p.4)).map_or(0.0, |s| s.weight.x)
+        fabric
+            .bsdf(p.0)
+            .ok()
+            .and_then(|b| b.sample(p.1, p.3, p.4))
+            .map_or(0.0, |s| s.weight.x)
     });
     let eval = time_ns(n, |i| built[i].eval(pts[i].1, pts[i].2).x);
-    let sample = time_ns(n, |i| built[i].sample(pts[i].1, pts[i].3, pts[i].4).map_or(0.0, |s| s.weight.x));
+    let sample = time_ns(n, |i| {
+        built[i]
+            .sample(pts[i].1, pts[i].3, pts[i].4)
+            .map_or(0.0, |s| s.weight.x)
+    });
+    println!("  woven-model query alone                   {query:8.1} ns");
     println!("  build (query + layers + SpongeCake::new)  {build:8.1} ns");
     println!("  build + eval                              {build_eval:8.1} ns");
     println!("  build + pdf                               {build_pdf:8.1} ns");
@@ -95,13 +130,18 @@ fn main() {
     println!("  eval   (prebuilt)                         {eval:8.1} ns");
     println!("  sample (prebuilt)                         {sample:8.1} ns");
 
-    let pool = rayon::ThreadPoolBuilder::new().num_threads(threads).build().expect("thread pool");
+    let pool = rayon::ThreadPoolBuilder::new()
+        .num_threads(threads)
+        .build()
+        .expect("thread pool");
     let (cw, ch) = loaded.scene.film.crop_size;
     let _ = pool.install(|| renderer::render::render(&loaded.scene, 1, 100, &|_| {}));
     let mut times = Vec::new();
     for i in 0..runs {
         let t = Instant::now();
-        let _ = black_box(pool.install(|| renderer::render::render(&loaded.scene, spp, i as u64, &|_| {})));
+        let _ = black_box(
+            pool.install(|| renderer::render::render(&loaded.scene, spp, i as u64, &|_| {})),
+        );
         times.push(t.elapsed().as_secs_f64());
     }
     times.sort_by(f64::total_cmp);

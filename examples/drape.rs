@@ -47,7 +47,11 @@ fn dot(a: V, b: V) -> f64 {
     a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
 }
 fn cross(a: V, b: V) -> V {
-    [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]]
+    [
+        a[1] * b[2] - a[2] * b[1],
+        a[2] * b[0] - a[0] * b[2],
+        a[0] * b[1] - a[1] * b[0],
+    ]
 }
 fn len(a: V) -> f64 {
     dot(a, a).sqrt()
@@ -79,13 +83,23 @@ fn simulate() -> Vec<V> {
     let mut x: Vec<V> = (0..N * N)
         .map(|k| {
             let (i, j) = (k % N, k / N);
-            let (px, pz) = (i as f64 * h - 0.5 * SIDE + 0.12, j as f64 * h - 0.5 * SIDE - 0.05);
+            let (px, pz) = (
+                i as f64 * h - 0.5 * SIDE + 0.12,
+                j as f64 * h - 0.5 * SIDE - 0.05,
+            );
             [c * px + s * pz, RADIUS + 0.05, -s * px + c * pz]
         })
         .collect();
     let mut prev = x.clone();
     let mut cons = Vec::new();
-    let mut link = |a: usize, b: usize, k: f64, x: &[V]| cons.push(Constraint { a, b, rest: len(sub(x[a], x[b])), stiffness: k });
+    let mut link = |a: usize, b: usize, k: f64, x: &[V]| {
+        cons.push(Constraint {
+            a,
+            b,
+            rest: len(sub(x[a], x[b])),
+            stiffness: k,
+        })
+    };
     for j in 0..N {
         for i in 0..N {
             if i + 1 < N {
@@ -188,10 +202,21 @@ fn stretch(x: &[V], uv: &[[f64; 2]], tris: &[[u32; 3]]) -> (f64, f64, f64) {
 }
 
 fn main() -> std::io::Result<()> {
-    let out = std::path::PathBuf::from(std::env::args().nth(1).unwrap_or_else(|| "scenes/meshes".into()));
+    let out = std::path::PathBuf::from(
+        std::env::args()
+            .nth(1)
+            .unwrap_or_else(|| "scenes/meshes".into()),
+    );
     std::fs::create_dir_all(&out)?;
     let x = simulate();
-    let uv: Vec<[f64; 2]> = (0..N * N).map(|k| [(k % N) as f64 / (N - 1) as f64, (k / N) as f64 / (N - 1) as f64]).collect();
+    let uv: Vec<[f64; 2]> = (0..N * N)
+        .map(|k| {
+            [
+                (k % N) as f64 / (N - 1) as f64,
+                (k / N) as f64 / (N - 1) as f64,
+            ]
+        })
+        .collect();
     let mut tris = Vec::new();
     for j in 0..N - 1 {
         for i in 0..N - 1 {
@@ -286,6 +311,9 @@ fn main() -> std::io::Result<()> {
     );
     std::fs::write(out.join("cloth_draped.gltf"), gltf)?;
     std::fs::File::create(out.join("cloth_draped.bin"))?.write_all(&bin)?;
-    println!("wrote {}", out.join("cloth_draped.{obj,gltf,bin}").display());
+    println!(
+        "wrote {}",
+        out.join("cloth_draped.{obj,gltf,bin}").display()
+    );
     Ok(())
 }

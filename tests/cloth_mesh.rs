@@ -21,14 +21,20 @@ fn draped_cloth_has_undistorted_uvs() {
     let (mut lo, mut hi, mut dev, mut area, mut agree) = (f32::MAX, 0f32, 0.0, 0.0, 0usize);
     for t in &m.indices {
         let [a, b, c] = t.map(|i| i as usize);
-        let (e1, e2) = (m.positions[b] - m.positions[a], m.positions[c] - m.positions[a]);
+        let (e1, e2) = (
+            m.positions[b] - m.positions[a],
+            m.positions[c] - m.positions[a],
+        );
         let (d1, d2) = ((uvs[b] - uvs[a]) * SIDE, (uvs[c] - uvs[a]) * SIDE);
         let det = d1.x * d2.y - d2.x * d1.y;
         let ju = (e1 * d2.y - e2 * d1.y) / det;
         let jv = (e2 * d1.x - e1 * d2.x) / det;
         let (p, q, r) = (ju.dot(ju), jv.dot(jv), ju.dot(jv));
         let disc = (0.25 * (p - q) * (p - q) + r * r).sqrt();
-        let (s1, s2) = ((0.5 * (p + q) + disc).sqrt(), (0.5 * (p + q) - disc).max(0.0).sqrt());
+        let (s1, s2) = (
+            (0.5 * (p + q) + disc).sqrt(),
+            (0.5 * (p + q) - disc).max(0.0).sqrt(),
+        );
         lo = lo.min(s2);
         hi = hi.max(s1);
         let w = 0.5 * det.abs();
@@ -42,5 +48,9 @@ fn draped_cloth_has_undistorted_uvs() {
     let mean = dev / area;
     assert!(lo > 0.85 && hi < 1.25, "singular values in [{lo}, {hi}]");
     assert!(mean < 0.03, "mean stretch {mean}");
-    assert!(agree as f32 > 0.99 * m.indices.len() as f32, "{agree} of {}", m.indices.len());
+    assert!(
+        agree as f32 > 0.99 * m.indices.len() as f32,
+        "{agree} of {}",
+        m.indices.len()
+    );
 }

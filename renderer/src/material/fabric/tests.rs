@@ -17,12 +17,24 @@ fn material(draft: &str, yp: YarnParams) -> FabricMaterial {
         uv_scale: Vec2::ONE,
         uv_offset: Vec2::ZERO,
         optics: [
-            SystemOptics { albedo: Texture::Constant(Rgb::new(0.9, 0.3, 0.2)), alpha: 0.3, thickness: 2.0 },
-            SystemOptics { albedo: Texture::Constant(Rgb::new(0.2, 0.4, 0.9)), alpha: 0.5, thickness: 1.0 },
+            SystemOptics {
+                albedo: Texture::Constant(Rgb::new(0.9, 0.3, 0.2)),
+                alpha: 0.3,
+                thickness: 2.0,
+            },
+            SystemOptics {
+                albedo: Texture::Constant(Rgb::new(0.2, 0.4, 0.9)),
+                alpha: 0.5,
+                thickness: 1.0,
+            },
         ],
         yarn_colors: None,
         albedo_exponent: 1.0,
-        flyaway: FlyawayOptics { alpha: 0.2, thickness: 1.0, albedo: None },
+        flyaway: FlyawayOptics {
+            alpha: 0.2,
+            thickness: 1.0,
+            albedo: None,
+        },
         options: Options::default(),
     }
 }
@@ -78,13 +90,19 @@ fn layers_follow_the_yarn_model() {
         assert_eq!(n, expect.len());
         assert_eq!(&layers[..n], &expect[..]);
     }
-    assert!(fly > 100 && gaps > 100 && full > 1000, "coverage of the cases: {fly} {gaps} {full}");
+    assert!(
+        fly > 100 && gaps > 100 && full > 1000,
+        "coverage of the cases: {fly} {gaps} {full}"
+    );
 }
 
 /// A hole (W = 0.5: gaps in both layers) transmits everything, unscattered.
 #[test]
 fn holes_are_delta_transmission_of_weight_one() {
-    let yp = YarnParams::symmetric(SystemParams { width: 0.5, ..SystemParams::default() });
+    let yp = YarnParams::symmetric(SystemParams {
+        width: 0.5,
+        ..SystemParams::default()
+    });
     let m = material("plain", yp);
     // cell corner: between warp and weft yarns
     let p = Vec2::new(0.02, 0.02);
@@ -118,7 +136,11 @@ use crate::bsdf::BsdfFlags as BsdfFlagsAlias;
 #[test]
 fn per_yarn_colours() {
     let mut m = twill();
-    m.model = WovenModel::new(&Draft::parse_spec("twill 2/2 Z").unwrap(), &YarnParams::new()).unwrap();
+    m.model = WovenModel::new(
+        &Draft::parse_spec("twill 2/2 Z").unwrap(),
+        &YarnParams::new(),
+    )
+    .unwrap();
     let warp: Vec<Rgb> = (0..4).map(|i| Rgb::new(0.1 * i as f32, 0.5, 0.5)).collect();
     let weft: Vec<Rgb> = (0..4).map(|i| Rgb::new(0.5, 0.1 * i as f32, 0.5)).collect();
     m.yarn_colors = Some([warp.clone(), weft.clone()]);
@@ -143,7 +165,10 @@ fn per_yarn_colours() {
 fn built_bsdfs_pass_the_bsdf_suite() {
     let m = twill();
     let mut rng = Pcg32::new(11, 2);
-    let wos = [Vec3::new(0.3, 0.1, 0.9).normalize(), Vec3::new(-0.5, 0.6, -0.4).normalize()];
+    let wos = [
+        Vec3::new(0.3, 0.1, 0.9).normalize(),
+        Vec3::new(-0.5, 0.6, -0.4).normalize(),
+    ];
     const TESTS: usize = 8;
     let mut built = 0;
     while built < TESTS / 2 {
@@ -183,10 +208,18 @@ fn loader_builds_spongecake_and_fabric() {
         </bsdf>"#,
     )
     .unwrap();
-    let Material::SpongeCake(b) = &s.scene.materials[0] else { panic!("not a spongecake") };
+    let Material::SpongeCake(b) = &s.scene.materials[0] else {
+        panic!("not a spongecake")
+    };
     assert_eq!(b.layers().len(), 2);
-    assert_eq!(b.layers()[0], Layer::fiber(Vec3::Y, 0.4, 1.5, Rgb::splat(0.7)).unwrap());
-    assert_eq!(b.options().multiple, crate::bsdf::spongecake::MultipleScattering::RandomWalk { walks: 2 });
+    assert_eq!(
+        b.layers()[0],
+        Layer::fiber(Vec3::Y, 0.4, 1.5, Rgb::splat(0.7)).unwrap()
+    );
+    assert_eq!(
+        b.options().multiple,
+        crate::bsdf::spongecake::MultipleScattering::RandomWalk { walks: 2 }
+    );
 
     let s = load(
         r#"<bsdf type="fabric" id="m">
@@ -197,7 +230,9 @@ fn loader_builds_spongecake_and_fabric() {
         </bsdf>"#,
     )
     .unwrap();
-    let Material::Fabric(f) = &s.scene.materials[0] else { panic!("not a fabric") };
+    let Material::Fabric(f) = &s.scene.materials[0] else {
+        panic!("not a fabric")
+    };
     assert_eq!(f.model.repeats(), (20, 10));
     assert_eq!(f.optics[1].alpha, 0.5);
     assert_eq!(f.optics[0].alpha, 0.3);
@@ -206,17 +241,50 @@ fn loader_builds_spongecake_and_fabric() {
 #[test]
 fn loader_rejects_bad_parameters_with_their_location() {
     for (body, needle) in [
-        (r#"<bsdf type="fabric" id="m"><float name="alpah" value="0.3"/></bsdf>"#, "alpah"),
-        (r#"<bsdf type="fabric" id="m"><float name="weft_alpha" value="1.5"/></bsdf>"#, "weft_alpha"),
-        (r#"<bsdf type="fabric" id="m"><float name="warp_u_max" value="95"/></bsdf>"#, "u_max"),
-        (r#"<bsdf type="fabric" id="m"><string name="draft" value="twill 9/Q"/></bsdf>"#, "draft"),
-        (r#"<bsdf type="fabric" id="m"><string name="draft" value="missing.wif"/></bsdf>"#, "missing.wif"),
-        (r#"<bsdf type="fabric" id="m"><string name="albedo" value="yarn"/></bsdf>"#, "colour"),
-        (r#"<bsdf type="fabric" id="m"><string name="preset" value="linen"/></bsdf>"#, "preset"),
-        (r#"<bsdf type="fabric" id="m"><integer name="plies" value="9"/></bsdf>"#, "plies"),
-        (r#"<bsdf type="spongecake" id="m"><float name="layer1_alpha" value="0"/></bsdf>"#, "layer1_alpha"),
-        (r#"<bsdf type="spongecake" id="m"><float name="layer1_thickness" value="-1"/></bsdf>"#, "layer1_thickness"),
-        (r#"<bsdf type="spongecake" id="m"><string name="multiple" value="many"/></bsdf>"#, "multiple"),
+        (
+            r#"<bsdf type="fabric" id="m"><float name="alpah" value="0.3"/></bsdf>"#,
+            "alpah",
+        ),
+        (
+            r#"<bsdf type="fabric" id="m"><float name="weft_alpha" value="1.5"/></bsdf>"#,
+            "weft_alpha",
+        ),
+        (
+            r#"<bsdf type="fabric" id="m"><float name="warp_u_max" value="95"/></bsdf>"#,
+            "u_max",
+        ),
+        (
+            r#"<bsdf type="fabric" id="m"><string name="draft" value="twill 9/Q"/></bsdf>"#,
+            "draft",
+        ),
+        (
+            r#"<bsdf type="fabric" id="m"><string name="draft" value="missing.wif"/></bsdf>"#,
+            "missing.wif",
+        ),
+        (
+            r#"<bsdf type="fabric" id="m"><string name="albedo" value="yarn"/></bsdf>"#,
+            "colour",
+        ),
+        (
+            r#"<bsdf type="fabric" id="m"><string name="preset" value="linen"/></bsdf>"#,
+            "preset",
+        ),
+        (
+            r#"<bsdf type="fabric" id="m"><integer name="plies" value="9"/></bsdf>"#,
+            "plies",
+        ),
+        (
+            r#"<bsdf type="spongecake" id="m"><float name="layer1_alpha" value="0"/></bsdf>"#,
+            "layer1_alpha",
+        ),
+        (
+            r#"<bsdf type="spongecake" id="m"><float name="layer1_thickness" value="-1"/></bsdf>"#,
+            "layer1_thickness",
+        ),
+        (
+            r#"<bsdf type="spongecake" id="m"><string name="multiple" value="many"/></bsdf>"#,
+            "multiple",
+        ),
         (r#"<bsdf type="spongecake" id="m"></bsdf>"#, "layer1"),
     ] {
         let e = match load(body) {
