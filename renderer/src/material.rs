@@ -43,7 +43,7 @@ pub enum Material {
         specular_transmittance: Texture,
     },
     /// A layered microflake BSDF with constant layers (`spongecake`).
-    SpongeCake(SpongeCake),
+    SpongeCake(Box<SpongeCake>),
     /// Woven fabric: the yarn model queried per hit, shaded with SpongeCake (`fabric`).
     Fabric(Box<fabric::FabricMaterial>),
     /// Different (or the same) materials on the two sides.
@@ -126,7 +126,7 @@ impl Material {
                 specular_reflectance: specular_reflectance.eval(si.uv),
                 specular_transmittance: specular_transmittance.eval(si.uv),
             }),
-            Material::SpongeCake(b) => AnyBsdf::SpongeCake(*b),
+            Material::SpongeCake(b) => AnyBsdf::SpongeCake(**b),
             Material::Fabric(f) => match f.bsdf(si.uv) {
                 Ok(b) => AnyBsdf::SpongeCake(b),
                 // parameters are validated at load time; unreachable in practice

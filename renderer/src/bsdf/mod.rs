@@ -90,6 +90,9 @@ pub use diffuse::Diffuse;
 pub use spongecake::SpongeCake;
 
 /// The closed set of BSDFs built at a shading point (pbrt's tagged dispatch).
+// SpongeCake (368 bytes) is built per hit on the stack: boxing it would be a
+// heap allocation per shading point.
+#[allow(clippy::large_enum_variant)]
 #[derive(Clone, Copy, Debug)]
 pub enum AnyBsdf {
     /// Lambertian.

@@ -142,7 +142,7 @@ pub(crate) fn spongecake(p: &Props) -> Result<Material, SceneError> {
         return Err(SceneError::missing_property(p.node().loc.clone(), "bsdf \"spongecake\"", "layer1_thickness", "at least one layer (layer1_flakes, layer1_alpha, layer1_thickness, layer1_albedo, ...)"));
     }
     let bsdf = SpongeCake::new(&layers, options).map_err(|e| sc_err(p, "layer1_thickness", e))?;
-    Ok(Material::SpongeCake(bsdf))
+    Ok(Material::SpongeCake(Box::new(bsdf)))
 }
 
 /// A per-system float: `warp_x`/`weft_x` override `x`, which overrides the preset.
