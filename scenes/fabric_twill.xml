@@ -16,8 +16,8 @@
     <bsdf type="fabric" id="cloth">
         <string name="draft" value="twill 3/1 Z"/>
         <string name="preset" value="cotton"/>
-        <integer name="repeat_u" value="36"/>
-        <integer name="repeat_v" value="36"/>
+        <integer name="repeat_u" value="60"/>
+        <integer name="repeat_v" value="60"/>
         <rgb name="warp_albedo" value="0.10, 0.16, 0.42"/>
         <rgb name="weft_albedo" value="0.85, 0.82, 0.72"/>
         <float name="alpha" value="0.3"/>
