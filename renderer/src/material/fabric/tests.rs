@@ -297,3 +297,66 @@ fn loader_rejects_bad_parameters_with_their_location() {
         assert!(loc.line >= 1, "{loc:?}");
     }
 }
+
+/// `draft` names a WIF file beside the scene and `albedo = "yarn"` takes its
+/// colour table; `to_uv` scales the pattern (a rotation is rejected).
+#[test]
+fn loader_reads_wif_colours_and_to_uv() {
+    let dir = std::env::temp_dir().join(format!("fabricgen-fabric-wif-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let mut d = Draft::parse_spec("twill 2/2 Z").unwrap();
+    d.warp.colors = Some(vec![
+        [0.8, 0.1, 0.1],
+        [0.1, 0.8, 0.1],
+        [0.1, 0.1, 0.8],
+        [0.5, 0.5, 0.5],
+    ]);
+    d.weft.colors = Some(vec![[0.9, 0.9, 0.2]; 4]);
+    fabric::wif::write_file(&dir.join("twill.wif"), &d).unwrap();
+    let scene = |bsdf: &str| {
+        format!(
+            r#"<scene version="3.0.0">{bsdf}<shape type="rectangle"><ref id="m"/></shape>
+            <sensor type="perspective"><film type="hdrfilm"><integer name="width" value="8"/><integer name="height" value="8"/></film></sensor></scene>"#
+        )
+    };
+    let path = dir.join("scene.xml");
+    std::fs::write(
+        &path,
+        scene(
+            r#"<bsdf type="fabric" id="m"><string name="draft" value="twill.wif"/><string name="albedo" value="yarn"/>
+            <transform name="to_uv"><scale x="3" y="2"/></transform></bsdf>"#,
+        ),
+    )
+    .unwrap();
+    let s = crate::loader::load_scene(&path, &[]).unwrap();
+    let Material::Fabric(f) = &s.scene.materials[0] else {
+        panic!("not a fabric")
+    };
+    let c = f.yarn_colors.as_ref().expect("colours from the WIF");
+    assert_eq!(c[0].len(), 4);
+    assert!(
+        (c[0][0] - Rgb::new(0.8, 0.1, 0.1)).abs().max_element() < 1e-2,
+        "{:?}",
+        c[0][0]
+    );
+    assert_eq!(f.uv_scale, Vec2::new(3.0, 2.0));
+    // every face layer takes its thread's colour
+    let mut rng = Pcg32::new(9, 9);
+    for _ in 0..200 {
+        let p = uv(&mut rng);
+        let Some(y) = f.model.query(p * f.uv_scale).front else {
+            continue; // a gap (W = 0.9)
+        };
+        let want = c[if y.yarn.system == System::Warp { 0 } else { 1 }][y.yarn.index as usize];
+        assert_eq!(f.layers(p).unwrap().0[0].albedo(), want);
+    }
+    std::fs::write(
+        &path,
+        scene(r#"<bsdf type="fabric" id="m"><transform name="to_uv"><rotate z="1" angle="30"/></transform></bsdf>"#),
+    )
+    .unwrap();
+    let e = crate::loader::load_scene(&path, &[])
+        .err()
+        .expect("rotation rejected");
+    assert!(e.to_string().contains("to_uv"), "{e}");
+}
