@@ -92,8 +92,10 @@ fn main() {
         "fabric shading, {} ({n} random points, mean {layers:.2} layers, 1 thread)",
         scene_path.display()
     );
+    // the whole sample is kept alive, so face, back and flyaway are all computed
     let query = time_ns(n, |i| {
-        fabric.model.query(pts[i].0).front.map_or(0.0, |y| y.height)
+        black_box(fabric.model.query(pts[i].0));
+        0.0
     });
     let build = time_ns(n, |i| {
         fabric
