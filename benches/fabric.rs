@@ -86,7 +86,11 @@ fn main() {
         .iter()
         .map(|p| fabric.bsdf(p.0).expect("valid"))
         .collect();
-    let layers: f64 = built.iter().map(|b| b.layers().len() as f64).sum::<f64>() / n as f64;
+    let layers: f64 = built
+        .iter()
+        .map(|b| b.cake.layers().len() as f64)
+        .sum::<f64>()
+        / n as f64;
 
     println!(
         "fabric shading, {} ({n} random points, mean {layers:.2} layers, 1 thread)",
@@ -100,7 +104,7 @@ fn main() {
     let build = time_ns(n, |i| {
         fabric
             .bsdf(pts[i].0)
-            .map_or(0.0, |b| b.transmittance(pts[i].1))
+            .map_or(0.0, |b| b.cake.transmittance(pts[i].1))
     });
     let build_eval = time_ns(n, |i| {
         let p = &pts[i];

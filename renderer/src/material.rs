@@ -128,7 +128,7 @@ impl Material {
             }),
             Material::SpongeCake(b) => AnyBsdf::SpongeCake(**b),
             Material::Fabric(f) => match f.bsdf(si.uv) {
-                Ok(b) => AnyBsdf::SpongeCake(b),
+                Ok(b) => AnyBsdf::Fabric(b),
                 // parameters are validated at load time; unreachable in practice
                 Err(_) => AnyBsdf::Diffuse(Diffuse { reflectance: Rgb::ZERO }),
             },

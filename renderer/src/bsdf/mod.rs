@@ -82,15 +82,17 @@ pub trait Bsdf {
 pub mod conductor;
 pub mod dielectric;
 pub mod diffuse;
+pub mod fabric;
 pub mod fresnel;
 
 pub use conductor::Conductor;
 pub use dielectric::Dielectric;
 pub use diffuse::Diffuse;
+pub use fabric::FabricBsdf;
 pub use spongecake::SpongeCake;
 
 /// The closed set of BSDFs built at a shading point (pbrt's tagged dispatch).
-// SpongeCake (368 bytes) is built per hit on the stack: boxing it would be a
+// SpongeCake (368 bytes) and FabricBsdf are built per hit on the stack: boxing it would be a
 // heap allocation per shading point.
 #[allow(clippy::large_enum_variant)]
 #[derive(Clone, Copy, Debug)]
@@ -103,6 +105,8 @@ pub enum AnyBsdf {
     Dielectric(Dielectric),
     /// Layered microflake BSDF (`spongecake`, and `fabric` per hit).
     SpongeCake(SpongeCake),
+    /// SpongeCake plus the yarn diffuse lobe (`fabric`, per hit).
+    Fabric(FabricBsdf),
 }
 
 macro_rules! dispatch {
@@ -112,6 +116,7 @@ macro_rules! dispatch {
             AnyBsdf::Conductor($b) => $e,
             AnyBsdf::Dielectric($b) => $e,
             AnyBsdf::SpongeCake($b) => $e,
+            AnyBsdf::Fabric($b) => $e,
         }
     };
 }

@@ -6,7 +6,7 @@ use super::{texture::color_param, Builder};
 use crate::bsdf::spongecake::{Flakes, Layer, MultipleScattering, Options, SpongeCakeError};
 use crate::bsdf::SpongeCake;
 use crate::error::SceneError;
-use crate::material::fabric::{FabricMaterial, FlyawayOptics, SystemOptics};
+use crate::material::fabric::{DiffuseOptics, FabricMaterial, FlyawayOptics, SystemOptics};
 use crate::material::Material;
 use crate::math::Rgb;
 use crate::texture::{bitmap::uv_transform, Texture};
@@ -439,6 +439,35 @@ pub(crate) fn fabric(b: &mut Builder, p: &Props) -> Result<Material, SceneError>
         sc_err(p, n, e)
     })?;
     let options = options(p)?;
+    let kd_r = p.rgb("diffuse_reflectance", Rgb::ZERO)?;
+    let kd_t = p.rgb("diffuse_transmittance", Rgb::ZERO)?;
+    let normal_weight = p.float("normal_weight", 0.5)?;
+    for (name, k) in [
+        ("diffuse_reflectance", kd_r),
+        ("diffuse_transmittance", kd_t),
+    ] {
+        if !(k.min_element() >= 0.0 && k.max_element() <= 1.0) {
+            return Err(SceneError::bad_value(
+                p.loc_of(name),
+                name,
+                format!("{k}"),
+                "an rgb value in [0, 1]",
+            ));
+        }
+    }
+    if !(0.0..=1.0).contains(&normal_weight) {
+        return Err(SceneError::bad_value(
+            p.loc_of("normal_weight"),
+            "normal_weight",
+            normal_weight.to_string(),
+            "a number in [0, 1]",
+        ));
+    }
+    let diffuse = (kd_r.max_element() > 0.0 || kd_t.max_element() > 0.0).then_some(DiffuseOptics {
+        reflectance: kd_r,
+        transmittance: kd_t,
+        normal_weight,
+    });
     Ok(Material::Fabric(Box::new(FabricMaterial {
         model,
         uv_scale,
@@ -448,6 +477,7 @@ pub(crate) fn fabric(b: &mut Builder, p: &Props) -> Result<Material, SceneError>
         albedo_exponent,
         flyaway,
         options,
+        diffuse,
     })))
 }
 

@@ -21,10 +21,12 @@
 //!
 //! The optical parameters (α, T, albedo) are per yarn system; every yarn
 //! parameter `x` below may be given as `x` (both systems) and overridden as
-//! `warp_x` / `weft_x`. The yarn normal and height enter through the fibre
-//! tangent (height-field scaling tilts it consistently with the normal, spec
-//! §3.2); there is no diffuse lobe (spongecake.md §6), so the yarn normal is
-//! not used for shading otherwise.
+//! `warp_x` / `weft_x`. The height enters through the height-field scaling of
+//! the model (which tilts tangent and normal consistently, spec §3.2); the
+//! **yarn normal** enters only through the optional diffuse lobe of the fabric
+//! papers, in its reciprocal form (spongecake.md §6,
+//! [`crate::bsdf::fabric::YarnDiffuse`]), with the face yarn's normal seen from
+//! above and the back yarn's from below; holes have no diffuse lobe.
 //!
 //! Do not wrap `fabric` in `twosided`: the slab transmits, and its back side
 //! is the back layer of the weave; both sides are handled by SpongeCake.
@@ -58,6 +60,9 @@
 //! | `flyaway_alpha` | float ∈ (0, 1] | 0.2 | roughness of the flyaway flakes |
 //! | `flyaway_thickness` | float ≥ 0 | 1 | optical thickness `T_f` at full coverage |
 //! | `flyaway_albedo` | rgb | the yarn's | flyaway albedo (default: the albedo of the yarn beneath) |
+//! | `diffuse_reflectance` | rgb ∈ [0, 1] | 0 | `k_dR` of the yarn diffuse lobe (0 with `diffuse_transmittance` 0: no lobe) |
+//! | `diffuse_transmittance` | rgb ∈ [0, 1] | 0 | `k_dT`, its transmission albedo |
+//! | `normal_weight` | float ∈ [0, 1] | 0.5 | `w_n`: how much the yarn normal shapes the diffuse lobe |
 //! | `multiple` | string | `lobe` | multiple scattering: `lobe`, `asggx`, `walk`, `none` |
 //! | `walks` | integer ≥ 1 | 1 | random walks per eval (`multiple = walk`) |
 //! | `unscattered_transmission` | boolean | true | delta lobe of light passing unscattered |
@@ -89,11 +94,12 @@
 //! </bsdf>
 //! ```
 
+use crate::bsdf::fabric::{FabricBsdf, YarnDiffuse};
 use crate::bsdf::spongecake::{Layer, Options, SpongeCakeError, MAX_LAYERS};
 use crate::bsdf::SpongeCake;
 use crate::math::Rgb;
 use crate::texture::Texture;
-use fabric::woven::{LayerSample, System, WovenModel};
+use fabric::woven::{LayerSample, System, WovenModel, YarnSample};
 use glam::{Vec2, Vec3};
 
 /// Optics of one yarn system.
@@ -118,6 +124,17 @@ pub struct FlyawayOptics {
     pub albedo: Option<Rgb>,
 }
 
+/// Parameters of the yarn diffuse lobe ([`YarnDiffuse`]).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct DiffuseOptics {
+    /// `k_dR`.
+    pub reflectance: Rgb,
+    /// `k_dT`.
+    pub transmittance: Rgb,
+    /// Normal weight `w_n`.
+    pub normal_weight: f32,
+}
+
 /// The scene-lifetime woven material (the procedural model plus optics).
 #[derive(Clone, Debug)]
 pub struct FabricMaterial {
@@ -137,6 +154,8 @@ pub struct FabricMaterial {
     pub flyaway: FlyawayOptics,
     /// SpongeCake options (multiple scattering, delta lobe).
     pub options: Options,
+    /// The yarn diffuse lobe, if `diffuse_reflectance` or `diffuse_transmittance` is non-zero.
+    pub diffuse: Option<DiffuseOptics>,
 }
 
 impl FabricMaterial {
@@ -173,6 +192,12 @@ impl FabricMaterial {
 
     /// The layers at `uv`, top first, in an array (no allocation), and their count.
     pub fn layers(&self, uv: Vec2) -> Result<([Layer; MAX_LAYERS], usize), SpongeCakeError> {
+        self.stack(uv).map(|(l, n, _)| (l, n))
+    }
+
+    /// The layers, their count and the model's sample at `uv`.
+    #[inline]
+    fn stack(&self, uv: Vec2) -> Result<([Layer; MAX_LAYERS], usize, YarnSample), SpongeCakeError> {
         let q = self.model.query(uv * self.uv_scale + self.uv_offset);
         let hole = Layer::fiber(Vec3::X, 1.0, 0.0, Rgb::ZERO)?;
         let mut out = [hole; MAX_LAYERS];
@@ -194,19 +219,38 @@ impl FabricMaterial {
             n += 1;
         }
         // a hole: one empty layer, so the BSDF is the delta transmission alone
-        Ok((out, n.max(1)))
+        Ok((out, n.max(1), q))
     }
 
-    /// The SpongeCake BSDF at `uv`, in the local shading frame (`x̂ = ∂P/∂U`,
-    /// `z` = the mesh shading normal).
-    pub fn bsdf(&self, uv: Vec2) -> Result<SpongeCake, SpongeCakeError> {
-        let (layers, n) = self.layers(uv)?;
+    /// The BSDF at `uv`, in the local shading frame (`x̂ = ∂P/∂U`, `z` = the
+    /// mesh shading normal): SpongeCake, plus the yarn diffuse lobe where a
+    /// yarn is present and the material has one.
+    pub fn bsdf(&self, uv: Vec2) -> Result<FabricBsdf, SpongeCakeError> {
+        let (layers, n, q) = self.stack(uv)?;
         let mut options = self.options;
         if layers[0].thickness() == 0.0 && n == 1 {
             // a hole passes light whatever the option says
             options.unscattered_transmission = true;
         }
-        SpongeCake::new(&layers[..n], options)
+        let cake = SpongeCake::new(&layers[..n], options)?;
+        let diffuse = match self.diffuse {
+            Some(d) => match (q.front, q.back) {
+                (None, None) => None,
+                (f, b) => {
+                    let top = f.or(b).map(|y| y.normal).unwrap_or(Vec3::Z);
+                    let bottom = b.or(f).map(|y| y.normal).unwrap_or(Vec3::Z);
+                    Some(YarnDiffuse {
+                        reflectance: d.reflectance,
+                        transmittance: d.transmittance,
+                        normal_weight: d.normal_weight,
+                        n_top: top,
+                        n_bottom: bottom,
+                    })
+                }
+            },
+            None => None,
+        };
+        Ok(FabricBsdf { cake, diffuse })
     }
 }
 

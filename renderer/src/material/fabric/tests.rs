@@ -36,6 +36,7 @@ fn material(draft: &str, yp: YarnParams) -> FabricMaterial {
             albedo: None,
         },
         options: Options::default(),
+        diffuse: None,
     }
 }
 
@@ -108,7 +109,17 @@ fn holes_are_delta_transmission_of_weight_one() {
     let p = Vec2::new(0.02, 0.02);
     let q = m.model.query(p);
     assert!(q.is_hole());
-    let b = m.bsdf(p).unwrap();
+    let mut with_diffuse = m.clone();
+    with_diffuse.diffuse = Some(DiffuseOptics {
+        reflectance: Rgb::splat(0.3),
+        transmittance: Rgb::splat(0.1),
+        normal_weight: 0.5,
+    });
+    assert!(
+        with_diffuse.bsdf(p).unwrap().diffuse.is_none(),
+        "no diffuse lobe in a hole"
+    );
+    let b = m.bsdf(p).unwrap().cake;
     let wo = Vec3::new(0.3, 0.2, 0.9).normalize();
     assert_eq!(b.transmittance(wo), 1.0);
     assert_eq!(b.eval(wo, -wo), Rgb::ZERO);
@@ -159,11 +170,16 @@ fn per_yarn_colours() {
 }
 
 /// The BSDF suite on BSDFs built at random points of a 3-ply twill with
-/// flyaways: chi-square of sample against pdf, eval/pdf/sample consistency,
+/// flyaways, with the yarn diffuse lobe: chi-square of sample against pdf, eval/pdf/sample consistency,
 /// reciprocity, no NaN at grazing angles, energy ≤ 1.
 #[test]
 fn built_bsdfs_pass_the_bsdf_suite() {
-    let m = twill();
+    let mut m = twill();
+    m.diffuse = Some(DiffuseOptics {
+        reflectance: Rgb::new(0.15, 0.1, 0.05),
+        transmittance: Rgb::new(0.05, 0.04, 0.02),
+        normal_weight: 0.5,
+    });
     let mut rng = Pcg32::new(11, 2);
     let wos = [
         Vec3::new(0.3, 0.1, 0.9).normalize(),
@@ -174,7 +190,7 @@ fn built_bsdfs_pass_the_bsdf_suite() {
     while built < TESTS / 2 {
         let p = uv(&mut rng);
         let b = m.bsdf(p).unwrap();
-        if b.layers().len() < 2 {
+        if b.cake.layers().len() < 2 {
             continue; // the interesting points have two or three layers
         }
         for (j, &wo) in wos.iter().enumerate() {
