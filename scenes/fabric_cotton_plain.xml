@@ -1,6 +1,7 @@
 <!-- Plain-weave cotton on the draped cloth (scenes/meshes/cloth_draped.obj, made by
      examples/drape.rs). Single-ply staple yarns (preset cotton: W 0.9, psi -30 deg),
-     warp and weft in two tones of one dyed cotton, light flyaways.
+     warp and weft in two tones of one dyed cotton, light flyaways, and the yarn diffuse lobe (k_d about half the yarn colour, as
+     in the public fabric code) for the matte look of staple cotton.
      fabricgen render scenes/fabric_cotton_plain.xml -o docs/fabric_cotton_plain.png -->
 <scene version="3.0.0">
     <default name="spp" value="64"/>
@@ -25,6 +26,8 @@
         <float name="thickness" value="3"/>
         <float name="flyaway_density" value="0.15"/>
         <float name="sliding" value="0.2"/>
+        <rgb name="diffuse_reflectance" value="0.30, 0.12, 0.06"/>
+        <rgb name="diffuse_transmittance" value="0.10, 0.04, 0.02"/>
     </bsdf>
     <shape type="obj">
         <string name="filename" value="meshes/cloth_draped.obj"/>
