@@ -75,11 +75,23 @@ SCENES = {
     "textured_area_light": (32, 2048, {}, "area lights with checkerboard radiance on a rectangle, an obj quad (vt) and a disk ((r, phi) uv); path max_depth 3"),
     "bitmap_area_light": (32, 2048, {}, "area lights with a bitmap (sRGB PNG) radiance on a rectangle and an obj quad (vt); Mitsuba samples them by texel luminance, we by area"),
     "xml_features":     (32, 4096, {}, "XML: default/$, id/ref, include, matrix, value= forms of translate/rotate/scale/point, single-number rgb"),
+    "spongecake_volpath": (32, 2048, {}, "spongecake (one layer of isotropic flakes, T 1, random-walk multiple scattering) on a rectangle vs Mitsuba volpath through a thin homogeneous medium with the sggx phase (S = I) in a null cube (mitsuba_scene.xml)"),
+}
+
+# Scenes whose Mitsuba side is a different file in the scene's folder (ours uses
+# plugins Mitsuba lacks); our renderer always reads scene.xml.
+MITSUBA_SIDE = {
+    "spongecake_volpath": "mitsuba_scene.xml",
 }
 
 
 def scene_path(name):
     return os.path.join(HERE, name, "scene.xml")
+
+
+def mitsuba_scene_path(name):
+    """The file Mitsuba renders: scene.xml, or the scene's MITSUBA_SIDE file."""
+    return os.path.join(HERE, name, MITSUBA_SIDE.get(name, "scene.xml"))
 
 
 def write_index():
@@ -224,14 +236,7 @@ def main():
         if args.ref_scale != 1.0:
             ref_spp = max(1, int(round(ref_spp * args.ref_scale)))
         t0 = time.time()
-        # Loading reads EXR files (envmaps, textures): the same single-worker
-        # OpenEXR deadlock as in write_exr, so load with at least 2 workers.
-        saved = dr.thread_count()
-        dr.set_thread_count(max(2, saved))
-        try:
-            scene = mi.load_file(scene_path(n), **defines)
-        finally:
-            dr.set_thread_count(saved)
+        scene = mi.load_file(mitsuba_scene_path(n), **defines)
         film = scene.sensors()[0].film()
         # reference: passes of PASS_SPP, seeds 0, 1000, 2000, ...
         npass = max(1, -(-ref_spp // PASS_SPP))
@@ -255,6 +260,7 @@ def main():
             "name": n,
             "isolates": what,
             "scene": f"reference/{n}/scene.xml",
+            "mitsuba_scene": f"reference/{n}/{MITSUBA_SIDE.get(n, 'scene.xml')}",
             "mitsuba_version": mi.__version__,
             "variant": variant,
             "defines": defines,
