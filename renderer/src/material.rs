@@ -10,7 +10,9 @@
 
 pub mod fabric;
 
-use crate::bsdf::{AnyBsdf, Bsdf, BsdfFlags, BsdfSample, Conductor, Dielectric, Diffuse, SpongeCake};
+use crate::bsdf::{
+    AnyBsdf, Bsdf, BsdfFlags, BsdfSample, Conductor, Dielectric, Diffuse, SpongeCake,
+};
 use crate::geometry::SurfaceInteraction;
 use crate::math::{Frame, Rgb};
 use crate::texture::Texture;
@@ -149,7 +151,9 @@ impl Material {
             Material::Fabric(f) => match f.bsdf(si.uv) {
                 Ok(b) => AnyBsdf::Fabric(b),
                 // parameters are validated at load time; unreachable in practice
-                Err(_) => AnyBsdf::Diffuse(Diffuse { reflectance: Rgb::ZERO }),
+                Err(_) => AnyBsdf::Diffuse(Diffuse {
+                    reflectance: Rgb::ZERO,
+                }),
             },
             // Nested two-sided materials are rejected at load time.
             Material::TwoSided { .. } => AnyBsdf::Diffuse(Diffuse {

@@ -7,7 +7,14 @@ use crate::material::Material;
 use crate::xml::{Node, Props, Value};
 use glam::Vec3;
 
-const PLUGINS: &[&str] = &["diffuse", "twosided", "conductor", "dielectric", "spongecake", "fabric"];
+const PLUGINS: &[&str] = &[
+    "diffuse",
+    "twosided",
+    "conductor",
+    "dielectric",
+    "spongecake",
+    "fabric",
+];
 
 /// An IOR given as a number or one of Mitsuba's names.
 fn ior(p: &Props, name: &str, default: f32) -> Result<f32, SceneError> {
@@ -114,7 +121,14 @@ pub(crate) fn build(b: &mut Builder, node: &Node) -> Result<Material, SceneError
         }
         "spongecake" => super::fabric::spongecake(&p)?,
         "fabric" => super::fabric::fabric(b, &p)?,
-        other => return Err(SceneError::unknown_plugin(node.loc.clone(), "bsdf", other, PLUGINS)),
+        other => {
+            return Err(SceneError::unknown_plugin(
+                node.loc.clone(),
+                "bsdf",
+                other,
+                PLUGINS,
+            ))
+        }
     };
     p.finish(&[], &mut b.warnings)?;
     Ok(m)
