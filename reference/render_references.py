@@ -67,6 +67,9 @@ SCENES = {
     "path_depth2":      (32, 4096, {}, "path max_depth=2 (direct only) in a Cornell box with boxes"),
     "path_depth3":      (32, 4096, {}, "path max_depth=3 with rr_depth=1 (Russian roulette at every bounce)"),
     "direct_samples":   (16, 2048, {}, "direct integrator, emitter_samples=3, bsdf_samples=2"),
+    "sampler_stratified":  (12, 4096, {}, "stratified sampler (sample_count 12 rounded to 16), direct integrator, elliptical disk area light (soft shadows), box filter"),
+    "sampler_multijitter": (12, 4096, {}, "multijitter sampler (sample_count 12: a 4x3 grid), direct integrator, elliptical disk area light (soft shadows), box filter"),
+    "sampler_ldsampler":   (8, 4096, {}, "ldsampler (sample_count 8 rounded to 16), direct integrator, elliptical disk area light (soft shadows), box filter"),
     "xml_features":     (32, 4096, {}, "XML: default/$, id/ref, include, matrix, value= forms of translate/rotate/scale/point, single-number rgb"),
 }
 

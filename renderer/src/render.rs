@@ -1,11 +1,13 @@
 //! The render loop: tiles of the crop window rendered in parallel (rayon),
 //! each pixel with its own sampler stream, tiles merged in a fixed order.
 //! The same seed therefore gives the same image, bit for bit, for any
-//! number of threads.
+//! number of threads. The sampler is an [`AnySampler`] of the scene's
+//! [`SamplerKind`] ([`render`]) or of one the caller picks
+//! ([`render_with`], e.g. `fabricgen render --sampler zsobol`).
 
 use crate::film::Tile;
 use crate::image::Image;
-use crate::sampler::{Independent, Sampler};
+use crate::sampler::{AnySampler, Sampler, SamplerKind};
 use crate::scene::Scene;
 use glam::Vec2;
 use rayon::prelude::*;
@@ -13,16 +15,25 @@ use rayon::prelude::*;
 /// Tile edge in pixels.
 pub const TILE_SIZE: u32 = 16;
 
-/// Renders `scene` at `spp` samples per pixel with `seed`; `progress` is
-/// called with the number of samples finished since the last call.
+/// Renders `scene` with its own sampler kind at `spp` samples per pixel
+/// (rounded as that sampler requires, see [`SamplerKind::sample_count`])
+/// with `seed`; `progress` is called with the number of samples finished
+/// since the last call.
 pub fn render(scene: &Scene, spp: u32, seed: u64, progress: &(dyn Fn(u64) + Sync)) -> Image {
+    render_with(scene, scene.sampler.kind, spp, seed, progress)
+}
+
+/// [`render`] with the sampler `kind` instead of the scene's.
+pub fn render_with(scene: &Scene, kind: SamplerKind, spp: u32, seed: u64, progress: &(dyn Fn(u64) + Sync)) -> Image {
     let film = &scene.film;
+    let spp = kind.sample_count(spp);
+    let prototype = AnySampler::new(kind, spp, seed, (film.width, film.height));
     let tiles: Vec<Tile> = film
         .tiles(TILE_SIZE)
         .into_par_iter()
         .map(|(x, y, w, h)| {
             let mut tile = Tile::new(x, y, w, h, film.filter);
-            let mut sampler = Independent::new(seed);
+            let mut sampler = prototype.clone();
             for py in y..y + h {
                 for px in x..x + w {
                     let fx = px + film.crop_offset.0;

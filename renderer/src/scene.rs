@@ -23,7 +23,9 @@ pub struct ShapeInfo {
 /// Render settings taken from the sensor's sampler.
 #[derive(Clone, Copy, Debug)]
 pub struct SamplerSettings {
-    /// Samples per pixel.
+    /// Which sampler, with its options.
+    pub kind: crate::sampler::SamplerKind,
+    /// Samples per pixel (already rounded as the sampler requires).
     pub spp: u32,
     /// Seed.
     pub seed: u64,

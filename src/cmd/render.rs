@@ -1,12 +1,16 @@
-//! `fabricgen render SCENE.xml [-o OUT.exr|OUT.png] [-D name=value]... [--spp N] [-t THREADS] [--seed S]`
+//! `fabricgen render SCENE.xml [-o OUT.exr|OUT.png] [-D name=value]... [--spp N] [--sampler NAME] [-t THREADS] [--seed S]`
 //!
 //! Mitsuba's command-line conventions: `-D` overrides a `<default>` of the
 //! scene; without `-o` the image is written next to the scene as
 //! `<scene>.exr`. The output type follows the extension: EXR is linear
-//! float RGB, PNG is sRGB-encoded 8-bit.
+//! float RGB, PNG is sRGB-encoded 8-bit. `--sampler` replaces the scene's
+//! sampler (`independent`, `stratified`, `multijitter`, `ldsampler` or our
+//! `zsobol`; the jittered ones jitter); the sample count is rounded as that
+//! sampler requires, with a warning.
 
 use anyhow::{bail, Context, Result};
 use clap::Args;
+use renderer::sampler::SamplerKind;
 use indicatif::{ProgressBar, ProgressStyle};
 use std::path::PathBuf;
 use std::sync::atomic::{AtomicU64, Ordering};
@@ -26,6 +30,9 @@ pub struct RenderArgs {
     /// Samples per pixel (overrides the scene's sampler).
     #[arg(long)]
     pub spp: Option<u32>,
+    /// Sampler (overrides the scene's): independent, stratified, multijitter, ldsampler, zsobol.
+    #[arg(long, value_parser = parse_sampler)]
+    pub sampler: Option<SamplerKind>,
     /// Worker threads (default: all cores).
     #[arg(short, long)]
     pub threads: Option<usize>,
@@ -35,6 +42,11 @@ pub struct RenderArgs {
     /// No progress bar or statistics.
     #[arg(short, long)]
     pub quiet: bool,
+}
+
+/// Parses a `--sampler` name.
+pub fn parse_sampler(name: &str) -> Result<SamplerKind, String> {
+    SamplerKind::from_name(name).ok_or_else(|| format!("unknown sampler {name:?}; expected one of {}", SamplerKind::NAMES.join(", ")))
 }
 
 /// Parses `-D name=value` pairs.
@@ -66,13 +78,18 @@ pub fn run(args: &RenderArgs) -> Result<()> {
         eprintln!("{w}");
     }
     let scene = &loaded.scene;
-    let spp = args.spp.unwrap_or(scene.sampler.spp);
+    let kind = args.sampler.unwrap_or(scene.sampler.kind);
+    let asked = args.spp.unwrap_or(scene.sampler.spp);
+    let spp = kind.sample_count(asked);
+    if spp != asked {
+        eprintln!("warning: the {} sampler needs another sample count: {asked} rounded to {spp}", kind.name());
+    }
     let seed = args.seed.unwrap_or(scene.sampler.seed);
     let (cw, ch) = scene.film.crop_size;
     let total = cw as u64 * ch as u64 * spp as u64;
     if !args.quiet {
         eprintln!(
-            "loaded {} shapes ({} triangles) in {:.1} ms, BVH built in {:.1} ms; rendering {}×{} at {} spp on {} threads",
+            "loaded {} shapes ({} triangles) in {:.1} ms, BVH built in {:.1} ms; rendering {}×{} at {} spp ({}) on {} threads",
             loaded.stats.shapes,
             loaded.stats.triangles,
             loaded.stats.load_time.as_secs_f64() * 1e3,
@@ -80,6 +97,7 @@ pub fn run(args: &RenderArgs) -> Result<()> {
             cw,
             ch,
             spp,
+            kind.name(),
             pool.current_num_threads()
         );
     }
@@ -96,7 +114,7 @@ pub fn run(args: &RenderArgs) -> Result<()> {
         bar.set_position(d);
         bar.set_message(format!("{:.2} Msamples/s", rate / 1e6));
     };
-    let image = pool.install(|| renderer::render::render(scene, spp, seed, &progress));
+    let image = pool.install(|| renderer::render::render_with(scene, kind, spp, seed, &progress));
     bar.finish_and_clear();
     let secs = start.elapsed().as_secs_f64();
     if image.pixels.iter().any(|p| !p.is_finite()) {

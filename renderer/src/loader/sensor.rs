@@ -3,8 +3,9 @@
 use super::Builder;
 use crate::camera::perspective::{x_fov, FovAxis};
 use crate::camera::{Camera, Perspective};
-use crate::error::SceneError;
+use crate::error::{SceneError, Warning};
 use crate::film::{Film, Filter};
+use crate::sampler::SamplerKind;
 use crate::scene::SamplerSettings;
 use crate::xml::{Node, Props};
 use glam::{Mat4, Vec2, Vec3};
@@ -49,7 +50,7 @@ pub(crate) fn build(b: &mut Builder, node: &Node) -> Result<Sensor, SceneError> 
     };
     let sampler = match single(&p, "sampler")? {
         Some(n) => sampler(b, n)?,
-        None => SamplerSettings { spp: 4, seed: 0 },
+        None => SamplerSettings { kind: SamplerKind::Independent, spp: 4, seed: 0 },
     };
     let camera = match node.plugin.as_str() {
         "perspective" => {
@@ -170,14 +171,29 @@ fn rfilter(b: &mut Builder, node: &Node) -> Result<Filter, SceneError> {
 
 fn sampler(b: &mut Builder, node: &Node) -> Result<SamplerSettings, SceneError> {
     let p = Props::new(node);
-    if node.plugin != "independent" {
-        return Err(SceneError::unknown_plugin(node.loc.clone(), "sampler", node.plugin.clone(), &["independent"]));
+    let Some(mut kind) = SamplerKind::from_name(&node.plugin) else {
+        return Err(SceneError::unknown_plugin(node.loc.clone(), "sampler", node.plugin.clone(), SamplerKind::NAMES));
+    };
+    match &mut kind {
+        SamplerKind::Stratified { jitter } | SamplerKind::Multijitter { jitter } => *jitter = p.bool("jitter", true)?,
+        _ => {}
     }
     let spp = p.int("sample_count", 4)?;
     if !(1..=1 << 24).contains(&spp) {
         return Err(SceneError::bad_value(p.loc_of("sample_count"), "sample_count", spp.to_string(), "a count between 1 and 16777216"));
     }
     let seed = p.int("seed", 0)?;
+    if seed < 0 {
+        return Err(SceneError::bad_value(p.loc_of("seed"), "seed", seed.to_string(), "a non-negative integer"));
+    }
+    // Mitsuba's set_sample_count: rounded to what the pattern needs, with a warning.
+    let rounded = kind.sample_count(spp as u32);
+    if rounded != spp as u32 {
+        b.warnings.push(Warning {
+            loc: p.loc_of("sample_count"),
+            message: format!("the {} sampler needs another sample count: {spp} rounded to {rounded}", kind.name()),
+        });
+    }
     p.finish(&[], &mut b.warnings)?;
-    Ok(SamplerSettings { spp: spp as u32, seed: seed as u64 })
+    Ok(SamplerSettings { kind, spp: rounded, seed: seed as u64 })
 }
