@@ -170,14 +170,15 @@ mod tests {
     #[test]
     fn match_mitsuba_values() {
         // Printed by Mitsuba 3.9.1 (scalar_rgb): mi.sample_tea_32, mi.permute_kensler,
-        // mi.permute, mi.radical_inverse_2 and mi.sobol_2 with these arguments.
+        // mi.permute (rounds = 2, the C++ default ldsampler uses; the Python
+        // binding defaults to 4), mi.radical_inverse_2 and mi.sobol_2.
         assert_eq!(tea(0, 0, 4), (1576399551, 1422788794));
         assert_eq!(tea(5, 7, 4), (2032901574, 3581688422));
         assert_eq!(tea(0xdead_beef, 12345, 2), (2202183946, 4120487280));
         let k: Vec<u32> = (0..10).map(|i| permute_kensler(i, 10, 0x123_4567)).collect();
         assert_eq!(k, [0, 4, 9, 1, 3, 6, 5, 7, 2, 8]);
         let s: Vec<u32> = (0..16).map(|i| permute_shuffle(i, 16, 99)).collect();
-        assert_eq!(s, [13, 14, 11, 12, 1, 8, 2, 15, 3, 4, 9, 6, 10, 5, 7, 0]);
+        assert_eq!(s, [4, 13, 15, 14, 10, 3, 1, 8, 12, 9, 11, 2, 6, 7, 5, 0]);
         let r: Vec<f32> = (0..4).map(|i| radical_inverse_2(i, 0x9abc_def1)).collect();
         assert_eq!(r, [0.604_444_4, 0.104_444_385, 0.854_444_4, 0.354_444_38]);
         let y: Vec<f32> = (0..4).map(|i| sobol_2(i, 0x9abc_def1)).collect();
