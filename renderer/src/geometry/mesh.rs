@@ -21,6 +21,11 @@ pub struct TriangleMesh {
     pub normals: Option<Vec<Vec3>>,
     /// Vertex texture coordinates.
     pub uvs: Option<Vec<Vec2>>,
+    /// Unit vertex tangents `(x, y, z, w)` (glTF `TANGENT`, `w` = ±1
+    /// handedness). When present, the interpolated tangent sets the shading
+    /// frame's `s` axis instead of `dp_du`; `w` is kept but unused (our frame
+    /// is always `t = n × s`).
+    pub tangents: Option<Vec<glam::Vec4>>,
     /// Triangles as vertex index triples.
     pub indices: Vec<[u32; 3]>,
     /// Negate geometric and shading normals (`flip_normals`).
@@ -121,6 +126,18 @@ impl TriangleMesh {
             }
             if let Some(v) = uv.iter().position(|t| !t.is_finite()) {
                 return Err(MeshProblem::NonFinite { vertex: v });
+            }
+        }
+        if let Some(t) = &mut self.tangents {
+            if t.len() != nv {
+                return Err(MeshProblem::AttributeCount { what: "tangents", count: t.len(), vertex_count: nv });
+            }
+            if let Some(v) = t.iter().position(|t| !t.is_finite()) {
+                return Err(MeshProblem::NonFinite { vertex: v });
+            }
+            let sign = if glam::Mat3::from_mat4(to_world).determinant() < 0.0 { -1.0 } else { 1.0 };
+            for t in t.iter_mut() {
+                *t = to_world.transform_vector3(t.truncate()).normalize_or_zero().extend(t.w * sign);
             }
         }
         let normal_matrix = to_world.inverse().transpose();
@@ -242,11 +259,24 @@ impl TriangleMesh {
             dp_du = f.s;
             dp_dv = f.t;
         }
+        // The shading tangent: the mesh's own tangents if it has them.
+        let s_axis = match &self.tangents {
+            Some(tangents) => {
+                let [t0, t1, t2] = idx.map(|v| tangents[v as usize].truncate());
+                let s = t0 * b0 + t1 * b1 + t2 * b2;
+                if s.length_squared() > 1e-12 {
+                    s
+                } else {
+                    dp_du
+                }
+            }
+            None => dp_du,
+        };
         SurfaceInteraction {
             p,
             t,
             n,
-            sh_frame: Frame::from_normal_tangent(ns, dp_du),
+            sh_frame: Frame::from_normal_tangent(ns, s_axis),
             uv,
             dp_du,
             dp_dv,

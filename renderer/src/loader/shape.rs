@@ -1,6 +1,35 @@
-//! `<shape>`: `obj`, `ply`, `rectangle`, `cube`, `disk`, `sphere`, each
-//! with `to_world`, `flip_normals`, an optional nested `<bsdf>` (default:
-//! diffuse 0.5, or black when the shape emits) and `<emitter type="area">`.
+//! `<shape>`: `obj`, `ply`, `gltf` (ours), `rectangle`, `cube`, `disk`,
+//! `sphere`, each with `to_world`, `flip_normals`, an optional nested
+//! `<bsdf>` (default: diffuse 0.5, or black when the shape emits) and
+//! `<emitter type="area">`.
+//!
+//! ## `gltf` (ours; Mitsuba 3 has no glTF shape)
+//!
+//! A triangle mesh from a glTF 2.0 file (`.gltf` + buffers, or `.glb`), with
+//! its node transforms, normals, UVs (used as stored: glTF's top-left uv
+//! origin is already our texture convention) and tangents
+//! ([`meshio::gltf`] documents what is read and how).
+//!
+//! | parameter | type | default | meaning |
+//! |---|---|---|---|
+//! | `filename` | string | required | the glTF file (relative to the scene) |
+//! | `mesh` | string | none | load only the instances of the mesh with this name |
+//! | `node` | string | none | load only this node and its descendants (not with `mesh`) |
+//! | `to_world` | transform | identity | applied **after** the glTF node transforms |
+//! | `face_normals` | boolean | false | ignore the file's normals: flat shading |
+//! | `flip_normals` | boolean | false | negate geometric and shading normals |
+//!
+//! Without `mesh` or `node`, every mesh instance of the file's default scene
+//! is loaded, merged into one shape.
+//!
+//! ```xml
+//! <shape type="gltf">
+//!     <string name="filename" value="garment.gltf"/>
+//!     <string name="node" value="Shirt"/>
+//!     <transform name="to_world"><scale value="0.01"/></transform>
+//!     <bsdf type="diffuse"/>
+//! </shape>
+//! ```
 
 use super::{emitter, required_file, Builder};
 use crate::error::SceneError;
@@ -12,7 +41,7 @@ use crate::texture::Texture;
 use crate::xml::{Node, Props};
 use glam::{Mat4, Vec3};
 
-const PLUGINS: &[&str] = &["obj", "ply", "rectangle", "cube", "disk", "sphere"];
+const PLUGINS: &[&str] = &["obj", "ply", "gltf", "rectangle", "cube", "disk", "sphere"];
 
 fn finalize(mesh: TriangleMesh, node: &Node, to_world: Mat4, face_normals: bool, flip: bool) -> Result<Shape, SceneError> {
     mesh.finalize(to_world, face_normals, flip)
@@ -29,6 +58,23 @@ fn mesh_file(p: &Props, node: &Node, flip_tex_default: bool, to_world: Mat4, fli
         _ => meshio::ply::read(&path, flip_tex),
     }
     .map_err(|e| SceneError::mesh(p.loc_of("filename"), &path, e.0))?;
+    mesh.finalize(to_world, face_normals, flip)
+        .map(Shape::Mesh)
+        .map_err(|e| SceneError::mesh(p.loc_of("filename"), &path, e.to_string()))
+}
+
+fn gltf_file(p: &Props, to_world: Mat4, flip: bool) -> Result<Shape, SceneError> {
+    let path = required_file(p, "filename")?;
+    let face_normals = p.bool("face_normals", false)?;
+    let mesh_name = p.string_opt("mesh")?;
+    let node_name = p.string_opt("node")?;
+    let selection = match (&mesh_name, &node_name) {
+        (Some(_), Some(_)) => return Err(SceneError::invalid(p.loc_of("node"), "give either mesh or node, not both")),
+        (Some(m), None) => meshio::gltf::Selection::Mesh(m),
+        (None, Some(n)) => meshio::gltf::Selection::Node(n),
+        (None, None) => meshio::gltf::Selection::All,
+    };
+    let mesh = meshio::gltf::read(&path, selection).map_err(|e| SceneError::mesh(p.loc_of("filename"), &path, e.0))?;
     mesh.finalize(to_world, face_normals, flip)
         .map(Shape::Mesh)
         .map_err(|e| SceneError::mesh(p.loc_of("filename"), &path, e.to_string()))
@@ -52,6 +98,7 @@ pub(crate) fn build(b: &mut Builder, node: &Node) -> Result<(), SceneError> {
     let shape = match node.plugin.as_str() {
         "obj" => mesh_file(&p, node, true, to_world, flip)?,
         "ply" => mesh_file(&p, node, false, to_world, flip)?,
+        "gltf" => gltf_file(&p, to_world, flip)?,
         "rectangle" => finalize(primitives::rectangle(), node, to_world, false, flip)?,
         "cube" => finalize(primitives::cube(), node, to_world, false, flip)?,
         "disk" => Shape::Disk(

@@ -1,7 +1,8 @@
-//! Mesh file readers: Wavefront OBJ (`tobj`) and PLY (`ply-rs-bw`, ASCII and
+//! Mesh file readers: Wavefront OBJ (`tobj`), glTF 2.0 (`gltf`) and PLY (`ply-rs-bw`, ASCII and
 //! binary of both endiannesses). They return an untransformed
 //! [`TriangleMesh`]; the loader applies `to_world` and validates it.
 
+pub mod gltf;
 pub mod obj;
 pub mod ply;
 
