@@ -25,7 +25,9 @@ fn write_gltf(path: &Path, flip_v: bool) {
     } else {
         f(&mut bin, &[0., 1., 1., 1., 1., 0., 0., 0.]);
     }
-    [0u16, 1, 2, 0, 2, 3].iter().for_each(|i| bin.extend(i.to_le_bytes()));
+    [0u16, 1, 2, 0, 2, 3]
+        .iter()
+        .for_each(|i| bin.extend(i.to_le_bytes()));
     let bin_name = path.with_extension("bin");
     std::fs::write(&bin_name, &bin).unwrap();
     // Node: translate (-1, -1, 0) after scale 2 (glTF TRS = T·R·S), so the
@@ -66,7 +68,8 @@ fn scene(shape: &str) -> String {
 }
 
 const BSDF: &str = r#"<bsdf type="diffuse"><texture name="reflectance" type="bitmap"><string name="filename" value="TEXTURE"/></texture></bsdf>"#;
-const TO_WORLD: &str = r#"<transform name="to_world"><rotate z="1" angle="20"/><translate x="0.1"/></transform>"#;
+const TO_WORLD: &str =
+    r#"<transform name="to_world"><rotate z="1" angle="20"/><translate x="0.1"/></transform>"#;
 
 fn render(name: &str, xml: &str) -> Image {
     let path = dir().join(name);
@@ -82,15 +85,39 @@ fn gltf_quad_renders_as_the_obj_quad() {
     std::fs::write(d.join("quad.obj"), "v -1 -1 0\nv 1 -1 0\nv 1 1 0\nv -1 1 0\nvt 0 0\nvt 1 0\nvt 1 1\nvt 0 1\nvn 0 0 1\nf 1/1/1 2/2/1 3/3/1 1/1/1 3/3/1 4/4/1\n").unwrap();
     write_gltf(&d.join("quad.gltf"), false);
     write_gltf(&d.join("quad_flipped.gltf"), true);
-    let obj = render("obj.xml", &scene(&format!(r#"<shape type="obj"><string name="filename" value="quad.obj"/>{TO_WORLD}{BSDF}</shape>"#)));
-    let gltf = render("gltf.xml", &scene(&format!(r#"<shape type="gltf"><string name="filename" value="quad.gltf"/><string name="node" value="Quad"/>{TO_WORLD}{BSDF}</shape>"#)));
-    let flipped = render("flipped.xml", &scene(&format!(r#"<shape type="gltf"><string name="filename" value="quad_flipped.gltf"/><string name="mesh" value="QuadMesh"/>{TO_WORLD}{BSDF}</shape>"#)));
+    let obj = render(
+        "obj.xml",
+        &scene(&format!(
+            r#"<shape type="obj"><string name="filename" value="quad.obj"/>{TO_WORLD}{BSDF}</shape>"#
+        )),
+    );
+    let gltf = render(
+        "gltf.xml",
+        &scene(&format!(
+            r#"<shape type="gltf"><string name="filename" value="quad.gltf"/><string name="node" value="Quad"/>{TO_WORLD}{BSDF}</shape>"#
+        )),
+    );
+    let flipped = render(
+        "flipped.xml",
+        &scene(&format!(
+            r#"<shape type="gltf"><string name="filename" value="quad_flipped.gltf"/><string name="mesh" value="QuadMesh"/>{TO_WORLD}{BSDF}</shape>"#
+        )),
+    );
     let same = compare(&gltf, &obj).unwrap();
     let other = compare(&flipped, &obj).unwrap();
-    println!("glTF vs OBJ: relMSE {:.3e}, mae {:.3e}; v-flipped glTF vs OBJ: relMSE {:.3e}", same.relmse, same.mae, other.relmse);
+    println!(
+        "glTF vs OBJ: relMSE {:.3e}, mae {:.3e}; v-flipped glTF vs OBJ: relMSE {:.3e}",
+        same.relmse, same.mae, other.relmse
+    );
     // Same sampler streams, same geometry up to rounding: nearly identical.
-    assert!(same.relmse < 1e-6 && same.mae < 1e-4, "glTF and OBJ quads differ: {same:?}");
-    assert!(other.relmse > 1e-3, "a v-flipped glTF quad should look different: {other:?}");
+    assert!(
+        same.relmse < 1e-6 && same.mae < 1e-4,
+        "glTF and OBJ quads differ: {same:?}"
+    );
+    assert!(
+        other.relmse > 1e-3,
+        "a v-flipped glTF quad should look different: {other:?}"
+    );
 }
 
 #[test]
@@ -98,10 +125,22 @@ fn gltf_xml_errors_name_the_problem() {
     let d = dir();
     write_gltf(&d.join("err.gltf"), false);
     let cases = [
-        (r#"<shape type="gltf"><string name="filename" value="err.gltf"/><string name="mesh" value="QuadMesh"/><string name="node" value="Quad"/></shape>"#, "either mesh or node"),
-        (r#"<shape type="gltf"><string name="filename" value="err.gltf"/><string name="node" value="Shirt"/></shape>"#, "no node named \"Shirt\""),
-        (r#"<shape type="gltf"><string name="filename" value="nothere.gltf"/></shape>"#, "nothere.gltf"),
-        (r#"<shape type="gltf"><string name="filename" value="err.gltf"/><boolean name="flip_tex_coords" value="true"/></shape>"#, "flip_tex_coords"),
+        (
+            r#"<shape type="gltf"><string name="filename" value="err.gltf"/><string name="mesh" value="QuadMesh"/><string name="node" value="Quad"/></shape>"#,
+            "either mesh or node",
+        ),
+        (
+            r#"<shape type="gltf"><string name="filename" value="err.gltf"/><string name="node" value="Shirt"/></shape>"#,
+            "no node named \"Shirt\"",
+        ),
+        (
+            r#"<shape type="gltf"><string name="filename" value="nothere.gltf"/></shape>"#,
+            "nothere.gltf",
+        ),
+        (
+            r#"<shape type="gltf"><string name="filename" value="err.gltf"/><boolean name="flip_tex_coords" value="true"/></shape>"#,
+            "flip_tex_coords",
+        ),
     ];
     for (i, (shape, expect)) in cases.iter().enumerate() {
         let path = d.join(format!("err{i}.xml"));
@@ -110,6 +149,9 @@ fn gltf_xml_errors_name_the_problem() {
             Ok(_) => panic!("case {i} loaded"),
             Err(e) => e.to_string(),
         };
-        assert!(e.contains(expect) && e.contains(&format!("err{i}.xml")), "case {i}: {e}");
+        assert!(
+            e.contains(expect) && e.contains(&format!("err{i}.xml")),
+            "case {i}: {e}"
+        );
     }
 }

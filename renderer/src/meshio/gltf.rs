@@ -50,7 +50,8 @@ fn err(msg: impl Into<String>) -> MeshFileError {
 /// Reads the selected meshes of a glTF file, in the file's space with node
 /// transforms applied.
 pub fn read(path: &Path, selection: Selection) -> Result<TriangleMesh, MeshFileError> {
-    let gltf = gltf::Gltf::open(path).map_err(|e| err(format!("not a readable glTF 2.0 file: {e}")))?;
+    let gltf =
+        gltf::Gltf::open(path).map_err(|e| err(format!("not a readable glTF 2.0 file: {e}")))?;
     let base = path.parent().unwrap_or(Path::new("."));
     let buffers = gltf::import_buffers(&gltf.document, Some(base), gltf.blob.clone())
         .map_err(|e| err(format!("cannot load the glTF buffers: {e}")))?;
@@ -65,11 +66,17 @@ pub fn read(path: &Path, selection: Selection) -> Result<TriangleMesh, MeshFileE
         }
     }
     let mut global = vec![Mat4::IDENTITY; n];
-    let mut stack: Vec<(gltf::Node, Mat4)> = doc.nodes().filter(|nd| parent[nd.index()].is_none()).map(|nd| (nd, Mat4::IDENTITY)).collect();
+    let mut stack: Vec<(gltf::Node, Mat4)> = doc
+        .nodes()
+        .filter(|nd| parent[nd.index()].is_none())
+        .map(|nd| (nd, Mat4::IDENTITY))
+        .collect();
     let mut visited = vec![false; n];
     while let Some((node, m)) = stack.pop() {
         if std::mem::replace(&mut visited[node.index()], true) {
-            return Err(err("the glTF node hierarchy has a cycle or a node with two parents"));
+            return Err(err(
+                "the glTF node hierarchy has a cycle or a node with two parents",
+            ));
         }
         let g = m * Mat4::from_cols_array_2d(&node.transform().matrix());
         global[node.index()] = g;
@@ -94,7 +101,10 @@ pub fn read(path: &Path, selection: Selection) -> Result<TriangleMesh, MeshFileE
         Selection::All => {
             let roots: Vec<gltf::Node> = match doc.default_scene().or_else(|| doc.scenes().next()) {
                 Some(scene) => scene.nodes().collect(),
-                None => doc.nodes().filter(|nd| parent[nd.index()].is_none()).collect(),
+                None => doc
+                    .nodes()
+                    .filter(|nd| parent[nd.index()].is_none())
+                    .collect(),
             };
             for r in roots {
                 subtree(r, &global, &mut instances);
@@ -103,15 +113,27 @@ pub fn read(path: &Path, selection: Selection) -> Result<TriangleMesh, MeshFileE
         Selection::Node(name) => {
             let found: Vec<gltf::Node> = doc.nodes().filter(|nd| nd.name() == Some(name)).collect();
             match found.len() {
-                0 => return Err(err(format!("no node named {name:?} (nodes: {})", names(doc.nodes().map(|x| x.name()))))),
+                0 => {
+                    return Err(err(format!(
+                        "no node named {name:?} (nodes: {})",
+                        names(doc.nodes().map(|x| x.name()))
+                    )))
+                }
                 1 => subtree(found[0].clone(), &global, &mut instances),
-                k => return Err(err(format!("{k} nodes are named {name:?}; the name must be unique"))),
+                k => {
+                    return Err(err(format!(
+                        "{k} nodes are named {name:?}; the name must be unique"
+                    )))
+                }
             }
         }
         Selection::Mesh(name) => {
             let meshes: Vec<gltf::Mesh> = doc.meshes().filter(|m| m.name() == Some(name)).collect();
             if meshes.is_empty() {
-                return Err(err(format!("no mesh named {name:?} (meshes: {})", names(doc.meshes().map(|x| x.name())))));
+                return Err(err(format!(
+                    "no mesh named {name:?} (meshes: {})",
+                    names(doc.meshes().map(|x| x.name()))
+                )));
             }
             for nd in doc.nodes() {
                 if let Some(m) = nd.mesh().filter(|m| m.name() == Some(name)) {
@@ -126,13 +148,17 @@ pub fn read(path: &Path, selection: Selection) -> Result<TriangleMesh, MeshFileE
     }
 
     let mut mesh = TriangleMesh::default();
-    let (mut normals, mut uvs, mut tangents) = (Some(Vec::new()), Some(Vec::new()), Some(Vec::<Vec4>::new()));
+    let (mut normals, mut uvs, mut tangents) =
+        (Some(Vec::new()), Some(Vec::new()), Some(Vec::<Vec4>::new()));
     for (m, xf) in &instances {
         let normal_matrix = Mat3::from_mat4(*xf).inverse().transpose();
         let mirror = Mat3::from_mat4(*xf).determinant() < 0.0;
         for prim in m.primitives() {
             let mode = prim.mode();
-            if !matches!(mode, Mode::Triangles | Mode::TriangleStrip | Mode::TriangleFan) {
+            if !matches!(
+                mode,
+                Mode::Triangles | Mode::TriangleStrip | Mode::TriangleFan
+            ) {
                 continue;
             }
             let reader = prim.reader(|b| buffers.get(b.index()).map(|d| &d.0[..]));
@@ -149,14 +175,24 @@ pub fn read(path: &Path, selection: Selection) -> Result<TriangleMesh, MeshFileE
                 None => (0..nv as u32).collect(),
             };
             if let Some(&bad) = idx.iter().find(|&&i| i as usize >= nv) {
-                return Err(err(format!("mesh {mesh_name:?}: index {bad} past its {nv} vertices")));
+                return Err(err(format!(
+                    "mesh {mesh_name:?}: index {bad} past its {nv} vertices"
+                )));
             }
             let tris: Vec<[u32; 3]> = match mode {
                 Mode::Triangles => idx.chunks_exact(3).map(|t| [t[0], t[1], t[2]]).collect(),
                 Mode::TriangleStrip => (0..idx.len().saturating_sub(2))
-                    .map(|i| if i % 2 == 0 { [idx[i], idx[i + 1], idx[i + 2]] } else { [idx[i + 1], idx[i], idx[i + 2]] })
+                    .map(|i| {
+                        if i % 2 == 0 {
+                            [idx[i], idx[i + 1], idx[i + 2]]
+                        } else {
+                            [idx[i + 1], idx[i], idx[i + 2]]
+                        }
+                    })
                     .collect(),
-                _ => (1..idx.len().saturating_sub(1)).map(|i| [idx[i], idx[i + 1], idx[0]]).collect(),
+                _ => (1..idx.len().saturating_sub(1))
+                    .map(|i| [idx[i], idx[i + 1], idx[0]])
+                    .collect(),
             };
             mesh.indices.extend(tris.into_iter().map(|t| {
                 let t = t.map(|i| base + i);
@@ -168,7 +204,9 @@ pub fn read(path: &Path, selection: Selection) -> Result<TriangleMesh, MeshFileE
             }));
             mesh.positions.extend(pos);
             match (normals.as_mut(), reader.read_normals()) {
-                (Some(out), Some(r)) => out.extend(r.map(|v| (normal_matrix * Vec3::from(v)).normalize_or_zero())),
+                (Some(out), Some(r)) => {
+                    out.extend(r.map(|v| (normal_matrix * Vec3::from(v)).normalize_or_zero()))
+                }
                 _ => normals = None,
             }
             match (uvs.as_mut(), reader.read_tex_coords(0)) {
@@ -178,15 +216,23 @@ pub fn read(path: &Path, selection: Selection) -> Result<TriangleMesh, MeshFileE
             let sign = if mirror { -1.0 } else { 1.0 };
             match (tangents.as_mut(), reader.read_tangents()) {
                 (Some(out), Some(r)) => out.extend(r.map(|t| {
-                    let v = xf.transform_vector3(Vec3::new(t[0], t[1], t[2])).normalize_or_zero();
+                    let v = xf
+                        .transform_vector3(Vec3::new(t[0], t[1], t[2]))
+                        .normalize_or_zero();
                     v.extend(t[3] * sign)
                 })),
                 _ => tangents = None,
             }
             let nv_all = mesh.positions.len();
-            for (what, len) in [("NORMAL", normals.as_ref().map(Vec::len)), ("TEXCOORD_0", uvs.as_ref().map(Vec::len)), ("TANGENT", tangents.as_ref().map(Vec::len))] {
+            for (what, len) in [
+                ("NORMAL", normals.as_ref().map(Vec::len)),
+                ("TEXCOORD_0", uvs.as_ref().map(Vec::len)),
+                ("TANGENT", tangents.as_ref().map(Vec::len)),
+            ] {
                 if let Some(len) = len.filter(|&l| l != nv_all) {
-                    return Err(err(format!("mesh {mesh_name:?}: {len} {what} values for {nv_all} vertices")));
+                    return Err(err(format!(
+                        "mesh {mesh_name:?}: {len} {what} values for {nv_all} vertices"
+                    )));
                 }
             }
         }
@@ -205,7 +251,9 @@ pub fn read(path: &Path, selection: Selection) -> Result<TriangleMesh, MeshFileE
 }
 
 fn names<'a>(it: impl Iterator<Item = Option<&'a str>>) -> String {
-    let v: Vec<String> = it.map(|n| format!("{:?}", n.unwrap_or("(unnamed)"))).collect();
+    let v: Vec<String> = it
+        .map(|n| format!("{:?}", n.unwrap_or("(unnamed)")))
+        .collect();
     if v.is_empty() {
         "none".into()
     } else {
@@ -228,8 +276,15 @@ mod tests {
         f(&mut bin, &[0., 0., 0., 1., 0., 0., 1., 1., 0., 0., 1., 0.]); // 48 positions
         f(&mut bin, &[0., 0., 1., 0., 0., 1., 0., 0., 1., 0., 0., 1.]); // 48 normals
         f(&mut bin, &[0., 1., 1., 1., 1., 0., 0., 0.]); // 32 uvs
-        f(&mut bin, &[1., 0., 0., 1., 1., 0., 0., 1., 1., 0., 0., 1., 1., 0., 0., 1.]); // 64 tangents
-        [0u16, 1, 2, 0, 2, 3].iter().for_each(|i| bin.extend(i.to_le_bytes())); // 12 indices
+        f(
+            &mut bin,
+            &[
+                1., 0., 0., 1., 1., 0., 0., 1., 1., 0., 0., 1., 1., 0., 0., 1.,
+            ],
+        ); // 64 tangents
+        [0u16, 1, 2, 0, 2, 3]
+            .iter()
+            .for_each(|i| bin.extend(i.to_le_bytes())); // 12 indices
         std::fs::write(dir.join("quad.bin"), &bin).unwrap();
         let json = format!(
             r#"{{"asset": {{"version": "2.0"}}, "scene": 0, "scenes": [{{"nodes": [0, 2]}}],
@@ -266,9 +321,15 @@ mod tests {
         assert_eq!(m.normals.as_ref().unwrap()[0], Vec3::Z);
         // UVs as stored (no flip).
         assert_eq!(m.uvs.as_ref().unwrap()[0], Vec2::new(0.0, 1.0));
-        assert_eq!(m.tangents.as_ref().unwrap()[1], Vec4::new(1.0, 0.0, 0.0, 1.0));
+        assert_eq!(
+            m.tangents.as_ref().unwrap()[1],
+            Vec4::new(1.0, 0.0, 0.0, 1.0)
+        );
         let child = read(&path, Selection::Node("Child")).unwrap();
-        assert_eq!(child.positions, m.positions, "a child node keeps its parents' transforms");
+        assert_eq!(
+            child.positions, m.positions,
+            "a child node keeps its parents' transforms"
+        );
     }
 
     #[test]
@@ -289,7 +350,10 @@ mod tests {
         assert_eq!(t, Vec4::new(-1.0, 0.0, 0.0, -1.0));
         for bad in [Selection::Node("Nope"), Selection::Mesh("Nope")] {
             let e = read(&path, bad).unwrap_err().0;
-            assert!(e.contains("Nope") && e.contains("Quad") || e.contains("Root"), "{e}");
+            assert!(
+                e.contains("Nope") && e.contains("Quad") || e.contains("Root"),
+                "{e}"
+            );
         }
         assert!(read(&d.join("missing.gltf"), Selection::All).is_err());
         std::fs::write(d.join("broken.gltf"), "{ not json").unwrap();

@@ -89,15 +89,26 @@ impl Sampler for LdSampler {
 
     #[inline]
     fn next_1d(&mut self) -> f32 {
-        let j = permute_shuffle(self.index, self.count, self.scramble_seed.wrapping_add(self.dimension));
+        let j = permute_shuffle(
+            self.index,
+            self.count,
+            self.scramble_seed.wrapping_add(self.dimension),
+        );
         self.dimension += 1;
         radical_inverse_2(j, self.scramble_1d)
     }
 
     #[inline]
     fn next_2d(&mut self) -> Vec2 {
-        let j = permute_shuffle(self.index, self.count, self.scramble_seed.wrapping_add(self.dimension));
+        let j = permute_shuffle(
+            self.index,
+            self.count,
+            self.scramble_seed.wrapping_add(self.dimension),
+        );
         self.dimension += 1;
-        Vec2::new(radical_inverse_2(j, self.scramble_2d.0), sobol_2(j, self.scramble_2d.1))
+        Vec2::new(
+            radical_inverse_2(j, self.scramble_2d.0),
+            sobol_2(j, self.scramble_2d.1),
+        )
     }
 }

@@ -101,7 +101,13 @@ pub enum SamplerKind {
 
 impl SamplerKind {
     /// The plugin names, in the order of the table above.
-    pub const NAMES: &'static [&'static str] = &["independent", "stratified", "multijitter", "ldsampler", "zsobol"];
+    pub const NAMES: &'static [&'static str] = &[
+        "independent",
+        "stratified",
+        "multijitter",
+        "ldsampler",
+        "zsobol",
+    ];
 
     /// The kind for a plugin name, with default options (`jitter` on).
     pub fn from_name(name: &str) -> Option<Self> {
@@ -174,8 +180,12 @@ impl AnySampler {
     pub fn new(kind: SamplerKind, spp: u32, seed: u64, film: (u32, u32)) -> Self {
         match kind {
             SamplerKind::Independent => Self::Independent(Independent::new(seed)),
-            SamplerKind::Stratified { jitter } => Self::Stratified(Stratified::new(spp, seed, jitter)),
-            SamplerKind::Multijitter { jitter } => Self::Multijitter(Multijitter::new(spp, seed, jitter)),
+            SamplerKind::Stratified { jitter } => {
+                Self::Stratified(Stratified::new(spp, seed, jitter))
+            }
+            SamplerKind::Multijitter { jitter } => {
+                Self::Multijitter(Multijitter::new(spp, seed, jitter))
+            }
             SamplerKind::LdSampler => Self::LdSampler(LdSampler::new(spp, seed)),
             SamplerKind::ZSobol => Self::ZSobol(ZSobol::new(spp, seed, film.0, film.1)),
         }

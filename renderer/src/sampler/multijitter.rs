@@ -67,7 +67,16 @@ impl Multijitter {
     /// A sampler for `spp` samples per pixel (rounded up to `rx·ry`).
     pub fn new(spp: u32, seed: u64, jitter: bool) -> Self {
         let res = resolution(spp);
-        Self { seeds: PixelSeed::new(seed), count: res.0 * res.1, res, jitter, perm_seed: 0, index: 0, dimension: 0, rng: Pcg32::new(0, 0) }
+        Self {
+            seeds: PixelSeed::new(seed),
+            count: res.0 * res.1,
+            res,
+            jitter,
+            perm_seed: 0,
+            index: 0,
+            dimension: 0,
+            rng: Pcg32::new(0, 0),
+        }
     }
 
     /// Samples per pixel after rounding.

@@ -24,10 +24,14 @@ pub fn tea(mut v0: u32, mut v1: u32, rounds: u32) -> (u32, u32) {
     for _ in 0..rounds {
         sum = sum.wrapping_add(0x9e37_79b9);
         v0 = v0.wrapping_add(
-            ((v1 << 4).wrapping_add(0xa341_316c)) ^ v1.wrapping_add(sum) ^ ((v1 >> 5).wrapping_add(0xc801_3ea4)),
+            ((v1 << 4).wrapping_add(0xa341_316c))
+                ^ v1.wrapping_add(sum)
+                ^ ((v1 >> 5).wrapping_add(0xc801_3ea4)),
         );
         v1 = v1.wrapping_add(
-            ((v0 << 4).wrapping_add(0xad90_777d)) ^ v0.wrapping_add(sum) ^ ((v0 >> 5).wrapping_add(0x7e95_761e)),
+            ((v0 << 4).wrapping_add(0xad90_777d))
+                ^ v0.wrapping_add(sum)
+                ^ ((v0 >> 5).wrapping_add(0x7e95_761e)),
         );
     }
     (v0, v1)
@@ -175,14 +179,19 @@ mod tests {
         assert_eq!(tea(0, 0, 4), (1576399551, 1422788794));
         assert_eq!(tea(5, 7, 4), (2032901574, 3581688422));
         assert_eq!(tea(0xdead_beef, 12345, 2), (2202183946, 4120487280));
-        let k: Vec<u32> = (0..10).map(|i| permute_kensler(i, 10, 0x123_4567)).collect();
+        let k: Vec<u32> = (0..10)
+            .map(|i| permute_kensler(i, 10, 0x123_4567))
+            .collect();
         assert_eq!(k, [0, 4, 9, 1, 3, 6, 5, 7, 2, 8]);
         let s: Vec<u32> = (0..16).map(|i| permute_shuffle(i, 16, 99)).collect();
         assert_eq!(s, [4, 13, 15, 14, 10, 3, 1, 8, 12, 9, 11, 2, 6, 7, 5, 0]);
         let r: Vec<f32> = (0..4).map(|i| radical_inverse_2(i, 0x9abc_def1)).collect();
         assert_eq!(r, [0.604_444_4, 0.104_444_385, 0.854_444_4, 0.354_444_38]);
         let y: Vec<f32> = (0..4).map(|i| sobol_2(i, 0x9abc_def1)).collect();
-        for (a, b) in y.iter().zip([0.604_444_44, 0.104_444_44, 0.354_444_44, 0.854_444_44]) {
+        for (a, b) in y
+            .iter()
+            .zip([0.604_444_44, 0.104_444_44, 0.354_444_44, 0.854_444_44])
+        {
             assert!((a - b).abs() < 1e-7, "{a} vs {b}");
         }
     }

@@ -64,7 +64,16 @@ impl Stratified {
     pub fn new(spp: u32, seed: u64, jitter: bool) -> Self {
         let count = sample_count(spp.max(1));
         let resolution = (count as f64).sqrt().round() as u32;
-        Self { seeds: PixelSeed::new(seed), count, resolution, jitter, perm_seed: 0, index: 0, dimension: 0, rng: Pcg32::new(0, 0) }
+        Self {
+            seeds: PixelSeed::new(seed),
+            count,
+            resolution,
+            jitter,
+            perm_seed: 0,
+            index: 0,
+            dimension: 0,
+            rng: Pcg32::new(0, 0),
+        }
     }
 
     /// Samples per pixel after rounding.
@@ -92,7 +101,11 @@ impl Sampler for Stratified {
 
     #[inline]
     fn next_1d(&mut self) -> f32 {
-        let p = permute_kensler(self.index, self.count, self.perm_seed.wrapping_add(self.dimension));
+        let p = permute_kensler(
+            self.index,
+            self.count,
+            self.perm_seed.wrapping_add(self.dimension),
+        );
         self.dimension += 1;
         let j = self.jitter();
         ((p as f32 + j) / self.count as f32).min(ONE_MINUS_EPSILON)
@@ -100,11 +113,18 @@ impl Sampler for Stratified {
 
     #[inline]
     fn next_2d(&mut self) -> Vec2 {
-        let p = permute_kensler(self.index, self.count, self.perm_seed.wrapping_add(self.dimension));
+        let p = permute_kensler(
+            self.index,
+            self.count,
+            self.perm_seed.wrapping_add(self.dimension),
+        );
         self.dimension += 1;
         let (y, x) = (p / self.resolution, p % self.resolution);
         let (jx, jy) = (self.jitter(), self.jitter());
         let inv = 1.0 / self.resolution as f32;
-        Vec2::new(((x as f32 + jx) * inv).min(ONE_MINUS_EPSILON), ((y as f32 + jy) * inv).min(ONE_MINUS_EPSILON))
+        Vec2::new(
+            ((x as f32 + jx) * inv).min(ONE_MINUS_EPSILON),
+            ((y as f32 + jy) * inv).min(ONE_MINUS_EPSILON),
+        )
     }
 }

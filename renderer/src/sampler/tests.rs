@@ -39,22 +39,42 @@ fn draw(s: &mut AnySampler, pixel: u64, spp: u32, calls: &[Call]) -> Vec<Vec<Vec
         .collect()
 }
 
-const CALLS: [Call; 7] = [Call::Two, Call::Two, Call::One, Call::Two, Call::One, Call::One, Call::Two];
+const CALLS: [Call; 7] = [
+    Call::Two,
+    Call::Two,
+    Call::One,
+    Call::Two,
+    Call::One,
+    Call::One,
+    Call::Two,
+];
 
 #[test]
 fn sample_counts_round_as_mitsuba() {
     // Printed by Mitsuba 3.9.1: mi.load_dict({'type': t, 'sample_count': n}).sample_count().
     let n = [1u32, 2, 3, 5, 8, 10, 12, 16, 17, 32, 50, 100, 257];
     let mitsuba: [(SamplerKind, [u32; 13]); 3] = [
-        (SamplerKind::Stratified { jitter: true }, [1, 4, 4, 9, 9, 16, 16, 16, 25, 36, 64, 100, 289]),
-        (SamplerKind::Multijitter { jitter: true }, [1, 2, 3, 6, 8, 12, 12, 16, 20, 35, 56, 100, 272]),
-        (SamplerKind::LdSampler, [4, 4, 4, 16, 16, 16, 16, 16, 64, 64, 64, 256, 1024]),
+        (
+            SamplerKind::Stratified { jitter: true },
+            [1, 4, 4, 9, 9, 16, 16, 16, 25, 36, 64, 100, 289],
+        ),
+        (
+            SamplerKind::Multijitter { jitter: true },
+            [1, 2, 3, 6, 8, 12, 12, 16, 20, 35, 56, 100, 272],
+        ),
+        (
+            SamplerKind::LdSampler,
+            [4, 4, 4, 16, 16, 16, 16, 16, 64, 64, 64, 256, 1024],
+        ),
     ];
     for (kind, want) in mitsuba {
         let got: Vec<u32> = n.iter().map(|&n| kind.sample_count(n)).collect();
         assert_eq!(got, want, "{}", kind.name());
     }
-    let z: Vec<u32> = n.iter().map(|&n| SamplerKind::ZSobol.sample_count(n)).collect();
+    let z: Vec<u32> = n
+        .iter()
+        .map(|&n| SamplerKind::ZSobol.sample_count(n))
+        .collect();
     assert_eq!(z, [1, 2, 4, 8, 8, 16, 16, 16, 32, 32, 64, 128, 512]);
     assert_eq!(SamplerKind::Independent.sample_count(7), 7);
     for name in SamplerKind::NAMES {
@@ -68,8 +88,15 @@ fn values_lie_in_the_unit_interval() {
     for kind in KINDS {
         let mut s = AnySampler::new(kind, 16, 3, FILM);
         for pixel in 0..50 {
-            for v in draw(&mut s, pixel, kind.sample_count(16), &CALLS).into_iter().flatten() {
-                assert!((0.0..1.0).contains(&v.x) && (0.0..1.0).contains(&v.y), "{}: {v}", kind.name());
+            for v in draw(&mut s, pixel, kind.sample_count(16), &CALLS)
+                .into_iter()
+                .flatten()
+            {
+                assert!(
+                    (0.0..1.0).contains(&v.x) && (0.0..1.0).contains(&v.y),
+                    "{}: {v}",
+                    kind.name()
+                );
             }
         }
     }
@@ -88,7 +115,10 @@ fn strata_1d(values: impl Iterator<Item = f32>, strata: u32) -> Vec<u32> {
 fn cells(values: impl Iterator<Item = Vec2>, nx: u32, ny: u32) -> Vec<u32> {
     let mut c = vec![0; (nx * ny) as usize];
     for v in values {
-        let (i, j) = (((v.x * nx as f32) as u32).min(nx - 1), ((v.y * ny as f32) as u32).min(ny - 1));
+        let (i, j) = (
+            ((v.x * nx as f32) as u32).min(nx - 1),
+            ((v.y * ny as f32) as u32).min(ny - 1),
+        );
         c[(j * nx + i) as usize] += 1;
     }
     c
@@ -107,11 +137,16 @@ fn stratified_hits_every_stratum_once() {
                     Call::One => strata_1d(v.iter().map(|x| x[d].x), spp),
                     Call::Two => cells(v.iter().map(|x| x[d]), r, r),
                 };
-                assert!(counts.iter().all(|&c| c == 1), "spp {spp} pixel {pixel} dim {d}: {counts:?}");
+                assert!(
+                    counts.iter().all(|&c| c == 1),
+                    "spp {spp} pixel {pixel} dim {d}: {counts:?}"
+                );
             }
             if !jitter {
                 // Every sample at its stratum's centre.
-                assert!(v.iter().all(|x| ((x[0].x * r as f32) - 0.5).fract().abs() < 1e-5));
+                assert!(v
+                    .iter()
+                    .all(|x| ((x[0].x * r as f32) - 0.5).fract().abs() < 1e-5));
             }
         }
     }
@@ -132,7 +167,9 @@ fn multijitter_stratifies_cells_and_both_projections() {
                     Call::One => strata_1d(col.map(|p| p.x), spp).iter().all(|&c| c == 1),
                     Call::Two => {
                         cells(col.clone(), rx, ry).iter().all(|&c| c == 1)
-                            && strata_1d(col.clone().map(|p| p.x), spp).iter().all(|&c| c == 1)
+                            && strata_1d(col.clone().map(|p| p.x), spp)
+                                .iter()
+                                .all(|&c| c == 1)
                             && strata_1d(col.map(|p| p.y), spp).iter().all(|&c| c == 1)
                     }
                 };
@@ -147,7 +184,11 @@ fn multijitter_stratifies_cells_and_both_projections() {
 fn is_02_net(points: &[Vec2]) -> bool {
     let m = points.len().trailing_zeros();
     assert!(points.len().is_power_of_two());
-    (0..=m).all(|a| cells(points.iter().copied(), 1 << a, 1 << (m - a)).iter().all(|&c| c == 1))
+    (0..=m).all(|a| {
+        cells(points.iter().copied(), 1 << a, 1 << (m - a))
+            .iter()
+            .all(|&c| c == 1)
+    })
 }
 
 #[test]
@@ -155,20 +196,34 @@ fn net_test_rejects_a_non_net() {
     // Stratified 4×4 jittered points are not a (0, 4, 2)-net (16 × 1 strips fail),
     // and the test must notice.
     let mut s = AnySampler::new(SamplerKind::Stratified { jitter: true }, 16, 1, FILM);
-    let rejected = (0..20).filter(|&p| !is_02_net(&draw(&mut s, p, 16, &[Call::Two]).iter().map(|x| x[0]).collect::<Vec<_>>())).count();
+    let rejected = (0..20)
+        .filter(|&p| {
+            !is_02_net(
+                &draw(&mut s, p, 16, &[Call::Two])
+                    .iter()
+                    .map(|x| x[0])
+                    .collect::<Vec<_>>(),
+            )
+        })
+        .count();
     assert!(rejected >= 18, "only {rejected} of 20 rejected");
 }
 
 #[test]
 fn ldsampler_and_zsobol_give_02_nets_per_pixel() {
-    for (kind, counts) in [(SamplerKind::LdSampler, &[4u32, 16, 64, 256][..]), (SamplerKind::ZSobol, &[2, 4, 8, 16, 32, 64, 128][..])] {
+    for (kind, counts) in [
+        (SamplerKind::LdSampler, &[4u32, 16, 64, 256][..]),
+        (SamplerKind::ZSobol, &[2, 4, 8, 16, 32, 64, 128][..]),
+    ] {
         for &spp in counts {
             let mut s = AnySampler::new(kind, spp, 9, FILM);
             for pixel in [0u64, 1, 38, 400, 850] {
                 let v = draw(&mut s, pixel, spp, &CALLS);
                 for (d, call) in CALLS.iter().enumerate() {
                     let ok = match call {
-                        Call::One => strata_1d(v.iter().map(|x| x[d].x), spp).iter().all(|&c| c == 1),
+                        Call::One => strata_1d(v.iter().map(|x| x[d].x), spp)
+                            .iter()
+                            .all(|&c| c == 1),
                         Call::Two => is_02_net(&v.iter().map(|x| x[d]).collect::<Vec<_>>()),
                     };
                     assert!(ok, "{} spp {spp} pixel {pixel} dim {d}", kind.name());
@@ -185,7 +240,11 @@ fn zsobol_pixels_are_disjoint_blocks_of_one_sequence() {
     let mut s = AnySampler::new(SamplerKind::ZSobol, 4, 0, (8, 8));
     let mut all = Vec::new();
     for pixel in 0..64 {
-        all.extend(draw(&mut s, pixel, 4, &[Call::Two]).into_iter().map(|x| (x[0].x.to_bits(), x[0].y.to_bits())));
+        all.extend(
+            draw(&mut s, pixel, 4, &[Call::Two])
+                .into_iter()
+                .map(|x| (x[0].x.to_bits(), x[0].y.to_bits())),
+        );
     }
     let n = all.len();
     all.sort_unstable();
@@ -217,7 +276,11 @@ const Z: f64 = 4.753;
 /// values of dimensions 0, 1 and 6, then pairs of dimensions (joint
 /// uniformity, i.e. no correlation between dimensions): the 1-D values of
 /// dimensions 2 and 4, and the x of dimensions 0 and 3.
-fn uniformity(kind: SamplerKind, pixels: u64, transform: impl Fn(Vec2) -> Vec2) -> Vec<(String, f64)> {
+fn uniformity(
+    kind: SamplerKind,
+    pixels: u64,
+    transform: impl Fn(Vec2) -> Vec2,
+) -> Vec<(String, f64)> {
     let spp = kind.sample_count(16);
     let mut s = AnySampler::new(kind, spp, 21, (64, 64));
     let mut pairs: Vec<Vec<Vec2>> = vec![Vec::new(); 5];
@@ -231,8 +294,18 @@ fn uniformity(kind: SamplerKind, pixels: u64, transform: impl Fn(Vec2) -> Vec2) 
             pairs[4].push(Vec2::new(x[0].x, x[3].x));
         }
     }
-    let names = ["dim 0", "dim 1", "dim 6", "1-D dims 2 x 4", "x of dims 0 x 3"];
-    pairs.iter().zip(names).map(|(p, n)| (n.to_string(), chi2(&cells(p.iter().copied(), 16, 16)))).collect()
+    let names = [
+        "dim 0",
+        "dim 1",
+        "dim 6",
+        "1-D dims 2 x 4",
+        "x of dims 0 x 3",
+    ];
+    pairs
+        .iter()
+        .zip(names)
+        .map(|(p, n)| (n.to_string(), chi2(&cells(p.iter().copied(), 16, 16))))
+        .collect()
 }
 
 #[test]
@@ -240,9 +313,16 @@ fn chi_square_uniformity_of_every_dimension() {
     // Stratified without jitter is a lattice of stratum centres by design
     // (checked in `stratified_hits_every_stratum_once`).
     let limit = chi2_critical(255.0, Z);
-    for kind in KINDS.into_iter().filter(|k| *k != SamplerKind::Stratified { jitter: false }) {
+    for kind in KINDS
+        .into_iter()
+        .filter(|k| *k != SamplerKind::Stratified { jitter: false })
+    {
         for (what, stat) in uniformity(kind, 4096, |v| v).into_iter().take(3) {
-            assert!(stat < limit, "{} {what}: chi2 {stat:.1} ≥ {limit:.1}", kind.name());
+            assert!(
+                stat < limit,
+                "{} {what}: chi2 {stat:.1} ≥ {limit:.1}",
+                kind.name()
+            );
         }
     }
 }
@@ -252,7 +332,11 @@ fn independent_and_zsobol_dimensions_are_uncorrelated() {
     let limit = chi2_critical(255.0, Z);
     for kind in [SamplerKind::Independent, SamplerKind::ZSobol] {
         for (what, stat) in uniformity(kind, 4096, |v| v).into_iter().skip(3) {
-            assert!(stat < limit, "{} {what}: chi2 {stat:.1} ≥ {limit:.1}", kind.name());
+            assert!(
+                stat < limit,
+                "{} {what}: chi2 {stat:.1} ≥ {limit:.1}",
+                kind.name()
+            );
         }
     }
 }
@@ -275,11 +359,28 @@ fn mitsuba_samplers_correlate_neighbouring_dimensions_as_mitsuba_does() {
     for (kind, mi_24, mi_03) in mitsuba {
         let stats = uniformity(kind, 2048, |v| v);
         let ours = stats[3].1;
-        println!("{}: chi2 (dim 2, dim 4) ours {ours:.1}, Mitsuba {mi_24:.1}; (x0, x3) ours {:.1}", kind.name(), stats[4].1);
-        assert!(ours > limit, "{}: the correlation Mitsuba has is missing ({ours:.1})", kind.name());
-        assert!((ours / mi_24 - 1.0).abs() < 0.25, "{}: chi2 {ours:.1}, Mitsuba's {mi_24:.1}", kind.name());
+        println!(
+            "{}: chi2 (dim 2, dim 4) ours {ours:.1}, Mitsuba {mi_24:.1}; (x0, x3) ours {:.1}",
+            kind.name(),
+            stats[4].1
+        );
+        assert!(
+            ours > limit,
+            "{}: the correlation Mitsuba has is missing ({ours:.1})",
+            kind.name()
+        );
+        assert!(
+            (ours / mi_24 - 1.0).abs() < 0.25,
+            "{}: chi2 {ours:.1}, Mitsuba's {mi_24:.1}",
+            kind.name()
+        );
         if mi_03 > limit {
-            assert!((stats[4].1 / mi_03 - 1.0).abs() < 0.25, "{}: chi2 {:.1}, Mitsuba's {mi_03:.1}", kind.name(), stats[4].1);
+            assert!(
+                (stats[4].1 / mi_03 - 1.0).abs() < 0.25,
+                "{}: chi2 {:.1}, Mitsuba's {mi_03:.1}",
+                kind.name(),
+                stats[4].1
+            );
         }
     }
 }
@@ -290,7 +391,12 @@ fn chi_square_rejects_a_wrong_sampler() {
     let limit = chi2_critical(255.0, Z);
     for kind in [SamplerKind::Independent, SamplerKind::ZSobol] {
         let stats = uniformity(kind, 4096, |v| Vec2::new(v.x * (0.8 + 0.2 * v.x), v.y));
-        assert!(stats[0].1 > limit, "{}: chi2 {:.1} not above {limit:.1}", kind.name(), stats[0].1);
+        assert!(
+            stats[0].1 > limit,
+            "{}: chi2 {:.1} not above {limit:.1}",
+            kind.name(),
+            stats[0].1
+        );
     }
     // Correlated dimensions must be rejected too.
     let mut fixed = vec![0u32; 256];
@@ -335,7 +441,12 @@ fn deterministic_for_a_seed_and_any_order() {
         let _ = draw(&mut a, 124, spp, &CALLS);
         assert_eq!(forward, draw(&mut a, 123, spp, &CALLS), "{}", kind.name());
         if kind != (SamplerKind::Stratified { jitter: false }) {
-            assert_ne!(forward, draw(&mut c, 123, spp, &CALLS), "{}: another seed", kind.name());
+            assert_ne!(
+                forward,
+                draw(&mut c, 123, spp, &CALLS),
+                "{}: another seed",
+                kind.name()
+            );
         }
     }
 }

@@ -65,10 +65,30 @@ pub fn sample_count(spp: u32) -> u32 {
 
 /// The 24 permutations of four base-4 digits.
 const PERMUTATIONS: [[u8; 4]; 24] = [
-    [0, 1, 2, 3], [0, 1, 3, 2], [0, 2, 1, 3], [0, 2, 3, 1], [0, 3, 2, 1], [0, 3, 1, 2],
-    [1, 0, 2, 3], [1, 0, 3, 2], [1, 2, 0, 3], [1, 2, 3, 0], [1, 3, 2, 0], [1, 3, 0, 2],
-    [2, 1, 0, 3], [2, 1, 3, 0], [2, 0, 1, 3], [2, 0, 3, 1], [2, 3, 0, 1], [2, 3, 1, 0],
-    [3, 1, 2, 0], [3, 1, 0, 2], [3, 2, 1, 0], [3, 2, 0, 1], [3, 0, 2, 1], [3, 0, 1, 2],
+    [0, 1, 2, 3],
+    [0, 1, 3, 2],
+    [0, 2, 1, 3],
+    [0, 2, 3, 1],
+    [0, 3, 2, 1],
+    [0, 3, 1, 2],
+    [1, 0, 2, 3],
+    [1, 0, 3, 2],
+    [1, 2, 0, 3],
+    [1, 2, 3, 0],
+    [1, 3, 2, 0],
+    [1, 3, 0, 2],
+    [2, 1, 0, 3],
+    [2, 1, 3, 0],
+    [2, 0, 1, 3],
+    [2, 0, 3, 1],
+    [2, 3, 0, 1],
+    [2, 3, 1, 0],
+    [3, 1, 2, 0],
+    [3, 1, 0, 2],
+    [3, 2, 1, 0],
+    [3, 2, 0, 1],
+    [3, 0, 2, 1],
+    [3, 0, 1, 2],
 ];
 
 /// pbrt's `MixBits` (a 64-bit finaliser).
@@ -132,7 +152,14 @@ impl ZSobol {
         let log2_spp = sample_count(spp).trailing_zeros();
         let res = width.max(height).max(1).next_power_of_two();
         let base4_digits = res.trailing_zeros() + log2_spp.div_ceil(2);
-        Self { seed: mix64(seed ^ 0x5a50_b01c), log2_spp, base4_digits, width: width.max(1), morton: 0, dimension: 0 }
+        Self {
+            seed: mix64(seed ^ 0x5a50_b01c),
+            log2_spp,
+            base4_digits,
+            width: width.max(1),
+            morton: 0,
+            dimension: 0,
+        }
     }
 
     /// Samples per pixel after rounding.
@@ -169,7 +196,10 @@ impl ZSobol {
 
 impl Sampler for ZSobol {
     fn start(&mut self, pixel: u64, index: u32) {
-        let (x, y) = ((pixel % self.width as u64) as u32, (pixel / self.width as u64) as u32);
+        let (x, y) = (
+            (pixel % self.width as u64) as u32,
+            (pixel / self.width as u64) as u32,
+        );
         self.morton = (morton2(x, y) << self.log2_spp) | index as u64;
         self.dimension = 0;
     }
