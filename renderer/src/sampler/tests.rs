@@ -450,3 +450,35 @@ fn deterministic_for_a_seed_and_any_order() {
         }
     }
 }
+
+#[test]
+fn owen_scramble_keeps_prefixes_and_is_a_bijection() {
+    // Digit b depends only on the digits above it: values sharing their top k
+    // digits still share them after scrambling, and the map is one-to-one.
+    let seed = 0x1234_5678;
+    let mut rng = crate::math::Pcg32::new(3, 0);
+    for _ in 0..10_000 {
+        let a = rng.next_u32();
+        let k = rng.next_u32() % 32;
+        let b = if k == 0 {
+            rng.next_u32()
+        } else {
+            (a & (u32::MAX << (32 - k))) | (rng.next_u32() >> k)
+        };
+        let (sa, sb) = (
+            zsobol::owen_scramble(a, seed),
+            zsobol::owen_scramble(b, seed),
+        );
+        assert!((sa ^ sb).leading_zeros() >= k, "{a:08x} {b:08x} k {k}");
+        assert_eq!(
+            (sa ^ sb).leading_zeros(),
+            (a ^ b).leading_zeros(),
+            "the first differing digit stays first"
+        );
+    }
+    let mut seen = vec![false; 1 << 16];
+    for v in 0..1u32 << 16 {
+        let s = zsobol::owen_scramble(v << 16, seed) >> 16;
+        assert!(!std::mem::replace(&mut seen[s as usize], true));
+    }
+}
