@@ -362,6 +362,24 @@ mod tests {
     }
 
     #[test]
+    fn vertex_tangents_set_the_shading_frame() {
+        // Tangents along the diagonal override dp_du (= +x here); to_world
+        // rotates them with the mesh.
+        let mut m = quad();
+        m.tangents = Some(vec![glam::Vec4::new(1.0, 1.0, 0.0, 1.0); 4]);
+        let rot = Mat4::from_rotation_z(std::f32::consts::FRAC_PI_2);
+        let m = m.finalize(rot, false, false).unwrap();
+        let ray = Ray::new(Vec3::new(-0.25, 1.5, 1.0), -Vec3::Z);
+        let si = m.interaction(&ray, 1.0, 0, Vec2::new(0.5, 0.125), 0);
+        let want = rot.transform_vector3(Vec3::new(1.0, 1.0, 0.0).normalize());
+        assert!((si.sh_frame.s - want).length() < 1e-5, "{:?}", si.sh_frame.s);
+        assert!((si.dp_du - rot.transform_vector3(Vec3::new(2.0, 0.0, 0.0))).length() < 1e-5);
+        let mut bad = quad();
+        bad.tangents = Some(vec![glam::Vec4::X; 3]);
+        assert!(matches!(bad.finalize(Mat4::IDENTITY, false, false), Err(MeshProblem::AttributeCount { what: "tangents", .. })));
+    }
+
+    #[test]
     fn rejects_bad_meshes() {
         let mut m = quad();
         m.indices.push([0, 1, 9]);
