@@ -24,7 +24,13 @@ pub fn render(scene: &Scene, spp: u32, seed: u64, progress: &(dyn Fn(u64) + Sync
 }
 
 /// [`render`] with the sampler `kind` instead of the scene's.
-pub fn render_with(scene: &Scene, kind: SamplerKind, spp: u32, seed: u64, progress: &(dyn Fn(u64) + Sync)) -> Image {
+pub fn render_with(
+    scene: &Scene,
+    kind: SamplerKind,
+    spp: u32,
+    seed: u64,
+    progress: &(dyn Fn(u64) + Sync),
+) -> Image {
     let film = &scene.film;
     let spp = kind.sample_count(spp);
     let prototype = AnySampler::new(kind, spp, seed, (film.width, film.height));

@@ -10,8 +10,8 @@
 
 use anyhow::{bail, Context, Result};
 use clap::Args;
-use renderer::sampler::SamplerKind;
 use indicatif::{ProgressBar, ProgressStyle};
+use renderer::sampler::SamplerKind;
 use std::path::PathBuf;
 use std::sync::atomic::{AtomicU64, Ordering};
 use std::time::Instant;
@@ -46,7 +46,12 @@ pub struct RenderArgs {
 
 /// Parses a `--sampler` name.
 pub fn parse_sampler(name: &str) -> Result<SamplerKind, String> {
-    SamplerKind::from_name(name).ok_or_else(|| format!("unknown sampler {name:?}; expected one of {}", SamplerKind::NAMES.join(", ")))
+    SamplerKind::from_name(name).ok_or_else(|| {
+        format!(
+            "unknown sampler {name:?}; expected one of {}",
+            SamplerKind::NAMES.join(", ")
+        )
+    })
 }
 
 /// Parses `-D name=value` pairs.
@@ -63,15 +68,28 @@ pub fn parse_defines(defines: &[String]) -> Result<Vec<(String, String)>> {
 /// Runs `fabricgen render`.
 pub fn run(args: &RenderArgs) -> Result<()> {
     let defines = parse_defines(&args.defines)?;
-    let output = args.output.clone().unwrap_or_else(|| args.scene.with_extension("exr"));
-    match output.extension().and_then(|e| e.to_str()).map(|e| e.to_ascii_lowercase()) {
+    let output = args
+        .output
+        .clone()
+        .unwrap_or_else(|| args.scene.with_extension("exr"));
+    match output
+        .extension()
+        .and_then(|e| e.to_str())
+        .map(|e| e.to_ascii_lowercase())
+    {
         Some(e) if e == "exr" || e == "png" => {}
-        _ => bail!("output {}: expected a .exr or .png file name", output.display()),
+        _ => bail!(
+            "output {}: expected a .exr or .png file name",
+            output.display()
+        ),
     }
     if args.spp == Some(0) {
         bail!("--spp must be at least 1");
     }
-    let pool = rayon::ThreadPoolBuilder::new().num_threads(args.threads.unwrap_or(0)).build().context("creating the thread pool")?;
+    let pool = rayon::ThreadPoolBuilder::new()
+        .num_threads(args.threads.unwrap_or(0))
+        .build()
+        .context("creating the thread pool")?;
     // Scene errors name their file, line and column themselves.
     let loaded = renderer::loader::load_scene(&args.scene, &defines)?;
     for w in &loaded.warnings {
@@ -82,7 +100,10 @@ pub fn run(args: &RenderArgs) -> Result<()> {
     let asked = args.spp.unwrap_or(scene.sampler.spp);
     let spp = kind.sample_count(asked);
     if spp != asked {
-        eprintln!("warning: the {} sampler needs another sample count: {asked} rounded to {spp}", kind.name());
+        eprintln!(
+            "warning: the {} sampler needs another sample count: {asked} rounded to {spp}",
+            kind.name()
+        );
     }
     let seed = args.seed.unwrap_or(scene.sampler.seed);
     let (cw, ch) = scene.film.crop_size;
@@ -101,7 +122,11 @@ pub fn run(args: &RenderArgs) -> Result<()> {
             pool.current_num_threads()
         );
     }
-    let bar = if args.quiet { ProgressBar::hidden() } else { ProgressBar::new(total) };
+    let bar = if args.quiet {
+        ProgressBar::hidden()
+    } else {
+        ProgressBar::new(total)
+    };
     bar.set_style(
         ProgressStyle::with_template("{bar:40} {percent:>3}% {msg} eta {eta}")
             .unwrap_or_else(|_| ProgressStyle::default_bar()),
@@ -120,9 +145,15 @@ pub fn run(args: &RenderArgs) -> Result<()> {
     if image.pixels.iter().any(|p| !p.is_finite()) {
         bail!("the render produced non-finite pixels; nothing written");
     }
-    image.write(&output).with_context(|| format!("writing {}", output.display()))?;
+    image
+        .write(&output)
+        .with_context(|| format!("writing {}", output.display()))?;
     if !args.quiet {
-        eprintln!("rendered in {secs:.3} s ({:.2} Msamples/s), wrote {}", total as f64 / secs / 1e6, output.display());
+        eprintln!(
+            "rendered in {secs:.3} s ({:.2} Msamples/s), wrote {}",
+            total as f64 / secs / 1e6,
+            output.display()
+        );
     }
     Ok(())
 }

@@ -130,14 +130,25 @@ impl TriangleMesh {
         }
         if let Some(t) = &mut self.tangents {
             if t.len() != nv {
-                return Err(MeshProblem::AttributeCount { what: "tangents", count: t.len(), vertex_count: nv });
+                return Err(MeshProblem::AttributeCount {
+                    what: "tangents",
+                    count: t.len(),
+                    vertex_count: nv,
+                });
             }
             if let Some(v) = t.iter().position(|t| !t.is_finite()) {
                 return Err(MeshProblem::NonFinite { vertex: v });
             }
-            let sign = if glam::Mat3::from_mat4(to_world).determinant() < 0.0 { -1.0 } else { 1.0 };
+            let sign = if glam::Mat3::from_mat4(to_world).determinant() < 0.0 {
+                -1.0
+            } else {
+                1.0
+            };
             for t in t.iter_mut() {
-                *t = to_world.transform_vector3(t.truncate()).normalize_or_zero().extend(t.w * sign);
+                *t = to_world
+                    .transform_vector3(t.truncate())
+                    .normalize_or_zero()
+                    .extend(t.w * sign);
             }
         }
         let normal_matrix = to_world.inverse().transpose();
@@ -372,11 +383,21 @@ mod tests {
         let ray = Ray::new(Vec3::new(-0.25, 1.5, 1.0), -Vec3::Z);
         let si = m.interaction(&ray, 1.0, 0, Vec2::new(0.5, 0.125), 0);
         let want = rot.transform_vector3(Vec3::new(1.0, 1.0, 0.0).normalize());
-        assert!((si.sh_frame.s - want).length() < 1e-5, "{:?}", si.sh_frame.s);
+        assert!(
+            (si.sh_frame.s - want).length() < 1e-5,
+            "{:?}",
+            si.sh_frame.s
+        );
         assert!((si.dp_du - rot.transform_vector3(Vec3::new(2.0, 0.0, 0.0))).length() < 1e-5);
         let mut bad = quad();
         bad.tangents = Some(vec![glam::Vec4::X; 3]);
-        assert!(matches!(bad.finalize(Mat4::IDENTITY, false, false), Err(MeshProblem::AttributeCount { what: "tangents", .. })));
+        assert!(matches!(
+            bad.finalize(Mat4::IDENTITY, false, false),
+            Err(MeshProblem::AttributeCount {
+                what: "tangents",
+                ..
+            })
+        ));
     }
 
     #[test]
