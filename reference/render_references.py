@@ -74,6 +74,9 @@ SCENES = {
     "checkerboard":     (32, 2048, {}, "checkerboard (to_uv, defaults, nested bitmap color1); EXR bitmap (clamp) and HDR/RGBE bitmap (nearest, mirror, to_uv)"),
     "textured_area_light": (32, 2048, {}, "area lights with checkerboard radiance on a rectangle, an obj quad (vt) and a disk ((r, phi) uv); path max_depth 3"),
     "bitmap_area_light": (32, 2048, {}, "area lights with a bitmap (sRGB PNG) radiance on a rectangle and an obj quad (vt); Mitsuba samples them by texel luminance, we by area"),
+    "sampler_stratified":  (12, 4096, {}, "stratified sampler (sample_count 12 rounded to 16), direct integrator, elliptical disk area light (soft shadows), box filter"),
+    "sampler_multijitter": (12, 4096, {}, "multijitter sampler (sample_count 12: a 4x3 grid), direct integrator, elliptical disk area light (soft shadows), box filter"),
+    "sampler_ldsampler":   (8, 4096, {}, "ldsampler (sample_count 8 rounded to 16), direct integrator, elliptical disk area light (soft shadows), box filter"),
     "xml_features":     (32, 4096, {}, "XML: default/$, id/ref, include, matrix, value= forms of translate/rotate/scale/point, single-number rgb"),
     "spongecake_volpath": (32, 2048, {}, "spongecake (one layer of isotropic flakes, T 1, random-walk multiple scattering) on a rectangle vs Mitsuba volpath through a thin homogeneous medium with the sggx phase (S = I) in a null cube (mitsuba_scene.xml)"),
 }

@@ -21,6 +21,11 @@ pub struct TriangleMesh {
     pub normals: Option<Vec<Vec3>>,
     /// Vertex texture coordinates.
     pub uvs: Option<Vec<Vec2>>,
+    /// Unit vertex tangents `(x, y, z, w)` (glTF `TANGENT`, `w` = ±1
+    /// handedness). When present, the interpolated tangent sets the shading
+    /// frame's `s` axis instead of `dp_du`; `w` is kept but unused (our frame
+    /// is always `t = n × s`).
+    pub tangents: Option<Vec<glam::Vec4>>,
     /// Triangles as vertex index triples.
     pub indices: Vec<[u32; 3]>,
     /// Negate geometric and shading normals (`flip_normals`).
@@ -121,6 +126,29 @@ impl TriangleMesh {
             }
             if let Some(v) = uv.iter().position(|t| !t.is_finite()) {
                 return Err(MeshProblem::NonFinite { vertex: v });
+            }
+        }
+        if let Some(t) = &mut self.tangents {
+            if t.len() != nv {
+                return Err(MeshProblem::AttributeCount {
+                    what: "tangents",
+                    count: t.len(),
+                    vertex_count: nv,
+                });
+            }
+            if let Some(v) = t.iter().position(|t| !t.is_finite()) {
+                return Err(MeshProblem::NonFinite { vertex: v });
+            }
+            let sign = if glam::Mat3::from_mat4(to_world).determinant() < 0.0 {
+                -1.0
+            } else {
+                1.0
+            };
+            for t in t.iter_mut() {
+                *t = to_world
+                    .transform_vector3(t.truncate())
+                    .normalize_or_zero()
+                    .extend(t.w * sign);
             }
         }
         let normal_matrix = to_world.inverse().transpose();
@@ -242,11 +270,24 @@ impl TriangleMesh {
             dp_du = f.s;
             dp_dv = f.t;
         }
+        // The shading tangent: the mesh's own tangents if it has them.
+        let s_axis = match &self.tangents {
+            Some(tangents) => {
+                let [t0, t1, t2] = idx.map(|v| tangents[v as usize].truncate());
+                let s = t0 * b0 + t1 * b1 + t2 * b2;
+                if s.length_squared() > 1e-12 {
+                    s
+                } else {
+                    dp_du
+                }
+            }
+            None => dp_du,
+        };
         SurfaceInteraction {
             p,
             t,
             n,
-            sh_frame: Frame::from_normal_tangent(ns, dp_du),
+            sh_frame: Frame::from_normal_tangent(ns, s_axis),
             uv,
             dp_du,
             dp_dv,
@@ -346,6 +387,34 @@ mod tests {
         let flipped = quad().finalize(Mat4::IDENTITY, false, true).unwrap();
         let si = flipped.interaction(&ray, 1.0, 0, Vec2::new(0.5, 0.125), 0);
         assert!((si.n + Vec3::Z).length() < 1e-6 && (si.sh_frame.n + Vec3::Z).length() < 1e-6);
+    }
+
+    #[test]
+    fn vertex_tangents_set_the_shading_frame() {
+        // Tangents along the diagonal override dp_du (= +x here); to_world
+        // rotates them with the mesh.
+        let mut m = quad();
+        m.tangents = Some(vec![glam::Vec4::new(1.0, 1.0, 0.0, 1.0); 4]);
+        let rot = Mat4::from_rotation_z(std::f32::consts::FRAC_PI_2);
+        let m = m.finalize(rot, false, false).unwrap();
+        let ray = Ray::new(Vec3::new(-0.25, 1.5, 1.0), -Vec3::Z);
+        let si = m.interaction(&ray, 1.0, 0, Vec2::new(0.5, 0.125), 0);
+        let want = rot.transform_vector3(Vec3::new(1.0, 1.0, 0.0).normalize());
+        assert!(
+            (si.sh_frame.s - want).length() < 1e-5,
+            "{:?}",
+            si.sh_frame.s
+        );
+        assert!((si.dp_du - rot.transform_vector3(Vec3::new(2.0, 0.0, 0.0))).length() < 1e-5);
+        let mut bad = quad();
+        bad.tangents = Some(vec![glam::Vec4::X; 3]);
+        assert!(matches!(
+            bad.finalize(Mat4::IDENTITY, false, false),
+            Err(MeshProblem::AttributeCount {
+                what: "tangents",
+                ..
+            })
+        ));
     }
 
     #[test]
