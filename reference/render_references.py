@@ -68,6 +68,10 @@ SCENES = {
     "path_depth3":      (32, 4096, {}, "path max_depth=3 with rr_depth=1 (Russian roulette at every bounce)"),
     "direct_samples":   (16, 2048, {}, "direct integrator, emitter_samples=3, bsdf_samples=2"),
     "xml_features":     (32, 4096, {}, "XML: default/$, id/ref, include, matrix, value= forms of translate/rotate/scale/point, single-number rgb"),
+    "metals":           (32, 2048, {}, "conductor presets Au/Cu/Al, roughconductor ggx/beckmann, isotropic and anisotropic, eta/k, sample_visible=false, bitmap alpha"),
+    "glass":            (32, 2048, {}, "dielectric, thindielectric, roughdielectric ggx/beckmann (iso, aniso, named and numeric IORs, specular_transmittance)"),
+    "plastics":         (32, 2048, {}, "plastic and roughplastic, nonlinear on/off, int_ior, textured diffuse_reflectance, specular_reflectance"),
+    "normalmap":        (32, 2048, {}, "normalmap, bumpmap, blendbsdf (bitmap weight), mask (bitmap opacity) over twosided"),
 }
 
 

@@ -61,3 +61,34 @@ impl Bsdf for Conductor {
         Some(BsdfSample { wi: Vec3::new(-wo.x, -wo.y, wo.z), weight, pdf: 1.0, lobe: BsdfFlags::DELTA_REFLECTION, eta: 1.0 })
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::bsdf::testing::checks;
+
+    /// Delta BSDF checks (no chi-square: there is no density): the mirror
+    /// direction, Mitsuba's "none" (η = 0, k = 1) is a white furnace at every
+    /// angle, a preset never reflects more than 1, black from below, finite.
+    #[test]
+    fn delta_checks() {
+        let none = Conductor { eta: Rgb::ZERO, k: Rgb::ONE, specular_reflectance: Rgb::ONE };
+        let (eta, k) = conductor_preset("Au").unwrap();
+        let au = Conductor { eta, k, specular_reflectance: Rgb::ONE };
+        for wo in [Vec3::Z, Vec3::new(0.6, 0.0, 0.8), Vec3::new(0.3, -0.9, 0.1).normalize()] {
+            checks::check_furnace(&none, wo, 1, 1000, 1.0, 1e-5).unwrap();
+            let e = checks::check_energy(&au, wo, 2, 1000).unwrap();
+            assert!(e.mean.x > 0.9 && e.mean.z < 0.5, "gold is yellow: {:?}", e.mean);
+            let s = au.sample(wo, 0.5, Vec2::splat(0.5)).unwrap();
+            assert_eq!(s.wi, Vec3::new(-wo.x, -wo.y, wo.z));
+            assert_eq!(s.lobe, BsdfFlags::DELTA_REFLECTION);
+        }
+        assert!(au.sample(Vec3::new(0.0, 0.6, -0.8), 0.5, Vec2::ZERO).is_none());
+        assert_eq!(au.eval(Vec3::Z, Vec3::Z), Rgb::ZERO);
+        checks::check_finite(&au).unwrap();
+        // Normal incidence on gold: ((η−1)² + k²)/((η+1)² + k²) per channel.
+        let f = au.sample(Vec3::Z, 0.5, Vec2::ZERO).unwrap().weight;
+        let r = |e: f32, k: f32| ((e - 1.0).powi(2) + k * k) / ((e + 1.0).powi(2) + k * k);
+        assert!((f - Rgb::new(r(eta.x, k.x), r(eta.y, k.y), r(eta.z, k.z))).abs().max_element() < 1e-5, "{f}");
+    }
+}

@@ -117,4 +117,32 @@ mod tests {
         assert_eq!(r.wi, Vec3::new(-0.6, 0.0, 0.8));
         assert_eq!(ior_preset("bk7"), Some(1.5046));
     }
+
+    /// Delta BSDF checks: reflection is chosen with probability F (measured
+    /// against the exact Fresnel term from both sides), the white furnace
+    /// gives `R + (1 − R)/η²` with the radiance scaling, and everything is finite.
+    #[test]
+    fn delta_checks() {
+        use crate::bsdf::testing::checks;
+        let d = Dielectric { eta: 1.5046 / 1.000277, specular_reflectance: Rgb::ONE, specular_transmittance: Rgb::ONE };
+        for wo in [Vec3::Z, Vec3::new(0.6, 0.0, 0.8), Vec3::new(0.3, -0.9, 0.1).normalize(), Vec3::new(0.2, 0.3, -0.9).normalize(), Vec3::new(0.8, 0.0, -0.6)] {
+            let (r, _, _, eta_ti) = fresnel_dielectric(wo.z, d.eta);
+            let mut rng = crate::math::Pcg32::new(5, 5);
+            let n = 40_000;
+            let mut nr = 0usize;
+            for _ in 0..n {
+                let s = d.sample(wo, rng.next_f32(), Vec2::ZERO).unwrap();
+                if s.lobe == BsdfFlags::DELTA_REFLECTION {
+                    nr += 1;
+                }
+            }
+            let se = (r * (1.0 - r) / n as f32).sqrt();
+            assert!((nr as f32 / n as f32 - r).abs() <= 4.0 * se + 1e-4, "{wo}: {nr} vs {r}");
+            checks::check_furnace(&d, wo, 6, 40_000, r + (1.0 - r) * eta_ti * eta_ti, 1e-3).unwrap();
+        }
+        // Total internal reflection beyond the critical angle from inside.
+        let s = d.sample(Vec3::new(0.8, 0.0, -0.6), 0.999, Vec2::ZERO).unwrap();
+        assert_eq!(s.lobe, BsdfFlags::DELTA_REFLECTION);
+        checks::check_finite(&d).unwrap();
+    }
 }

@@ -32,10 +32,14 @@ impl BsdfFlags {
     pub const DELTA_TRANSMISSION: Self = Self(16);
     /// Diffuse transmission.
     pub const DIFFUSE_TRANSMISSION: Self = Self(32);
-    /// All delta lobes.
-    pub const DELTA: Self = Self(8 | 16);
+    /// Pass-through without scattering (`wi = −wo`; Mitsuba's `Null`, used by
+    /// `mask` and `thindielectric`). Like Mitsuba 3's `path`, the integrators
+    /// treat it as a delta lobe: it counts as a bounce and blocks shadow rays.
+    pub const NULL: Self = Self(64);
+    /// All delta lobes (Mitsuba's `Delta = Null | DeltaReflection | DeltaTransmission`).
+    pub const DELTA: Self = Self(8 | 16 | 64);
     /// All transmission lobes.
-    pub const TRANSMISSION: Self = Self(4 | 16 | 32);
+    pub const TRANSMISSION: Self = Self(4 | 16 | 32 | 64);
     /// All non-delta lobes (those `eval` and `pdf` see).
     pub const SMOOTH: Self = Self(1 | 2 | 4 | 32);
 
@@ -83,10 +87,21 @@ pub mod conductor;
 pub mod dielectric;
 pub mod diffuse;
 pub mod fresnel;
+pub mod microfacet;
+pub mod plastic;
+pub mod rough_conductor;
+pub mod rough_dielectric;
+pub mod rough_plastic;
+pub mod thin_dielectric;
 
 pub use conductor::Conductor;
 pub use dielectric::Dielectric;
 pub use diffuse::Diffuse;
+pub use plastic::Plastic;
+pub use rough_conductor::RoughConductor;
+pub use rough_dielectric::RoughDielectric;
+pub use rough_plastic::RoughPlastic;
+pub use thin_dielectric::ThinDielectric;
 
 /// The closed set of BSDFs built at a shading point (pbrt's tagged dispatch).
 #[derive(Clone, Copy, Debug)]
@@ -97,6 +112,16 @@ pub enum AnyBsdf {
     Conductor(Conductor),
     /// Smooth dielectric.
     Dielectric(Dielectric),
+    /// Thin dielectric sheet.
+    ThinDielectric(ThinDielectric),
+    /// Rough conductor.
+    RoughConductor(RoughConductor),
+    /// Rough dielectric.
+    RoughDielectric(RoughDielectric),
+    /// Smooth plastic.
+    Plastic(Plastic),
+    /// Rough plastic.
+    RoughPlastic(RoughPlastic),
 }
 
 macro_rules! dispatch {
@@ -105,6 +130,11 @@ macro_rules! dispatch {
             AnyBsdf::Diffuse($b) => $e,
             AnyBsdf::Conductor($b) => $e,
             AnyBsdf::Dielectric($b) => $e,
+            AnyBsdf::ThinDielectric($b) => $e,
+            AnyBsdf::RoughConductor($b) => $e,
+            AnyBsdf::RoughDielectric($b) => $e,
+            AnyBsdf::Plastic($b) => $e,
+            AnyBsdf::RoughPlastic($b) => $e,
         }
     };
 }

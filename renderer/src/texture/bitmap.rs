@@ -110,6 +110,34 @@ impl BitmapTexture {
     }
 }
 
+impl BitmapTexture {
+    /// Gradient of the luminance in uv (Mitsuba `eval_1_grad`): the bilinear
+    /// patch's partial derivatives in texel units, through the transpose of
+    /// `to_uv`, times the resolution. Zero for nearest filtering.
+    pub fn eval_float_grad(&self, uv: Vec2) -> Vec2 {
+        if self.filter == FilterType::Nearest {
+            return Vec2::ZERO;
+        }
+        let uvt = (self.to_uv * uv.extend(1.0)).truncate();
+        let (w, h) = (self.image.width as i64, self.image.height as i64);
+        let (x, y) = (uvt.x * w as f32 - 0.5, uvt.y * h as f32 - 0.5);
+        let (x0, y0) = (x.floor(), y.floor());
+        let (fx, fy) = (x - x0, y - y0);
+        let (i, j) = (x0 as i64, y0 as i64);
+        let l = |i: i64, j: i64| {
+            let (i, j) = (self.wrap.apply(i, w), self.wrap.apply(j, h));
+            crate::math::luminance(self.image.pixels[j * w as usize + i])
+        };
+        let (f00, f10, f01, f11) = (l(i, j), l(i + 1, j), l(i, j + 1), l(i + 1, j + 1));
+        let dfx = (1.0 - fy) * (f10 - f00) + fy * (f11 - f01);
+        let dfy = (1.0 - fx) * (f01 - f00) + fx * (f11 - f10);
+        let m = self.to_uv;
+        let du = m.x_axis.x * dfx + m.x_axis.y * dfy;
+        let dv = m.y_axis.x * dfx + m.y_axis.y * dfy;
+        Vec2::new(w as f32 * du, h as f32 * dv)
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -135,5 +163,18 @@ mod tests {
         assert_eq!(WrapMode::Mirror.apply(4, 4), 3);
         let shifted = BitmapTexture { to_uv: uv_transform(Mat4::from_translation(Vec3::new(0.5, 0.0, 0.0))), ..tex(FilterType::Nearest, WrapMode::Repeat) };
         assert_eq!(shifted.eval(Vec2::new(0.25, 0.25)), Vec3::Y);
+    }
+
+    #[test]
+    fn float_gradient_matches_finite_differences() {
+        let mut image = Image::new(3, 2);
+        image.pixels = (0..6).map(|i| Vec3::splat((i * i) as f32 * 0.1)).collect();
+        let t = BitmapTexture { image, filter: FilterType::Bilinear, wrap: WrapMode::Repeat, to_uv: uv_transform(Mat4::from_scale(Vec3::new(2.0, 0.5, 1.0))) };
+        let uv = Vec2::new(0.3, 0.6);
+        let g = t.eval_float_grad(uv);
+        let e = 1e-3;
+        let f = |uv: Vec2| crate::math::luminance(t.eval(uv));
+        let fd = Vec2::new(f(uv + Vec2::new(e, 0.0)) - f(uv - Vec2::new(e, 0.0)), f(uv + Vec2::new(0.0, e)) - f(uv - Vec2::new(0.0, e))) / (2.0 * e);
+        assert!((g - fd).length() < 1e-2 * fd.length().max(1.0), "{g} vs {fd}");
     }
 }

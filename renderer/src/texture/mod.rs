@@ -27,3 +27,35 @@ impl Texture {
         }
     }
 }
+
+impl Texture {
+    /// A float-valued lookup (Mitsuba `eval_1`): the luminance of the colour
+    /// (a grey value is returned unchanged).
+    #[inline]
+    pub fn eval_float(&self, uv: Vec2) -> f32 {
+        crate::math::luminance(self.eval(uv))
+    }
+
+    /// The gradient `(∂/∂u, ∂/∂v)` of [`Texture::eval_float`] (Mitsuba
+    /// `eval_1_grad`): 0 for constants and nearest filtering, the bilinear
+    /// patch's derivative otherwise.
+    #[inline]
+    pub fn eval_float_grad(&self, uv: Vec2) -> Vec2 {
+        match self {
+            Texture::Constant(_) => Vec2::ZERO,
+            Texture::Bitmap(b) => b.eval_float_grad(uv),
+        }
+    }
+
+    /// The mean value (Mitsuba `mean()`): the channel average of a constant,
+    /// the mean texel luminance of a bitmap. Used for lobe sampling weights.
+    pub fn mean(&self) -> f32 {
+        match self {
+            Texture::Constant(c) => (c.x + c.y + c.z) / 3.0,
+            Texture::Bitmap(b) => {
+                let px = &b.image.pixels;
+                px.iter().map(|&p| crate::math::luminance(p) as f64).sum::<f64>() as f32 / px.len().max(1) as f32
+            }
+        }
+    }
+}

@@ -18,7 +18,7 @@ pub fn random_direction(rng: &mut Pcg32) -> Vec3 {
 
 /// For `n` samples from `wo`: the weight equals `eval/pdf`, the reported pdf
 /// equals `pdf(wo, wi)` (both to `rel`), `wi` is unit, everything finite and
-/// non-negative. Delta samples (pdf 0) are only checked for finiteness.
+/// non-negative. Delta samples (pdf 0 or a delta lobe) are only checked for finiteness.
 pub fn check_consistency(
     bsdf: &impl Bsdf,
     wo: Vec3,
@@ -36,7 +36,7 @@ pub fn check_consistency(
         if !(s.weight.is_finite() && s.weight.min_element() >= 0.0 && s.pdf >= 0.0) {
             return Err(format!("sample {k}: bad weight/pdf {s:?} for wo {wo}"));
         }
-        if s.pdf == 0.0 {
+        if s.pdf == 0.0 || s.lobe.has(crate::bsdf::BsdfFlags::DELTA) {
             continue;
         }
         if (s.wi.length() - 1.0).abs() > 1e-4 {
