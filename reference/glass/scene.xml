@@ -4,7 +4,8 @@
      turned 30 deg, int_ior "acrylic glass") | roughdielectric ggx alpha 0.15 sphere
      (int_ior 1.5 as a number) | roughdielectric beckmann anisotropic 0.3/0.05 sphere with
      specular_transmittance, ext_ior "water" inside-out check of both eta sides |
-     bottom centre: roughdielectric beckmann alpha 0.4 cube. test spp 32 -->
+     bottom centre: roughdielectric beckmann alpha 0.4 cube (0.05 above the floor: a
+     face coplanar with the floor would make the two renderers break ties differently). test spp 32 -->
 <scene version="3.0.0">
     <default name="spp" value="32"/>
     <integrator type="path"><integer name="max_depth" value="8"/></integrator>
@@ -48,6 +49,6 @@
             <string name="int_ior" value="water"/><float name="ext_ior" value="1.0"/>
             <rgb name="specular_transmittance" value="0.9, 0.7, 0.5"/></bsdf></shape>
     <shape type="cube">
-        <transform name="to_world"><scale value="0.35"/><rotate y="1" angle="35"/><translate x="-0.4" y="-0.75" z="1.2"/></transform>
+        <transform name="to_world"><scale value="0.35"/><rotate y="1" angle="35"/><translate x="-0.4" y="-0.7" z="1.2"/></transform>
         <bsdf type="roughdielectric"><float name="alpha" value="0.4"/></bsdf></shape>
 </scene>

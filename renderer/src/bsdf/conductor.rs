@@ -78,7 +78,7 @@ mod tests {
         for wo in [Vec3::Z, Vec3::new(0.6, 0.0, 0.8), Vec3::new(0.3, -0.9, 0.1).normalize()] {
             checks::check_furnace(&none, wo, 1, 1000, 1.0, 1e-5).unwrap();
             let e = checks::check_energy(&au, wo, 2, 1000).unwrap();
-            assert!(e.mean.x > 0.9 && e.mean.z < 0.5, "gold is yellow: {:?}", e.mean);
+            assert!(e.mean.x > 0.9 && e.mean.z < e.mean.y && e.mean.y < e.mean.x, "gold is yellow: {:?}", e.mean);
             let s = au.sample(wo, 0.5, Vec2::splat(0.5)).unwrap();
             assert_eq!(s.wi, Vec3::new(-wo.x, -wo.y, wo.z));
             assert_eq!(s.lobe, BsdfFlags::DELTA_REFLECTION);

@@ -205,7 +205,9 @@ mod tests {
 
     fn incident() -> [Vec3; 4] {
         [
-            Vec3::new(0.1, 0.05, 1.0).normalize(),
+            // 22°, not near normal: a refracted lobe of alpha 0.1 centred on the
+            // pole fits in one Simpson interval of the (cos θ, φ) grid.
+            Vec3::new(0.35, 0.1, 0.93).normalize(),
             // 36° (not 48°: for η = 1/1.33 that is the critical angle, where the
             // grid's quadrature cannot resolve a lobe cut by total internal reflection).
             Vec3::new(0.5, -0.25, 0.75).normalize(),
