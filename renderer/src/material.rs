@@ -42,8 +42,8 @@
 use crate::bsdf::microfacet::{Microfacet, MicrofacetType};
 use crate::bsdf::rough_plastic::CoatingTables;
 use crate::bsdf::{
-    AnyBsdf, Bsdf, BsdfFlags, BsdfSample, Conductor, Dielectric, Diffuse, Plastic, RoughConductor, RoughDielectric, RoughPlastic,
-    ThinDielectric,
+    AnyBsdf, Bsdf, BsdfFlags, BsdfSample, Conductor, Dielectric, Diffuse, Plastic, RoughConductor,
+    RoughDielectric, RoughPlastic, ThinDielectric,
 };
 use crate::geometry::SurfaceInteraction;
 use crate::math::{Frame, Rgb};
@@ -66,7 +66,12 @@ pub struct Roughness {
 impl Roughness {
     #[inline]
     fn at(&self, uv: Vec2) -> Microfacet {
-        Microfacet::new(self.kind, self.alpha_u.eval_float(uv), self.alpha_v.eval_float(uv), self.sample_visible)
+        Microfacet::new(
+            self.kind,
+            self.alpha_u.eval_float(uv),
+            self.alpha_v.eval_float(uv),
+            self.sample_visible,
+        )
     }
 }
 
@@ -256,7 +261,14 @@ pub fn shadow_terminator(n: Vec3, w: Vec3) -> f32 {
 impl ShadingBsdf {
     /// A single BSDF in a frame.
     pub fn single(bsdf: AnyBsdf, frame: Frame, flip: bool) -> Self {
-        Self { bsdf, frame, flip, second: None, opacity: 1.0, perturbation: None }
+        Self {
+            bsdf,
+            frame,
+            flip,
+            second: None,
+            opacity: 1.0,
+            perturbation: None,
+        }
     }
 
     /// World to BSDF-local coordinates (of the first BSDF).
@@ -331,9 +343,19 @@ impl ShadingBsdf {
 
     /// Samples one component in world space.
     #[inline]
-    fn sample_one(&self, b: &AnyBsdf, flip: bool, wo: Vec3, u1: f32, u2: Vec2) -> Option<BsdfSample> {
+    fn sample_one(
+        &self,
+        b: &AnyBsdf,
+        flip: bool,
+        wo: Vec3,
+        u1: f32,
+        u2: Vec2,
+    ) -> Option<BsdfSample> {
         let s = b.sample(flip_z(self.frame.to_local(wo), flip), u1, u2)?;
-        Some(BsdfSample { wi: self.frame.to_world(flip_z(s.wi, flip)), ..s })
+        Some(BsdfSample {
+            wi: self.frame.to_world(flip_z(s.wi, flip)),
+            ..s
+        })
     }
 
     /// Samples a world direction; the sample's `wi` is in world space.
@@ -343,7 +365,13 @@ impl ShadingBsdf {
         // Mask: pass through with probability 1 − opacity (Mitsuba `mask`).
         if self.opacity < 1.0 {
             if !(u1 < self.opacity) {
-                return Some(BsdfSample { wi: -wo, weight: Rgb::ONE, pdf: 1.0 - self.opacity, lobe: BsdfFlags::NULL, eta: 1.0 });
+                return Some(BsdfSample {
+                    wi: -wo,
+                    weight: Rgb::ONE,
+                    pdf: 1.0 - self.opacity,
+                    lobe: BsdfFlags::NULL,
+                    eta: 1.0,
+                });
             }
             u1 /= self.opacity;
         }
@@ -354,11 +382,17 @@ impl ShadingBsdf {
                 // Mitsuba `blendbsdf`: the sampled lobe's mixture pdf and weight.
                 let (mut bs, f_other, p_other, own) = if u1 > w {
                     let bs = self.sample_one(&self.bsdf, self.flip, wo, (u1 - w) / (1.0 - w), u)?;
-                    let (a, b) = (flip_z(self.frame.to_local(wo), *flip2), flip_z(self.frame.to_local(bs.wi), *flip2));
+                    let (a, b) = (
+                        flip_z(self.frame.to_local(wo), *flip2),
+                        flip_z(self.frame.to_local(bs.wi), *flip2),
+                    );
                     (bs, second.eval(a, b), second.pdf(a, b), 1.0 - w)
                 } else {
                     let bs = self.sample_one(second, *flip2, wo, u1 / w, u)?;
-                    let (a, b) = (flip_z(self.frame.to_local(wo), self.flip), flip_z(self.frame.to_local(bs.wi), self.flip));
+                    let (a, b) = (
+                        flip_z(self.frame.to_local(wo), self.flip),
+                        flip_z(self.frame.to_local(bs.wi), self.flip),
+                    );
                     (bs, self.bsdf.eval(a, b), self.bsdf.pdf(a, b), w)
                 };
                 if bs.lobe.has(BsdfFlags::DELTA) {
@@ -405,35 +439,64 @@ impl Material {
     /// The plain BSDF of a leaf material at `uv`, or `None` for wrappers.
     fn leaf(&self, uv: Vec2) -> Option<AnyBsdf> {
         Some(match self {
-            Material::Diffuse { reflectance } => AnyBsdf::Diffuse(Diffuse { reflectance: reflectance.eval(uv) }),
-            Material::Conductor { eta, k, specular_reflectance } => {
-                AnyBsdf::Conductor(Conductor { eta: *eta, k: *k, specular_reflectance: specular_reflectance.eval(uv) })
-            }
-            Material::Dielectric { eta, specular_reflectance, specular_transmittance } => AnyBsdf::Dielectric(Dielectric {
+            Material::Diffuse { reflectance } => AnyBsdf::Diffuse(Diffuse {
+                reflectance: reflectance.eval(uv),
+            }),
+            Material::Conductor {
+                eta,
+                k,
+                specular_reflectance,
+            } => AnyBsdf::Conductor(Conductor {
+                eta: *eta,
+                k: *k,
+                specular_reflectance: specular_reflectance.eval(uv),
+            }),
+            Material::Dielectric {
+                eta,
+                specular_reflectance,
+                specular_transmittance,
+            } => AnyBsdf::Dielectric(Dielectric {
                 eta: *eta,
                 specular_reflectance: specular_reflectance.eval(uv),
                 specular_transmittance: specular_transmittance.eval(uv),
             }),
-            Material::ThinDielectric { eta, specular_reflectance, specular_transmittance } => AnyBsdf::ThinDielectric(ThinDielectric {
+            Material::ThinDielectric {
+                eta,
+                specular_reflectance,
+                specular_transmittance,
+            } => AnyBsdf::ThinDielectric(ThinDielectric {
                 eta: *eta,
                 specular_reflectance: specular_reflectance.eval(uv),
                 specular_transmittance: specular_transmittance.eval(uv),
             }),
-            Material::RoughConductor { roughness, eta, k, specular_reflectance } => AnyBsdf::RoughConductor(RoughConductor {
+            Material::RoughConductor {
+                roughness,
+                eta,
+                k,
+                specular_reflectance,
+            } => AnyBsdf::RoughConductor(RoughConductor {
                 distr: roughness.at(uv),
                 eta: *eta,
                 k: *k,
                 specular_reflectance: specular_reflectance.eval(uv),
             }),
-            Material::RoughDielectric { roughness, eta, specular_reflectance, specular_transmittance } => {
-                AnyBsdf::RoughDielectric(RoughDielectric {
-                    distr: roughness.at(uv),
-                    eta: *eta,
-                    specular_reflectance: specular_reflectance.eval(uv),
-                    specular_transmittance: specular_transmittance.eval(uv),
-                })
-            }
-            Material::Plastic { eta, diffuse_reflectance, specular_reflectance, nonlinear } => {
+            Material::RoughDielectric {
+                roughness,
+                eta,
+                specular_reflectance,
+                specular_transmittance,
+            } => AnyBsdf::RoughDielectric(RoughDielectric {
+                distr: roughness.at(uv),
+                eta: *eta,
+                specular_reflectance: specular_reflectance.eval(uv),
+                specular_transmittance: specular_transmittance.eval(uv),
+            }),
+            Material::Plastic {
+                eta,
+                diffuse_reflectance,
+                specular_reflectance,
+                nonlinear,
+            } => {
                 let (d, s) = (diffuse_reflectance.mean(), specular_reflectance.mean());
                 AnyBsdf::Plastic(Plastic {
                     eta: *eta,
@@ -444,7 +507,14 @@ impl Material {
                     nonlinear: *nonlinear,
                 })
             }
-            Material::RoughPlastic { distr, eta, diffuse_reflectance, specular_reflectance, nonlinear, tables } => {
+            Material::RoughPlastic {
+                distr,
+                eta,
+                diffuse_reflectance,
+                specular_reflectance,
+                nonlinear,
+                tables,
+            } => {
                 let (d, s) = (diffuse_reflectance.mean(), specular_reflectance.mean());
                 AnyBsdf::RoughPlastic(RoughPlastic {
                     distr: *distr,
@@ -461,24 +531,40 @@ impl Material {
     }
 
     /// Resolves blend and two-sided levels into at most two components.
-    fn components(&self, si: &SurfaceInteraction, frame: &Frame, wo: Vec3, flip: bool, weight: f32, out: &mut Resolved) {
+    fn components(
+        &self,
+        si: &SurfaceInteraction,
+        frame: &Frame,
+        wo: Vec3,
+        flip: bool,
+        weight: f32,
+        out: &mut Resolved,
+    ) {
         match self {
             Material::TwoSided { front, back } => {
                 let back_side = frame.n.dot(wo) < 0.0;
                 let m = if back_side { back } else { front };
                 m.components(si, frame, wo, flip ^ back_side, weight, out);
             }
-            Material::Blend { weight: w, first, second } => {
+            Material::Blend {
+                weight: w,
+                first,
+                second,
+            } => {
                 let w = w.eval_float(si.uv).clamp(0.0, 1.0);
                 first.components(si, frame, wo, flip, weight * (1.0 - w), out);
                 second.components(si, frame, wo, flip, weight * w, out);
             }
             // Mask and perturbations inside a blend are rejected at load time.
-            Material::Mask { nested, .. } | Material::NormalMap { nested, .. } | Material::BumpMap { nested, .. } => {
+            Material::Mask { nested, .. }
+            | Material::NormalMap { nested, .. }
+            | Material::BumpMap { nested, .. } => {
                 nested.components(si, frame, wo, flip, weight, out)
             }
             leaf => {
-                let b = leaf.leaf(si.uv).unwrap_or(AnyBsdf::Diffuse(Diffuse { reflectance: Rgb::ZERO }));
+                let b = leaf.leaf(si.uv).unwrap_or(AnyBsdf::Diffuse(Diffuse {
+                    reflectance: Rgb::ZERO,
+                }));
                 out.components.push((b, flip, weight));
             }
         }
@@ -497,14 +583,32 @@ impl Material {
                     opacity *= o.eval_float(si.uv).clamp(0.0, 1.0);
                     m = nested;
                 }
-                Material::NormalMap { normalmap, flip_invalid_normals, use_shadowing_function, nested } => {
+                Material::NormalMap {
+                    normalmap,
+                    flip_invalid_normals,
+                    use_shadowing_function,
+                    nested,
+                } => {
                     let n = normalmap.eval(si.uv) * 2.0 - Vec3::ONE;
-                    let (f, p) = perturbed_frame(&si.sh_frame, n, None, si.sh_frame.to_local(wo), *flip_invalid_normals, *use_shadowing_function);
+                    let (f, p) = perturbed_frame(
+                        &si.sh_frame,
+                        n,
+                        None,
+                        si.sh_frame.to_local(wo),
+                        *flip_invalid_normals,
+                        *use_shadowing_function,
+                    );
                     frame = f;
                     perturbation = Some(p);
                     m = nested;
                 }
-                Material::BumpMap { height, scale, flip_invalid_normals, use_shadowing_function, nested } => {
+                Material::BumpMap {
+                    height,
+                    scale,
+                    flip_invalid_normals,
+                    use_shadowing_function,
+                    nested,
+                } => {
                     let g = height.eval_float_grad(si.uv) * *scale;
                     let n = si.sh_frame.n;
                     let dp_du = si.dp_du + n * (g.x - n.dot(si.dp_du));
@@ -518,7 +622,14 @@ impl Material {
                     }
                     let nl = si.sh_frame.to_local(nw);
                     let tangent = si.sh_frame.to_local(si.dp_du);
-                    let (f, p) = perturbed_frame(&si.sh_frame, nl, Some(tangent), si.sh_frame.to_local(wo), *flip_invalid_normals, *use_shadowing_function);
+                    let (f, p) = perturbed_frame(
+                        &si.sh_frame,
+                        nl,
+                        Some(tangent),
+                        si.sh_frame.to_local(wo),
+                        *flip_invalid_normals,
+                        *use_shadowing_function,
+                    );
                     frame = f;
                     perturbation = Some(p);
                     m = nested;
@@ -526,12 +637,23 @@ impl Material {
                 _ => break,
             }
         }
-        let mut r = Resolved { components: Vec::with_capacity(2) };
+        let mut r = Resolved {
+            components: Vec::with_capacity(2),
+        };
         m.components(si, &frame, wo, false, 1.0, &mut r);
         let mut sb = match r.components.as_slice() {
             [(b, flip, _)] => ShadingBsdf::single(*b, frame, *flip),
-            [(b0, f0, _), (b1, f1, w1), ..] => ShadingBsdf { second: Some((*b1, *f1, *w1)), ..ShadingBsdf::single(*b0, frame, *f0) },
-            [] => ShadingBsdf::single(AnyBsdf::Diffuse(Diffuse { reflectance: Rgb::ZERO }), frame, false),
+            [(b0, f0, _), (b1, f1, w1), ..] => ShadingBsdf {
+                second: Some((*b1, *f1, *w1)),
+                ..ShadingBsdf::single(*b0, frame, *f0)
+            },
+            [] => ShadingBsdf::single(
+                AnyBsdf::Diffuse(Diffuse {
+                    reflectance: Rgb::ZERO,
+                }),
+                frame,
+                false,
+            ),
         };
         sb.opacity = opacity;
         sb.perturbation = perturbation;
@@ -542,7 +664,14 @@ impl Material {
 /// The perturbed world frame around local normal `n` (unnormalised) of `base`,
 /// Mitsuba's `normalmap`/`bumpmap` `frame()`: flip of invalid normals against
 /// the local `wo`, tangent from local x (normal map) or `tangent` (bump map).
-fn perturbed_frame(base: &Frame, n: Vec3, tangent: Option<Vec3>, wo_local: Vec3, flip_invalid: bool, shadowing: bool) -> (Frame, Perturbation) {
+fn perturbed_frame(
+    base: &Frame,
+    n: Vec3,
+    tangent: Option<Vec3>,
+    wo_local: Vec3,
+    flip_invalid: bool,
+    shadowing: bool,
+) -> (Frame, Perturbation) {
     let mut n = n;
     if flip_invalid && wo_local.z * wo_local.dot(n) <= 0.0 {
         n = Vec3::new(-n.x, -n.y, n.z);
@@ -551,8 +680,19 @@ fn perturbed_frame(base: &Frame, n: Vec3, tangent: Option<Vec3>, wo_local: Vec3,
     let n = if n == Vec3::ZERO { Vec3::Z } else { n };
     let t = tangent.unwrap_or(Vec3::X);
     let local = Frame::from_normal_tangent(n, t);
-    let frame = Frame { s: base.to_world(local.s), t: base.to_world(local.t), n: base.to_world(local.n) };
-    (frame, Perturbation { base: *base, n_local: n, shadowing })
+    let frame = Frame {
+        s: base.to_world(local.s),
+        t: base.to_world(local.t),
+        n: base.to_world(local.n),
+    };
+    (
+        frame,
+        Perturbation {
+            base: *base,
+            n_local: n,
+            shadowing,
+        },
+    )
 }
 
 #[cfg(test)]
@@ -564,7 +704,11 @@ mod tests {
             p: Vec3::ZERO,
             t: 1.0,
             n: Vec3::Z,
-            sh_frame: Frame { s: Vec3::X, t: Vec3::Y, n: Vec3::Z },
+            sh_frame: Frame {
+                s: Vec3::X,
+                t: Vec3::Y,
+                n: Vec3::Z,
+            },
             uv: Vec2::new(0.3, 0.4),
             dp_du: Vec3::X,
             dp_dv: Vec3::Y,
@@ -574,7 +718,9 @@ mod tests {
     }
 
     fn diffuse(r: f32) -> Box<Material> {
-        Box::new(Material::Diffuse { reflectance: Texture::Constant(Rgb::splat(r)) })
+        Box::new(Material::Diffuse {
+            reflectance: Texture::Constant(Rgb::splat(r)),
+        })
     }
 
     /// Blend: eval is the weighted sum; sampled weights equal eval/pdf; the
@@ -582,20 +728,36 @@ mod tests {
     #[test]
     fn blend_and_mask_consistency() {
         let rc = Box::new(Material::RoughConductor {
-            roughness: Roughness { kind: MicrofacetType::Ggx, alpha_u: Texture::Constant(Rgb::splat(0.3)), alpha_v: Texture::Constant(Rgb::splat(0.3)), sample_visible: true },
+            roughness: Roughness {
+                kind: MicrofacetType::Ggx,
+                alpha_u: Texture::Constant(Rgb::splat(0.3)),
+                alpha_v: Texture::Constant(Rgb::splat(0.3)),
+                sample_visible: true,
+            },
             eta: Rgb::ZERO,
             k: Rgb::ONE,
             specular_reflectance: Texture::Constant(Rgb::ONE),
         });
-        let blend = Material::Blend { weight: Texture::Constant(Rgb::splat(0.3)), first: diffuse(0.8), second: rc };
-        let masked = Material::Mask { opacity: Texture::Constant(Rgb::splat(0.6)), nested: Box::new(blend.clone()) };
+        let blend = Material::Blend {
+            weight: Texture::Constant(Rgb::splat(0.3)),
+            first: diffuse(0.8),
+            second: rc,
+        };
+        let masked = Material::Mask {
+            opacity: Texture::Constant(Rgb::splat(0.6)),
+            nested: Box::new(blend.clone()),
+        };
         let wo = Vec3::new(0.3, 0.2, 0.9).normalize();
         for (m, opacity) in [(&blend, 1.0f32), (&masked, 0.6)] {
             let b = m.bsdf(&si(), wo);
             let mut rng = crate::math::Pcg32::new(1, 2);
             let (mut sum, mut nulls, n) = (0.0f64, 0usize, 200_000);
             for _ in 0..n {
-                let s = b.sample(wo, rng.next_f32(), Vec2::new(rng.next_f32(), rng.next_f32()));
+                let s = b.sample(
+                    wo,
+                    rng.next_f32(),
+                    Vec2::new(rng.next_f32(), rng.next_f32()),
+                );
                 let Some(s) = s else { continue };
                 if s.lobe == BsdfFlags::NULL {
                     assert_eq!(s.wi, -wo);
@@ -604,13 +766,26 @@ mod tests {
                 }
                 let (f, p) = b.eval_pdf(wo, s.wi);
                 assert!((p - s.pdf).abs() <= 1e-3 * p, "{p} vs {}", s.pdf);
-                assert!((f / p - s.weight).abs().max_element() <= 1e-3 * s.weight.max_element() + 1e-6, "{} vs {}", f / p, s.weight);
+                assert!(
+                    (f / p - s.weight).abs().max_element() <= 1e-3 * s.weight.max_element() + 1e-6,
+                    "{} vs {}",
+                    f / p,
+                    s.weight
+                );
                 sum += s.weight.x as f64;
             }
             let frac_null = nulls as f64 / n as f64;
-            assert!((frac_null - (1.0 - opacity as f64)).abs() < 5e-3, "{frac_null}");
+            assert!(
+                (frac_null - (1.0 - opacity as f64)).abs() < 5e-3,
+                "{frac_null}"
+            );
             // Albedo of the opaque part: 0.7·0.8 + 0.3·A(rough mirror).
-            let mirror = RoughConductor { distr: Microfacet::new(MicrofacetType::Ggx, 0.3, 0.3, true), eta: Rgb::ZERO, k: Rgb::ONE, specular_reflectance: Rgb::ONE };
+            let mirror = RoughConductor {
+                distr: Microfacet::new(MicrofacetType::Ggx, 0.3, 0.3, true),
+                eta: Rgb::ZERO,
+                k: Rgb::ONE,
+                specular_reflectance: Rgb::ONE,
+            };
             let a = crate::bsdf::testing::checks::albedo_by_sampling(&mirror, wo, 9, 400_000);
             let albedo = sum / n as f64 / opacity as f64;
             let expected = 0.7 * 0.8 + 0.3 * a.mean.x as f64;
@@ -633,10 +808,18 @@ mod tests {
         let (f, _) = flat.bsdf(&si(), wo).eval_pdf(wo, wi);
         assert!((f.x - 0.5 / std::f32::consts::PI * wi.z).abs() < 1e-6);
         let n = Vec3::new(0.4, 0.0, 1.0).normalize();
-        let tilted = Material::NormalMap { normalmap: Texture::Constant((n + Vec3::ONE) * 0.5), flip_invalid_normals: true, use_shadowing_function: false, nested: diffuse(0.5) };
+        let tilted = Material::NormalMap {
+            normalmap: Texture::Constant((n + Vec3::ONE) * 0.5),
+            flip_invalid_normals: true,
+            use_shadowing_function: false,
+            nested: diffuse(0.5),
+        };
         let b = tilted.bsdf(&si(), wo);
         let (f, _) = b.eval_pdf(wo, wi);
-        assert!((f.x - 0.5 / std::f32::consts::PI * wi.dot(n)).abs() < 1e-5, "{f}");
+        assert!(
+            (f.x - 0.5 / std::f32::consts::PI * wi.dot(n)).abs() < 1e-5,
+            "{f}"
+        );
         // Below the tilted frame but above the base: 0.
         let wi2 = Vec3::new(-0.95, 0.0, 0.1).normalize();
         assert_eq!(b.eval_pdf(wo, wi2).0, Rgb::ZERO);
@@ -649,6 +832,7 @@ mod tests {
     /// 1e-3 relative: the microfacet terms, the rough-plastic tables (`t(μ)`,
     /// `R_int`), the nonlinear term and the lobe-selection weights.
     #[test]
+    #[allow(clippy::excessive_precision)] // Mitsuba's printed values, kept as printed
     fn matches_mitsuba_values() {
         type Row = ([f32; 3], f32);
         #[rustfmt::skip]
@@ -667,7 +851,12 @@ mod tests {
             (Vec3::new(0.6, 0.3, 0.5), Vec3::new(0.1, -0.6, 0.4)),
         ];
         let c = |v: f32| Texture::Constant(Rgb::splat(v));
-        let rough = |kind, au: f32, av: f32| Roughness { kind, alpha_u: c(au), alpha_v: c(av), sample_visible: true };
+        let rough = |kind, au: f32, av: f32| Roughness {
+            kind,
+            alpha_u: c(au),
+            alpha_v: c(av),
+            sample_visible: true,
+        };
         let air = 1.000277f32;
         let blue = Texture::Constant(Rgb::new(0.1, 0.3, 0.8));
         let red = Texture::Constant(Rgb::new(0.8, 0.2, 0.1));
@@ -679,14 +868,37 @@ mod tests {
             nonlinear,
             tables: Box::new(CoatingTables::new(kind, alpha, 1.49 / air)),
         };
-        let (al, cu) = (crate::bsdf::conductor::conductor_preset("Al").unwrap(), crate::bsdf::conductor::conductor_preset("Cu").unwrap());
+        let (al, cu) = (
+            crate::bsdf::conductor::conductor_preset("Al").unwrap(),
+            crate::bsdf::conductor::conductor_preset("Cu").unwrap(),
+        );
         let materials = [
             rp(MicrofacetType::Beckmann, 0.1, false),
             rp(MicrofacetType::Ggx, 0.3, true),
-            Material::RoughConductor { roughness: rough(MicrofacetType::Ggx, 0.05, 0.35), eta: al.0, k: al.1, specular_reflectance: c(1.0) },
-            Material::RoughConductor { roughness: rough(MicrofacetType::Beckmann, 0.3, 0.3), eta: cu.0, k: cu.1, specular_reflectance: c(1.0) },
-            Material::RoughDielectric { roughness: rough(MicrofacetType::Ggx, 0.15, 0.15), eta: 1.5 / air, specular_reflectance: c(1.0), specular_transmittance: c(1.0) },
-            Material::Plastic { eta: 1.49 / air, diffuse_reflectance: red.clone(), specular_reflectance: c(1.0), nonlinear: true },
+            Material::RoughConductor {
+                roughness: rough(MicrofacetType::Ggx, 0.05, 0.35),
+                eta: al.0,
+                k: al.1,
+                specular_reflectance: c(1.0),
+            },
+            Material::RoughConductor {
+                roughness: rough(MicrofacetType::Beckmann, 0.3, 0.3),
+                eta: cu.0,
+                k: cu.1,
+                specular_reflectance: c(1.0),
+            },
+            Material::RoughDielectric {
+                roughness: rough(MicrofacetType::Ggx, 0.15, 0.15),
+                eta: 1.5 / air,
+                specular_reflectance: c(1.0),
+                specular_transmittance: c(1.0),
+            },
+            Material::Plastic {
+                eta: 1.49 / air,
+                diffuse_reflectance: red.clone(),
+                specular_reflectance: c(1.0),
+                nonlinear: true,
+            },
         ];
         for ((name, rows), m) in expected.iter().zip(&materials) {
             for ((wo, wi), (f_mi, p_mi)) in pairs.iter().zip(rows) {
@@ -696,9 +908,15 @@ mod tests {
                 }
                 let (f, p) = m.bsdf(&si(), wo).eval_pdf(wo, wi);
                 let close = |a: f32, b: f32| (a - b).abs() <= 1e-3 * b.abs() + 1e-7;
-                assert!(close(p, *p_mi), "{name} wo {wo} wi {wi}: pdf {p} vs Mitsuba {p_mi}");
+                assert!(
+                    close(p, *p_mi),
+                    "{name} wo {wo} wi {wi}: pdf {p} vs Mitsuba {p_mi}"
+                );
                 for k in 0..3 {
-                    assert!(close(f[k], f_mi[k]), "{name} wo {wo} wi {wi}: eval {f} vs Mitsuba {f_mi:?}");
+                    assert!(
+                        close(f[k], f_mi[k]),
+                        "{name} wo {wo} wi {wi}: eval {f} vs Mitsuba {f_mi:?}"
+                    );
                 }
             }
         }

@@ -30,11 +30,26 @@ pub struct Conductor {
 pub fn conductor_preset(name: &str) -> Option<(Rgb, Rgb)> {
     Some(match name {
         "none" => (Rgb::ZERO, Rgb::ONE),
-        "Au" => (Rgb::new(0.1430, 0.3753, 1.4420), Rgb::new(3.9830, 2.3856, 1.6034)),
-        "Ag" => (Rgb::new(0.1553, 0.1167, 0.1384), Rgb::new(4.8284, 3.1222, 2.1469)),
-        "Al" => (Rgb::new(1.6575, 0.8804, 0.5212), Rgb::new(9.2238, 6.2695, 4.8370)),
-        "Cu" => (Rgb::new(0.2010, 0.9237, 1.1022), Rgb::new(3.9133, 2.4530, 2.1421)),
-        "Cr" => (Rgb::new(4.3697, 2.9165, 1.6549), Rgb::new(5.2065, 4.2313, 3.7547)),
+        "Au" => (
+            Rgb::new(0.1430, 0.3753, 1.4420),
+            Rgb::new(3.9830, 2.3856, 1.6034),
+        ),
+        "Ag" => (
+            Rgb::new(0.1553, 0.1167, 0.1384),
+            Rgb::new(4.8284, 3.1222, 2.1469),
+        ),
+        "Al" => (
+            Rgb::new(1.6575, 0.8804, 0.5212),
+            Rgb::new(9.2238, 6.2695, 4.8370),
+        ),
+        "Cu" => (
+            Rgb::new(0.2010, 0.9237, 1.1022),
+            Rgb::new(3.9133, 2.4530, 2.1421),
+        ),
+        "Cr" => (
+            Rgb::new(4.3697, 2.9165, 1.6549),
+            Rgb::new(5.2065, 4.2313, 3.7547),
+        ),
         _ => return None,
     })
 }
@@ -58,7 +73,13 @@ impl Bsdf for Conductor {
             return None;
         }
         let weight = fresnel_conductor(wo.z, self.eta, self.k) * self.specular_reflectance;
-        Some(BsdfSample { wi: Vec3::new(-wo.x, -wo.y, wo.z), weight, pdf: 1.0, lobe: BsdfFlags::DELTA_REFLECTION, eta: 1.0 })
+        Some(BsdfSample {
+            wi: Vec3::new(-wo.x, -wo.y, wo.z),
+            weight,
+            pdf: 1.0,
+            lobe: BsdfFlags::DELTA_REFLECTION,
+            eta: 1.0,
+        })
     }
 }
 
@@ -72,23 +93,47 @@ mod tests {
     /// angle, a preset never reflects more than 1, black from below, finite.
     #[test]
     fn delta_checks() {
-        let none = Conductor { eta: Rgb::ZERO, k: Rgb::ONE, specular_reflectance: Rgb::ONE };
+        let none = Conductor {
+            eta: Rgb::ZERO,
+            k: Rgb::ONE,
+            specular_reflectance: Rgb::ONE,
+        };
         let (eta, k) = conductor_preset("Au").unwrap();
-        let au = Conductor { eta, k, specular_reflectance: Rgb::ONE };
-        for wo in [Vec3::Z, Vec3::new(0.6, 0.0, 0.8), Vec3::new(0.3, -0.9, 0.1).normalize()] {
+        let au = Conductor {
+            eta,
+            k,
+            specular_reflectance: Rgb::ONE,
+        };
+        for wo in [
+            Vec3::Z,
+            Vec3::new(0.6, 0.0, 0.8),
+            Vec3::new(0.3, -0.9, 0.1).normalize(),
+        ] {
             checks::check_furnace(&none, wo, 1, 1000, 1.0, 1e-5).unwrap();
             let e = checks::check_energy(&au, wo, 2, 1000).unwrap();
-            assert!(e.mean.x > 0.9 && e.mean.z < e.mean.y && e.mean.y < e.mean.x, "gold is yellow: {:?}", e.mean);
+            assert!(
+                e.mean.x > 0.9 && e.mean.z < e.mean.y && e.mean.y < e.mean.x,
+                "gold is yellow: {:?}",
+                e.mean
+            );
             let s = au.sample(wo, 0.5, Vec2::splat(0.5)).unwrap();
             assert_eq!(s.wi, Vec3::new(-wo.x, -wo.y, wo.z));
             assert_eq!(s.lobe, BsdfFlags::DELTA_REFLECTION);
         }
-        assert!(au.sample(Vec3::new(0.0, 0.6, -0.8), 0.5, Vec2::ZERO).is_none());
+        assert!(au
+            .sample(Vec3::new(0.0, 0.6, -0.8), 0.5, Vec2::ZERO)
+            .is_none());
         assert_eq!(au.eval(Vec3::Z, Vec3::Z), Rgb::ZERO);
         checks::check_finite(&au).unwrap();
         // Normal incidence on gold: ((η−1)² + k²)/((η+1)² + k²) per channel.
         let f = au.sample(Vec3::Z, 0.5, Vec2::ZERO).unwrap().weight;
         let r = |e: f32, k: f32| ((e - 1.0).powi(2) + k * k) / ((e + 1.0).powi(2) + k * k);
-        assert!((f - Rgb::new(r(eta.x, k.x), r(eta.y, k.y), r(eta.z, k.z))).abs().max_element() < 1e-5, "{f}");
+        assert!(
+            (f - Rgb::new(r(eta.x, k.x), r(eta.y, k.y), r(eta.z, k.z)))
+                .abs()
+                .max_element()
+                < 1e-5,
+            "{f}"
+        );
     }
 }

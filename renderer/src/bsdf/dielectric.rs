@@ -101,7 +101,11 @@ mod tests {
 
     #[test]
     fn refraction_obeys_snell() {
-        let d = Dielectric { eta: 1.5, specular_reflectance: Rgb::ONE, specular_transmittance: Rgb::ONE };
+        let d = Dielectric {
+            eta: 1.5,
+            specular_reflectance: Rgb::ONE,
+            specular_transmittance: Rgb::ONE,
+        };
         let wo = Vec3::new(0.6, 0.0, 0.8);
         let s = d.sample(wo, 0.99, Vec2::ZERO).unwrap();
         assert_eq!(s.lobe, BsdfFlags::DELTA_TRANSMISSION);
@@ -124,8 +128,18 @@ mod tests {
     #[test]
     fn delta_checks() {
         use crate::bsdf::testing::checks;
-        let d = Dielectric { eta: 1.5046 / 1.000277, specular_reflectance: Rgb::ONE, specular_transmittance: Rgb::ONE };
-        for wo in [Vec3::Z, Vec3::new(0.6, 0.0, 0.8), Vec3::new(0.3, -0.9, 0.1).normalize(), Vec3::new(0.2, 0.3, -0.9).normalize(), Vec3::new(0.8, 0.0, -0.6)] {
+        let d = Dielectric {
+            eta: 1.5046 / 1.000277,
+            specular_reflectance: Rgb::ONE,
+            specular_transmittance: Rgb::ONE,
+        };
+        for wo in [
+            Vec3::Z,
+            Vec3::new(0.6, 0.0, 0.8),
+            Vec3::new(0.3, -0.9, 0.1).normalize(),
+            Vec3::new(0.2, 0.3, -0.9).normalize(),
+            Vec3::new(0.8, 0.0, -0.6),
+        ] {
             let (r, _, _, eta_ti) = fresnel_dielectric(wo.z, d.eta);
             let mut rng = crate::math::Pcg32::new(5, 5);
             let n = 40_000;
@@ -137,11 +151,17 @@ mod tests {
                 }
             }
             let se = (r * (1.0 - r) / n as f32).sqrt();
-            assert!((nr as f32 / n as f32 - r).abs() <= 4.0 * se + 1e-4, "{wo}: {nr} vs {r}");
-            checks::check_furnace(&d, wo, 6, 40_000, r + (1.0 - r) * eta_ti * eta_ti, 1e-3).unwrap();
+            assert!(
+                (nr as f32 / n as f32 - r).abs() <= 4.0 * se + 1e-4,
+                "{wo}: {nr} vs {r}"
+            );
+            checks::check_furnace(&d, wo, 6, 40_000, r + (1.0 - r) * eta_ti * eta_ti, 1e-3)
+                .unwrap();
         }
         // Total internal reflection beyond the critical angle from inside.
-        let s = d.sample(Vec3::new(0.8, 0.0, -0.6), 0.999, Vec2::ZERO).unwrap();
+        let s = d
+            .sample(Vec3::new(0.8, 0.0, -0.6), 0.999, Vec2::ZERO)
+            .unwrap();
         assert_eq!(s.lobe, BsdfFlags::DELTA_REFLECTION);
         checks::check_finite(&d).unwrap();
     }

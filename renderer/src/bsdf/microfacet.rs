@@ -65,7 +65,8 @@ pub fn erf(x: f32) -> f32 {
                     + t * (0.09678418
                         + t * (-0.18628806
                             + t * (0.27886807
-                                + t * (-1.13520398 + t * (1.48851587 + t * (-0.82215223 + t * 0.17087277)))))))))
+                                + t * (-1.13520398
+                                    + t * (1.48851587 + t * (-0.82215223 + t * 0.17087277)))))))))
             .exp();
     let e = 1.0 - r;
     (if x >= 0.0 { e } else { -e }) as f32
@@ -73,6 +74,7 @@ pub fn erf(x: f32) -> f32 {
 
 /// Inverse error function (M. Giles, "Approximating the erfinv function",
 /// GPU Computing Gems, 2010, single-precision version), then one Newton step.
+#[allow(clippy::excessive_precision)] // coefficients as published
 pub fn erfinv(x: f32) -> f32 {
     let w = -((1.0 - x) * (1.0 + x)).max(f32::MIN_POSITIVE).ln();
     let mut p;
@@ -115,7 +117,13 @@ pub fn erfinv(x: f32) -> f32 {
 impl Microfacet {
     /// A distribution; roughness below 1e-4 is raised to 1e-4 (Mitsuba).
     pub fn new(kind: MicrofacetType, alpha_u: f32, alpha_v: f32, sample_visible: bool) -> Self {
-        Self { kind, alpha_u: alpha_u.max(1e-4), alpha_v: alpha_v.max(1e-4), sample_visible, exact_g1: false }
+        Self {
+            kind,
+            alpha_u: alpha_u.max(1e-4),
+            alpha_v: alpha_v.max(1e-4),
+            sample_visible,
+            exact_g1: false,
+        }
     }
 
     /// The same distribution with the exact Beckmann `G1` (see [`Microfacet::exact_g1`]).
@@ -226,7 +234,10 @@ impl Microfacet {
         let wp = Vec3::new(au * wo.x, av * wo.y, wo.z).normalize();
         let sin_theta = (1.0 - wp.z * wp.z).max(0.0).sqrt();
         let (sin_phi, cos_phi) = if sin_theta > 0.0 {
-            ((wp.y / sin_theta).clamp(-1.0, 1.0), (wp.x / sin_theta).clamp(-1.0, 1.0))
+            (
+                (wp.y / sin_theta).clamp(-1.0, 1.0),
+                (wp.x / sin_theta).clamp(-1.0, 1.0),
+            )
         } else {
             (0.0, 1.0)
         };
@@ -249,7 +260,8 @@ impl Microfacet {
                 let mut u = u.clamp(Vec2::splat(1e-6), Vec2::splat(1.0 - 1e-6));
                 let mut x = maxval - (maxval + 1.0) * erf((-u.x.ln()).sqrt());
                 let inv_sqrt_pi = 1.0 / PI.sqrt();
-                u.x *= 1.0 + maxval + inv_sqrt_pi * tan_theta_i * (-cot_theta_i * cot_theta_i).exp();
+                u.x *=
+                    1.0 + maxval + inv_sqrt_pi * tan_theta_i * (-cot_theta_i * cot_theta_i).exp();
                 for _ in 0..3 {
                     let slope = erfinv(x);
                     let value = 1.0 + x + inv_sqrt_pi * tan_theta_i * (-slope * slope).exp() - u.x;
@@ -429,7 +441,11 @@ mod tests {
             }
             assert!((proj - 1.0).abs() < 5e-3, "{d:?}: ∫D cos = {proj}");
             // Beckmann's rational G1 is within 0.35 % of the exact one.
-            assert!((vis / wo.z as f64 - 1.0).abs() < 1e-2, "{d:?}: visible {vis} vs {}", wo.z);
+            assert!(
+                (vis / wo.z as f64 - 1.0).abs() < 1e-2,
+                "{d:?}: visible {vis} vs {}",
+                wo.z
+            );
         }
     }
 
@@ -469,7 +485,11 @@ mod tests {
     #[test]
     fn chi2_normal_sampling() {
         use crate::bsdf::testing::chi2::Chi2Test;
-        let dirs = [Vec3::new(0.1, 0.0, 1.0).normalize(), Vec3::new(0.6, 0.3, 0.5).normalize(), Vec3::new(-0.9, 0.2, 0.12).normalize()];
+        let dirs = [
+            Vec3::new(0.1, 0.0, 1.0).normalize(),
+            Vec3::new(0.6, 0.3, 0.5).normalize(),
+            Vec3::new(-0.9, 0.2, 0.12).normalize(),
+        ];
         let tests = distributions().len() * dirs.len();
         for d in distributions() {
             for (k, wo) in dirs.into_iter().enumerate() {

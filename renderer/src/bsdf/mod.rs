@@ -104,7 +104,12 @@ pub use rough_plastic::RoughPlastic;
 pub use thin_dielectric::ThinDielectric;
 
 /// The closed set of BSDFs built at a shading point (pbrt's tagged dispatch).
+///
+/// `RoughPlastic` carries its 64-entry transmittance table by value (about
+/// 270 bytes), which sets the size of every variant; it keeps the enum a plain
+/// `Copy` value. An index into a scene-level table would shrink it.
 #[derive(Clone, Copy, Debug)]
+#[allow(clippy::large_enum_variant)]
 pub enum AnyBsdf {
     /// Lambertian.
     Diffuse(Diffuse),

@@ -67,7 +67,11 @@ impl Plastic {
     #[inline]
     fn diffuse(&self) -> Rgb {
         let d = self.diffuse_reflectance;
-        let denom = if self.nonlinear { Rgb::ONE - d * self.fdr_int } else { Rgb::splat(1.0 - self.fdr_int) };
+        let denom = if self.nonlinear {
+            Rgb::ONE - d * self.fdr_int
+        } else {
+            Rgb::splat(1.0 - self.fdr_int)
+        };
         d / denom / (self.eta * self.eta)
     }
 
@@ -144,7 +148,14 @@ mod tests {
     fn make(rho: Rgb, nonlinear: bool) -> Plastic {
         let eta = 1.49 / 1.000277;
         let sw = 1.0 / (crate::math::luminance(rho).max(0.0) + 1.0);
-        Plastic { eta, diffuse_reflectance: rho, specular_reflectance: Rgb::ONE, fdr_int: fresnel_diffuse_reflectance(1.0 / eta), specular_sampling_weight: sw, nonlinear }
+        Plastic {
+            eta,
+            diffuse_reflectance: rho,
+            specular_reflectance: Rgb::ONE,
+            fdr_int: fresnel_diffuse_reflectance(1.0 / eta),
+            specular_sampling_weight: sw,
+            nonlinear,
+        }
     }
 
     #[test]
@@ -155,12 +166,23 @@ mod tests {
 
     #[test]
     fn chi2_and_checks() {
-        let dirs = [Vec3::new(0.1, 0.0, 1.0).normalize(), Vec3::new(0.7, 0.2, 0.5).normalize(), Vec3::new(-0.9, 0.1, 0.1).normalize()];
-        let cfgs = [make(Rgb::new(0.8, 0.3, 0.1), false), make(Rgb::new(0.8, 0.3, 0.1), true), make(Rgb::splat(0.05), false)];
+        let dirs = [
+            Vec3::new(0.1, 0.0, 1.0).normalize(),
+            Vec3::new(0.7, 0.2, 0.5).normalize(),
+            Vec3::new(-0.9, 0.1, 0.1).normalize(),
+        ];
+        let cfgs = [
+            make(Rgb::new(0.8, 0.3, 0.1), false),
+            make(Rgb::new(0.8, 0.3, 0.1), true),
+            make(Rgb::splat(0.05), false),
+        ];
         for b in cfgs {
             for (i, wo) in dirs.into_iter().enumerate() {
                 let r = Chi2Test::new(200_000, 300 + i as u64).run(&b, wo);
-                eprintln!("plastic nonlinear {} wo {wo}: p = {:.3e}", b.nonlinear, r.p_value);
+                eprintln!(
+                    "plastic nonlinear {} wo {wo}: p = {:.3e}",
+                    b.nonlinear, r.p_value
+                );
                 assert!(r.passes(0.01, 9), "{b:?} {wo}: {r:?}");
                 checks::check_consistency(&b, wo, 1, 5000, 1e-4).unwrap();
                 checks::check_energy(&b, wo, 2, 20_000).unwrap();
@@ -199,7 +221,10 @@ mod tests {
                 self.0.sample(wo, ul, u)
             }
         }
-        let r = Chi2Test::new(200_000, 5).run(&Wrong(make(Rgb::splat(0.1), false)), Vec3::new(-0.9, 0.1, 0.1).normalize());
+        let r = Chi2Test::new(200_000, 5).run(
+            &Wrong(make(Rgb::splat(0.1), false)),
+            Vec3::new(-0.9, 0.1, 0.1).normalize(),
+        );
         assert!(!r.passes(0.01, 1), "{r:?}");
     }
 }

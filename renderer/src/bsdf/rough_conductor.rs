@@ -133,7 +133,15 @@ mod tests {
             for (au, av) in [(0.05, 0.05), (0.3, 0.3), (0.8, 0.8), (0.1, 0.5)] {
                 for vis in [true, false] {
                     let distr = Microfacet::new(kind, au, av, vis).with_exact_g1();
-                    v.push((format!("{kind:?} {au}/{av} vis {vis}"), RoughConductor { distr, eta, k, specular_reflectance: Rgb::ONE }));
+                    v.push((
+                        format!("{kind:?} {au}/{av} vis {vis}"),
+                        RoughConductor {
+                            distr,
+                            eta,
+                            k,
+                            specular_reflectance: Rgb::ONE,
+                        },
+                    ));
                 }
             }
         }
@@ -141,7 +149,11 @@ mod tests {
     }
 
     fn incident() -> [Vec3; 3] {
-        [Vec3::new(0.1, 0.05, 1.0).normalize(), Vec3::new(0.6, -0.3, 0.6).normalize(), Vec3::new(-0.8, 0.4, 0.15).normalize()]
+        [
+            Vec3::new(0.1, 0.05, 1.0).normalize(),
+            Vec3::new(0.6, -0.3, 0.6).normalize(),
+            Vec3::new(-0.8, 0.4, 0.15).normalize(),
+        ]
     }
 
     #[test]
@@ -172,10 +184,18 @@ mod tests {
                 self.1.pdf(wo, wi)
             }
             fn sample(&self, wo: Vec3, ul: f32, u: Vec2) -> Option<BsdfSample> {
-                self.0.sample(wo, ul, u).map(|s| BsdfSample { pdf: self.1.pdf(wo, s.wi), ..s })
+                self.0.sample(wo, ul, u).map(|s| BsdfSample {
+                    pdf: self.1.pdf(wo, s.wi),
+                    ..s
+                })
             }
         }
-        let mk = |kind| RoughConductor { distr: Microfacet::new(kind, 0.3, 0.3, true), eta: Rgb::ZERO, k: Rgb::ONE, specular_reflectance: Rgb::ONE };
+        let mk = |kind| RoughConductor {
+            distr: Microfacet::new(kind, 0.3, 0.3, true),
+            eta: Rgb::ZERO,
+            k: Rgb::ONE,
+            specular_reflectance: Rgb::ONE,
+        };
         let r = Chi2Test::new(200_000, 5).run(&Wrong(mk(Ggx), mk(Beckmann)), incident()[1]);
         assert!(!r.passes(0.01, 1), "{r:?}");
     }
@@ -184,11 +204,19 @@ mod tests {
     fn consistency_reciprocity_energy_finite() {
         for (name, b) in configs() {
             for (i, wo) in incident().into_iter().enumerate() {
-                checks::check_consistency(&b, wo, 7 + i as u64, 5000, 2e-3).map_err(|e| format!("{name}: {e}")).unwrap();
-                checks::check_energy(&b, wo, 9 + i as u64, 20_000).map_err(|e| format!("{name}: {e}")).unwrap();
+                checks::check_consistency(&b, wo, 7 + i as u64, 5000, 2e-3)
+                    .map_err(|e| format!("{name}: {e}"))
+                    .unwrap();
+                checks::check_energy(&b, wo, 9 + i as u64, 20_000)
+                    .map_err(|e| format!("{name}: {e}"))
+                    .unwrap();
             }
-            checks::check_reciprocity(&b, 3, 5000, 1e-3, 1e-5).map_err(|e| format!("{name}: {e}")).unwrap();
-            checks::check_finite(&b).map_err(|e| format!("{name}: {e}")).unwrap();
+            checks::check_reciprocity(&b, 3, 5000, 1e-3, 1e-5)
+                .map_err(|e| format!("{name}: {e}"))
+                .unwrap();
+            checks::check_finite(&b)
+                .map_err(|e| format!("{name}: {e}"))
+                .unwrap();
         }
     }
 
@@ -199,12 +227,23 @@ mod tests {
     fn furnace() {
         let wo = Vec3::new(0.1, 0.0, 1.0).normalize();
         for kind in [Beckmann, Ggx] {
-            let b = RoughConductor { distr: Microfacet::new(kind, 0.05, 0.05, true), eta: Rgb::ZERO, k: Rgb::ONE, specular_reflectance: Rgb::ONE };
+            let b = RoughConductor {
+                distr: Microfacet::new(kind, 0.05, 0.05, true),
+                eta: Rgb::ZERO,
+                k: Rgb::ONE,
+                specular_reflectance: Rgb::ONE,
+            };
             checks::check_furnace(&b, wo, 1, 100_000, 1.0, 1e-2).unwrap();
-            let b = RoughConductor { distr: Microfacet::new(kind, 0.5, 0.5, true), ..b };
+            let b = RoughConductor {
+                distr: Microfacet::new(kind, 0.5, 0.5, true),
+                ..b
+            };
             let s = checks::albedo_by_sampling(&b, wo, 2, 200_000);
             let e = checks::albedo_by_eval(&b, wo, 3, 2_000_000);
-            assert!((s.mean.x - e.mean.x).abs() < 4.0 * (s.std_err.x + e.std_err.x) + 1e-3, "{kind:?}: {s:?} vs {e:?}");
+            assert!(
+                (s.mean.x - e.mean.x).abs() < 4.0 * (s.std_err.x + e.std_err.x) + 1e-3,
+                "{kind:?}: {s:?} vs {e:?}"
+            );
             assert!(s.mean.x < 1.0 && s.mean.x > 0.6, "{kind:?}: {s:?}");
         }
     }

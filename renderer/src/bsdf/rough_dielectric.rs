@@ -102,7 +102,9 @@ impl Bsdf for RoughDielectric {
         } else {
             let scale = 1.0 / (eta * eta);
             let denom = dwo + eta * dwi;
-            self.specular_transmittance * ((scale * (1.0 - f) * d * g * eta * eta * dwo * dwi) / (wo.z * denom * denom)).abs()
+            self.specular_transmittance
+                * ((scale * (1.0 - f) * d * g * eta * eta * dwo * dwi) / (wo.z * denom * denom))
+                    .abs()
         };
         if v.is_finite() {
             v
@@ -155,11 +157,25 @@ impl Bsdf for RoughDielectric {
         let (f, cos_t, eta_it, eta_ti) = fresnel_dielectric(wo.dot(m), self.eta);
         let (wi, lobe, mut weight, pdf_lobe, eta, dwh_dwi) = if u_lobe <= f {
             let wi = reflect(wo, m);
-            (wi, BsdfFlags::GLOSSY_REFLECTION, self.specular_reflectance, f, 1.0, 1.0 / (4.0 * wi.dot(m)))
+            (
+                wi,
+                BsdfFlags::GLOSSY_REFLECTION,
+                self.specular_reflectance,
+                f,
+                1.0,
+                1.0 / (4.0 * wi.dot(m)),
+            )
         } else {
             let wi = refract(wo, m, cos_t, eta_ti);
             let dwh = eta_it * eta_it * wi.dot(m) / (wo.dot(m) + eta_it * wi.dot(m)).powi(2);
-            (wi, BsdfFlags::GLOSSY_TRANSMISSION, self.specular_transmittance * (eta_ti * eta_ti), 1.0 - f, eta_it, dwh)
+            (
+                wi,
+                BsdfFlags::GLOSSY_TRANSMISSION,
+                self.specular_transmittance * (eta_ti * eta_ti),
+                1.0 - f,
+                eta_it,
+                dwh,
+            )
         };
         // The sampled side must match the lobe (reflection stays, refraction crosses).
         let crosses = wi.z * wo.z < 0.0;
@@ -174,7 +190,14 @@ impl Bsdf for RoughDielectric {
             // unwidened D here, which is biased; see the module docs).
             weight = self.eval(wo, wi) / pdf;
         }
-        (pdf.is_finite() && pdf > 0.0 && weight.is_finite() && weight.max_element() > 0.0).then_some(BsdfSample { wi, weight, pdf, lobe, eta })
+        (pdf.is_finite() && pdf > 0.0 && weight.is_finite() && weight.max_element() > 0.0)
+            .then_some(BsdfSample {
+                wi,
+                weight,
+                pdf,
+                lobe,
+                eta,
+            })
     }
 }
 
@@ -195,7 +218,15 @@ mod tests {
                 for vis in [true, false] {
                     for eta in [1.5, 1.0 / 1.33] {
                         let distr = Microfacet::new(kind, au, av, vis).with_exact_g1();
-                        v.push((format!("{kind:?} {au}/{av} vis {vis} eta {eta}"), RoughDielectric { distr, eta, specular_reflectance: Rgb::ONE, specular_transmittance: Rgb::ONE }));
+                        v.push((
+                            format!("{kind:?} {au}/{av} vis {vis} eta {eta}"),
+                            RoughDielectric {
+                                distr,
+                                eta,
+                                specular_reflectance: Rgb::ONE,
+                                specular_transmittance: Rgb::ONE,
+                            },
+                        ));
                     }
                 }
             }
@@ -252,10 +283,18 @@ mod tests {
                 }
             }
             fn sample(&self, wo: Vec3, ul: f32, u: Vec2) -> Option<BsdfSample> {
-                self.0.sample(wo, ul, u).map(|s| BsdfSample { pdf: self.pdf(wo, s.wi), ..s })
+                self.0.sample(wo, ul, u).map(|s| BsdfSample {
+                    pdf: self.pdf(wo, s.wi),
+                    ..s
+                })
             }
         }
-        let b = RoughDielectric { distr: Microfacet::new(Ggx, 0.3, 0.3, true), eta: 1.5, specular_reflectance: Rgb::ONE, specular_transmittance: Rgb::ONE };
+        let b = RoughDielectric {
+            distr: Microfacet::new(Ggx, 0.3, 0.3, true),
+            eta: 1.5,
+            specular_reflectance: Rgb::ONE,
+            specular_transmittance: Rgb::ONE,
+        };
         let r = Chi2Test::new(200_000, 5).run(&NoFresnel(b), incident()[1]);
         assert!(!r.passes(0.01, 1), "{r:?}");
     }
@@ -274,7 +313,10 @@ mod tests {
                 let ior = |v: Vec3| if v.z > 0.0 { 1.0 } else { b.eta };
                 let fxy = b.eval(x, y).x / y.z.abs() / ior(x).powi(2);
                 let fyx = b.eval(y, x).x / x.z.abs() / ior(y).powi(2);
-                assert!((fxy - fyx).abs() <= 2e-3 * fxy.max(fyx) + 1e-5, "{name}: {x} {y}: {fxy} vs {fyx}");
+                assert!(
+                    (fxy - fyx).abs() <= 2e-3 * fxy.max(fyx) + 1e-5,
+                    "{name}: {x} {y}: {fxy} vs {fyx}"
+                );
             }
         }
     }
@@ -283,9 +325,13 @@ mod tests {
     fn consistency_energy_finite() {
         for (name, b) in configs() {
             for (i, wo) in incident().into_iter().enumerate() {
-                checks::check_consistency(&b, wo, 7 + i as u64, 5000, 2e-3).map_err(|e| format!("{name}: {e}")).unwrap();
+                checks::check_consistency(&b, wo, 7 + i as u64, 5000, 2e-3)
+                    .map_err(|e| format!("{name}: {e}"))
+                    .unwrap();
             }
-            checks::check_finite(&b).map_err(|e| format!("{name}: {e}")).unwrap();
+            checks::check_finite(&b)
+                .map_err(|e| format!("{name}: {e}"))
+                .unwrap();
         }
     }
 
@@ -296,16 +342,29 @@ mod tests {
     fn furnace() {
         for kind in [Beckmann, Ggx] {
             for eta in [1.5f32, 1.0 / 1.5] {
-                let b = RoughDielectric { distr: Microfacet::new(kind, 0.02, 0.02, true), eta, specular_reflectance: Rgb::ONE, specular_transmittance: Rgb::ONE };
+                let b = RoughDielectric {
+                    distr: Microfacet::new(kind, 0.02, 0.02, true),
+                    eta,
+                    specular_reflectance: Rgb::ONE,
+                    specular_transmittance: Rgb::ONE,
+                };
                 let wo = Vec3::new(0.2, 0.0, 1.0).normalize();
                 let (r, _, _, eta_ti) = fresnel_dielectric(wo.z, eta);
                 let expected = r + (1.0 - r) * eta_ti * eta_ti;
-                checks::check_furnace(&b, wo, 1, 100_000, expected, 1e-2).map_err(|e| format!("{kind:?} {eta}: {e}")).unwrap();
+                checks::check_furnace(&b, wo, 1, 100_000, expected, 1e-2)
+                    .map_err(|e| format!("{kind:?} {eta}: {e}"))
+                    .unwrap();
                 // Sampled and evaluated albedo agree for a rough interface.
-                let b = RoughDielectric { distr: Microfacet::new(kind, 0.4, 0.4, true), ..b };
+                let b = RoughDielectric {
+                    distr: Microfacet::new(kind, 0.4, 0.4, true),
+                    ..b
+                };
                 let s = checks::albedo_by_sampling(&b, wo, 2, 200_000);
                 let e = checks::albedo_by_eval(&b, wo, 3, 2_000_000);
-                assert!((s.mean.x - e.mean.x).abs() < 4.0 * (s.std_err.x + e.std_err.x) + 2e-3, "{kind:?} {eta}: {s:?} vs {e:?}");
+                assert!(
+                    (s.mean.x - e.mean.x).abs() < 4.0 * (s.std_err.x + e.std_err.x) + 2e-3,
+                    "{kind:?} {eta}: {s:?} vs {e:?}"
+                );
             }
         }
     }

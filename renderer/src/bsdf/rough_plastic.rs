@@ -64,7 +64,10 @@ impl CoatingTables {
             *t = eval_transmittance(&distr, w, eta);
             r_sum += eval_reflectance(&distr, w, 1.0 / eta) * mu;
         }
-        Self { transmittance, internal_reflectance: 2.0 * r_sum / TRANSMITTANCE_RES as f32 }
+        Self {
+            transmittance,
+            internal_reflectance: 2.0 * r_sum / TRANSMITTANCE_RES as f32,
+        }
     }
 
     /// Linear interpolation of `t` at `cos θ` (Mitsuba `lerp_gather`).
@@ -108,7 +111,11 @@ impl RoughPlastic {
     fn diffuse(&self) -> Rgb {
         let d = self.diffuse_reflectance;
         let r = self.tables.internal_reflectance;
-        let denom = if self.nonlinear { Rgb::ONE - d * r } else { Rgb::splat(1.0 - r) };
+        let denom = if self.nonlinear {
+            Rgb::ONE - d * r
+        } else {
+            Rgb::splat(1.0 - r)
+        };
         d / denom
     }
 }
@@ -168,14 +175,23 @@ impl Bsdf for RoughPlastic {
             let (m, _) = self.distr.sample(wo, u);
             (2.0 * wo.dot(m) * m - wo, BsdfFlags::GLOSSY_REFLECTION)
         } else {
-            (warp::square_to_cosine_hemisphere(u), BsdfFlags::DIFFUSE_REFLECTION)
+            (
+                warp::square_to_cosine_hemisphere(u),
+                BsdfFlags::DIFFUSE_REFLECTION,
+            )
         };
         let pdf = self.pdf(wo, wi);
         if !(pdf > 0.0) {
             return None;
         }
         let weight = self.eval(wo, wi) / pdf;
-        weight.is_finite().then_some(BsdfSample { wi, weight, pdf, lobe, eta: 1.0 })
+        weight.is_finite().then_some(BsdfSample {
+            wi,
+            weight,
+            pdf,
+            lobe,
+            eta: 1.0,
+        })
     }
 }
 
@@ -201,7 +217,11 @@ mod tests {
 
     #[test]
     fn chi2_and_checks() {
-        let dirs = [Vec3::new(0.1, 0.0, 1.0).normalize(), Vec3::new(0.7, 0.2, 0.5).normalize(), Vec3::new(-0.9, 0.1, 0.15).normalize()];
+        let dirs = [
+            Vec3::new(0.1, 0.0, 1.0).normalize(),
+            Vec3::new(0.7, 0.2, 0.5).normalize(),
+            Vec3::new(-0.9, 0.1, 0.15).normalize(),
+        ];
         let mut cfgs = Vec::new();
         for kind in [Beckmann, Ggx] {
             for alpha in [0.05, 0.3, 0.7] {
@@ -212,7 +232,10 @@ mod tests {
         for b in &cfgs {
             for (i, wo) in dirs.into_iter().enumerate() {
                 let r = Chi2Test::new(200_000, 400 + i as u64).run(b, wo);
-                eprintln!("roughplastic {:?} alpha {} wo {wo}: p = {:.3e}", b.distr.kind, b.distr.alpha_u, r.p_value);
+                eprintln!(
+                    "roughplastic {:?} alpha {} wo {wo}: p = {:.3e}",
+                    b.distr.kind, b.distr.alpha_u, r.p_value
+                );
                 assert!(r.passes(0.01, tests), "{:?} {wo}: {r:?}", b.distr);
                 checks::check_consistency(b, wo, 1, 5000, 1e-3).unwrap();
                 checks::check_energy(b, wo, 2, 20_000).unwrap();
@@ -231,10 +254,18 @@ mod tests {
         for j in [8usize, 32, 63] {
             let mu = j as f32 / 63.0;
             let smooth = 1.0 - fresnel_dielectric(mu, eta).0;
-            assert!((tab.transmittance[j] - smooth).abs() < 2e-3, "μ {mu}: {} vs {smooth}", tab.transmittance[j]);
+            assert!(
+                (tab.transmittance[j] - smooth).abs() < 2e-3,
+                "μ {mu}: {} vs {smooth}",
+                tab.transmittance[j]
+            );
         }
         let fdr = crate::bsdf::plastic::fresnel_diffuse_reflectance(1.0 / eta);
-        assert!((tab.internal_reflectance - fdr).abs() < 1.5e-2, "{} vs {fdr}", tab.internal_reflectance);
+        assert!(
+            (tab.internal_reflectance - fdr).abs() < 1.5e-2,
+            "{} vs {fdr}",
+            tab.internal_reflectance
+        );
     }
 
     /// Test of the test: a pdf claiming the other distribution is rejected.
@@ -252,11 +283,17 @@ mod tests {
                 self.1.pdf(wo, wi)
             }
             fn sample(&self, wo: Vec3, ul: f32, u: Vec2) -> Option<BsdfSample> {
-                self.0.sample(wo, ul, u).map(|s| BsdfSample { pdf: self.1.pdf(wo, s.wi), ..s })
+                self.0.sample(wo, ul, u).map(|s| BsdfSample {
+                    pdf: self.1.pdf(wo, s.wi),
+                    ..s
+                })
             }
         }
         let a = make(Ggx, 0.2, Rgb::splat(0.1), false);
-        let b = RoughPlastic { distr: Microfacet::new(Beckmann, 0.2, 0.2, true), ..a };
+        let b = RoughPlastic {
+            distr: Microfacet::new(Beckmann, 0.2, 0.2, true),
+            ..a
+        };
         let r = Chi2Test::new(200_000, 5).run(&Wrong(a, b), Vec3::new(0.7, 0.2, 0.5).normalize());
         assert!(!r.passes(0.01, 1), "{r:?}");
     }

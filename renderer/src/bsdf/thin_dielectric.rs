@@ -62,9 +62,21 @@ impl Bsdf for ThinDielectric {
     fn sample(&self, wo: Vec3, u_lobe: f32, _u: Vec2) -> Option<BsdfSample> {
         let r = self.reflectance(wo.z);
         if u_lobe <= r {
-            Some(BsdfSample { wi: Vec3::new(-wo.x, -wo.y, wo.z), weight: self.specular_reflectance, pdf: r, lobe: BsdfFlags::DELTA_REFLECTION, eta: 1.0 })
+            Some(BsdfSample {
+                wi: Vec3::new(-wo.x, -wo.y, wo.z),
+                weight: self.specular_reflectance,
+                pdf: r,
+                lobe: BsdfFlags::DELTA_REFLECTION,
+                eta: 1.0,
+            })
         } else {
-            Some(BsdfSample { wi: -wo, weight: self.specular_transmittance, pdf: 1.0 - r, lobe: BsdfFlags::NULL, eta: 1.0 })
+            Some(BsdfSample {
+                wi: -wo,
+                weight: self.specular_transmittance,
+                pdf: 1.0 - r,
+                lobe: BsdfFlags::NULL,
+                eta: 1.0,
+            })
         }
     }
 }
@@ -78,8 +90,17 @@ mod tests {
     /// white sheet is a white furnace: R' + T' = 1) from both sides, finiteness.
     #[test]
     fn delta_checks() {
-        let b = ThinDielectric { eta: 1.5046 / 1.000277, specular_reflectance: Rgb::ONE, specular_transmittance: Rgb::ONE };
-        for wo in [Vec3::new(0.0, 0.0, 1.0), Vec3::new(0.6, 0.0, 0.8), Vec3::new(0.3, -0.9, 0.1).normalize(), Vec3::new(0.2, 0.3, -0.9).normalize()] {
+        let b = ThinDielectric {
+            eta: 1.5046 / 1.000277,
+            specular_reflectance: Rgb::ONE,
+            specular_transmittance: Rgb::ONE,
+        };
+        for wo in [
+            Vec3::new(0.0, 0.0, 1.0),
+            Vec3::new(0.6, 0.0, 0.8),
+            Vec3::new(0.3, -0.9, 0.1).normalize(),
+            Vec3::new(0.2, 0.3, -0.9).normalize(),
+        ] {
             checks::check_furnace(&b, wo, 1, 20_000, 1.0, 1e-5).unwrap();
             // The fraction of reflected samples is R' = 2R/(1+R).
             let (mut nr, n) = (0usize, 20_000);
@@ -96,13 +117,19 @@ mod tests {
             }
             let r = b.reflectance(wo.z);
             let se = (r * (1.0 - r) / n as f32).sqrt();
-            assert!((nr as f32 / n as f32 - r).abs() < 4.0 * se + 1e-4, "{wo}: {nr} vs {r}");
+            assert!(
+                (nr as f32 / n as f32 - r).abs() < 4.0 * se + 1e-4,
+                "{wo}: {nr} vs {r}"
+            );
         }
         // Normal incidence on glass: R = 0.04, so R' = 0.0769.
         let g = ThinDielectric { eta: 1.5, ..b };
         assert!((g.reflectance(1.0) - 0.08 / 1.04).abs() < 1e-6);
         // A coloured sheet reflects and transmits its multipliers only.
-        let c = ThinDielectric { specular_transmittance: Rgb::new(0.5, 0.2, 0.1), ..b };
+        let c = ThinDielectric {
+            specular_transmittance: Rgb::new(0.5, 0.2, 0.1),
+            ..b
+        };
         checks::check_energy(&c, Vec3::Z, 2, 10_000).unwrap();
         checks::check_finite(&b).unwrap();
     }

@@ -32,20 +32,40 @@ const PLUGINS: &[&str] = &[
 
 /// `distribution`, `alpha` or `alpha_u`/`alpha_v`, `sample_visible` (Mitsuba's `MicrofacetDistribution` rules).
 fn roughness(b: &mut Builder, p: &Props, node: &Node) -> Result<Roughness, SceneError> {
-    let kind = match p.string("distribution", "beckmann")?.to_lowercase().as_str() {
+    let kind = match p
+        .string("distribution", "beckmann")?
+        .to_lowercase()
+        .as_str()
+    {
         "beckmann" => MicrofacetType::Beckmann,
         "ggx" => MicrofacetType::Ggx,
-        other => return Err(SceneError::bad_value(p.loc_of("distribution"), "distribution", other, "beckmann or ggx")),
+        other => {
+            return Err(SceneError::bad_value(
+                p.loc_of("distribution"),
+                "distribution",
+                other,
+                "beckmann or ggx",
+            ))
+        }
     };
     let (has_a, has_u, has_v) = (p.has("alpha"), p.has("alpha_u"), p.has("alpha_v"));
     let (alpha_u, alpha_v) = if has_u || has_v {
         if has_a {
-            return Err(SceneError::invalid(node.loc.clone(), "give either alpha or alpha_u/alpha_v, not both"));
+            return Err(SceneError::invalid(
+                node.loc.clone(),
+                "give either alpha or alpha_u/alpha_v, not both",
+            ));
         }
         if !(has_u && has_v) {
-            return Err(SceneError::invalid(node.loc.clone(), "both alpha_u and alpha_v must be given"));
+            return Err(SceneError::invalid(
+                node.loc.clone(),
+                "both alpha_u and alpha_v must be given",
+            ));
         }
-        (float_param(b, p, "alpha_u", 0.1)?, float_param(b, p, "alpha_v", 0.1)?)
+        (
+            float_param(b, p, "alpha_u", 0.1)?,
+            float_param(b, p, "alpha_v", 0.1)?,
+        )
     } else {
         let a = float_param(b, p, "alpha", 0.1)?;
         (a.clone(), a)
@@ -53,47 +73,94 @@ fn roughness(b: &mut Builder, p: &Props, node: &Node) -> Result<Roughness, Scene
     for (name, t) in [("alpha", &alpha_u), ("alpha_v", &alpha_v)] {
         if let Texture::Constant(c) = t {
             if !(c.min_element() >= 0.0) {
-                let name = if has_u && name == "alpha" { "alpha_u" } else { name };
-                return Err(SceneError::bad_value(p.loc_of(name), name, c.x.to_string(), "a non-negative roughness"));
+                let name = if has_u && name == "alpha" {
+                    "alpha_u"
+                } else {
+                    name
+                };
+                return Err(SceneError::bad_value(
+                    p.loc_of(name),
+                    name,
+                    c.x.to_string(),
+                    "a non-negative roughness",
+                ));
             }
         }
     }
-    Ok(Roughness { kind, alpha_u, alpha_v, sample_visible: p.bool("sample_visible", true)? })
+    Ok(Roughness {
+        kind,
+        alpha_u,
+        alpha_v,
+        sample_visible: p.bool("sample_visible", true)?,
+    })
 }
 
 /// A float parameter that may be bound to a texture (evaluated as luminance).
-fn float_param(b: &mut Builder, p: &Props, name: &str, default: f32) -> Result<Texture, SceneError> {
+fn float_param(
+    b: &mut Builder,
+    p: &Props,
+    name: &str,
+    default: f32,
+) -> Result<Texture, SceneError> {
     color_param(b, p, name, Vec3::splat(default))
 }
 
 /// `int_ior`/`ext_ior` as a relative IOR; `int_default` names Mitsuba's default.
-fn relative_ior(p: &Props, node: &Node, int_default: f32, must_differ: bool) -> Result<f32, SceneError> {
+fn relative_ior(
+    p: &Props,
+    node: &Node,
+    int_default: f32,
+    must_differ: bool,
+) -> Result<f32, SceneError> {
     let int = ior(p, "int_ior", int_default)?;
     let ext = ior(p, "ext_ior", 1.000277)?;
     if must_differ && int == ext {
-        return Err(SceneError::invalid(node.loc.clone(), "the interior and exterior indices of refraction must differ"));
+        return Err(SceneError::invalid(
+            node.loc.clone(),
+            "the interior and exterior indices of refraction must differ",
+        ));
     }
     Ok(int / ext)
 }
 
 /// `material` or `eta`/`k` of a conductor.
 fn conductor_ior(p: &Props, node: &Node) -> Result<(Vec3, Vec3), SceneError> {
-    Ok(match (p.string_opt("material")?, p.has("eta") || p.has("k")) {
-        (Some(m), true) if m != "none" => return Err(SceneError::invalid(node.loc.clone(), "give either material or eta/k, not both")),
-        (_, true) => (p.rgb("eta", Vec3::ZERO)?, p.rgb("k", Vec3::ONE)?),
-        (name, false) => {
-            let name = name.unwrap_or_else(|| "none".into());
-            conductor_preset(&name)
-                .ok_or_else(|| SceneError::bad_value(p.loc_of("material"), "material", name.clone(), "none, Au, Ag, Al, Cu or Cr"))?
-        }
-    })
+    Ok(
+        match (p.string_opt("material")?, p.has("eta") || p.has("k")) {
+            (Some(m), true) if m != "none" => {
+                return Err(SceneError::invalid(
+                    node.loc.clone(),
+                    "give either material or eta/k, not both",
+                ))
+            }
+            (_, true) => (p.rgb("eta", Vec3::ZERO)?, p.rgb("k", Vec3::ONE)?),
+            (name, false) => {
+                let name = name.unwrap_or_else(|| "none".into());
+                conductor_preset(&name).ok_or_else(|| {
+                    SceneError::bad_value(
+                        p.loc_of("material"),
+                        "material",
+                        name.clone(),
+                        "none, Au, Ag, Al, Cu or Cr",
+                    )
+                })?
+            }
+        },
+    )
 }
 
 /// The nested `<bsdf>` children of a wrapper, exactly `n` of them.
 fn nested<'a>(p: &Props<'a>, node: &Node, n: usize) -> Result<Vec<&'a Node>, SceneError> {
     let kids = p.children_of("bsdf");
     if kids.len() != n {
-        return Err(SceneError::invalid(node.loc.clone(), format!("{} expects {n} nested <bsdf>, found {}", node.plugin, kids.len())));
+        return Err(SceneError::invalid(
+            node.loc.clone(),
+            format!(
+                "{} expects {n} nested <bsdf>, found {}",
+                node.plugin,
+                kids.len()
+            ),
+        ));
     }
     Ok(kids)
 }
@@ -102,7 +169,10 @@ fn nested<'a>(p: &Props<'a>, node: &Node, n: usize) -> Result<Vec<&'a Node>, Sce
 fn blendable(m: &Material) -> bool {
     match m {
         Material::TwoSided { front, back } => blendable(front) && blendable(back),
-        Material::Blend { .. } | Material::Mask { .. } | Material::NormalMap { .. } | Material::BumpMap { .. } => false,
+        Material::Blend { .. }
+        | Material::Mask { .. }
+        | Material::NormalMap { .. }
+        | Material::BumpMap { .. } => false,
         _ => true,
     }
 }
@@ -139,12 +209,24 @@ fn ior(p: &Props, name: &str, default: f32) -> Result<f32, SceneError> {
     let v = match p.node().prop(name).map(|x| &x.value) {
         Some(Value::String(_)) => {
             let s = p.string(name, "")?;
-            ior_preset(&s).ok_or_else(|| SceneError::bad_value(p.loc_of(name), name, s.clone(), "a number or a known material name such as bk7, water, diamond"))?
+            ior_preset(&s).ok_or_else(|| {
+                SceneError::bad_value(
+                    p.loc_of(name),
+                    name,
+                    s.clone(),
+                    "a number or a known material name such as bk7, water, diamond",
+                )
+            })?
         }
         _ => p.float(name, default)?,
     };
     if !(v > 0.0) {
-        return Err(SceneError::bad_value(p.loc_of(name), name, v.to_string(), "a positive index of refraction"));
+        return Err(SceneError::bad_value(
+            p.loc_of(name),
+            name,
+            v.to_string(),
+            "a positive index of refraction",
+        ));
     }
     Ok(v)
 }
@@ -152,22 +234,41 @@ fn ior(p: &Props, name: &str, default: f32) -> Result<f32, SceneError> {
 pub(crate) fn build(b: &mut Builder, node: &Node) -> Result<Material, SceneError> {
     let p = Props::new(node);
     let m = match node.plugin.as_str() {
-        "diffuse" => Material::Diffuse { reflectance: color_param(b, &p, "reflectance", Vec3::splat(0.5))? },
+        "diffuse" => Material::Diffuse {
+            reflectance: color_param(b, &p, "reflectance", Vec3::splat(0.5))?,
+        },
         "twosided" => {
             let kids = p.children_of("bsdf");
             let side = |b: &mut Builder, n: &Node| -> Result<Material, SceneError> {
                 if n.plugin == "twosided" {
-                    return Err(SceneError::invalid(n.loc.clone(), "a twosided BSDF cannot nest another twosided"));
+                    return Err(SceneError::invalid(
+                        n.loc.clone(),
+                        "a twosided BSDF cannot nest another twosided",
+                    ));
                 }
                 build(b, n)
             };
             let m = match kids.as_slice() {
                 [one] => {
                     let m = side(b, one)?;
-                    Material::TwoSided { front: Box::new(m.clone()), back: Box::new(m) }
+                    Material::TwoSided {
+                        front: Box::new(m.clone()),
+                        back: Box::new(m),
+                    }
                 }
-                [front, back] => Material::TwoSided { front: Box::new(side(b, front)?), back: Box::new(side(b, back)?) },
-                _ => return Err(SceneError::invalid(node.loc.clone(), format!("twosided expects one or two nested <bsdf>, found {}", kids.len()))),
+                [front, back] => Material::TwoSided {
+                    front: Box::new(side(b, front)?),
+                    back: Box::new(side(b, back)?),
+                },
+                _ => {
+                    return Err(SceneError::invalid(
+                        node.loc.clone(),
+                        format!(
+                            "twosided expects one or two nested <bsdf>, found {}",
+                            kids.len()
+                        ),
+                    ))
+                }
             };
             if wraps_below_twosided(&m) {
                 return Err(SceneError::invalid(node.loc.clone(), "mask, normalmap and bumpmap go outside twosided (e.g. mask(twosided(diffuse))), not inside it"));
@@ -176,7 +277,11 @@ pub(crate) fn build(b: &mut Builder, node: &Node) -> Result<Material, SceneError
         }
         "conductor" => {
             let (eta, k) = conductor_ior(&p, node)?;
-            Material::Conductor { eta, k, specular_reflectance: color_param(b, &p, "specular_reflectance", Vec3::ONE)? }
+            Material::Conductor {
+                eta,
+                k,
+                specular_reflectance: color_param(b, &p, "specular_reflectance", Vec3::ONE)?,
+            }
         }
         "roughconductor" => {
             let (eta, k) = conductor_ior(&p, node)?;
@@ -213,10 +318,16 @@ pub(crate) fn build(b: &mut Builder, node: &Node) -> Result<Material, SceneError
             let eta = relative_ior(&p, node, 1.49, true)?;
             let r = roughness(b, &p, node)?;
             let (Texture::Constant(au), Texture::Constant(av)) = (&r.alpha_u, &r.alpha_v) else {
-                return Err(SceneError::invalid(node.loc.clone(), "roughplastic takes a constant alpha (its tables depend on it), not a texture"));
+                return Err(SceneError::invalid(
+                    node.loc.clone(),
+                    "roughplastic takes a constant alpha (its tables depend on it), not a texture",
+                ));
             };
             if au != av {
-                return Err(SceneError::invalid(node.loc.clone(), "roughplastic does not support anisotropic roughness"));
+                return Err(SceneError::invalid(
+                    node.loc.clone(),
+                    "roughplastic does not support anisotropic roughness",
+                ));
             }
             let distr = Microfacet::new(r.kind, au.x, au.x, r.sample_visible);
             Material::RoughPlastic {
@@ -230,7 +341,12 @@ pub(crate) fn build(b: &mut Builder, node: &Node) -> Result<Material, SceneError
         }
         "blendbsdf" => {
             if !p.has("weight") && p.named_child("weight").is_none() {
-                return Err(SceneError::missing_property(node.loc.clone(), "blendbsdf", "weight", "a float or texture"));
+                return Err(SceneError::missing_property(
+                    node.loc.clone(),
+                    "blendbsdf",
+                    "weight",
+                    "a float or texture",
+                ));
             }
             let weight = float_param(b, &p, "weight", 0.5)?;
             let kids = nested(&p, node, 2)?;
@@ -240,25 +356,45 @@ pub(crate) fn build(b: &mut Builder, node: &Node) -> Result<Material, SceneError
                     return Err(SceneError::invalid(n.loc.clone(), "a blendbsdf child must be a plain BSDF (or a twosided one): nested blendbsdf, mask, normalmap and bumpmap are not supported there"));
                 }
             }
-            Material::Blend { weight, first: Box::new(first), second: Box::new(second) }
+            Material::Blend {
+                weight,
+                first: Box::new(first),
+                second: Box::new(second),
+            }
         }
         "mask" => {
             let opacity = float_param(b, &p, "opacity", 0.5)?;
             let kid = nested(&p, node, 1)?[0];
-            Material::Mask { opacity, nested: Box::new(build(b, kid)?) }
+            Material::Mask {
+                opacity,
+                nested: Box::new(build(b, kid)?),
+            }
         }
         "normalmap" => {
             let Some(tex) = p.named_child("normalmap") else {
-                return Err(SceneError::missing_property(node.loc.clone(), "normalmap", "normalmap", "a texture"));
+                return Err(SceneError::missing_property(
+                    node.loc.clone(),
+                    "normalmap",
+                    "normalmap",
+                    "a texture",
+                ));
             };
             if tex.tag != "texture" {
-                return Err(SceneError::wrong_type(p.loc_of("normalmap"), "normalmap", "texture", tex.tag.clone()));
+                return Err(SceneError::wrong_type(
+                    p.loc_of("normalmap"),
+                    "normalmap",
+                    "texture",
+                    tex.tag.clone(),
+                ));
             }
             let normalmap = super::texture::build(b, tex)?;
             let kid = nested(&p, node, 1)?[0];
             let inner = build(b, kid)?;
             if perturbs(&inner) {
-                return Err(SceneError::invalid(kid.loc.clone(), "only one normalmap or bumpmap per material is supported"));
+                return Err(SceneError::invalid(
+                    kid.loc.clone(),
+                    "only one normalmap or bumpmap per material is supported",
+                ));
             }
             Material::NormalMap {
                 normalmap,
@@ -270,13 +406,22 @@ pub(crate) fn build(b: &mut Builder, node: &Node) -> Result<Material, SceneError
         "bumpmap" => {
             let texs = p.children_of("texture");
             let [tex] = texs.as_slice() else {
-                return Err(SceneError::invalid(node.loc.clone(), format!("bumpmap expects exactly one nested <texture>, found {}", texs.len())));
+                return Err(SceneError::invalid(
+                    node.loc.clone(),
+                    format!(
+                        "bumpmap expects exactly one nested <texture>, found {}",
+                        texs.len()
+                    ),
+                ));
             };
             let height = super::texture::build(b, tex)?;
             let kid = nested(&p, node, 1)?[0];
             let inner = build(b, kid)?;
             if perturbs(&inner) {
-                return Err(SceneError::invalid(kid.loc.clone(), "only one normalmap or bumpmap per material is supported"));
+                return Err(SceneError::invalid(
+                    kid.loc.clone(),
+                    "only one normalmap or bumpmap per material is supported",
+                ));
             }
             Material::BumpMap {
                 height,
@@ -286,7 +431,14 @@ pub(crate) fn build(b: &mut Builder, node: &Node) -> Result<Material, SceneError
                 nested: Box::new(inner),
             }
         }
-        other => return Err(SceneError::unknown_plugin(node.loc.clone(), "bsdf", other, PLUGINS)),
+        other => {
+            return Err(SceneError::unknown_plugin(
+                node.loc.clone(),
+                "bsdf",
+                other,
+                PLUGINS,
+            ))
+        }
     };
     p.finish(&[], &mut b.warnings)?;
     Ok(m)

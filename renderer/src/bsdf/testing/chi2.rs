@@ -141,7 +141,12 @@ impl Chi2Test {
             let ul = rng.next_f32();
             let u = Vec2::new(rng.next_f32(), rng.next_f32());
             match bsdf.sample(wo, ul, u) {
-                Some(s) if !s.lobe.has(crate::bsdf::BsdfFlags::DELTA) && s.pdf > 0.0 && s.wi.is_finite() && s.weight.is_finite() => {
+                Some(s)
+                    if !s.lobe.has(crate::bsdf::BsdfFlags::DELTA)
+                        && s.pdf > 0.0
+                        && s.wi.is_finite()
+                        && s.weight.is_finite() =>
+                {
                     let p = bsdf.pdf(wo, s.wi);
                     if (p - s.pdf).abs() > 1e-3 * p.max(s.pdf) {
                         mismatches += 1;
