@@ -142,6 +142,9 @@ pub enum Material {
         specular_reflectance: Texture,
         /// Nonlinear internal scattering.
         nonlinear: bool,
+        /// Probability weight of the specular lobe, `s̄/(d̄ + s̄)` of the
+        /// textures' means (computed once at load time).
+        specular_sampling_weight: f32,
     },
     /// Rough plastic.
     RoughPlastic {
@@ -155,6 +158,9 @@ pub enum Material {
         specular_reflectance: Texture,
         /// Nonlinear internal scattering.
         nonlinear: bool,
+        /// Probability weight of the specular lobe, `s̄/(d̄ + s̄)` of the
+        /// textures' means (computed once at load time).
+        specular_sampling_weight: f32,
         /// Tabulated transmittance and internal reflectance.
         tables: Box<CoatingTables>,
     },
@@ -496,36 +502,32 @@ impl Material {
                 diffuse_reflectance,
                 specular_reflectance,
                 nonlinear,
-            } => {
-                let (d, s) = (diffuse_reflectance.mean(), specular_reflectance.mean());
-                AnyBsdf::Plastic(Plastic {
-                    eta: *eta,
-                    diffuse_reflectance: diffuse_reflectance.eval(uv),
-                    specular_reflectance: specular_reflectance.eval(uv),
-                    fdr_int: crate::bsdf::plastic::fresnel_diffuse_reflectance(1.0 / *eta),
-                    specular_sampling_weight: s / (d + s),
-                    nonlinear: *nonlinear,
-                })
-            }
+                specular_sampling_weight,
+            } => AnyBsdf::Plastic(Plastic {
+                eta: *eta,
+                diffuse_reflectance: diffuse_reflectance.eval(uv),
+                specular_reflectance: specular_reflectance.eval(uv),
+                fdr_int: crate::bsdf::plastic::fresnel_diffuse_reflectance(1.0 / *eta),
+                specular_sampling_weight: *specular_sampling_weight,
+                nonlinear: *nonlinear,
+            }),
             Material::RoughPlastic {
                 distr,
                 eta,
                 diffuse_reflectance,
                 specular_reflectance,
                 nonlinear,
+                specular_sampling_weight,
                 tables,
-            } => {
-                let (d, s) = (diffuse_reflectance.mean(), specular_reflectance.mean());
-                AnyBsdf::RoughPlastic(RoughPlastic {
-                    distr: *distr,
-                    eta: *eta,
-                    diffuse_reflectance: diffuse_reflectance.eval(uv),
-                    specular_reflectance: specular_reflectance.eval(uv),
-                    specular_sampling_weight: s / (d + s),
-                    nonlinear: *nonlinear,
-                    tables: **tables,
-                })
-            }
+            } => AnyBsdf::RoughPlastic(RoughPlastic {
+                distr: *distr,
+                eta: *eta,
+                diffuse_reflectance: diffuse_reflectance.eval(uv),
+                specular_reflectance: specular_reflectance.eval(uv),
+                specular_sampling_weight: *specular_sampling_weight,
+                nonlinear: *nonlinear,
+                tables: **tables,
+            }),
             _ => return None,
         })
     }
@@ -866,6 +868,7 @@ mod tests {
             diffuse_reflectance: blue.clone(),
             specular_reflectance: c(1.0),
             nonlinear,
+            specular_sampling_weight: 1.0 / (0.4 + 1.0),
             tables: Box::new(CoatingTables::new(kind, alpha, 1.49 / air)),
         };
         let (al, cu) = (
@@ -898,6 +901,7 @@ mod tests {
                 diffuse_reflectance: red.clone(),
                 specular_reflectance: c(1.0),
                 nonlinear: true,
+                specular_sampling_weight: 1.0 / (1.1 / 3.0 + 1.0),
             },
         ];
         for ((name, rows), m) in expected.iter().zip(&materials) {

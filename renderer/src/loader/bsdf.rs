@@ -95,6 +95,16 @@ fn roughness(b: &mut Builder, p: &Props, node: &Node) -> Result<Roughness, Scene
     })
 }
 
+/// Mitsuba's lobe weight of the plastics: `s̄/(d̄ + s̄)` from the textures' means.
+fn sampling_weight(diffuse: &Texture, specular: &Texture) -> f32 {
+    let (d, s) = (diffuse.mean(), specular.mean());
+    if d + s > 0.0 {
+        s / (d + s)
+    } else {
+        0.5
+    }
+}
+
 /// A float parameter that may be bound to a texture (evaluated as luminance).
 fn float_param(
     b: &mut Builder,
@@ -308,12 +318,20 @@ pub(crate) fn build(b: &mut Builder, node: &Node) -> Result<Material, SceneError
             specular_reflectance: color_param(b, &p, "specular_reflectance", Vec3::ONE)?,
             specular_transmittance: color_param(b, &p, "specular_transmittance", Vec3::ONE)?,
         },
-        "plastic" => Material::Plastic {
-            eta: relative_ior(&p, node, 1.49, false)?,
-            diffuse_reflectance: color_param(b, &p, "diffuse_reflectance", Vec3::splat(0.5))?,
-            specular_reflectance: color_param(b, &p, "specular_reflectance", Vec3::ONE)?,
-            nonlinear: p.bool("nonlinear", false)?,
-        },
+        "plastic" => {
+            let diffuse_reflectance = color_param(b, &p, "diffuse_reflectance", Vec3::splat(0.5))?;
+            let specular_reflectance = color_param(b, &p, "specular_reflectance", Vec3::ONE)?;
+            Material::Plastic {
+                eta: relative_ior(&p, node, 1.49, false)?,
+                specular_sampling_weight: sampling_weight(
+                    &diffuse_reflectance,
+                    &specular_reflectance,
+                ),
+                diffuse_reflectance,
+                specular_reflectance,
+                nonlinear: p.bool("nonlinear", false)?,
+            }
+        }
         "roughplastic" => {
             let eta = relative_ior(&p, node, 1.49, true)?;
             let r = roughness(b, &p, node)?;
@@ -330,11 +348,17 @@ pub(crate) fn build(b: &mut Builder, node: &Node) -> Result<Material, SceneError
                 ));
             }
             let distr = Microfacet::new(r.kind, au.x, au.x, r.sample_visible);
+            let diffuse_reflectance = color_param(b, &p, "diffuse_reflectance", Vec3::splat(0.5))?;
+            let specular_reflectance = color_param(b, &p, "specular_reflectance", Vec3::ONE)?;
             Material::RoughPlastic {
                 distr,
                 eta,
-                diffuse_reflectance: color_param(b, &p, "diffuse_reflectance", Vec3::splat(0.5))?,
-                specular_reflectance: color_param(b, &p, "specular_reflectance", Vec3::ONE)?,
+                specular_sampling_weight: sampling_weight(
+                    &diffuse_reflectance,
+                    &specular_reflectance,
+                ),
+                diffuse_reflectance,
+                specular_reflectance,
                 nonlinear: p.bool("nonlinear", false)?,
                 tables: Box::new(CoatingTables::new(r.kind, distr.alpha_u, eta)),
             }
