@@ -145,7 +145,12 @@ mod tests {
     fn tex(filter: FilterType, wrap: WrapMode) -> BitmapTexture {
         let mut image = Image::new(2, 2);
         image.pixels = vec![Vec3::X, Vec3::Y, Vec3::Z, Vec3::ONE];
-        BitmapTexture { image, filter, wrap, to_uv: Mat3::IDENTITY }
+        BitmapTexture {
+            image,
+            filter,
+            wrap,
+            to_uv: Mat3::IDENTITY,
+        }
     }
 
     #[test]
@@ -161,7 +166,10 @@ mod tests {
         assert!((r.eval(Vec2::new(0.0, 0.25)) - Vec3::new(0.5, 0.5, 0.0)).length() < 1e-6);
         assert_eq!(WrapMode::Mirror.apply(-1, 4), 0);
         assert_eq!(WrapMode::Mirror.apply(4, 4), 3);
-        let shifted = BitmapTexture { to_uv: uv_transform(Mat4::from_translation(Vec3::new(0.5, 0.0, 0.0))), ..tex(FilterType::Nearest, WrapMode::Repeat) };
+        let shifted = BitmapTexture {
+            to_uv: uv_transform(Mat4::from_translation(Vec3::new(0.5, 0.0, 0.0))),
+            ..tex(FilterType::Nearest, WrapMode::Repeat)
+        };
         assert_eq!(shifted.eval(Vec2::new(0.25, 0.25)), Vec3::Y);
     }
 
@@ -169,12 +177,23 @@ mod tests {
     fn float_gradient_matches_finite_differences() {
         let mut image = Image::new(3, 2);
         image.pixels = (0..6).map(|i| Vec3::splat((i * i) as f32 * 0.1)).collect();
-        let t = BitmapTexture { image, filter: FilterType::Bilinear, wrap: WrapMode::Repeat, to_uv: uv_transform(Mat4::from_scale(Vec3::new(2.0, 0.5, 1.0))) };
+        let t = BitmapTexture {
+            image,
+            filter: FilterType::Bilinear,
+            wrap: WrapMode::Repeat,
+            to_uv: uv_transform(Mat4::from_scale(Vec3::new(2.0, 0.5, 1.0))),
+        };
         let uv = Vec2::new(0.3, 0.6);
         let g = t.eval_float_grad(uv);
         let e = 1e-3;
         let f = |uv: Vec2| crate::math::luminance(t.eval(uv));
-        let fd = Vec2::new(f(uv + Vec2::new(e, 0.0)) - f(uv - Vec2::new(e, 0.0)), f(uv + Vec2::new(0.0, e)) - f(uv - Vec2::new(0.0, e))) / (2.0 * e);
-        assert!((g - fd).length() < 1e-2 * fd.length().max(1.0), "{g} vs {fd}");
+        let fd = Vec2::new(
+            f(uv + Vec2::new(e, 0.0)) - f(uv - Vec2::new(e, 0.0)),
+            f(uv + Vec2::new(0.0, e)) - f(uv - Vec2::new(0.0, e)),
+        ) / (2.0 * e);
+        assert!(
+            (g - fd).length() < 1e-2 * fd.length().max(1.0),
+            "{g} vs {fd}"
+        );
     }
 }

@@ -54,7 +54,10 @@ impl Texture {
             Texture::Constant(c) => (c.x + c.y + c.z) / 3.0,
             Texture::Bitmap(b) => {
                 let px = &b.image.pixels;
-                px.iter().map(|&p| crate::math::luminance(p) as f64).sum::<f64>() as f32 / px.len().max(1) as f32
+                px.iter()
+                    .map(|&p| crate::math::luminance(p) as f64)
+                    .sum::<f64>() as f32
+                    / px.len().max(1) as f32
             }
         }
     }
