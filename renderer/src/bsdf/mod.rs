@@ -4,8 +4,10 @@
 //! normal, `wo` points to the viewer (Mitsuba's `si.wi`), `wi` to the light,
 //! both unit length and away from the surface. `eval` returns `f(wo, wi)·|cos θi|`;
 //! `sample` returns `wi` with `weight = f·|cos θi| / pdf`. Delta lobes have
-//! `eval = pdf = 0` and are reached only through `sample` (whose `pdf` is then
-//! reported as 0 and whose flag says delta).
+//! `eval = pdf = 0` and are reached only through `sample`, whose `lobe` flag
+//! then says delta and whose `pdf` is the lobe's selection probability (as
+//! Mitsuba reports it; integrators and the test harness go by the flag).
+//! A [`BsdfFlags::NULL`] sample continues the ray unchanged (`wi = −wo`).
 
 pub mod sggx;
 pub mod spongecake;
