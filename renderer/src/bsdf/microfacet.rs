@@ -313,6 +313,16 @@ pub fn gauss_legendre(n: usize) -> (Vec<f64>, Vec<f64>) {
     (nodes, weights)
 }
 
+/// Gauss–Legendre rules of 32 and 128 nodes, computed once.
+fn cached_rule(n: usize) -> &'static (Vec<f64>, Vec<f64>) {
+    static R32: std::sync::OnceLock<(Vec<f64>, Vec<f64>)> = std::sync::OnceLock::new();
+    static R128: std::sync::OnceLock<(Vec<f64>, Vec<f64>)> = std::sync::OnceLock::new();
+    match n {
+        32 => R32.get_or_init(|| gauss_legendre(32)),
+        _ => R128.get_or_init(|| gauss_legendre(128)),
+    }
+}
+
 fn reflect(v: Vec3, m: Vec3) -> Vec3 {
     2.0 * v.dot(m) * m - v
 }
@@ -322,13 +332,13 @@ fn reflect(v: Vec3, m: Vec3) -> Vec3 {
 /// visible normals (Mitsuba `eval_reflectance`; 32² nodes if `eta > 1`, else 128²).
 pub fn eval_reflectance(distr: &Microfacet, wo: Vec3, eta: f32) -> f32 {
     let res = if eta > 1.0 { 32 } else { 128 };
-    let (nodes, weights) = gauss_legendre(res);
+    let (nodes, weights) = cached_rule(res);
     let mut sum = 0.0f32;
     if wo.z <= 0.0 {
         return 0.0;
     }
-    for (&ny, &wy) in nodes.iter().zip(&weights) {
-        for (&nx, &wx) in nodes.iter().zip(&weights) {
+    for (&ny, &wy) in nodes.iter().zip(weights) {
+        for (&nx, &wx) in nodes.iter().zip(weights) {
             let u = Vec2::new((nx * 0.5 + 0.5) as f32, (ny * 0.5 + 0.5) as f32);
             let (m, _) = distr.sample(wo, u);
             let wi = reflect(wo, m);
@@ -346,10 +356,10 @@ pub fn eval_reflectance(distr: &Microfacet, wo: Vec3, eta: f32) -> f32 {
 /// material, by the same quadrature (Mitsuba `eval_transmittance`).
 pub fn eval_transmittance(distr: &Microfacet, wo: Vec3, eta: f32) -> f32 {
     let res = if eta > 1.0 { 32 } else { 128 };
-    let (nodes, weights) = gauss_legendre(res);
+    let (nodes, weights) = cached_rule(res);
     let mut sum = 0.0f32;
-    for (&ny, &wy) in nodes.iter().zip(&weights) {
-        for (&nx, &wx) in nodes.iter().zip(&weights) {
+    for (&ny, &wy) in nodes.iter().zip(weights) {
+        for (&nx, &wx) in nodes.iter().zip(weights) {
             let u = Vec2::new((nx * 0.5 + 0.5) as f32, (ny * 0.5 + 0.5) as f32);
             let (m, _) = distr.sample(wo, u);
             let (f, cos_t, _, eta_ti) = fresnel_dielectric(wo.dot(m), eta);

@@ -55,15 +55,25 @@ pub struct CoatingTables {
 impl CoatingTables {
     /// Computes the tables for a distribution (`alpha`, visible sampling) and relative IOR `eta`.
     pub fn new(kind: MicrofacetType, alpha: f32, eta: f32) -> Self {
+        use rayon::prelude::*;
         let distr = Microfacet::new(kind, alpha, alpha, true);
+        // One (t, μ·r) pair per node, in parallel (about 1M normal samples in all).
+        let rows: Vec<(f32, f32)> = (0..TRANSMITTANCE_RES)
+            .into_par_iter()
+            .map(|j| {
+                let mu = (j as f32 / (TRANSMITTANCE_RES - 1) as f32).max(1e-6);
+                let w = Vec3::new((1.0 - mu * mu).sqrt(), 0.0, mu);
+                (
+                    eval_transmittance(&distr, w, eta),
+                    eval_reflectance(&distr, w, 1.0 / eta) * mu,
+                )
+            })
+            .collect();
         let mut transmittance = [0.0; TRANSMITTANCE_RES];
-        let mut r_sum = 0.0f32;
-        for (j, t) in transmittance.iter_mut().enumerate() {
-            let mu = (j as f32 / (TRANSMITTANCE_RES - 1) as f32).max(1e-6);
-            let w = Vec3::new((1.0 - mu * mu).sqrt(), 0.0, mu);
-            *t = eval_transmittance(&distr, w, eta);
-            r_sum += eval_reflectance(&distr, w, 1.0 / eta) * mu;
+        for (t, (tj, _)) in transmittance.iter_mut().zip(&rows) {
+            *t = *tj;
         }
+        let r_sum: f32 = rows.iter().map(|r| r.1).sum();
         Self {
             transmittance,
             internal_reflectance: 2.0 * r_sum / TRANSMITTANCE_RES as f32,
