@@ -79,6 +79,10 @@ SCENES = {
     "sampler_ldsampler":   (8, 4096, {}, "ldsampler (sample_count 8 rounded to 16), direct integrator, elliptical disk area light (soft shadows), box filter"),
     "xml_features":     (32, 4096, {}, "XML: default/$, id/ref, include, matrix, value= forms of translate/rotate/scale/point, single-number rgb"),
     "spongecake_volpath": (32, 2048, {}, "spongecake (one layer of isotropic flakes, T 1, random-walk multiple scattering) on a rectangle vs Mitsuba volpath through a thin homogeneous medium with the sggx phase (S = I) in a null cube (mitsuba_scene.xml)"),
+    "metals":           (32, 2048, {}, "conductor presets Au/Cu/Al, roughconductor ggx/beckmann, isotropic and anisotropic, eta/k, sample_visible=false, bitmap alpha"),
+    "glass":            (32, 2048, {}, "dielectric, thindielectric, roughdielectric ggx/beckmann (iso, aniso, named and numeric IORs, specular_transmittance)"),
+    "plastics":         (32, 2048, {}, "plastic and roughplastic, nonlinear on/off, int_ior, textured diffuse_reflectance, specular_reflectance"),
+    "normalmap":        (32, 2048, {}, "normalmap, bumpmap, blendbsdf (bitmap weight), mask (bitmap opacity) over twosided"),
 }
 
 # Scenes whose Mitsuba side is a different file in the scene's folder (ours uses

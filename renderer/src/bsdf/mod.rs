@@ -4,8 +4,10 @@
 //! normal, `wo` points to the viewer (Mitsuba's `si.wi`), `wi` to the light,
 //! both unit length and away from the surface. `eval` returns `f(wo, wi)·|cos θi|`;
 //! `sample` returns `wi` with `weight = f·|cos θi| / pdf`. Delta lobes have
-//! `eval = pdf = 0` and are reached only through `sample` (whose `pdf` is then
-//! reported as 0 and whose flag says delta).
+//! `eval = pdf = 0` and are reached only through `sample`, whose `lobe` flag
+//! then says delta and whose `pdf` is the lobe's selection probability (as
+//! Mitsuba reports it; integrators and the test harness go by the flag).
+//! A [`BsdfFlags::NULL`] sample continues the ray unchanged (`wi = −wo`).
 
 pub mod sggx;
 pub mod spongecake;
@@ -32,10 +34,14 @@ impl BsdfFlags {
     pub const DELTA_TRANSMISSION: Self = Self(16);
     /// Diffuse transmission.
     pub const DIFFUSE_TRANSMISSION: Self = Self(32);
-    /// All delta lobes.
-    pub const DELTA: Self = Self(8 | 16);
+    /// Pass-through without scattering (`wi = −wo`; Mitsuba's `Null`, used by
+    /// `mask` and `thindielectric`). Like Mitsuba 3's `path`, the integrators
+    /// treat it as a delta lobe: it counts as a bounce and blocks shadow rays.
+    pub const NULL: Self = Self(64);
+    /// All delta lobes (Mitsuba's `Delta = Null | DeltaReflection | DeltaTransmission`).
+    pub const DELTA: Self = Self(8 | 16 | 64);
     /// All transmission lobes.
-    pub const TRANSMISSION: Self = Self(4 | 16 | 32);
+    pub const TRANSMISSION: Self = Self(4 | 16 | 32 | 64);
     /// All non-delta lobes (those `eval` and `pdf` see).
     pub const SMOOTH: Self = Self(1 | 2 | 4 | 32);
 
@@ -84,16 +90,30 @@ pub mod dielectric;
 pub mod diffuse;
 pub mod fabric;
 pub mod fresnel;
+pub mod microfacet;
+pub mod plastic;
+pub mod rough_conductor;
+pub mod rough_dielectric;
+pub mod rough_plastic;
+pub mod thin_dielectric;
 
 pub use conductor::Conductor;
 pub use dielectric::Dielectric;
 pub use diffuse::Diffuse;
 pub use fabric::FabricBsdf;
+pub use plastic::Plastic;
+pub use rough_conductor::RoughConductor;
+pub use rough_dielectric::RoughDielectric;
+pub use rough_plastic::RoughPlastic;
 pub use spongecake::SpongeCake;
+pub use thin_dielectric::ThinDielectric;
 
 /// The closed set of BSDFs built at a shading point (pbrt's tagged dispatch).
-// SpongeCake (368 bytes) and FabricBsdf are built per hit on the stack: boxing it would be a
-// heap allocation per shading point.
+///
+/// Variants are plain `Copy` values built per hit on the stack: SpongeCake
+/// (368 bytes), FabricBsdf and RoughPlastic (its 64-entry transmittance
+/// table, about 270 bytes) set the size. Boxing would be a heap allocation
+/// per shading point; an index into scene-level tables would shrink it.
 #[allow(clippy::large_enum_variant)]
 #[derive(Clone, Copy, Debug)]
 pub enum AnyBsdf {
@@ -107,6 +127,16 @@ pub enum AnyBsdf {
     SpongeCake(SpongeCake),
     /// SpongeCake plus the yarn diffuse lobe (`fabric`, per hit).
     Fabric(FabricBsdf),
+    /// Thin dielectric sheet.
+    ThinDielectric(ThinDielectric),
+    /// Rough conductor.
+    RoughConductor(RoughConductor),
+    /// Rough dielectric.
+    RoughDielectric(RoughDielectric),
+    /// Smooth plastic.
+    Plastic(Plastic),
+    /// Rough plastic.
+    RoughPlastic(RoughPlastic),
 }
 
 macro_rules! dispatch {
@@ -117,6 +147,11 @@ macro_rules! dispatch {
             AnyBsdf::Dielectric($b) => $e,
             AnyBsdf::SpongeCake($b) => $e,
             AnyBsdf::Fabric($b) => $e,
+            AnyBsdf::ThinDielectric($b) => $e,
+            AnyBsdf::RoughConductor($b) => $e,
+            AnyBsdf::RoughDielectric($b) => $e,
+            AnyBsdf::Plastic($b) => $e,
+            AnyBsdf::RoughPlastic($b) => $e,
         }
     };
 }
