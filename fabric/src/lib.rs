@@ -24,10 +24,13 @@
 //! - [`load_draft`]: a spec or a `.wif` path to a draft.
 //! - [`woven`]: the procedural yarn model, [`WovenModel`]: a UV point to the
 //!   normal, fibre tangent, height and yarn id of the microstructure under it.
+//! - [`generate`]: a text prompt (and a photo) to a draft, yarn parameters
+//!   with reasons, a tileable albedo and a scene (`fabricgen generate`).
 
 pub mod color;
 pub mod draft;
 pub mod error;
+pub mod generate;
 pub mod load;
 pub mod rules;
 pub mod spec;

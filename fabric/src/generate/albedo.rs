@@ -1,0 +1,518 @@
+//! Albedo maps: microstructure-free, seamlessly tileable colour at a chosen
+//! resolution, from a pattern and a palette, or from a photo.
+//!
+//! Seamless by construction: every pattern is a function of the pixel's
+//! position on a torus. Stripes, checks, gingham, tartan setts and dot grids
+//! use periods that divide the tile; the noise is value noise on an integer
+//! lattice whose hash wraps with the lattice period (one octave per power of
+//! two), so the left and right (top and bottom) edges meet as any two
+//! interior neighbours do. Florals are noise-shaped five-petal flowers on a
+//! jittered periodic grid, drawn with wrapped distances.
+//!
+//! Nothing at the weave scale is drawn: the woven model supplies yarn
+//! structure, so the albedo only carries print, yarn-dyed pattern and colour
+//! (paper section "Albedo generation", which used a diffusion model).
+//!
+//! With a photo ([`from_photo`]): resample to the tile, divide out the
+//! large-scale shading (the photo's luminance blurred at a quarter of the
+//! tile), blur away weave-scale detail (a periodic Gaussian at 1/128 of the
+//! tile), and make it tileable by blending four half-tile-shifted copies with
+//! weights that vanish at the edges (the classic "offset and cross-fade":
+//! each edge then shows only copies that are continuous across it).
+//!
+//! | pattern | parameters | look |
+//! |---|---|---|
+//! | `solid` | colour, optional heather | plain dyed cloth |
+//! | `stripes` | period, duty, 2 colours | warp stripes (vertical) |
+//! | `pinstripe` | thin line | fine stripe |
+//! | `checks` | period, 2 colours | block check |
+//! | `gingham` | period, colour on white | equal stripes both ways, half tones where they cross |
+//! | `tartan` | symmetric sett, 3 colours | warp and weft stripes blended 50/50 |
+//! | `polka` | dot grid, radius | dots |
+//! | `floral` | seeded flowers | noise-shaped printed flowers |
+
+use super::colors::delta_e_rgb;
+
+/// A linear-RGB square image, row-major, row 0 at the top.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Albedo {
+    /// Width and height in pixels.
+    pub size: usize,
+    /// `size * size` linear RGB pixels.
+    pub pixels: Vec<[f32; 3]>,
+}
+
+/// A print or yarn-dyed pattern.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Pattern {
+    /// One colour.
+    Solid,
+    /// Vertical stripes, duty = ground fraction.
+    Stripes,
+    /// Thin vertical lines.
+    Pinstripe,
+    /// Block checks.
+    Checks,
+    /// Gingham.
+    Gingham,
+    /// Tartan / plaid sett.
+    Tartan,
+    /// Polka dots.
+    Polka,
+    /// Noise-based florals.
+    Floral,
+}
+
+impl Pattern {
+    /// The pattern a word names.
+    pub fn from_word(w: &str) -> Option<Self> {
+        Some(match w {
+            "stripe" | "stripes" | "striped" | "stripy" | "awning" | "ticking" => Self::Stripes,
+            "pinstripe" | "pinstripes" | "pinstriped" | "pin-stripe" | "chalkstripe" | "chalk-stripe" => Self::Pinstripe,
+            "check" | "checks" | "checked" | "checkered" | "chequered" | "windowpane" => Self::Checks,
+            "gingham" | "vichy" => Self::Gingham,
+            "tartan" | "plaid" | "madras" | "buffalo" => Self::Tartan,
+            "polka" | "dots" | "dotted" | "spots" | "spotted" | "dot" => Self::Polka,
+            "floral" | "florals" | "flowers" | "flowered" | "flower" | "botanical" | "paisley" | "liberty" | "chintz" => Self::Floral,
+            _ => return None,
+        })
+    }
+
+    /// Lower-case name.
+    pub fn name(self) -> &'static str {
+        match self {
+            Self::Solid => "solid",
+            Self::Stripes => "stripes",
+            Self::Pinstripe => "pinstripe",
+            Self::Checks => "checks",
+            Self::Gingham => "gingham",
+            Self::Tartan => "tartan",
+            Self::Polka => "polka dots",
+            Self::Floral => "floral",
+        }
+    }
+}
+
+/// Integer hash (lowbias32 by C. Wellons), for lattice noise.
+fn hash(mut x: u32) -> u32 {
+    x ^= x >> 16;
+    x = x.wrapping_mul(0x7feb_352d);
+    x ^= x >> 15;
+    x = x.wrapping_mul(0x846c_a68b);
+    x ^ (x >> 16)
+}
+
+fn lattice(ix: i64, iy: i64, period: i64, seed: u32) -> f32 {
+    let (x, y) = (ix.rem_euclid(period) as u32, iy.rem_euclid(period) as u32);
+    (hash(x ^ hash(y ^ hash(seed))) as f32) / (u32::MAX as f32)
+}
+
+/// Periodic value noise in `[0, 1]` at `(u, v)` in tile units, `period`
+/// lattice cells per tile (smoothstep interpolation).
+pub fn periodic_noise(u: f32, v: f32, period: u32, seed: u32) -> f32 {
+    let p = period.max(1) as i64;
+    let (x, y) = (u * p as f32, v * p as f32);
+    let (x0, y0) = (x.floor(), y.floor());
+    let (fx, fy) = (x - x0, y - y0);
+    let s = |t: f32| t * t * (3.0 - 2.0 * t);
+    let (sx, sy) = (s(fx), s(fy));
+    let (ix, iy) = (x0 as i64, y0 as i64);
+    let a = lattice(ix, iy, p, seed);
+    let b = lattice(ix + 1, iy, p, seed);
+    let c = lattice(ix, iy + 1, p, seed);
+    let d = lattice(ix + 1, iy + 1, p, seed);
+    (a + (b - a) * sx) + ((c + (d - c) * sx) - (a + (b - a) * sx)) * sy
+}
+
+/// Periodic fBm: `octaves` octaves from `base` cells per tile, doubling.
+pub fn periodic_fbm(u: f32, v: f32, base: u32, octaves: u32, seed: u32) -> f32 {
+    let (mut sum, mut amp, mut norm) = (0.0, 1.0, 0.0);
+    for o in 0..octaves {
+        sum += amp * periodic_noise(u, v, base << o, seed.wrapping_add(o * 7919));
+        norm += amp;
+        amp *= 0.5;
+    }
+    sum / norm
+}
+
+fn lerp3(a: [f32; 3], b: [f32; 3], t: f32) -> [f32; 3] {
+    [a[0] + (b[0] - a[0]) * t, a[1] + (b[1] - a[1]) * t, a[2] + (b[2] - a[2]) * t]
+}
+
+fn scale3(a: [f32; 3], s: f32) -> [f32; 3] {
+    [(a[0] * s).clamp(0.0, 1.0), (a[1] * s).clamp(0.0, 1.0), (a[2] * s).clamp(0.0, 1.0)]
+}
+
+/// Wrapped distance on the unit torus.
+fn wrap_d(a: f32, b: f32) -> f32 {
+    let d = (a - b).rem_euclid(1.0);
+    d.min(1.0 - d)
+}
+
+/// A symmetric tartan sett in thread counts: ground, accent, ground, line.
+const SETT: [(usize, u32); 4] = [(0, 24), (1, 8), (0, 4), (2, 2)];
+
+fn sett_colour(t: f32, palette: &[[f32; 3]]) -> [f32; 3] {
+    // mirrored sett: the sequence then its reverse, per period
+    let half: u32 = SETT.iter().map(|s| s.1).sum();
+    let n = 2 * half;
+    let k = ((t.rem_euclid(1.0) * n as f32) as u32).min(n - 1);
+    let k = if k < half { k } else { n - 1 - k };
+    let mut acc = 0;
+    for (c, count) in SETT {
+        acc += count;
+        if k < acc {
+            return palette[c.min(palette.len() - 1)];
+        }
+    }
+    palette[0]
+}
+
+/// What to draw.
+#[derive(Clone, Debug)]
+pub struct AlbedoSpec {
+    /// The pattern.
+    pub pattern: Pattern,
+    /// Ground first, then accents (linear RGB); at least one.
+    pub palette: Vec<[f32; 3]>,
+    /// Pattern repeats per tile (stripes, checks, dots, flowers).
+    pub repeats: u32,
+    /// Heather/fleck amplitude (0 = none).
+    pub heather: f32,
+    /// Slub/mottle amplitude of the dyed ground (0 = none).
+    pub mottle: f32,
+    /// Seed of the noise and the flowers.
+    pub seed: u32,
+}
+
+/// Draws `spec` at `size` x `size`.
+pub fn generate(spec: &AlbedoSpec, size: usize) -> Albedo {
+    let size = size.max(8);
+    let pal = if spec.palette.is_empty() { vec![[0.5; 3]] } else { spec.palette.clone() };
+    let g = pal[0];
+    let a1 = *pal.get(1).unwrap_or(&[0.9, 0.9, 0.88]);
+    let r = spec.repeats.max(1) as f32;
+    let mut flowers = Vec::new();
+    if spec.pattern == Pattern::Floral {
+        let n = spec.repeats.max(1);
+        for j in 0..n {
+            for i in 0..n {
+                let h = |k: u32| hash(spec.seed ^ hash(i * 131 + j * 977 + k)) as f32 / u32::MAX as f32;
+                // flowers stay inside their cell, so cell edges (and the tile
+                // edge) are ground
+                let (cx, cy) = ((i as f32 + 0.35 + 0.3 * h(1)) / n as f32, (j as f32 + 0.35 + 0.3 * h(2)) / n as f32);
+                let rad = (0.2 + 0.06 * h(3)) / n as f32;
+                let rot = h(4) * std::f32::consts::TAU;
+                let colour = if pal.len() > 2 && h(5) > 0.5 { pal[2] } else { a1 };
+                flowers.push((cx, cy, rad, rot, colour));
+            }
+        }
+    }
+    let mut pixels = Vec::with_capacity(size * size);
+    for y in 0..size {
+        for x in 0..size {
+            let (u, v) = ((x as f32 + 0.5) / size as f32, (y as f32 + 0.5) / size as f32);
+            let frac = |t: f32| (t * r).rem_euclid(1.0);
+            let mut c = match spec.pattern {
+                Pattern::Solid => g,
+                // phases put the tile edge in the middle of the ground
+                Pattern::Stripes => if frac(u + 0.3 / r) < 0.6 { g } else { a1 },
+                Pattern::Pinstripe => if frac(u + 0.46 / r) < 0.92 { g } else { a1 },
+                Pattern::Checks => if (frac(u + 0.25 / r) < 0.5) == (frac(v + 0.25 / r) < 0.5) { g } else { a1 },
+                Pattern::Gingham => {
+                    let (cu, cv) = (frac(u + 0.25 / r) < 0.5, frac(v + 0.25 / r) < 0.5);
+                    // colour where both stripes are coloured, half tone where one is
+                    match (cu, cv) {
+                        (true, true) => g,
+                        (false, false) => a1,
+                        _ => lerp3(g, a1, 0.5),
+                    }
+                }
+                Pattern::Tartan => {
+                    let rr = (spec.repeats / 2).max(1) as f32;
+                    lerp3(sett_colour(u * rr, &pal), sett_colour(v * rr, &pal), 0.5)
+                }
+                Pattern::Polka => {
+                    let (du, dv) = (frac(u) - 0.5, frac(v) - 0.5);
+                    let d = (du * du + dv * dv).sqrt();
+                    let edge = 0.5 * r / size as f32;
+                    lerp3(g, a1, ((0.22 - d) / edge + 0.5).clamp(0.0, 1.0))
+                }
+                Pattern::Floral => {
+                    let mut col = g;
+                    for &(cx, cy, rad, rot, fc) in &flowers {
+                        let (dx, dy) = (wrap_d(u, cx), wrap_d(v, cy));
+                        if dx > rad * 1.2 || dy > rad * 1.2 {
+                            continue;
+                        }
+                        let sx = if (u - cx).rem_euclid(1.0) < 0.5 { 1.0 } else { -1.0 };
+                        let sy = if (v - cy).rem_euclid(1.0) < 0.5 { 1.0 } else { -1.0 };
+                        let (px, py) = (sx * dx, sy * dy);
+                        let d = (px * px + py * py).sqrt();
+                        let th = py.atan2(px) + rot;
+                        let wobble = 0.85 + 0.3 * periodic_noise(u, v, 8 * spec.repeats.max(1), spec.seed ^ 0xF10);
+                        let petal = rad * (0.45 + 0.55 * (2.5 * th).cos().abs()) * wobble;
+                        if d < rad * 0.22 {
+                            col = pal.get(3).copied().unwrap_or(scale3(fc, 0.45));
+                        } else if d < petal {
+                            col = fc;
+                        }
+                    }
+                    col
+                }
+            };
+            if spec.mottle > 0.0 {
+                let n = periodic_fbm(u, v, 4, 4, spec.seed ^ 0x5105);
+                c = scale3(c, 1.0 + spec.mottle * (2.0 * n - 1.0));
+            }
+            if spec.heather > 0.0 {
+                let n = periodic_fbm(u, v, 64, 2, spec.seed ^ 0x4EA7);
+                let grey = (c[0] + c[1] + c[2]) / 3.0;
+                let t = (2.0 * n - 1.0) * spec.heather;
+                c = lerp3(lerp3(c, [grey; 3], 0.25), if t > 0.0 { [1.0; 3] } else { [0.0; 3] }, t.abs());
+            }
+            pixels.push(c);
+        }
+    }
+    Albedo { size, pixels }
+}
+
+/// A photo in linear RGB.
+#[derive(Clone, Debug)]
+pub struct Photo {
+    /// Width in pixels.
+    pub width: usize,
+    /// Height in pixels.
+    pub height: usize,
+    /// Row-major linear RGB.
+    pub pixels: Vec<[f32; 3]>,
+}
+
+/// Box-filtered resample of the photo's central square to `size`.
+fn resample(p: &Photo, size: usize) -> Vec<[f32; 3]> {
+    let side = p.width.min(p.height).max(1);
+    let (ox, oy) = ((p.width - side) / 2, (p.height - side) / 2);
+    let mut out = vec![[0.0; 3]; size * size];
+    for y in 0..size {
+        let (y0, y1) = (y * side / size, ((y + 1) * side / size).max(y * side / size + 1));
+        for x in 0..size {
+            let (x0, x1) = (x * side / size, ((x + 1) * side / size).max(x * side / size + 1));
+            let mut acc = [0.0f32; 3];
+            let mut n = 0.0f32;
+            for yy in y0..y1.min(side) {
+                for xx in x0..x1.min(side) {
+                    let c = p.pixels[(oy + yy) * p.width + ox + xx];
+                    for k in 0..3 {
+                        acc[k] += c[k];
+                    }
+                    n += 1.0;
+                }
+            }
+            out[y * size + x] = scale3(acc, 1.0 / n.max(1.0));
+        }
+    }
+    out
+}
+
+/// Periodic separable Gaussian blur of a `size` x `size` image.
+fn blur(img: &[[f32; 3]], size: usize, sigma: f32) -> Vec<[f32; 3]> {
+    if sigma < 0.3 {
+        return img.to_vec();
+    }
+    let r = (3.0 * sigma).ceil() as i64;
+    let w: Vec<f32> = (-r..=r).map(|i| (-(i * i) as f32 / (2.0 * sigma * sigma)).exp()).collect();
+    let norm: f32 = w.iter().sum();
+    let n = size as i64;
+    let pass = |src: &[[f32; 3]], horizontal: bool| {
+        let mut dst = vec![[0.0f32; 3]; src.len()];
+        for y in 0..n {
+            for x in 0..n {
+                let mut acc = [0.0f32; 3];
+                for (k, wk) in w.iter().enumerate() {
+                    let o = k as i64 - r;
+                    let (sx, sy) = if horizontal { ((x + o).rem_euclid(n), y) } else { (x, (y + o).rem_euclid(n)) };
+                    let c = src[(sy * n + sx) as usize];
+                    for ch in 0..3 {
+                        acc[ch] += wk * c[ch];
+                    }
+                }
+                dst[(y * n + x) as usize] = [acc[0] / norm, acc[1] / norm, acc[2] / norm];
+            }
+        }
+        dst
+    };
+    pass(&pass(img, true), false)
+}
+
+/// The photo made into a tileable, shading-free, weave-free albedo.
+pub fn from_photo(photo: &Photo, size: usize) -> Albedo {
+    let size = size.max(8);
+    let base = resample(photo, size);
+    // make tileable: four half-shifted copies, weights zero at the edges
+    let h = size / 2;
+    let wgt = |i: usize| {
+        let t = (i as f32 + 0.5) / size as f32;
+        (std::f32::consts::PI * t).sin().powi(2)
+    };
+    let mut tiled = vec![[0.0f32; 3]; size * size];
+    for y in 0..size {
+        for x in 0..size {
+            let (wx, wy) = (wgt(x), wgt(y));
+            let at = |dx: usize, dy: usize| base[((y + dy) % size) * size + (x + dx) % size];
+            let mut c = [0.0; 3];
+            for (cc, ww) in [(at(0, 0), wx * wy), (at(h, 0), (1.0 - wx) * wy), (at(0, h), wx * (1.0 - wy)), (at(h, h), (1.0 - wx) * (1.0 - wy))] {
+                for k in 0..3 {
+                    c[k] += cc[k] * ww;
+                }
+            }
+            tiled[y * size + x] = c;
+        }
+    }
+    // strip weave-scale detail
+    let detail_free = blur(&tiled, size, size as f32 / 128.0);
+    // divide out large-scale shading (luminance), keep the mean
+    let lum = |c: [f32; 3]| 0.2126 * c[0] + 0.7152 * c[1] + 0.0722 * c[2];
+    let shade = blur(&detail_free, size, size as f32 / 4.0);
+    let mean: f32 = shade.iter().map(|&c| lum(c)).sum::<f32>() / (size * size) as f32;
+    let pixels = detail_free
+        .iter()
+        .zip(&shade)
+        .map(|(&c, &s)| scale3(c, mean / lum(s).max(1e-4)))
+        .collect();
+    Albedo { size, pixels }
+}
+
+/// Seam energy of a tile, per axis: the mean squared difference across the
+/// wrap-around edge (column `n-1` to column 0; row `n-1` to row 0), and the
+/// largest and the median of the same measure over the interior neighbour
+/// columns (rows). The procedural patterns place the tile edge inside the
+/// ground (never on a stripe, check or flower edge), so a seamless tile's
+/// seam is a typical interior boundary: at most 4 x the median. A tile that
+/// does not wrap has a jump there, far above the median.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct SeamEnergy {
+    /// Seam energy across the left/right edge and the top/bottom edge.
+    pub seam: [f64; 2],
+    /// Largest interior column / row boundary energy.
+    pub interior_max: [f64; 2],
+    /// Median interior boundary energy.
+    pub interior_median: [f64; 2],
+}
+
+impl SeamEnergy {
+    /// Whether both seams are at most 4 x the median interior boundary plus
+    /// 1e-5 (an RMS step of 0.003 in linear RGB, below one 8-bit sRGB step
+    /// at mid-tones: what the PNG cannot show; flat tiles have median 0).
+    pub fn seamless(&self) -> bool {
+        (0..2).all(|k| self.seam[k] <= 4.0 * self.interior_median[k] + 1e-5)
+    }
+}
+
+/// Measures [`SeamEnergy`].
+pub fn seam_energy(a: &Albedo) -> SeamEnergy {
+    let n = a.size;
+    let px = |x: usize, y: usize| a.pixels[y * n + x];
+    let d2 = |p: [f32; 3], q: [f32; 3]| (0..3).map(|k| ((p[k] - q[k]) as f64).powi(2)).sum::<f64>();
+    let mut out = SeamEnergy { seam: [0.0; 2], interior_max: [0.0; 2], interior_median: [0.0; 2] };
+    for axis in 0..2 {
+        let at = |i: usize, j: usize| if axis == 0 { px(i, j) } else { px(j, i) };
+        let boundary = |i: usize| (0..n).map(|j| d2(at(i, j), at((i + 1) % n, j))).sum::<f64>() / n as f64;
+        let mut inner: Vec<f64> = (0..n - 1).map(boundary).collect();
+        out.seam[axis] = boundary(n - 1);
+        inner.sort_by(f64::total_cmp);
+        out.interior_max[axis] = *inner.last().unwrap_or(&0.0);
+        out.interior_median[axis] = inner.get(inner.len() / 2).copied().unwrap_or(0.0);
+    }
+    out
+}
+
+/// The dominant colour: pixels binned in CIELAB (cubes of 6 units), the most
+/// populated bin's mean.
+pub fn dominant_color(a: &Albedo) -> [f32; 3] {
+    use std::collections::HashMap;
+    let mut bins: HashMap<(i32, i32, i32), (usize, [f64; 3])> = HashMap::new();
+    for &c in &a.pixels {
+        let l = super::colors::linear_to_lab(c);
+        let key = ((l[0] / 6.0).floor() as i32, (l[1] / 6.0).floor() as i32, (l[2] / 6.0).floor() as i32);
+        let e = bins.entry(key).or_insert((0, [0.0; 3]));
+        e.0 += 1;
+        for k in 0..3 {
+            e.1[k] += c[k] as f64;
+        }
+    }
+    let best = bins.into_iter().max_by_key(|(k, v)| (v.0, std::cmp::Reverse(*k))).map(|(_, v)| v);
+    match best {
+        Some((n, s)) => [(s[0] / n as f64) as f32, (s[1] / n as f64) as f32, (s[2] / n as f64) as f32],
+        None => [0.0; 3],
+    }
+}
+
+/// Whether two colours are within `bound` CIEDE2000.
+pub fn close(a: [f32; 3], b: [f32; 3], bound: f32) -> bool {
+    delta_e_rgb(a, b) <= bound
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn spec(pattern: Pattern) -> AlbedoSpec {
+        AlbedoSpec { pattern, palette: vec![[0.6, 0.05, 0.05], [0.9, 0.9, 0.85], [0.05, 0.2, 0.05]], repeats: 8, heather: 0.1, mottle: 0.1, seed: 3 }
+    }
+
+    #[test]
+    fn every_pattern_is_seamless() {
+        for p in [Pattern::Solid, Pattern::Stripes, Pattern::Pinstripe, Pattern::Checks, Pattern::Gingham, Pattern::Tartan, Pattern::Polka, Pattern::Floral] {
+            let a = generate(&spec(p), 128);
+            let e = seam_energy(&a);
+            assert!(e.seamless(), "{p:?}: {e:?}");
+        }
+    }
+
+    #[test]
+    fn seam_test_rejects_a_non_periodic_image() {
+        // a horizontal ramp has one big jump at the wrap
+        let n = 64;
+        let a = Albedo { size: n, pixels: (0..n * n).map(|i| [(i % n) as f32 / n as f32; 3]).collect() };
+        let e = seam_energy(&a);
+        assert!(!e.seamless());
+        assert!(e.seam[0] > 100.0 * e.interior_max[0], "{e:?}");
+    }
+
+    #[test]
+    fn photo_becomes_tileable_and_flat() {
+        // a ramp photo with a strong shading gradient and a fine weave grid
+        let (w, h) = (200, 160);
+        let mut px = Vec::new();
+        for y in 0..h {
+            for x in 0..w {
+                let shade = 0.3 + 0.7 * x as f32 / w as f32;
+                let weave = if (x / 2 + y / 2) % 2 == 0 { 1.1 } else { 0.9 };
+                let print = if ((x + 12) / 25) % 2 == 0 { [0.6, 0.1, 0.1] } else { [0.1, 0.1, 0.6] };
+                px.push(scale3(print, shade * weave));
+            }
+        }
+        let photo = Photo { width: w, height: h, pixels: px };
+        let raw = Albedo { size: 128, pixels: resample(&photo, 128) };
+        assert!(!seam_energy(&raw).seamless(), "the raw photo has a seam");
+        let a = from_photo(&photo, 128);
+        let e = seam_energy(&a);
+        assert!(e.seamless(), "{e:?}");
+        // shading removed: left and right halves have similar mean luminance
+        let lum = |c: [f32; 3]| 0.2126 * c[0] + 0.7152 * c[1] + 0.0722 * c[2];
+        let half = |left: bool| -> f32 {
+            let v: Vec<f32> = (0..128 * 128).filter(|i| ((i % 128) < 64) == left).map(|i| lum(a.pixels[i])).collect();
+            v.iter().sum::<f32>() / v.len() as f32
+        };
+        let (l, r) = (half(true), half(false));
+        assert!((l - r).abs() / (l + r) < 0.1, "{l} {r}");
+    }
+
+    #[test]
+    fn noise_is_periodic() {
+        for k in 0..10 {
+            let v = k as f32 / 10.0;
+            assert!((periodic_fbm(0.0, v, 4, 3, 9) - periodic_fbm(1.0, v, 4, 3, 9)).abs() < 1e-5);
+        }
+    }
+}

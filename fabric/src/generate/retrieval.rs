@@ -1,0 +1,296 @@
+//! The WIF collection: real drafts, their structure class, and the draft
+//! similarity measure of the paper (cosine similarity of Fourier spectra).
+//!
+//! Collection: a curated copy is embedded from `fabric/data/wif/` (MIT, the
+//! notices in its `SOURCES.md` and `LICENSE-*` files), so retrieval works on
+//! a fresh machine; [`Collection::discover`] adds every file of the shared
+//! collection when it is found at run time (`$FABRICGEN_WIF_DIR`,
+//! `../shared/data/wif`, `../../shared/data/wif`). A file enters the
+//! collection when it reads, draws down, reduces to a repeat within 16 x 16
+//! and obeys the weaving rules; the rest are skipped (their reason kept).
+//!
+//! Similarity (paper, evaluation of the draft generator): both drafts are
+//! tiled periodically onto a 64 x 64 grid as +1 (warp up) / -1, the 2-D DFT
+//! magnitude is taken with the mean removed, and the two magnitude spectra
+//! are compared by cosine similarity. The magnitude spectrum does not change
+//! under cyclic shifts, so a draft and any phase of it score 1.
+//!
+//! Structure classes ([`classify`]) are decided from the matrix alone:
+//! plain (checkerboard), satin (one interlacing per row and column, constant
+//! move, `1 < m < n-1`), twill (each row the previous one cyclically shifted
+//! by a constant step coprime to n), basket (2a x 2a blocks), else none.
+
+use super::weave_choice::Family;
+use crate::rules::{check_with, minimal_repeat, Limits};
+use crate::Draft;
+use std::path::{Path, PathBuf};
+
+/// The curated files, embedded.
+const EMBEDDED: &[(&str, &str)] = &[
+    ("tiny-54235plain_thunderloom", include_str!("../../data/wif/tiny-54235plain_thunderloom.wif")),
+    ("hwn-2202_thunderloom", include_str!("../../data/wif/hwn-2202_thunderloom.wif")),
+    ("hwn-16_thunderloom", include_str!("../../data/wif/hwn-16_thunderloom.wif")),
+    ("hwn-2229_thunderloom", include_str!("../../data/wif/hwn-2229_thunderloom.wif")),
+    ("fw-two-color-liftplan_rowen", include_str!("../../data/wif/fw-two-color-liftplan_rowen.wif")),
+    ("fw-many-color-single-treadle_rowen", include_str!("../../data/wif/fw-many-color-single-treadle_rowen.wif")),
+];
+
+/// One real draft.
+#[derive(Clone, Debug)]
+pub struct RealDraft {
+    /// File stem.
+    pub name: String,
+    /// The repeat (within 16 x 16).
+    pub draft: Draft,
+    /// Its structure class, if any.
+    pub family: Option<Family>,
+}
+
+/// The collection.
+#[derive(Clone, Debug, Default)]
+pub struct Collection {
+    /// Drafts that qualified.
+    pub drafts: Vec<RealDraft>,
+    /// Files skipped, with the reason.
+    pub skipped: Vec<(String, String)>,
+}
+
+impl Collection {
+    /// The embedded curated collection.
+    pub fn embedded() -> Self {
+        let mut c = Self::default();
+        for (name, text) in EMBEDDED {
+            c.add(name, crate::wif::read_str(text).and_then(|w| w.drawdown()));
+        }
+        c
+    }
+
+    /// The embedded collection plus the shared one, when found.
+    pub fn discover() -> Self {
+        let mut c = Self::embedded();
+        let mut dirs: Vec<PathBuf> = Vec::new();
+        if let Some(d) = std::env::var_os("FABRICGEN_WIF_DIR") {
+            dirs.push(d.into());
+        }
+        dirs.push("../shared/data/wif".into());
+        dirs.push("../../shared/data/wif".into());
+        if let Some(dir) = dirs.into_iter().find(|d| d.is_dir()) {
+            c.add_dir(&dir);
+        }
+        c
+    }
+
+    /// Adds every `.wif` file of `dir` (sorted by name, so the order and the
+    /// results are deterministic); names already present are skipped.
+    pub fn add_dir(&mut self, dir: &Path) {
+        let Ok(rd) = std::fs::read_dir(dir) else { return };
+        let mut paths: Vec<PathBuf> = rd.filter_map(|e| e.ok().map(|e| e.path())).filter(|p| p.extension().is_some_and(|e| e == "wif")).collect();
+        paths.sort();
+        for p in paths {
+            let name = p.file_stem().map(|s| s.to_string_lossy().into_owned()).unwrap_or_default();
+            if self.drafts.iter().any(|d| d.name == name) || self.skipped.iter().any(|s| s.0 == name) {
+                continue;
+            }
+            self.add(&name, crate::wif::read_draft(&p));
+        }
+    }
+
+    fn add(&mut self, name: &str, d: Result<Draft, crate::WifError>) {
+        let d = match d {
+            Ok(d) => d,
+            Err(e) => {
+                self.skipped.push((name.into(), e.to_string()));
+                return;
+            }
+        };
+        let d = d.reduce_to_repeat();
+        if d.width > 16 || d.height > 16 {
+            self.skipped.push((name.into(), format!("repeat {} x {} exceeds 16 x 16", d.width, d.height)));
+            return;
+        }
+        let report = check_with(&d, &Limits { max_float: 15, ..Limits::target_16() });
+        if !report.is_ok() {
+            self.skipped.push((name.into(), format!("breaks the weaving rules: {}", report.violations[0])));
+            return;
+        }
+        let family = classify(&d);
+        self.drafts.push(RealDraft { name: name.into(), draft: d, family });
+    }
+
+    /// The most similar real draft to `d`, with its similarity.
+    pub fn nearest(&self, d: &Draft) -> Option<(&RealDraft, f64)> {
+        let s = spectrum(d);
+        self.drafts
+            .iter()
+            .map(|r| (r, cosine(&s, &spectrum(&r.draft))))
+            .max_by(|a, b| a.1.total_cmp(&b.1).then_with(|| b.0.name.cmp(&a.0.name)))
+    }
+
+    /// Real drafts of a family.
+    pub fn of_family(&self, f: Family) -> impl Iterator<Item = &RealDraft> {
+        self.drafts.iter().filter(move |r| r.family == Some(f))
+    }
+
+    /// A draft whose name contains `word` (case-insensitive).
+    pub fn by_name(&self, word: &str) -> Option<&RealDraft> {
+        let w = word.to_lowercase();
+        self.drafts.iter().find(|r| r.name.to_lowercase().contains(&w))
+    }
+}
+
+/// Grid size of the spectra.
+const N: usize = 64;
+
+/// The DFT magnitude spectrum (mean removed) of `d` tiled onto 64 x 64.
+pub fn spectrum(d: &Draft) -> Vec<f64> {
+    let mut m = vec![0.0f64; N * N];
+    for p in 0..N {
+        for e in 0..N {
+            m[p * N + e] = if d.warp_up(e as i64, p as i64) { 1.0 } else { -1.0 };
+        }
+    }
+    let mean = m.iter().sum::<f64>() / (N * N) as f64;
+    m.iter_mut().for_each(|v| *v -= mean);
+    let (cos, sin): (Vec<f64>, Vec<f64>) = (0..N).map(|k| {
+        let a = std::f64::consts::TAU * k as f64 / N as f64;
+        (a.cos(), a.sin())
+    }).unzip();
+    // rows, then columns
+    let mut re = vec![0.0; N * N];
+    let mut im = vec![0.0; N * N];
+    for p in 0..N {
+        for k in 0..N {
+            let (mut r, mut i) = (0.0, 0.0);
+            for e in 0..N {
+                let t = (k * e) % N;
+                r += m[p * N + e] * cos[t];
+                i -= m[p * N + e] * sin[t];
+            }
+            re[p * N + k] = r;
+            im[p * N + k] = i;
+        }
+    }
+    let mut mag = vec![0.0; N * N];
+    for k in 0..N {
+        for l in 0..N {
+            let (mut r, mut i) = (0.0, 0.0);
+            for p in 0..N {
+                let t = (l * p) % N;
+                let (a, b) = (re[p * N + k], im[p * N + k]);
+                r += a * cos[t] + b * sin[t];
+                i += b * cos[t] - a * sin[t];
+            }
+            mag[l * N + k] = (r * r + i * i).sqrt();
+        }
+    }
+    mag
+}
+
+/// Cosine similarity of two spectra.
+pub fn cosine(a: &[f64], b: &[f64]) -> f64 {
+    let dot: f64 = a.iter().zip(b).map(|(x, y)| x * y).sum();
+    let na = a.iter().map(|x| x * x).sum::<f64>().sqrt();
+    let nb = b.iter().map(|x| x * x).sum::<f64>().sqrt();
+    if na == 0.0 || nb == 0.0 {
+        return 0.0;
+    }
+    dot / (na * nb)
+}
+
+/// The draft similarity: cosine of the two Fourier magnitude spectra.
+pub fn similarity(a: &Draft, b: &Draft) -> f64 {
+    cosine(&spectrum(a), &spectrum(b))
+}
+
+fn gcd(mut a: usize, mut b: usize) -> usize {
+    while b != 0 {
+        (a, b) = (b, a % b);
+    }
+    a
+}
+
+/// The structure class of a repeat.
+pub fn classify(d: &Draft) -> Option<Family> {
+    let d = d.reduce_to_repeat();
+    let (w, h) = minimal_repeat(&d);
+    if (w, h) == (2, 2) && d.cell(0, 0) != d.cell(1, 0) && d.cell(0, 0) != d.cell(0, 1) {
+        return Some(Family::Plain);
+    }
+    if w == h && w >= 3 {
+        let n = w;
+        // one interlacing per row/column: satin (or twill 1/(n-1))
+        let single = |warp: bool| (0..n).all(|p| (0..n).filter(|&e| d.cell(e, p) == warp).count() == 1);
+        for warp in [false, true] {
+            if single(warp) {
+                let pos: Vec<usize> = (0..n).map(|p| (0..n).find(|&e| d.cell(e, p) == warp).unwrap_or(0)).collect();
+                let m = (pos[1] + n - pos[0]) % n;
+                let constant = (1..n).all(|p| (pos[p] + n - pos[p - 1]) % n == m);
+                if constant && m > 1 && m < n - 1 && gcd(m, n) == 1 {
+                    return Some(if warp { Family::Sateen } else { Family::Satin });
+                }
+            }
+        }
+        // twill: constant cyclic shift
+        for s in 1..n {
+            if gcd(s, n) != 1 {
+                continue;
+            }
+            if (1..n).all(|p| (0..n).all(|e| d.cell(e, p) == d.cell((e + n - s) % n, p - 1))) {
+                return Some(Family::Twill);
+            }
+        }
+    }
+    // basket: 2a x 2a blocks of a plain weave
+    if w == h && w >= 4 && w % 2 == 0 {
+        let a = w / 2;
+        let phase = d.cell(0, 0);
+        if (0..w).all(|p| (0..w).all(|e| d.cell(e, p) == (((p / a + e / a) % 2 == 0) == phase))) {
+            return Some(Family::Basket);
+        }
+    }
+    None
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::Weave;
+
+    fn d(spec: &str) -> Draft {
+        crate::spec::parse_weave(spec).unwrap().draft().unwrap()
+    }
+
+    #[test]
+    fn similarity_is_one_for_shifts_and_lower_across_families() {
+        let t = d("twill 2/2 Z");
+        let shifted = Draft::from_fn(4, 4, |e, p| t.warp_up(e as i64 + 1, p as i64 + 2)).unwrap();
+        assert!((similarity(&t, &shifted) - 1.0).abs() < 1e-9);
+        let s = similarity(&t, &d("plain"));
+        assert!(s < 0.5, "twill vs plain {s}");
+        // the back (complement) has the same spectrum once the mean is removed
+        let sat = d("satin 8/3");
+        assert!((similarity(&sat, &sat.complement()) - 1.0).abs() < 1e-9);
+        assert!(similarity(&sat, &d("twill 2/2 Z")) < 0.9);
+    }
+
+    #[test]
+    fn classify_the_library() {
+        assert_eq!(classify(&d("plain")), Some(Family::Plain));
+        assert_eq!(classify(&d("twill 3/1 Z")), Some(Family::Twill));
+        assert_eq!(classify(&d("twill 2/2 S")), Some(Family::Twill));
+        assert_eq!(classify(&d("satin 8/3")), Some(Family::Satin));
+        assert_eq!(classify(&d("sateen 5/2")), Some(Family::Sateen));
+        assert_eq!(classify(&d("basket 2")), Some(Family::Basket));
+        assert_eq!(classify(&Weave::Birdseye.draft().unwrap()), None);
+    }
+
+    #[test]
+    fn embedded_collection_loads() {
+        let c = Collection::embedded();
+        assert!(c.drafts.len() >= 4, "{:?}", c.skipped);
+        assert!(c.drafts.iter().any(|r| r.family == Some(Family::Plain)));
+        let (best, s) = c.nearest(&d("plain")).unwrap();
+        assert_eq!(best.family, Some(Family::Plain));
+        assert!((s - 1.0).abs() < 1e-9);
+    }
+}
