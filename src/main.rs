@@ -28,6 +28,12 @@ enum Command {
     /// Write the normal, tangent, height and yarn-id maps of the procedural
     /// woven model (EXR and PNG) for a draft.
     Maps(cmd::maps::MapsArgs),
+    /// Generate a fabric from a text prompt (and a photo): draft.wif,
+    /// params.json, albedo.png and scene.xml; --render renders its close-up.
+    Generate(cmd::generate::GenerateArgs),
+    /// Draft similarity bench: cosine similarity of Fourier spectra of
+    /// generated drafts against real drafts of the same family.
+    Similarity(cmd::similarity::SimilarityArgs),
 }
 
 fn main() -> ExitCode {
@@ -38,6 +44,8 @@ fn main() -> ExitCode {
         Command::Info => cmd::info::run(),
         Command::Draft(args) => cmd::draft::run(args),
         Command::Maps(args) => cmd::maps::run(args),
+        Command::Generate(args) => cmd::generate::run(args),
+        Command::Similarity(args) => cmd::similarity::run(args),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

@@ -2,6 +2,8 @@
 
 pub mod compare;
 pub mod draft;
+pub mod generate;
 pub mod info;
 pub mod maps;
 pub mod render;
+pub mod similarity;

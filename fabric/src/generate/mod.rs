@@ -128,7 +128,7 @@ pub struct Generated {
 /// Colour words of the prompt: phrases of 1-3 unused words (longest first),
 /// each with the modifiers just before it. With `multi_only`, only 2-3 word
 /// phrases of the textile table are taken (step 2 of the pipeline).
-fn colors_in(p: &mut Prompt, vocab: &Vocabulary, multi_only: bool, heather: &mut bool) -> Vec<(String, [f32; 3])> {
+fn colors_in(p: &mut Prompt, vocab: &Vocabulary, multi_only: bool, heather: &mut bool) -> Vec<(String, [f32; 3], usize)> {
     let mut out = Vec::new();
     let mut i = 0;
     while i < p.len() {
@@ -169,7 +169,7 @@ fn colors_in(p: &mut Prompt, vocab: &Vocabulary, multi_only: bool, heather: &mut
                 label = format!("{w} {label}");
             }
             p.mark(j..i + n);
-            out.push((label, rgb));
+            out.push((label, rgb, i));
             i += n;
         } else {
             i += 1;
@@ -262,6 +262,16 @@ pub fn generate(text: &str, opts: &Options) -> Generated {
         }
     }
     colour_words.extend(colors_in(&mut p, &vocab, false, &mut heather));
+    colour_words.sort_by_key(|c| c.2);
+    // "X on Y": Y is the ground
+    if colour_words.len() >= 2 && (colour_words[0].2..colour_words[1].2).any(|i| p.word(i) == "on") {
+        colour_words.swap(0, 1);
+        if let Some(i) = (0..p.len()).find(|&i| p.word(i) == "on") {
+            p.mark(i..i + 1);
+        }
+        reasons.push(format!("`{} on {}`: {} is the ground", colour_words[1].0, colour_words[0].0, colour_words[0].0));
+    }
+    let mut colour_words: Vec<(String, [f32; 3])> = colour_words.into_iter().map(|(n, c, _)| (n, c)).collect();
     // modifiers left alone apply to the first colour
     for i in 0..p.len() {
         if p.is_used(i) {

@@ -7,7 +7,8 @@
 //! collection when it is found at run time (`$FABRICGEN_WIF_DIR`,
 //! `../shared/data/wif`, `../../shared/data/wif`). A file enters the
 //! collection when it reads, draws down, reduces to a repeat within 16 x 16
-//! and obeys the weaving rules; the rest are skipped (their reason kept).
+//! and obeys the weaving rules; the rest are skipped (their reason kept), as
+//! are the deliberately broken `bad-*` test files.
 //!
 //! Similarity (paper, evaluation of the draft generator): both drafts are
 //! tiled periodically onto a 64 x 64 grid as +1 (warp up) / -1, the 2-D DFT
@@ -89,6 +90,10 @@ impl Collection {
         for p in paths {
             let name = p.file_stem().map(|s| s.to_string_lossy().into_owned()).unwrap_or_default();
             if self.drafts.iter().any(|d| d.name == name) || self.skipped.iter().any(|s| s.0 == name) {
+                continue;
+            }
+            if name.starts_with("bad-") {
+                self.skipped.push((name, "a deliberately broken test file (SOURCES.md kind `bad`)".into()));
                 continue;
             }
             self.add(&name, crate::wif::read_draft(&p));

@@ -133,6 +133,7 @@ pub const FABRICS: &[NamedFabric] = &[
     NamedFabric { words: &["terry", "towelling", "toweling"], weave: "plain", fibre: "cotton", warp: "white", weft: None, note: "terry is a loop-pile fabric (not binary); stand-in: its plain ground" },
     NamedFabric { words: &["leno", "gauze", "cheesecloth"], weave: "plain", fibre: "cotton", warp: "white", weft: None, note: "leno has crossed warps (not binary); stand-in: open plain weave" },
     NamedFabric { words: &["damask", "jacquard", "brocade"], weave: "satin 8/3", fibre: "silk", warp: "champagne", weft: None, note: "damask needs more than 16 shafts; stand-in: its satin ground" },
+    NamedFabric { words: &["suiting", "suit", "worsteds"], weave: "twill 2/2 Z", fibre: "worsted", warp: "navy", weft: None, note: "suiting: 2/2 twill in worsted (as serge)" },
     NamedFabric { words: &["ottoman", "grosgrain", "bengaline"], weave: "warp rib 2", fibre: "silk", warp: "black", weft: None, note: "ottoman/grosgrain: warp rib with a thick weft" },
 ];
 
@@ -159,6 +160,8 @@ struct Numbers {
     moves: Option<usize>,
     dir: Option<Direction>,
     warp_faced: Option<bool>,
+    /// A bare integer (`warp rib 3`).
+    bare: Option<usize>,
 }
 
 fn parse_int(s: &str) -> Option<usize> {
@@ -209,6 +212,12 @@ fn numbers(p: &mut Prompt) -> Numbers {
                 i += 2;
                 continue;
             }
+        }
+        if let Some(num) = parse_int(&w).filter(|n| (1..=16).contains(n)) {
+            n.bare = Some(num);
+            p.mark(i..i + 1);
+            i += 1;
+            continue;
         }
         if let Some(num) = w.strip_prefix("m=").and_then(parse_int) {
             n.moves = Some(num);
@@ -437,6 +446,10 @@ pub fn choose(p: &mut Prompt, seed: u64) -> WeaveChoice {
                 reasons.push(format!("{} (fabric-knowledge section 3)", fabric.map_or("", |f| f.note)));
                 family_of(w)
             }
+            _ if p.tokens.iter().any(|t| ["tartan", "plaid", "glen", "prince"].contains(&t.text.as_str())) => {
+                reasons.push("tartan and glen checks are woven in 2/2 twill (fabric-knowledge section 2)".into());
+                Family::Twill
+            }
             _ => {
                 reasons.push("no weave named: plain weave, the default of maximum interlacement".into());
                 Family::Plain
@@ -460,18 +473,18 @@ pub fn choose(p: &mut Prompt, seed: u64) -> WeaveChoice {
     let weave = match family {
         Family::Plain => Some(Weave::Plain),
         Family::Basket => {
-            let a = nums.runs.as_ref().map(|r| r[0]).or(nums.harness).unwrap_or(2).clamp(2, 8);
+            let a = nums.runs.as_ref().map(|r| r[0]).or(nums.harness).or(nums.bare).unwrap_or(2).clamp(2, 8);
             Some(Weave::Basket(a))
         }
         Family::Oxford => Some(Weave::Oxford),
         Family::Rib => {
-            let k = nums.harness.or(nums.runs.as_ref().map(|r| r[0])).unwrap_or(2).clamp(2, 8);
+            let k = nums.harness.or(nums.bare).or(nums.runs.as_ref().map(|r| r[0])).unwrap_or(2).clamp(2, 8);
             if p.take(&["weft"]) {
                 Some(Weave::WeftRib(k))
             } else {
                 p.take(&["warp"]);
                 match fabric_weave {
-                    Some(w @ Weave::WarpRib(_)) if nums.harness.is_none() => Some(w),
+                    Some(w @ Weave::WarpRib(_)) if nums.harness.is_none() && nums.bare.is_none() => Some(w),
                     _ => Some(Weave::WarpRib(k)),
                 }
             }
@@ -547,6 +560,8 @@ pub fn choose(p: &mut Prompt, seed: u64) -> WeaveChoice {
         Some(w) => w.draft().ok(),
         None => Some(crepe(seed)),
     };
+    // the family follows the draft built (a warp-faced `sateen` is a satin)
+    let family = weave.as_ref().map_or(family, family_of);
     let (weave, draft, family) = match built {
         Some(d) if d.width <= 16 && d.height <= 16 && check_with(&d, &limits_for(family)).is_ok() => (weave, d, family),
         _ => {
