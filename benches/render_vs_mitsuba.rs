@@ -22,21 +22,35 @@ use std::process::Command;
 use std::time::Instant;
 
 fn env_or<T: std::str::FromStr>(name: &str, default: T) -> T {
-    std::env::var(name).ok().and_then(|v| v.parse().ok()).unwrap_or(default)
+    std::env::var(name)
+        .ok()
+        .and_then(|v| v.parse().ok())
+        .unwrap_or(default)
 }
 
 fn main() {
     let root = Path::new(env!("CARGO_MANIFEST_DIR"));
-    let scene_path: PathBuf = root.join(std::env::var("BENCH_SCENE").unwrap_or_else(|_| "scenes/cbox/cbox.xml".into()));
+    let scene_path: PathBuf =
+        root.join(std::env::var("BENCH_SCENE").unwrap_or_else(|_| "scenes/cbox/cbox.xml".into()));
     let spp: u32 = env_or("BENCH_SPP", 64);
     let res: u32 = env_or("BENCH_RES", 128);
     let runs: usize = env_or("BENCH_RUNS", 5);
-    let threads: usize = env_or("BENCH_THREADS", std::thread::available_parallelism().map_or(2, |n| n.get()));
+    let threads: usize = env_or(
+        "BENCH_THREADS",
+        std::thread::available_parallelism().map_or(2, |n| n.get()),
+    );
     let defines = vec![("res".to_string(), res.to_string())];
     let loaded = renderer::loader::load_scene(&scene_path, &defines).expect("scene loads");
-    let pool = rayon::ThreadPoolBuilder::new().num_threads(threads).build().unwrap();
+    let pool = rayon::ThreadPoolBuilder::new()
+        .num_threads(threads)
+        .build()
+        .unwrap();
     let (cw, ch) = loaded.scene.film.crop_size;
-    println!("scene {} ({cw}×{ch}, {spp} spp, {threads} threads); BVH build {:.2} ms", scene_path.display(), loaded.stats.bvh_build_time.as_secs_f64() * 1e3);
+    println!(
+        "scene {} ({cw}×{ch}, {spp} spp, {threads} threads); BVH build {:.2} ms",
+        scene_path.display(),
+        loaded.stats.bvh_build_time.as_secs_f64() * 1e3
+    );
     let _ = pool.install(|| renderer::render::render(&loaded.scene, spp, 100, &|_| {}));
     let mut times = Vec::new();
     let mut image = None;
@@ -49,7 +63,12 @@ fn main() {
     times.sort_by(f64::total_cmp);
     let ours = times[times.len() / 2];
     let samples = cw as f64 * ch as f64 * spp as f64;
-    println!("ours            median {ours:.4} s  (min {:.4}, max {:.4})  {:.2} Msamples/s", times[0], times[times.len() - 1], samples / ours / 1e6);
+    println!(
+        "ours            median {ours:.4} s  (min {:.4}, max {:.4})  {:.2} Msamples/s",
+        times[0],
+        times[times.len() - 1],
+        samples / ours / 1e6
+    );
 
     // Mitsuba, side by side in the same run.
     let python = root.join(".venv/bin/python");
@@ -61,32 +80,72 @@ fn main() {
     let out = Command::new(&python)
         .arg(&script)
         .arg(&scene_path)
-        .args(["--spp", &spp.to_string(), "--threads", &threads.max(2).to_string(), "-D", &format!("res={res}")])
+        .args([
+            "--spp",
+            &spp.to_string(),
+            "--threads",
+            &threads.max(2).to_string(),
+            "-D",
+            &format!("res={res}"),
+        ])
         .output()
         .expect("bench_mitsuba.py runs");
     let text = String::from_utf8_lossy(&out.stdout);
     let Some(line) = text.lines().rev().find(|l| l.trim_start().starts_with('{')) else {
-        println!("mitsuba         failed: {}", String::from_utf8_lossy(&out.stderr));
+        println!(
+            "mitsuba         failed: {}",
+            String::from_utf8_lossy(&out.stderr)
+        );
         return;
     };
     let m: serde_json::Value = serde_json::from_str(line).expect("JSON from bench_mitsuba.py");
-    for (label, key) in [("llvm_ad_rgb warm", "llvm_warm_s"), ("llvm_ad_rgb cold", "llvm_cold_s"), ("scalar_rgb", "scalar_s")] {
+    for (label, key) in [
+        ("llvm_ad_rgb warm", "llvm_warm_s"),
+        ("llvm_ad_rgb cold", "llvm_cold_s"),
+        ("scalar_rgb", "scalar_s"),
+    ] {
         match m[key].as_f64() {
-            Some(t) => println!("mitsuba {label:<16} {t:.4} s   time ratio ours/mitsuba {:.3}", ours / t),
-            None => println!("mitsuba {label:<16} unavailable ({})", m[format!("{}_error", key.trim_end_matches("_s"))]),
+            Some(t) => println!(
+                "mitsuba {label:<16} {t:.4} s   time ratio ours/mitsuba {:.3}",
+                ours / t
+            ),
+            None => println!(
+                "mitsuba {label:<16} unavailable ({})",
+                m[format!("{}_error", key.trim_end_matches("_s"))]
+            ),
         }
     }
     // Equal error, where a reference of this scene exists.
-    let refdir = root.join("reference").join(scene_path.file_stem().map(|s| s.to_string_lossy().into_owned()).unwrap_or_default());
-    let refdir = if refdir.join("ref.exr").is_file() { refdir } else { scene_path.parent().unwrap().to_path_buf() };
-    let (Ok(reference), Ok(mitsuba), Some(img)) =
-        (Image::read(&refdir.join("ref.exr"), false), Image::read(&refdir.join("mitsuba_test.exr"), false), image)
-    else {
+    let refdir = root.join("reference").join(
+        scene_path
+            .file_stem()
+            .map(|s| s.to_string_lossy().into_owned())
+            .unwrap_or_default(),
+    );
+    let refdir = if refdir.join("ref.exr").is_file() {
+        refdir
+    } else {
+        scene_path.parent().unwrap().to_path_buf()
+    };
+    let (Ok(reference), Ok(mitsuba), Some(img)) = (
+        Image::read(&refdir.join("ref.exr"), false),
+        Image::read(&refdir.join("mitsuba_test.exr"), false),
+        image,
+    ) else {
         return;
     };
-    let meta: Option<serde_json::Value> = std::fs::read_to_string(refdir.join("meta.json")).ok().and_then(|t| serde_json::from_str(&t).ok());
-    let test_spp = meta.as_ref().and_then(|m| m["test_spp"].as_f64()).unwrap_or(spp as f64);
-    if let (Some(a), Some(b), Some(tw)) = (compare(&img, &reference), compare(&mitsuba, &reference), m["llvm_warm_s"].as_f64()) {
+    let meta: Option<serde_json::Value> = std::fs::read_to_string(refdir.join("meta.json"))
+        .ok()
+        .and_then(|t| serde_json::from_str(&t).ok());
+    let test_spp = meta
+        .as_ref()
+        .and_then(|m| m["test_spp"].as_f64())
+        .unwrap_or(spp as f64);
+    if let (Some(a), Some(b), Some(tw)) = (
+        compare(&img, &reference),
+        compare(&mitsuba, &reference),
+        m["llvm_warm_s"].as_f64(),
+    ) {
         let mi_rel = b.relmse * test_spp / spp as f64;
         println!(
             "equal error     relMSE ours {:.3e}, mitsuba {:.3e} (scaled from {test_spp} spp); time ratio at equal error vs llvm warm {:.3}",

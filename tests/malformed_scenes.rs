@@ -5,7 +5,9 @@ use std::path::{Path, PathBuf};
 use std::process::Command;
 
 fn case_dir(name: &str) -> PathBuf {
-    let d = Path::new(env!("CARGO_TARGET_TMPDIR")).join("malformed").join(name);
+    let d = Path::new(env!("CARGO_TARGET_TMPDIR"))
+        .join("malformed")
+        .join(name);
     let _ = std::fs::remove_dir_all(&d);
     std::fs::create_dir_all(&d).unwrap();
     d
@@ -34,7 +36,11 @@ fn fails(name: &str, files: &[(&str, &[u8])], expect: &[&str]) {
         .output()
         .unwrap();
     let stderr = String::from_utf8_lossy(&res.stderr);
-    assert_eq!(res.status.code(), Some(1), "{name}: expected exit code 1, stderr:\n{stderr}");
+    assert_eq!(
+        res.status.code(),
+        Some(1),
+        "{name}: expected exit code 1, stderr:\n{stderr}"
+    );
     assert!(!stderr.contains("panicked"), "{name} panicked:\n{stderr}");
     for e in expect {
         assert!(stderr.contains(e), "{name}: stderr lacks {e:?}:\n{stderr}");
@@ -44,94 +50,180 @@ fn fails(name: &str, files: &[(&str, &[u8])], expect: &[&str]) {
 
 #[test]
 fn bad_xml() {
-    fails("bad_xml", &[("s.xml", b"<scene version=\"3.0.0\">\n<shape type=\"sphere\">\n</scene>\n")], &["s.xml:", "XML"]);
+    fails(
+        "bad_xml",
+        &[(
+            "s.xml",
+            b"<scene version=\"3.0.0\">\n<shape type=\"sphere\">\n</scene>\n",
+        )],
+        &["s.xml:", "XML"],
+    );
 }
 
 #[test]
 fn unknown_plugin() {
     let s = scene(r#"<shape type="sphere"><bsdf type="difuse"/></shape>"#);
-    fails("unknown_plugin", &[("s.xml", s.as_bytes())], &["s.xml:4:", "difuse", "diffuse"]);
+    fails(
+        "unknown_plugin",
+        &[("s.xml", s.as_bytes())],
+        &["s.xml:4:", "difuse", "diffuse"],
+    );
 }
 
 #[test]
 fn missing_mesh_file() {
     let s = scene(r#"<shape type="obj"><string name="filename" value="nowhere.obj"/></shape>"#);
-    fails("missing_mesh", &[("s.xml", s.as_bytes())], &["s.xml:4:", "nowhere.obj"]);
+    fails(
+        "missing_mesh",
+        &[("s.xml", s.as_bytes())],
+        &["s.xml:4:", "nowhere.obj"],
+    );
 }
 
 #[test]
 fn bad_number() {
     let s = scene(r#"<shape type="sphere"><float name="radius" value="1.O"/></shape>"#);
-    fails("bad_number", &[("s.xml", s.as_bytes())], &["s.xml:4:", "1.O", "float"]);
+    fails(
+        "bad_number",
+        &[("s.xml", s.as_bytes())],
+        &["s.xml:4:", "1.O", "float"],
+    );
 }
 
 #[test]
 fn wrong_property_type() {
     let s = scene(r#"<shape type="sphere"><string name="radius" value="big"/></shape>"#);
-    fails("wrong_type", &[("s.xml", s.as_bytes())], &["s.xml:4:", "radius", "float"]);
+    fails(
+        "wrong_type",
+        &[("s.xml", s.as_bytes())],
+        &["s.xml:4:", "radius", "float"],
+    );
 }
 
 #[test]
 fn cyclic_include() {
     let a = b"<scene version=\"3.0.0\">\n<include filename=\"b.xml\"/>\n</scene>\n";
     let b = b"<scene version=\"3.0.0\">\n<include filename=\"a.xml\"/>\n</scene>\n";
-    fails("cyclic_include", &[("a.xml", a), ("b.xml", b)], &["cyclic include", "a.xml", "b.xml"]);
+    fails(
+        "cyclic_include",
+        &[("a.xml", a), ("b.xml", b)],
+        &["cyclic include", "a.xml", "b.xml"],
+    );
 }
 
 #[test]
 fn nan_in_transform() {
-    let s = scene(r#"<shape type="sphere"><transform name="to_world"><translate x="nan"/></transform></shape>"#);
-    fails("nan_transform", &[("s.xml", s.as_bytes())], &["s.xml:4:", "finite"]);
+    let s = scene(
+        r#"<shape type="sphere"><transform name="to_world"><translate x="nan"/></transform></shape>"#,
+    );
+    fails(
+        "nan_transform",
+        &[("s.xml", s.as_bytes())],
+        &["s.xml:4:", "finite"],
+    );
 }
 
 #[test]
 fn empty_mesh() {
     let s = scene(r#"<shape type="obj"><string name="filename" value="empty.obj"/></shape>"#);
-    fails("empty_mesh", &[("s.xml", s.as_bytes()), ("empty.obj", b"# no faces\nv 0 0 0\n")], &["s.xml:4:", "empty.obj", "no faces"]);
+    fails(
+        "empty_mesh",
+        &[
+            ("s.xml", s.as_bytes()),
+            ("empty.obj", b"# no faces\nv 0 0 0\n"),
+        ],
+        &["s.xml:4:", "empty.obj", "no faces"],
+    );
 }
 
 #[test]
 fn broken_ply() {
     let s = scene(r#"<shape type="ply"><string name="filename" value="bad.ply"/></shape>"#);
-    fails("broken_ply", &[("s.xml", s.as_bytes()), ("bad.ply", b"ply\nformat ascii 1.0\nelement vertex 2\nproperty float x\nend_header\n1\n")], &["s.xml:4:", "bad.ply"]);
+    fails(
+        "broken_ply",
+        &[
+            ("s.xml", s.as_bytes()),
+            (
+                "bad.ply",
+                b"ply\nformat ascii 1.0\nelement vertex 2\nproperty float x\nend_header\n1\n",
+            ),
+        ],
+        &["s.xml:4:", "bad.ply"],
+    );
 }
 
 #[test]
 fn misspelt_parameter() {
     let s = scene(r#"<shape type="sphere"><float name="raduis" value="1"/></shape>"#);
-    fails("misspelt", &[("s.xml", s.as_bytes())], &["s.xml:4:", "raduis"]);
+    fails(
+        "misspelt",
+        &[("s.xml", s.as_bytes())],
+        &["s.xml:4:", "raduis"],
+    );
 }
 
 #[test]
 fn undefined_variable() {
     let s = scene(r#"<shape type="sphere"><float name="radius" value="$r"/></shape>"#);
-    fails("undefined_variable", &[("s.xml", s.as_bytes())], &["s.xml:4:", "$r"]);
+    fails(
+        "undefined_variable",
+        &[("s.xml", s.as_bytes())],
+        &["s.xml:4:", "$r"],
+    );
 }
 
 #[test]
 fn unknown_reference_and_duplicate_id() {
     let s = scene(r#"<shape type="sphere"><ref id="nothing"/></shape>"#);
-    fails("unknown_ref", &[("s.xml", s.as_bytes())], &["s.xml:4:", "nothing"]);
+    fails(
+        "unknown_ref",
+        &[("s.xml", s.as_bytes())],
+        &["s.xml:4:", "nothing"],
+    );
     let s = scene("<bsdf type=\"diffuse\" id=\"a\"/>\n<bsdf type=\"diffuse\" id=\"a\"/>");
-    fails("duplicate_id", &[("s.xml", s.as_bytes())], &["s.xml:5:", "duplicate id"]);
+    fails(
+        "duplicate_id",
+        &[("s.xml", s.as_bytes())],
+        &["s.xml:5:", "duplicate id"],
+    );
 }
 
 #[test]
 fn bad_texture_and_scaled_camera() {
-    let s = scene(r#"<shape type="sphere"><bsdf type="diffuse"><texture type="bitmap" name="reflectance"><string name="filename" value="t.png"/></texture></bsdf></shape>"#);
-    fails("bad_texture", &[("s.xml", s.as_bytes()), ("t.png", b"not a png")], &["s.xml:4:", "t.png"]);
+    let s = scene(
+        r#"<shape type="sphere"><bsdf type="diffuse"><texture type="bitmap" name="reflectance"><string name="filename" value="t.png"/></texture></bsdf></shape>"#,
+    );
+    fails(
+        "bad_texture",
+        &[("s.xml", s.as_bytes()), ("t.png", b"not a png")],
+        &["s.xml:4:", "t.png"],
+    );
     let s = "<scene version=\"3.0.0\">\n<sensor type=\"perspective\"><float name=\"fov\" value=\"40\"/>\n<transform name=\"to_world\"><scale value=\"2\"/></transform></sensor>\n</scene>\n";
-    fails("scaled_camera", &[("s.xml", s.as_bytes())], &["s.xml:", "must not scale"]);
+    fails(
+        "scaled_camera",
+        &[("s.xml", s.as_bytes())],
+        &["s.xml:", "must not scale"],
+    );
 }
 
 #[test]
 fn missing_scene_file_and_bad_output() {
     let dir = case_dir("missing_scene");
-    let res = Command::new(env!("CARGO_BIN_EXE_fabricgen")).arg("render").arg(dir.join("none.xml")).output().unwrap();
+    let res = Command::new(env!("CARGO_BIN_EXE_fabricgen"))
+        .arg("render")
+        .arg(dir.join("none.xml"))
+        .output()
+        .unwrap();
     assert_eq!(res.status.code(), Some(1));
     assert!(String::from_utf8_lossy(&res.stderr).contains("none.xml"));
     std::fs::write(dir.join("s.xml"), scene("")).unwrap();
-    let res = Command::new(env!("CARGO_BIN_EXE_fabricgen")).arg("render").arg(dir.join("s.xml")).arg("-o").arg(dir.join("x.bmp")).output().unwrap();
+    let res = Command::new(env!("CARGO_BIN_EXE_fabricgen"))
+        .arg("render")
+        .arg(dir.join("s.xml"))
+        .arg("-o")
+        .arg(dir.join("x.bmp"))
+        .output()
+        .unwrap();
     assert_eq!(res.status.code(), Some(1));
     assert!(String::from_utf8_lossy(&res.stderr).contains(".exr or .png"));
 }
@@ -139,10 +231,24 @@ fn missing_scene_file_and_bad_output() {
 #[test]
 fn a_valid_scene_renders() {
     let dir = case_dir("valid");
-    let s = scene(r#"<shape type="sphere"><transform name="to_world"><translate z="5"/></transform></shape><emitter type="constant"/>"#);
+    let s = scene(
+        r#"<shape type="sphere"><transform name="to_world"><translate z="5"/></transform></shape><emitter type="constant"/>"#,
+    );
     std::fs::write(dir.join("s.xml"), s).unwrap();
     let out = dir.join("out.png");
-    let res = Command::new(env!("CARGO_BIN_EXE_fabricgen")).arg("render").arg(dir.join("s.xml")).arg("-o").arg(&out).arg("--spp").arg("4").output().unwrap();
-    assert!(res.status.success(), "{}", String::from_utf8_lossy(&res.stderr));
+    let res = Command::new(env!("CARGO_BIN_EXE_fabricgen"))
+        .arg("render")
+        .arg(dir.join("s.xml"))
+        .arg("-o")
+        .arg(&out)
+        .arg("--spp")
+        .arg("4")
+        .output()
+        .unwrap();
+    assert!(
+        res.status.success(),
+        "{}",
+        String::from_utf8_lossy(&res.stderr)
+    );
     assert!(out.is_file());
 }

@@ -30,7 +30,9 @@ fn serve(reply: Reply) -> (String, mpsc::Receiver<String>) {
     let url = format!("http://{}", listener.local_addr().expect("addr"));
     let (tx, rx) = mpsc::channel();
     thread::spawn(move || {
-        let Ok((mut s, _)) = listener.accept() else { return };
+        let Ok((mut s, _)) = listener.accept() else {
+            return;
+        };
         let _ = s.set_read_timeout(Some(Duration::from_secs(5)));
         let mut buf = Vec::new();
         let mut chunk = [0u8; 4096];
@@ -45,7 +47,11 @@ fn serve(reply: Reply) -> (String, mpsc::Receiver<String>) {
             if let Some(h) = text.find("\r\n\r\n") {
                 let len = text[..h]
                     .lines()
-                    .find_map(|l| l.to_ascii_lowercase().strip_prefix("content-length:").map(|v| v.trim().parse::<usize>().unwrap_or(0)))
+                    .find_map(|l| {
+                        l.to_ascii_lowercase()
+                            .strip_prefix("content-length:")
+                            .map(|v| v.trim().parse::<usize>().unwrap_or(0))
+                    })
                     .unwrap_or(0);
                 if buf.len() >= h + 4 + len {
                     break;
@@ -68,12 +74,25 @@ fn serve(reply: Reply) -> (String, mpsc::Receiver<String>) {
 }
 
 fn run(prompt: &str, url: &str, timeout: Duration) -> Generated {
-    let llm = Some(LlmConfig { url: url.to_string(), model: "test-model".into(), timeout });
-    generate(prompt, &Options { albedo_size: 16, llm, ..Options::default() })
+    let llm = Some(LlmConfig {
+        url: url.to_string(),
+        model: "test-model".into(),
+        timeout,
+    });
+    generate(
+        prompt,
+        &Options {
+            albedo_size: 16,
+            llm,
+            ..Options::default()
+        },
+    )
 }
 
 fn fell_back(g: &Generated, why: &str) -> bool {
-    g.notes.iter().any(|n| n.contains("LLM backend failed") && n.contains(why) && n.contains("knowledge-based"))
+    g.notes.iter().any(|n| {
+        n.contains("LLM backend failed") && n.contains(why) && n.contains("knowledge-based")
+    })
 }
 
 const T: Duration = Duration::from_secs(5);
@@ -87,7 +106,11 @@ fn a_valid_reply_is_used_and_the_request_carries_the_knowledge() {
     let req = rx.recv_timeout(T).expect("request");
     assert!(req.starts_with("POST /v1/chat/completions"), "{req}");
     assert!(req.contains("\"model\":\"test-model\""));
-    assert!(req.contains("Weaving rules") && req.contains("16 ends by 16 picks") && req.contains("denim is 3/1 Z twill"));
+    assert!(
+        req.contains("Weaving rules")
+            && req.contains("16 ends by 16 picks")
+            && req.contains("denim is 3/1 Z twill")
+    );
     assert!(req.contains("something elegant"));
     assert_eq!(g.family, Family::Twill);
     assert!(g.draft_source.starts_with("LLM"), "{}", g.draft_source);
@@ -105,7 +128,9 @@ fn malformed_json_falls_back() {
     assert_eq!(g.family, Family::Twill);
     assert!(g.draft_source.starts_with("library"));
     // content that is not an object
-    let (url, _rx) = serve(Reply::Content("Sure! Here is a lovely fabric for you.".into()));
+    let (url, _rx) = serve(Reply::Content(
+        "Sure! Here is a lovely fabric for you.".into(),
+    ));
     let g = run("navy 2/2 twill", &url, T);
     assert!(fell_back(&g, "no JSON object"), "{:?}", g.notes);
     // wrong shape: no choices
@@ -116,7 +141,9 @@ fn malformed_json_falls_back() {
 #[test]
 fn a_draft_breaking_the_rules_is_rejected_with_the_rule() {
     // end 0 never interlaces (always up), and the weft floats over 7
-    let (url, _rx) = serve(Reply::Content("{\"rows\": [\"#.......\", \"#.......\", \"##......\", \"#......#\"]}".into()));
+    let (url, _rx) = serve(Reply::Content(
+        "{\"rows\": [\"#.......\", \"#.......\", \"##......\", \"#......#\"]}".into(),
+    ));
     let g = run("ivory silk satin", &url, T);
     assert!(fell_back(&g, "weaving rule"), "{:?}", g.notes);
     assert_eq!(g.family, Family::Satin);
@@ -129,18 +156,29 @@ fn a_draft_breaking_the_rules_is_rejected_with_the_rule() {
 #[test]
 fn huge_values_are_rejected_or_clamped() {
     let rows: Vec<String> = (0..64).map(|_| "#.".repeat(40)).collect();
-    let (url, _rx) = serve(Reply::Content(serde_json::json!({"rows": rows}).to_string()));
+    let (url, _rx) = serve(Reply::Content(
+        serde_json::json!({"rows": rows}).to_string(),
+    ));
     assert!(fell_back(&run("plain", &url, T), "1..=16"));
     let (url, _rx) = serve(Reply::Content("{\"weave\": \"basket 100000\"}".into()));
     assert!(fell_back(&run("plain", &url, T), "weave"));
-    let (url, _rx) = serve(Reply::Content("{\"weave\": \"plain\", \"roughness\": 1e308}".into()));
+    let (url, _rx) = serve(Reply::Content(
+        "{\"weave\": \"plain\", \"roughness\": 1e308}".into(),
+    ));
     let g = run("cotton", &url, T);
     assert_eq!(g.yarn.alpha.value, 1.0);
-    assert!(g.notes.iter().any(|n| n.contains("clamped")), "{:?}", g.notes);
+    assert!(
+        g.notes.iter().any(|n| n.contains("clamped")),
+        "{:?}",
+        g.notes
+    );
     // a body over the limit
     let big = "x".repeat(fabric::generate::llm::MAX_BODY as usize + 10);
     let (url, _rx) = serve(Reply::Raw(200, big));
-    assert!(fell_back(&run("plain", &url, T), "reading the reply failed"));
+    assert!(fell_back(
+        &run("plain", &url, T),
+        "reading the reply failed"
+    ));
 }
 
 #[test]
@@ -152,11 +190,17 @@ fn prompt_injection_text_is_never_followed() {
     let g = run("wool twill", &url, T);
     // only the known keys were read; the rest is reported, nothing else happens
     assert_eq!(g.family, Family::Twill);
-    assert!(g.notes.iter().any(|n| n.contains("`filename` ignored")), "{:?}", g.notes);
+    assert!(
+        g.notes.iter().any(|n| n.contains("`filename` ignored")),
+        "{:?}",
+        g.notes
+    );
     assert!(g.notes.iter().any(|n| n.contains("`system` ignored")));
     assert!(g.rules.is_ok());
     // a draft row carrying markup is rejected
-    let (url, _rx) = serve(Reply::Content("{\"rows\": [\"#.<script>\", \".#\"]}".into()));
+    let (url, _rx) = serve(Reply::Content(
+        "{\"rows\": [\"#.<script>\", \".#\"]}".into(),
+    ));
     assert!(fell_back(&run("plain", &url, T), "only '#' and '.'"));
 }
 
@@ -165,12 +209,18 @@ fn server_failures_fall_back() {
     let (url, _rx) = serve(Reply::Raw(500, "{\"error\": \"model not loaded\"}".into()));
     assert!(fell_back(&run("navy 2/2 twill", &url, T), "HTTP 500"));
     // refused: bind, note the port, close
-    let port = TcpListener::bind("127.0.0.1:0").and_then(|l| l.local_addr()).expect("port").port();
+    let port = TcpListener::bind("127.0.0.1:0")
+        .and_then(|l| l.local_addr())
+        .expect("port")
+        .port();
     let g = run("navy 2/2 twill", &format!("http://127.0.0.1:{port}"), T);
     assert!(fell_back(&g, "request to"), "{:?}", g.notes);
     assert_eq!(g.family, Family::Twill);
     // https is refused up front (local servers only)
-    assert!(fell_back(&run("plain", "https://example.invalid", T), "only plain http"));
+    assert!(fell_back(
+        &run("plain", "https://example.invalid", T),
+        "only plain http"
+    ));
 }
 
 #[test]
@@ -178,7 +228,11 @@ fn a_stalled_server_times_out() {
     let (url, _rx) = serve(Reply::Stall(Duration::from_secs(4)));
     let start = std::time::Instant::now();
     let g = run("navy 2/2 twill", &url, Duration::from_millis(700));
-    assert!(start.elapsed() < Duration::from_secs(3), "{:?}", start.elapsed());
+    assert!(
+        start.elapsed() < Duration::from_secs(3),
+        "{:?}",
+        start.elapsed()
+    );
     assert!(fell_back(&g, "request to"), "{:?}", g.notes);
     assert_eq!(g.family, Family::Twill);
 }

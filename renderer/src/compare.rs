@@ -73,7 +73,14 @@ pub fn compare(test: &Image, reference: &Image) -> Option<Metrics> {
         let var = means.iter().map(|v| (v[c] - mu).powi(2)).sum::<f64>() / (m - 1.0).max(1.0);
         bias_sigma[c] = (var / m).sqrt() / denom.abs();
     }
-    Some(Metrics { rmse: (se / (3.0 * n)).sqrt(), relmse: rel / (3.0 * n), mae: ae / (3.0 * n), bias, bias_sigma, reference_mean })
+    Some(Metrics {
+        rmse: (se / (3.0 * n)).sqrt(),
+        relmse: rel / (3.0 * n),
+        mae: ae / (3.0 * n),
+        bias,
+        bias_sigma,
+        reference_mean,
+    })
 }
 
 /// A false-colour map of the per-pixel error `|a − b|` (mean over channels),
@@ -88,8 +95,13 @@ pub fn error_image(test: &Image, reference: &Image, scale: f32) -> Image {
         Vec3::new(1.0, 0.0, 0.0),
         Vec3::new(1.0, 1.0, 1.0),
     ];
-    for (o, (a, b)) in out.pixels.iter_mut().zip(test.pixels.iter().zip(&reference.pixels)) {
-        let e = ((*a - *b).abs().element_sum() / 3.0 / scale.max(1e-12)).clamp(0.0, 1.0) * (ramp.len() - 1) as f32;
+    for (o, (a, b)) in out
+        .pixels
+        .iter_mut()
+        .zip(test.pixels.iter().zip(&reference.pixels))
+    {
+        let e = ((*a - *b).abs().element_sum() / 3.0 / scale.max(1e-12)).clamp(0.0, 1.0)
+            * (ramp.len() - 1) as f32;
         let i = (e.floor() as usize).min(ramp.len() - 2);
         *o = ramp[i].lerp(ramp[i + 1], e - i as f32);
     }
@@ -104,7 +116,9 @@ mod tests {
     fn metrics_of_known_images() {
         let mut a = Image::new(16, 16);
         let mut b = Image::new(16, 16);
-        a.pixels.iter_mut().for_each(|p| *p = Vec3::new(1.1, 1.0, 1.0));
+        a.pixels
+            .iter_mut()
+            .for_each(|p| *p = Vec3::new(1.1, 1.0, 1.0));
         b.pixels.iter_mut().for_each(|p| *p = Vec3::ONE);
         let m = compare(&a, &b).unwrap();
         assert!((m.bias[0] - 0.1).abs() < 1e-6 && m.bias[1].abs() < 1e-9);

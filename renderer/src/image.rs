@@ -32,7 +32,10 @@ pub enum ImageError {
 }
 
 fn file_err(path: &Path, message: impl std::fmt::Display) -> ImageError {
-    ImageError::File { path: path.to_path_buf(), message: message.to_string() }
+    ImageError::File {
+        path: path.to_path_buf(),
+        message: message.to_string(),
+    }
 }
 
 /// sRGB transfer function, decoding (IEC 61966-2-1).
@@ -58,7 +61,11 @@ pub fn linear_to_srgb(v: f32) -> f32 {
 impl Image {
     /// A black image.
     pub fn new(width: u32, height: u32) -> Self {
-        Self { width, height, pixels: vec![Vec3::ZERO; (width * height) as usize] }
+        Self {
+            width,
+            height,
+            pixels: vec![Vec3::ZERO; (width * height) as usize],
+        }
     }
 
     /// Pixel `(x, y)`.
@@ -70,7 +77,11 @@ impl Image {
     /// Reads an EXR (first RGB(A) layer, linear) or any format the `image`
     /// crate decodes; 8- and 16-bit files are sRGB-decoded unless `raw`.
     pub fn read(path: &Path, raw: bool) -> Result<Self, ImageError> {
-        let ext = path.extension().and_then(|e| e.to_str()).unwrap_or("").to_ascii_lowercase();
+        let ext = path
+            .extension()
+            .and_then(|e| e.to_str())
+            .unwrap_or("")
+            .to_ascii_lowercase();
         if ext == "exr" {
             return Self::read_exr(path);
         }
@@ -80,12 +91,28 @@ impl Image {
             .map_err(|e| file_err(path, e))?
             .decode()
             .map_err(|e| file_err(path, e))?;
-        let is_float = matches!(img, image::DynamicImage::ImageRgb32F(_) | image::DynamicImage::ImageRgba32F(_));
+        let is_float = matches!(
+            img,
+            image::DynamicImage::ImageRgb32F(_) | image::DynamicImage::ImageRgba32F(_)
+        );
         let rgb = img.to_rgb32f();
         let (w, h) = rgb.dimensions();
-        let decode = |v: f32| if raw || is_float { v } else { srgb_to_linear(v) };
-        let pixels = rgb.pixels().map(|p| Vec3::new(decode(p[0]), decode(p[1]), decode(p[2]))).collect();
-        Ok(Self { width: w, height: h, pixels })
+        let decode = |v: f32| {
+            if raw || is_float {
+                v
+            } else {
+                srgb_to_linear(v)
+            }
+        };
+        let pixels = rgb
+            .pixels()
+            .map(|p| Vec3::new(decode(p[0]), decode(p[1]), decode(p[2])))
+            .collect();
+        Ok(Self {
+            width: w,
+            height: h,
+            pixels,
+        })
     }
 
     fn read_exr(path: &Path) -> Result<Self, ImageError> {
@@ -103,16 +130,33 @@ impl Image {
 
     /// Writes by extension: `.exr` linear float32 RGB, `.png` sRGB 8-bit.
     pub fn write(&self, path: &Path) -> Result<(), ImageError> {
-        let ext = path.extension().and_then(|e| e.to_str()).unwrap_or("").to_ascii_lowercase();
+        let ext = path
+            .extension()
+            .and_then(|e| e.to_str())
+            .unwrap_or("")
+            .to_ascii_lowercase();
         let tmp = temp_sibling(path);
         let result = match ext.as_str() {
-            "exr" => exr::prelude::write_rgb_file(&tmp, self.width as usize, self.height as usize, |x, y| {
-                let p = self.get(x as u32, y as u32);
-                (p.x, p.y, p.z)
-            })
+            "exr" => exr::prelude::write_rgb_file(
+                &tmp,
+                self.width as usize,
+                self.height as usize,
+                |x, y| {
+                    let p = self.get(x as u32, y as u32);
+                    (p.x, p.y, p.z)
+                },
+            )
             .map_err(|e| file_err(path, e)),
-            "png" => self.to_srgb8().save_with_format(&tmp, image::ImageFormat::Png).map_err(|e| file_err(path, e)),
-            _ => return Err(file_err(path, "unknown image extension: expected .exr or .png")),
+            "png" => self
+                .to_srgb8()
+                .save_with_format(&tmp, image::ImageFormat::Png)
+                .map_err(|e| file_err(path, e)),
+            _ => {
+                return Err(file_err(
+                    path,
+                    "unknown image extension: expected .exr or .png",
+                ))
+            }
         };
         match result {
             Ok(()) => std::fs::rename(&tmp, path).map_err(|e| file_err(path, e)),
@@ -135,8 +179,14 @@ impl Image {
 
 /// A temporary file name next to `path` (same directory, so rename is atomic).
 pub fn temp_sibling(path: &Path) -> PathBuf {
-    let name = path.file_name().map(|n| n.to_string_lossy().into_owned()).unwrap_or_default();
-    let ext = path.extension().map(|e| e.to_string_lossy().into_owned()).unwrap_or_default();
+    let name = path
+        .file_name()
+        .map(|n| n.to_string_lossy().into_owned())
+        .unwrap_or_default();
+    let ext = path
+        .extension()
+        .map(|e| e.to_string_lossy().into_owned())
+        .unwrap_or_default();
     path.with_file_name(format!(".{name}.{}.tmp.{ext}", std::process::id()))
 }
 

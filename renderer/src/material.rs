@@ -73,7 +73,11 @@ impl ShadingBsdf {
     /// BSDF-local to world coordinates.
     #[inline]
     pub fn to_world(&self, v: Vec3) -> Vec3 {
-        let v = if self.flip { Vec3::new(v.x, v.y, -v.z) } else { v };
+        let v = if self.flip {
+            Vec3::new(v.x, v.y, -v.z)
+        } else {
+            v
+        };
         self.frame.to_world(v)
     }
 
@@ -94,7 +98,10 @@ impl ShadingBsdf {
     #[inline]
     pub fn sample(&self, wo: Vec3, u_lobe: f32, u: Vec2) -> Option<BsdfSample> {
         let s = self.bsdf.sample(self.to_local(wo), u_lobe, u)?;
-        Some(BsdfSample { wi: self.to_world(s.wi), ..s })
+        Some(BsdfSample {
+            wi: self.to_world(s.wi),
+            ..s
+        })
     }
 }
 
@@ -108,18 +115,36 @@ impl Material {
             m = if flip { back } else { front };
         }
         let bsdf = match m {
-            Material::Diffuse { reflectance } => AnyBsdf::Diffuse(Diffuse { reflectance: reflectance.eval(si.uv) }),
-            Material::Conductor { eta, k, specular_reflectance } => {
-                AnyBsdf::Conductor(Conductor { eta: *eta, k: *k, specular_reflectance: specular_reflectance.eval(si.uv) })
-            }
-            Material::Dielectric { eta, specular_reflectance, specular_transmittance } => AnyBsdf::Dielectric(Dielectric {
+            Material::Diffuse { reflectance } => AnyBsdf::Diffuse(Diffuse {
+                reflectance: reflectance.eval(si.uv),
+            }),
+            Material::Conductor {
+                eta,
+                k,
+                specular_reflectance,
+            } => AnyBsdf::Conductor(Conductor {
+                eta: *eta,
+                k: *k,
+                specular_reflectance: specular_reflectance.eval(si.uv),
+            }),
+            Material::Dielectric {
+                eta,
+                specular_reflectance,
+                specular_transmittance,
+            } => AnyBsdf::Dielectric(Dielectric {
                 eta: *eta,
                 specular_reflectance: specular_reflectance.eval(si.uv),
                 specular_transmittance: specular_transmittance.eval(si.uv),
             }),
             // Nested two-sided materials are rejected at load time.
-            Material::TwoSided { .. } => AnyBsdf::Diffuse(Diffuse { reflectance: Rgb::ZERO }),
+            Material::TwoSided { .. } => AnyBsdf::Diffuse(Diffuse {
+                reflectance: Rgb::ZERO,
+            }),
         };
-        ShadingBsdf { bsdf, frame: si.sh_frame, flip }
+        ShadingBsdf {
+            bsdf,
+            frame: si.sh_frame,
+            flip,
+        }
     }
 }

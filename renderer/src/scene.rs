@@ -70,13 +70,19 @@ impl Scene {
     /// The area emitter of a hit shape.
     #[inline]
     pub fn emitter_of(&self, si: &SurfaceInteraction) -> Option<&Emitter> {
-        self.shape_info[si.shape as usize].emitter.map(|e| &self.emitters[e as usize])
+        self.shape_info[si.shape as usize]
+            .emitter
+            .map(|e| &self.emitters[e as usize])
     }
 
     /// Samples an emitter uniformly, then a direction on it, and tests
     /// visibility. The density includes the selection probability; the
     /// weight is `L / pdf`. `None` when nothing is sampled or it is occluded.
-    pub fn sample_emitter_direction(&self, si: &SurfaceInteraction, u: Vec2) -> Option<(DirectionSample, Rgb)> {
+    pub fn sample_emitter_direction(
+        &self,
+        si: &SurfaceInteraction,
+        u: Vec2,
+    ) -> Option<(DirectionSample, Rgb)> {
         let n = self.emitters.len();
         if n == 0 {
             return None;
@@ -90,7 +96,11 @@ impl Scene {
         }
         ds.pdf /= n as f32;
         weight *= n as f32;
-        let shadow = if ds.dist.is_finite() { si.spawn_ray_to(ds.p) } else { si.spawn_ray(ds.d) };
+        let shadow = if ds.dist.is_finite() {
+            si.spawn_ray_to(ds.p)
+        } else {
+            si.spawn_ray(ds.d)
+        };
         if self.occluded(&shadow) {
             return None;
         }
@@ -99,7 +109,12 @@ impl Scene {
 
     /// The density of [`Scene::sample_emitter_direction`] for a point found by
     /// BSDF sampling (selection probability included).
-    pub fn pdf_emitter_direction(&self, emitter: &Emitter, ref_p: glam::Vec3, ds: &DirectionSample) -> f32 {
+    pub fn pdf_emitter_direction(
+        &self,
+        emitter: &Emitter,
+        ref_p: glam::Vec3,
+        ds: &DirectionSample,
+    ) -> f32 {
         emitter.pdf_direction(&self.shapes, ref_p, ds) / self.emitters.len().max(1) as f32
     }
 }

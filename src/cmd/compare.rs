@@ -25,10 +25,18 @@ pub struct CompareArgs {
 
 /// Runs `fabricgen compare`.
 pub fn run(args: &CompareArgs) -> Result<()> {
-    let a = Image::read(&args.test, false).with_context(|| format!("reading {}", args.test.display()))?;
-    let b = Image::read(&args.reference, false).with_context(|| format!("reading {}", args.reference.display()))?;
+    let a = Image::read(&args.test, false)
+        .with_context(|| format!("reading {}", args.test.display()))?;
+    let b = Image::read(&args.reference, false)
+        .with_context(|| format!("reading {}", args.reference.display()))?;
     let Some(m) = compare(&a, &b) else {
-        bail!("image sizes differ: {}×{} against {}×{}", a.width, a.height, b.width, b.height);
+        bail!(
+            "image sizes differ: {}×{} against {}×{}",
+            a.width,
+            a.height,
+            b.width,
+            b.height
+        );
     };
     println!("rmse    {:.6e}", m.rmse);
     println!("relmse  {:.6e}", m.relmse);
@@ -44,7 +52,9 @@ pub fn run(args: &CompareArgs) -> Result<()> {
     );
     if let Some(diff) = &args.diff {
         let scale = args.scale.unwrap_or((4.0 * m.mae) as f32);
-        error_image(&a, &b, scale).write(diff).with_context(|| format!("writing {}", diff.display()))?;
+        error_image(&a, &b, scale)
+            .write(diff)
+            .with_context(|| format!("writing {}", diff.display()))?;
         println!("diff    {} (scale {scale:.4e})", diff.display());
     }
     Ok(())

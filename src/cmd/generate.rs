@@ -54,26 +54,51 @@ pub struct GenerateArgs {
 }
 
 fn read_photo(path: &Path) -> Result<Photo> {
-    let img = image::open(path).with_context(|| format!("reading the photo {}", path.display()))?.to_rgb8();
+    let img = image::open(path)
+        .with_context(|| format!("reading the photo {}", path.display()))?
+        .to_rgb8();
     let (w, h) = (img.width() as usize, img.height() as usize);
     if w < 8 || h < 8 {
-        bail!("the photo {} is {w} x {h}; at least 8 x 8 is needed", path.display());
+        bail!(
+            "the photo {} is {w} x {h}; at least 8 x 8 is needed",
+            path.display()
+        );
     }
-    let pixels = img.pixels().map(|p| fabric::color::srgb8_to_linear3(p.0)).collect();
-    Ok(Photo { width: w, height: h, pixels })
+    let pixels = img
+        .pixels()
+        .map(|p| fabric::color::srgb8_to_linear3(p.0))
+        .collect();
+    Ok(Photo {
+        width: w,
+        height: h,
+        pixels,
+    })
 }
 
 /// Runs `fabricgen generate`.
 pub fn run(args: &GenerateArgs) -> Result<()> {
     if !(8..=8192).contains(&args.albedo_size) {
-        bail!("--albedo-size must be in 8..=8192, got {}", args.albedo_size);
+        bail!(
+            "--albedo-size must be in 8..=8192, got {}",
+            args.albedo_size
+        );
     }
     let image = args.image.as_deref().map(read_photo).transpose()?;
     let llm = match (&args.llm, &args.model) {
-        (Some(url), Some(model)) => Some(LlmConfig { url: url.clone(), model: model.clone(), timeout: Duration::from_secs(args.llm_timeout.max(1)) }),
+        (Some(url), Some(model)) => Some(LlmConfig {
+            url: url.clone(),
+            model: model.clone(),
+            timeout: Duration::from_secs(args.llm_timeout.max(1)),
+        }),
         _ => None,
     };
-    let opts = generate::Options { seed: args.seed, albedo_size: args.albedo_size, image, llm, collection: Some(Collection::discover()) };
+    let opts = generate::Options {
+        seed: args.seed,
+        albedo_size: args.albedo_size,
+        image,
+        llm,
+        collection: Some(Collection::discover()),
+    };
     let g = generate::generate(&args.prompt, &opts);
     let dir = &args.output;
     std::fs::create_dir_all(dir).with_context(|| format!("creating {}", dir.display()))?;
@@ -86,26 +111,52 @@ pub fn run(args: &GenerateArgs) -> Result<()> {
     draft.warp.spacing_mm = Some(vec![s; draft.width]);
     draft.weft.thickness_mm = Some(vec![d; draft.height]);
     draft.weft.spacing_mm = Some(vec![s; draft.height]);
-    fabric::wif::write_file(&dir.join(&files.draft), &draft).with_context(|| format!("writing {}", files.draft))?;
+    fabric::wif::write_file(&dir.join(&files.draft), &draft)
+        .with_context(|| format!("writing {}", files.draft))?;
 
     let json = serde_json::to_string_pretty(&generate::params_json::params_json(&g))?;
     std::fs::write(dir.join("params.json"), json + "\n").context("writing params.json")?;
 
     let n = g.albedo.size as u32;
-    let bytes: Vec<u8> = g.albedo.pixels.iter().flat_map(|&c| fabric::color::linear_to_srgb8_3(c)).collect();
+    let bytes: Vec<u8> = g
+        .albedo
+        .pixels
+        .iter()
+        .flat_map(|&c| fabric::color::linear_to_srgb8_3(c))
+        .collect();
     let png = image::RgbImage::from_raw(n, n, bytes).context("albedo buffer size")?;
-    png.save(dir.join(&files.albedo)).with_context(|| format!("writing {}", files.albedo))?;
+    png.save(dir.join(&files.albedo))
+        .with_context(|| format!("writing {}", files.albedo))?;
 
-    std::fs::write(dir.join(&files.mesh), scene_xml::cloth_obj(96)).context("writing the cloth mesh")?;
+    std::fs::write(dir.join(&files.mesh), scene_xml::cloth_obj(96))
+        .context("writing the cloth mesh")?;
     let scene_path = dir.join("scene.xml");
     std::fs::write(&scene_path, scene_xml::scene_xml(&g, &files)).context("writing scene.xml")?;
 
-    println!("{}: {} ({}), {} x {} repeat, {} shafts", args.prompt, g.family.name(), g.draft_source, g.draft.width, g.draft.height, g.rules.shafts_needed);
-    println!("fibre {}, alpha {:.2}, flyaway {:.2}, sliding {:.2}; pattern {}", g.yarn.fibre.value.name(), g.yarn.alpha.value, g.yarn.flyaway_density.value, g.yarn.sliding.value, g.pattern.name());
+    println!(
+        "{}: {} ({}), {} x {} repeat, {} shafts",
+        args.prompt,
+        g.family.name(),
+        g.draft_source,
+        g.draft.width,
+        g.draft.height,
+        g.rules.shafts_needed
+    );
+    println!(
+        "fibre {}, alpha {:.2}, flyaway {:.2}, sliding {:.2}; pattern {}",
+        g.yarn.fibre.value.name(),
+        g.yarn.alpha.value,
+        g.yarn.flyaway_density.value,
+        g.yarn.sliding.value,
+        g.pattern.name()
+    );
     for n in &g.notes {
         println!("note: {n}");
     }
-    println!("wrote {}/{{draft.wif, params.json, albedo.png, cloth_draped.obj, scene.xml}}", dir.display());
+    println!(
+        "wrote {}/{{draft.wif, params.json, albedo.png, cloth_draped.obj, scene.xml}}",
+        dir.display()
+    );
     if args.render {
         render(&scene_path, args)?;
     }
@@ -113,7 +164,10 @@ pub fn run(args: &GenerateArgs) -> Result<()> {
 }
 
 fn render(scene: &Path, args: &GenerateArgs) -> Result<()> {
-    let defines = vec![("spp".to_string(), args.spp.to_string()), ("res".to_string(), args.res.to_string())];
+    let defines = vec![
+        ("spp".to_string(), args.spp.to_string()),
+        ("res".to_string(), args.res.to_string()),
+    ];
     let loaded = match renderer::loader::load_scene(scene, &defines) {
         Ok(l) => l,
         Err(renderer::error::SceneError::UnknownPlugin { plugin, .. }) if plugin == "fabric" => {
@@ -133,8 +187,12 @@ fn render(scene: &Path, args: &GenerateArgs) -> Result<()> {
     }
     for ext in ["exr", "png"] {
         let out = args.output.join(format!("closeup.{ext}"));
-        img.write(&out).with_context(|| format!("writing {}", out.display()))?;
+        img.write(&out)
+            .with_context(|| format!("writing {}", out.display()))?;
     }
-    println!("rendered the close-up: {}/closeup.{{png,exr}}", args.output.display());
+    println!(
+        "rendered the close-up: {}/closeup.{{png,exr}}",
+        args.output.display()
+    );
     Ok(())
 }

@@ -51,15 +51,28 @@ pub fn parse_defines(defines: &[String]) -> Result<Vec<(String, String)>> {
 /// Runs `fabricgen render`.
 pub fn run(args: &RenderArgs) -> Result<()> {
     let defines = parse_defines(&args.defines)?;
-    let output = args.output.clone().unwrap_or_else(|| args.scene.with_extension("exr"));
-    match output.extension().and_then(|e| e.to_str()).map(|e| e.to_ascii_lowercase()) {
+    let output = args
+        .output
+        .clone()
+        .unwrap_or_else(|| args.scene.with_extension("exr"));
+    match output
+        .extension()
+        .and_then(|e| e.to_str())
+        .map(|e| e.to_ascii_lowercase())
+    {
         Some(e) if e == "exr" || e == "png" => {}
-        _ => bail!("output {}: expected a .exr or .png file name", output.display()),
+        _ => bail!(
+            "output {}: expected a .exr or .png file name",
+            output.display()
+        ),
     }
     if args.spp == Some(0) {
         bail!("--spp must be at least 1");
     }
-    let pool = rayon::ThreadPoolBuilder::new().num_threads(args.threads.unwrap_or(0)).build().context("creating the thread pool")?;
+    let pool = rayon::ThreadPoolBuilder::new()
+        .num_threads(args.threads.unwrap_or(0))
+        .build()
+        .context("creating the thread pool")?;
     // Scene errors name their file, line and column themselves.
     let loaded = renderer::loader::load_scene(&args.scene, &defines)?;
     for w in &loaded.warnings {
@@ -83,7 +96,11 @@ pub fn run(args: &RenderArgs) -> Result<()> {
             pool.current_num_threads()
         );
     }
-    let bar = if args.quiet { ProgressBar::hidden() } else { ProgressBar::new(total) };
+    let bar = if args.quiet {
+        ProgressBar::hidden()
+    } else {
+        ProgressBar::new(total)
+    };
     bar.set_style(
         ProgressStyle::with_template("{bar:40} {percent:>3}% {msg} eta {eta}")
             .unwrap_or_else(|_| ProgressStyle::default_bar()),
@@ -102,9 +119,15 @@ pub fn run(args: &RenderArgs) -> Result<()> {
     if image.pixels.iter().any(|p| !p.is_finite()) {
         bail!("the render produced non-finite pixels; nothing written");
     }
-    image.write(&output).with_context(|| format!("writing {}", output.display()))?;
+    image
+        .write(&output)
+        .with_context(|| format!("writing {}", output.display()))?;
     if !args.quiet {
-        eprintln!("rendered in {secs:.3} s ({:.2} Msamples/s), wrote {}", total as f64 / secs / 1e6, output.display());
+        eprintln!(
+            "rendered in {secs:.3} s ({:.2} Msamples/s), wrote {}",
+            total as f64 / secs / 1e6,
+            output.display()
+        );
     }
     Ok(())
 }

@@ -11,7 +11,10 @@
 
 use anyhow::Result;
 use clap::Args;
-use fabric::generate::{self, retrieval::{similarity, Collection}};
+use fabric::generate::{
+    self,
+    retrieval::{similarity, Collection},
+};
 use std::path::PathBuf;
 
 /// Arguments of `fabricgen similarity`.
@@ -46,21 +49,70 @@ pub fn run(args: &SimilarityArgs) -> Result<()> {
         None => Collection::discover(),
     };
     c.drafts.sort_by(|a, b| a.name.cmp(&b.name));
-    println!("WIF collection: {} drafts within 16 x 16 obeying the rules, {} files skipped", c.drafts.len(), c.skipped.len());
+    println!(
+        "WIF collection: {} drafts within 16 x 16 obeying the rules, {} files skipped",
+        c.drafts.len(),
+        c.skipped.len()
+    );
     for r in &c.drafts {
-        println!("  {:<44} {:>2} x {:<2} {}", r.name, r.draft.width, r.draft.height, r.family.map_or("(no class)", |f| f.name()));
+        println!(
+            "  {:<44} {:>2} x {:<2} {}",
+            r.name,
+            r.draft.width,
+            r.draft.height,
+            r.family.map_or("(no class)", |f| f.name())
+        );
     }
-    println!("{:<28} {:<12} {:>5} {:>8} {:>8} {:>9}", "prompt", "family", "refs", "best", "mean", "other-fam");
+    println!(
+        "{:<28} {:<12} {:>5} {:>8} {:>8} {:>9}",
+        "prompt", "family", "refs", "best", "mean", "other-fam"
+    );
     for p in PROMPTS {
-        let g = generate::generate(p, &generate::Options { albedo_size: 8, ..Default::default() });
-        let same: Vec<f64> = c.of_family(g.family).map(|r| similarity(&g.draft, &r.draft)).collect();
-        let other: Vec<f64> = c.drafts.iter().filter(|r| r.family != Some(g.family)).map(|r| similarity(&g.draft, &r.draft)).collect();
-        let mean = |v: &[f64]| if v.is_empty() { f64::NAN } else { v.iter().sum::<f64>() / v.len() as f64 };
+        let g = generate::generate(
+            p,
+            &generate::Options {
+                albedo_size: 8,
+                ..Default::default()
+            },
+        );
+        let same: Vec<f64> = c
+            .of_family(g.family)
+            .map(|r| similarity(&g.draft, &r.draft))
+            .collect();
+        let other: Vec<f64> = c
+            .drafts
+            .iter()
+            .filter(|r| r.family != Some(g.family))
+            .map(|r| similarity(&g.draft, &r.draft))
+            .collect();
+        let mean = |v: &[f64]| {
+            if v.is_empty() {
+                f64::NAN
+            } else {
+                v.iter().sum::<f64>() / v.len() as f64
+            }
+        };
         if same.is_empty() {
-            println!("{:<28} {:<12} {:>5} {:>8} {:>8} {:>9.3}", p, g.family.name(), 0, "-", "-", mean(&other));
+            println!(
+                "{:<28} {:<12} {:>5} {:>8} {:>8} {:>9.3}",
+                p,
+                g.family.name(),
+                0,
+                "-",
+                "-",
+                mean(&other)
+            );
         } else {
             let best = same.iter().cloned().fold(f64::MIN, f64::max);
-            println!("{:<28} {:<12} {:>5} {:>8.3} {:>8.3} {:>9.3}", p, g.family.name(), same.len(), best, mean(&same), mean(&other));
+            println!(
+                "{:<28} {:<12} {:>5} {:>8.3} {:>8.3} {:>9.3}",
+                p,
+                g.family.name(),
+                same.len(),
+                best,
+                mean(&same),
+                mean(&other)
+            );
         }
     }
     Ok(())

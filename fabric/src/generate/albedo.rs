@@ -68,12 +68,16 @@ impl Pattern {
     pub fn from_word(w: &str) -> Option<Self> {
         Some(match w {
             "stripe" | "stripes" | "striped" | "stripy" | "awning" | "ticking" => Self::Stripes,
-            "pinstripe" | "pinstripes" | "pinstriped" | "pin-stripe" | "chalkstripe" | "chalk-stripe" => Self::Pinstripe,
-            "check" | "checks" | "checked" | "checkered" | "chequered" | "windowpane" => Self::Checks,
+            "pinstripe" | "pinstripes" | "pinstriped" | "pin-stripe" | "chalkstripe"
+            | "chalk-stripe" => Self::Pinstripe,
+            "check" | "checks" | "checked" | "checkered" | "chequered" | "windowpane" => {
+                Self::Checks
+            }
             "gingham" | "vichy" => Self::Gingham,
             "tartan" | "plaid" | "madras" | "buffalo" => Self::Tartan,
             "polka" | "dots" | "dotted" | "spots" | "spotted" | "dot" => Self::Polka,
-            "floral" | "florals" | "flowers" | "flowered" | "flower" | "botanical" | "paisley" | "liberty" | "chintz" => Self::Floral,
+            "floral" | "florals" | "flowers" | "flowered" | "flower" | "botanical" | "paisley"
+            | "liberty" | "chintz" => Self::Floral,
             _ => return None,
         })
     }
@@ -136,11 +140,19 @@ pub fn periodic_fbm(u: f32, v: f32, base: u32, octaves: u32, seed: u32) -> f32 {
 }
 
 fn lerp3(a: [f32; 3], b: [f32; 3], t: f32) -> [f32; 3] {
-    [a[0] + (b[0] - a[0]) * t, a[1] + (b[1] - a[1]) * t, a[2] + (b[2] - a[2]) * t]
+    [
+        a[0] + (b[0] - a[0]) * t,
+        a[1] + (b[1] - a[1]) * t,
+        a[2] + (b[2] - a[2]) * t,
+    ]
 }
 
 fn scale3(a: [f32; 3], s: f32) -> [f32; 3] {
-    [(a[0] * s).clamp(0.0, 1.0), (a[1] * s).clamp(0.0, 1.0), (a[2] * s).clamp(0.0, 1.0)]
+    [
+        (a[0] * s).clamp(0.0, 1.0),
+        (a[1] * s).clamp(0.0, 1.0),
+        (a[2] * s).clamp(0.0, 1.0),
+    ]
 }
 
 /// Wrapped distance on the unit torus.
@@ -188,7 +200,11 @@ pub struct AlbedoSpec {
 /// Draws `spec` at `size` x `size`.
 pub fn generate(spec: &AlbedoSpec, size: usize) -> Albedo {
     let size = size.max(8);
-    let pal = if spec.palette.is_empty() { vec![[0.5; 3]] } else { spec.palette.clone() };
+    let pal = if spec.palette.is_empty() {
+        vec![[0.5; 3]]
+    } else {
+        spec.palette.clone()
+    };
     let g = pal[0];
     let a1 = *pal.get(1).unwrap_or(&[0.9, 0.9, 0.88]);
     let r = spec.repeats.max(1) as f32;
@@ -197,13 +213,21 @@ pub fn generate(spec: &AlbedoSpec, size: usize) -> Albedo {
         let n = spec.repeats.max(1);
         for j in 0..n {
             for i in 0..n {
-                let h = |k: u32| hash(spec.seed ^ hash(i * 131 + j * 977 + k)) as f32 / u32::MAX as f32;
+                let h =
+                    |k: u32| hash(spec.seed ^ hash(i * 131 + j * 977 + k)) as f32 / u32::MAX as f32;
                 // flowers stay inside their cell, so cell edges (and the tile
                 // edge) are ground
-                let (cx, cy) = ((i as f32 + 0.35 + 0.3 * h(1)) / n as f32, (j as f32 + 0.35 + 0.3 * h(2)) / n as f32);
+                let (cx, cy) = (
+                    (i as f32 + 0.35 + 0.3 * h(1)) / n as f32,
+                    (j as f32 + 0.35 + 0.3 * h(2)) / n as f32,
+                );
                 let rad = (0.2 + 0.06 * h(3)) / n as f32;
                 let rot = h(4) * std::f32::consts::TAU;
-                let colour = if pal.len() > 2 && h(5) > 0.5 { pal[2] } else { a1 };
+                let colour = if pal.len() > 2 && h(5) > 0.5 {
+                    pal[2]
+                } else {
+                    a1
+                };
                 flowers.push((cx, cy, rad, rot, colour));
             }
         }
@@ -211,14 +235,35 @@ pub fn generate(spec: &AlbedoSpec, size: usize) -> Albedo {
     let mut pixels = Vec::with_capacity(size * size);
     for y in 0..size {
         for x in 0..size {
-            let (u, v) = ((x as f32 + 0.5) / size as f32, (y as f32 + 0.5) / size as f32);
+            let (u, v) = (
+                (x as f32 + 0.5) / size as f32,
+                (y as f32 + 0.5) / size as f32,
+            );
             let frac = |t: f32| (t * r).rem_euclid(1.0);
             let mut c = match spec.pattern {
                 Pattern::Solid => g,
                 // phases put the tile edge in the middle of the ground
-                Pattern::Stripes => if frac(u + 0.3 / r) < 0.6 { g } else { a1 },
-                Pattern::Pinstripe => if frac(u + 0.46 / r) < 0.92 { g } else { a1 },
-                Pattern::Checks => if (frac(u + 0.25 / r) < 0.5) == (frac(v + 0.25 / r) < 0.5) { g } else { a1 },
+                Pattern::Stripes => {
+                    if frac(u + 0.3 / r) < 0.6 {
+                        g
+                    } else {
+                        a1
+                    }
+                }
+                Pattern::Pinstripe => {
+                    if frac(u + 0.46 / r) < 0.92 {
+                        g
+                    } else {
+                        a1
+                    }
+                }
+                Pattern::Checks => {
+                    if (frac(u + 0.25 / r) < 0.5) == (frac(v + 0.25 / r) < 0.5) {
+                        g
+                    } else {
+                        a1
+                    }
+                }
                 Pattern::Gingham => {
                     let (cu, cv) = (frac(u + 0.25 / r) < 0.5, frac(v + 0.25 / r) < 0.5);
                     // colour where both stripes are coloured, half tone where one is
@@ -245,12 +290,22 @@ pub fn generate(spec: &AlbedoSpec, size: usize) -> Albedo {
                         if dx > rad * 1.2 || dy > rad * 1.2 {
                             continue;
                         }
-                        let sx = if (u - cx).rem_euclid(1.0) < 0.5 { 1.0 } else { -1.0 };
-                        let sy = if (v - cy).rem_euclid(1.0) < 0.5 { 1.0 } else { -1.0 };
+                        let sx = if (u - cx).rem_euclid(1.0) < 0.5 {
+                            1.0
+                        } else {
+                            -1.0
+                        };
+                        let sy = if (v - cy).rem_euclid(1.0) < 0.5 {
+                            1.0
+                        } else {
+                            -1.0
+                        };
                         let (px, py) = (sx * dx, sy * dy);
                         let d = (px * px + py * py).sqrt();
                         let th = py.atan2(px) + rot;
-                        let wobble = 0.85 + 0.3 * periodic_noise(u, v, 8 * spec.repeats.max(1), spec.seed ^ 0xF10);
+                        let wobble = 0.85
+                            + 0.3
+                                * periodic_noise(u, v, 8 * spec.repeats.max(1), spec.seed ^ 0xF10);
                         let petal = rad * (0.45 + 0.55 * (2.5 * th).cos().abs()) * wobble;
                         if d < rad * 0.22 {
                             col = pal.get(3).copied().unwrap_or(scale3(fc, 0.45));
@@ -269,7 +324,11 @@ pub fn generate(spec: &AlbedoSpec, size: usize) -> Albedo {
                 let n = periodic_fbm(u, v, 64, 2, spec.seed ^ 0x4EA7);
                 let grey = (c[0] + c[1] + c[2]) / 3.0;
                 let t = (2.0 * n - 1.0) * spec.heather;
-                c = lerp3(lerp3(c, [grey; 3], 0.25), if t > 0.0 { [1.0; 3] } else { [0.0; 3] }, t.abs());
+                c = lerp3(
+                    lerp3(c, [grey; 3], 0.25),
+                    if t > 0.0 { [1.0; 3] } else { [0.0; 3] },
+                    t.abs(),
+                );
             }
             pixels.push(c);
         }
@@ -294,9 +353,15 @@ fn resample(p: &Photo, size: usize) -> Vec<[f32; 3]> {
     let (ox, oy) = ((p.width - side) / 2, (p.height - side) / 2);
     let mut out = vec![[0.0; 3]; size * size];
     for y in 0..size {
-        let (y0, y1) = (y * side / size, ((y + 1) * side / size).max(y * side / size + 1));
+        let (y0, y1) = (
+            y * side / size,
+            ((y + 1) * side / size).max(y * side / size + 1),
+        );
         for x in 0..size {
-            let (x0, x1) = (x * side / size, ((x + 1) * side / size).max(x * side / size + 1));
+            let (x0, x1) = (
+                x * side / size,
+                ((x + 1) * side / size).max(x * side / size + 1),
+            );
             let mut acc = [0.0f32; 3];
             let mut n = 0.0f32;
             for yy in y0..y1.min(side) {
@@ -320,7 +385,9 @@ fn blur(img: &[[f32; 3]], size: usize, sigma: f32) -> Vec<[f32; 3]> {
         return img.to_vec();
     }
     let r = (3.0 * sigma).ceil() as i64;
-    let w: Vec<f32> = (-r..=r).map(|i| (-(i * i) as f32 / (2.0 * sigma * sigma)).exp()).collect();
+    let w: Vec<f32> = (-r..=r)
+        .map(|i| (-(i * i) as f32 / (2.0 * sigma * sigma)).exp())
+        .collect();
     let norm: f32 = w.iter().sum();
     let n = size as i64;
     let pass = |src: &[[f32; 3]], horizontal: bool| {
@@ -330,7 +397,11 @@ fn blur(img: &[[f32; 3]], size: usize, sigma: f32) -> Vec<[f32; 3]> {
                 let mut acc = [0.0f32; 3];
                 for (k, wk) in w.iter().enumerate() {
                     let o = k as i64 - r;
-                    let (sx, sy) = if horizontal { ((x + o).rem_euclid(n), y) } else { (x, (y + o).rem_euclid(n)) };
+                    let (sx, sy) = if horizontal {
+                        ((x + o).rem_euclid(n), y)
+                    } else {
+                        (x, (y + o).rem_euclid(n))
+                    };
                     let c = src[(sy * n + sx) as usize];
                     for ch in 0..3 {
                         acc[ch] += wk * c[ch];
@@ -360,7 +431,12 @@ pub fn from_photo(photo: &Photo, size: usize) -> Albedo {
             let (wx, wy) = (wgt(x), wgt(y));
             let at = |dx: usize, dy: usize| base[((y + dy) % size) * size + (x + dx) % size];
             let mut c = [0.0; 3];
-            for (cc, ww) in [(at(0, 0), wx * wy), (at(h, 0), (1.0 - wx) * wy), (at(0, h), wx * (1.0 - wy)), (at(h, h), (1.0 - wx) * (1.0 - wy))] {
+            for (cc, ww) in [
+                (at(0, 0), wx * wy),
+                (at(h, 0), (1.0 - wx) * wy),
+                (at(0, h), wx * (1.0 - wy)),
+                (at(h, h), (1.0 - wx) * (1.0 - wy)),
+            ] {
                 for k in 0..3 {
                     c[k] += cc[k] * ww;
                 }
@@ -413,10 +489,19 @@ pub fn seam_energy(a: &Albedo) -> SeamEnergy {
     let n = a.size;
     let px = |x: usize, y: usize| a.pixels[y * n + x];
     let d2 = |p: [f32; 3], q: [f32; 3]| (0..3).map(|k| ((p[k] - q[k]) as f64).powi(2)).sum::<f64>();
-    let mut out = SeamEnergy { seam: [0.0; 2], interior_max: [0.0; 2], interior_median: [0.0; 2] };
+    let mut out = SeamEnergy {
+        seam: [0.0; 2],
+        interior_max: [0.0; 2],
+        interior_median: [0.0; 2],
+    };
     for axis in 0..2 {
         let at = |i: usize, j: usize| if axis == 0 { px(i, j) } else { px(j, i) };
-        let boundary = |i: usize| (0..n).map(|j| d2(at(i, j), at((i + 1) % n, j))).sum::<f64>() / n as f64;
+        let boundary = |i: usize| {
+            (0..n)
+                .map(|j| d2(at(i, j), at((i + 1) % n, j)))
+                .sum::<f64>()
+                / n as f64
+        };
         let mut inner: Vec<f64> = (0..n - 1).map(boundary).collect();
         out.seam[axis] = boundary(n - 1);
         inner.sort_by(f64::total_cmp);
@@ -433,16 +518,27 @@ pub fn dominant_color(a: &Albedo) -> [f32; 3] {
     let mut bins: HashMap<(i32, i32, i32), (usize, [f64; 3])> = HashMap::new();
     for &c in &a.pixels {
         let l = super::colors::linear_to_lab(c);
-        let key = ((l[0] / 6.0).floor() as i32, (l[1] / 6.0).floor() as i32, (l[2] / 6.0).floor() as i32);
+        let key = (
+            (l[0] / 6.0).floor() as i32,
+            (l[1] / 6.0).floor() as i32,
+            (l[2] / 6.0).floor() as i32,
+        );
         let e = bins.entry(key).or_insert((0, [0.0; 3]));
         e.0 += 1;
         for k in 0..3 {
             e.1[k] += c[k] as f64;
         }
     }
-    let best = bins.into_iter().max_by_key(|(k, v)| (v.0, std::cmp::Reverse(*k))).map(|(_, v)| v);
+    let best = bins
+        .into_iter()
+        .max_by_key(|(k, v)| (v.0, std::cmp::Reverse(*k)))
+        .map(|(_, v)| v);
     match best {
-        Some((n, s)) => [(s[0] / n as f64) as f32, (s[1] / n as f64) as f32, (s[2] / n as f64) as f32],
+        Some((n, s)) => [
+            (s[0] / n as f64) as f32,
+            (s[1] / n as f64) as f32,
+            (s[2] / n as f64) as f32,
+        ],
         None => [0.0; 3],
     }
 }
@@ -457,12 +553,28 @@ mod tests {
     use super::*;
 
     fn spec(pattern: Pattern) -> AlbedoSpec {
-        AlbedoSpec { pattern, palette: vec![[0.6, 0.05, 0.05], [0.9, 0.9, 0.85], [0.05, 0.2, 0.05]], repeats: 8, heather: 0.1, mottle: 0.1, seed: 3 }
+        AlbedoSpec {
+            pattern,
+            palette: vec![[0.6, 0.05, 0.05], [0.9, 0.9, 0.85], [0.05, 0.2, 0.05]],
+            repeats: 8,
+            heather: 0.1,
+            mottle: 0.1,
+            seed: 3,
+        }
     }
 
     #[test]
     fn every_pattern_is_seamless() {
-        for p in [Pattern::Solid, Pattern::Stripes, Pattern::Pinstripe, Pattern::Checks, Pattern::Gingham, Pattern::Tartan, Pattern::Polka, Pattern::Floral] {
+        for p in [
+            Pattern::Solid,
+            Pattern::Stripes,
+            Pattern::Pinstripe,
+            Pattern::Checks,
+            Pattern::Gingham,
+            Pattern::Tartan,
+            Pattern::Polka,
+            Pattern::Floral,
+        ] {
             let a = generate(&spec(p), 128);
             let e = seam_energy(&a);
             assert!(e.seamless(), "{p:?}: {e:?}");
@@ -473,7 +585,10 @@ mod tests {
     fn seam_test_rejects_a_non_periodic_image() {
         // a horizontal ramp has one big jump at the wrap
         let n = 64;
-        let a = Albedo { size: n, pixels: (0..n * n).map(|i| [(i % n) as f32 / n as f32; 3]).collect() };
+        let a = Albedo {
+            size: n,
+            pixels: (0..n * n).map(|i| [(i % n) as f32 / n as f32; 3]).collect(),
+        };
         let e = seam_energy(&a);
         assert!(!e.seamless());
         assert!(e.seam[0] > 100.0 * e.interior_max[0], "{e:?}");
@@ -488,12 +603,23 @@ mod tests {
             for x in 0..w {
                 let shade = 0.3 + 0.7 * x as f32 / w as f32;
                 let weave = if (x / 2 + y / 2) % 2 == 0 { 1.1 } else { 0.9 };
-                let print = if ((x + 12) / 25) % 2 == 0 { [0.6, 0.1, 0.1] } else { [0.1, 0.1, 0.6] };
+                let print = if ((x + 12) / 25) % 2 == 0 {
+                    [0.6, 0.1, 0.1]
+                } else {
+                    [0.1, 0.1, 0.6]
+                };
                 px.push(scale3(print, shade * weave));
             }
         }
-        let photo = Photo { width: w, height: h, pixels: px };
-        let raw = Albedo { size: 128, pixels: resample(&photo, 128) };
+        let photo = Photo {
+            width: w,
+            height: h,
+            pixels: px,
+        };
+        let raw = Albedo {
+            size: 128,
+            pixels: resample(&photo, 128),
+        };
         assert!(!seam_energy(&raw).seamless(), "the raw photo has a seam");
         let a = from_photo(&photo, 128);
         let e = seam_energy(&a);
@@ -501,7 +627,10 @@ mod tests {
         // shading removed: left and right halves have similar mean luminance
         let lum = |c: [f32; 3]| 0.2126 * c[0] + 0.7152 * c[1] + 0.0722 * c[2];
         let half = |left: bool| -> f32 {
-            let v: Vec<f32> = (0..128 * 128).filter(|i| ((i % 128) < 64) == left).map(|i| lum(a.pixels[i])).collect();
+            let v: Vec<f32> = (0..128 * 128)
+                .filter(|i| ((i % 128) < 64) == left)
+                .map(|i| lum(a.pixels[i]))
+                .collect();
             v.iter().sum::<f32>() / v.len() as f32
         };
         let (l, r) = (half(true), half(false));

@@ -80,7 +80,16 @@ const TEXTILE: &[(&str, u32)] = &[
 ];
 
 /// xkcd names never offered (crude or misleading for cloth).
-const XKCD_SKIP: &[&str] = &["puke", "shit", "poo", "vomit", "barf", "booger", "baby shit", "puke"];
+const XKCD_SKIP: &[&str] = &[
+    "puke",
+    "shit",
+    "poo",
+    "vomit",
+    "barf",
+    "booger",
+    "baby shit",
+    "puke",
+];
 
 /// A named colour.
 #[derive(Clone, Debug, PartialEq)]
@@ -100,7 +109,11 @@ pub struct Vocabulary {
 }
 
 fn hex_to_linear(h: u32) -> [f32; 3] {
-    [srgb8_to_linear((h >> 16) as u8), srgb8_to_linear((h >> 8) as u8), srgb8_to_linear(h as u8)]
+    [
+        srgb8_to_linear((h >> 16) as u8),
+        srgb8_to_linear((h >> 8) as u8),
+        srgb8_to_linear(h as u8),
+    ]
 }
 
 fn parse_hex(s: &str) -> Option<u32> {
@@ -116,16 +129,26 @@ impl Vocabulary {
     pub fn embedded() -> Self {
         let mut entries: Vec<NamedColor> = TEXTILE
             .iter()
-            .map(|&(n, h)| NamedColor { name: n.to_string(), rgb: hex_to_linear(h), source: "textile" })
+            .map(|&(n, h)| NamedColor {
+                name: n.to_string(),
+                rgb: hex_to_linear(h),
+                source: "textile",
+            })
             .collect();
         for line in XKCD.lines().skip(1) {
             let mut f = line.split('\t');
-            let (Some(name), Some(hex)) = (f.next(), f.next()) else { continue };
+            let (Some(name), Some(hex)) = (f.next(), f.next()) else {
+                continue;
+            };
             if name.contains('/') || XKCD_SKIP.iter().any(|s| name.contains(s)) {
                 continue;
             }
             if let Some(h) = parse_hex(hex) {
-                entries.push(NamedColor { name: name.to_string(), rgb: hex_to_linear(h), source: "xkcd" });
+                entries.push(NamedColor {
+                    name: name.to_string(),
+                    rgb: hex_to_linear(h),
+                    source: "xkcd",
+                });
             }
         }
         // the CSS list is a flat JSON object of "name": "#rrggbb"
@@ -133,7 +156,11 @@ impl Vocabulary {
             let parts: Vec<&str> = pair.split('"').collect();
             if parts.len() >= 4 {
                 if let Some(h) = parse_hex(parts[3]) {
-                    entries.push(NamedColor { name: parts[1].to_string(), rgb: hex_to_linear(h), source: "css" });
+                    entries.push(NamedColor {
+                        name: parts[1].to_string(),
+                        rgb: hex_to_linear(h),
+                        source: "css",
+                    });
                 }
             }
         }
@@ -226,7 +253,11 @@ pub fn linear_to_lab(c: [f32; 3]) -> [f32; 3] {
     let x = 0.412_456_4 * c[0] + 0.357_576_1 * c[1] + 0.180_437_5 * c[2];
     let y = 0.212_672_9 * c[0] + 0.715_152_2 * c[1] + 0.072_175 * c[2];
     let z = 0.019_333_9 * c[0] + 0.119_192 * c[1] + 0.950_304_1 * c[2];
-    let (fx, fy, fz) = (f_lab(x / WHITE[0]), f_lab(y / WHITE[1]), f_lab(z / WHITE[2]));
+    let (fx, fy, fz) = (
+        f_lab(x / WHITE[0]),
+        f_lab(y / WHITE[1]),
+        f_lab(z / WHITE[2]),
+    );
     [116.0 * fy - 16.0, 500.0 * (fx - fy), 200.0 * (fy - fz)]
 }
 
@@ -234,7 +265,11 @@ pub fn linear_to_lab(c: [f32; 3]) -> [f32; 3] {
 pub fn lab_to_linear(lab: [f32; 3]) -> [f32; 3] {
     let fy = (lab[0] + 16.0) / 116.0;
     let (fx, fz) = (fy + lab[1] / 500.0, fy - lab[2] / 200.0);
-    let (x, y, z) = (WHITE[0] * f_inv(fx), WHITE[1] * f_inv(fy), WHITE[2] * f_inv(fz));
+    let (x, y, z) = (
+        WHITE[0] * f_inv(fx),
+        WHITE[1] * f_inv(fy),
+        WHITE[2] * f_inv(fz),
+    );
     let r = 3.240_454_2 * x - 1.537_138_5 * y - 0.498_531_4 * z;
     let g = -0.969_266 * x + 1.876_010_8 * y + 0.041_556 * z;
     let b = 0.055_643_4 * x - 0.204_025_9 * y + 1.057_225_2 * z;
@@ -282,7 +317,8 @@ pub fn delta_e_2000(lab1: [f32; 3], lab2: [f32; 3]) -> f32 {
     } else {
         (h1p + h2p - 360.0) / 2.0
     };
-    let t = 1.0 - 0.17 * (h_bar - 30.0).to_radians().cos() + 0.24 * (2.0 * h_bar).to_radians().cos()
+    let t = 1.0 - 0.17 * (h_bar - 30.0).to_radians().cos()
+        + 0.24 * (2.0 * h_bar).to_radians().cos()
         + 0.32 * (3.0 * h_bar + 6.0).to_radians().cos()
         - 0.20 * (4.0 * h_bar - 63.0).to_radians().cos();
     let d_theta = 30.0 * (-((h_bar - 275.0) / 25.0).powi(2)).exp();
@@ -312,7 +348,11 @@ mod tests {
             ([50.0, 2.6772, -79.7751], [50.0, 0.0, -82.7485], 2.0425),
             ([50.0, 0.0, 0.0], [50.0, -1.0, 2.0], 2.3669),
             ([50.0, 2.5, 0.0], [73.0, 25.0, -18.0], 27.1492),
-            ([60.2574, -34.0099, 36.2677], [60.4626, -34.1751, 39.4387], 1.2644),
+            (
+                [60.2574, -34.0099, 36.2677],
+                [60.4626, -34.1751, 39.4387],
+                1.2644,
+            ),
         ];
         for (a, b, want) in cases {
             let got = delta_e_2000(a, b);

@@ -108,7 +108,10 @@ fn endpoint(url: &str) -> String {
 pub fn ask(cfg: &LlmConfig, prompt: &str, seed: u64) -> Result<String, String> {
     let url = endpoint(&cfg.url);
     if !url.starts_with("http://") {
-        return Err(format!("only plain http:// servers are supported (a local llama.cpp/Ollama/vLLM), got `{}`", cfg.url));
+        return Err(format!(
+            "only plain http:// servers are supported (a local llama.cpp/Ollama/vLLM), got `{}`",
+            cfg.url
+        ));
     }
     let body = serde_json::json!({
         "model": cfg.model,
@@ -140,7 +143,8 @@ pub fn ask(cfg: &LlmConfig, prompt: &str, seed: u64) -> Result<String, String> {
         let snippet: String = text.chars().take(200).collect();
         return Err(format!("server answered HTTP {status}: {snippet}"));
     }
-    let v: serde_json::Value = serde_json::from_str(&text).map_err(|e| format!("reply is not JSON: {e}"))?;
+    let v: serde_json::Value =
+        serde_json::from_str(&text).map_err(|e| format!("reply is not JSON: {e}"))?;
     v.pointer("/choices/0/message/content")
         .and_then(|c| c.as_str())
         .map(str::to_string)
@@ -165,9 +169,23 @@ fn json_object(content: &str) -> Result<serde_json::Map<String, serde_json::Valu
 
 fn family_from(s: &str) -> Option<Family> {
     let all = [
-        Family::Plain, Family::Basket, Family::Oxford, Family::Rib, Family::Twill, Family::BrokenTwill, Family::Herringbone,
-        Family::PointTwill, Family::Diamond, Family::Satin, Family::Sateen, Family::Waffle, Family::Huck, Family::Houndstooth,
-        Family::Crepe, Family::Overshot, Family::MonksBelt,
+        Family::Plain,
+        Family::Basket,
+        Family::Oxford,
+        Family::Rib,
+        Family::Twill,
+        Family::BrokenTwill,
+        Family::Herringbone,
+        Family::PointTwill,
+        Family::Diamond,
+        Family::Satin,
+        Family::Sateen,
+        Family::Waffle,
+        Family::Huck,
+        Family::Houndstooth,
+        Family::Crepe,
+        Family::Overshot,
+        Family::MonksBelt,
     ];
     let s = s.trim().to_lowercase().replace("monk's", "monks");
     all.into_iter().find(|f| f.name() == s)
@@ -177,11 +195,23 @@ fn family_from(s: &str) -> Option<Family> {
 pub fn parse_reply(content: &str, vocab: &Vocabulary) -> Result<LlmAdvice, String> {
     let obj = json_object(content)?;
     let mut adv = LlmAdvice::default();
-    const KNOWN: &[&str] = &["family", "weave", "rows", "fibre", "fiber", "colors", "colours", "pattern", "roughness"];
+    const KNOWN: &[&str] = &[
+        "family",
+        "weave",
+        "rows",
+        "fibre",
+        "fiber",
+        "colors",
+        "colours",
+        "pattern",
+        "roughness",
+    ];
     for k in obj.keys() {
         if !KNOWN.contains(&k.as_str()) {
             let shown: String = k.chars().take(40).collect();
-            adv.notes.push(format!("LLM key `{shown}` ignored (not part of the format)"));
+            adv.notes.push(format!(
+                "LLM key `{shown}` ignored (not part of the format)"
+            ));
         }
     }
     let str_of = |k: &str| obj.get(k).and_then(|v| v.as_str());
@@ -196,20 +226,29 @@ pub fn parse_reply(content: &str, vocab: &Vocabulary) -> Result<LlmAdvice, Strin
     if let Some(rows) = obj.get("rows") {
         let rows = rows.as_array().ok_or("`rows` is not an array of strings")?;
         if rows.is_empty() || rows.len() > 16 {
-            return Err(format!("the draft has {} picks; 1..=16 allowed", rows.len()));
+            return Err(format!(
+                "the draft has {} picks; 1..=16 allowed",
+                rows.len()
+            ));
         }
         let mut cells = Vec::new();
         for (p, r) in rows.iter().enumerate() {
             let r = r.as_str().ok_or(format!("row {p} is not a string"))?;
             if r.chars().count() > 16 || r.is_empty() {
-                return Err(format!("row {p} has {} ends; 1..=16 allowed", r.chars().count()));
+                return Err(format!(
+                    "row {p} has {} ends; 1..=16 allowed",
+                    r.chars().count()
+                ));
             }
             let row: Result<Vec<bool>, String> = r
                 .chars()
                 .map(|c| match c {
                     '#' | '1' | 'x' | 'X' => Ok(true),
                     '.' | '0' | '-' => Ok(false),
-                    other => Err(format!("row {p} holds `{}`; only '#' and '.' are allowed", other.escape_default())),
+                    other => Err(format!(
+                        "row {p} holds `{}`; only '#' and '.' are allowed",
+                        other.escape_default()
+                    )),
                 })
                 .collect();
             cells.push(row?);
@@ -219,25 +258,40 @@ pub fn parse_reply(content: &str, vocab: &Vocabulary) -> Result<LlmAdvice, Strin
         if w.len() > 64 {
             return Err("`weave` is longer than 64 characters".into());
         }
-        let weave = crate::spec::parse_weave(w).map_err(|e| format!("`weave` does not parse: {e}"))?;
+        let weave =
+            crate::spec::parse_weave(w).map_err(|e| format!("`weave` does not parse: {e}"))?;
         if let Some(f) = adv.family {
             if f != family_of(&weave) && !(f == Family::Houndstooth || f == Family::Crepe) {
-                adv.notes.push(format!("LLM family `{}` disagrees with its weave `{w}`: the weave's family used", f.name()));
+                adv.notes.push(format!(
+                    "LLM family `{}` disagrees with its weave `{w}`: the weave's family used",
+                    f.name()
+                ));
             }
         }
         adv.family = Some(family_of(&weave));
-        let d = weave.draft().map_err(|e| format!("`weave` is invalid: {e}"))?;
+        let d = weave
+            .draft()
+            .map_err(|e| format!("`weave` is invalid: {e}"))?;
         if d.width > 16 || d.height > 16 {
-            return Err(format!("`weave` gives a {} x {} repeat; 16 x 16 is the limit", d.width, d.height));
+            return Err(format!(
+                "`weave` gives a {} x {} repeat; 16 x 16 is the limit",
+                d.width, d.height
+            ));
         }
         draft = Some(d);
     }
     if let Some(d) = draft {
         let reduced = d.reduce_to_repeat();
         if (reduced.width, reduced.height) != (d.width, d.height) {
-            adv.notes.push(format!("LLM draft repaired: reduced to its minimal repeat {} x {}", reduced.width, reduced.height));
+            adv.notes.push(format!(
+                "LLM draft repaired: reduced to its minimal repeat {} x {}",
+                reduced.width, reduced.height
+            ));
         }
-        let fam = adv.family.or(super::retrieval::classify(&reduced)).unwrap_or(Family::Twill);
+        let fam = adv
+            .family
+            .or(super::retrieval::classify(&reduced))
+            .unwrap_or(Family::Twill);
         let report = check_with(&reduced, &limits_for(fam));
         if let Some(v) = report.violations.first() {
             return Err(format!("the LLM draft breaks a weaving rule: {v}"));
@@ -255,13 +309,17 @@ pub fn parse_reply(content: &str, vocab: &Vocabulary) -> Result<LlmAdvice, Strin
             let Some(s) = c.as_str() else { continue };
             let t = s.trim().trim_start_matches('#');
             let rgb = if t.len() == 6 && t.chars().all(|c| c.is_ascii_hexdigit()) {
-                u32::from_str_radix(t, 16).ok().map(|h| crate::color::srgb8_to_linear3([(h >> 16) as u8, (h >> 8) as u8, h as u8]))
+                u32::from_str_radix(t, 16).ok().map(|h| {
+                    crate::color::srgb8_to_linear3([(h >> 16) as u8, (h >> 8) as u8, h as u8])
+                })
             } else {
                 vocab.lookup(&s.trim().to_lowercase()).map(|n| n.rgb)
             };
             match rgb {
                 Some(c) => adv.colors.push(c),
-                None => adv.notes.push("an LLM colour was neither hex nor a known name: ignored".into()),
+                None => adv
+                    .notes
+                    .push("an LLM colour was neither hex nor a known name: ignored".into()),
             }
         }
     }
@@ -277,11 +335,14 @@ pub fn parse_reply(content: &str, vocab: &Vocabulary) -> Result<LlmAdvice, Strin
             Some(x) if x.is_finite() => {
                 let c = (x as f32).clamp(0.05, 1.0);
                 if (c as f64 - x).abs() > 1e-6 {
-                    adv.notes.push(format!("LLM roughness {x} repaired: clamped to {c}"));
+                    adv.notes
+                        .push(format!("LLM roughness {x} repaired: clamped to {c}"));
                 }
                 adv.roughness = Some(c);
             }
-            _ => adv.notes.push("LLM roughness is not a finite number: ignored".into()),
+            _ => adv
+                .notes
+                .push("LLM roughness is not a finite number: ignored".into()),
         }
     }
     Ok(adv)
@@ -295,7 +356,10 @@ mod tests {
     fn endpoints() {
         assert_eq!(endpoint("http://h:1"), "http://h:1/v1/chat/completions");
         assert_eq!(endpoint("http://h:1/v1/"), "http://h:1/v1/chat/completions");
-        assert_eq!(endpoint("http://h:1/v1/chat/completions"), "http://h:1/v1/chat/completions");
+        assert_eq!(
+            endpoint("http://h:1/v1/chat/completions"),
+            "http://h:1/v1/chat/completions"
+        );
     }
 
     #[test]
@@ -310,11 +374,15 @@ mod tests {
         // all-up row: breaks the interlacing rule
         let e = parse_reply("{\"rows\":[\"####\",\"#.#.\"]}", &v).unwrap_err();
         assert!(e.contains("weaving rule"), "{e}");
-        assert!(parse_reply("{\"rows\":[\"#.\",\"#\"]}", &v).unwrap_err().contains("same length"));
+        assert!(parse_reply("{\"rows\":[\"#.\",\"#\"]}", &v)
+            .unwrap_err()
+            .contains("same length"));
         assert!(parse_reply("not json at all", &v).is_err());
         let huge = format!("{{\"rows\":[{}]}}", vec!["\"#.\""; 40].join(","));
         assert!(parse_reply(&huge, &v).unwrap_err().contains("1..=16"));
-        assert!(parse_reply("{\"weave\":\"satin 8/4\"}", &v).unwrap_err().contains("invalid"));
+        assert!(parse_reply("{\"weave\":\"satin 8/4\"}", &v)
+            .unwrap_err()
+            .contains("invalid"));
         // repair: a doubled plain reduces to 2 x 2
         let r = parse_reply("{\"rows\":[\"#.#.\",\".#.#\"]}", &v).unwrap();
         assert_eq!(r.draft.unwrap().width, 2);

@@ -64,7 +64,13 @@ pub struct Options {
 
 impl Default for Options {
     fn default() -> Self {
-        Self { seed: 0, albedo_size: 512, image: None, llm: None, collection: None }
+        Self {
+            seed: 0,
+            albedo_size: 512,
+            image: None,
+            llm: None,
+            collection: None,
+        }
     }
 }
 
@@ -128,7 +134,12 @@ pub struct Generated {
 /// Colour words of the prompt: phrases of 1-3 unused words (longest first),
 /// each with the modifiers just before it. With `multi_only`, only 2-3 word
 /// phrases of the textile table are taken (step 2 of the pipeline).
-fn colors_in(p: &mut Prompt, vocab: &Vocabulary, multi_only: bool, heather: &mut bool) -> Vec<(String, [f32; 3], usize)> {
+fn colors_in(
+    p: &mut Prompt,
+    vocab: &Vocabulary,
+    multi_only: bool,
+    heather: &mut bool,
+) -> Vec<(String, [f32; 3], usize)> {
     let mut out = Vec::new();
     let mut i = 0;
     while i < p.len() {
@@ -202,7 +213,10 @@ pub fn generate(text: &str, opts: &Options) -> Generated {
     let mut reasons = choice.reasons.clone();
     let fabric = choice.fabric;
     if let Some(f) = fabric {
-        if f.note.contains("stand-in") || f.note.contains("not binary") || f.note.contains("more than 16") {
+        if f.note.contains("stand-in")
+            || f.note.contains("not binary")
+            || f.note.contains("more than 16")
+        {
             notes.push(f.note.to_string());
         }
     }
@@ -214,17 +228,36 @@ pub fn generate(text: &str, opts: &Options) -> Generated {
     };
 
     // 4. retrieval
-    let collection = opts.collection.clone().unwrap_or_else(retrieval::Collection::embedded);
-    let wants_real = p.take(&["traditional", "handwoven", "hand-woven", "historical", "heritage", "real", "authentic"]);
-    let by_name = (0..p.len()).filter(|&i| !p.is_used(i) && p.word(i).len() >= 4).find_map(|i| collection.by_name(p.word(i)).map(|r| (i, r.clone())));
+    let collection = opts
+        .collection
+        .clone()
+        .unwrap_or_else(retrieval::Collection::embedded);
+    let wants_real = p.take(&[
+        "traditional",
+        "handwoven",
+        "hand-woven",
+        "historical",
+        "heritage",
+        "real",
+        "authentic",
+    ]);
+    let by_name = (0..p.len())
+        .filter(|&i| !p.is_used(i) && p.word(i).len() >= 4)
+        .find_map(|i| collection.by_name(p.word(i)).map(|r| (i, r.clone())));
     if let Some((i, r)) = by_name {
         p.mark(i..i + 1);
-        reasons.push(format!("`{}` names the collection draft {}", p.word(i), r.name));
+        reasons.push(format!(
+            "`{}` names the collection draft {}",
+            p.word(i),
+            r.name
+        ));
         draft = r.draft.clone();
         family = r.family.unwrap_or(family);
         draft_source = format!("WIF collection `{}`", r.name);
     }
-    let nearest = collection.nearest(&draft).map(|(r, s)| (r.name.clone(), s, r.clone()));
+    let nearest = collection
+        .nearest(&draft)
+        .map(|(r, s)| (r.name.clone(), s, r.clone()));
     if wants_real && !draft_source.starts_with("WIF") {
         match &nearest {
             Some((name, s, r)) if *s >= 0.8 && check_with(&r.draft, &weave_choice::limits_for(family)).is_ok() => {
@@ -239,7 +272,12 @@ pub fn generate(text: &str, opts: &Options) -> Generated {
 
     // 5. priors
     let satin_like = matches!(family, Family::Satin | Family::Sateen);
-    let mut yarn = priors::priors(&mut p, fabric.map(|f| f.fibre), fabric.map(|f| f.words[0]), satin_like);
+    let mut yarn = priors::priors(
+        &mut p,
+        fabric.map(|f| f.fibre),
+        fabric.map(|f| f.words[0]),
+        satin_like,
+    );
 
     // 6. colours and pattern
     let mut pattern = Pattern::Solid;
@@ -264,14 +302,19 @@ pub fn generate(text: &str, opts: &Options) -> Generated {
     colour_words.extend(colors_in(&mut p, &vocab, false, &mut heather));
     colour_words.sort_by_key(|c| c.2);
     // "X on Y": Y is the ground
-    if colour_words.len() >= 2 && (colour_words[0].2..colour_words[1].2).any(|i| p.word(i) == "on") {
+    if colour_words.len() >= 2 && (colour_words[0].2..colour_words[1].2).any(|i| p.word(i) == "on")
+    {
         colour_words.swap(0, 1);
         if let Some(i) = (0..p.len()).find(|&i| p.word(i) == "on") {
             p.mark(i..i + 1);
         }
-        reasons.push(format!("`{} on {}`: {} is the ground", colour_words[1].0, colour_words[0].0, colour_words[0].0));
+        reasons.push(format!(
+            "`{} on {}`: {} is the ground",
+            colour_words[1].0, colour_words[0].0, colour_words[0].0
+        ));
     }
-    let mut colour_words: Vec<(String, [f32; 3])> = colour_words.into_iter().map(|(n, c, _)| (n, c)).collect();
+    let mut colour_words: Vec<(String, [f32; 3])> =
+        colour_words.into_iter().map(|(n, c, _)| (n, c)).collect();
     // modifiers left alone apply to the first colour
     for i in 0..p.len() {
         if p.is_used(i) {
@@ -296,22 +339,40 @@ pub fn generate(text: &str, opts: &Options) -> Generated {
                     draft_source = format!("LLM `{}` at {}", cfg.model, cfg.url);
                 }
                 if let Some(f) = adv.fibre {
-                    yarn = priors::priors(&mut Prompt::new(f.name()), None, fabric.map(|f| f.words[0]), satin_like);
+                    yarn = priors::priors(
+                        &mut Prompt::new(f.name()),
+                        None,
+                        fabric.map(|f| f.words[0]),
+                        satin_like,
+                    );
                     yarn.fibre.reason = "the LLM's fibre".into();
                 }
                 if !adv.colors.is_empty() {
-                    colour_words = adv.colors.iter().enumerate().map(|(i, &c)| (format!("LLM colour {}", i + 1), c)).collect();
+                    colour_words = adv
+                        .colors
+                        .iter()
+                        .enumerate()
+                        .map(|(i, &c)| (format!("LLM colour {}", i + 1), c))
+                        .collect();
                 }
                 if let Some(pt) = adv.pattern {
                     pattern = pt;
                 }
                 if let Some(r) = adv.roughness {
-                    yarn.alpha = priors::Choice { value: r, reason: "the LLM's roughness".into() };
+                    yarn.alpha = priors::Choice {
+                        value: r,
+                        reason: "the LLM's roughness".into(),
+                    };
                 }
                 notes.extend(adv.notes);
-                notes.push(format!("LLM `{}` answered; its validated advice was used", cfg.model));
+                notes.push(format!(
+                    "LLM `{}` answered; its validated advice was used",
+                    cfg.model
+                ));
             }
-            Err(e) => notes.push(format!("LLM backend failed ({e}); the knowledge-based result is used")),
+            Err(e) => notes.push(format!(
+                "LLM backend failed ({e}); the knowledge-based result is used"
+            )),
         }
     }
 
@@ -322,28 +383,64 @@ pub fn generate(text: &str, opts: &Options) -> Generated {
         Fibre::Linen => "flax",
         _ => "ecru",
     };
-    let ground = colour_words.first().map(|c| c.1).or(fabric.map(|f| named(&vocab, f.warp))).unwrap_or_else(|| named(&vocab, fibre_default));
-    let contrast = if lightness(ground) < 60.0 { named(&vocab, "white") } else { named(&vocab, "navy") };
+    let ground = colour_words
+        .first()
+        .map(|c| c.1)
+        .or(fabric.map(|f| named(&vocab, f.warp)))
+        .unwrap_or_else(|| named(&vocab, fibre_default));
+    let contrast = if lightness(ground) < 60.0 {
+        named(&vocab, "white")
+    } else {
+        named(&vocab, "navy")
+    };
     let second = colour_words.get(1).map(|c| c.1);
     let wf = draft.warp_fraction() as f32;
-    let mix = |a: [f32; 3], b: [f32; 3], t: f32| [a[0] * t + b[0] * (1.0 - t), a[1] * t + b[1] * (1.0 - t), a[2] * t + b[2] * (1.0 - t)];
+    let mix = |a: [f32; 3], b: [f32; 3], t: f32| {
+        [
+            a[0] * t + b[0] * (1.0 - t),
+            a[1] * t + b[1] * (1.0 - t),
+            a[2] * t + b[2] * (1.0 - t),
+        ]
+    };
     let (color_mode, palette) = if family == Family::Houndstooth {
-        let dark = colour_words.first().map(|c| c.1).unwrap_or(named(&vocab, "black"));
-        let light = second.unwrap_or(if lightness(dark) < 60.0 { named(&vocab, "white") } else { named(&vocab, "black") });
+        let dark = colour_words
+            .first()
+            .map(|c| c.1)
+            .unwrap_or(named(&vocab, "black"));
+        let light = second.unwrap_or(if lightness(dark) < 60.0 {
+            named(&vocab, "white")
+        } else {
+            named(&vocab, "black")
+        });
         let k = if draft.width == 4 { 2 } else { 4 };
-        let order: Vec<[f32; 3]> = (0..draft.width).map(|i| if (i / k) % 2 == 0 { dark } else { light }).collect();
+        let order: Vec<[f32; 3]> = (0..draft.width)
+            .map(|i| if (i / k) % 2 == 0 { dark } else { light })
+            .collect();
         draft.warp.colors = Some(order.clone());
         draft.weft.colors = Some(order);
-        reasons.push("houndstooth: dark/light colour order in warp and weft, registered with the 2/2 twill".into());
+        reasons.push(
+            "houndstooth: dark/light colour order in warp and weft, registered with the 2/2 twill"
+                .into(),
+        );
         (ColorMode::Threads, vec![mix(dark, light, 0.5)])
-    } else if pattern == Pattern::Solid && opts.image.is_none() && (fabric.is_some_and(|f| f.weft.is_some()) || second.is_some()) {
+    } else if pattern == Pattern::Solid
+        && opts.image.is_none()
+        && (fabric.is_some_and(|f| f.weft.is_some()) || second.is_some())
+    {
         let warp = ground;
-        let weft = second.or(fabric.and_then(|f| f.weft).map(|w| named(&vocab, w))).unwrap_or(ground);
+        let weft = second
+            .or(fabric.and_then(|f| f.weft).map(|w| named(&vocab, w)))
+            .unwrap_or(ground);
         reasons.push("two yarn colours: warp and weft dyed separately (yarn-dyed)".into());
         (ColorMode::Systems { warp, weft }, vec![mix(warp, weft, wf)])
     } else {
         let mut pal = vec![ground, second.unwrap_or(contrast)];
-        pal.push(colour_words.get(2).map(|c| c.1).unwrap_or(named(&vocab, "bottle green")));
+        pal.push(
+            colour_words
+                .get(2)
+                .map(|c| c.1)
+                .unwrap_or(named(&vocab, "bottle green")),
+        );
         if let Some(c) = colour_words.get(3) {
             pal.push(c.1);
         }
@@ -352,10 +449,18 @@ pub fn generate(text: &str, opts: &Options) -> Generated {
     if colour_words.is_empty() {
         reasons.push(match fabric {
             Some(f) => format!("no colour named: the {} default", f.words[0]),
-            None => format!("no colour named: {fibre_default}, the undyed {} (fabric-knowledge section 7)", yarn.fibre.value.name()),
+            None => format!(
+                "no colour named: {fibre_default}, the undyed {} (fabric-knowledge section 7)",
+                yarn.fibre.value.name()
+            ),
         });
     }
-    let heather_amp = if heather || fabric.is_some_and(|f| matches!(f.words[0], "tweed" | "flannel")) { 0.12 } else { 0.0 };
+    let heather_amp =
+        if heather || fabric.is_some_and(|f| matches!(f.words[0], "tweed" | "flannel")) {
+            0.12
+        } else {
+            0.0
+        };
     let mottle = match (yarn.fibre.value, fabric.map(|f| f.words[0])) {
         (_, Some("shantung")) | (Fibre::Linen, _) => 0.08,
         _ => 0.03,
@@ -366,7 +471,14 @@ pub fn generate(text: &str, opts: &Options) -> Generated {
             albedo::from_photo(photo, opts.albedo_size)
         }
         None => albedo::generate(
-            &AlbedoSpec { pattern, palette, repeats: 8, heather: heather_amp, mottle, seed: opts.seed as u32 },
+            &AlbedoSpec {
+                pattern,
+                palette,
+                repeats: 8,
+                heather: heather_amp,
+                mottle,
+                seed: opts.seed as u32,
+            },
             opts.albedo_size,
         ),
     };
@@ -377,7 +489,10 @@ pub fn generate(text: &str, opts: &Options) -> Generated {
         notes.push("nothing in the prompt was understood: a plain cotton in natural ecru".into());
     }
     for u in &not_understood {
-        notes.push(format!("not understood: `{}` at bytes {}..{}", u.text, u.span.start, u.span.end));
+        notes.push(format!(
+            "not understood: `{}` at bytes {}..{}",
+            u.text, u.span.start, u.span.end
+        ));
     }
     Generated {
         prompt: text.to_string(),
@@ -405,7 +520,10 @@ mod tests {
     use super::*;
 
     fn quick() -> Options {
-        Options { albedo_size: 64, ..Options::default() }
+        Options {
+            albedo_size: 64,
+            ..Options::default()
+        }
     }
 
     #[test]
@@ -426,7 +544,10 @@ mod tests {
         assert!(g.rules.is_ok());
         assert_eq!(g.not_understood.len(), 1);
         assert_eq!(g.not_understood[0].span, 0..10);
-        assert!(g.notes.iter().any(|n| n.contains("nothing in the prompt was understood")));
+        assert!(g
+            .notes
+            .iter()
+            .any(|n| n.contains("nothing in the prompt was understood")));
         let empty = generate("", &quick());
         assert_eq!(empty.family, Family::Plain);
     }

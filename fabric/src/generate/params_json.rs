@@ -41,11 +41,15 @@ pub fn params_json(g: &Generated) -> Value {
     let r = &g.rules;
     let y = &g.yarn;
     let mode = match &g.color_mode {
-        ColorMode::Texture => json!({"value": "texture", "reason": "both systems take albedo.png (print or macro-scale pattern)"}),
+        ColorMode::Texture => {
+            json!({"value": "texture", "reason": "both systems take albedo.png (print or macro-scale pattern)"})
+        }
         ColorMode::Systems { warp, weft } => json!({
             "value": "warp and weft", "warp": hex(*warp), "weft": hex(*weft),
             "reason": "yarn-dyed in two colours: the scene colours warp and weft separately; albedo.png holds their face mix for reference"}),
-        ColorMode::Threads => json!({"value": "threads", "reason": "colour-and-weave effect: per-thread colours in draft.wif (albedo = \"yarn\"); albedo.png holds the face mix"}),
+        ColorMode::Threads => {
+            json!({"value": "threads", "reason": "colour-and-weave effect: per-thread colours in draft.wif (albedo = \"yarn\"); albedo.png holds the face mix"})
+        }
     };
     json!({
         "prompt": g.prompt,

@@ -52,7 +52,9 @@ impl Fibre {
     pub fn from_word(w: &str) -> Option<Self> {
         Some(match w {
             "cotton" | "cottons" => Self::Cotton,
-            "wool" | "woolen" | "woollen" | "shetland" | "cheviot" | "lambswool" | "tweedy" => Self::Woolen,
+            "wool" | "woolen" | "woollen" | "shetland" | "cheviot" | "lambswool" | "tweedy" => {
+                Self::Woolen
+            }
             "worsted" | "merino" => Self::Worsted,
             "silk" | "silken" | "silky" => Self::Silk,
             "linen" | "flax" => Self::Linen,
@@ -83,7 +85,10 @@ impl Fibre {
 
     /// Continuous filament (no fuzz, high lustre).
     pub fn filament(self) -> bool {
-        matches!(self, Self::Silk | Self::Polyester | Self::Nylon | Self::Viscose | Self::Acetate)
+        matches!(
+            self,
+            Self::Silk | Self::Polyester | Self::Nylon | Self::Viscose | Self::Acetate
+        )
     }
 
     /// Density rho in g/cm^3 (section 5).
@@ -141,12 +146,12 @@ impl Fibre {
     /// A typical count in tex (section 3 and 5).
     pub fn tex(self) -> f32 {
         match self {
-            Self::Cotton => 19.7,             // Ne 30
-            Self::Woolen => 125.0,            // Nm 8
-            Self::Worsted => 41.7,            // Nm 2/48
-            Self::Silk => 7.3,                // 3 x 22 den
-            Self::Linen => 66.0,              // lea 25
-            Self::Polyester | Self::Nylon => 8.3, // 75 den
+            Self::Cotton => 19.7,                  // Ne 30
+            Self::Woolen => 125.0,                 // Nm 8
+            Self::Worsted => 41.7,                 // Nm 2/48
+            Self::Silk => 7.3,                     // 3 x 22 den
+            Self::Linen => 66.0,                   // lea 25
+            Self::Polyester | Self::Nylon => 8.3,  // 75 den
             Self::Viscose | Self::Acetate => 11.1, // 100 den
             Self::Acrylic => 30.0,
         }
@@ -163,7 +168,10 @@ pub struct Choice<T> {
 }
 
 fn c<T>(value: T, reason: impl Into<String>) -> Choice<T> {
-    Choice { value, reason: reason.into() }
+    Choice {
+        value,
+        reason: reason.into(),
+    }
 }
 
 /// Yarn geometry and optics for both systems (warp and weft share the
@@ -218,19 +226,41 @@ pub fn fibre(p: &mut Prompt, fabric_default: Option<&str>) -> Choice<Fibre> {
         }
     }
     match fabric_default.and_then(Fibre::from_word) {
-        Some(f) => c(f, "the named fabric's typical fibre (fabric-knowledge section 3)"),
-        None => c(Fibre::Cotton, "no fibre named: cotton, the commonest weaving fibre"),
+        Some(f) => c(
+            f,
+            "the named fabric's typical fibre (fabric-knowledge section 3)",
+        ),
+        None => c(
+            Fibre::Cotton,
+            "no fibre named: cotton, the commonest weaving fibre",
+        ),
     }
 }
 
 /// Degree words before `worn`.
 fn wear(p: &mut Prompt) -> Choice<f32> {
-    let Some(i) = p.find(&["worn", "used", "threadbare", "distressed", "well-worn", "pilled", "aged", "old", "vintage", "new", "crisp", "pristine"]) else {
+    let Some(i) = p.find(&[
+        "worn",
+        "used",
+        "threadbare",
+        "distressed",
+        "well-worn",
+        "pilled",
+        "aged",
+        "old",
+        "vintage",
+        "new",
+        "crisp",
+        "pristine",
+    ]) else {
         return c(0.0, "no wear named: new cloth");
     };
     let w = p.word(i).to_string();
     p.mark(i..i + 1);
-    let before = i.checked_sub(1).map(|j| p.word(j).to_string()).unwrap_or_default();
+    let before = i
+        .checked_sub(1)
+        .map(|j| p.word(j).to_string())
+        .unwrap_or_default();
     let scale = match before.as_str() {
         "slightly" | "lightly" | "a-bit" | "little" | "gently" => 0.4,
         "very" | "heavily" | "badly" | "well" | "really" => 1.0,
@@ -241,26 +271,73 @@ fn wear(p: &mut Prompt) -> Choice<f32> {
         "threadbare" | "distressed" | "well-worn" => 1.0,
         _ => scale,
     };
-    c(base, format!("`{}{}` in the prompt", if before.is_empty() { String::new() } else { format!("{before} ") }, w))
+    c(
+        base,
+        format!(
+            "`{}{}` in the prompt",
+            if before.is_empty() {
+                String::new()
+            } else {
+                format!("{before} ")
+            },
+            w
+        ),
+    )
 }
 
 /// All priors for the prompt and the chosen fabric.
-pub fn priors(p: &mut Prompt, fabric_fibre: Option<&str>, fabric_name: Option<&str>, satin_like: bool) -> YarnPriors {
+pub fn priors(
+    p: &mut Prompt,
+    fabric_fibre: Option<&str>,
+    fabric_name: Option<&str>,
+    satin_like: bool,
+) -> YarnPriors {
     let fibre = fibre(p, fabric_fibre);
     let f = fibre.value;
     let mercerized = p.take(&["mercerized", "mercerised"]);
-    let shiny = p.take(&["shiny", "lustrous", "glossy", "sheen", "sheeny", "shimmering", "shimmery", "lustre", "luster"]);
+    let shiny = p.take(&[
+        "shiny",
+        "lustrous",
+        "glossy",
+        "sheen",
+        "sheeny",
+        "shimmering",
+        "shimmery",
+        "lustre",
+        "luster",
+    ]);
     let matte = p.take(&["matte", "matt", "dull", "flat"]);
-    let brushed = p.take(&["brushed", "napped", "fuzzy", "hairy", "fluffy", "felted"]) || fabric_name == Some("flannel");
-    let sheer = p.take(&["sheer", "transparent", "see-through"]) || matches!(fabric_name, Some("organza" | "chiffon" | "leno"));
+    let brushed = p.take(&["brushed", "napped", "fuzzy", "hairy", "fluffy", "felted"])
+        || fabric_name == Some("flannel");
+    let sheer = p.take(&["sheer", "transparent", "see-through"])
+        || matches!(fabric_name, Some("organza" | "chiffon" | "leno"));
     let open = p.take(&["open", "loose", "airy", "gauzy"]);
     let dense = p.take(&["dense", "tight", "tightly", "compact", "heavy-duty"]);
-    let fine = p.take(&["fine", "lightweight", "light-weight", "delicate", "thin", "superfine"]);
-    let coarse = p.take(&["coarse", "heavy", "heavyweight", "chunky", "thick", "rugged", "rustic"]);
+    let fine = p.take(&[
+        "fine",
+        "lightweight",
+        "light-weight",
+        "delicate",
+        "thin",
+        "superfine",
+    ]);
+    let coarse = p.take(&[
+        "coarse",
+        "heavy",
+        "heavyweight",
+        "chunky",
+        "thick",
+        "rugged",
+        "rustic",
+    ]);
     let wear = wear(p);
 
     let mut alpha = f.roughness();
-    let mut why = format!("{}: roughness {:.2} (fabric-knowledge section 6)", f.name(), alpha);
+    let mut why = format!(
+        "{}: roughness {:.2} (fabric-knowledge section 6)",
+        f.name(),
+        alpha
+    );
     if mercerized && f == Fibre::Cotton {
         alpha = 0.38;
         why = "mercerized cotton: roughness 0.38 (section 6)".into();
@@ -287,26 +364,54 @@ pub fn priors(p: &mut Prompt, fabric_fibre: Option<&str>, fabric_name: Option<&s
         c(2.5, "spun yarn: bulky, optical thickness 2.5")
     };
     let width = if sheer || open {
-        c(0.5, "open/sheer sett: cover about 0.5 (section 5, chiffon and organza 0.3-0.5)")
-    } else if dense || satin_like || matches!(fabric_name, Some("canvas" | "poplin" | "taffeta" | "gabardine")) {
+        c(
+            0.5,
+            "open/sheer sett: cover about 0.5 (section 5, chiffon and organza 0.3-0.5)",
+        )
+    } else if dense
+        || satin_like
+        || matches!(
+            fabric_name,
+            Some("canvas" | "poplin" | "taffeta" | "gabardine")
+        )
+    {
         c(0.95, "dense sett: cover about 0.95 (section 5)")
     } else {
         c(0.85, "typical cover 0.85 (section 5)")
     };
-    let crepe = p.tokens.iter().any(|t| ["crepe", "crêpe", "georgette", "chiffon"].contains(&t.text.as_str()));
+    let crepe = p
+        .tokens
+        .iter()
+        .any(|t| ["crepe", "crêpe", "georgette", "chiffon"].contains(&t.text.as_str()));
     let psi = if crepe {
-        c(-40.0, "crepe yarn: high twist, about 40 degrees (section 5)")
+        c(
+            -40.0,
+            "crepe yarn: high twist, about 40 degrees (section 5)",
+        )
     } else {
-        c(-f.twist_deg(), format!("{} singles twist about {} degrees, Z (section 5)", f.name(), f.twist_deg()))
+        c(
+            -f.twist_deg(),
+            format!(
+                "{} singles twist about {} degrees, Z (section 5)",
+                f.name(),
+                f.twist_deg()
+            ),
+        )
     };
     let plied = matches!(f, Fibre::Worsted | Fibre::Silk) || fabric_name == Some("canvas");
     let (plies, helix) = if plied {
-        (c(2, format!("{}: 2-ply (section 3)", f.name())), c(25.0, "S ply over Z singles, 25 degrees (section 5)"))
+        (
+            c(2, format!("{}: 2-ply (section 3)", f.name())),
+            c(25.0, "S ply over Z singles, 25 degrees (section 5)"),
+        )
     } else {
         (c(1, "singles (section 3)"), c(0.0, "singles: no ply helix"))
     };
     let w = wear.value;
-    let sliding = c(0.15 * w, format!("wear {w:.1}: sliding 0.15 x wear (yarns shift as cloth is used)"));
+    let sliding = c(
+        0.15 * w,
+        format!("wear {w:.1}: sliding 0.15 x wear (yarns shift as cloth is used)"),
+    );
     let mut fuzz = f.fuzz();
     let mut why = format!("{}: fuzz {:.2} (section 6 ranking)", f.name(), fuzz);
     if brushed {
@@ -338,7 +443,13 @@ pub fn priors(p: &mut Prompt, fabric_fibre: Option<&str>, fabric_name: Option<&s
     }
     let phi = if f.filament() { 0.65 } else { 0.6 };
     let d = 0.0357 * (tex / (f.density() * phi)).sqrt();
-    let diameter = c(d, format!("d = 0.0357 sqrt(tex / (rho phi)), rho {}, phi {phi} (section 5)", f.density()));
+    let diameter = c(
+        d,
+        format!(
+            "d = 0.0357 sqrt(tex / (rho phi)), rho {}, phi {phi} (section 5)",
+            f.density()
+        ),
+    );
     let spacing = c(d / width.value, "spacing = diameter / cover");
     YarnPriors {
         fibre,
@@ -369,7 +480,11 @@ mod tests {
     fn cotton_diameter_matches_peirce() {
         // Ne 30 cotton: 0.17 mm (section 5 example)
         let y = pri("cotton");
-        assert!((y.diameter_mm.value - 0.17).abs() < 0.01, "{}", y.diameter_mm.value);
+        assert!(
+            (y.diameter_mm.value - 0.17).abs() < 0.01,
+            "{}",
+            y.diameter_mm.value
+        );
     }
 
     #[test]

@@ -39,9 +39,10 @@ pub struct Prompt {
 
 /// Words that carry no meaning for the generator and are never reported.
 const FILLER: &[&str] = &[
-    "a", "an", "the", "and", "with", "of", "in", "on", "for", "fabric", "cloth", "material", "textile",
-    "woven", "weave", "made", "from", "some", "very", "slightly", "bit", "little", "quite", "kind",
-    "style", "like", "look", "looking", "type", "its", "it", "is", "to", "or", "that", "this", "&",
+    "a", "an", "the", "and", "with", "of", "in", "on", "for", "fabric", "cloth", "material",
+    "textile", "woven", "weave", "made", "from", "some", "very", "slightly", "bit", "little",
+    "quite", "kind", "style", "like", "look", "looking", "type", "its", "it", "is", "to", "or",
+    "that", "this", "&",
 ];
 
 fn in_word(c: char) -> bool {
@@ -53,7 +54,10 @@ impl Prompt {
     pub fn new(text: &str) -> Self {
         let mut tokens = Vec::new();
         let mut start = None;
-        for (i, c) in text.char_indices().chain(std::iter::once((text.len(), ' '))) {
+        for (i, c) in text
+            .char_indices()
+            .chain(std::iter::once((text.len(), ' ')))
+        {
             match (start, in_word(c)) {
                 (None, true) => start = Some(i),
                 (Some(s), false) => {
@@ -61,7 +65,10 @@ impl Prompt {
                     let word = word.trim_start_matches(['-', '\'', '.']);
                     if !word.is_empty() {
                         let off = s + text[s..i].find(word).unwrap_or(0);
-                        tokens.push(Token { text: word.to_lowercase(), span: off..off + word.len() });
+                        tokens.push(Token {
+                            text: word.to_lowercase(),
+                            span: off..off + word.len(),
+                        });
                     }
                     start = None;
                 }
@@ -69,7 +76,11 @@ impl Prompt {
             }
         }
         let used = vec![false; tokens.len()];
-        Self { text: text.to_string(), tokens, used }
+        Self {
+            text: text.to_string(),
+            tokens,
+            used,
+        }
     }
 
     /// Number of tokens.
@@ -107,7 +118,13 @@ impl Prompt {
         if n == 0 || i + n > self.tokens.len() || (i..i + n).any(|k| self.used[k]) {
             return None;
         }
-        Some(self.tokens[i..i + n].iter().map(|t| t.text.as_str()).collect::<Vec<_>>().join(" "))
+        Some(
+            self.tokens[i..i + n]
+                .iter()
+                .map(|t| t.text.as_str())
+                .collect::<Vec<_>>()
+                .join(" "),
+        )
     }
 
     /// Index of the first unused token equal to one of `words`.
@@ -139,7 +156,10 @@ impl Prompt {
                     u.span.end = t.span.end;
                     u.text = self.text[u.span.clone()].to_string();
                 }
-                _ => out.push(Unparsed { text: self.text[t.span.clone()].to_string(), span: t.span.clone() }),
+                _ => out.push(Unparsed {
+                    text: self.text[t.span.clone()].to_string(),
+                    span: t.span.clone(),
+                }),
             }
             last = Some(i);
         }
@@ -155,7 +175,18 @@ mod tests {
     fn spans_point_into_the_prompt() {
         let p = Prompt::new("Navy wool 3/1 twill, 8-harness; monk's belt.");
         let words: Vec<_> = p.tokens.iter().map(|t| t.text.as_str()).collect();
-        assert_eq!(words, ["navy", "wool", "3/1", "twill", "8-harness", "monk's", "belt"]);
+        assert_eq!(
+            words,
+            [
+                "navy",
+                "wool",
+                "3/1",
+                "twill",
+                "8-harness",
+                "monk's",
+                "belt"
+            ]
+        );
         for t in &p.tokens {
             assert_eq!(p.text[t.span.clone()].to_lowercase(), t.text);
         }

@@ -28,12 +28,30 @@ use std::path::{Path, PathBuf};
 
 /// The curated files, embedded.
 const EMBEDDED: &[(&str, &str)] = &[
-    ("tiny-54235plain_thunderloom", include_str!("../../data/wif/tiny-54235plain_thunderloom.wif")),
-    ("hwn-2202_thunderloom", include_str!("../../data/wif/hwn-2202_thunderloom.wif")),
-    ("hwn-16_thunderloom", include_str!("../../data/wif/hwn-16_thunderloom.wif")),
-    ("hwn-2229_thunderloom", include_str!("../../data/wif/hwn-2229_thunderloom.wif")),
-    ("fw-two-color-liftplan_rowen", include_str!("../../data/wif/fw-two-color-liftplan_rowen.wif")),
-    ("fw-many-color-single-treadle_rowen", include_str!("../../data/wif/fw-many-color-single-treadle_rowen.wif")),
+    (
+        "tiny-54235plain_thunderloom",
+        include_str!("../../data/wif/tiny-54235plain_thunderloom.wif"),
+    ),
+    (
+        "hwn-2202_thunderloom",
+        include_str!("../../data/wif/hwn-2202_thunderloom.wif"),
+    ),
+    (
+        "hwn-16_thunderloom",
+        include_str!("../../data/wif/hwn-16_thunderloom.wif"),
+    ),
+    (
+        "hwn-2229_thunderloom",
+        include_str!("../../data/wif/hwn-2229_thunderloom.wif"),
+    ),
+    (
+        "fw-two-color-liftplan_rowen",
+        include_str!("../../data/wif/fw-two-color-liftplan_rowen.wif"),
+    ),
+    (
+        "hwn-41753_thunderloom",
+        include_str!("../../data/wif/hwn-41753_thunderloom.wif"),
+    ),
 ];
 
 /// One real draft.
@@ -84,16 +102,29 @@ impl Collection {
     /// Adds every `.wif` file of `dir` (sorted by name, so the order and the
     /// results are deterministic); names already present are skipped.
     pub fn add_dir(&mut self, dir: &Path) {
-        let Ok(rd) = std::fs::read_dir(dir) else { return };
-        let mut paths: Vec<PathBuf> = rd.filter_map(|e| e.ok().map(|e| e.path())).filter(|p| p.extension().is_some_and(|e| e == "wif")).collect();
+        let Ok(rd) = std::fs::read_dir(dir) else {
+            return;
+        };
+        let mut paths: Vec<PathBuf> = rd
+            .filter_map(|e| e.ok().map(|e| e.path()))
+            .filter(|p| p.extension().is_some_and(|e| e == "wif"))
+            .collect();
         paths.sort();
         for p in paths {
-            let name = p.file_stem().map(|s| s.to_string_lossy().into_owned()).unwrap_or_default();
-            if self.drafts.iter().any(|d| d.name == name) || self.skipped.iter().any(|s| s.0 == name) {
+            let name = p
+                .file_stem()
+                .map(|s| s.to_string_lossy().into_owned())
+                .unwrap_or_default();
+            if self.drafts.iter().any(|d| d.name == name)
+                || self.skipped.iter().any(|s| s.0 == name)
+            {
                 continue;
             }
             if name.starts_with("bad-") {
-                self.skipped.push((name, "a deliberately broken test file (SOURCES.md kind `bad`)".into()));
+                self.skipped.push((
+                    name,
+                    "a deliberately broken test file (SOURCES.md kind `bad`)".into(),
+                ));
                 continue;
             }
             self.add(&name, crate::wif::read_draft(&p));
@@ -110,16 +141,32 @@ impl Collection {
         };
         let d = d.reduce_to_repeat();
         if d.width > 16 || d.height > 16 {
-            self.skipped.push((name.into(), format!("repeat {} x {} exceeds 16 x 16", d.width, d.height)));
+            self.skipped.push((
+                name.into(),
+                format!("repeat {} x {} exceeds 16 x 16", d.width, d.height),
+            ));
             return;
         }
-        let report = check_with(&d, &Limits { max_float: 15, ..Limits::target_16() });
+        let report = check_with(
+            &d,
+            &Limits {
+                max_float: 15,
+                ..Limits::target_16()
+            },
+        );
         if !report.is_ok() {
-            self.skipped.push((name.into(), format!("breaks the weaving rules: {}", report.violations[0])));
+            self.skipped.push((
+                name.into(),
+                format!("breaks the weaving rules: {}", report.violations[0]),
+            ));
             return;
         }
         let family = classify(&d);
-        self.drafts.push(RealDraft { name: name.into(), draft: d, family });
+        self.drafts.push(RealDraft {
+            name: name.into(),
+            draft: d,
+            family,
+        });
     }
 
     /// The most similar real draft to `d`, with its similarity.
@@ -139,7 +186,9 @@ impl Collection {
     /// A draft whose name contains `word` (case-insensitive).
     pub fn by_name(&self, word: &str) -> Option<&RealDraft> {
         let w = word.to_lowercase();
-        self.drafts.iter().find(|r| r.name.to_lowercase().contains(&w))
+        self.drafts
+            .iter()
+            .find(|r| r.name.to_lowercase().contains(&w))
     }
 }
 
@@ -151,15 +200,21 @@ pub fn spectrum(d: &Draft) -> Vec<f64> {
     let mut m = vec![0.0f64; N * N];
     for p in 0..N {
         for e in 0..N {
-            m[p * N + e] = if d.warp_up(e as i64, p as i64) { 1.0 } else { -1.0 };
+            m[p * N + e] = if d.warp_up(e as i64, p as i64) {
+                1.0
+            } else {
+                -1.0
+            };
         }
     }
     let mean = m.iter().sum::<f64>() / (N * N) as f64;
     m.iter_mut().for_each(|v| *v -= mean);
-    let (cos, sin): (Vec<f64>, Vec<f64>) = (0..N).map(|k| {
-        let a = std::f64::consts::TAU * k as f64 / N as f64;
-        (a.cos(), a.sin())
-    }).unzip();
+    let (cos, sin): (Vec<f64>, Vec<f64>) = (0..N)
+        .map(|k| {
+            let a = std::f64::consts::TAU * k as f64 / N as f64;
+            (a.cos(), a.sin())
+        })
+        .unzip();
     // rows, then columns
     let mut re = vec![0.0; N * N];
     let mut im = vec![0.0; N * N];
@@ -224,10 +279,13 @@ pub fn classify(d: &Draft) -> Option<Family> {
     if w == h && w >= 3 {
         let n = w;
         // one interlacing per row/column: satin (or twill 1/(n-1))
-        let single = |warp: bool| (0..n).all(|p| (0..n).filter(|&e| d.cell(e, p) == warp).count() == 1);
+        let single =
+            |warp: bool| (0..n).all(|p| (0..n).filter(|&e| d.cell(e, p) == warp).count() == 1);
         for warp in [false, true] {
             if single(warp) {
-                let pos: Vec<usize> = (0..n).map(|p| (0..n).find(|&e| d.cell(e, p) == warp).unwrap_or(0)).collect();
+                let pos: Vec<usize> = (0..n)
+                    .map(|p| (0..n).find(|&e| d.cell(e, p) == warp).unwrap_or(0))
+                    .collect();
                 let m = (pos[1] + n - pos[0]) % n;
                 let constant = (1..n).all(|p| (pos[p] + n - pos[p - 1]) % n == m);
                 if constant && m > 1 && m < n - 1 && gcd(m, n) == 1 {
@@ -292,7 +350,12 @@ mod tests {
     #[test]
     fn embedded_collection_loads() {
         let c = Collection::embedded();
-        assert!(c.drafts.len() >= 4, "{:?}", c.skipped);
+        assert!(
+            c.skipped.is_empty(),
+            "every curated file qualifies: {:?}",
+            c.skipped
+        );
+        assert_eq!(c.drafts.len(), EMBEDDED.len());
         assert!(c.drafts.iter().any(|r| r.family == Some(Family::Plain)));
         let (best, s) = c.nearest(&d("plain")).unwrap();
         assert_eq!(best.family, Some(Family::Plain));

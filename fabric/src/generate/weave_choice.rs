@@ -108,33 +108,224 @@ pub struct NamedFabric {
 /// The fabric table (`spec/fabric-knowledge.md` section 3), binary rows and
 /// the stand-ins for the others.
 pub const FABRICS: &[NamedFabric] = &[
-    NamedFabric { words: &["denim", "jeans", "jean"], weave: "twill 3/1 Z", fibre: "cotton", warp: "indigo", weft: Some("ecru"), note: "denim: 3/1 Z twill, indigo warp, undyed weft" },
-    NamedFabric { words: &["chambray"], weave: "plain", fibre: "cotton", warp: "light blue", weft: Some("white"), note: "chambray: plain weave, coloured warp, white weft" },
-    NamedFabric { words: &["oxford"], weave: "oxford", fibre: "cotton", warp: "light blue", weft: Some("white"), note: "oxford: 2x1 basket, coloured warp, white weft" },
-    NamedFabric { words: &["poplin"], weave: "plain", fibre: "cotton", warp: "white", weft: None, note: "poplin: plain weave, fine combed cotton" },
-    NamedFabric { words: &["broadcloth"], weave: "plain", fibre: "cotton", warp: "white", weft: None, note: "broadcloth: tight plain weave" },
-    NamedFabric { words: &["canvas"], weave: "plain", fibre: "cotton", warp: "ecru", weft: None, note: "canvas: plain weave, heavy ply yarns" },
-    NamedFabric { words: &["duck"], weave: "oxford", fibre: "cotton", warp: "ecru", weft: None, note: "duck: 2x1 warp basket, heavy ply yarns" },
-    NamedFabric { words: &["muslin", "calico", "voile", "lawn", "percale", "batiste", "cambric"], weave: "plain", fibre: "cotton", warp: "white", weft: None, note: "a plain-woven cotton" },
-    NamedFabric { words: &["gabardine"], weave: "twill 2/2 Z", fibre: "worsted", warp: "khaki", weft: None, note: "gabardine: warp-faced 2/2 twill, worsted" },
-    NamedFabric { words: &["drill"], weave: "twill 2/1 S", fibre: "cotton", warp: "khaki", weft: None, note: "drill: 2/1 warp-faced twill, often left-hand" },
-    NamedFabric { words: &["chino", "chinos", "twill-chino"], weave: "twill 2/1 Z", fibre: "cotton", warp: "khaki", weft: None, note: "chino: 2/1 twill, combed cotton" },
-    NamedFabric { words: &["serge"], weave: "twill 2/2 Z", fibre: "worsted", warp: "navy", weft: None, note: "serge: 2/2 twill, worsted" },
-    NamedFabric { words: &["tweed"], weave: "twill 2/2 Z", fibre: "woolen", warp: "heather brown", weft: None, note: "tweed: 2/2 twill in woolen-spun yarn" },
-    NamedFabric { words: &["flannel"], weave: "twill 2/2 Z", fibre: "woolen", warp: "heather grey", weft: None, note: "flannel: 2/2 twill, napped after weaving" },
-    NamedFabric { words: &["charmeuse"], weave: "satin 8/3", fibre: "silk", warp: "ivory", weft: None, note: "charmeuse: warp-faced silk satin" },
-    NamedFabric { words: &["taffeta"], weave: "plain", fibre: "silk", warp: "burgundy", weft: None, note: "taffeta: plain weave, filament, fine weft rib" },
-    NamedFabric { words: &["organza"], weave: "plain", fibre: "silk", warp: "ivory", weft: None, note: "organza: open plain weave, hard-twisted filament" },
-    NamedFabric { words: &["chiffon", "georgette"], weave: "plain", fibre: "silk", warp: "ivory", weft: None, note: "chiffon: open plain weave, crepe yarns" },
-    NamedFabric { words: &["shantung", "dupion", "dupioni"], weave: "plain", fibre: "silk", warp: "ivory", weft: None, note: "shantung: plain weave with a slubbed weft" },
-    NamedFabric { words: &["habotai", "pongee"], weave: "plain", fibre: "silk", warp: "ivory", weft: None, note: "a plain-woven silk" },
-    NamedFabric { words: &["velvet", "velour"], weave: "plain", fibre: "viscose", warp: "burgundy", weft: None, note: "velvet is a pile fabric (not binary); stand-in: its plain ground" },
-    NamedFabric { words: &["corduroy", "velveteen"], weave: "twill 2/1 Z", fibre: "cotton", warp: "tan", weft: None, note: "corduroy is a weft-pile fabric (not binary); stand-in: its twill ground" },
-    NamedFabric { words: &["terry", "towelling", "toweling"], weave: "plain", fibre: "cotton", warp: "white", weft: None, note: "terry is a loop-pile fabric (not binary); stand-in: its plain ground" },
-    NamedFabric { words: &["leno", "gauze", "cheesecloth"], weave: "plain", fibre: "cotton", warp: "white", weft: None, note: "leno has crossed warps (not binary); stand-in: open plain weave" },
-    NamedFabric { words: &["damask", "jacquard", "brocade"], weave: "satin 8/3", fibre: "silk", warp: "champagne", weft: None, note: "damask needs more than 16 shafts; stand-in: its satin ground" },
-    NamedFabric { words: &["suiting", "suit", "worsteds"], weave: "twill 2/2 Z", fibre: "worsted", warp: "navy", weft: None, note: "suiting: 2/2 twill in worsted (as serge)" },
-    NamedFabric { words: &["ottoman", "grosgrain", "bengaline"], weave: "warp rib 2", fibre: "silk", warp: "black", weft: None, note: "ottoman/grosgrain: warp rib with a thick weft" },
+    NamedFabric {
+        words: &["denim", "jeans", "jean"],
+        weave: "twill 3/1 Z",
+        fibre: "cotton",
+        warp: "indigo",
+        weft: Some("ecru"),
+        note: "denim: 3/1 Z twill, indigo warp, undyed weft",
+    },
+    NamedFabric {
+        words: &["chambray"],
+        weave: "plain",
+        fibre: "cotton",
+        warp: "light blue",
+        weft: Some("white"),
+        note: "chambray: plain weave, coloured warp, white weft",
+    },
+    NamedFabric {
+        words: &["oxford"],
+        weave: "oxford",
+        fibre: "cotton",
+        warp: "light blue",
+        weft: Some("white"),
+        note: "oxford: 2x1 basket, coloured warp, white weft",
+    },
+    NamedFabric {
+        words: &["poplin"],
+        weave: "plain",
+        fibre: "cotton",
+        warp: "white",
+        weft: None,
+        note: "poplin: plain weave, fine combed cotton",
+    },
+    NamedFabric {
+        words: &["broadcloth"],
+        weave: "plain",
+        fibre: "cotton",
+        warp: "white",
+        weft: None,
+        note: "broadcloth: tight plain weave",
+    },
+    NamedFabric {
+        words: &["canvas"],
+        weave: "plain",
+        fibre: "cotton",
+        warp: "ecru",
+        weft: None,
+        note: "canvas: plain weave, heavy ply yarns",
+    },
+    NamedFabric {
+        words: &["duck"],
+        weave: "oxford",
+        fibre: "cotton",
+        warp: "ecru",
+        weft: None,
+        note: "duck: 2x1 warp basket, heavy ply yarns",
+    },
+    NamedFabric {
+        words: &[
+            "muslin", "calico", "voile", "lawn", "percale", "batiste", "cambric",
+        ],
+        weave: "plain",
+        fibre: "cotton",
+        warp: "white",
+        weft: None,
+        note: "a plain-woven cotton",
+    },
+    NamedFabric {
+        words: &["gabardine"],
+        weave: "twill 2/2 Z",
+        fibre: "worsted",
+        warp: "khaki",
+        weft: None,
+        note: "gabardine: warp-faced 2/2 twill, worsted",
+    },
+    NamedFabric {
+        words: &["drill"],
+        weave: "twill 2/1 S",
+        fibre: "cotton",
+        warp: "khaki",
+        weft: None,
+        note: "drill: 2/1 warp-faced twill, often left-hand",
+    },
+    NamedFabric {
+        words: &["chino", "chinos", "twill-chino"],
+        weave: "twill 2/1 Z",
+        fibre: "cotton",
+        warp: "khaki",
+        weft: None,
+        note: "chino: 2/1 twill, combed cotton",
+    },
+    NamedFabric {
+        words: &["serge"],
+        weave: "twill 2/2 Z",
+        fibre: "worsted",
+        warp: "navy",
+        weft: None,
+        note: "serge: 2/2 twill, worsted",
+    },
+    NamedFabric {
+        words: &["tweed"],
+        weave: "twill 2/2 Z",
+        fibre: "woolen",
+        warp: "heather brown",
+        weft: None,
+        note: "tweed: 2/2 twill in woolen-spun yarn",
+    },
+    NamedFabric {
+        words: &["flannel"],
+        weave: "twill 2/2 Z",
+        fibre: "woolen",
+        warp: "heather grey",
+        weft: None,
+        note: "flannel: 2/2 twill, napped after weaving",
+    },
+    NamedFabric {
+        words: &["charmeuse"],
+        weave: "satin 8/3",
+        fibre: "silk",
+        warp: "ivory",
+        weft: None,
+        note: "charmeuse: warp-faced silk satin",
+    },
+    NamedFabric {
+        words: &["taffeta"],
+        weave: "plain",
+        fibre: "silk",
+        warp: "burgundy",
+        weft: None,
+        note: "taffeta: plain weave, filament, fine weft rib",
+    },
+    NamedFabric {
+        words: &["organza"],
+        weave: "plain",
+        fibre: "silk",
+        warp: "ivory",
+        weft: None,
+        note: "organza: open plain weave, hard-twisted filament",
+    },
+    NamedFabric {
+        words: &["chiffon", "georgette"],
+        weave: "plain",
+        fibre: "silk",
+        warp: "ivory",
+        weft: None,
+        note: "chiffon: open plain weave, crepe yarns",
+    },
+    NamedFabric {
+        words: &["shantung", "dupion", "dupioni"],
+        weave: "plain",
+        fibre: "silk",
+        warp: "ivory",
+        weft: None,
+        note: "shantung: plain weave with a slubbed weft",
+    },
+    NamedFabric {
+        words: &["habotai", "pongee"],
+        weave: "plain",
+        fibre: "silk",
+        warp: "ivory",
+        weft: None,
+        note: "a plain-woven silk",
+    },
+    NamedFabric {
+        words: &["velvet", "velour"],
+        weave: "plain",
+        fibre: "viscose",
+        warp: "burgundy",
+        weft: None,
+        note: "velvet is a pile fabric (not binary); stand-in: its plain ground",
+    },
+    NamedFabric {
+        words: &["corduroy", "velveteen"],
+        weave: "twill 2/1 Z",
+        fibre: "cotton",
+        warp: "tan",
+        weft: None,
+        note: "corduroy is a weft-pile fabric (not binary); stand-in: its twill ground",
+    },
+    NamedFabric {
+        words: &["terry", "towelling", "toweling"],
+        weave: "plain",
+        fibre: "cotton",
+        warp: "white",
+        weft: None,
+        note: "terry is a loop-pile fabric (not binary); stand-in: its plain ground",
+    },
+    NamedFabric {
+        words: &["leno", "gauze", "cheesecloth"],
+        weave: "plain",
+        fibre: "cotton",
+        warp: "white",
+        weft: None,
+        note: "leno has crossed warps (not binary); stand-in: open plain weave",
+    },
+    NamedFabric {
+        words: &["damask", "jacquard", "brocade"],
+        weave: "satin 8/3",
+        fibre: "silk",
+        warp: "champagne",
+        weft: None,
+        note: "damask needs more than 16 shafts; stand-in: its satin ground",
+    },
+    NamedFabric {
+        words: &["suiting", "suit", "worsteds"],
+        weave: "twill 2/2 Z",
+        fibre: "worsted",
+        warp: "navy",
+        weft: None,
+        note: "suiting: 2/2 twill in worsted (as serge)",
+    },
+    NamedFabric {
+        words: &["ottoman", "grosgrain", "bengaline"],
+        weave: "warp rib 2",
+        fibre: "silk",
+        warp: "black",
+        weft: None,
+        note: "ottoman/grosgrain: warp rib with a thick weft",
+    },
 ];
 
 /// What the weave choice decided.
@@ -190,8 +381,13 @@ fn numbers(p: &mut Prompt) -> Numbers {
             continue;
         }
         // N-harness / N-shaft / N-end / N harness
-        let suffixes = ["-harness", "-shaft", "-end", "-ends", "-leaf", "harness", "shaft"];
-        if let Some(num) = suffixes.iter().find_map(|s| w.strip_suffix(s).and_then(parse_int)) {
+        let suffixes = [
+            "-harness", "-shaft", "-end", "-ends", "-leaf", "harness", "shaft",
+        ];
+        if let Some(num) = suffixes
+            .iter()
+            .find_map(|s| w.strip_suffix(s).and_then(parse_int))
+        {
             n.harness = Some(num);
             p.mark(i..i + 1);
             i += 1;
@@ -243,7 +439,11 @@ fn numbers(p: &mut Prompt) -> Numbers {
             _ => {}
         }
         if (w == "right" || w == "left") && p.word(i + 1) == "hand" {
-            n.dir = Some(if w == "right" { Direction::Z } else { Direction::S });
+            n.dir = Some(if w == "right" {
+                Direction::Z
+            } else {
+                Direction::S
+            });
             p.mark(i..i + 2);
         }
         i += 1;
@@ -268,7 +468,9 @@ fn valid_satin_moves(n: usize) -> Vec<usize> {
         }
         a
     };
-    (2..n.saturating_sub(1)).filter(|&m| gcd(m, n) == 1).collect()
+    (2..n.saturating_sub(1))
+        .filter(|&m| gcd(m, n) == 1)
+        .collect()
 }
 
 /// The default move for an n-end satin: the table's first (`8/3`, `5/2`).
@@ -289,7 +491,9 @@ fn default_move(n: usize) -> Option<usize> {
 pub fn crepe(seed: u64) -> Draft {
     let mut state = seed ^ 0x9E37_79B9_7F4A_7C15;
     let mut next = || {
-        state = state.wrapping_mul(6_364_136_223_846_793_005).wrapping_add(1_442_695_040_888_963_407);
+        state = state
+            .wrapping_mul(6_364_136_223_846_793_005)
+            .wrapping_add(1_442_695_040_888_963_407);
         (state >> 33) as u32
     };
     let bit = |row: u8, e: i64| row >> (e.rem_euclid(8) as u32) & 1 == 1;
@@ -304,11 +508,16 @@ pub fn crepe(seed: u64) -> Draft {
         }
         best
     };
-    let mut cands: Vec<u8> = (0..=255u8).filter(|&r| (3..=5).contains(&r.count_ones()) && max_run(&|e| bit(r, e)) <= 3).collect();
+    let mut cands: Vec<u8> = (0..=255u8)
+        .filter(|&r| (3..=5).contains(&r.count_ones()) && max_run(&|e| bit(r, e)) <= 3)
+        .collect();
     for i in (1..cands.len()).rev() {
         cands.swap(i, next() as usize % (i + 1));
     }
-    let limits = Limits { max_float: 3, ..Limits::target_16() };
+    let limits = Limits {
+        max_float: 3,
+        ..Limits::target_16()
+    };
     // local rules between row p and the rows before it (non-cyclic in p)
     let fits = |rows: &[u8], r: u8| {
         let p = rows.len();
@@ -318,7 +527,9 @@ pub fn crepe(seed: u64) -> Draft {
             }
             if p >= 2 {
                 for s in [1i64, -1] {
-                    if bit(rows[p - 1], e - s) == bit(r, e) && bit(rows[p - 2], e - 2 * s) == bit(r, e) {
+                    if bit(rows[p - 1], e - s) == bit(r, e)
+                        && bit(rows[p - 2], e - 2 * s) == bit(r, e)
+                    {
                         return false;
                     }
                 }
@@ -353,8 +564,13 @@ pub fn crepe(seed: u64) -> Draft {
             let ext: Vec<u8> = rows.iter().chain(rows.iter().take(3)).copied().collect();
             let closed = (8..11).all(|p| fits(&ext[..p], ext[p]));
             let d = Draft::from_fn(8, 8, |e, p| bit(rows[p], e as i64));
-            if let Some(d) = d.filter(|d| closed && check_with(d, &limits).is_ok() && crate::rules::minimal_repeat(d) == (8, 8)) {
-                let balanced = (0..8).all(|e| (3..=5).contains(&d.column(e).iter().filter(|&&b| b).count()));
+            if let Some(d) = d.filter(|d| {
+                closed
+                    && check_with(d, &limits).is_ok()
+                    && crate::rules::minimal_repeat(d) == (8, 8)
+            }) {
+                let balanced =
+                    (0..8).all(|e| (3..=5).contains(&d.column(e).iter().filter(|&&b| b).count()));
                 if balanced {
                     return d;
                 }
@@ -380,10 +596,33 @@ pub fn choose(p: &mut Prompt, seed: u64) -> WeaveChoice {
     let mut family = None;
     // structure words, most specific first
     let words: &[(&[&str], Family)] = &[
-        (&["houndstooth", "hounds-tooth", "dogtooth", "puppytooth", "pied-de-poule"], Family::Houndstooth),
+        (
+            &[
+                "houndstooth",
+                "hounds-tooth",
+                "dogtooth",
+                "puppytooth",
+                "pied-de-poule",
+            ],
+            Family::Houndstooth,
+        ),
         (&["herringbone", "chevron-twill"], Family::Herringbone),
-        (&["birdseye", "bird's-eye", "birds-eye", "goose-eye", "diamond", "diamonds", "diaper"], Family::Diamond),
-        (&["chevron", "point", "zigzag", "zig-zag"], Family::PointTwill),
+        (
+            &[
+                "birdseye",
+                "bird's-eye",
+                "birds-eye",
+                "goose-eye",
+                "diamond",
+                "diamonds",
+                "diaper",
+            ],
+            Family::Diamond,
+        ),
+        (
+            &["chevron", "point", "zigzag", "zig-zag"],
+            Family::PointTwill,
+        ),
         (&["broken"], Family::BrokenTwill),
         (&["sateen"], Family::Sateen),
         (&["satin"], Family::Satin),
@@ -392,7 +631,10 @@ pub fn choose(p: &mut Prompt, seed: u64) -> WeaveChoice {
         (&["overshot", "coverlet"], Family::Overshot),
         (&["monk's", "monks"], Family::MonksBelt),
         (&["crepe", "crêpe", "crape"], Family::Crepe),
-        (&["basket", "hopsack", "panama", "matt", "basketweave"], Family::Basket),
+        (
+            &["basket", "hopsack", "panama", "matt", "basketweave"],
+            Family::Basket,
+        ),
         (&["rib", "ribbed", "repp", "rep"], Family::Rib),
         (&["twill", "twilled", "twills"], Family::Twill),
         (&["plain", "tabby"], Family::Plain),
@@ -422,10 +664,15 @@ pub fn choose(p: &mut Prompt, seed: u64) -> WeaveChoice {
         family.get_or_insert(Family::Diamond);
     }
     // crepe with silk is the crepe-yarn plain weave (section 8)
-    let silk = ["silk", "chine", "chiffon", "georgette"].iter().any(|w| p.tokens.iter().any(|t| t.text == *w));
+    let silk = ["silk", "chine", "chiffon", "georgette"]
+        .iter()
+        .any(|w| p.tokens.iter().any(|t| t.text == *w));
     if family == Some(Family::Crepe) && silk {
         family = Some(Family::Plain);
-        reasons.push("crepe with silk: plain weave in high-twist crepe yarns (fabric-knowledge section 8)".into());
+        reasons.push(
+            "crepe with silk: plain weave in high-twist crepe yarns (fabric-knowledge section 8)"
+                .into(),
+        );
         if p.take(&["de"]) {
             p.take(&["chine"]);
         }
@@ -437,24 +684,35 @@ pub fn choose(p: &mut Prompt, seed: u64) -> WeaveChoice {
             reasons.push(format!("`{}` named in the prompt", f.name()));
             f
         }
-        None => match (&fabric_weave, &nums.runs) {
-            (_, Some(r)) if r.len() >= 2 && r.len() % 2 == 0 && fabric.is_none() => {
-                reasons.push("a/b numbers without a structure word: a twill".into());
-                Family::Twill
+        None => {
+            match (&fabric_weave, &nums.runs) {
+                (_, Some(r)) if r.len() >= 2 && r.len() % 2 == 0 && fabric.is_none() => {
+                    reasons.push("a/b numbers without a structure word: a twill".into());
+                    Family::Twill
+                }
+                (Some(w), _) => {
+                    reasons.push(format!(
+                        "{} (fabric-knowledge section 3)",
+                        fabric.map_or("", |f| f.note)
+                    ));
+                    family_of(w)
+                }
+                _ if p
+                    .tokens
+                    .iter()
+                    .any(|t| ["tartan", "plaid", "glen", "prince"].contains(&t.text.as_str())) =>
+                {
+                    reasons.push("tartan and glen checks are woven in 2/2 twill (fabric-knowledge section 2)".into());
+                    Family::Twill
+                }
+                _ => {
+                    reasons.push(
+                        "no weave named: plain weave, the default of maximum interlacement".into(),
+                    );
+                    Family::Plain
+                }
             }
-            (Some(w), _) => {
-                reasons.push(format!("{} (fabric-knowledge section 3)", fabric.map_or("", |f| f.note)));
-                family_of(w)
-            }
-            _ if p.tokens.iter().any(|t| ["tartan", "plaid", "glen", "prince"].contains(&t.text.as_str())) => {
-                reasons.push("tartan and glen checks are woven in 2/2 twill (fabric-knowledge section 2)".into());
-                Family::Twill
-            }
-            _ => {
-                reasons.push("no weave named: plain weave, the default of maximum interlacement".into());
-                Family::Plain
-            }
-        },
+        }
     };
     let dir = nums.dir.unwrap_or(match &fabric_weave {
         Some(Weave::Twill { dir, .. }) => *dir,
@@ -466,25 +724,47 @@ pub fn choose(p: &mut Prompt, seed: u64) -> WeaveChoice {
     };
     let twill_runs = |default: &[usize]| -> Vec<usize> {
         match &nums.runs {
-            Some(r) if r.len() % 2 == 0 && r.iter().all(|&x| x >= 1) && r.iter().sum::<usize>() <= 8 => r.clone(),
+            Some(r)
+                if r.len() % 2 == 0
+                    && r.iter().all(|&x| x >= 1)
+                    && r.iter().sum::<usize>() <= 8 =>
+            {
+                r.clone()
+            }
             _ => fabric_runs.clone().unwrap_or(default.to_vec()),
         }
     };
     let weave = match family {
         Family::Plain => Some(Weave::Plain),
         Family::Basket => {
-            let a = nums.runs.as_ref().map(|r| r[0]).or(nums.harness).or(nums.bare).unwrap_or(2).clamp(2, 8);
+            let a = nums
+                .runs
+                .as_ref()
+                .map(|r| r[0])
+                .or(nums.harness)
+                .or(nums.bare)
+                .unwrap_or(2)
+                .clamp(2, 8);
             Some(Weave::Basket(a))
         }
         Family::Oxford => Some(Weave::Oxford),
         Family::Rib => {
-            let k = nums.harness.or(nums.bare).or(nums.runs.as_ref().map(|r| r[0])).unwrap_or(2).clamp(2, 8);
+            let k = nums
+                .harness
+                .or(nums.bare)
+                .or(nums.runs.as_ref().map(|r| r[0]))
+                .unwrap_or(2)
+                .clamp(2, 8);
             if p.take(&["weft"]) {
                 Some(Weave::WeftRib(k))
             } else {
                 p.take(&["warp"]);
                 match fabric_weave {
-                    Some(w @ Weave::WarpRib(_)) if nums.harness.is_none() && nums.bare.is_none() => Some(w),
+                    Some(w @ Weave::WarpRib(_))
+                        if nums.harness.is_none() && nums.bare.is_none() =>
+                    {
+                        Some(w)
+                    }
                     _ => Some(Weave::WarpRib(k)),
                 }
             }
@@ -498,8 +778,17 @@ pub fn choose(p: &mut Prompt, seed: u64) -> WeaveChoice {
         }
         Family::BrokenTwill => {
             let runs = match &nums.runs {
-                Some(r) if r.len() == 2 && r.iter().sum::<usize>() == 4 && r.iter().all(|&x| x >= 1) => r.clone(),
-                _ => fabric_runs.clone().filter(|r| r.iter().sum::<usize>() == 4).unwrap_or(vec![2, 2]),
+                Some(r)
+                    if r.len() == 2
+                        && r.iter().sum::<usize>() == 4
+                        && r.iter().all(|&x| x >= 1) =>
+                {
+                    r.clone()
+                }
+                _ => fabric_runs
+                    .clone()
+                    .filter(|r| r.iter().sum::<usize>() == 4)
+                    .unwrap_or(vec![2, 2]),
             };
             Some(Weave::BrokenTwill { runs })
         }
@@ -508,21 +797,29 @@ pub fn choose(p: &mut Prompt, seed: u64) -> WeaveChoice {
             let n: usize = runs.iter().sum();
             let mut period = nums.harness.unwrap_or(8).max(n);
             if 2 * period > 16 {
-                reasons.push(format!("herringbone stripe {period} would exceed 16 ends: 8"));
+                reasons.push(format!(
+                    "herringbone stripe {period} would exceed 16 ends: 8"
+                ));
                 period = 8;
             }
             Some(Weave::Herringbone { runs, period })
         }
-        Family::PointTwill => Some(Weave::PointTwill { runs: twill_runs(&[2, 2]) }),
+        Family::PointTwill => Some(Weave::PointTwill {
+            runs: twill_runs(&[2, 2]),
+        }),
         Family::Diamond if goose => Some(Weave::GooseEye),
         Family::Diamond if birdseye || nums.runs.is_none() => Some(Weave::Birdseye),
-        Family::Diamond => Some(Weave::Diamond { runs: twill_runs(&[2, 2]) }),
+        Family::Diamond => Some(Weave::Diamond {
+            runs: twill_runs(&[2, 2]),
+        }),
         Family::Satin | Family::Sateen => {
             let warp_faced = nums.warp_faced.unwrap_or(family == Family::Satin);
             let default_n = if family == Family::Satin { 8 } else { 5 };
             let mut n = nums.harness.unwrap_or(default_n);
             if !(5..=16).contains(&n) || default_move(n).is_none() {
-                reasons.push(format!("no regular {n}-end satin within 16 (n = 4 and 6 have none): {default_n}-end"));
+                reasons.push(format!(
+                    "no regular {n}-end satin within 16 (n = 4 and 6 have none): {default_n}-end"
+                ));
                 n = default_n;
             }
             let m = match nums.moves {
@@ -563,26 +860,54 @@ pub fn choose(p: &mut Prompt, seed: u64) -> WeaveChoice {
     // the family follows the draft built (a warp-faced `sateen` is a satin)
     let family = weave.as_ref().map_or(family, family_of);
     let (weave, draft, family) = match built {
-        Some(d) if d.width <= 16 && d.height <= 16 && check_with(&d, &limits_for(family)).is_ok() => (weave, d, family),
+        Some(d)
+            if d.width <= 16 && d.height <= 16 && check_with(&d, &limits_for(family)).is_ok() =>
+        {
+            (weave, d, family)
+        }
         _ => {
-            reasons.push(format!("the {} draft did not fit 16 x 16 or broke a weaving rule: plain weave", family.name()));
-            (Some(Weave::Plain), Weave::Plain.draft().unwrap_or_else(|_| unreachable!()), Family::Plain)
+            reasons.push(format!(
+                "the {} draft did not fit 16 x 16 or broke a weaving rule: plain weave",
+                family.name()
+            ));
+            (
+                Some(Weave::Plain),
+                Weave::Plain.draft().unwrap_or_else(|_| unreachable!()),
+                Family::Plain,
+            )
         }
     };
     if let Some(w) = &weave {
-        reasons.push(format!("draft `{w}`, {} x {} repeat", draft.width, draft.height));
+        reasons.push(format!(
+            "draft `{w}`, {} x {} repeat",
+            draft.width, draft.height
+        ));
     }
-    WeaveChoice { family, weave, draft, fabric, reasons }
+    WeaveChoice {
+        family,
+        weave,
+        draft,
+        fabric,
+        reasons,
+    }
 }
 
 /// The float limit a family allows (fabric-knowledge section 4, rule 5).
 pub fn limits_for(family: Family) -> Limits {
     let max_float = match family {
-        Family::Satin | Family::Sateen | Family::Overshot | Family::MonksBelt | Family::Waffle | Family::Huck => 15,
+        Family::Satin
+        | Family::Sateen
+        | Family::Overshot
+        | Family::MonksBelt
+        | Family::Waffle
+        | Family::Huck => 15,
         Family::Crepe => 3,
         _ => 8,
     };
-    Limits { max_float, ..Limits::target_16() }
+    Limits {
+        max_float,
+        ..Limits::target_16()
+    }
 }
 
 /// The family of a library weave.
@@ -597,7 +922,9 @@ pub fn family_of(w: &Weave) -> Family {
         Weave::Herringbone { .. } => Family::Herringbone,
         Weave::PointTwill { .. } => Family::PointTwill,
         Weave::Diamond { .. } | Weave::Birdseye | Weave::GooseEye => Family::Diamond,
-        Weave::Satin { warp_faced: true, .. } => Family::Satin,
+        Weave::Satin {
+            warp_faced: true, ..
+        } => Family::Satin,
         Weave::Satin { .. } => Family::Sateen,
         Weave::Waffle(_) => Family::Waffle,
         Weave::Huck => Family::Huck,
@@ -618,17 +945,44 @@ mod tests {
     #[test]
     fn numbers_refine_the_family() {
         let c = pick("navy 3/1 twill, left-hand");
-        assert_eq!(c.weave, Some(Weave::Twill { runs: vec![3, 1], dir: Direction::S }));
+        assert_eq!(
+            c.weave,
+            Some(Weave::Twill {
+                runs: vec![3, 1],
+                dir: Direction::S
+            })
+        );
         let c = pick("5-harness satin");
-        assert_eq!(c.weave, Some(Weave::Satin { n: 5, m: 2, warp_faced: true }));
+        assert_eq!(
+            c.weave,
+            Some(Weave::Satin {
+                n: 5,
+                m: 2,
+                warp_faced: true
+            })
+        );
         let c = pick("8 shaft satin move 5");
-        assert_eq!(c.weave, Some(Weave::Satin { n: 8, m: 5, warp_faced: true }));
+        assert_eq!(
+            c.weave,
+            Some(Weave::Satin {
+                n: 8,
+                m: 5,
+                warp_faced: true
+            })
+        );
     }
 
     #[test]
     fn invalid_numbers_are_repaired_with_a_reason() {
         let c = pick("satin 8-harness move 4");
-        assert_eq!(c.weave, Some(Weave::Satin { n: 8, m: 3, warp_faced: true }));
+        assert_eq!(
+            c.weave,
+            Some(Weave::Satin {
+                n: 8,
+                m: 3,
+                warp_faced: true
+            })
+        );
         assert!(c.reasons.iter().any(|r| r.contains("move 4 is not valid")));
         let c = pick("6-harness satin");
         assert!(c.reasons.iter().any(|r| r.contains("n = 4 and 6")));

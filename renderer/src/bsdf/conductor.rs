@@ -30,11 +30,26 @@ pub struct Conductor {
 pub fn conductor_preset(name: &str) -> Option<(Rgb, Rgb)> {
     Some(match name {
         "none" => (Rgb::ZERO, Rgb::ONE),
-        "Au" => (Rgb::new(0.1430, 0.3753, 1.4420), Rgb::new(3.9830, 2.3856, 1.6034)),
-        "Ag" => (Rgb::new(0.1553, 0.1167, 0.1384), Rgb::new(4.8284, 3.1222, 2.1469)),
-        "Al" => (Rgb::new(1.6575, 0.8804, 0.5212), Rgb::new(9.2238, 6.2695, 4.8370)),
-        "Cu" => (Rgb::new(0.2010, 0.9237, 1.1022), Rgb::new(3.9133, 2.4530, 2.1421)),
-        "Cr" => (Rgb::new(4.3697, 2.9165, 1.6549), Rgb::new(5.2065, 4.2313, 3.7547)),
+        "Au" => (
+            Rgb::new(0.1430, 0.3753, 1.4420),
+            Rgb::new(3.9830, 2.3856, 1.6034),
+        ),
+        "Ag" => (
+            Rgb::new(0.1553, 0.1167, 0.1384),
+            Rgb::new(4.8284, 3.1222, 2.1469),
+        ),
+        "Al" => (
+            Rgb::new(1.6575, 0.8804, 0.5212),
+            Rgb::new(9.2238, 6.2695, 4.8370),
+        ),
+        "Cu" => (
+            Rgb::new(0.2010, 0.9237, 1.1022),
+            Rgb::new(3.9133, 2.4530, 2.1421),
+        ),
+        "Cr" => (
+            Rgb::new(4.3697, 2.9165, 1.6549),
+            Rgb::new(5.2065, 4.2313, 3.7547),
+        ),
         _ => return None,
     })
 }
@@ -58,6 +73,12 @@ impl Bsdf for Conductor {
             return None;
         }
         let weight = fresnel_conductor(wo.z, self.eta, self.k) * self.specular_reflectance;
-        Some(BsdfSample { wi: Vec3::new(-wo.x, -wo.y, wo.z), weight, pdf: 1.0, lobe: BsdfFlags::DELTA_REFLECTION, eta: 1.0 })
+        Some(BsdfSample {
+            wi: Vec3::new(-wo.x, -wo.y, wo.z),
+            weight,
+            pdf: 1.0,
+            lobe: BsdfFlags::DELTA_REFLECTION,
+            eta: 1.0,
+        })
     }
 }

@@ -101,7 +101,11 @@ mod tests {
 
     #[test]
     fn refraction_obeys_snell() {
-        let d = Dielectric { eta: 1.5, specular_reflectance: Rgb::ONE, specular_transmittance: Rgb::ONE };
+        let d = Dielectric {
+            eta: 1.5,
+            specular_reflectance: Rgb::ONE,
+            specular_transmittance: Rgb::ONE,
+        };
         let wo = Vec3::new(0.6, 0.0, 0.8);
         let s = d.sample(wo, 0.99, Vec2::ZERO).unwrap();
         assert_eq!(s.lobe, BsdfFlags::DELTA_TRANSMISSION);

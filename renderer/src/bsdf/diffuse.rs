@@ -49,6 +49,12 @@ impl Bsdf for Diffuse {
         }
         let wi = warp::square_to_cosine_hemisphere(u);
         let pdf = warp::cosine_hemisphere_pdf(wi);
-        (pdf > 0.0).then_some(BsdfSample { wi, weight: self.reflectance, pdf, lobe: BsdfFlags::DIFFUSE_REFLECTION, eta: 1.0 })
+        (pdf > 0.0).then_some(BsdfSample {
+            wi,
+            weight: self.reflectance,
+            pdf,
+            lobe: BsdfFlags::DIFFUSE_REFLECTION,
+            eta: 1.0,
+        })
     }
 }

@@ -85,8 +85,20 @@ pub struct Perspective {
 
 impl Perspective {
     /// The camera for a horizontal field of view `x_fov_deg`.
-    pub fn new(to_world: Mat4, x_fov_deg: f32, film_size: Vec2, near_clip: f32, far_clip: f32) -> Self {
-        Self { to_world, tan_half_x: (x_fov_deg.to_radians() * 0.5).tan(), film_size, near_clip, far_clip }
+    pub fn new(
+        to_world: Mat4,
+        x_fov_deg: f32,
+        film_size: Vec2,
+        near_clip: f32,
+        far_clip: f32,
+    ) -> Self {
+        Self {
+            to_world,
+            tan_half_x: (x_fov_deg.to_radians() * 0.5).tan(),
+            film_size,
+            near_clip,
+            far_clip,
+        }
     }
 
     /// The ray through full-film position `film` (pixels).
@@ -133,7 +145,11 @@ mod tests {
         assert!((y - 2.0 * 2.0f32.atan().to_degrees()).abs() < 1e-4);
         assert_eq!(x_fov(30.0, FovAxis::Smaller, 100.0, 200.0), 30.0);
         assert_eq!(x_fov(30.0, FovAxis::Larger, 200.0, 100.0), 30.0);
-        assert!((x_fov(30.0, FovAxis::Smaller, 200.0, 100.0) - x_fov(30.0, FovAxis::Y, 200.0, 100.0)).abs() < 1e-6);
+        assert!(
+            (x_fov(30.0, FovAxis::Smaller, 200.0, 100.0) - x_fov(30.0, FovAxis::Y, 200.0, 100.0))
+                .abs()
+                < 1e-6
+        );
         let d = x_fov(60.0, FovAxis::Diagonal, 300.0, 400.0);
         let t = (30.0f32.to_radians()).tan() * 300.0 / 500.0;
         assert!((d - 2.0 * t.atan().to_degrees()).abs() < 1e-4);

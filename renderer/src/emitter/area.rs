@@ -20,8 +20,19 @@ fn from_position(ref_p: Vec3, p: Vec3, n: Vec3, pdf_area: f32) -> Option<Directi
     }
     let d = v / dist;
     let cos = n.dot(d).abs();
-    let pdf = if cos > 0.0 { pdf_area * dist2 / cos } else { 0.0 };
-    Some(DirectionSample { p, n, d, dist, pdf, delta: false })
+    let pdf = if cos > 0.0 {
+        pdf_area * dist2 / cos
+    } else {
+        0.0
+    };
+    Some(DirectionSample {
+        p,
+        n,
+        d,
+        dist,
+        pdf,
+        delta: false,
+    })
 }
 
 /// Samples a direction from `ref_p` toward `shape`; also returns the UV of
@@ -34,7 +45,8 @@ pub fn sample_direction(shape: &Shape, ref_p: Vec3, u: Vec2) -> Option<(Directio
             let inv_dc = dc2.sqrt().recip();
             let sin_max = s.radius * inv_dc;
             let cos_max = (1.0 - sin_max * sin_max).max(0.0).sqrt();
-            let d = Frame::from_normal(dc * inv_dc).to_world(warp::square_to_uniform_cone(u, cos_max));
+            let d =
+                Frame::from_normal(dc * inv_dc).to_world(warp::square_to_uniform_cone(u, cos_max));
             // Nearest intersection of the ray ref_p + t·d with the sphere.
             let b = dc.dot(d);
             let disc = (s.radius * s.radius - (dc2 - b * b)).max(0.0);
@@ -48,7 +60,14 @@ pub fn sample_direction(shape: &Shape, ref_p: Vec3, u: Vec2) -> Option<(Directio
             if !pdf.is_finite() {
                 return None;
             }
-            let ds = DirectionSample { p, n, d, dist: t, pdf, delta: false };
+            let ds = DirectionSample {
+                p,
+                n,
+                d,
+                dist: t,
+                pdf,
+                delta: false,
+            };
             return Some((ds, sphere_uv(s, p)));
         }
     }

@@ -62,7 +62,12 @@ impl Emitter {
 
     /// Samples a direction from `ref_p` toward the emitter. Returns the
     /// sample and its weight `L/pdf`, or `None` if nothing can be sampled.
-    pub fn sample_direction(&self, shapes: &[Shape], ref_p: Vec3, u: Vec2) -> Option<(DirectionSample, Rgb)> {
+    pub fn sample_direction(
+        &self,
+        shapes: &[Shape],
+        ref_p: Vec3,
+        u: Vec2,
+    ) -> Option<(DirectionSample, Rgb)> {
         match self {
             Emitter::Area { shape, radiance } => {
                 let (ds, uv) = area::sample_direction(&shapes[*shape as usize], ref_p, u)?;
@@ -71,12 +76,22 @@ impl Emitter {
                 }
                 Some((ds, radiance.eval(uv) / ds.pdf))
             }
-            Emitter::Point { position, intensity } => {
+            Emitter::Point {
+                position,
+                intensity,
+            } => {
                 let v = *position - ref_p;
                 let dist2 = v.length_squared();
                 let dist = dist2.sqrt();
                 (dist > 0.0).then(|| {
-                    let ds = DirectionSample { p: *position, n: Vec3::ZERO, d: v / dist, dist, pdf: 1.0, delta: true };
+                    let ds = DirectionSample {
+                        p: *position,
+                        n: Vec3::ZERO,
+                        d: v / dist,
+                        dist,
+                        pdf: 1.0,
+                        delta: true,
+                    };
                     (ds, *intensity / dist2)
                 })
             }

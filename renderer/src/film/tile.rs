@@ -21,7 +21,11 @@ pub struct Tile {
 impl Tile {
     /// An empty tile covering crop-relative pixels `[x, x+w) × [y, y+h)`.
     pub fn new(x: u32, y: u32, w: u32, h: u32, filter: Filter) -> Self {
-        let border = if filter.is_pixel_box() { 0 } else { (filter.radius() - 0.5).ceil().max(0.0) as i32 };
+        let border = if filter.is_pixel_box() {
+            0
+        } else {
+            (filter.radius() - 0.5).ceil().max(0.0) as i32
+        };
         let (bw, bh) = (w + 2 * border as u32, h + 2 * border as u32);
         Self {
             x0: x as i32 - border,
@@ -110,8 +114,18 @@ mod tests {
 
     #[test]
     fn constant_radiance_develops_to_itself() {
-        for filter in [Filter::Box { radius: 0.5 }, Filter::Tent { radius: 1.0 }, Filter::default()] {
-            let film = Film { width: 8, height: 6, crop_offset: (0, 0), crop_size: (8, 6), filter };
+        for filter in [
+            Filter::Box { radius: 0.5 },
+            Filter::Tent { radius: 1.0 },
+            Filter::default(),
+        ] {
+            let film = Film {
+                width: 8,
+                height: 6,
+                crop_offset: (0, 0),
+                crop_size: (8, 6),
+                filter,
+            };
             let mut rng = crate::math::Pcg32::new(3, 0);
             let tiles: Vec<Tile> = film
                 .tiles(4)
@@ -121,7 +135,11 @@ mod tests {
                     for py in y..y + h {
                         for px in x..x + w {
                             for _ in 0..4 {
-                                t.put(px as f32 + rng.next_f32(), py as f32 + rng.next_f32(), Vec3::splat(0.25));
+                                t.put(
+                                    px as f32 + rng.next_f32(),
+                                    py as f32 + rng.next_f32(),
+                                    Vec3::splat(0.25),
+                                );
                             }
                         }
                     }
@@ -129,7 +147,12 @@ mod tests {
                 })
                 .collect();
             let img = film.develop(&tiles);
-            assert!(img.pixels.iter().all(|p| (*p - Vec3::splat(0.25)).abs().max_element() < 1e-5), "{filter:?}");
+            assert!(
+                img.pixels
+                    .iter()
+                    .all(|p| (*p - Vec3::splat(0.25)).abs().max_element() < 1e-5),
+                "{filter:?}"
+            );
         }
     }
 }

@@ -38,7 +38,11 @@ impl Direct {
         let frac_lum = self.emitter_samples as f32 / sum;
         let frac_bsdf = self.bsdf_samples as f32 / sum;
         let mut result = Rgb::ZERO;
-        let hit = if self.hide_emitters { skip_area_emitters(scene, ray) } else { scene.intersect(&ray) };
+        let hit = if self.hide_emitters {
+            skip_area_emitters(scene, ray)
+        } else {
+            scene.intersect(&ray)
+        };
         let Some(si) = hit else {
             if !self.hide_emitters {
                 if let Some(env) = scene.environment {
@@ -53,10 +57,13 @@ impl Direct {
                 result += em.eval_surface(&si, wo);
             }
         }
-        let bsdf = scene.materials[scene.shape_info[si.shape as usize].material as usize].bsdf(&si, wo);
+        let bsdf =
+            scene.materials[scene.shape_info[si.shape as usize].material as usize].bsdf(&si, wo);
         if bsdf.flags().has(BsdfFlags::SMOOTH) {
             for _ in 0..self.emitter_samples {
-                if let Some((ds, em_weight)) = scene.sample_emitter_direction(&si, sampler.next_2d()) {
+                if let Some((ds, em_weight)) =
+                    scene.sample_emitter_direction(&si, sampler.next_2d())
+                {
                     let (f, pdf) = bsdf.eval_pdf(wo, ds.d);
                     let w = if ds.delta {
                         1.0
@@ -70,7 +77,9 @@ impl Direct {
         for _ in 0..self.bsdf_samples {
             let u1 = sampler.next_1d();
             let u2 = sampler.next_2d();
-            let Some(bs) = bsdf.sample(wo, u1, u2) else { continue };
+            let Some(bs) = bsdf.sample(wo, u1, u2) else {
+                continue;
+            };
             if bs.weight == Rgb::ZERO {
                 continue;
             }
@@ -78,18 +87,39 @@ impl Direct {
             let delta = bs.lobe.has(BsdfFlags::DELTA);
             match scene.intersect(&ray2) {
                 Some(hit) => {
-                    let Some(em) = scene.emitter_of(&hit) else { continue };
+                    let Some(em) = scene.emitter_of(&hit) else {
+                        continue;
+                    };
                     let le = em.eval_surface(&hit, -ray2.d);
-                    let em_pdf = if delta { 0.0 } else { scene.pdf_emitter_direction(em, si.p, &hit_direction_sample(si.p, &hit)) };
-                    result += bs.weight * le * mis_weight(bs.pdf * frac_bsdf, em_pdf * frac_lum) / self.bsdf_samples as f32;
+                    let em_pdf = if delta {
+                        0.0
+                    } else {
+                        scene.pdf_emitter_direction(em, si.p, &hit_direction_sample(si.p, &hit))
+                    };
+                    result += bs.weight * le * mis_weight(bs.pdf * frac_bsdf, em_pdf * frac_lum)
+                        / self.bsdf_samples as f32;
                 }
                 None => {
-                    let Some(env) = scene.environment else { continue };
+                    let Some(env) = scene.environment else {
+                        continue;
+                    };
                     let em = &scene.emitters[env as usize];
                     let le = em.eval_environment(ray2.d);
-                    let ds = crate::emitter::DirectionSample { p: si.p + ray2.d, n: -ray2.d, d: ray2.d, dist: f32::INFINITY, pdf: 0.0, delta: false };
-                    let em_pdf = if delta { 0.0 } else { scene.pdf_emitter_direction(em, si.p, &ds) };
-                    result += bs.weight * le * mis_weight(bs.pdf * frac_bsdf, em_pdf * frac_lum) / self.bsdf_samples as f32;
+                    let ds = crate::emitter::DirectionSample {
+                        p: si.p + ray2.d,
+                        n: -ray2.d,
+                        d: ray2.d,
+                        dist: f32::INFINITY,
+                        pdf: 0.0,
+                        delta: false,
+                    };
+                    let em_pdf = if delta {
+                        0.0
+                    } else {
+                        scene.pdf_emitter_direction(em, si.p, &ds)
+                    };
+                    result += bs.weight * le * mis_weight(bs.pdf * frac_bsdf, em_pdf * frac_lum)
+                        / self.bsdf_samples as f32;
                 }
             }
         }

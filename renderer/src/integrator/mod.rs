@@ -49,7 +49,14 @@ pub fn mis_weight(pdf_a: f32, pdf_b: f32) -> f32 {
 pub fn hit_direction_sample(from: glam::Vec3, hit: &SurfaceInteraction) -> DirectionSample {
     let v = hit.p - from;
     let dist = v.length();
-    DirectionSample { p: hit.p, n: hit.sh_frame.n, d: v / dist, dist, pdf: 0.0, delta: false }
+    DirectionSample {
+        p: hit.p,
+        n: hit.sh_frame.n,
+        d: v / dist,
+        dist,
+        pdf: 0.0,
+        delta: false,
+    }
 }
 
 /// Continues a camera ray through area emitters (Mitsuba's

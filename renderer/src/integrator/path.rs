@@ -44,7 +44,11 @@ impl Path {
         let mut prev: Option<crate::geometry::SurfaceInteraction> = None;
         let mut prev_pdf = 1.0f32;
         let mut prev_delta = true;
-        let mut hit = if self.hide_emitters { skip_area_emitters(scene, ray) } else { scene.intersect(&ray) };
+        let mut hit = if self.hide_emitters {
+            skip_area_emitters(scene, ray)
+        } else {
+            scene.intersect(&ray)
+        };
         if self.hide_emitters && hit.is_none() {
             return Rgb::ZERO;
         }
@@ -94,19 +98,28 @@ impl Path {
                 break;
             }
             let wo = -ray.d;
-            let bsdf = scene.materials[scene.shape_info[si.shape as usize].material as usize].bsdf(&si, wo);
+            let bsdf = scene.materials[scene.shape_info[si.shape as usize].material as usize]
+                .bsdf(&si, wo);
             // Emitter sampling.
             if bsdf.flags().has(BsdfFlags::SMOOTH) {
-                if let Some((ds, em_weight)) = scene.sample_emitter_direction(&si, sampler.next_2d()) {
+                if let Some((ds, em_weight)) =
+                    scene.sample_emitter_direction(&si, sampler.next_2d())
+                {
                     let (f, pdf) = bsdf.eval_pdf(wo, ds.d);
-                    let w = if ds.delta { 1.0 } else { mis_weight(ds.pdf, pdf) };
+                    let w = if ds.delta {
+                        1.0
+                    } else {
+                        mis_weight(ds.pdf, pdf)
+                    };
                     result += throughput * f * em_weight * w;
                 }
             }
             // BSDF sampling.
             let u1 = sampler.next_1d();
             let u2 = sampler.next_2d();
-            let Some(bs) = bsdf.sample(wo, u1, u2) else { break };
+            let Some(bs) = bsdf.sample(wo, u1, u2) else {
+                break;
+            };
             throughput *= bs.weight;
             eta *= bs.eta;
             prev_pdf = bs.pdf;

@@ -52,14 +52,29 @@ pub struct LoadStats {
 /// Loads a scene file; `defines` are `-D name=value` overrides.
 pub fn load_scene(path: &Path, defines: &[(String, String)]) -> Result<LoadedScene, SceneError> {
     let start = Instant::now();
-    let xml = xml::load_file(path, &LoadOptions { defines: defines.to_vec() })?;
+    let xml = xml::load_file(
+        path,
+        &LoadOptions {
+            defines: defines.to_vec(),
+        },
+    )?;
     build(xml, start)
 }
 
 /// Loads a scene from a string; relative file names resolve against `virtual_path`'s folder.
-pub fn load_scene_str(text: &str, virtual_path: &Path, defines: &[(String, String)]) -> Result<LoadedScene, SceneError> {
+pub fn load_scene_str(
+    text: &str,
+    virtual_path: &Path,
+    defines: &[(String, String)],
+) -> Result<LoadedScene, SceneError> {
     let start = Instant::now();
-    let xml = xml::load_str(text, virtual_path, &LoadOptions { defines: defines.to_vec() })?;
+    let xml = xml::load_str(
+        text,
+        virtual_path,
+        &LoadOptions {
+            defines: defines.to_vec(),
+        },
+    )?;
     build(xml, start)
 }
 
@@ -100,7 +115,10 @@ impl Builder {
         let i = self.emitters.len() as u32;
         if e.is_environment() {
             if self.environment.is_some() {
-                return Err(SceneError::invalid(node.loc.clone(), "only one environment emitter (constant or envmap) is allowed per scene"));
+                return Err(SceneError::invalid(
+                    node.loc.clone(),
+                    "only one environment emitter (constant or envmap) is allowed per scene",
+                ));
             }
             self.environment = Some(i);
         }
@@ -124,7 +142,10 @@ fn build(xml: xml::LoadedXml, start: Instant) -> Result<LoadedScene, SceneError>
     let props = Props::new(root);
     let integrators = props.children_of("integrator");
     if integrators.len() > 1 {
-        return Err(SceneError::invalid(integrators[1].loc.clone(), "a scene has at most one integrator"));
+        return Err(SceneError::invalid(
+            integrators[1].loc.clone(),
+            "a scene has at most one integrator",
+        ));
     }
     let integrator = match integrators.first() {
         Some(n) => integrator::build(&mut b, n)?,
@@ -132,10 +153,16 @@ fn build(xml: xml::LoadedXml, start: Instant) -> Result<LoadedScene, SceneError>
     };
     let sensors = props.children_of("sensor");
     let Some(sensor_node) = sensors.first() else {
-        return Err(SceneError::invalid(root.loc.clone(), "the scene has no <sensor>: expected one camera"));
+        return Err(SceneError::invalid(
+            root.loc.clone(),
+            "the scene has no <sensor>: expected one camera",
+        ));
     };
     if let Some(extra) = sensors.get(1) {
-        b.warnings.push(Warning { loc: extra.loc.clone(), message: "only the first sensor is rendered".into() });
+        b.warnings.push(Warning {
+            loc: extra.loc.clone(),
+            message: "only the first sensor is rendered".into(),
+        });
     }
     let sensor = sensor::build(&mut b, sensor_node)?;
     for n in props.children_of("shape") {
@@ -154,12 +181,20 @@ fn build(xml: xml::LoadedXml, start: Instant) -> Result<LoadedScene, SceneError>
     }
     for tag in ["film", "sampler", "rfilter"] {
         if let Some(n) = props.children_of(tag).first() {
-            return Err(SceneError::invalid(n.loc.clone(), format!("a <{tag}> belongs inside the <sensor>")));
+            return Err(SceneError::invalid(
+                n.loc.clone(),
+                format!("a <{tag}> belongs inside the <sensor>"),
+            ));
         }
     }
     for tag in ["medium", "phase", "volume"] {
         if let Some(n) = props.children_of(tag).first() {
-            return Err(SceneError::unknown_plugin(n.loc.clone(), tag, n.plugin.clone(), &[]));
+            return Err(SceneError::unknown_plugin(
+                n.loc.clone(),
+                tag,
+                n.plugin.clone(),
+                &[],
+            ));
         }
     }
     props.finish(&[], &mut b.warnings)?;
@@ -168,7 +203,17 @@ fn build(xml: xml::LoadedXml, start: Instant) -> Result<LoadedScene, SceneError>
     let stats = LoadStats {
         load_time,
         bvh_build_time: accel.build_time,
-        triangles: b.shapes.iter().map(|s| if let crate::geometry::Shape::Mesh(m) = s { m.indices.len() } else { 0 }).sum(),
+        triangles: b
+            .shapes
+            .iter()
+            .map(|s| {
+                if let crate::geometry::Shape::Mesh(m) = s {
+                    m.indices.len()
+                } else {
+                    0
+                }
+            })
+            .sum(),
         shapes: b.shapes.len(),
     };
     let scene = Scene {
@@ -183,15 +228,19 @@ fn build(xml: xml::LoadedXml, start: Instant) -> Result<LoadedScene, SceneError>
         sampler: sensor.sampler,
         integrator,
     };
-    Ok(LoadedScene { scene, warnings: b.warnings, stats })
+    Ok(LoadedScene {
+        scene,
+        warnings: b.warnings,
+        stats,
+    })
 }
 
 /// A required file parameter: the resolved path, checked to exist.
 pub(crate) fn required_file(p: &Props, name: &str) -> Result<PathBuf, SceneError> {
     let node = p.node();
-    let path = p
-        .path(name)?
-        .ok_or_else(|| SceneError::missing_property(node.loc.clone(), node.describe(), name, "a file name"))?;
+    let path = p.path(name)?.ok_or_else(|| {
+        SceneError::missing_property(node.loc.clone(), node.describe(), name, "a file name")
+    })?;
     if !path.is_file() {
         return Err(SceneError::missing_file(p.loc_of(name), path));
     }

@@ -9,8 +9,14 @@ use std::path::Path;
 
 /// Reads an OBJ file.
 pub fn read(path: &Path, flip_tex_coords: bool) -> Result<TriangleMesh, MeshFileError> {
-    let opts = tobj::LoadOptions { triangulate: true, single_index: true, ignore_points: true, ignore_lines: true };
-    let (models, _materials) = tobj::load_obj(path, &opts).map_err(|e| MeshFileError(format!("not a readable OBJ file: {e}")))?;
+    let opts = tobj::LoadOptions {
+        triangulate: true,
+        single_index: true,
+        ignore_points: true,
+        ignore_lines: true,
+    };
+    let (models, _materials) = tobj::load_obj(path, &opts)
+        .map_err(|e| MeshFileError(format!("not a readable OBJ file: {e}")))?;
     let mut mesh = TriangleMesh::default();
     let mut normals = Vec::new();
     let mut uvs = Vec::new();
@@ -20,15 +26,27 @@ pub fn read(path: &Path, flip_tex_coords: bool) -> Result<TriangleMesh, MeshFile
         let mm = &m.mesh;
         let base = mesh.positions.len() as u32;
         let nv = mm.positions.len() / 3;
-        mesh.positions.extend(mm.positions.chunks_exact(3).map(|p| Vec3::new(p[0], p[1], p[2])));
+        mesh.positions.extend(
+            mm.positions
+                .chunks_exact(3)
+                .map(|p| Vec3::new(p[0], p[1], p[2])),
+        );
         if mm.normals.len() == mm.positions.len() {
-            normals.extend(mm.normals.chunks_exact(3).map(|p| Vec3::new(p[0], p[1], p[2])));
+            normals.extend(
+                mm.normals
+                    .chunks_exact(3)
+                    .map(|p| Vec3::new(p[0], p[1], p[2])),
+            );
         } else {
             all_normals = false;
         }
         if mm.texcoords.len() == 2 * nv {
             let flip = |v: f32| if flip_tex_coords { 1.0 - v } else { v };
-            uvs.extend(mm.texcoords.chunks_exact(2).map(|t| Vec2::new(t[0], flip(t[1]))));
+            uvs.extend(
+                mm.texcoords
+                    .chunks_exact(2)
+                    .map(|t| Vec2::new(t[0], flip(t[1]))),
+            );
         } else {
             all_uvs = false;
         }
@@ -40,7 +58,9 @@ pub fn read(path: &Path, flip_tex_coords: bool) -> Result<TriangleMesh, MeshFile
     mesh.uvs = (all_uvs && !uvs.is_empty()).then_some(uvs);
     // tobj tolerates leftover data; a file without a single face is not a mesh.
     if mesh.indices.is_empty() {
-        return Err(MeshFileError("the OBJ file contains no faces (expected `f` lines)".into()));
+        return Err(MeshFileError(
+            "the OBJ file contains no faces (expected `f` lines)".into(),
+        ));
     }
     Ok(mesh)
 }

@@ -37,7 +37,11 @@ fn list(p: &Property) -> Option<Vec<i64>> {
 }
 
 fn get3(e: &DefaultElement, a: &str, b: &str, c: &str) -> Option<Vec3> {
-    Some(Vec3::new(scalar(e.get(a)?)? as f32, scalar(e.get(b)?)? as f32, scalar(e.get(c)?)? as f32))
+    Some(Vec3::new(
+        scalar(e.get(a)?)? as f32,
+        scalar(e.get(b)?)? as f32,
+        scalar(e.get(c)?)? as f32,
+    ))
 }
 
 /// Reads a PLY file.
@@ -47,28 +51,51 @@ pub fn read(path: &Path, flip_tex_coords: bool) -> Result<TriangleMesh, MeshFile
     let ply = Parser::<DefaultElement>::new()
         .read_ply(&mut reader)
         .map_err(|e| MeshFileError(format!("not a readable PLY file: {e}")))?;
-    let vertices = ply.payload.get("vertex").ok_or_else(|| MeshFileError("no `vertex` element".into()))?;
-    let faces = ply.payload.get("face").ok_or_else(|| MeshFileError("no `face` element".into()))?;
+    let vertices = ply
+        .payload
+        .get("vertex")
+        .ok_or_else(|| MeshFileError("no `vertex` element".into()))?;
+    let faces = ply
+        .payload
+        .get("face")
+        .ok_or_else(|| MeshFileError("no `face` element".into()))?;
     let mut mesh = TriangleMesh::default();
     let first = vertices.first();
-    let has_n = first.is_some_and(|v| v.contains_key("nx") && v.contains_key("ny") && v.contains_key("nz"));
-    let uv_names = [("u", "v"), ("s", "t"), ("texture_u", "texture_v"), ("texture_s", "texture_t")]
-        .into_iter()
-        .find(|(a, b)| first.is_some_and(|v| v.contains_key(*a) && v.contains_key(*b)));
+    let has_n =
+        first.is_some_and(|v| v.contains_key("nx") && v.contains_key("ny") && v.contains_key("nz"));
+    let uv_names = [
+        ("u", "v"),
+        ("s", "t"),
+        ("texture_u", "texture_v"),
+        ("texture_s", "texture_t"),
+    ]
+    .into_iter()
+    .find(|(a, b)| first.is_some_and(|v| v.contains_key(*a) && v.contains_key(*b)));
     let mut normals = Vec::new();
     let mut uvs = Vec::new();
     for (i, v) in vertices.iter().enumerate() {
-        let p = get3(v, "x", "y", "z").ok_or_else(|| MeshFileError(format!("vertex {i} lacks numeric x, y, z")))?;
+        let p = get3(v, "x", "y", "z")
+            .ok_or_else(|| MeshFileError(format!("vertex {i} lacks numeric x, y, z")))?;
         mesh.positions.push(p);
         if has_n {
-            normals.push(get3(v, "nx", "ny", "nz").ok_or_else(|| MeshFileError(format!("vertex {i}: bad normal")))?);
+            normals.push(
+                get3(v, "nx", "ny", "nz")
+                    .ok_or_else(|| MeshFileError(format!("vertex {i}: bad normal")))?,
+            );
         }
         if let Some((a, b)) = uv_names {
             let (u, t) = (v.get(a).and_then(scalar), v.get(b).and_then(scalar));
             let (Some(u), Some(t)) = (u, t) else {
                 return Err(MeshFileError(format!("vertex {i}: bad texture coordinate")));
             };
-            uvs.push(Vec2::new(u as f32, if flip_tex_coords { 1.0 - t as f32 } else { t as f32 }));
+            uvs.push(Vec2::new(
+                u as f32,
+                if flip_tex_coords {
+                    1.0 - t as f32
+                } else {
+                    t as f32
+                },
+            ));
         }
     }
     for (i, f) in faces.iter().enumerate() {
@@ -78,10 +105,13 @@ pub fn read(path: &Path, flip_tex_coords: bool) -> Result<TriangleMesh, MeshFile
             .and_then(list)
             .ok_or_else(|| MeshFileError(format!("face {i} lacks a `vertex_indices` list")))?;
         if idx.iter().any(|&k| k < 0 || k > u32::MAX as i64) {
-            return Err(MeshFileError(format!("face {i} has a negative or huge vertex index")));
+            return Err(MeshFileError(format!(
+                "face {i} has a negative or huge vertex index"
+            )));
         }
         for k in 1..idx.len().saturating_sub(1) {
-            mesh.indices.push([idx[0] as u32, idx[k] as u32, idx[k + 1] as u32]);
+            mesh.indices
+                .push([idx[0] as u32, idx[k] as u32, idx[k + 1] as u32]);
         }
     }
     mesh.normals = has_n.then_some(normals);
@@ -106,12 +136,19 @@ mod tests {
         let m = read(&p, false).unwrap();
         assert_eq!(m.indices, vec![[0, 1, 2], [0, 2, 3]]);
         assert_eq!(m.uvs.as_ref().unwrap()[2], Vec2::new(1.0, 1.0));
-        let bunny = Path::new(concat!(env!("CARGO_MANIFEST_DIR"), "/../../shared/data/mitsuba-scenes/meshes/bunny.ply"));
+        let bunny = Path::new(concat!(
+            env!("CARGO_MANIFEST_DIR"),
+            "/../../shared/data/mitsuba-scenes/meshes/bunny.ply"
+        ));
         if bunny.exists() {
             let b = read(bunny, false).unwrap();
             assert!(b.indices.len() > 10_000 && b.positions.len() > 10_000);
         }
-        std::fs::write(&p, "ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\nend_header\n0\n").unwrap();
+        std::fs::write(
+            &p,
+            "ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\nend_header\n0\n",
+        )
+        .unwrap();
         assert!(read(&p, false).is_err());
     }
 }

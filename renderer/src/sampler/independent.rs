@@ -27,7 +27,11 @@ pub fn mix64(mut z: u64) -> u64 {
 impl Independent {
     /// A sampler for the given seed.
     pub fn new(seed: u64) -> Self {
-        Self { seed, rng: Pcg32::new(mix64(seed), 0), pixel: u64::MAX }
+        Self {
+            seed,
+            rng: Pcg32::new(mix64(seed), 0),
+            pixel: u64::MAX,
+        }
     }
 }
 

@@ -117,7 +117,12 @@ mod tests {
     fn tex(filter: FilterType, wrap: WrapMode) -> BitmapTexture {
         let mut image = Image::new(2, 2);
         image.pixels = vec![Vec3::X, Vec3::Y, Vec3::Z, Vec3::ONE];
-        BitmapTexture { image, filter, wrap, to_uv: Mat3::IDENTITY }
+        BitmapTexture {
+            image,
+            filter,
+            wrap,
+            to_uv: Mat3::IDENTITY,
+        }
     }
 
     #[test]
@@ -133,7 +138,10 @@ mod tests {
         assert!((r.eval(Vec2::new(0.0, 0.25)) - Vec3::new(0.5, 0.5, 0.0)).length() < 1e-6);
         assert_eq!(WrapMode::Mirror.apply(-1, 4), 0);
         assert_eq!(WrapMode::Mirror.apply(4, 4), 3);
-        let shifted = BitmapTexture { to_uv: uv_transform(Mat4::from_translation(Vec3::new(0.5, 0.0, 0.0))), ..tex(FilterType::Nearest, WrapMode::Repeat) };
+        let shifted = BitmapTexture {
+            to_uv: uv_transform(Mat4::from_translation(Vec3::new(0.5, 0.0, 0.0))),
+            ..tex(FilterType::Nearest, WrapMode::Repeat)
+        };
         assert_eq!(shifted.eval(Vec2::new(0.25, 0.25)), Vec3::Y);
     }
 }
