@@ -16,9 +16,11 @@
 //! With a photo ([`from_photo`]): resample to the tile, divide out the
 //! large-scale shading (the photo's luminance blurred at a quarter of the
 //! tile), blur away weave-scale detail (a periodic Gaussian at 1/128 of the
-//! tile), and make it tileable by blending four half-tile-shifted copies with
-//! weights that vanish at the edges (the classic "offset and cross-fade":
-//! each edge then shows only copies that are continuous across it).
+//! tile), and make it tileable by blending four shifted copies with weights
+//! that vanish at the edges (the classic "offset and cross-fade": each edge
+//! then shows only copies that are continuous across it); the shift is
+//! chosen so that the new seam is the photo's quietest interior line in the
+//! middle half, not a print edge.
 //!
 //! | pattern | parameters | look |
 //! |---|---|---|
@@ -419,23 +421,55 @@ fn blur(img: &[[f32; 3]], size: usize, sigma: f32) -> Vec<[f32; 3]> {
 pub fn from_photo(photo: &Photo, size: usize) -> Albedo {
     let size = size.max(8);
     let base = resample(photo, size);
-    // make tileable: four half-shifted copies, weights zero at the edges
-    let h = size / 2;
-    let wgt = |i: usize| {
-        let t = (i as f32 + 0.5) / size as f32;
-        (std::f32::consts::PI * t).sin().powi(2)
+    // make tileable: the original and copies shifted by (hx, hy), weights
+    // zero at the tile edges (there only shifted copies show, continuous
+    // across the edge) and one where a shifted copy has its own edge. The
+    // shift puts the new seam on the photo's quietest interior line in the
+    // middle half (a straight-line version of quilting's minimum cut), so a
+    // print edge does not land on the seam.
+    let d2 = |p: [f32; 3], q: [f32; 3]| (0..3).map(|k| (p[k] - q[k]).powi(2)).sum::<f32>();
+    let quietest = |col: bool| {
+        (size / 4..3 * size / 4)
+            .min_by(|&a, &b| {
+                let e = |i: usize| -> f32 {
+                    (0..size)
+                        .map(|j| {
+                            if col {
+                                d2(base[j * size + i], base[j * size + i + 1])
+                            } else {
+                                d2(base[i * size + j], base[(i + 1) * size + j])
+                            }
+                        })
+                        .sum()
+                };
+                e(a).total_cmp(&e(b)).then(a.cmp(&b))
+            })
+            .map_or(size / 2, |i| i + 1)
+    };
+    let (hx, hy) = (quietest(true), quietest(false));
+    let wgt = |i: usize, h: usize| {
+        // 0 at both edges, 1 at size - h (where the shifted copy has its seam)
+        let (t, peak) = (i as f32 + 0.5, (size - h) as f32);
+        let u = if t <= peak {
+            t / peak
+        } else {
+            (size as f32 - t) / h as f32
+        };
+        (std::f32::consts::FRAC_PI_2 * u.clamp(0.0, 1.0))
+            .sin()
+            .powi(2)
     };
     let mut tiled = vec![[0.0f32; 3]; size * size];
     for y in 0..size {
         for x in 0..size {
-            let (wx, wy) = (wgt(x), wgt(y));
+            let (wx, wy) = (wgt(x, hx), wgt(y, hy));
             let at = |dx: usize, dy: usize| base[((y + dy) % size) * size + (x + dx) % size];
             let mut c = [0.0; 3];
             for (cc, ww) in [
                 (at(0, 0), wx * wy),
-                (at(h, 0), (1.0 - wx) * wy),
-                (at(0, h), wx * (1.0 - wy)),
-                (at(h, h), (1.0 - wx) * (1.0 - wy)),
+                (at(hx, 0), (1.0 - wx) * wy),
+                (at(0, hy), wx * (1.0 - wy)),
+                (at(hx, hy), (1.0 - wx) * (1.0 - wy)),
             ] {
                 for k in 0..3 {
                     c[k] += cc[k] * ww;
@@ -525,8 +559,8 @@ pub fn dominant_color(a: &Albedo) -> [f32; 3] {
         );
         let e = bins.entry(key).or_insert((0, [0.0; 3]));
         e.0 += 1;
-        for k in 0..3 {
-            e.1[k] += c[k] as f64;
+        for (acc, &ch) in e.1.iter_mut().zip(&c) {
+            *acc += ch as f64;
         }
     }
     let best = bins
@@ -603,7 +637,7 @@ mod tests {
             for x in 0..w {
                 let shade = 0.3 + 0.7 * x as f32 / w as f32;
                 let weave = if (x / 2 + y / 2) % 2 == 0 { 1.1 } else { 0.9 };
-                let print = if ((x + 12) / 25) % 2 == 0 {
+                let print = if (x / 25) % 2 == 0 {
                     [0.6, 0.1, 0.1]
                 } else {
                     [0.1, 0.1, 0.6]

@@ -453,12 +453,7 @@ fn numbers(p: &mut Prompt) -> Numbers {
 
 /// Finds the named fabric in the prompt (marking its word).
 pub fn named_fabric(p: &mut Prompt) -> Option<&'static NamedFabric> {
-    for f in FABRICS {
-        if p.take(f.words) {
-            return Some(f);
-        }
-    }
-    None
+    FABRICS.iter().find(|f| p.take(f.words))
 }
 
 fn valid_satin_moves(n: usize) -> Vec<usize> {
