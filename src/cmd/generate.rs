@@ -1,4 +1,4 @@
-//! `fabricgen generate "PROMPT" [--image PHOTO] [--seed S] [--llm URL --model NAME] -o DIR [--render]`
+//! `fabricgen generate "PROMPT" [--image PHOTO] [--seed S] [--llm URL --model NAME] -o DIR [--render] [--mesh PATH]`
 //!
 //! Writes `DIR/draft.wif`, `DIR/params.json` (every parameter with its
 //! reason), `DIR/albedo.png` (sRGB, tileable), `DIR/cloth_draped.obj` and
@@ -51,6 +51,10 @@ pub struct GenerateArgs {
     /// Image size for --render.
     #[arg(long, default_value_t = 256)]
     pub res: u32,
+    /// Use this cloth mesh (a path as the scene should name it, relative to
+    /// DIR) instead of writing DIR/cloth_draped.obj.
+    #[arg(long)]
+    pub mesh: Option<String>,
 }
 
 fn read_photo(path: &Path) -> Result<Photo> {
@@ -102,7 +106,10 @@ pub fn run(args: &GenerateArgs) -> Result<()> {
     let g = generate::generate(&args.prompt, &opts);
     let dir = &args.output;
     std::fs::create_dir_all(dir).with_context(|| format!("creating {}", dir.display()))?;
-    let files = scene_xml::SceneFiles::default();
+    let mut files = scene_xml::SceneFiles::default();
+    if let Some(m) = &args.mesh {
+        files.mesh = m.clone();
+    }
 
     // draft with the yarn sizes
     let mut draft = g.draft.clone();

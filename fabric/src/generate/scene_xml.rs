@@ -132,7 +132,7 @@ pub fn scene_xml(g: &Generated, files: &SceneFiles) -> String {
     </integrator>
 
     <sensor type="perspective">
-        <float name="fov" value="22"/>
+        <float name="fov" value="11"/>
         <transform name="to_world">
             <lookat origin="24, 4.5, 3.2" target="24, 0.02, 0" up="0, 1, 0"/>
         </transform>
@@ -187,11 +187,11 @@ pub fn scene_xml(g: &Generated, files: &SceneFiles) -> String {
             <translate x="10" y="70" z="25"/>
         </transform>
         <emitter type="area">
-            <rgb name="radiance" value="6, 6, 6"/>
+            <rgb name="radiance" value="16, 16, 16"/>
         </emitter>
     </shape>
     <emitter type="constant">
-        <rgb name="radiance" value="0.08, 0.08, 0.09"/>
+        <rgb name="radiance" value="0.15, 0.15, 0.16"/>
     </emitter>
 </scene>
 "#,
