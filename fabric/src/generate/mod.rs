@@ -553,6 +553,28 @@ mod tests {
     }
 
     #[test]
+    fn real_drafts_by_name_and_by_structure() {
+        let g = generate("hwn-2202 in madder red", &quick());
+        assert!(
+            g.draft_source.contains("hwn-2202_thunderloom"),
+            "{}",
+            g.draft_source
+        );
+        assert!(g.rules.is_ok());
+        assert!(g.not_understood.is_empty(), "{:?}", g.not_understood);
+        let g = generate("traditional plain cotton", &quick());
+        assert!(
+            g.draft_source.contains("tiny-54235plain"),
+            "{}",
+            g.draft_source
+        );
+        assert_eq!(g.family, Family::Plain);
+        // an ordinary word is not a file name
+        let g = generate("two colour cotton", &quick());
+        assert!(g.draft_source.starts_with("library"));
+    }
+
+    #[test]
     fn deterministic_for_a_seed() {
         let a = generate("red floral crepe", &Options { seed: 5, ..quick() });
         let b = generate("red floral crepe", &Options { seed: 5, ..quick() });

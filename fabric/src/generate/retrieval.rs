@@ -183,12 +183,19 @@ impl Collection {
         self.drafts.iter().filter(move |r| r.family == Some(f))
     }
 
-    /// A draft whose name contains `word` (case-insensitive).
+    /// The draft a prompt word names: the file stem (`hwn-2202_thunderloom`),
+    /// the stem before the repository tag (`hwn-2202`), or a handweaving.net
+    /// draft number (`2202`). Ordinary words never match.
     pub fn by_name(&self, word: &str) -> Option<&RealDraft> {
         let w = word.to_lowercase();
-        self.drafts
-            .iter()
-            .find(|r| r.name.to_lowercase().contains(&w))
+        self.drafts.iter().find(|r| {
+            let stem = r.name.to_lowercase();
+            let short = stem.split('_').next().unwrap_or("");
+            let number = short
+                .strip_prefix("hwn-")
+                .filter(|n| n.bytes().all(|b| b.is_ascii_digit()));
+            w == stem || w == short || number == Some(w.as_str())
+        })
     }
 }
 
@@ -360,5 +367,15 @@ mod tests {
         let (best, s) = c.nearest(&d("plain")).unwrap();
         assert_eq!(best.family, Some(Family::Plain));
         assert!((s - 1.0).abs() < 1e-9);
+        assert_eq!(
+            c.by_name("2202").map(|r| r.name.as_str()),
+            Some("hwn-2202_thunderloom")
+        );
+        assert!(c.by_name("hwn-16").is_some());
+        assert!(
+            c.by_name("color").is_none()
+                && c.by_name("two").is_none()
+                && c.by_name("thunderloom").is_none()
+        );
     }
 }
