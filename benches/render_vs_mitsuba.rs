@@ -3,11 +3,14 @@
 //! `reference/bench_mitsuba.py` when `.venv` has Mitsuba) and prints the time
 //! ratios, plus the equal-error ratio for scenes with a reference.
 //!
+//! Without `BENCH_SCENE` it runs the Cornell box and one reference scene per
+//! feature group of the Mitsuba material, light and camera set ([`GROUPS`]).
+//!
 //! ```sh
-//! cargo bench --bench render_vs_mitsuba                    # cbox, 128², 64 spp
+//! cargo bench --bench render_vs_mitsuba                    # every group, 64 spp
 //! BENCH_SCENE=reference/shapes/scene.xml BENCH_SPP=128 cargo bench --bench render_vs_mitsuba
 //! ```
-//! Environment: `BENCH_SCENE` (default `scenes/cbox/cbox.xml`), `BENCH_SPP`
+//! Environment: `BENCH_SCENE` (one scene instead of the groups), `BENCH_SPP`
 //! (64), `BENCH_RES` (128, passed as `-D res=`, used where the scene declares
 //! it), `BENCH_RUNS` (5), `BENCH_THREADS` (all cores).
 //! Equal-error ratio: relative MSE falls as 1/time for an unbiased renderer,
@@ -28,10 +31,34 @@ fn env_or<T: std::str::FromStr>(name: &str, default: T) -> T {
         .unwrap_or(default)
 }
 
+/// One scene per feature group: the foundation, metals, glass, plastics,
+/// textures and normal maps, environment light, spot and directional, thin lens.
+const GROUPS: &[&str] = &[
+    "scenes/cbox/cbox.xml",
+    "reference/metals/scene.xml",
+    "reference/glass/scene.xml",
+    "reference/plastics/scene.xml",
+    "reference/normalmap/scene.xml",
+    "reference/checkerboard/scene.xml",
+    "reference/envmap/scene.xml",
+    "reference/spot_directional/scene.xml",
+    "reference/thinlens/scene.xml",
+];
+
 fn main() {
     let root = Path::new(env!("CARGO_MANIFEST_DIR"));
-    let scene_path: PathBuf =
-        root.join(std::env::var("BENCH_SCENE").unwrap_or_else(|_| "scenes/cbox/cbox.xml".into()));
+    let scenes: Vec<PathBuf> = match std::env::var("BENCH_SCENE") {
+        Ok(s) => vec![root.join(s)],
+        Err(_) => GROUPS.iter().map(|s| root.join(s)).collect(),
+    };
+    for scene in scenes {
+        bench_scene(root, scene);
+        println!();
+    }
+}
+
+/// Times one scene in both renderers and prints the ratios.
+fn bench_scene(root: &Path, scene_path: PathBuf) {
     let spp: u32 = env_or("BENCH_SPP", 64);
     let res: u32 = env_or("BENCH_RES", 128);
     let runs: usize = env_or("BENCH_RUNS", 5);
@@ -39,7 +66,14 @@ fn main() {
         "BENCH_THREADS",
         std::thread::available_parallelism().map_or(2, |n| n.get()),
     );
-    let defines = vec![("res".to_string(), res.to_string())];
+    // `-D res=` only where the scene declares it (both renderers warn otherwise).
+    let declares_res =
+        std::fs::read_to_string(&scene_path).is_ok_and(|t| t.contains("name=\"res\""));
+    let defines = if declares_res {
+        vec![("res".to_string(), res.to_string())]
+    } else {
+        Vec::new()
+    };
     let loaded = renderer::loader::load_scene(&scene_path, &defines).expect("scene loads");
     let pool = rayon::ThreadPoolBuilder::new()
         .num_threads(threads)
@@ -85,9 +119,12 @@ fn main() {
             &spp.to_string(),
             "--threads",
             &threads.max(2).to_string(),
-            "-D",
-            &format!("res={res}"),
         ])
+        .args(
+            defines
+                .iter()
+                .flat_map(|(k, v)| ["-D".to_string(), format!("{k}={v}")]),
+        )
         .output()
         .expect("bench_mitsuba.py runs");
     let text = String::from_utf8_lossy(&out.stdout);
