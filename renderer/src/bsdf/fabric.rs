@@ -208,6 +208,7 @@ mod tests {
     use crate::bsdf::spongecake::{Layer, Options};
     use crate::bsdf::testing::checks;
     use crate::bsdf::testing::chi2::Chi2Test;
+    use crate::bsdf::testing::fixtures::SampledAs;
 
     fn bsdf() -> FabricBsdf {
         let cake = SpongeCake::new(
@@ -280,31 +281,16 @@ mod tests {
     /// pdf whose diffuse side split is swapped is rejected.
     #[test]
     fn chi2_rejects_a_wrong_diffuse_pdf() {
-        struct Wrong(FabricBsdf, FabricBsdf);
-        impl Bsdf for Wrong {
-            fn flags(&self) -> BsdfFlags {
-                self.0.flags()
-            }
-            fn eval(&self, wo: Vec3, wi: Vec3) -> Rgb {
-                self.0.eval(wo, wi)
-            }
-            fn pdf(&self, wo: Vec3, wi: Vec3) -> f32 {
-                self.1.pdf(wo, wi)
-            }
-            fn sample(&self, wo: Vec3, u_lobe: f32, u: Vec2) -> Option<BsdfSample> {
-                self.0.sample(wo, u_lobe, u)
-            }
-        }
         let b = bsdf();
         let mut d = b.diffuse.unwrap();
         std::mem::swap(&mut d.reflectance, &mut d.transmittance);
-        let wrong = Wrong(
-            b,
-            FabricBsdf {
+        let wrong = SampledAs {
+            sampled: b,
+            claimed: FabricBsdf {
                 diffuse: Some(d),
                 ..b
             },
-        );
+        };
         let wo = Vec3::new(0.3, 0.0, 0.9).normalize();
         let r = Chi2Test::new(300_000, 77).run(&wrong, wo);
         assert!(!r.passes(0.01, 1), "{r:?}");

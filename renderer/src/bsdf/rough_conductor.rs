@@ -125,6 +125,7 @@ mod tests {
     use crate::bsdf::microfacet::MicrofacetType::{Beckmann, Ggx};
     use crate::bsdf::testing::checks;
     use crate::bsdf::testing::chi2::Chi2Test;
+    use crate::bsdf::testing::fixtures::SampledAs;
 
     fn configs() -> Vec<(String, RoughConductor)> {
         let (eta, k) = conductor_preset("Au").unwrap();
@@ -172,31 +173,19 @@ mod tests {
     /// Test of the test: GGX sampled while `pdf` claims Beckmann is rejected.
     #[test]
     fn chi2_rejects_wrong_pdf() {
-        struct Wrong(RoughConductor, RoughConductor);
-        impl Bsdf for Wrong {
-            fn flags(&self) -> BsdfFlags {
-                self.0.flags()
-            }
-            fn eval(&self, wo: Vec3, wi: Vec3) -> Rgb {
-                self.0.eval(wo, wi)
-            }
-            fn pdf(&self, wo: Vec3, wi: Vec3) -> f32 {
-                self.1.pdf(wo, wi)
-            }
-            fn sample(&self, wo: Vec3, ul: f32, u: Vec2) -> Option<BsdfSample> {
-                self.0.sample(wo, ul, u).map(|s| BsdfSample {
-                    pdf: self.1.pdf(wo, s.wi),
-                    ..s
-                })
-            }
-        }
         let mk = |kind| RoughConductor {
             distr: Microfacet::new(kind, 0.3, 0.3, true),
             eta: Rgb::ZERO,
             k: Rgb::ONE,
             specular_reflectance: Rgb::ONE,
         };
-        let r = Chi2Test::new(200_000, 5).run(&Wrong(mk(Ggx), mk(Beckmann)), incident()[1]);
+        let r = Chi2Test::new(200_000, 5).run(
+            &SampledAs {
+                sampled: mk(Ggx),
+                claimed: mk(Beckmann),
+            },
+            incident()[1],
+        );
         assert!(!r.passes(0.01, 1), "{r:?}");
     }
 

@@ -211,6 +211,7 @@ mod tests {
     use crate::bsdf::microfacet::MicrofacetType::{Beckmann, Ggx};
     use crate::bsdf::testing::checks;
     use crate::bsdf::testing::chi2::Chi2Test;
+    use crate::bsdf::testing::fixtures::SampledAs;
 
     fn make(kind: MicrofacetType, alpha: f32, rho: Rgb, nonlinear: bool) -> RoughPlastic {
         let eta = 1.49 / 1.000277;
@@ -281,30 +282,18 @@ mod tests {
     /// Test of the test: a pdf claiming the other distribution is rejected.
     #[test]
     fn chi2_rejects_wrong_pdf() {
-        struct Wrong(RoughPlastic, RoughPlastic);
-        impl Bsdf for Wrong {
-            fn flags(&self) -> BsdfFlags {
-                self.0.flags()
-            }
-            fn eval(&self, wo: Vec3, wi: Vec3) -> Rgb {
-                self.0.eval(wo, wi)
-            }
-            fn pdf(&self, wo: Vec3, wi: Vec3) -> f32 {
-                self.1.pdf(wo, wi)
-            }
-            fn sample(&self, wo: Vec3, ul: f32, u: Vec2) -> Option<BsdfSample> {
-                self.0.sample(wo, ul, u).map(|s| BsdfSample {
-                    pdf: self.1.pdf(wo, s.wi),
-                    ..s
-                })
-            }
-        }
         let a = make(Ggx, 0.2, Rgb::splat(0.1), false);
         let b = RoughPlastic {
             distr: Microfacet::new(Beckmann, 0.2, 0.2, true),
             ..a
         };
-        let r = Chi2Test::new(200_000, 5).run(&Wrong(a, b), Vec3::new(0.7, 0.2, 0.5).normalize());
+        let r = Chi2Test::new(200_000, 5).run(
+            &SampledAs {
+                sampled: a,
+                claimed: b,
+            },
+            Vec3::new(0.7, 0.2, 0.5).normalize(),
+        );
         assert!(!r.passes(0.01, 1), "{r:?}");
     }
 }

@@ -61,4 +61,33 @@ pub mod fixtures {
             })
         }
     }
+
+    /// A test of the test: samples directions as `sampled` does, but claims
+    /// the density of `claimed` (in `pdf` and in each sample), so a
+    /// goodness-of-fit test must reject it whenever the two densities differ.
+    pub struct SampledAs<A, B> {
+        /// The BSDF that generates the directions (and the values).
+        pub sampled: A,
+        /// The BSDF whose density is claimed.
+        pub claimed: B,
+    }
+
+    impl<A: Bsdf, B: Bsdf> Bsdf for SampledAs<A, B> {
+        fn flags(&self) -> BsdfFlags {
+            self.sampled.flags()
+        }
+        fn eval(&self, wo: Vec3, wi: Vec3) -> Rgb {
+            self.sampled.eval(wo, wi)
+        }
+        fn pdf(&self, wo: Vec3, wi: Vec3) -> f32 {
+            self.claimed.pdf(wo, wi)
+        }
+        fn sample(&self, wo: Vec3, u_lobe: f32, u: Vec2) -> Option<BsdfSample> {
+            let s = self.sampled.sample(wo, u_lobe, u)?;
+            Some(BsdfSample {
+                pdf: self.claimed.pdf(wo, s.wi),
+                ..s
+            })
+        }
+    }
 }
