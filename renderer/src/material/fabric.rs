@@ -135,6 +135,12 @@ pub struct DiffuseOptics {
     pub normal_weight: f32,
 }
 
+/// The empty layer that fills unused slots and stands for a hole (zero
+/// thickness: only the delta transmission remains). Built once, not per hit.
+static HOLE: std::sync::LazyLock<Layer> = std::sync::LazyLock::new(|| {
+    Layer::fiber(Vec3::X, 1.0, 0.0, Rgb::ZERO).expect("a zero-thickness layer is valid")
+});
+
 /// The scene-lifetime woven material (the procedural model plus optics).
 #[derive(Clone, Debug)]
 pub struct FabricMaterial {
@@ -199,8 +205,7 @@ impl FabricMaterial {
     #[inline]
     fn stack(&self, uv: Vec2) -> Result<([Layer; MAX_LAYERS], usize, YarnSample), SpongeCakeError> {
         let q = self.model.query(uv * self.uv_scale + self.uv_offset);
-        let hole = Layer::fiber(Vec3::X, 1.0, 0.0, Rgb::ZERO)?;
-        let mut out = [hole; MAX_LAYERS];
+        let mut out = [*HOLE; MAX_LAYERS];
         let mut n = 0;
         if let Some(f) = q.flyaway {
             let albedo = match (self.flyaway.albedo, q.visible()) {
