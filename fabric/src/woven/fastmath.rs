@@ -34,23 +34,60 @@ pub fn cos_small(x: f32) -> f32 {
     p01 + x4 * p23 + x8 * p456
 }
 
+/// [`cos_small`] in four SIMD lanes (the same operations, so the same bits).
+#[inline(always)]
+pub fn cos_small4(x: glam::Vec4) -> glam::Vec4 {
+    let x2 = x * x;
+    let x4 = x2 * x2;
+    let x8 = x4 * x4;
+    let p01 = 1.0 - x2 * 0.5;
+    let p23 = 1.0 / 24.0 - x2 * (1.0 / 720.0);
+    let p456 = 1.0 / 40_320.0 - x2 * (1.0 / 3_628_800.0) + x4 * (1.0 / 479_001_600.0);
+    p01 + x4 * p23 + x8 * p456
+}
+
 /// `(sin x, cos x)` for `|x| ≤ π/2` (accurate to ~1e-7; usable a little beyond).
 #[inline(always)]
 pub fn sin_cos_small(x: f32) -> (f32, f32) {
     (sin_small(x), cos_small(x))
 }
 
-/// `floor(x)` without a libm call (x86-64 before SSE4.1 has no rounding
-/// instruction, and `f64::floor` becomes a function call). Exact for
-/// `|x| < 2⁶³`; NaN gives 0.
+/// `1.5·2⁵²`: adding it to `|x| < 2⁵¹` leaves `x` rounded to an integer
+/// (to nearest, ties to even) in the low mantissa bits.
+const ROUND_F64: f64 = 6_755_399_441_055_744.0;
+/// `1.5·2²³`, the same for f32 and `|x| < 2²²`.
+const ROUND_F32: f32 = 12_582_912.0;
+
+/// `floor(x)` without a libm call or an integer round trip (x86-64 before
+/// SSE4.1 has no rounding instruction, `f64::floor` becomes a function call
+/// and a saturating `as i64` costs a compare and two selects): round to an
+/// integer by adding and subtracting `1.5·2⁵²`, then step down where that
+/// rounded up. Exact for every `x`; NaN gives NaN.
 #[inline(always)]
 pub fn floor64(x: f64) -> f64 {
-    let f = (x as i64) as f64;
-    if f > x {
-        f - 1.0
-    } else {
-        f
+    if !(x.abs() < 2_251_799_813_685_248.0) {
+        return x.floor(); // |x| ≥ 2⁵¹, ±∞ or NaN: never on the hot path
     }
+    let r = (x + ROUND_F64) - ROUND_F64;
+    r - f64::from(u8::from(r > x))
+}
+
+/// `(floor(x), floor(x) as i64)` for `|x| < 2⁵¹`: as [`floor64`], the
+/// integer read from the mantissa of `x + 1.5·2⁵²` (which holds
+/// `round(x) + 2⁵¹`) instead of a saturating conversion. Outside that range
+/// (never on the hot path) `x.floor()` and its saturating conversion; NaN
+/// gives `(NaN, 0)`.
+#[inline(always)]
+pub fn floor_i64(x: f64) -> (f64, i64) {
+    if !(x.abs() < 2_251_799_813_685_248.0) {
+        let f = x.floor();
+        return (f, f as i64);
+    }
+    let s = x + ROUND_F64;
+    let r = s - ROUND_F64;
+    let down = r > x;
+    let k = s.to_bits().wrapping_sub(ROUND_F64.to_bits()) as i64 - i64::from(down);
+    (r - f64::from(u8::from(down)), k)
 }
 
 /// `round(x)` (half away from zero) without a libm call, for `|x| < 2³¹`.
@@ -59,28 +96,62 @@ pub fn round32(x: f32) -> f32 {
     (x + 0.5f32.copysign(x)) as i32 as f32
 }
 
-/// `(sin x, cos x)` for any finite `x` (absolute error ~3e-7).
+/// `x` rounded to the nearest integer (ties to even) and that integer, for
+/// `|x| < 2²²`: `s = x + 1.5·2²³` holds the integer in its low mantissa bits.
+/// Four instructions, no conversion.
+#[inline(always)]
+pub fn round_even32(x: f32) -> (f32, i32) {
+    let s = x + ROUND_F32;
+    (
+        s - ROUND_F32,
+        s.to_bits().wrapping_sub(ROUND_F32.to_bits()) as i32,
+    )
+}
+
+/// `(sin x, cos x)` for `|x| < 2²¹` (absolute error ~3e-7 plus the rounding
+/// of `x` itself).
 #[inline(always)]
 pub fn sin_cos_any(x: f32) -> (f32, f32) {
     // reduce to [−π, π], then half angle h ∈ [−π/2, π/2]
-    let r = x - TAU * round32(x * (1.0 / TAU));
+    let r = x - TAU * round_even32(x * (1.0 / TAU)).0;
     let r = r.clamp(-PI, PI);
     let (s, c) = sin_cos_small(0.5 * r);
     (2.0 * s * c, 1.0 - 2.0 * s * s)
 }
 
 /// `2^y` for `|y| < 126`: `2^round(y)` from the exponent bits times a degree-6
-/// Taylor polynomial of `2^f`, `|f| ≤ 1/2` (relative error ≤ 2e-7).
+/// Taylor polynomial of `2^f`, `|f| ≤ 1/2` (relative error ≤ 2e-7). The
+/// rounded `y` comes from [`round_even32`], whose bits shifted left by 23
+/// are the exponent field of `2^round(y)` once 127 is added.
 #[inline(always)]
 pub fn exp2(y: f32) -> f32 {
     let y = y.clamp(-125.0, 125.0);
-    let i = round32(y);
-    let f = (y - i) * std::f32::consts::LN_2;
+    let s = y + ROUND_F32;
+    let f = (y - (s - ROUND_F32)) * std::f32::consts::LN_2;
+    // the mantissa of s holds round(y) + 2²²; 2²²·2²³ wraps out of the u32
+    let scale = f32::from_bits(s.to_bits().wrapping_add(127) << 23);
     let f2 = f * f;
     let p = (1.0 + f)
         + f2 * (0.5 + f * (1.0 / 6.0))
         + f2 * f2 * (1.0 / 24.0 + f * (1.0 / 120.0) + f2 * (1.0 / 720.0));
-    p * f32::from_bits(((i as i32 + 127) as u32) << 23)
+    p * scale
+}
+
+/// `e^x` for `|x| ≤ 1`: the Taylor polynomial to x¹⁰ (relative error
+/// ≤ 1.1e-7 on `[−1, 1]`, the last term omitted is `e/11!`), Estrin
+/// evaluation, no range reduction.
+#[inline(always)]
+pub fn exp_unit(x: f32) -> f32 {
+    let x2 = x * x;
+    let x4 = x2 * x2;
+    let x8 = x4 * x4;
+    let p01 = 1.0 + x;
+    let p23 = 0.5 + x * (1.0 / 6.0);
+    let p45 = 1.0 / 24.0 + x * (1.0 / 120.0);
+    let p67 = 1.0 / 720.0 + x * (1.0 / 5040.0);
+    let p89 = 1.0 / 40_320.0 + x * (1.0 / 362_880.0);
+    let p10 = 1.0 / 3_628_800.0;
+    (p01 + x2 * p23) + x4 * (p45 + x2 * p67) + x8 * (p89 + x2 * p10)
 }
 
 /// `log2 x` for finite `x > 0` (absolute error ≤ 1e-7 plus rounding): exponent
@@ -119,6 +190,17 @@ mod tests {
     use super::*;
 
     #[test]
+    fn exp_unit_matches_std() {
+        let mut worst = 0.0f64;
+        for i in 0..=20_000 {
+            let x = -1.0 + 2.0 * i as f32 / 20_000.0;
+            let e = f64::from(x).exp();
+            worst = worst.max((f64::from(exp_unit(x)) - e).abs() / e);
+        }
+        assert!(worst < 2.5e-7, "relative error {worst}");
+    }
+
+    #[test]
     fn small_matches_libm() {
         let mut worst = 0.0f32;
         for i in 0..=2000 {
@@ -138,7 +220,37 @@ mod tests {
             assert_eq!(round32(y), y.round(), "{y}");
         }
         assert_eq!(floor64(-0.0), 0.0);
-        assert_eq!(floor64(f64::NAN), 0.0);
+        assert!(floor64(f64::NAN).is_nan());
+        for x in [
+            -0.5,
+            0.5,
+            -1e-300,
+            1.0 - f64::EPSILON,
+            -1.0 - f64::EPSILON,
+            2.5,
+            -2.5,
+            4503599627370495.5,
+            -4503599627370495.5,
+            2_251_799_813_685_247.5,
+            1e300,
+            -1e300,
+            f64::INFINITY,
+        ] {
+            assert_eq!(floor64(x), x.floor(), "{x}");
+            assert_eq!(floor_i64(x), (x.floor(), x.floor() as i64), "{x}");
+        }
+        for i in -3000..3000 {
+            let x = i as f64 * 0.37 + 1e-9 * i as f64;
+            assert_eq!(floor_i64(x), (x.floor(), x.floor() as i64), "{x}");
+        }
+        for i in -3000..3000 {
+            let x = i as f32 * 0.37;
+            let (r, k) = round_even32(x);
+            assert_eq!(r, x.round_ties_even(), "{x}");
+            assert_eq!(k, r as i32);
+        }
+        assert_eq!(round_even32(2.5), (2.0, 2));
+        assert_eq!(round_even32(-2.5), (-2.0, -2));
     }
 
     #[test]

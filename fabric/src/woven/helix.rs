@@ -20,9 +20,9 @@
 //! (`n' = normalize(n − (n·ô)ô)`), default off as in the paper.
 
 use super::cylinder::YarnPoint;
-use super::fastmath::{cos_small, sin_cos_any, sin_cos_small};
+use super::fastmath::{cos_small4, sin_cos_any, sin_cos_small};
 use super::twist::{twist, Twist};
-use glam::Vec3;
+use glam::{BVec4A, Vec3, Vec4};
 
 /// Ply layout of one yarn system.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -35,14 +35,19 @@ pub struct Helix {
     pub ply_radius: f32,
     /// `r·α_p` (the tangent of the ply helix angle); 0 for N = 1.
     pub r_alpha: f32,
-    /// `(cos, sin)` of the ply spacing `2π/N`.
-    step: (f32, f32),
+    /// `cos(2πk/N)` for plies `k = 0..8` in two groups of four lanes.
+    rot_cos: [Vec4; 2],
+    /// `sin(2πk/N)`, likewise.
+    rot_sin: [Vec4; 2],
+    /// Lanes that hold a ply (`k < N`).
+    live: [BVec4A; 2],
     /// Project the helix tilt out of the normal.
     pub orthogonalize: bool,
 }
 
 impl Helix {
-    /// A layout of `plies` plies, offset `r`, radius `r_ply`, speed `α_p`.
+    /// `plies` plies at distance `offset` from the axis, radius `ply_radius`,
+    /// helix rotation speed `α_p` = `helix_speed` (rad per unit arc length).
     pub fn new(
         plies: u32,
         offset: f32,
@@ -50,9 +55,17 @@ impl Helix {
         helix_speed: f32,
         orthogonalize: bool,
     ) -> Self {
-        let a = std::f32::consts::TAU / plies.max(1) as f32;
+        let n = plies.clamp(1, 8);
+        let a = std::f32::consts::TAU / n as f32;
+        let lane = |g: usize, f: fn(f32) -> f32| {
+            Vec4::from_array(std::array::from_fn(|l| f(a * (4 * g + l) as f32)))
+        };
+        let live = |g: usize| {
+            let k = |l: usize| ((4 * g + l) as u32) < n;
+            BVec4A::new(k(0), k(1), k(2), k(3))
+        };
         Self {
-            plies: plies.max(1),
+            plies: n,
             offset,
             ply_radius,
             r_alpha: if plies <= 1 {
@@ -60,13 +73,34 @@ impl Helix {
             } else {
                 offset * helix_speed
             },
-            step: (a.cos(), a.sin()),
+            rot_cos: [lane(0, f32::cos), lane(1, f32::cos)],
+            rot_sin: [lane(0, f32::sin), lane(1, f32::sin)],
+            live: [live(0), live(1)],
             orthogonalize,
         }
     }
 
-    /// Evaluates the visible ply at `(u, b)` for ply-0 phase `phase`; returns
-    /// the point (height as eq. 4) and the ply index, or `None` between plies.
+    /// Heights `h_k` of four plies of one group, `−∞` where ply k does not
+    /// cover `b` (or does not exist), and their `sin φ_k`.
+    #[inline(always)]
+    fn group(&self, g: usize, b: f32, (sp, cp): (f32, f32), cu: f32, r_spine: f32) -> (Vec4, Vec4) {
+        // φ_k = φ + 2πk/N by the angle-addition formulas, four plies per lane group
+        let (rc, rs) = (self.rot_cos[g], self.rot_sin[g]);
+        let sk = rc * sp + rs * cp;
+        let ck = rc * cp - rs * sp;
+        let d = Vec4::splat(b) + sk * self.offset; // b − c_k, c_k = −r sin φ_k
+        let v = d * (std::f32::consts::FRAC_PI_2 / self.ply_radius);
+        let cv = cos_small4(v).max(Vec4::ZERO);
+        let h = ck * self.offset + (cv * self.ply_radius + Vec4::splat(r_spine)) * cu;
+        let covers = d.abs().cmple(Vec4::splat(self.ply_radius)) & self.live[g];
+        (Vec4::select(covers, h, Vec4::NEG_INFINITY), sk)
+    }
+
+    /// The visible ply at `(u, b)`: `u` the arc angle, `b` the across
+    /// position (cells, 0 on the axis), `phase` = φ of ply 0. Returns the point
+    /// and the ply index, or `None` between plies. Plies are evaluated four at
+    /// a time in SIMD lanes; the highest covering ply wins, the lowest index
+    /// on a tie.
     #[inline(always)]
     pub fn eval(
         &self,
@@ -77,36 +111,26 @@ impl Helix {
         tw: Twist,
     ) -> Option<(YarnPoint, u32)> {
         let (su, cu) = sin_cos_small(u);
-        let (mut sp, mut cp) = sin_cos_any(phase);
-        let v_scale = std::f32::consts::FRAC_PI_2 / self.ply_radius;
-        let (cs, ss) = self.step;
-        // visible ply: the covering one of largest h (branch-free selection)
-        let (mut best_h, mut k_best, mut v_best, mut s_best, mut c_best) =
-            (f32::NEG_INFINITY, 0u32, 0.0f32, 0.0f32, 0.0f32);
-        for k in 0..self.plies {
-            let d = b + self.offset * sp; // b − c_k, c_k = −r sin φ_k
-            let v = v_scale * d;
-            let h = self.offset * cp + cu * (r_spine + self.ply_radius * cos_small(v).max(0.0));
-            // masks instead of branches: which ply wins is random from point to point
-            let take = d.abs() <= self.ply_radius && h > best_h;
-            let m = 0u32.wrapping_sub(u32::from(take));
-            let pick =
-                |new: f32, old: f32| f32::from_bits((new.to_bits() & m) | (old.to_bits() & !m));
-            (best_h, v_best, s_best, c_best) = (
-                pick(h, best_h),
-                pick(v, v_best),
-                pick(sp, s_best),
-                pick(cp, c_best),
-            );
-            k_best = (k & m) | (k_best & !m);
-            // next ply: φ + 2π/N
-            (sp, cp) = (sp * cs + cp * ss, cp * cs - sp * ss);
+        let (sp, cp) = sin_cos_any(phase);
+        let (h0, s0) = self.group(0, b, (sp, cp), cu, r_spine);
+        let (mut h, mut k) = lane_max(h0);
+        let mut sk = s0;
+        if self.plies > 4 {
+            let (h1, s1) = self.group(1, b, (sp, cp), cu, r_spine);
+            let (hb, kb) = lane_max(h1);
+            if hb > h {
+                (h, k, sk) = (hb, kb + 4, s1);
+            }
         }
-        if best_h == f32::NEG_INFINITY {
+        if h == f32::NEG_INFINITY {
             return None;
         }
-        let (h, k, sphi, cphi) = (best_h, k_best, s_best, c_best);
-        let (sv, cv) = sin_cos_small(v_best);
+        let lane = (k & 3) as usize;
+        let sphi = sk.to_array()[lane];
+        let cphi = (self.rot_cos[(k >> 2) as usize] * cp - self.rot_sin[(k >> 2) as usize] * sp)
+            .to_array()[lane];
+        let v = (b + sphi * self.offset) * (std::f32::consts::FRAC_PI_2 / self.ply_radius);
+        let (sv, cv) = sin_cos_small(v);
         let cv = cv.max(0.0);
         let mut normal = Vec3::new(su * cv, sv, cu * cv);
         let o = Vec3::new(cu, -self.r_alpha * cphi, -su - self.r_alpha * sphi).normalize();
@@ -123,6 +147,13 @@ impl Helix {
             k,
         ))
     }
+}
+
+/// The largest lane and its index (the lowest on a tie).
+#[inline(always)]
+fn lane_max(h: Vec4) -> (f32, u32) {
+    let m = h.max_element();
+    (m, h.cmpeq(Vec4::splat(m)).bitmask().trailing_zeros())
 }
 
 #[cfg(test)]

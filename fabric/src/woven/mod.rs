@@ -388,16 +388,21 @@ impl WovenModel {
         let (u, v) = (f64::from(uv.x), f64::from(uv.y));
         let (x, y) = (fract(u) * self.tile.x, fract(v) * self.tile.y);
         let c = self.locate(x, y);
-        self.layer(&self.face[c.idx], &c)
+        let cl = &self.face[c.idx];
+        self.layer(cl, &c, self.across(cl, &c))
     }
 
     /// Everything at fabric coordinates `(x, y)` in cells (`X = U·R_U·E`).
     #[inline]
     pub fn query_xy(&self, x: f64, y: f64) -> YarnSample {
         let c = self.locate(x, y);
+        let (face, back) = (&self.face[c.idx], &self.back[c.idx]);
+        // both across positions first: the two sliding chains (noise, then
+        // the inverse map) are independent and overlap in the pipeline
+        let (bf, bb) = (self.across(face, &c), self.across(back, &c));
         YarnSample {
-            front: self.layer(&self.face[c.idx], &c),
-            back: self.layer(&self.back[c.idx], &c),
+            front: self.layer(face, &c, bf),
+            back: self.layer(back, &c, bb),
             flyaway: self.flyaway.as_ref().and_then(|f| f.eval(c.x, c.y)),
         }
     }
@@ -406,8 +411,9 @@ impl WovenModel {
     fn locate(&self, x: f64, y: f64) -> Located {
         let x = wrap(x, self.tile.x);
         let y = wrap(y, self.tile.y);
-        let (x0, y0) = (fastmath::floor64(x), fastmath::floor64(y));
-        let (ci, cj) = (x0 as u32, y0 as u32);
+        // x, y ∈ [0, tile): the floors are small non-negative integers
+        let ((x0, ci), (y0, cj)) = (fastmath::floor_i64(x), fastmath::floor_i64(y));
+        let (ci, cj) = (ci as u32, cj as u32);
         // ci / E and ci % E without integer division (slow on the hot path)
         let (tile_u, e) = div_rem(ci, self.ends, self.inv.x);
         let (tile_v, p) = div_rem(cj, self.picks, self.inv.y);
@@ -424,24 +430,34 @@ impl WovenModel {
         }
     }
 
+    /// The across coordinate `b` (cells, 0 on the yarn axis) of the point in
+    /// the yarn of `cl`, after the inverse sliding map (section 5.2).
     #[inline(always)]
-    fn layer(&self, cl: &CellLayer, c: &Located) -> Option<LayerSample> {
+    fn across(&self, cl: &CellLayer, c: &Located) -> f32 {
         // warp/weft selection by arithmetic, not branches: the system changes
         // from cell to cell at random, and mispredictions dominated the cost
         let w = cl.warp; // 1 for a warp, 0 for a weft
         let sc = &self.systems[cl.sys];
-        let along = c.fx + w * (c.fy - c.fx);
-        let mut b = (c.fy - 0.5) + w * ((0.5 - c.fx) - (c.fy - 0.5));
-        let a = cl.a0 + along;
-        // sliding: inverse query on the across coordinate (section 5.2)
+        let b = (c.fy - 0.5) + w * ((0.5 - c.fx) - (c.fy - 0.5));
         if sc.sliding > 0.0 {
             let m = 0u64.wrapping_sub(u64::from(cl.sys == 0));
             let g = f64::from_bits((c.y.to_bits() & m) | (c.x.to_bits() & !m));
             let yarn_global = select(cl.sys == 0, c.ci, c.cj);
             let pn = sc.noise.eval(yarn_global, g);
-            // y ∉ [0, 1] (off this yarn) is caught by the gap test below, as W/2 ≤ 1/2
-            b = sliding::inverse(b + 0.5, sc.sliding, pn) - 0.5;
+            // y ∉ [0, 1] (off this yarn) is caught by the gap test, as W/2 ≤ 1/2
+            sliding::inverse(b + 0.5, sc.sliding, pn) - 0.5
+        } else {
+            b
         }
+    }
+
+    /// The layer of `cl` at `c`, given its across coordinate `b`.
+    #[inline(always)]
+    fn layer(&self, cl: &CellLayer, c: &Located, b: f32) -> Option<LayerSample> {
+        let w = cl.warp; // 1 for a warp, 0 for a weft
+        let sc = &self.systems[cl.sys];
+        let along = c.fx + w * (c.fy - c.fx);
+        let a = cl.a0 + along;
         // gap test (section 2.3); |b| = W/2 counts as covered so W = 1 has no gaps
         if b.abs() > sc.r_y {
             return None;

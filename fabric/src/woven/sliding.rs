@@ -18,7 +18,7 @@
 //! tile every yarn still gets its own noise, so no repeat of the draft is seen,
 //! and `query(uv) = query(uv + k)` holds exactly.
 
-use super::fastmath::{exp2, log2};
+use super::fastmath::{exp2, exp_unit, log2};
 use super::noise::{pcg, perlin1};
 
 /// Forward map `y → y_r` (eqs. 6-7).
@@ -35,7 +35,7 @@ pub fn inverse(yr: f32, k: f32, p: f32) -> f32 {
     // reciprocal and log2(y_r) do not wait for each other or for e.
     let inv = 1.0 / (1.0 - k * p.abs());
     let l = log2(yr.max(f32::MIN_POSITIVE));
-    let e = exp2(-k * p * std::f32::consts::LOG2_E);
+    let e = exp_unit(-k * p);
     let ys = if e == 1.0 { yr } else { exp2(e * l) };
     0.5 + (ys - 0.5) * inv
 }
