@@ -69,12 +69,12 @@ pub fn floor64(x: f64) -> f64 {
         return x.floor(); // |x| ≥ 2⁵¹, ±∞ or NaN: never on the hot path
     }
     let r = (x + ROUND_F64) - ROUND_F64;
-    r - f64::from(u8::from(r > x))
+    r - if r > x { 1.0 } else { 0.0 }
 }
 
 /// `(floor(x), floor(x) as i64)` for `|x| < 2⁵¹`: as [`floor64`], the
-/// integer read from the mantissa of `x + 1.5·2⁵²` (which holds
-/// `round(x) + 2⁵¹`) instead of a saturating conversion. Outside that range
+/// integer read from the mantissa of `floor(x) + 1.5·2⁵²` (which holds
+/// `floor(x) + 2⁵¹`) instead of a saturating conversion. Outside that range
 /// (never on the hot path) `x.floor()` and its saturating conversion; NaN
 /// gives `(NaN, 0)`.
 #[inline(always)]
@@ -83,11 +83,12 @@ pub fn floor_i64(x: f64) -> (f64, i64) {
         let f = x.floor();
         return (f, f as i64);
     }
-    let s = x + ROUND_F64;
-    let r = s - ROUND_F64;
-    let down = r > x;
-    let k = s.to_bits().wrapping_sub(ROUND_F64.to_bits()) as i64 - i64::from(down);
-    (r - f64::from(u8::from(down)), k)
+    let r = (x + ROUND_F64) - ROUND_F64;
+    let f = r - if r > x { 1.0 } else { 0.0 };
+    // f is an integer: its bits after adding 1.5·2⁵² hold it (a mask and two
+    // adds, where a compare-to-integer would need a flag round trip)
+    let k = (f + ROUND_F64).to_bits().wrapping_sub(ROUND_F64.to_bits()) as i64;
+    (f, k)
 }
 
 /// `round(x)` (half away from zero) without a libm call, for `|x| < 2³¹`.
@@ -125,7 +126,14 @@ pub fn sin_cos_any(x: f32) -> (f32, f32) {
 /// are the exponent field of `2^round(y)` once 127 is added.
 #[inline(always)]
 pub fn exp2(y: f32) -> f32 {
-    let y = y.clamp(-125.0, 125.0);
+    exp2_in_range(y.clamp(-125.0, 125.0))
+}
+
+/// [`exp2`] without the clamp, for callers that know `|y| ≤ 125` (two
+/// compares off the dependency chain).
+#[inline(always)]
+pub fn exp2_in_range(y: f32) -> f32 {
+    debug_assert!(y.abs() <= 125.0 || y.is_nan(), "exp2_in_range({y})");
     let s = y + ROUND_F32;
     let f = (y - (s - ROUND_F32)) * std::f32::consts::LN_2;
     // the mantissa of s holds round(y) + 2²²; 2²²·2²³ wraps out of the u32

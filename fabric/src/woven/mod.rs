@@ -224,6 +224,8 @@ pub struct WovenModel {
     picks: u32,
     repeats: (u32, u32),
     tile: DVec2,
+    /// The tile in cells, `(R_U·E, R_V·P)`.
+    tile_cells: (u32, u32),
     /// `(1/E, 1/P)`.
     inv: DVec2,
     face: Vec<CellLayer>,
@@ -338,6 +340,7 @@ impl WovenModel {
             picks: p,
             repeats: (ru, rv),
             tile: DVec2::new(f64::from(tile_x), f64::from(tile_y)),
+            tile_cells: (tile_x, tile_y),
             inv: DVec2::new(1.0 / f64::from(e), 1.0 / f64::from(p)),
             face,
             back,
@@ -378,16 +381,21 @@ impl WovenModel {
     /// Everything at surface coordinates `uv`; periodic with period 1 in u and v.
     #[inline]
     pub fn query(&self, uv: Vec2) -> YarnSample {
-        let (u, v) = (f64::from(uv.x), f64::from(uv.y));
-        self.query_xy(fract(u) * self.tile.x, fract(v) * self.tile.y)
+        // exact in f64 (24-bit u times a tile below 2³²), so uv + k lands in
+        // the same cell at the same fraction
+        self.query_xy(
+            f64::from(uv.x) * self.tile.x,
+            f64::from(uv.y) * self.tile.y,
+        )
     }
 
     /// The face layer only (cheaper), at `uv`.
     #[inline]
     pub fn query_front(&self, uv: Vec2) -> Option<LayerSample> {
-        let (u, v) = (f64::from(uv.x), f64::from(uv.y));
-        let (x, y) = (fract(u) * self.tile.x, fract(v) * self.tile.y);
-        let c = self.locate(x, y);
+        let c = self.locate(
+            f64::from(uv.x) * self.tile.x,
+            f64::from(uv.y) * self.tile.y,
+        );
         let cl = &self.face[c.idx];
         self.layer(cl, &c, self.across(cl, &c))
     }
@@ -407,21 +415,20 @@ impl WovenModel {
         }
     }
 
+    /// The cell under fabric coordinates `(x, y)` (any value; reduced to the
+    /// tile), the fractions within it and the draft cell.
     #[inline(always)]
     fn locate(&self, x: f64, y: f64) -> Located {
-        let x = wrap(x, self.tile.x);
-        let y = wrap(y, self.tile.y);
-        // x, y ∈ [0, tile): the floors are small non-negative integers
-        let ((x0, ci), (y0, cj)) = (fastmath::floor_i64(x), fastmath::floor_i64(y));
-        let (ci, cj) = (ci as u32, cj as u32);
+        let (ci, fx) = cell(x, self.tile_cells.0);
+        let (cj, fy) = cell(y, self.tile_cells.1);
         // ci / E and ci % E without integer division (slow on the hot path)
         let (tile_u, e) = div_rem(ci, self.ends, self.inv.x);
         let (tile_v, p) = div_rem(cj, self.picks, self.inv.y);
         Located {
-            x,
-            y,
-            fx: ((x - x0) as f32).min(1.0),
-            fy: ((y - y0) as f32).min(1.0),
+            x: f64::from(ci) + fx,
+            y: f64::from(cj) + fy,
+            fx: fx as f32,
+            fy: fy as f32,
             ci,
             cj,
             idx: (p * self.ends + e) as usize,
@@ -522,29 +529,32 @@ fn div_rem(i: u32, n: u32, inv: f64) -> (u32, u32) {
     (q, r)
 }
 
-/// `x − floor(x)` (exact for f64; no `fmod` call), in `[0, 1)`.
+/// `(floor(x) mod n, x − floor(x))`: the cell of the tile of `n` cells
+/// holding `x`, and the fraction in `[0, 1)` (exact: both are computed in
+/// f64 from one floor). Non-finite `x` gives cell 0, fraction 0.
 #[inline(always)]
-fn fract(x: f64) -> f64 {
-    let f = x - fastmath::floor64(x);
-    if f < 1.0 {
-        f
-    } else {
-        0.0
+fn cell(x: f64, n: u32) -> (u32, f64) {
+    if !(x.abs() < 2_251_799_813_685_248.0) {
+        return cell_far(x, n);
     }
+    let (f, i) = fastmath::floor_i64(x);
+    let n64 = i64::from(n);
+    let i = if (0..n64).contains(&i) {
+        i
+    } else {
+        i.rem_euclid(n64)
+    };
+    (i as u32, x - f)
 }
 
-/// `x` reduced to `[0, t)`; the identity when it already lies there.
-#[inline(always)]
-fn wrap(x: f64, t: f64) -> f64 {
-    if (0.0..t).contains(&x) {
-        return x;
+/// [`cell`] for `|x| ≥ 2⁵¹` and non-finite `x` (off the hot path).
+#[cold]
+fn cell_far(x: f64, n: u32) -> (u32, f64) {
+    if !x.is_finite() {
+        return (0, 0.0);
     }
-    let r = x - fastmath::floor64(x / t) * t;
-    if (0.0..t).contains(&r) {
-        r
-    } else {
-        0.0
-    }
+    let f = x.floor();
+    (f.rem_euclid(f64::from(n)) as u32, x - f)
 }
 
 /// Height-field scaling (spec section 3.2): `n ← normalize(s n_x, s n_y, n_z)`,

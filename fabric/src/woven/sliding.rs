@@ -18,7 +18,7 @@
 //! tile every yarn still gets its own noise, so no repeat of the draft is seen,
 //! and `query(uv) = query(uv + k)` holds exactly.
 
-use super::fastmath::{exp2, exp_unit, log2};
+use super::fastmath::{exp2_in_range, exp_unit, log2};
 use super::noise::{pcg, perlin1};
 
 /// Forward map `y → y_r` (eqs. 6-7).
@@ -32,11 +32,13 @@ pub fn forward(y: f32, k: f32, p: f32) -> f32 {
 #[inline]
 pub fn inverse(yr: f32, k: f32, p: f32) -> f32 {
     // y^e as 2^(e·log2 y) with the fast exp2/log2: round trip < 1e-5. The
-    // reciprocal and log2(y_r) do not wait for each other or for e.
+    // reciprocal and log2(y_r) do not wait for each other or for e. y_r is
+    // held at or above 2⁻⁴⁰ (≈ 9e-13): then e·log2 y_r ≥ −40e > −125 needs no
+    // clamp in exp2, and only points within 1e-12 of the strip's edge move.
     let inv = 1.0 / (1.0 - k * p.abs());
-    let l = log2(yr.max(f32::MIN_POSITIVE));
+    let l = log2(yr.max(9.094_947e-13));
     let e = exp_unit(-k * p);
-    let ys = if e == 1.0 { yr } else { exp2(e * l) };
+    let ys = if e == 1.0 { yr } else { exp2_in_range(e * l) };
     0.5 + (ys - 0.5) * inv
 }
 
