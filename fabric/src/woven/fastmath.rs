@@ -34,6 +34,18 @@ pub fn cos_small(x: f32) -> f32 {
     p01 + x4 * p23 + x8 * p456
 }
 
+/// [`sin_small`] in four SIMD lanes (the same operations, so the same bits).
+#[inline(always)]
+pub fn sin_small4(x: glam::Vec4) -> glam::Vec4 {
+    let x2 = x * x;
+    let x4 = x2 * x2;
+    let x8 = x4 * x4;
+    let p01 = 1.0 - x2 * (1.0 / 6.0);
+    let p23 = 1.0 / 120.0 - x2 * (1.0 / 5040.0);
+    let p45 = 1.0 / 362_880.0 - x2 * (1.0 / 39_916_800.0);
+    x * (p01 + x4 * p23 + x8 * p45)
+}
+
 /// [`cos_small`] in four SIMD lanes (the same operations, so the same bits).
 #[inline(always)]
 pub fn cos_small4(x: glam::Vec4) -> glam::Vec4 {
@@ -120,8 +132,9 @@ pub fn sin_cos_any(x: f32) -> (f32, f32) {
     (2.0 * s * c, 1.0 - 2.0 * s * s)
 }
 
-/// `2^y` for `|y| < 126`: `2^round(y)` from the exponent bits times a degree-6
-/// Taylor polynomial of `2^f`, `|f| ≤ 1/2` (relative error ≤ 2e-7). The
+/// `2^y` for `|y| < 126`: `2^round(y)` from the exponent bits times the
+/// degree-6 Taylor polynomial of `2^f = e^(f ln 2)`, `|f| ≤ 1/2` (relative
+/// error ≤ 2e-7). The
 /// rounded `y` comes from [`round_even32`], whose bits shifted left by 23
 /// are the exponent field of `2^round(y)` once 127 is added.
 #[inline(always)]
@@ -135,13 +148,14 @@ pub fn exp2(y: f32) -> f32 {
 pub fn exp2_in_range(y: f32) -> f32 {
     debug_assert!(y.abs() <= 125.0 || y.is_nan(), "exp2_in_range({y})");
     let s = y + ROUND_F32;
-    let f = (y - (s - ROUND_F32)) * std::f32::consts::LN_2;
+    let f = y - (s - ROUND_F32);
     // the mantissa of s holds round(y) + 2²²; 2²²·2²³ wraps out of the u32
     let scale = f32::from_bits(s.to_bits().wrapping_add(127) << 23);
+    // 2^f = Σ (f ln 2)ᵏ/k!, coefficients ln2ᵏ/k! (no multiply by ln 2 first)
     let f2 = f * f;
-    let p = (1.0 + f)
-        + f2 * (0.5 + f * (1.0 / 6.0))
-        + f2 * f2 * (1.0 / 24.0 + f * (1.0 / 120.0) + f2 * (1.0 / 720.0));
+    let p = (1.0 + f * 0.693_147_2)
+        + f2 * (0.240_226_5 + f * 0.055_504_11)
+        + f2 * f2 * (0.009_618_129 + f * 0.001_333_355_8 + f2 * 0.000_154_035_3);
     p * scale
 }
 

@@ -20,7 +20,7 @@
 //! (`n' = normalize(n − (n·ô)ô)`), default off as in the paper.
 
 use super::cylinder::YarnPoint;
-use super::fastmath::{cos_small4, sin_cos_any, sin_cos_small};
+use super::fastmath::{cos_small4, sin_cos_any, sin_cos_small, sin_small4};
 use super::twist::{twist, Twist};
 use glam::{BVec4A, Vec3, Vec4};
 
@@ -80,20 +80,29 @@ impl Helix {
         }
     }
 
-    /// Heights `h_k` of four plies of one group, `−∞` where ply k does not
-    /// cover `b` (or does not exist), and their `sin φ_k`.
+    /// Four plies of one lane group at `b`: their heights `h_k` (`−∞` where
+    /// ply k does not cover `b` or does not exist), `sin φ_k`, `cos φ_k`,
+    /// `sin v_k` and `cos v_k` (clamped ≥ 0).
     #[inline(always)]
-    fn group(&self, g: usize, b: f32, (sp, cp): (f32, f32), cu: f32, r_spine: f32) -> (Vec4, Vec4) {
-        // φ_k = φ + 2πk/N by the angle-addition formulas, four plies per lane group
+    fn group(&self, g: usize, b: f32, (sp, cp): (f32, f32), cu: f32, r_spine: f32) -> Lanes {
+        // φ_k = φ + 2πk/N by the angle-addition formulas
         let (rc, rs) = (self.rot_cos[g], self.rot_sin[g]);
         let sk = rc * sp + rs * cp;
         let ck = rc * cp - rs * sp;
         let d = Vec4::splat(b) + sk * self.offset; // b − c_k, c_k = −r sin φ_k
         let v = d * (std::f32::consts::FRAC_PI_2 / self.ply_radius);
         let cv = cos_small4(v).max(Vec4::ZERO);
-        let h = ck * self.offset + (cv * self.ply_radius + Vec4::splat(r_spine)) * cu;
+        // h = r cos φ_k + cos u (R + r_ply cos v_k), the v-free part first
+        let base = ck * self.offset + Vec4::splat(cu * r_spine);
+        let h = base + cv * (cu * self.ply_radius);
         let covers = d.abs().cmple(Vec4::splat(self.ply_radius)) & self.live[g];
-        (Vec4::select(covers, h, Vec4::NEG_INFINITY), sk)
+        Lanes {
+            h: Vec4::select(covers, h, Vec4::NEG_INFINITY),
+            sin_phi: sk,
+            cos_phi: ck,
+            sin_v: sin_small4(v),
+            cos_v: cv,
+        }
     }
 
     /// The visible ply at `(u, b)`: `u` the arc angle, `b` the across
@@ -112,26 +121,22 @@ impl Helix {
     ) -> Option<(YarnPoint, u32)> {
         let (su, cu) = sin_cos_small(u);
         let (sp, cp) = sin_cos_any(phase);
-        let (h0, s0) = self.group(0, b, (sp, cp), cu, r_spine);
-        let (mut h, mut k) = lane_max(h0);
-        let mut sk = s0;
+        let mut lanes = self.group(0, b, (sp, cp), cu, r_spine);
+        let (mut h, mut k) = lane_max(lanes.h);
         if self.plies > 4 {
-            let (h1, s1) = self.group(1, b, (sp, cp), cu, r_spine);
-            let (hb, kb) = lane_max(h1);
-            if hb > h {
-                (h, k, sk) = (hb, kb + 4, s1);
+            let hi = self.group(1, b, (sp, cp), cu, r_spine);
+            let (h1, k1) = lane_max(hi.h);
+            if h1 > h {
+                (h, k, lanes) = (h1, k1 + 4, hi);
             }
         }
         if h == f32::NEG_INFINITY {
             return None;
         }
         let lane = (k & 3) as usize;
-        let sphi = sk.to_array()[lane];
-        let cphi = (self.rot_cos[(k >> 2) as usize] * cp - self.rot_sin[(k >> 2) as usize] * sp)
-            .to_array()[lane];
-        let v = (b + sphi * self.offset) * (std::f32::consts::FRAC_PI_2 / self.ply_radius);
-        let (sv, cv) = sin_cos_small(v);
-        let cv = cv.max(0.0);
+        let pick = |x: Vec4| x.to_array()[lane];
+        let (sphi, cphi) = (pick(lanes.sin_phi), pick(lanes.cos_phi));
+        let (sv, cv) = (pick(lanes.sin_v), pick(lanes.cos_v));
         let mut normal = Vec3::new(su * cv, sv, cu * cv);
         let o = Vec3::new(cu, -self.r_alpha * cphi, -su - self.r_alpha * sphi).normalize();
         if self.orthogonalize {
@@ -147,6 +152,16 @@ impl Helix {
             k,
         ))
     }
+}
+
+/// One group of four plies, lane k = ply `4g + k`.
+#[derive(Clone, Copy)]
+struct Lanes {
+    h: Vec4,
+    sin_phi: Vec4,
+    cos_phi: Vec4,
+    sin_v: Vec4,
+    cos_v: Vec4,
 }
 
 /// The largest lane and its index (the lowest on a tie).

@@ -383,19 +383,13 @@ impl WovenModel {
     pub fn query(&self, uv: Vec2) -> YarnSample {
         // exact in f64 (24-bit u times a tile below 2³²), so uv + k lands in
         // the same cell at the same fraction
-        self.query_xy(
-            f64::from(uv.x) * self.tile.x,
-            f64::from(uv.y) * self.tile.y,
-        )
+        self.query_xy(f64::from(uv.x) * self.tile.x, f64::from(uv.y) * self.tile.y)
     }
 
     /// The face layer only (cheaper), at `uv`.
     #[inline]
     pub fn query_front(&self, uv: Vec2) -> Option<LayerSample> {
-        let c = self.locate(
-            f64::from(uv.x) * self.tile.x,
-            f64::from(uv.y) * self.tile.y,
-        );
+        let c = self.locate(f64::from(uv.x) * self.tile.x, f64::from(uv.y) * self.tile.y);
         let cl = &self.face[c.idx];
         self.layer(cl, &c, self.across(cl, &c))
     }
@@ -452,7 +446,7 @@ impl WovenModel {
             let yarn_global = select(cl.sys == 0, c.ci, c.cj);
             let pn = sc.noise.eval(yarn_global, g);
             // y ∉ [0, 1] (off this yarn) is caught by the gap test, as W/2 ≤ 1/2
-            sliding::inverse(b + 0.5, sc.sliding, pn) - 0.5
+            sliding::inverse_centred(b + 0.5, sc.sliding, pn)
         } else {
             b
         }

@@ -69,11 +69,19 @@ fn split(x: f64, period: u32) -> (u32, f32) {
 /// `seed` should itself be a hash (gradients are `pcg(seed ^ i·φ32)`).
 #[inline]
 pub fn perlin1(x: f64, period: u32, seed: u32) -> f32 {
+    0.5 * perlin1_x2(x, period, seed)
+}
+
+/// `2·perlin1(x, period, seed)` bit for bit (range `[−1, 1]`), one multiply
+/// shorter: the factor 2 sits in the gradients, where scaling by a power of
+/// two is exact.
+#[inline(always)]
+pub fn perlin1_x2(x: f64, period: u32, seed: u32) -> f32 {
     let (i0, f) = split(x, period);
     let i1 = if i0 + 1 >= period.max(1) { 0 } else { i0 + 1 };
     // one hash per gradient: `seed` is already a hash of (yarn, seed)
-    let g0 = unit(pcg(seed ^ i0.wrapping_mul(0x9e37_79b9))) * 2.0 - 1.0;
-    let g1 = unit(pcg(seed ^ i1.wrapping_mul(0x9e37_79b9))) * 2.0 - 1.0;
+    let g0 = unit(pcg(seed ^ i0.wrapping_mul(0x9e37_79b9))) * 4.0 - 2.0;
+    let g1 = unit(pcg(seed ^ i1.wrapping_mul(0x9e37_79b9))) * 4.0 - 2.0;
     let a = g0 * f;
     let b = g1 * (f - 1.0);
     a + fade(f) * (b - a)
@@ -153,6 +161,18 @@ mod tests {
         }
         assert!(lo >= -0.5 && hi <= 0.5, "range [{lo}, {hi}]");
         assert!(hi - lo > 0.4, "noise too flat: [{lo}, {hi}]");
+        // the doubled form is exactly twice the noise (the old definition)
+        for i in 0..5000 {
+            let x = i as f64 * 0.0131;
+            let (i0, f) = split(x, 17);
+            let i1 = if i0 + 1 >= 17 { 0 } else { i0 + 1 };
+            let g0 = unit(pcg(pcg(5) ^ i0.wrapping_mul(0x9e37_79b9))) * 2.0 - 1.0;
+            let g1 = unit(pcg(pcg(5) ^ i1.wrapping_mul(0x9e37_79b9))) * 2.0 - 1.0;
+            let (a, b) = (g0 * f, g1 * (f - 1.0));
+            let n = a + fade(f) * (b - a);
+            assert_eq!(perlin1_x2(x, 17, pcg(5)).to_bits(), (2.0 * n).to_bits());
+            assert_eq!(perlin1(x, 17, pcg(5)).to_bits(), n.to_bits());
+        }
     }
 
     #[test]

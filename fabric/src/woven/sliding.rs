@@ -19,7 +19,7 @@
 //! and `query(uv) = query(uv + k)` holds exactly.
 
 use super::fastmath::{exp2_in_range, exp_unit, log2};
-use super::noise::{pcg, perlin1};
+use super::noise::{pcg, perlin1_x2};
 
 /// Forward map `y → y_r` (eqs. 6-7).
 #[inline]
@@ -31,6 +31,13 @@ pub fn forward(y: f32, k: f32, p: f32) -> f32 {
 /// Inverse map `y_r → y` (spec section 5.2).
 #[inline]
 pub fn inverse(yr: f32, k: f32, p: f32) -> f32 {
+    0.5 + inverse_centred(yr, k, p)
+}
+
+/// `inverse(y_r) − 1/2`, the across position from the strip's centre line,
+/// without the two additions: `(y_s − 1/2)/(1 − k|P|)`.
+#[inline(always)]
+pub fn inverse_centred(yr: f32, k: f32, p: f32) -> f32 {
     // y^e as 2^(e·log2 y) with the fast exp2/log2: round trip < 1e-5. The
     // reciprocal and log2(y_r) do not wait for each other or for e. y_r is
     // held at or above 2⁻⁴⁰ (≈ 9e-13): then e·log2 y_r ≥ −40e > −125 needs no
@@ -39,7 +46,7 @@ pub fn inverse(yr: f32, k: f32, p: f32) -> f32 {
     let l = log2(yr.max(9.094_947e-13));
     let e = exp_unit(-k * p);
     let ys = if e == 1.0 { yr } else { exp2_in_range(e * l) };
-    0.5 + (ys - 0.5) * inv
+    (ys - 0.5) * inv
 }
 
 /// The image `(y_r(0), y_r(1))` of the yarn inside its strip.
@@ -80,7 +87,7 @@ impl SlidingNoise {
         } else {
             yarn % self.yarns
         };
-        2.0 * perlin1(g * self.frequency, self.period, pcg(j ^ self.seed))
+        perlin1_x2(g * self.frequency, self.period, pcg(j ^ self.seed))
     }
 }
 
@@ -101,6 +108,9 @@ mod tests {
             }
         }
         assert!(worst < 1e-5, "round trip error {worst}");
+        let (y, k, p) = (0.3f32, 0.6f32, -0.4f32);
+        let yr = forward(y, k, p);
+        assert!((inverse_centred(yr, k, p) - (y - 0.5)).abs() < 1e-6);
     }
 
     #[test]
