@@ -153,7 +153,7 @@ pub fn exp2_in_range(y: f32) -> f32 {
     let scale = f32::from_bits(s.to_bits().wrapping_add(127) << 23);
     // 2^f = Σ (f ln 2)ᵏ/k!, coefficients ln2ᵏ/k! (no multiply by ln 2 first)
     let f2 = f * f;
-    let p = (1.0 + f * 0.693_147_2)
+    let p = (1.0 + f * std::f32::consts::LN_2)
         + f2 * (0.240_226_5 + f * 0.055_504_11)
         + f2 * f2 * (0.009_618_129 + f * 0.001_333_355_8 + f2 * 0.000_154_035_3);
     p * scale
