@@ -16,7 +16,8 @@
 //! over the UV tile; their frequencies are rounded so a whole number of
 //! lattice cells fits (`s' = round(s·len)/len`), keeping tiling seamless.
 
-use super::noise::{hash3, perlin2, unit};
+use super::fastmath::{round_even32, sin_cos_small};
+use super::noise::{pcg, perlin2_hashed, unit};
 use super::params::FlyawayParams;
 use glam::{Vec2, Vec3};
 
@@ -41,7 +42,17 @@ pub struct Flyaway {
     f2: (f64, f64),
     p2: (u32, u32),
     seed: u32,
+    /// `pcg` of the two noises' seeds, hashed once ([`perlin2_hashed`]).
+    noise_hash: (u32, u32),
+    /// `pcg(seed ^ pcg(C))`: the level hash is `pcg(ℓ ^ level_hash)` = `hash3(ℓ, seed, C)`.
+    level_hash: u32,
 }
+
+/// Salt of the level-keeping hash.
+const LEVEL_SALT: u32 = 0x1e7e_15ed;
+/// Salts of the two noises' seeds.
+const N1_SALT: u32 = 0x00f1_7a4a;
+const N2_SALT: u32 = 0x7117_0002;
 
 fn lattice(freq: f32, len: u32) -> (f64, u32) {
     let n = ((f64::from(freq) * f64::from(len)).round() as u32).max(1);
@@ -70,22 +81,21 @@ impl Flyaway {
             f2: (fx2, fy2),
             p2: (px2, py2),
             seed,
+            noise_hash: (pcg(seed ^ N1_SALT), pcg(seed ^ N2_SALT)),
+            level_hash: pcg(seed ^ pcg(LEVEL_SALT)),
         })
     }
 
     /// The flyaway fibre at fabric coordinates `(x, y)` (cells), if any.
     #[inline]
     pub fn eval(&self, x: f64, y: f64) -> Option<FlyawaySample> {
-        let (n1, g1) = perlin2(
-            x * self.f1.0,
-            y * self.f1.1,
-            self.p1,
-            self.seed ^ 0x00f1_7a4a,
-        );
+        let (n1, g1) = perlin2_hashed(x * self.f1.0, y * self.f1.1, self.p1, self.noise_hash.0);
         let q = self.levels * n1;
         let grad = Vec2::new(g1.x * self.f1.0 as f32, g1.y * self.f1.1 as f32) * self.levels;
-        let level = super::fastmath::round32(q);
-        if unit(hash3(level as i32 as u32, self.seed, 0x1e7e_15ed)) >= self.density {
+        // |q| ≤ K: the nearest level (a tie at q = ℓ + 1/2, where both are as near, goes to the even one)
+        let (level, level_i) = round_even32(q);
+        // hash3(ℓ, seed, LEVEL_SALT) with the constant part hashed once
+        if unit(pcg(level_i as u32 ^ self.level_hash)) >= self.density {
             return None;
         }
         let g = grad.length().max(1e-6);
@@ -95,13 +105,9 @@ impl Flyaway {
             return None;
         }
         let th = Vec2::new(-grad.y, grad.x) / g;
-        let (n2, _) = perlin2(
-            x * self.f2.0,
-            y * self.f2.1,
-            self.p2,
-            self.seed ^ 0x7117_0002,
-        );
-        let (s, c) = (self.theta_max * n2).sin_cos();
+        let (n2, _) = perlin2_hashed(x * self.f2.0, y * self.f2.1, self.p2, self.noise_hash.1);
+        // |θ_max N2| < π/2 (θ_max < π/2 is validated, |N2| ≤ 1)
+        let (s, c) = sin_cos_small(self.theta_max * n2);
         Some(FlyawaySample {
             tangent: Vec3::new(c * th.x, c * th.y, s),
             mask: m,
@@ -111,7 +117,20 @@ impl Flyaway {
 
 #[cfg(test)]
 mod tests {
+    use super::super::noise::{hash3, perlin2};
     use super::*;
+
+    #[test]
+    fn hoisted_hashes_equal_the_definitions() {
+        let f = field(0.4);
+        for l in -60i32..60 {
+            assert_eq!(
+                pcg(l as u32 ^ f.level_hash),
+                hash3(l as u32, f.seed, LEVEL_SALT)
+            );
+        }
+        assert_eq!(f.noise_hash, (pcg(f.seed ^ N1_SALT), pcg(f.seed ^ N2_SALT)));
+    }
 
     fn field(density: f32) -> Flyaway {
         let p = FlyawayParams {
@@ -142,7 +161,7 @@ mod tests {
                         (j as f64 + 0.5) * 64.0 / n as f64,
                     );
                     hit += f.eval(x, y).is_some() as usize;
-                    let (_, g) = perlin2(x * f.f1.0, y * f.f1.1, f.p1, f.seed ^ 0x00f1_7a4a);
+                    let (_, g) = perlin2(x * f.f1.0, y * f.f1.1, f.p1, f.seed ^ N1_SALT);
                     grad += f64::from(
                         (Vec2::new(g.x * f.f1.0 as f32, g.y * f.f1.1 as f32) * f.levels).length(),
                     );

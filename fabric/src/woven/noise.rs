@@ -108,6 +108,14 @@ fn grad2(h: u32) -> Vec2 {
 /// `(∂N/∂x, ∂N/∂y)`. Periods are in lattice cells along x and y.
 #[inline]
 pub fn perlin2(x: f64, y: f64, period: (u32, u32), seed: u32) -> (f32, Vec2) {
+    perlin2_hashed(x, y, period, pcg(seed))
+}
+
+/// [`perlin2`] given `pcg(seed)` (bit for bit the same), so a caller with a
+/// fixed seed hashes it once instead of at every evaluation: the corner
+/// gradients are `grad(pcg(i ^ pcg(j ^ seed_hash)))`, i.e. `hash3(i, j, seed)`.
+#[inline(always)]
+pub fn perlin2_hashed(x: f64, y: f64, period: (u32, u32), seed_hash: u32) -> (f32, Vec2) {
     let (ix0, fx) = split(x, period.0);
     let (iy0, fy) = split(y, period.1);
     let ix1 = if ix0 + 1 >= period.0.max(1) {
@@ -120,8 +128,9 @@ pub fn perlin2(x: f64, y: f64, period: (u32, u32), seed: u32) -> (f32, Vec2) {
     } else {
         iy0 + 1
     };
-    let h = |i: u32, j: u32| grad2(hash3(i, j, seed));
-    let (g00, g10, g01, g11) = (h(ix0, iy0), h(ix1, iy0), h(ix0, iy1), h(ix1, iy1));
+    let (r0, r1) = (pcg(iy0 ^ seed_hash), pcg(iy1 ^ seed_hash));
+    let h = |i: u32, r: u32| grad2(pcg(i ^ r));
+    let (g00, g10, g01, g11) = (h(ix0, r0), h(ix1, r0), h(ix0, r1), h(ix1, r1));
     let d00 = g00.dot(Vec2::new(fx, fy));
     let d10 = g10.dot(Vec2::new(fx - 1.0, fy));
     let d01 = g01.dot(Vec2::new(fx, fy - 1.0));
@@ -206,6 +215,19 @@ mod tests {
             );
         }
         assert!(hi <= 1.0 + 1e-5 && hi > 0.5, "max |n| = {hi}");
+    }
+
+    #[test]
+    fn perlin2_hashed_is_perlin2() {
+        for i in 0..2000 {
+            let (x, y) = (i as f64 * 0.173, i as f64 * 0.091);
+            let a = perlin2(x, y, (9, 4), 21);
+            let b = perlin2_hashed(x, y, (9, 4), pcg(21));
+            assert_eq!(a, b);
+            // the corner hash is hash3(i, j, seed)
+            let (ix, iy) = ((x as u32) % 9, (y as u32) % 4);
+            assert_eq!(pcg(ix ^ pcg(iy ^ pcg(21))), hash3(ix, iy, 21));
+        }
     }
 
     #[test]
