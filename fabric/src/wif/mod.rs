@@ -4,7 +4,7 @@
 //! specification, April 20, 1997" (Ravi Nielsen, Maple Hill Software), which
 //! is cited, not copied. Files: [`lexer`] (the INI dialect), [`read`] (typed
 //! sections, defaults, colours, thickness), [`drawdown`] (the interlacement),
-//! [`write`] (a draft back to WIF).
+//! [`write`](mod@write) (a draft back to WIF).
 //!
 //! ## Reading policy (real files are messy)
 //! Reading succeeds for every file in `shared/data/wif`, with warnings

@@ -48,6 +48,9 @@ pub struct Helix {
 impl Helix {
     /// `plies` plies at distance `offset` from the axis, radius `ply_radius`,
     /// helix rotation speed `α_p` = `helix_speed` (rad per unit arc length).
+    /// `plies` is taken into `1..=8`, the range
+    /// [`SystemParams::validate`](super::SystemParams) accepts (two groups of
+    /// four SIMD lanes).
     pub fn new(
         plies: u32,
         offset: f32,

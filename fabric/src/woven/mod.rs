@@ -68,6 +68,19 @@
 //!   Photo", SIGGRAPH Asia 2022 (the cylinder model with SpongeCake).
 //! - `spec/woven-model.md` (this crate's implementation spec), sections 1-9, checks in 11.
 //!
+//! ## Cost
+//! A query is a few hundred floating-point operations and no memory beyond
+//! the per-cell table of the draft (`cargo bench -p fabric --bench
+//! yarn_query`: about 40 ns for the cylinder and 120 ns for the 3-ply helix
+//! with sliding, face and back layer together, on one core of the
+//! development machine). What keeps it there: the plies of a helix are
+//! evaluated four at a time in SIMD lanes ([`helix`]); floors use the
+//! `1.5·2⁵²` rounding trick instead of libm or saturating conversions and
+//! the elementary functions are short polynomials ([`fastmath`]); the face
+//! and back across-positions (noise, then the inverse sliding map) are
+//! computed before either layer so the two dependency chains overlap; the
+//! warp/weft choice is arithmetic, not a branch.
+//!
 //! ## Command line
 //! `fabricgen maps "basket 2" --plies 3 --size 512 -o out/` writes the maps of
 //! one tile (see `src/cmd/maps.rs`).
