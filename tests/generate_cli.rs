@@ -76,6 +76,7 @@ fn writes_the_files_and_they_read_back() {
             && xml.contains("draft.wif")
             && xml.contains("albedo.png")
             && xml.contains("cloth_draped.obj")
+            && xml.contains("<string name=\"albedo_mode\" value=\"reflectance\"/>")
     );
     assert_eq!(xml.matches("<sensor").count(), 2);
 }

@@ -2,9 +2,11 @@
 //! with lights and two cameras, in Mitsuba 3 XML for the renderer crate.
 //!
 //! This is the one place that knows the XML parameter names of the
-//! renderer's `<bsdf type="fabric">` plugin (`renderer/src/material/fabric.rs`
-//! on the `fabricmat` branch): `draft`, `repeat_u`, `repeat_v`, `albedo`
-//! (texture, rgb or `"yarn"`), `warp_albedo`, `weft_albedo`, `alpha`,
+//! renderer's `<bsdf type="fabric">` plugin (`renderer/src/material/fabric.rs`):
+//! `draft`, `repeat_u`, `repeat_v`, `albedo`
+//! (texture, rgb or `"yarn"`), `warp_albedo`, `weft_albedo`, `albedo_mode`
+//! (always `reflectance`: the generated colours are the cloth's
+//! reflectance, not the flakes' single-scattering albedo), `alpha`,
 //! `thickness`, `width`, `psi`, `plies`, `helix_angle`, `sliding`,
 //! `flyaway_density`, `seed`. If they change, change [`fabric_bsdf`].
 //!
@@ -103,6 +105,9 @@ pub fn fabric_bsdf(g: &Generated, files: &SceneFiles, id: &str, size_mm: f32) ->
     prop(&mut x, "integer", "repeat_u", ru.to_string());
     prop(&mut x, "integer", "repeat_v", rv.to_string());
     x += &albedo;
+    // the colours are what the cloth should reflect; the renderer maps them
+    // to the flakes' single-scattering albedo by its measured curve
+    prop(&mut x, "string", "albedo_mode", "reflectance");
     prop(&mut x, "float", "alpha", format!("{:.4}", y.alpha.value));
     prop(
         &mut x,

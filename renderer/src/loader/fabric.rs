@@ -6,7 +6,9 @@ use super::{texture::color_param, Builder};
 use crate::bsdf::spongecake::{Flakes, Layer, MultipleScattering, Options, SpongeCakeError};
 use crate::bsdf::SpongeCake;
 use crate::error::SceneError;
-use crate::material::fabric::{DiffuseOptics, FabricMaterial, FlyawayOptics, SystemOptics};
+use crate::material::fabric::{
+    DiffuseOptics, FabricMaterial, FlyawayOptics, ReflectanceMap, SystemOptics,
+};
 use crate::material::Material;
 use crate::math::Rgb;
 use crate::texture::{bitmap::uv_transform, Texture};
@@ -468,7 +470,26 @@ pub(crate) fn fabric(b: &mut Builder, p: &Props) -> Result<Material, SceneError>
         transmittance: kd_t,
         normal_weight,
     });
-    Ok(Material::Fabric(Box::new(FabricMaterial {
+    let mode = p.string("albedo_mode", "single")?;
+    let reflectance = match mode.as_str() {
+        "single" => false,
+        "reflectance" if albedo_exponent != 1.0 => {
+            return Err(SceneError::invalid(
+                p.loc_of("albedo_exponent"),
+                "fabric: albedo_exponent conflicts with albedo_mode = \"reflectance\" (the measured curve already maps the albedo)",
+            ))
+        }
+        "reflectance" => true,
+        _ => {
+            return Err(SceneError::bad_value(
+                p.loc_of("albedo_mode"),
+                "albedo_mode",
+                mode,
+                "\"single\" or \"reflectance\"",
+            ))
+        }
+    };
+    let mut material = FabricMaterial {
         model,
         uv_scale,
         uv_offset,
@@ -478,7 +499,12 @@ pub(crate) fn fabric(b: &mut Builder, p: &Props) -> Result<Material, SceneError>
         flyaway,
         options,
         diffuse,
-    })))
+        reflectance: None,
+    };
+    if reflectance {
+        material.reflectance = Some(ReflectanceMap::measure(&material));
+    }
+    Ok(Material::Fabric(Box::new(material)))
 }
 
 /// The causes of an error, joined.

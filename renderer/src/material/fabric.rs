@@ -41,6 +41,7 @@
 //! | `to_uv` | transform | identity | scale/translate applied to UV before the query (no rotation or shear) |
 //! | `albedo` | rgb, texture or `"yarn"` | 0.8 | single-scattering albedo `k_s` of the flakes; `"yarn"` takes the draft's per-thread colours (WIF `[COLOR TABLE]`) |
 //! | `albedo_exponent` | float ∈ (0, 1] | 1 | `k_s = albedo^p` (FabricGen's map fusion uses 0.5) |
+//! | `albedo_mode` | string | `single` | `single`: `albedo` is `k_s`; `reflectance`: `albedo` is the colour the cloth should reflect, mapped to `k_s` by the material's measured reflectance curve ([`reflectance`]; not with `albedo_exponent`) |
 //! | `alpha` | float ∈ (0, 1] | 0.3 | SGGX fibre roughness α of the yarn flakes |
 //! | `thickness` | float ≥ 0 | 2 | optical thickness T of one yarn layer |
 //! | `width` | float | 0.9 | yarn width relative to `spacing` |
@@ -162,6 +163,9 @@ pub struct FabricMaterial {
     pub options: Options,
     /// The yarn diffuse lobe, if `diffuse_reflectance` or `diffuse_transmittance` is non-zero.
     pub diffuse: Option<DiffuseOptics>,
+    /// `albedo_mode="reflectance"`: the albedo is the cloth's reflectance,
+    /// mapped to `k_s` through the measured curve ([`reflectance`]).
+    pub reflectance: Option<ReflectanceMap>,
 }
 
 impl FabricMaterial {
@@ -180,6 +184,10 @@ impl FabricMaterial {
             None => self.optics[sys].albedo.eval(uv),
         };
         let a = a.clamp(Rgb::ZERO, Rgb::ONE);
+        let a = match &self.reflectance {
+            Some(m) => m.apply(a),
+            None => a,
+        };
         if self.albedo_exponent == 1.0 {
             a
         } else {
@@ -258,6 +266,9 @@ impl FabricMaterial {
         Ok(FabricBsdf { cake, diffuse })
     }
 }
+
+pub mod reflectance;
+pub use reflectance::ReflectanceMap;
 
 #[cfg(test)]
 mod tests;

@@ -40,6 +40,7 @@
         <integer name="repeat_v" value="198"/>
         <rgb name="warp_albedo" value="0.01938, 0.04231, 0.14703"/>
         <rgb name="weft_albedo" value="0.80695, 0.71569, 0.52712"/>
+        <string name="albedo_mode" value="reflectance"/>
         <float name="alpha" value="0.5500"/>
         <float name="thickness" value="2.5000"/>
         <float name="width" value="0.8500"/>
@@ -56,6 +57,7 @@
         <integer name="repeat_v" value="53"/>
         <rgb name="warp_albedo" value="0.01938, 0.04231, 0.14703"/>
         <rgb name="weft_albedo" value="0.80695, 0.71569, 0.52712"/>
+        <string name="albedo_mode" value="reflectance"/>
         <float name="alpha" value="0.5500"/>
         <float name="thickness" value="2.5000"/>
         <float name="width" value="0.8500"/>

@@ -39,6 +39,7 @@
         <integer name="repeat_u" value="192"/>
         <integer name="repeat_v" value="192"/>
         <string name="albedo" value="yarn"/>
+        <string name="albedo_mode" value="reflectance"/>
         <float name="alpha" value="0.5500"/>
         <float name="thickness" value="2.5000"/>
         <float name="width" value="0.8500"/>
@@ -54,6 +55,7 @@
         <integer name="repeat_u" value="51"/>
         <integer name="repeat_v" value="51"/>
         <string name="albedo" value="yarn"/>
+        <string name="albedo_mode" value="reflectance"/>
         <float name="alpha" value="0.5500"/>
         <float name="thickness" value="2.5000"/>
         <float name="width" value="0.8500"/>

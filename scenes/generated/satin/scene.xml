@@ -42,6 +42,7 @@
             <string name="filename" value="albedo.png"/>
             <transform name="to_uv"><scale x="6.0000" y="6.0000"/></transform>
         </texture>
+        <string name="albedo_mode" value="reflectance"/>
         <float name="alpha" value="0.1445"/>
         <float name="thickness" value="1.5000"/>
         <float name="width" value="0.9500"/>
@@ -60,6 +61,7 @@
             <string name="filename" value="albedo.png"/>
             <transform name="to_uv"><scale x="1.6000" y="1.6000"/></transform>
         </texture>
+        <string name="albedo_mode" value="reflectance"/>
         <float name="alpha" value="0.1445"/>
         <float name="thickness" value="1.5000"/>
         <float name="width" value="0.9500"/>

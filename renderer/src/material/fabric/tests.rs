@@ -37,6 +37,7 @@ fn material(draft: &str, yp: YarnParams) -> FabricMaterial {
         },
         options: Options::default(),
         diffuse: None,
+        reflectance: None,
     }
 }
 
@@ -302,6 +303,14 @@ fn loader_rejects_bad_parameters_with_their_location() {
             "multiple",
         ),
         (r#"<bsdf type="spongecake" id="m"></bsdf>"#, "layer1"),
+        (
+            r#"<bsdf type="fabric" id="m"><string name="albedo_mode" value="colour"/></bsdf>"#,
+            "albedo_mode",
+        ),
+        (
+            r#"<bsdf type="fabric" id="m"><string name="albedo_mode" value="reflectance"/><float name="albedo_exponent" value="0.5"/></bsdf>"#,
+            "albedo_exponent",
+        ),
     ] {
         let e = match load(body) {
             Ok(_) => panic!("{body} loaded"),
@@ -375,4 +384,112 @@ fn loader_reads_wif_colours_and_to_uv() {
         .err()
         .expect("rotation rejected");
     assert!(e.to_string().contains("to_uv"), "{e}");
+}
+
+/// Bihemispherical reflectance of `m` over its UV tile, by the estimator of
+/// [`ReflectanceMap::measure`] with other random numbers and more of them.
+fn reflectance_of(m: &FabricMaterial, seed: u64, n: usize) -> Rgb {
+    let mut rng = Pcg32::new(seed, 3);
+    let mut sum = glam::DVec3::ZERO;
+    for _ in 0..n {
+        let uv = uv(&mut rng);
+        let wo = crate::math::warp::square_to_cosine_hemisphere(uv_pair(&mut rng));
+        let wi = crate::math::warp::square_to_cosine_hemisphere(uv_pair(&mut rng));
+        if wo.z > 0.0 && wi.z > 0.0 {
+            let f = m.bsdf(uv).unwrap().eval(wo, wi) / wi.z;
+            sum += (f * std::f32::consts::PI).as_dvec3();
+        }
+    }
+    (sum / n as f64).as_vec3()
+}
+
+fn uv_pair(rng: &mut Pcg32) -> Vec2 {
+    Vec2::new(rng.next_f32(), rng.next_f32())
+}
+
+/// The inverse of a known curve: `R⁻¹(R(k)) = k`, clamps at both ends, and a
+/// curve with a dip is made non-decreasing.
+#[test]
+fn reflectance_map_inverts_a_known_curve() {
+    // the shape of measured curves: linear at small k, steeper towards k = 1
+    let r = |k: f32| 0.01 + 0.4 * k + 0.45 * k * k * k;
+    let curve = std::array::from_fn(|j| r(j as f32 / (reflectance::CURVE - 1) as f32));
+    let map = ReflectanceMap::from_curve(curve);
+    for i in 1..100 {
+        let k = i as f32 / 100.0;
+        let back = map.apply(Rgb::splat(r(k))).x;
+        // chords of R between 17 points: ≤ h²R''/8 in R, over R' ≥ 0.4 in k
+        assert!((back - k).abs() < 4e-3, "k {k}: {back}");
+    }
+    assert_eq!(map.apply(Rgb::splat(0.005)), Rgb::ZERO);
+    assert_eq!(map.apply(Rgb::splat(0.9)), Rgb::ONE);
+    let mut dip = curve;
+    dip[5] = 0.0;
+    let m2 = ReflectanceMap::from_curve(dip);
+    assert!(m2.curve.windows(2).all(|w| w[0] <= w[1]));
+}
+
+/// In reflectance mode the cloth reflects the colour it was given: an
+/// independent estimate (other seed, 4x the samples) of the bihemispherical
+/// reflectance matches the target within 6 %, for a mid grey, a dark navy and
+/// per-system colours; in the default mode the same albedo reflects far less.
+#[test]
+fn reflectance_mode_reflects_the_given_colour() {
+    let mut m = twill();
+    let map = ReflectanceMap::measure(&m);
+    assert!(
+        map.curve[0] < 0.01 && map.curve[reflectance::CURVE - 1] > 0.3,
+        "{:?}",
+        map.curve
+    );
+    m.reflectance = Some(map);
+    let navy = Rgb::new(0.0137, 0.0232, 0.0578);
+    for (warp, weft) in [(Rgb::splat(0.25), Rgb::splat(0.25)), (navy, navy)] {
+        m.optics[0].albedo = Texture::Constant(warp);
+        m.optics[1].albedo = Texture::Constant(weft);
+        let got = reflectance_of(&m, 77, 4 * reflectance::SAMPLES);
+        for c in 0..3 {
+            let want = warp[c];
+            assert!(
+                (got[c] - want).abs() < 0.06 * want,
+                "channel {c}: {got} for {want}"
+            );
+        }
+    }
+    // mixed colours: the reflectance is the area-weighted mix of both systems
+    m.optics[0].albedo = Texture::Constant(Rgb::splat(0.1));
+    m.optics[1].albedo = Texture::Constant(Rgb::splat(0.3));
+    let mixed = reflectance_of(&m, 78, 4 * reflectance::SAMPLES).x;
+    assert!(mixed > 0.12 && mixed < 0.28, "{mixed}");
+    // the test can fail: taken as k_s, a grey 0.25 reflects much less than 0.25
+    let mut single = twill();
+    single.optics[0].albedo = Texture::Constant(Rgb::splat(0.25));
+    single.optics[1].albedo = Texture::Constant(Rgb::splat(0.25));
+    let dark = reflectance_of(&single, 77, 4 * reflectance::SAMPLES).x;
+    assert!(
+        dark < 0.8 * 0.25,
+        "single-scattering albedo 0.25 reflects {dark}"
+    );
+}
+
+/// `albedo_mode="reflectance"` is read by the loader and builds the map.
+#[test]
+fn loader_reads_albedo_mode() {
+    let s = load(
+        r#"<bsdf type="fabric" id="m"><string name="albedo_mode" value="reflectance"/><rgb name="albedo" value="0.05, 0.05, 0.2"/></bsdf>"#,
+    )
+    .unwrap();
+    let Material::Fabric(f) = &s.scene.materials[0] else {
+        panic!("not a fabric")
+    };
+    let map = f.reflectance.as_ref().expect("a reflectance map");
+    assert!(
+        map.apply(Rgb::splat(0.05)).x > 0.05,
+        "dark colours need a larger k_s"
+    );
+    let s = load(r#"<bsdf type="fabric" id="m"/>"#).unwrap();
+    let Material::Fabric(f) = &s.scene.materials[0] else {
+        panic!("not a fabric")
+    };
+    assert!(f.reflectance.is_none());
 }
