@@ -6,7 +6,8 @@
 //! reflectance curve of the material instead \[ours; FabricGen's generator
 //! predicts `k_s` directly from photographs\].
 //!
-//! **The curve.** For a grey albedo `k` (both systems and the flyaways), the
+//! **The curve.** For a grey albedo `k` (both systems, and the flyaways unless
+//! `flyaway_albedo` is given: that one stays a single-scattering albedo), the
 //! bihemispherical reflectance of the cloth, averaged over one UV tile,
 //!
 //! `R(k) = (1/π) ∫_UV ∫_H+ ∫_H+ f_k(uv; ωo, ωi) cos θo cos θi dωi dωo duv`,
@@ -49,13 +50,12 @@ pub struct ReflectanceMap {
 
 impl ReflectanceMap {
     /// Measures the reflectance curve of `m` (its geometry, optics and lobes,
-    /// with the albedo replaced by grey `k`) and builds the inverse.
+    /// with the yarn albedo replaced by grey `k`) and builds the inverse.
     pub fn measure(m: &FabricMaterial) -> Self {
         let mut grey = m.clone();
         grey.yarn_colors = None;
         grey.albedo_exponent = 1.0;
         grey.reflectance = None;
-        grey.flyaway.albedo = None;
         let mut rng = Pcg32::new(0x5eed_ab1d, 0x0f1e);
         let draws: Vec<[f32; 6]> = (0..SAMPLES)
             .map(|_| std::array::from_fn(|_| rng.next_f32()))
