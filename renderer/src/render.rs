@@ -34,6 +34,7 @@ pub fn render_with(
     let film = &scene.film;
     let spp = kind.sample_count(spp);
     let prototype = AnySampler::new(kind, spp, seed, (film.width, film.height));
+    let needs_lens = scene.camera.needs_lens_sample();
     let tiles: Vec<Tile> = film
         .tiles(TILE_SIZE)
         .into_par_iter()
@@ -49,7 +50,12 @@ pub fn render_with(
                         sampler.start(pixel, s);
                         let jitter = sampler.next_2d();
                         let film_pos = Vec2::new(fx as f32, fy as f32) + jitter;
-                        let lens = sampler.next_2d();
+                        // Mitsuba draws the aperture sample only for cameras with a lens
+                        let lens = if needs_lens {
+                            sampler.next_2d()
+                        } else {
+                            Vec2::splat(0.5)
+                        };
                         let ray = scene.camera.generate_ray(film_pos, lens);
                         let l = scene.integrator.li(scene, ray, &mut sampler);
                         tile.put(px as f32 + jitter.x, py as f32 + jitter.y, l);

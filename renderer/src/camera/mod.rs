@@ -25,6 +25,15 @@ pub enum Camera {
 }
 
 impl Camera {
+    /// Whether [`generate_ray`](Self::generate_ray) uses its `lens` sample
+    /// (Mitsuba's `needs_aperture_sample`): only then does the render loop
+    /// draw one, so the integrator sees the same sampler dimensions as in
+    /// Mitsuba.
+    #[inline]
+    pub fn needs_lens_sample(&self) -> bool {
+        matches!(self, Camera::ThinLens(_))
+    }
+
     /// The primary ray through full-film pixel position `film` (pixels);
     /// `lens` is a uniform 2-D sample for cameras with an aperture.
     #[inline]
