@@ -32,6 +32,13 @@ pub struct TriangleMesh {
     pub flip_normals: bool,
     /// Cumulative triangle areas, for area sampling (`area_cdf[i]` = area of triangles `0..=i`).
     pub area_cdf: Vec<f32>,
+    /// The mesh is the parallelogram `p0 + s(p1 − p0) + t(p3 − p0)`, `s, t ∈
+    /// [0, 1]`, as two triangles (Mitsuba's analytic `rectangle`): positions
+    /// are then sampled by that bilinear map, which keeps a stratified 2-D
+    /// sample stratified over the light, as Mitsuba's `Rectangle` does.
+    /// Set by [`super::primitives::rectangle`]; cleared by `finalize` if the
+    /// transformed vertices are not a parallelogram.
+    pub parallelogram: bool,
     /// Total area.
     pub area_total: f32,
 }
@@ -179,6 +186,14 @@ impl TriangleMesh {
             })
             .collect();
         self.area_total = acc;
+        if self.parallelogram {
+            let p = &self.positions;
+            let closes = p.len() == 4
+                && self.indices == [[0, 1, 2], [2, 3, 0]]
+                && (p[0] + p[2] - p[1] - p[3]).length()
+                    <= 1e-5 * (p[1] - p[0]).length().max((p[3] - p[0]).length());
+            self.parallelogram = closes;
+        }
         Ok(self)
     }
 
@@ -297,7 +312,9 @@ impl TriangleMesh {
     }
 
     /// A point uniformly distributed over the mesh area: a triangle chosen by
-    /// area with `u.x` (then reused), a uniform point inside it.
+    /// area with `u.x` (then reused), a uniform point inside it; for a
+    /// [`parallelogram`](Self::parallelogram), the point `p0 + u.x(p1 − p0) +
+    /// u.y(p3 − p0)`.
     pub fn sample_position(&self, u: Vec2) -> PositionSample {
         self.sample_position_uv(u).0
     }
@@ -306,6 +323,9 @@ impl TriangleMesh {
     /// point (interpolated texcoords, or the barycentrics `(b1, b2)` without
     /// them, as [`TriangleMesh::interaction`] reports).
     pub fn sample_position_uv(&self, u: Vec2) -> (PositionSample, Vec2) {
+        if self.parallelogram {
+            return self.sample_parallelogram(u);
+        }
         let target = u.x * self.area_total;
         let i = self
             .area_cdf
@@ -343,6 +363,34 @@ impl TriangleMesh {
         (
             PositionSample {
                 p,
+                n,
+                pdf: 1.0 / self.area_total,
+            },
+            uv,
+        )
+    }
+
+    /// [`sample_position_uv`](Self::sample_position_uv) of a parallelogram:
+    /// the bilinear map of `u` (Mitsuba `Rectangle::sample_position`, where
+    /// `p = to_world(2u − 1, 0)` and the UV is `u` itself).
+    fn sample_parallelogram(&self, u: Vec2) -> (PositionSample, Vec2) {
+        let p = &self.positions;
+        let (e1, e2) = (p[1] - p[0], p[3] - p[0]);
+        let point = p[0] + e1 * u.x + e2 * u.y;
+        let mut n = match &self.normals {
+            Some(normals) => normals[0],
+            None => e1.cross(e2).normalize_or_zero(),
+        };
+        if self.flip_normals {
+            n = -n;
+        }
+        let uv = match &self.uvs {
+            Some(t) => t[0] + (t[1] - t[0]) * u.x + (t[3] - t[0]) * u.y,
+            None => u,
+        };
+        (
+            PositionSample {
+                p: point,
                 n,
                 pdf: 1.0 / self.area_total,
             },
@@ -415,6 +463,69 @@ mod tests {
                 ..
             })
         ));
+    }
+
+    /// A rectangle is sampled by Mitsuba's bilinear map (`p = to_world(2u −
+    /// 1, 0)`, UV = u), so a stratified sample stays stratified over the
+    /// light; the density is still uniform; a quad that is no parallelogram
+    /// falls back to the triangles.
+    #[test]
+    fn rectangles_are_sampled_by_the_bilinear_map() {
+        let to_world = Mat4::from_scale_rotation_translation(
+            Vec3::new(2.0, 0.5, 1.0),
+            glam::Quat::from_rotation_x(0.7),
+            Vec3::new(1.0, -2.0, 3.0),
+        );
+        let m = super::super::primitives::rectangle()
+            .finalize(to_world, false, false)
+            .unwrap();
+        assert!(m.parallelogram);
+        for i in 0..=10 {
+            for j in 0..=10 {
+                let u = Vec2::new(i as f32 / 10.0, j as f32 / 10.0);
+                let (ps, uv) = m.sample_position_uv(u);
+                let want = to_world.transform_point3((2.0 * u - Vec2::ONE).extend(0.0));
+                assert!((ps.p - want).length() < 1e-5, "{u}: {} vs {want}", ps.p);
+                assert!((uv - u).length() < 1e-6);
+                let n = to_world
+                    .inverse()
+                    .transpose()
+                    .transform_vector3(Vec3::Z)
+                    .normalize();
+                assert!((ps.n - n).length() < 1e-5);
+                assert!((ps.pdf * m.area_total - 1.0).abs() < 1e-6);
+            }
+        }
+        let flipped = super::super::primitives::rectangle()
+            .finalize(to_world, false, true)
+            .unwrap();
+        assert!(
+            (flipped.sample_position(Vec2::splat(0.3)).n + m.sample_position(Vec2::splat(0.3)).n)
+                .length()
+                < 1e-6
+        );
+        // the quadrants of the unit square land in the quadrants of the light
+        let (c, _) = m.sample_position_uv(Vec2::splat(0.5));
+        let (q, _) = m.sample_position_uv(Vec2::new(0.25, 0.25));
+        assert!(
+            (q.p - (c.p + to_world.transform_vector3(Vec3::new(-0.5, -0.5, 0.0)))).length() < 1e-5
+        );
+        // a quad that is not a parallelogram falls back to the triangles
+        let mut kite = super::super::primitives::rectangle();
+        kite.positions[2] = Vec3::new(2.0, 1.5, 0.0);
+        assert!(
+            !kite
+                .finalize(Mat4::IDENTITY, false, false)
+                .unwrap()
+                .parallelogram
+        );
+        // an OBJ-style quad keeps Mitsuba's triangle sampling
+        assert!(
+            !quad()
+                .finalize(Mat4::IDENTITY, false, false)
+                .unwrap()
+                .parallelogram
+        );
     }
 
     #[test]

@@ -20,6 +20,7 @@ pub fn rectangle() -> TriangleMesh {
         normals: Some(vec![Vec3::Z; 4]),
         uvs: Some(uvs),
         indices: vec![[0, 1, 2], [2, 3, 0]],
+        parallelogram: true,
         ..Default::default()
     }
 }
