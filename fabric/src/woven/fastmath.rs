@@ -8,11 +8,21 @@
 //! `[−π, π]` and uses the half-angle identities.
 
 use std::f32::consts::{PI, TAU};
+use std::ops::{Add, Mul, Sub};
+
+/// What the polynomials below need of their argument: `f32`, or
+/// `glam::Vec4` for four lanes at once (the same operations in the same
+/// order, so each lane has the bits of the scalar result).
+pub trait Poly: Copy + Add<Output = Self> + Mul<Output = Self> + Mul<f32, Output = Self> {}
+impl<T: Copy + Add<Output = T> + Mul<Output = T> + Mul<f32, Output = T>> Poly for T {}
 
 /// `sin x` for `|x| ≤ π/2`: Taylor to x¹¹ (error ≤ 6e-8), Estrin evaluation
 /// (short dependency chains matter more than the operation count here).
 #[inline(always)]
-pub fn sin_small(x: f32) -> f32 {
+pub fn sin_small<T: Poly>(x: T) -> T
+where
+    f32: Sub<T, Output = T>,
+{
     let x2 = x * x;
     let x4 = x2 * x2;
     let x8 = x4 * x4;
@@ -24,31 +34,10 @@ pub fn sin_small(x: f32) -> f32 {
 
 /// `cos x` for `|x| ≤ π/2`: Taylor to x¹² (error ≤ 7e-9), Estrin evaluation.
 #[inline(always)]
-pub fn cos_small(x: f32) -> f32 {
-    let x2 = x * x;
-    let x4 = x2 * x2;
-    let x8 = x4 * x4;
-    let p01 = 1.0 - x2 * 0.5;
-    let p23 = 1.0 / 24.0 - x2 * (1.0 / 720.0);
-    let p456 = 1.0 / 40_320.0 - x2 * (1.0 / 3_628_800.0) + x4 * (1.0 / 479_001_600.0);
-    p01 + x4 * p23 + x8 * p456
-}
-
-/// [`sin_small`] in four SIMD lanes (the same operations, so the same bits).
-#[inline(always)]
-pub fn sin_small4(x: glam::Vec4) -> glam::Vec4 {
-    let x2 = x * x;
-    let x4 = x2 * x2;
-    let x8 = x4 * x4;
-    let p01 = 1.0 - x2 * (1.0 / 6.0);
-    let p23 = 1.0 / 120.0 - x2 * (1.0 / 5040.0);
-    let p45 = 1.0 / 362_880.0 - x2 * (1.0 / 39_916_800.0);
-    x * (p01 + x4 * p23 + x8 * p45)
-}
-
-/// [`cos_small`] in four SIMD lanes (the same operations, so the same bits).
-#[inline(always)]
-pub fn cos_small4(x: glam::Vec4) -> glam::Vec4 {
+pub fn cos_small<T: Poly>(x: T) -> T
+where
+    f32: Sub<T, Output = T>,
+{
     let x2 = x * x;
     let x4 = x2 * x2;
     let x8 = x4 * x4;
@@ -67,40 +56,69 @@ pub fn sin_cos_small(x: f32) -> (f32, f32) {
 /// `1.5·2⁵²`: adding it to `|x| < 2⁵¹` leaves `x` rounded to an integer
 /// (to nearest, ties to even) in the low mantissa bits.
 const ROUND_F64: f64 = 6_755_399_441_055_744.0;
+/// `2⁵¹`, the bound of [`ROUND_F64`]'s trick.
+const NEAR_F64: f64 = 2_251_799_813_685_248.0;
 /// `1.5·2²³`, the same for f32 and `|x| < 2²²`.
 const ROUND_F32: f32 = 12_582_912.0;
 
-/// `floor(x)` without a libm call or an integer round trip (x86-64 before
-/// SSE4.1 has no rounding instruction, `f64::floor` becomes a function call
-/// and a saturating `as i64` costs a compare and two selects): round to an
-/// integer by adding and subtracting `1.5·2⁵²`, then step down where that
-/// rounded up. Exact for every `x`; NaN gives NaN.
+/// `(floor(x), floor(x) as i64)` for `|x| < 2⁵¹` (unchecked): round to an
+/// integer by adding and subtracting `1.5·2⁵²`, step down where that rounded
+/// up, and read the integer from the mantissa of `floor(x) + 1.5·2⁵²` (which
+/// holds `floor(x) + 2⁵¹`). No libm call (x86-64 before SSE4.1 has no rounding
+/// instruction) and no saturating `as i64` (a compare and two selects).
 #[inline(always)]
-pub fn floor64(x: f64) -> f64 {
-    if !(x.abs() < 2_251_799_813_685_248.0) {
-        return x.floor(); // |x| ≥ 2⁵¹, ±∞ or NaN: never on the hot path
-    }
+fn floor_near(x: f64) -> (f64, i64) {
     let r = (x + ROUND_F64) - ROUND_F64;
-    r - if r > x { 1.0 } else { 0.0 }
+    let f = r - if r > x { 1.0 } else { 0.0 };
+    let k = (f + ROUND_F64).to_bits().wrapping_sub(ROUND_F64.to_bits()) as i64;
+    (f, k)
 }
 
-/// `(floor(x), floor(x) as i64)` for `|x| < 2⁵¹`: as [`floor64`], the
-/// integer read from the mantissa of `floor(x) + 1.5·2⁵²` (which holds
-/// `floor(x) + 2⁵¹`) instead of a saturating conversion. Outside that range
-/// (never on the hot path) `x.floor()` and its saturating conversion; NaN
-/// gives `(NaN, 0)`.
+/// `floor(x)` by [`floor_near`]; exact for every `x`; NaN gives NaN.
+#[inline(always)]
+pub fn floor64(x: f64) -> f64 {
+    floor_i64(x).0
+}
+
+/// `(floor(x), floor(x) as i64)`: [`floor_near`] for `|x| < 2⁵¹`, else (never
+/// on the hot path) `x.floor()` and its saturating conversion; NaN gives
+/// `(NaN, 0)`.
 #[inline(always)]
 pub fn floor_i64(x: f64) -> (f64, i64) {
-    if !(x.abs() < 2_251_799_813_685_248.0) {
+    if !(x.abs() < NEAR_F64) {
         let f = x.floor();
         return (f, f as i64);
     }
-    let r = (x + ROUND_F64) - ROUND_F64;
-    let f = r - if r > x { 1.0 } else { 0.0 };
-    // f is an integer: its bits after adding 1.5·2⁵² hold it (a mask and two
-    // adds, where a compare-to-integer would need a flag round trip)
-    let k = (f + ROUND_F64).to_bits().wrapping_sub(ROUND_F64.to_bits()) as i64;
-    (f, k)
+    floor_near(x)
+}
+
+/// `(floor(x) mod n, x − floor(x))`: the cell of a periodic lattice of `n`
+/// cells (`n = 0` counts as 1) holding `x`, and the fraction in `[0, 1)`,
+/// both from one floor and exact in f64. Non-finite `x` gives `(0, 0)`.
+#[inline(always)]
+pub fn floor_mod(x: f64, n: u32) -> (u32, f64) {
+    if !(x.abs() < NEAR_F64) {
+        return floor_mod_far(x, n);
+    }
+    let (f, i) = floor_near(x);
+    let n = i64::from(n.max(1));
+    // arguments usually lie in one period already: skip the 64-bit division
+    let i = if (0..n).contains(&i) {
+        i
+    } else {
+        i.rem_euclid(n)
+    };
+    (i as u32, x - f)
+}
+
+/// [`floor_mod`] for `|x| ≥ 2⁵¹` and non-finite `x`.
+#[cold]
+fn floor_mod_far(x: f64, n: u32) -> (u32, f64) {
+    if !x.is_finite() {
+        return (0, 0.0);
+    }
+    let f = x.floor();
+    (f.rem_euclid(f64::from(n.max(1))) as u32, x - f)
 }
 
 /// `round(x)` (half away from zero) without a libm call, for `|x| < 2³¹`.
@@ -132,11 +150,10 @@ pub fn sin_cos_any(x: f32) -> (f32, f32) {
     (2.0 * s * c, 1.0 - 2.0 * s * s)
 }
 
-/// `2^y` for `|y| < 126`: `2^round(y)` from the exponent bits times the
-/// degree-6 Taylor polynomial of `2^f = e^(f ln 2)`, `|f| ≤ 1/2` (relative
-/// error ≤ 2e-7). The
-/// rounded `y` comes from [`round_even32`], whose bits shifted left by 23
-/// are the exponent field of `2^round(y)` once 127 is added.
+/// `2^y` for `|y| < 126`: `2^round(y)` times the degree-6 Taylor polynomial
+/// of `2^f = e^(f ln 2)`, `|f| ≤ 1/2` (relative error ≤ 2e-7). `round(y)` is
+/// read as in [`round_even32`]; its bits shifted left by 23, plus 127, are
+/// the exponent field of `2^round(y)`.
 #[inline(always)]
 pub fn exp2(y: f32) -> f32 {
     exp2_in_range(y.clamp(-125.0, 125.0))
@@ -270,6 +287,17 @@ mod tests {
             let (r, k) = round_even32(x);
             assert_eq!(r, x.round_ties_even(), "{x}");
             assert_eq!(k, r as i32);
+        }
+        for (x, n, want) in [
+            (7.25, 5, (2, 0.25)),
+            (-0.75, 5, (4, 0.25)),
+            (-10.0, 5, (0, 0.0)),
+            (3.5, 0, (0, 0.5)),
+            (4503599627370495.5, 10, (5, 0.5)),
+            (f64::NAN, 5, (0, 0.0)),
+            (f64::NEG_INFINITY, 5, (0, 0.0)),
+        ] {
+            assert_eq!(floor_mod(x, n), want, "floor_mod({x}, {n})");
         }
         assert_eq!(round_even32(2.5), (2.0, 2));
         assert_eq!(round_even32(-2.5), (-2.0, -2));

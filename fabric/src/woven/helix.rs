@@ -20,7 +20,7 @@
 //! (`n' = normalize(n − (n·ô)ô)`), default off as in the paper.
 
 use super::cylinder::YarnPoint;
-use super::fastmath::{cos_small4, sin_cos_any, sin_cos_small, sin_small4};
+use super::fastmath::{cos_small, sin_cos_any, sin_cos_small, sin_small};
 use super::twist::{twist, Twist};
 use glam::{BVec4A, Vec3, Vec4};
 
@@ -71,11 +71,7 @@ impl Helix {
             plies: n,
             offset,
             ply_radius,
-            r_alpha: if plies <= 1 {
-                0.0
-            } else {
-                offset * helix_speed
-            },
+            r_alpha: if n == 1 { 0.0 } else { offset * helix_speed },
             rot_cos: [lane(0, f32::cos), lane(1, f32::cos)],
             rot_sin: [lane(0, f32::sin), lane(1, f32::sin)],
             live: [live(0), live(1)],
@@ -94,7 +90,7 @@ impl Helix {
         let ck = rc * cp - rs * sp;
         let d = Vec4::splat(b) + sk * self.offset; // b − c_k, c_k = −r sin φ_k
         let v = d * (std::f32::consts::FRAC_PI_2 / self.ply_radius);
-        let cv = cos_small4(v).max(Vec4::ZERO);
+        let cv = cos_small(v).max(Vec4::ZERO);
         // h = r cos φ_k + cos u (R + r_ply cos v_k), the v-free part first
         let base = ck * self.offset + Vec4::splat(cu * r_spine);
         let h = base + cv * (cu * self.ply_radius);
@@ -103,7 +99,7 @@ impl Helix {
             h: Vec4::select(covers, h, Vec4::NEG_INFINITY),
             sin_phi: sk,
             cos_phi: ck,
-            sin_v: sin_small4(v),
+            sin_v: sin_small(v),
             cos_v: cv,
         }
     }

@@ -426,8 +426,8 @@ impl WovenModel {
     /// tile), the fractions within it and the draft cell.
     #[inline(always)]
     fn locate(&self, x: f64, y: f64) -> Located {
-        let (ci, fx) = cell(x, self.tile_cells.0);
-        let (cj, fy) = cell(y, self.tile_cells.1);
+        let (ci, fx) = fastmath::floor_mod(x, self.tile_cells.0);
+        let (cj, fy) = fastmath::floor_mod(y, self.tile_cells.1);
         // ci / E and ci % E without integer division (slow on the hot path)
         let (tile_u, e) = div_rem(ci, self.ends, self.inv.x);
         let (tile_v, p) = div_rem(cj, self.picks, self.inv.y);
@@ -534,34 +534,6 @@ fn div_rem(i: u32, n: u32, inv: f64) -> (u32, u32) {
         }
     }
     (q, r)
-}
-
-/// `(floor(x) mod n, x − floor(x))`: the cell of the tile of `n` cells
-/// holding `x`, and the fraction in `[0, 1)` (exact: both are computed in
-/// f64 from one floor). Non-finite `x` gives cell 0, fraction 0.
-#[inline(always)]
-fn cell(x: f64, n: u32) -> (u32, f64) {
-    if !(x.abs() < 2_251_799_813_685_248.0) {
-        return cell_far(x, n);
-    }
-    let (f, i) = fastmath::floor_i64(x);
-    let n64 = i64::from(n);
-    let i = if (0..n64).contains(&i) {
-        i
-    } else {
-        i.rem_euclid(n64)
-    };
-    (i as u32, x - f)
-}
-
-/// [`cell`] for `|x| ≥ 2⁵¹` and non-finite `x` (off the hot path).
-#[cold]
-fn cell_far(x: f64, n: u32) -> (u32, f64) {
-    if !x.is_finite() {
-        return (0, 0.0);
-    }
-    let f = x.floor();
-    (f.rem_euclid(f64::from(n)) as u32, x - f)
 }
 
 /// Height-field scaling (spec section 3.2): `n ← normalize(s n_x, s n_y, n_z)`,

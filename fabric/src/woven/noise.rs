@@ -53,16 +53,8 @@ fn fade_d(f: f32) -> f32 {
 /// Splits `x` into a lattice index modulo `period` and the fraction in `[0, 1)`.
 #[inline(always)]
 fn split(x: f64, period: u32) -> (u32, f32) {
-    let (fi, i) = super::fastmath::floor_i64(x);
-    let f = ((x - fi) as f32).clamp(0.0, 1.0);
-    let p = i64::from(period.max(1));
-    // the model's arguments already lie in one period: skip the 64-bit division
-    let i = if (0..p).contains(&i) {
-        i
-    } else {
-        i.rem_euclid(p)
-    };
-    (i as u32, f)
+    let (i, f) = super::fastmath::floor_mod(x, period);
+    (i, (f as f32).clamp(0.0, 1.0))
 }
 
 /// Periodic 1-D Perlin noise with range `[−0.5, 0.5]`: `perlin1(x + period) = perlin1(x)`.
