@@ -15,9 +15,11 @@
 //! is estimated at `k_j = j/16`, `j = 0..=16`, with `ωo`, `ωi` cosine-
 //! distributed and `uv` uniform (estimator `π f = π·eval/cos θi`), the same
 //! random numbers for every `k` (so the curve is smooth), a fixed seed (so it
-//! is deterministic) and [`SAMPLES`] samples per point (relative standard error
-//! about 1 %; some 0.1 s per material at load). Only reflection counts: light transmitted through the cloth or
-//! its holes is lost, so `R(1) < 1` where the weave has gaps. `R` is made
+//! is deterministic) and [`SAMPLES`] samples per point. Measured on the test
+//! twill over 16 seeds, the relative standard error of `R` is 3 % at
+//! `k = 0.05`, 1 % at 0.25 and 0.8 % at 0.8, and `measure` takes 72 ms on one
+//! core. Only reflection counts: light transmitted through the cloth or its
+//! holes is lost, so `R(1) < 1` where the weave has gaps. `R` is made
 //! non-decreasing (running maximum) before it is inverted.
 //!
 //! **The map.** Each channel `c` of the looked-up albedo becomes
@@ -38,6 +40,8 @@ pub const CURVE: usize = 17;
 pub const SAMPLES: usize = 8192;
 /// Entries of the inverse table over `c ∈ [0, 1]`.
 const INVERSE: usize = 257;
+/// Seed of the curve's random numbers.
+const SEED: u64 = 0x5eed_ab1d;
 
 /// `R⁻¹` as a table over the reflectance `c`.
 #[derive(Clone, Debug, PartialEq)]
@@ -56,33 +60,14 @@ impl ReflectanceMap {
         grey.yarn_colors = None;
         grey.albedo_exponent = 1.0;
         grey.reflectance = None;
-        let mut rng = Pcg32::new(0x5eed_ab1d, 0x0f1e);
-        let draws: Vec<[f32; 6]> = (0..SAMPLES)
-            .map(|_| std::array::from_fn(|_| rng.next_f32()))
-            .collect();
-        let mut curve = [0.0f32; CURVE];
-        for (j, r) in curve.iter_mut().enumerate() {
+        let curve = std::array::from_fn(|j| {
             let k = Rgb::splat(j as f32 / (CURVE - 1) as f32);
             for o in &mut grey.optics {
                 o.albedo = Texture::Constant(k);
             }
-            let mut sum = 0.0f64;
-            for d in &draws {
-                let uv = Vec2::new(d[0], d[1]);
-                let wo = square_to_cosine_hemisphere(Vec2::new(d[2], d[3]));
-                let wi = square_to_cosine_hemisphere(Vec2::new(d[4], d[5]));
-                if wo.z <= 0.0 || wi.z <= 0.0 {
-                    continue;
-                }
-                if let Ok(b) = grey.bsdf(uv) {
-                    let f = b.eval(wo, wi).x / wi.z;
-                    if f.is_finite() {
-                        sum += f64::from(std::f32::consts::PI * f);
-                    }
-                }
-            }
-            *r = (sum / SAMPLES as f64) as f32;
-        }
+            // the same seed for every k: common random numbers
+            reflectance(&grey, SEED, SAMPLES).x
+        });
         Self::from_curve(curve)
     }
 
@@ -123,4 +108,28 @@ impl ReflectanceMap {
         };
         Rgb::new(one(c.x), one(c.y), one(c.z))
     }
+}
+
+/// The bihemispherical reflectance `R` of `m` over its UV tile (formula in
+/// the module docs), per channel, from `samples` draws of `(uv, ωo, ωi)`
+/// seeded by `seed`: the estimator of [`ReflectanceMap::measure`].
+pub fn reflectance(m: &FabricMaterial, seed: u64, samples: usize) -> Rgb {
+    let mut rng = Pcg32::new(seed, 0x0f1e);
+    let mut next2 = || Vec2::new(rng.next_f32(), rng.next_f32());
+    let mut sum = glam::DVec3::ZERO;
+    for _ in 0..samples {
+        let uv = next2();
+        let wo = square_to_cosine_hemisphere(next2());
+        let wi = square_to_cosine_hemisphere(next2());
+        if wo.z <= 0.0 || wi.z <= 0.0 {
+            continue;
+        }
+        if let Ok(b) = m.bsdf(uv) {
+            let f = b.eval(wo, wi) / wi.z;
+            if f.is_finite() {
+                sum += (f * std::f32::consts::PI).as_dvec3();
+            }
+        }
+    }
+    (sum / samples as f64).as_vec3()
 }

@@ -386,27 +386,6 @@ fn loader_reads_wif_colours_and_to_uv() {
     assert!(e.to_string().contains("to_uv"), "{e}");
 }
 
-/// Bihemispherical reflectance of `m` over its UV tile, by the estimator of
-/// [`ReflectanceMap::measure`] with other random numbers and more of them.
-fn reflectance_of(m: &FabricMaterial, seed: u64, n: usize) -> Rgb {
-    let mut rng = Pcg32::new(seed, 3);
-    let mut sum = glam::DVec3::ZERO;
-    for _ in 0..n {
-        let uv = uv(&mut rng);
-        let wo = crate::math::warp::square_to_cosine_hemisphere(uv_pair(&mut rng));
-        let wi = crate::math::warp::square_to_cosine_hemisphere(uv_pair(&mut rng));
-        if wo.z > 0.0 && wi.z > 0.0 {
-            let f = m.bsdf(uv).unwrap().eval(wo, wi) / wi.z;
-            sum += (f * std::f32::consts::PI).as_dvec3();
-        }
-    }
-    (sum / n as f64).as_vec3()
-}
-
-fn uv_pair(rng: &mut Pcg32) -> Vec2 {
-    Vec2::new(rng.next_f32(), rng.next_f32())
-}
-
 /// The inverse of a known curve: `R⁻¹(R(k)) = k`, clamps at both ends, and a
 /// curve with a dip is made non-decreasing.
 #[test]
@@ -437,6 +416,7 @@ fn reflectance_map_inverts_a_known_curve() {
 fn reflectance_mode_reflects_the_given_colour() {
     let mut m = twill();
     let map = ReflectanceMap::measure(&m);
+    eprintln!("measured R(k_j), k_j = j/16: {:?}", map.curve);
     assert!(
         map.curve[0] < 0.01 && map.curve[reflectance::CURVE - 1] > 0.3,
         "{:?}",
@@ -447,7 +427,7 @@ fn reflectance_mode_reflects_the_given_colour() {
     for (warp, weft) in [(Rgb::splat(0.25), Rgb::splat(0.25)), (navy, navy)] {
         m.optics[0].albedo = Texture::Constant(warp);
         m.optics[1].albedo = Texture::Constant(weft);
-        let got = reflectance_of(&m, 77, 4 * reflectance::SAMPLES);
+        let got = reflectance::reflectance(&m, 77, 4 * reflectance::SAMPLES);
         for c in 0..3 {
             let want = warp[c];
             assert!(
@@ -459,13 +439,14 @@ fn reflectance_mode_reflects_the_given_colour() {
     // mixed colours: the reflectance is the area-weighted mix of both systems
     m.optics[0].albedo = Texture::Constant(Rgb::splat(0.1));
     m.optics[1].albedo = Texture::Constant(Rgb::splat(0.3));
-    let mixed = reflectance_of(&m, 78, 4 * reflectance::SAMPLES).x;
+    let mixed = reflectance::reflectance(&m, 78, 4 * reflectance::SAMPLES).x;
     assert!(mixed > 0.12 && mixed < 0.28, "{mixed}");
     // the test can fail: taken as k_s, a grey 0.25 reflects much less than 0.25
     let mut single = twill();
     single.optics[0].albedo = Texture::Constant(Rgb::splat(0.25));
     single.optics[1].albedo = Texture::Constant(Rgb::splat(0.25));
-    let dark = reflectance_of(&single, 77, 4 * reflectance::SAMPLES).x;
+    let dark = reflectance::reflectance(&single, 77, 4 * reflectance::SAMPLES).x;
+    eprintln!("albedo_mode single: k_s = 0.25 reflects {dark}");
     assert!(
         dark < 0.8 * 0.25,
         "single-scattering albedo 0.25 reflects {dark}"
