@@ -3,7 +3,7 @@
 
 use crate::accel::Accel;
 use crate::camera::Camera;
-use crate::emitter::{DirectionSample, Emitter};
+use crate::emitter::{DirectionSample, Emitter, Light};
 use crate::film::Film;
 use crate::geometry::{Ray, Shape, SurfaceInteraction};
 use crate::integrator::Integrator;

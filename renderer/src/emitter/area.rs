@@ -1,4 +1,20 @@
-//! Direction sampling of shapes for area lights (Mitsuba `Shape::sample_direction`).
+//! Area light (Mitsuba `area`): the shape it is nested in emits radiance
+//! `L(uv)` from its front side (`cos θ > 0` against the shading normal;
+//! `flip_normals` on the shape turns it around), nothing from the back.
+//!
+//! | parameter | type | default | meaning |
+//! |---|---|---|---|
+//! | `radiance` | rgb or texture | required | emitted radiance (W/(m² sr)); a texture is looked up at the surface UV |
+//!
+//! Only inside a `<shape>`; such a shape's default BSDF is black diffuse.
+//!
+//! ```xml
+//! <shape type="rectangle">
+//!     <emitter type="area"><rgb name="radiance" value="10"/></emitter>
+//! </shape>
+//! ```
+//!
+//! ## Direction sampling (Mitsuba `Shape::sample_direction`)
 //!
 //! Meshes and disks sample a position uniformly by area and convert the
 //! density to solid angle, `pdf_A · dist² / |n·d|`. Spheres seen from
@@ -8,11 +24,74 @@
 //! parameterisations) is returned so textured `radiance` is evaluated where
 //! the hit interaction would evaluate it.
 
-use super::DirectionSample;
-use crate::geometry::Shape;
-use crate::math::{warp, Frame};
+use super::{DirectionSample, Light};
+use crate::error::SceneError;
+use crate::geometry::{Shape, SurfaceInteraction};
+use crate::loader::{color_param, Builder};
+use crate::math::{warp, Frame, Rgb};
+use crate::texture::Texture;
+use crate::xml::Props;
 use glam::{Vec2, Vec3};
 use std::f32::consts::PI;
+
+/// Uniform emission from the front side of one shape.
+#[derive(Clone, Debug)]
+pub struct AreaLight {
+    /// Index of the emitting shape.
+    pub shape: u32,
+    /// Emitted radiance.
+    pub radiance: Texture,
+}
+
+impl AreaLight {
+    /// `<emitter type="area">` inside the shape with index `shape`.
+    pub(crate) fn from_props(b: &mut Builder, p: &Props, shape: u32) -> Result<Self, SceneError> {
+        let node = p.node();
+        if !p.has("radiance") {
+            return Err(SceneError::missing_property(
+                node.loc.clone(),
+                node.describe(),
+                "radiance",
+                "an rgb radiance",
+            ));
+        }
+        Ok(Self {
+            shape,
+            radiance: color_param(b, p, "radiance", Vec3::ONE)?,
+        })
+    }
+}
+
+impl Light for AreaLight {
+    fn sample_direction(
+        &self,
+        shapes: &[Shape],
+        ref_p: Vec3,
+        u: Vec2,
+    ) -> Option<(DirectionSample, Rgb)> {
+        let (ds, uv) = sample_direction(&shapes[self.shape as usize], ref_p, u)?;
+        if ds.d.dot(ds.n) >= 0.0 || !(ds.pdf > 0.0) {
+            return None;
+        }
+        Some((ds, self.radiance.eval(uv) / ds.pdf))
+    }
+
+    fn pdf_direction(&self, shapes: &[Shape], ref_p: Vec3, ds: &DirectionSample) -> f32 {
+        if ds.d.dot(ds.n) >= 0.0 {
+            return 0.0;
+        }
+        pdf_direction(&shapes[self.shape as usize], ref_p, ds)
+    }
+
+    #[inline]
+    fn eval_surface(&self, si: &SurfaceInteraction, wo: Vec3) -> Rgb {
+        if si.sh_frame.n.dot(wo) > 0.0 {
+            self.radiance.eval(si.uv)
+        } else {
+            Rgb::ZERO
+        }
+    }
+}
 
 fn from_position(ref_p: Vec3, p: Vec3, n: Vec3, pdf_area: f32) -> Option<DirectionSample> {
     let v = p - ref_p;

@@ -21,8 +21,12 @@
 //! </emitter>
 //! ```
 
+use super::{DirectionSample, Light};
+use crate::error::SceneError;
+use crate::geometry::Shape;
 use crate::math::Rgb;
-use glam::Vec3;
+use crate::xml::Props;
+use glam::{Vec2, Vec3};
 
 /// A directional light.
 #[derive(Clone, Copy, Debug)]
@@ -31,4 +35,57 @@ pub struct Directional {
     pub direction: Vec3,
     /// Irradiance on a surface facing the light.
     pub irradiance: Rgb,
+}
+
+impl Directional {
+    /// `<emitter type="directional">` (parameters in the table above).
+    pub(crate) fn from_props(p: &Props) -> Result<Self, SceneError> {
+        let direction = match (p.has("direction"), p.transform_opt("to_world")?) {
+            (true, Some(_)) => {
+                return Err(SceneError::invalid(
+                    p.node().loc.clone(),
+                    "give either direction or to_world, not both",
+                ))
+            }
+            (true, None) => p.vector("direction", Vec3::Z)?,
+            (false, Some(m)) => m.transform_vector3(Vec3::Z),
+            (false, None) => Vec3::Z,
+        };
+        let Some(direction) = direction.try_normalize() else {
+            return Err(SceneError::bad_value(
+                p.loc_of("direction"),
+                "direction",
+                format!("{direction}"),
+                "a non-zero vector",
+            ));
+        };
+        Ok(Self {
+            direction,
+            irradiance: p.rgb("irradiance", Vec3::ONE)?,
+        })
+    }
+}
+
+impl Light for Directional {
+    fn sample_direction(
+        &self,
+        _shapes: &[Shape],
+        ref_p: Vec3,
+        _u: Vec2,
+    ) -> Option<(DirectionSample, Rgb)> {
+        let d = -self.direction;
+        let ds = DirectionSample {
+            p: ref_p + d,
+            n: self.direction,
+            d,
+            dist: f32::INFINITY,
+            pdf: 1.0,
+            delta: true,
+        };
+        Some((ds, self.irradiance))
+    }
+
+    fn pdf_direction(&self, _shapes: &[Shape], _ref_p: Vec3, _ds: &DirectionSample) -> f32 {
+        0.0
+    }
 }

@@ -39,10 +39,16 @@
 //! </emitter>
 //! ```
 
+use super::{DirectionSample, Light};
+use crate::error::SceneError;
+use crate::geometry::Shape;
 use crate::image::Image;
+use crate::loader::{required_file, Builder};
 use crate::math::{luminance, Rgb};
-use glam::{Mat3, Vec2, Vec3};
+use crate::xml::Props;
+use glam::{Mat3, Mat4, Vec2, Vec3};
 use std::f32::consts::PI;
+use std::sync::Arc;
 
 /// Samples `x ∈ [0, 1)` with density proportional to `lerp(x, a, b)`.
 #[inline]
@@ -168,7 +174,7 @@ impl Bilinear2D {
 #[derive(Clone, Debug)]
 pub struct Envmap {
     /// Linear RGB texels, row 0 at the zenith.
-    pub image: Image,
+    pub image: Arc<Image>,
     /// Radiance factor.
     pub scale: f32,
     /// Emitter to world (rotation).
@@ -184,7 +190,7 @@ impl Envmap {
     /// With `mis_compensation` the mean luminance is subtracted from the
     /// sampling weights first (Karlík et al. 2019), unless the map is
     /// nearly uniform (mean − min ≤ 1 % of the mean), as Mitsuba does.
-    pub fn new(image: Image, scale: f32, to_world: Mat3, mis_compensation: bool) -> Self {
+    pub fn new(image: Arc<Image>, scale: f32, to_world: Mat3, mis_compensation: bool) -> Self {
         let (w, h) = (image.width as usize, image.height as usize);
         assert!(w >= 1 && h >= 2);
         let lum: Vec<f32> = image.pixels.iter().map(|&c| luminance(c)).collect();
@@ -274,6 +280,83 @@ impl Envmap {
     }
 }
 
+impl Envmap {
+    /// `<emitter type="envmap">` (parameters in the table above); the image
+    /// is shared with any texture reading the same file.
+    pub(crate) fn from_props(b: &mut Builder, p: &Props) -> Result<Self, SceneError> {
+        let path = required_file(p, "filename")?;
+        let image = b.image(p, &path, false)?;
+        if image.height < 2 {
+            return Err(SceneError::invalid(
+                p.loc_of("filename"),
+                format!("{}: an envmap needs at least 2 rows", path.display()),
+            ));
+        }
+        let scale = p.float("scale", 1.0)?;
+        if !(scale >= 0.0 && scale.is_finite()) {
+            return Err(SceneError::bad_value(
+                p.loc_of("scale"),
+                "scale",
+                scale.to_string(),
+                "a finite number ≥ 0",
+            ));
+        }
+        let to_world = rotation(p)?;
+        let mis = p.bool("mis_compensation", false)?;
+        Ok(Envmap::new(image, scale, to_world, mis))
+    }
+}
+
+/// The `to_world` of an environment emitter: a rotation (no scale, no shear).
+fn rotation(p: &Props) -> Result<Mat3, SceneError> {
+    let m: Mat4 = p.transform("to_world")?;
+    let r = Mat3::from_mat4(m);
+    let ortho = (r.transpose() * r - Mat3::IDENTITY)
+        .to_cols_array()
+        .iter()
+        .all(|v| v.abs() < 1e-3);
+    if !ortho || r.determinant() < 0.0 {
+        return Err(SceneError::invalid(
+            p.loc_of("to_world"),
+            "an envmap's to_world must be a rotation (no scale, shear or mirror)",
+        ));
+    }
+    Ok(r)
+}
+
+impl Light for Envmap {
+    fn sample_direction(
+        &self,
+        _shapes: &[Shape],
+        ref_p: Vec3,
+        u: Vec2,
+    ) -> Option<(DirectionSample, Rgb)> {
+        let (d, pdf, weight) = self.sample(u)?;
+        let ds = DirectionSample {
+            p: ref_p + d,
+            n: -d,
+            d,
+            dist: f32::INFINITY,
+            pdf,
+            delta: false,
+        };
+        Some((ds, weight))
+    }
+
+    fn pdf_direction(&self, _shapes: &[Shape], _ref_p: Vec3, ds: &DirectionSample) -> f32 {
+        self.pdf(ds.d)
+    }
+
+    #[inline]
+    fn eval_environment(&self, d: Vec3) -> Rgb {
+        self.eval(d)
+    }
+
+    fn is_environment(&self) -> bool {
+        true
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -289,7 +372,7 @@ mod tests {
         }
         image.pixels[2 * 8 + 3] = Vec3::splat(60.0);
         Envmap::new(
-            image,
+            Arc::new(image),
             1.5,
             Mat3::from_rotation_y(0.7) * Mat3::from_rotation_x(0.3),
             false,
@@ -298,7 +381,7 @@ mod tests {
 
     #[test]
     fn mapping_matches_spec() {
-        let m = Envmap::new(Image::new(4, 3), 1.0, Mat3::IDENTITY, false);
+        let m = Envmap::new(Arc::new(Image::new(4, 3)), 1.0, Mat3::IDENTITY, false);
         let uv = |d: Vec3| Envmap::direction_to_uv(d);
         assert!((uv(Vec3::Z) - Vec2::new(0.5, 0.5)).length() < 1e-6);
         assert!((uv(Vec3::X) - Vec2::new(0.25, 0.5)).length() < 1e-6);
@@ -309,7 +392,7 @@ mod tests {
         img.pixels[1] = Vec3::ONE;
         img.pixels[9] = Vec3::splat(2.0);
         let e = Envmap {
-            image: img.clone(),
+            image: Arc::new(img.clone()),
             ..m
         };
         assert!((e.eval_uv(Vec2::new(1.5 / 4.0, 0.0)) - Vec3::ONE).length() < 1e-6);
@@ -317,7 +400,7 @@ mod tests {
         // Periodic in u: u = 0 is halfway between the last and the first column.
         let mut img = Image::new(4, 3);
         img.pixels[3] = Vec3::ONE;
-        let e = Envmap::new(img, 1.0, Mat3::IDENTITY, false);
+        let e = Envmap::new(Arc::new(img), 1.0, Mat3::IDENTITY, false);
         assert!((e.eval_uv(Vec2::new(0.0, 0.0)) - Vec3::splat(0.5)).length() < 1e-6);
     }
 
@@ -421,8 +504,8 @@ mod tests {
         let mut image = Image::new(4, 3);
         image.pixels.fill(Vec3::splat(0.1));
         image.pixels[5] = Vec3::splat(10.0);
-        let m = Envmap::new(image.clone(), 1.0, Mat3::IDENTITY, true);
-        let plain = Envmap::new(image, 1.0, Mat3::IDENTITY, false);
+        let m = Envmap::new(Arc::new(image.clone()), 1.0, Mat3::IDENTITY, true);
+        let plain = Envmap::new(Arc::new(image), 1.0, Mat3::IDENTITY, false);
         let mut rng = Pcg32::new(3, 4);
         let (mut sum, mut zero, n) = (0.0f64, 0usize, 200_000);
         for _ in 0..n {

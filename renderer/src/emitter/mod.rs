@@ -1,26 +1,39 @@
-//! Emitters. Conventions follow Mitsuba 3: an area light radiates from the
-//! front side only (`cos θ > 0` against the shading normal), a point light
-//! has intensity in W/sr, the `constant` emitter is uniform over the sphere
-//! and visible as the background, `envmap` is an importance-sampled
-//! lat-long image ([`envmap`]), `spot` a point light with an angular falloff
-//! ([`spot`]) and `directional` a delta in direction ([`directional`]).
+//! Emitters, one plugin per file. Conventions follow Mitsuba 3.
 //!
-//! Direction sampling returns the sampled point, the solid-angle density
-//! (1 for delta lights) and the weight `L / pdf`; visibility is the scene's job.
+//! | plugin | file | emits |
+//! |---|---|---|
+//! | `area` | [`area`] | radiance from the front side of the shape it is nested in |
+//! | `point` | [`point`] | an isotropic point of intensity in W/sr |
+//! | `spot` | [`spot`] | a point light with an angular falloff and an optional projected texture |
+//! | `directional` | [`directional`] | a delta in direction (irradiance in W/m²) |
+//! | `constant` | [`constant`] | uniform radiance over the sphere, visible as the background |
+//! | `envmap` | [`envmap`] | an importance-sampled lat-long image |
+//!
+//! Every emitter implements the small [`Light`] trait; the render loop holds
+//! the closed enum [`Emitter`] dispatched by one macro. Direction sampling
+//! returns the sampled point, the solid-angle density (1 for delta lights)
+//! and the weight `L / pdf`; visibility is the scene's job. Each file's
+//! `from_props` reads its parameters; the loader's family table maps the
+//! names to them.
 
 pub mod area;
+pub mod constant;
 pub mod directional;
 pub mod envmap;
+pub mod point;
 pub mod spot;
 
+pub use area::AreaLight;
+pub use constant::Constant;
 pub use directional::Directional;
 pub use envmap::Envmap;
+pub use point::Point;
 pub use spot::Spot;
 
 use crate::geometry::{Shape, SurfaceInteraction};
-use crate::math::{warp, Rgb};
-use crate::texture::Texture;
+use crate::math::Rgb;
 use glam::{Vec2, Vec3};
+use std::sync::Arc;
 
 /// A direction toward a point on an emitter, seen from a reference point.
 #[derive(Clone, Copy, Debug)]
@@ -39,171 +52,97 @@ pub struct DirectionSample {
     pub delta: bool,
 }
 
+/// What every emitter does.
+pub trait Light {
+    /// Samples a direction from `ref_p` toward the emitter. Returns the
+    /// sample and its weight `L/pdf`, or `None` if nothing can be sampled.
+    fn sample_direction(
+        &self,
+        shapes: &[Shape],
+        ref_p: Vec3,
+        u: Vec2,
+    ) -> Option<(DirectionSample, Rgb)>;
+
+    /// Solid-angle density with which `sample_direction` from `ref_p`
+    /// produces the point `ds.p` with normal `ds.n` (direction `ds.d`,
+    /// distance `ds.dist`); 0 for delta emitters.
+    fn pdf_direction(&self, shapes: &[Shape], ref_p: Vec3, ds: &DirectionSample) -> f32;
+
+    /// Radiance leaving a hit on the emitter toward `wo` (world, pointing
+    /// away from the surface toward the viewer); only area lights have a surface.
+    fn eval_surface(&self, _si: &SurfaceInteraction, _wo: Vec3) -> Rgb {
+        Rgb::ZERO
+    }
+
+    /// Radiance arriving from direction `d`; only environment emitters have it.
+    fn eval_environment(&self, _d: Vec3) -> Rgb {
+        Rgb::ZERO
+    }
+
+    /// Whether this is an environment (infinitely distant) emitter.
+    fn is_environment(&self) -> bool {
+        false
+    }
+}
+
 /// The closed set of emitters.
 #[derive(Clone, Debug)]
 pub enum Emitter {
-    /// Uniform emission from the front side of shape `shape`.
-    Area {
-        /// Index of the emitting shape.
-        shape: u32,
-        /// Emitted radiance.
-        radiance: Texture,
-    },
-    /// An isotropic point light.
-    Point {
-        /// Position.
-        position: Vec3,
-        /// Radiant intensity (W/sr).
-        intensity: Rgb,
-    },
-    /// Uniform radiance from every direction.
-    Constant {
-        /// Emitted radiance.
-        radiance: Rgb,
-    },
-    /// An importance-sampled lat-long environment map.
-    Envmap(std::sync::Arc<Envmap>),
-    /// A spot light.
+    /// [`AreaLight`].
+    Area(AreaLight),
+    /// [`Point`].
+    Point(Point),
+    /// [`Constant`].
+    Constant(Constant),
+    /// [`Envmap`].
+    Envmap(Arc<Envmap>),
+    /// [`Spot`].
     Spot(Box<Spot>),
-    /// A directional light.
+    /// [`Directional`].
     Directional(Directional),
 }
 
-impl Emitter {
-    /// Whether this is an environment (infinitely distant) emitter.
-    pub fn is_environment(&self) -> bool {
-        matches!(self, Emitter::Constant { .. } | Emitter::Envmap(_))
-    }
+macro_rules! dispatch {
+    ($self:expr, $e:ident => $body:expr) => {
+        match $self {
+            Emitter::Area($e) => $body,
+            Emitter::Point($e) => $body,
+            Emitter::Constant($e) => $body,
+            Emitter::Envmap($e) => $body,
+            Emitter::Spot($e) => $body,
+            Emitter::Directional($e) => $body,
+        }
+    };
+}
 
-    /// Samples a direction from `ref_p` toward the emitter. Returns the
-    /// sample and its weight `L/pdf`, or `None` if nothing can be sampled.
-    pub fn sample_direction(
+impl Light for Emitter {
+    #[inline]
+    fn sample_direction(
         &self,
         shapes: &[Shape],
         ref_p: Vec3,
         u: Vec2,
     ) -> Option<(DirectionSample, Rgb)> {
-        match self {
-            Emitter::Area { shape, radiance } => {
-                let (ds, uv) = area::sample_direction(&shapes[*shape as usize], ref_p, u)?;
-                if ds.d.dot(ds.n) >= 0.0 || !(ds.pdf > 0.0) {
-                    return None;
-                }
-                Some((ds, radiance.eval(uv) / ds.pdf))
-            }
-            Emitter::Point {
-                position,
-                intensity,
-            } => {
-                let v = *position - ref_p;
-                let dist2 = v.length_squared();
-                let dist = dist2.sqrt();
-                (dist > 0.0).then(|| {
-                    let ds = DirectionSample {
-                        p: *position,
-                        n: Vec3::ZERO,
-                        d: v / dist,
-                        dist,
-                        pdf: 1.0,
-                        delta: true,
-                    };
-                    (ds, *intensity / dist2)
-                })
-            }
-            Emitter::Constant { radiance } => {
-                let d = warp::square_to_uniform_sphere(u);
-                let ds = DirectionSample {
-                    p: ref_p + d,
-                    n: -d,
-                    d,
-                    dist: f32::INFINITY,
-                    pdf: warp::UNIFORM_SPHERE_PDF,
-                    delta: false,
-                };
-                Some((ds, *radiance / warp::UNIFORM_SPHERE_PDF))
-            }
-            Emitter::Envmap(m) => {
-                let (d, pdf, weight) = m.sample(u)?;
-                let ds = DirectionSample {
-                    p: ref_p + d,
-                    n: -d,
-                    d,
-                    dist: f32::INFINITY,
-                    pdf,
-                    delta: false,
-                };
-                Some((ds, weight))
-            }
-            Emitter::Spot(s) => {
-                let v = s.position - ref_p;
-                let dist2 = v.length_squared();
-                let dist = dist2.sqrt();
-                if !(dist > 0.0) {
-                    return None;
-                }
-                let d = v / dist;
-                let i = s.intensity_toward(-d);
-                if i == Rgb::ZERO {
-                    return None;
-                }
-                let ds = DirectionSample {
-                    p: s.position,
-                    n: Vec3::ZERO,
-                    d,
-                    dist,
-                    pdf: 1.0,
-                    delta: true,
-                };
-                Some((ds, i / dist2))
-            }
-            Emitter::Directional(l) => {
-                let d = -l.direction;
-                let ds = DirectionSample {
-                    p: ref_p + d,
-                    n: l.direction,
-                    d,
-                    dist: f32::INFINITY,
-                    pdf: 1.0,
-                    delta: true,
-                };
-                Some((ds, l.irradiance))
-            }
-        }
+        dispatch!(self, e => e.sample_direction(shapes, ref_p, u))
     }
 
-    /// Solid-angle density with which [`Emitter::sample_direction`] from `ref_p`
-    /// produces the point `p` with normal `n` (direction `d`, distance `dist`).
-    pub fn pdf_direction(&self, shapes: &[Shape], ref_p: Vec3, ds: &DirectionSample) -> f32 {
-        match self {
-            Emitter::Area { shape, .. } => {
-                if ds.d.dot(ds.n) >= 0.0 {
-                    return 0.0;
-                }
-                area::pdf_direction(&shapes[*shape as usize], ref_p, ds)
-            }
-            Emitter::Point { .. } | Emitter::Spot(_) | Emitter::Directional(_) => 0.0,
-            Emitter::Constant { .. } => warp::UNIFORM_SPHERE_PDF,
-            Emitter::Envmap(m) => m.pdf(ds.d),
-        }
-    }
-
-    /// Radiance leaving a hit on the emitter toward `wo` (world, pointing
-    /// away from the surface toward the viewer).
     #[inline]
-    pub fn eval_surface(&self, si: &SurfaceInteraction, wo: Vec3) -> Rgb {
-        match self {
-            Emitter::Area { radiance, .. } if si.sh_frame.n.dot(wo) > 0.0 => radiance.eval(si.uv),
-            _ => Rgb::ZERO,
-        }
+    fn pdf_direction(&self, shapes: &[Shape], ref_p: Vec3, ds: &DirectionSample) -> f32 {
+        dispatch!(self, e => e.pdf_direction(shapes, ref_p, ds))
     }
 
-    /// Radiance arriving from direction `d` for environment emitters.
     #[inline]
-    pub fn eval_environment(&self, d: Vec3) -> Rgb {
-        match self {
-            Emitter::Constant { radiance } => *radiance,
-            Emitter::Envmap(m) => m.eval(d),
-            _ => Rgb::ZERO,
-        }
+    fn eval_surface(&self, si: &SurfaceInteraction, wo: Vec3) -> Rgb {
+        dispatch!(self, e => e.eval_surface(si, wo))
+    }
+
+    #[inline]
+    fn eval_environment(&self, d: Vec3) -> Rgb {
+        dispatch!(self, e => e.eval_environment(d))
+    }
+
+    #[inline]
+    fn is_environment(&self) -> bool {
+        dispatch!(self, e => e.is_environment())
     }
 }

@@ -25,8 +25,13 @@
 //! </emitter>
 //! ```
 
+use super::{DirectionSample, Light};
+use crate::error::SceneError;
+use crate::geometry::Shape;
+use crate::loader::{color_param, Builder};
 use crate::math::Rgb;
 use crate::texture::Texture;
+use crate::xml::Props;
 use glam::{Mat4, Vec2, Vec3};
 
 /// A spot light.
@@ -96,6 +101,85 @@ impl Spot {
             i *= t.eval(uv);
         }
         i
+    }
+}
+
+impl Spot {
+    /// `<emitter type="spot">` (parameters in the table above).
+    pub(crate) fn from_props(b: &mut Builder, p: &Props) -> Result<Self, SceneError> {
+        let to_world = p.transform("to_world")?;
+        let cutoff = p.float("cutoff_angle", 20.0)?;
+        if !(cutoff > 0.0 && cutoff < 90.0) {
+            return Err(SceneError::bad_value(
+                p.loc_of("cutoff_angle"),
+                "cutoff_angle",
+                cutoff.to_string(),
+                "an angle in (0, 90) degrees",
+            ));
+        }
+        let beam = p.float("beam_width", cutoff * 0.75)?;
+        if !(beam > 0.0 && beam < cutoff) {
+            return Err(SceneError::bad_value(
+                p.loc_of("beam_width"),
+                "beam_width",
+                beam.to_string(),
+                format!("an angle in (0, cutoff_angle = {cutoff}) degrees"),
+            ));
+        }
+        let not_varying = "the spot's texture must be spatially varying (e.g. a bitmap)";
+        let texture = match p.named_child("texture") {
+            Some(child) => match color_param(b, p, "texture", Vec3::ONE)? {
+                Texture::Constant(_) => {
+                    return Err(SceneError::invalid(child.loc.clone(), not_varying))
+                }
+                t => Some(t),
+            },
+            None if p.has("texture") => {
+                return Err(SceneError::invalid(p.loc_of("texture"), not_varying))
+            }
+            None => None,
+        };
+        Ok(Spot::new(
+            to_world,
+            p.rgb("intensity", Vec3::ONE)?,
+            texture,
+            cutoff,
+            beam,
+        ))
+    }
+}
+
+impl Light for Spot {
+    fn sample_direction(
+        &self,
+        _shapes: &[Shape],
+        ref_p: Vec3,
+        _u: Vec2,
+    ) -> Option<(DirectionSample, Rgb)> {
+        let v = self.position - ref_p;
+        let dist2 = v.length_squared();
+        let dist = dist2.sqrt();
+        if !(dist > 0.0) {
+            return None;
+        }
+        let d = v / dist;
+        let i = self.intensity_toward(-d);
+        if i == Rgb::ZERO {
+            return None;
+        }
+        let ds = DirectionSample {
+            p: self.position,
+            n: Vec3::ZERO,
+            d,
+            dist,
+            pdf: 1.0,
+            delta: true,
+        };
+        Some((ds, i / dist2))
+    }
+
+    fn pdf_direction(&self, _shapes: &[Shape], _ref_p: Vec3, _ds: &DirectionSample) -> f32 {
+        0.0
     }
 }
 

@@ -14,6 +14,7 @@
 
 use super::{hit_direction_sample, mis_weight, skip_area_emitters};
 use crate::bsdf::BsdfFlags;
+use crate::emitter::Light;
 use crate::geometry::Ray;
 use crate::math::Rgb;
 use crate::sampler::Sampler;

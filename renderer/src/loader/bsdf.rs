@@ -5,7 +5,7 @@
 //! defaults are documented in each BSDF's module ([`crate::bsdf`]) and, for the
 //! wrappers, in [`crate::material`].
 
-use super::{texture::color_param, Builder};
+use super::{color_param, float_param, Builder};
 use crate::bsdf::microfacet::{Microfacet, MicrofacetType};
 use crate::bsdf::rough_plastic::CoatingTables;
 use crate::bsdf::{conductor::conductor_preset, dielectric::ior_preset};
@@ -106,16 +106,6 @@ fn sampling_weight(diffuse: &Texture, specular: &Texture) -> f32 {
     } else {
         0.5
     }
-}
-
-/// A float parameter that may be bound to a texture (evaluated as luminance).
-fn float_param(
-    b: &mut Builder,
-    p: &Props,
-    name: &str,
-    default: f32,
-) -> Result<Texture, SceneError> {
-    color_param(b, p, name, Vec3::splat(default))
 }
 
 /// `int_ior`/`ext_ior` as a relative IOR; `int_default` names Mitsuba's default.

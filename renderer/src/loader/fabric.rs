@@ -2,7 +2,7 @@
 //! [`SpongeCake`] and [`FabricMaterial`]. The parameter tables live in
 //! `bsdf/spongecake/mod.rs` and `material/fabric.rs`.
 
-use super::{texture::color_param, Builder};
+use super::{color_param, Builder};
 use crate::bsdf::spongecake::{Flakes, Layer, MultipleScattering, Options, SpongeCakeError};
 use crate::bsdf::SpongeCake;
 use crate::error::SceneError;

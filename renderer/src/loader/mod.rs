@@ -15,8 +15,10 @@ mod sensor;
 mod shape;
 mod texture;
 
+pub(crate) use texture::{color_param, float_param};
+
 use crate::accel::Accel;
-use crate::emitter::Emitter;
+use crate::emitter::{Emitter, Light};
 use crate::error::{SceneError, Warning};
 use crate::image::Image;
 use crate::material::Material;
@@ -109,6 +111,32 @@ impl Builder {
     pub(crate) fn add_material(&mut self, m: Material) -> u32 {
         self.materials.push(m);
         self.materials.len() as u32 - 1
+    }
+
+    /// The image `path` decoded once per (file, `raw`) and shared by every
+    /// texture and emitter that names it; non-finite texels are an error at
+    /// the `filename` parameter of `p`.
+    pub(crate) fn image(
+        &mut self,
+        p: &Props,
+        path: &Path,
+        raw: bool,
+    ) -> Result<Arc<Image>, SceneError> {
+        let key = (path.to_path_buf(), raw);
+        if let Some(i) = self.images.get(&key) {
+            return Ok(i.clone());
+        }
+        let img = Image::read(path, raw)
+            .map_err(|e| SceneError::invalid(p.loc_of("filename"), e.to_string()))?;
+        if img.pixels.iter().any(|v| !v.is_finite()) {
+            return Err(SceneError::invalid(
+                p.loc_of("filename"),
+                format!("{}: image holds NaN or infinite texels", path.display()),
+            ));
+        }
+        let img = Arc::new(img);
+        self.images.insert(key, img.clone());
+        Ok(img)
     }
 
     /// Records an environment emitter; only one is allowed.
@@ -237,7 +265,7 @@ fn build(xml: xml::LoadedXml, start: Instant) -> Result<LoadedScene, SceneError>
 }
 
 /// A required file parameter: the resolved path, checked to exist.
-pub(crate) fn required_file(p: &Props, name: &str) -> Result<PathBuf, SceneError> {
+pub fn required_file(p: &Props, name: &str) -> Result<PathBuf, SceneError> {
     let node = p.node();
     let path = p.path(name)?.ok_or_else(|| {
         SceneError::missing_property(node.loc.clone(), node.describe(), name, "a file name")

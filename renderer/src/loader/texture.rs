@@ -1,15 +1,29 @@
-//! `<texture>`: `bitmap`, `checkerboard`, and colour parameters that may be an rgb value or a texture.
+//! `<texture>`: the family table, and the colour parameters that may be an
+//! rgb value or a texture. Each texture reads its own parameters
+//! (`from_props` in its file under [`crate::texture`]).
 
-use super::{required_file, Builder};
+use super::Builder;
 use crate::error::SceneError;
-use crate::image::Image;
 use crate::math::Rgb;
-use crate::texture::{
-    bitmap::uv_transform, BitmapTexture, Checkerboard, FilterType, Texture, WrapMode,
-};
+use crate::texture::{BitmapTexture, Checkerboard, Texture};
 use crate::xml::{Node, Props};
-use std::path::Path;
 use std::sync::Arc;
+
+/// A texture plugin's constructor.
+type Constructor = fn(&mut Builder, &Props) -> Result<Texture, SceneError>;
+
+/// Name → constructor.
+const PLUGINS: &[(&str, Constructor)] = &[
+    ("bitmap", |b, p| {
+        Ok(Texture::Bitmap(Arc::new(BitmapTexture::from_props(b, p)?)))
+    }),
+    ("checkerboard", |b, p| {
+        Ok(Texture::Checkerboard(Arc::new(Checkerboard::from_props(b, p)?)))
+    }),
+];
+
+/// Parameters of Mitsuba's textures that are accepted and ignored (with a warning).
+const IGNORED: &[&str] = &["format"];
 
 /// A colour parameter: a nested (or referenced) texture bound to `name`, or an rgb/float value.
 pub(crate) fn color_param(
@@ -32,89 +46,29 @@ pub(crate) fn color_param(
     Ok(Texture::Constant(p.rgb(name, default)?))
 }
 
-pub(crate) fn build(b: &mut Builder, node: &Node) -> Result<Texture, SceneError> {
-    let p = Props::new(node);
-    let tex = match node.plugin.as_str() {
-        "bitmap" => {
-            let path = required_file(&p, "filename")?;
-            let raw = p.bool("raw", false)?;
-            let filter = match p.string("filter_type", "bilinear")?.as_str() {
-                "bilinear" => FilterType::Bilinear,
-                "nearest" => FilterType::Nearest,
-                other => {
-                    return Err(SceneError::bad_value(
-                        p.loc_of("filter_type"),
-                        "filter_type",
-                        other,
-                        "bilinear or nearest",
-                    ))
-                }
-            };
-            let wrap = match p.string("wrap_mode", "repeat")?.as_str() {
-                "repeat" => WrapMode::Repeat,
-                "mirror" => WrapMode::Mirror,
-                "clamp" => WrapMode::Clamp,
-                other => {
-                    return Err(SceneError::bad_value(
-                        p.loc_of("wrap_mode"),
-                        "wrap_mode",
-                        other,
-                        "repeat, mirror or clamp",
-                    ))
-                }
-            };
-            let to_uv = uv_transform(p.transform("to_uv")?);
-            let image = load_image(b, &p, &path, raw)?;
-            Texture::Bitmap(Arc::new(BitmapTexture {
-                image: (*image).clone(),
-                filter,
-                wrap,
-                to_uv,
-            }))
-        }
-        "checkerboard" => {
-            let color0 = color_param(b, &p, "color0", Rgb::splat(0.4))?;
-            let color1 = color_param(b, &p, "color1", Rgb::splat(0.2))?;
-            let to_uv = uv_transform(p.transform("to_uv")?);
-            Texture::Checkerboard(Arc::new(Checkerboard {
-                color0,
-                color1,
-                to_uv,
-            }))
-        }
-        other => {
-            return Err(SceneError::unknown_plugin(
-                node.loc.clone(),
-                "texture",
-                other,
-                &["bitmap", "checkerboard"],
-            ))
-        }
-    };
-    p.finish(&["format"], &mut b.warnings)?;
-    Ok(tex)
-}
-
-/// Reads an image once per (file, raw) and rejects non-finite texels.
-pub(crate) fn load_image(
+/// A float parameter that may be bound to a texture (evaluated as luminance).
+pub(crate) fn float_param(
     b: &mut Builder,
     p: &Props,
-    path: &Path,
-    raw: bool,
-) -> Result<Arc<Image>, SceneError> {
-    let key = (path.to_path_buf(), raw);
-    if let Some(i) = b.images.get(&key) {
-        return Ok(i.clone());
-    }
-    let img = Image::read(path, raw)
-        .map_err(|e| SceneError::invalid(p.loc_of("filename"), e.to_string()))?;
-    if img.pixels.iter().any(|v| !v.is_finite()) {
-        return Err(SceneError::invalid(
-            p.loc_of("filename"),
-            format!("{}: image holds NaN or infinite texels", path.display()),
+    name: &str,
+    default: f32,
+) -> Result<Texture, SceneError> {
+    color_param(b, p, name, Rgb::splat(default))
+}
+
+/// Builds the `<texture>` `node`.
+pub(crate) fn build(b: &mut Builder, node: &Node) -> Result<Texture, SceneError> {
+    let p = Props::new(node);
+    let Some((_, construct)) = PLUGINS.iter().find(|(n, _)| *n == node.plugin) else {
+        let names: Vec<&str> = PLUGINS.iter().map(|(n, _)| *n).collect();
+        return Err(SceneError::unknown_plugin(
+            node.loc.clone(),
+            "texture",
+            node.plugin.clone(),
+            &names,
         ));
-    }
-    let img = Arc::new(img);
-    b.images.insert(key, img.clone());
-    Ok(img)
+    };
+    let tex = construct(b, &p)?;
+    p.finish(IGNORED, &mut b.warnings)?;
+    Ok(tex)
 }

@@ -18,9 +18,13 @@
 //! <texture type="bitmap" name="reflectance"><string name="filename" value="grid.png"/></texture>
 //! ```
 
+use crate::error::SceneError;
 use crate::image::Image;
+use crate::loader::{required_file, Builder};
 use crate::math::Rgb;
+use crate::xml::Props;
 use glam::{Mat3, Mat4, Vec2, Vec3};
+use std::sync::Arc;
 
 /// Texel filtering.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -64,8 +68,9 @@ impl WrapMode {
 /// A bitmap texture: linear RGB texels plus lookup settings.
 #[derive(Clone, Debug)]
 pub struct BitmapTexture {
-    /// Linear texels (already sRGB-decoded unless raw).
-    pub image: Image,
+    /// Linear texels (already sRGB-decoded unless raw), shared with every
+    /// other texture or emitter reading the same file.
+    pub image: Arc<Image>,
     /// Filtering.
     pub filter: FilterType,
     /// Wrapping.
@@ -85,6 +90,45 @@ pub fn uv_transform(m: Mat4) -> Mat3 {
 }
 
 impl BitmapTexture {
+    /// `<texture type="bitmap">` (parameters in the table above).
+    pub(crate) fn from_props(b: &mut Builder, p: &Props) -> Result<Self, SceneError> {
+        let path = required_file(p, "filename")?;
+        let raw = p.bool("raw", false)?;
+        let filter = match p.string("filter_type", "bilinear")?.as_str() {
+            "bilinear" => FilterType::Bilinear,
+            "nearest" => FilterType::Nearest,
+            other => {
+                return Err(SceneError::bad_value(
+                    p.loc_of("filter_type"),
+                    "filter_type",
+                    other,
+                    "bilinear or nearest",
+                ))
+            }
+        };
+        let wrap = match p.string("wrap_mode", "repeat")?.as_str() {
+            "repeat" => WrapMode::Repeat,
+            "mirror" => WrapMode::Mirror,
+            "clamp" => WrapMode::Clamp,
+            other => {
+                return Err(SceneError::bad_value(
+                    p.loc_of("wrap_mode"),
+                    "wrap_mode",
+                    other,
+                    "repeat, mirror or clamp",
+                ))
+            }
+        };
+        let to_uv = uv_transform(p.transform("to_uv")?);
+        let image = b.image(p, &path, raw)?;
+        Ok(Self {
+            image,
+            filter,
+            wrap,
+            to_uv,
+        })
+    }
+
     /// The filtered value at `uv`.
     #[inline]
     pub fn eval(&self, uv: Vec2) -> Rgb {
@@ -146,7 +190,7 @@ mod tests {
         let mut image = Image::new(2, 2);
         image.pixels = vec![Vec3::X, Vec3::Y, Vec3::Z, Vec3::ONE];
         BitmapTexture {
-            image,
+            image: Arc::new(image),
             filter,
             wrap,
             to_uv: Mat3::IDENTITY,
@@ -178,7 +222,7 @@ mod tests {
         let mut image = Image::new(3, 2);
         image.pixels = (0..6).map(|i| Vec3::splat((i * i) as f32 * 0.1)).collect();
         let t = BitmapTexture {
-            image,
+            image: Arc::new(image),
             filter: FilterType::Bilinear,
             wrap: WrapMode::Repeat,
             to_uv: uv_transform(Mat4::from_scale(Vec3::new(2.0, 0.5, 1.0))),

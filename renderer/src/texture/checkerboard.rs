@@ -22,8 +22,12 @@
 //! </texture>
 //! ```
 
+use super::bitmap::uv_transform;
 use super::Texture;
+use crate::error::SceneError;
+use crate::loader::{color_param, Builder};
 use crate::math::Rgb;
+use crate::xml::Props;
 use glam::{Mat3, Vec2};
 
 /// A checkerboard of two textures.
@@ -38,6 +42,15 @@ pub struct Checkerboard {
 }
 
 impl Checkerboard {
+    /// `<texture type="checkerboard">` (parameters in the table above).
+    pub(crate) fn from_props(b: &mut Builder, p: &Props) -> Result<Self, SceneError> {
+        Ok(Self {
+            color0: color_param(b, p, "color0", Rgb::splat(0.4))?,
+            color1: color_param(b, p, "color1", Rgb::splat(0.2))?,
+            to_uv: uv_transform(p.transform("to_uv")?),
+        })
+    }
+
     /// The value at `uv` (the inner textures see the untransformed `uv`, as in Mitsuba).
     #[inline]
     pub fn eval(&self, uv: Vec2) -> Rgb {

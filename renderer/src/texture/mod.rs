@@ -1,4 +1,17 @@
 //! Textures: anything a float or colour parameter can be bound to.
+//!
+//! | plugin | file | value |
+//! |---|---|---|
+//! | `bitmap` | [`bitmap`] | an image lookup (PNG, JPEG, EXR, HDR), filtered and wrapped |
+//! | `checkerboard` | [`checkerboard`] | two textures alternating on a grid |
+//!
+//! A colour or float parameter of any plugin (`reflectance`, `alpha`,
+//! `weight`, ...) is a [`Texture`]: a constant, or a nested
+//! `<texture name="...">` (or `<ref name="..." id="..."/>`). Each plugin
+//! reads its own parameters (`from_props` in its file); the loader's
+//! family table maps the names to them. A float lookup is the luminance of
+//! the colour (Mitsuba's `eval_1`). Decoded images are shared: two textures
+//! (or a texture and an envmap) naming the same file hold one image.
 
 pub mod bitmap;
 pub mod checkerboard;
