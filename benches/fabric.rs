@@ -15,7 +15,7 @@
 //! (200000 shading points per measurement).
 
 use renderer::bsdf::Bsdf;
-use renderer::material::Material;
+use renderer::bsdf::Material;
 use renderer::math::Pcg32;
 use std::hint::black_box;
 use std::path::{Path, PathBuf};

@@ -83,6 +83,8 @@ SCENES = {
     "glass":            (32, 2048, {}, "dielectric, thindielectric, roughdielectric ggx/beckmann (iso, aniso, named and numeric IORs, specular_transmittance)"),
     "plastics":         (32, 2048, {}, "plastic and roughplastic, nonlinear on/off, int_ior, textured diffuse_reflectance, specular_reflectance"),
     "normalmap":        (32, 2048, {}, "normalmap, bumpmap, blendbsdf (bitmap weight), mask (bitmap opacity) over twosided"),
+    "nested_wrappers":  (32, 2048, {}, "wrappers nested without limits: blendbsdf of blendbsdf, normalmap under blendbsdf, twosided of blendbsdf of normalmap with a bumpmap back side, mask of blendbsdf of mask over twosided"),
+    "null_bsdf":        (32, 2048, {}, "null BSDF: an invisible sphere that blocks shadow rays, blendbsdf of null and diffuse, mask of blendbsdf of null and roughconductor"),
 }
 
 # Scenes whose Mitsuba side is a different file in the scene's folder (ours uses

@@ -12,7 +12,12 @@ pub fn srgb8_to_linear(v: u8) -> f32 {
 }
 
 fn decode(v: u8) -> f32 {
-    let c = v as f32 / 255.0;
+    srgb_to_linear(v as f32 / 255.0)
+}
+
+/// The sRGB decoding curve: linear value of an encoded value in `[0, 1]`.
+#[inline]
+pub fn srgb_to_linear(c: f32) -> f32 {
     if c <= 0.04045 {
         c / 12.92
     } else {
@@ -20,14 +25,19 @@ fn decode(v: u8) -> f32 {
     }
 }
 
-/// 8-bit sRGB component of a linear value (clamped to `0..=1`, rounded).
-pub fn linear_to_srgb8(v: f32) -> u8 {
-    let c = v.clamp(0.0, 1.0);
-    let s = if c <= 0.003_130_8 {
+/// The sRGB encoding curve: encoded value of a linear value in `[0, 1]`.
+#[inline]
+pub fn linear_to_srgb(c: f32) -> f32 {
+    if c <= 0.003_130_8 {
         c * 12.92
     } else {
         1.055 * c.powf(1.0 / 2.4) - 0.055
-    };
+    }
+}
+
+/// 8-bit sRGB component of a linear value (clamped to `0..=1`, rounded).
+pub fn linear_to_srgb8(v: f32) -> u8 {
+    let s = linear_to_srgb(v.clamp(0.0, 1.0));
     (s * 255.0).round().clamp(0.0, 255.0) as u8
 }
 

@@ -56,6 +56,20 @@ impl<T: fmt::Display> fmt::Display for List<'_, T> {
     }
 }
 
+/// Writes the causes of an error as `: cause: cause of the cause`.
+struct Causes<'a>(&'a dyn std::error::Error);
+
+impl fmt::Display for Causes<'_> {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        let mut s = self.0.source();
+        while let Some(c) = s {
+            write!(f, ": {c}")?;
+            s = c.source();
+        }
+        Ok(())
+    }
+}
+
 /// Writes an include chain as `a.xml -> b.xml -> a.xml`.
 struct Chain<'a>(&'a [PathBuf]);
 
@@ -283,6 +297,26 @@ pub enum SceneError {
         message: String,
     },
 
+    /// The woven model rejected a `fabric` material's parameters; `error`
+    /// is the model's own error (its text is part of the message, not a
+    /// `#[source]`, so an error chain does not print it twice).
+    #[error("{loc}: fabric: {error}")]
+    Woven {
+        /// Where the offending parameter (or the material) was written.
+        loc: Location,
+        /// The model's error.
+        error: fabric::woven::WovenError,
+    },
+
+    /// A `fabric` material's draft could not be read (a WIF file, a weave spec).
+    #[error("{loc}: {error}{}", Causes(.error))]
+    Draft {
+        /// Where `draft` was written.
+        loc: Location,
+        /// The fabric crate's error.
+        error: fabric::FabricError,
+    },
+
     /// Anything else the builder rejects ("empty mesh", "sensor to_world must not scale").
     #[error("{loc}: {message}")]
     Invalid {
@@ -411,6 +445,8 @@ impl SceneError {
             | Self::NonFinite { loc, .. }
             | Self::UnsupportedVersion { loc, .. }
             | Self::Mesh { loc, .. }
+            | Self::Woven { loc, .. }
+            | Self::Draft { loc, .. }
             | Self::Invalid { loc, .. } => Some(loc),
         }
     }

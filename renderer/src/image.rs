@@ -38,25 +38,8 @@ fn file_err(path: &Path, message: impl std::fmt::Display) -> ImageError {
     }
 }
 
-/// sRGB transfer function, decoding (IEC 61966-2-1).
-#[inline]
-pub fn srgb_to_linear(v: f32) -> f32 {
-    if v <= 0.04045 {
-        v / 12.92
-    } else {
-        ((v + 0.055) / 1.055).powf(2.4)
-    }
-}
-
-/// sRGB transfer function, encoding.
-#[inline]
-pub fn linear_to_srgb(v: f32) -> f32 {
-    if v <= 0.003_130_8 {
-        v * 12.92
-    } else {
-        1.055 * v.powf(1.0 / 2.4) - 0.055
-    }
-}
+/// The sRGB transfer functions (IEC 61966-2-1), one definition for both crates.
+pub use fabric::color::{linear_to_srgb, srgb_to_linear};
 
 impl Image {
     /// A black image.
@@ -142,15 +125,9 @@ impl Image {
             .to_ascii_lowercase();
         let tmp = temp_sibling(path);
         let result = match ext.as_str() {
-            "exr" => exr::prelude::write_rgb_file(
-                &tmp,
-                self.width as usize,
-                self.height as usize,
-                |x, y| {
-                    let p = self.get(x as u32, y as u32);
-                    (p.x, p.y, p.z)
-                },
-            )
+            "exr" => write_exr_to(&tmp, self.width, self.height, None, |x, y| {
+                self.pixels[(y * self.width + x) as usize]
+            })
             .map_err(|e| file_err(path, e)),
             "png" => self
                 .to_srgb8()
@@ -179,6 +156,69 @@ impl Image {
             let p = self.get(x, y);
             image::Rgb([q(p.x), q(p.y), q(p.z)])
         })
+    }
+}
+
+/// Writes a float32 OpenEXR file of `rgb(x, y)` (row 0 at the top), with an
+/// alpha channel `alpha(x, y)` if given. Blocks are compressed and written
+/// in order on one thread, so the same pixels give the same bytes.
+fn write_exr_to(
+    path: &Path,
+    width: u32,
+    height: u32,
+    alpha: Option<&(dyn Fn(u32, u32) -> f32 + Sync)>,
+    rgb: impl Fn(u32, u32) -> Rgb + Sync,
+) -> exr::error::UnitResult {
+    use exr::prelude::{Image as Exr, SpecificChannels, Vec2, WritableImage};
+    let size = (width as usize, height as usize);
+    match alpha {
+        None => {
+            let channels = SpecificChannels::rgb(|Vec2(x, y): Vec2<usize>| {
+                let p = rgb(x as u32, y as u32);
+                (p.x, p.y, p.z)
+            });
+            Exr::from_channels(size, channels)
+                .write()
+                .non_parallel()
+                .to_file(path)
+        }
+        Some(a) => {
+            let channels = SpecificChannels::rgba(|Vec2(x, y): Vec2<usize>| {
+                let (x, y) = (x as u32, y as u32);
+                let p = rgb(x, y);
+                (p.x, p.y, p.z, a(x, y))
+            });
+            Exr::from_channels(size, channels)
+                .write()
+                .non_parallel()
+                .to_file(path)
+        }
+    }
+}
+
+/// Writes a float32 RGBA OpenEXR file (`rgba` row-major, row 0 at the top)
+/// through a temporary sibling, like [`Image::write`].
+pub fn write_exr_rgba(
+    path: &Path,
+    width: u32,
+    height: u32,
+    rgba: &[[f32; 4]],
+) -> Result<(), ImageError> {
+    if rgba.len() != (width * height) as usize {
+        return Err(file_err(path, "pixel count does not match the size"));
+    }
+    let tmp = temp_sibling(path);
+    let at = |x: u32, y: u32| rgba[(y * width + x) as usize];
+    let alpha = |x: u32, y: u32| at(x, y)[3];
+    match write_exr_to(&tmp, width, height, Some(&alpha), |x, y| {
+        let p = at(x, y);
+        Vec3::new(p[0], p[1], p[2])
+    }) {
+        Ok(()) => std::fs::rename(&tmp, path).map_err(|e| file_err(path, e)),
+        Err(e) => {
+            let _ = std::fs::remove_file(&tmp);
+            Err(file_err(path, e))
+        }
     }
 }
 

@@ -31,7 +31,6 @@ pub mod geometry;
 pub mod image;
 pub mod integrator;
 pub mod loader;
-pub mod material;
 pub mod math;
 pub mod meshio;
 pub mod render;

@@ -7,7 +7,7 @@ use crate::emitter::{DirectionSample, Emitter, Light};
 use crate::film::Film;
 use crate::geometry::{Ray, Shape, SurfaceInteraction};
 use crate::integrator::Integrator;
-use crate::material::Material;
+use crate::bsdf::Material;
 use crate::math::Rgb;
 use glam::Vec2;
 

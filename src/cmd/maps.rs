@@ -18,12 +18,28 @@
 //! `--flyaway` also `flyaway.{exr,png}` (EXR: RGBA = fibre tangent and mask;
 //! PNG: the mask).
 //!
+//! The yarn flags are the woven model's parameter set
+//! ([`fabric::woven::param_set`], the same names as the renderer's
+//! `<bsdf type="fabric">`, `_` written `-`): `--NAME` for both systems,
+//! `--warp-NAME` / `--weft-NAME` for one (`--width`, `--u-max`,
+//! `--weft-u-max`, `--psi`, `--plies`, `--helix-angle`, `--ply-radius`,
+//! `--ply-phase`, `--height-scale`, `--sliding`, `--sliding-wavelength`,
+//! `--seed`, `--flyaway-density` (also `--flyaway`), `--flyaway-length`,
+//! `--flyaway-width`, `--flyaway-theta-max`, `--orthogonalize-ply`). They
+//! are laid over the preset's yarn, or, for a weave spec or WIF file, over
+//! Irawan's cotton yarn (W 0.9, ψ −30°); `--plies` above 1 without
+//! `--helix-angle` gives a −25° helix. `--tiles` sets `repeat_u` and `repeat_v`.
+//!
 //! Example: `fabricgen maps "basket 2" --plies 3 --size 512 -o out/basket`.
 
 use anyhow::{bail, Context};
+use clap::{Arg, ArgAction, ArgMatches, Command};
 use fabric::woven::maps::MicroMaps;
-use fabric::woven::{presets, SystemParams, WovenModel, YarnParams};
+use fabric::woven::param_set::{self, GlobalKey, Kind, Spec, SystemKey, Target, YarnSettings};
+use fabric::woven::{presets, WovenModel, YarnParams};
 use fabric::Draft;
+use renderer::image::Image;
+use renderer::math::Rgb;
 use std::path::{Path, PathBuf};
 
 /// Arguments of `fabricgen maps`.
@@ -40,51 +56,118 @@ pub struct MapsArgs {
     /// Pattern repeats across the image (both directions).
     #[arg(long, default_value_t = 1)]
     pub tiles: u32,
-    /// Yarn width relative to the spacing, W in (0, 1].
-    #[arg(long)]
-    pub width: Option<f32>,
-    /// Spine inclination u_max in degrees, both systems.
-    #[arg(long)]
-    pub u_max: Option<f32>,
-    /// u_max of the warp only, degrees.
-    #[arg(long)]
-    pub u_max_warp: Option<f32>,
-    /// u_max of the weft only, degrees.
-    #[arg(long)]
-    pub u_max_weft: Option<f32>,
-    /// Fibre twist angle psi in degrees (> 0 S, < 0 Z).
-    #[arg(long, allow_hyphen_values = true)]
-    pub psi: Option<f32>,
-    /// Ply count (1 = curved cylinder, 2..8 = curved helix).
-    #[arg(long)]
-    pub plies: Option<u32>,
-    /// Ply helix angle in degrees (sets the rotation speed; < 0 S-plied). Default −25 with --plies > 1.
-    #[arg(long, allow_hyphen_values = true)]
-    pub helix_angle: Option<f32>,
-    /// Initial ply phase, degrees.
-    #[arg(long, allow_hyphen_values = true)]
-    pub ply_phase: Option<f32>,
-    /// Project the helix tilt out of the ply normal.
-    #[arg(long)]
-    pub orthogonalize_ply: bool,
-    /// Yarn sliding strength in [0, 1).
-    #[arg(long)]
-    pub sliding: Option<f32>,
-    /// Sliding noise wavelength, cells.
-    #[arg(long)]
-    pub sliding_wavelength: Option<f32>,
-    /// Height-field scaling s_h.
-    #[arg(long)]
-    pub height_scale: Option<f32>,
-    /// Flyaway density (kept fraction of fibre level lines), [0, 1].
-    #[arg(long)]
-    pub flyaway: Option<f32>,
-    /// Flyaway length scale, cells.
-    #[arg(long)]
-    pub flyaway_length: Option<f32>,
-    /// Seed of every noise.
-    #[arg(long, default_value_t = 0)]
-    pub seed: u32,
+    /// The yarn parameters (see the module docs).
+    #[command(flatten)]
+    pub yarn: YarnFlags,
+}
+
+/// The yarn parameter set as flags, generated from [`param_set`].
+#[derive(Clone, Debug, Default)]
+pub struct YarnFlags(pub YarnSettings);
+
+/// The flag id of a parameter written `name`.
+fn flag(name: &str) -> String {
+    name.replace('_', "-")
+}
+
+/// The global parameters given as flags (`--tiles` stands for the repeats).
+fn global_flags() -> impl Iterator<Item = &'static Spec<GlobalKey>> {
+    param_set::GLOBAL
+        .iter()
+        .filter(|s| !matches!(s.key, GlobalKey::RepeatU | GlobalKey::RepeatV))
+}
+
+/// One flag of the set.
+fn arg<K>(spec: &Spec<K>, name: String) -> Arg {
+    let id = flag(&name);
+    let help = match spec.range {
+        Some(r) => format!("{} ({})", spec.meaning, r.expected),
+        None => spec.meaning.to_string(),
+    };
+    let a = Arg::new(id.clone()).long(id).help(help);
+    match spec.kind {
+        Kind::Bool => a.action(ArgAction::SetTrue),
+        _ => a.value_name("VALUE").allow_hyphen_values(true),
+    }
+}
+
+impl clap::Args for YarnFlags {
+    fn augment_args(mut cmd: Command) -> Command {
+        for s in param_set::SYSTEM {
+            for t in Target::ALL {
+                let mut a = arg(s, format!("{}{}", t.prefix(), s.name));
+                if s.key == SystemKey::UMax && t != Target::Both {
+                    // the flags' former names
+                    a = a.alias(format!("u-max-{}", &t.prefix()[..4]));
+                }
+                cmd = cmd.arg(a);
+            }
+        }
+        for s in global_flags() {
+            let mut a = arg(s, s.name.to_string());
+            if s.key == GlobalKey::FlyawayDensity {
+                a = a.alias("flyaway");
+            }
+            cmd = cmd.arg(a);
+        }
+        cmd
+    }
+
+    fn augment_args_for_update(cmd: Command) -> Command {
+        Self::augment_args(cmd)
+    }
+}
+
+/// A flag's value as a number of its kind, checked against its range.
+fn value<K>(m: &ArgMatches, spec: &Spec<K>, name: &str) -> Result<Option<f64>, clap::Error> {
+    let id = flag(name);
+    if spec.kind == Kind::Bool {
+        return Ok(m.get_flag(&id).then_some(1.0));
+    }
+    let Some(text) = m.get_one::<String>(&id) else {
+        return Ok(None);
+    };
+    let bad = |why: &str| {
+        clap::Error::raw(
+            clap::error::ErrorKind::ValueValidation,
+            format!("invalid value '{text}' for '--{id}': {why}\n"),
+        )
+    };
+    let v: f64 = text.trim().parse().map_err(|_| bad("expected a number"))?;
+    if !v.is_finite() || (spec.kind == Kind::Int && v.fract() != 0.0) {
+        return Err(bad(match spec.kind {
+            Kind::Int => "expected an integer",
+            _ => "expected a finite number",
+        }));
+    }
+    if let Some(r) = spec.range.filter(|r| !r.contains(v)) {
+        return Err(bad(&format!("expected {}", r.expected)));
+    }
+    Ok(Some(v))
+}
+
+impl clap::FromArgMatches for YarnFlags {
+    fn from_arg_matches(m: &ArgMatches) -> Result<Self, clap::Error> {
+        let mut s = YarnSettings::default();
+        for spec in param_set::SYSTEM {
+            for t in Target::ALL {
+                if let Some(v) = value(m, spec, &format!("{}{}", t.prefix(), spec.name))? {
+                    s.set(spec.key, t, v);
+                }
+            }
+        }
+        for spec in global_flags() {
+            if let Some(v) = value(m, spec, spec.name)? {
+                s.set_global(spec.key, v);
+            }
+        }
+        Ok(Self(s))
+    }
+
+    fn update_from_arg_matches(&mut self, m: &ArgMatches) -> Result<(), clap::Error> {
+        *self = Self::from_arg_matches(m)?;
+        Ok(())
+    }
 }
 
 fn load(arg: &str) -> anyhow::Result<(Draft, YarnParams)> {
@@ -96,58 +179,19 @@ fn load(arg: &str) -> anyhow::Result<(Draft, YarnParams)> {
     Ok((d, YarnParams::symmetric(presets::cotton_yarn())))
 }
 
-fn apply(s: &mut SystemParams, a: &MapsArgs, u_max_own: Option<f32>) {
-    if let Some(w) = a.width {
-        s.width = w;
-        s.spacing = 1.0;
+/// The model parameters: the flags laid over the draft's defaults.
+pub fn params(a: &MapsArgs, base: YarnParams) -> YarnParams {
+    let mut s = a.yarn.0.clone();
+    // plies above 1 without an angle: a -25 degree helix, per system
+    for t in [Target::Warp, Target::Weft] {
+        let plies_given = s.get(SystemKey::Plies, t).or(s.get(SystemKey::Plies, Target::Both));
+        if plies_given.is_some_and(|n| n > 1.0) && s.resolved(SystemKey::HelixAngle, t).is_none() {
+            s.set(SystemKey::HelixAngle, t, -25.0);
+        }
     }
-    if let Some(u) = u_max_own.or(a.u_max) {
-        s.u_max = u.to_radians();
-    }
-    if let Some(p) = a.psi {
-        s.psi = p.to_radians();
-    }
-    if let Some(n) = a.plies {
-        s.plies = n;
-        s.ply_radius = None;
-    }
-    if let Some(v) = a.ply_phase {
-        s.ply_phase = v.to_radians();
-    }
-    if let Some(k) = a.sliding {
-        s.sliding = k;
-    }
-    if let Some(l) = a.sliding_wavelength {
-        s.sliding_wavelength = l;
-    }
-    if let Some(h) = a.height_scale {
-        s.height_scale = h;
-    }
-    let helix = a.helix_angle.or(if s.plies > 1 && a.plies.is_some() {
-        Some(-25.0)
-    } else {
-        None
-    });
-    if let Some(t) = helix {
-        *s = s.with_helix_angle(t.to_radians());
-    }
-}
-
-/// Builds the parameters from the draft's defaults and the flags.
-pub fn params(a: &MapsArgs, mut p: YarnParams) -> YarnParams {
-    apply(&mut p.warp, a, a.u_max_warp);
-    apply(&mut p.weft, a, a.u_max_weft);
-    if let Some(d) = a.flyaway {
-        p.flyaway.density = d;
-    }
-    if let Some(l) = a.flyaway_length {
-        p.flyaway.length = l;
-    }
-    p.repeats_u = a.tiles;
-    p.repeats_v = a.tiles;
-    p.seed = a.seed;
-    p.orthogonalize_ply |= a.orthogonalize_ply;
-    p
+    s.set_global(GlobalKey::RepeatU, f64::from(a.tiles));
+    s.set_global(GlobalKey::RepeatV, f64::from(a.tiles));
+    s.apply(&base)
 }
 
 fn save_png(path: &Path, size: u32, data: Vec<u8>, gray: bool) -> anyhow::Result<()> {
@@ -163,15 +207,14 @@ fn save_png(path: &Path, size: u32, data: Vec<u8>, gray: bool) -> anyhow::Result
     .with_context(|| format!("writing {}", path.display()))
 }
 
-fn save_exr(path: &Path, size: u32, data: Vec<f32>) -> anyhow::Result<()> {
-    image::Rgb32FImage::from_raw(size, size, data)
-        .context("image buffer")?
-        .save(path)
+fn save_exr(path: &Path, size: u32, data: &[Rgb]) -> anyhow::Result<()> {
+    let img = Image {
+        width: size,
+        height: size,
+        pixels: data.to_vec(),
+    };
+    img.write(path)
         .with_context(|| format!("writing {}", path.display()))
-}
-
-fn flat<V: Copy + Into<[f32; 3]>>(v: &[V]) -> Vec<f32> {
-    v.iter().flat_map(|&c| c.into()).collect()
 }
 
 /// Runs the subcommand.
@@ -190,20 +233,15 @@ pub fn run(a: &MapsArgs) -> anyhow::Result<()> {
     save_png(&o("tangent.png"), n, maps.tangent_rgb8(), false)?;
     save_png(&o("height.png"), n, maps.height_gray8(), true)?;
     save_png(&o("yarn_id.png"), n, maps.yarn_id_rgb8(), false)?;
-    save_exr(&o("normal.exr"), n, flat(&maps.normal))?;
-    save_exr(&o("tangent.exr"), n, flat(&maps.tangent))?;
-    save_exr(
-        &o("height.exr"),
-        n,
-        maps.height.iter().flat_map(|&h| [h, h, h]).collect(),
-    )?;
-    save_exr(&o("yarn_id.exr"), n, flat(&maps.yarn_id))?;
+    save_exr(&o("normal.exr"), n, &maps.normal)?;
+    save_exr(&o("tangent.exr"), n, &maps.tangent)?;
+    let height: Vec<Rgb> = maps.height.iter().map(|&h| Rgb::splat(h)).collect();
+    save_exr(&o("height.exr"), n, &height)?;
+    save_exr(&o("yarn_id.exr"), n, &maps.yarn_id)?;
     if p.flyaway.density > 0.0 {
         save_png(&o("flyaway.png"), n, maps.flyaway_gray8(), true)?;
-        let rgba: Vec<f32> = maps.flyaway.iter().flat_map(|f| f.to_array()).collect();
-        image::Rgba32FImage::from_raw(n, n, rgba)
-            .context("image buffer")?
-            .save(o("flyaway.exr"))
+        let rgba: Vec<[f32; 4]> = maps.flyaway.iter().map(|f| f.to_array()).collect();
+        renderer::image::write_exr_rgba(&o("flyaway.exr"), n, n, &rgba)
             .context("writing flyaway.exr")?;
     }
     let (e, pk) = model.repeat();

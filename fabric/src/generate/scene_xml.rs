@@ -2,7 +2,8 @@
 //! with lights and two cameras, in Mitsuba 3 XML for the renderer crate.
 //!
 //! This is the one place that knows the XML parameter names of the
-//! renderer's `<bsdf type="fabric">` plugin (`renderer/src/material/fabric.rs`):
+//! renderer's `<bsdf type="fabric">` plugin (`renderer/src/bsdf/fabric.rs`; the
+//! yarn parameters' names, types and ranges are `crate::woven::param_set`):
 //! `draft`, `repeat_u`, `repeat_v`, `albedo`
 //! (texture, rgb or `"yarn"`), `warp_albedo`, `weft_albedo`, `albedo_mode`
 //! (always `reflectance`: the generated colours are the cloth's

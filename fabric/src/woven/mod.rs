@@ -103,6 +103,7 @@ pub mod flyaway;
 pub mod helix;
 pub mod maps;
 pub mod noise;
+pub mod param_set;
 pub mod params;
 mod phase;
 pub mod presets;
@@ -112,6 +113,7 @@ pub mod twist;
 pub use error::WovenError;
 pub use floats::{FloatCell, FloatTable, Side};
 pub use flyaway::FlyawaySample;
+pub use param_set::YarnSettings;
 pub use params::{FlyawayParams, SystemParams, YarnParams};
 
 use crate::Draft;

@@ -103,6 +103,11 @@ impl SystemParams {
         }
     }
 
+    /// The ply helix angle θ_p = atan(α_p·r) of this geometry (0 for one ply).
+    pub fn helix_angle(&self) -> f32 {
+        (self.helix_speed * self.ply_offset()).atan()
+    }
+
     /// Sets `helix_speed` from a ply helix angle θ_p: `α_p = tan θ_p / r`
     /// (spec section 4.2 item 2). Needs `plies` and the width set first; a
     /// single ply gets `α_p = 0`.

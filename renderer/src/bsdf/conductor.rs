@@ -14,6 +14,12 @@
 use super::{fresnel::fresnel_conductor, Bsdf, BsdfFlags, BsdfSample};
 use crate::math::Rgb;
 use glam::{Vec2, Vec3};
+use super::{AnyBsdf, BsdfPlugin};
+use crate::error::SceneError;
+use crate::geometry::SurfaceInteraction;
+use crate::loader::{color_param, Builder};
+use crate::texture::Texture;
+use crate::xml::Props;
 
 /// A perfectly smooth conductor.
 #[derive(Clone, Copy, Debug)]
@@ -52,6 +58,70 @@ pub fn conductor_preset(name: &str) -> Option<(Rgb, Rgb)> {
         ),
         _ => return None,
     })
+}
+
+/// `material` or `eta`/`k` of a conductor (`conductor`, `roughconductor`).
+pub(crate) fn conductor_ior(p: &Props) -> Result<(Rgb, Rgb), SceneError> {
+    Ok(
+        match (p.string_opt("material")?, p.has("eta") || p.has("k")) {
+            (Some(m), true) if m != "none" => {
+                return Err(SceneError::invalid(
+                    p.node().loc.clone(),
+                    "give either material or eta/k, not both",
+                ))
+            }
+            (_, true) => (p.rgb("eta", Vec3::ZERO)?, p.rgb("k", Vec3::ONE)?),
+            (name, false) => {
+                let name = name.unwrap_or_else(|| "none".into());
+                conductor_preset(&name).ok_or_else(|| {
+                    SceneError::bad_value(
+                        p.loc_of("material"),
+                        "material",
+                        name.clone(),
+                        "none, Au, Ag, Al, Cu or Cr",
+                    )
+                })?
+            }
+        },
+    )
+}
+
+/// The scene-lifetime `conductor`.
+#[derive(Clone, Debug)]
+pub struct ConductorMaterial {
+    /// Real part of the IOR, per channel.
+    pub eta: Rgb,
+    /// Imaginary part of the IOR, per channel.
+    pub k: Rgb,
+    /// Multiplier on the reflectance.
+    pub specular_reflectance: Texture,
+}
+
+impl ConductorMaterial {
+    /// `<bsdf type="conductor">` (parameters in the table above).
+    pub(crate) fn from_props(b: &mut Builder, p: &Props) -> Result<Self, SceneError> {
+        let (eta, k) = conductor_ior(p)?;
+        Ok(Self {
+            eta,
+            k,
+            specular_reflectance: color_param(b, p, "specular_reflectance", Vec3::ONE)?,
+        })
+    }
+}
+
+impl BsdfPlugin for ConductorMaterial {
+    #[inline]
+    fn at(&self, si: &SurfaceInteraction) -> AnyBsdf {
+        AnyBsdf::Conductor(Conductor {
+            eta: self.eta,
+            k: self.k,
+            specular_reflectance: self.specular_reflectance.eval(si.uv),
+        })
+    }
+
+    fn lobes(&self) -> BsdfFlags {
+        BsdfFlags::DELTA_REFLECTION
+    }
 }
 
 impl Bsdf for Conductor {

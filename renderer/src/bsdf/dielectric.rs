@@ -16,6 +16,13 @@
 use super::{fresnel::fresnel_dielectric, Bsdf, BsdfFlags, BsdfSample};
 use crate::math::Rgb;
 use glam::{Vec2, Vec3};
+use super::{AnyBsdf, BsdfPlugin};
+use crate::error::SceneError;
+use crate::geometry::SurfaceInteraction;
+use crate::loader::{color_param, Builder};
+use crate::texture::Texture;
+use crate::xml::Props;
+use crate::xml::Value;
 
 /// Mitsuba's named IORs.
 pub fn ior_preset(name: &str) -> Option<f32> {
@@ -45,6 +52,85 @@ pub fn ior_preset(name: &str) -> Option<f32> {
         "diamond" => 2.419,
         _ => return None,
     })
+}
+
+/// An IOR given as a number or one of Mitsuba's names ([`ior_preset`]), positive.
+pub(crate) fn ior(p: &Props, name: &str, default: f32) -> Result<f32, SceneError> {
+    let v = match p.node().prop(name).map(|x| &x.value) {
+        Some(Value::String(_)) => {
+            let s = p.string(name, "")?;
+            ior_preset(&s).ok_or_else(|| {
+                SceneError::bad_value(
+                    p.loc_of(name),
+                    name,
+                    s.clone(),
+                    "a number or a known material name such as bk7, water, diamond",
+                )
+            })?
+        }
+        _ => p.float(name, default)?,
+    };
+    if !(v > 0.0) {
+        return Err(SceneError::bad_value(
+            p.loc_of(name),
+            name,
+            v.to_string(),
+            "a positive index of refraction",
+        ));
+    }
+    Ok(v)
+}
+
+/// `int_ior`/`ext_ior` as a relative IOR `int/ext`; `int_default` is
+/// Mitsuba's default of the plugin; `must_differ` rejects equal indices.
+pub(crate) fn relative_ior(p: &Props, int_default: f32, must_differ: bool) -> Result<f32, SceneError> {
+    let int = ior(p, "int_ior", int_default)?;
+    let ext = ior(p, "ext_ior", 1.000277)?;
+    if must_differ && int == ext {
+        return Err(SceneError::invalid(
+            p.node().loc.clone(),
+            "the interior and exterior indices of refraction must differ",
+        ));
+    }
+    Ok(int / ext)
+}
+
+/// The scene-lifetime `dielectric` (and `thindielectric`, which reads the
+/// same parameters).
+#[derive(Clone, Debug)]
+pub struct DielectricMaterial {
+    /// Relative IOR.
+    pub eta: f32,
+    /// Reflection multiplier.
+    pub specular_reflectance: Texture,
+    /// Transmission multiplier.
+    pub specular_transmittance: Texture,
+}
+
+impl DielectricMaterial {
+    /// `<bsdf type="dielectric">` (parameters in the table above).
+    pub(crate) fn from_props(b: &mut Builder, p: &Props) -> Result<Self, SceneError> {
+        Ok(Self {
+            eta: relative_ior(p, 1.5046, false)?,
+            specular_reflectance: color_param(b, p, "specular_reflectance", Vec3::ONE)?,
+            specular_transmittance: color_param(b, p, "specular_transmittance", Vec3::ONE)?,
+        })
+    }
+}
+
+impl BsdfPlugin for DielectricMaterial {
+    #[inline]
+    fn at(&self, si: &SurfaceInteraction) -> AnyBsdf {
+        AnyBsdf::Dielectric(Dielectric {
+            eta: self.eta,
+            specular_reflectance: self.specular_reflectance.eval(si.uv),
+            specular_transmittance: self.specular_transmittance.eval(si.uv),
+        })
+    }
+
+    fn lobes(&self) -> BsdfFlags {
+        BsdfFlags::DELTA_REFLECTION.union(BsdfFlags::DELTA_TRANSMISSION)
+    }
 }
 
 /// A smooth dielectric boundary with relative IOR `eta = int/ext`.

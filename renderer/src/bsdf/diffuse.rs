@@ -13,12 +13,47 @@ use super::{Bsdf, BsdfFlags, BsdfSample};
 use crate::math::{warp, Rgb};
 use glam::{Vec2, Vec3};
 use std::f32::consts::FRAC_1_PI;
+use super::{AnyBsdf, BsdfPlugin};
+use crate::error::SceneError;
+use crate::geometry::SurfaceInteraction;
+use crate::loader::{color_param, Builder};
+use crate::texture::Texture;
+use crate::xml::Props;
 
 /// A Lambertian BSDF with albedo `reflectance`.
 #[derive(Clone, Copy, Debug)]
 pub struct Diffuse {
     /// Albedo ρ.
     pub reflectance: Rgb,
+}
+
+/// The scene-lifetime `diffuse`: its albedo texture.
+#[derive(Clone, Debug)]
+pub struct DiffuseMaterial {
+    /// Albedo ρ.
+    pub reflectance: Texture,
+}
+
+impl DiffuseMaterial {
+    /// `<bsdf type="diffuse">` (parameters in the table above).
+    pub(crate) fn from_props(b: &mut Builder, p: &Props) -> Result<Self, SceneError> {
+        Ok(Self {
+            reflectance: color_param(b, p, "reflectance", Vec3::splat(0.5))?,
+        })
+    }
+}
+
+impl BsdfPlugin for DiffuseMaterial {
+    #[inline]
+    fn at(&self, si: &SurfaceInteraction) -> AnyBsdf {
+        AnyBsdf::Diffuse(Diffuse {
+            reflectance: self.reflectance.eval(si.uv),
+        })
+    }
+
+    fn lobes(&self) -> BsdfFlags {
+        BsdfFlags::DIFFUSE_REFLECTION
+    }
 }
 
 impl Bsdf for Diffuse {

@@ -1,4 +1,85 @@
-//! # The fabric BSDF built per hit: SpongeCake plus the yarn diffuse lobe
+//! # Woven fabric (`<bsdf type="fabric">`)
+//!
+//! The FabricGen material: at every shading point the procedural woven model
+//! ([`fabric::woven::WovenModel`]) is queried at the hit's UV, and the yarns it
+//! finds there are shaded with the layered SpongeCake microflake BSDF
+//! ([`crate::bsdf::SpongeCake`]):
+//!
+//! - the **slab lies along the mesh shading normal** (local `z`); the yarn
+//!   normal is never the slab normal (`spec/spongecake.md` §1, pitfall 1);
+//! - each present yarn layer becomes a **fibre-like** SGGX layer whose flakes
+//!   follow the yarn's **fibre tangent** (which carries the yarn curvature,
+//!   the fibre twist ψ, the ply helix and the height-field scaling `s_h`, all
+//!   computed by the model in the shading frame `x̂ = ∂P/∂U`, `z = N`);
+//! - the stack is, top to bottom, `[flyaway] [front yarn] [back yarn]`
+//!   (`spec/woven-model.md` §6 step 7); a **gap** in the face drops the front
+//!   layer, so the back yarn shows through; a **hole** (no yarn at all) is a
+//!   zero-thickness layer: pure delta transmission with weight 1;
+//! - the flyaway layer (§7) is a fibre layer of thickness
+//!   `flyaway_thickness·m` (`m` the model's coverage mask) along the flyaway
+//!   orientation, on top.
+//!
+//! The optical parameters (α, T, albedo) are per yarn system; every yarn
+//! parameter `x` below may be given as `x` (both systems) and overridden as
+//! `warp_x` / `weft_x`. The height enters through the height-field scaling of
+//! the model (which tilts tangent and normal consistently, spec §3.2); the
+//! **yarn normal** enters only through the optional diffuse lobe of the fabric
+//! papers, in its reciprocal form (spongecake.md §6,
+//! [`crate::bsdf::fabric::YarnDiffuse`]), with the face yarn's normal seen from
+//! above and the back yarn's from below; holes have no diffuse lobe.
+//!
+//! Do not wrap `fabric` in `twosided`: the slab transmits, and its back side
+//! is the back layer of the weave; both sides are handled by SpongeCake.
+//!
+//! ## Parameters
+//!
+//! | name | type | default | meaning |
+//! |---|---|---|---|
+//! | `draft` | string | `plain` | weave as text (`plain`, `twill 2/2 Z`, `satin 8/3`, `basket 2`, ...) or a `.wif` file, relative to the scene |
+//! | `preset` | string | none | yarn preset: `cotton` (W 0.9, ψ −30°), `three-ply` (3 touching plies, helix −25°, ψ −30°), or an Irawan fabric (`cotton-denim`, `silk-charmeuse`, `cotton-twill`, `wool-gabardine`, `polyester-lining`, `silk-shantung`, which also give the draft when `draft` is absent) |
+//! | `repeat_u`, `repeat_v` | integer ≥ 1 | 1 | draft repeats across UV [0, 1] (seamless tiling) |
+//! | `to_uv` | transform | identity | scale/translate applied to UV before the query (no rotation or shear) |
+//! | `albedo` | rgb, texture or `"yarn"` | 0.8 | single-scattering albedo `k_s` of the flakes; `"yarn"` takes the draft's per-thread colours (WIF `[COLOR TABLE]`) |
+//! | `albedo_exponent` | float ∈ (0, 1] | 1 | `k_s = albedo^p` (FabricGen's map fusion uses 0.5) |
+//! | `albedo_mode` | string | `single` | `single`: `albedo` is `k_s`; `reflectance`: `albedo` is the colour the cloth should reflect, mapped to `k_s` by the material's measured reflectance curve ([`reflectance`]; not with `albedo_exponent`) |
+//! | `alpha` | float ∈ (0, 1] | 0.3 | SGGX fibre roughness α of the yarn flakes |
+//! | `thickness` | float ≥ 0 | 2 | optical thickness T of one yarn layer |
+//! | `width` | float | 0.9 | yarn width relative to `spacing` |
+//! | `spacing` | float | 1 | yarn pitch |
+//! | `u_max` | float (degrees) | 22 | maximum inclination of the yarn spine |
+//! | `psi` | float (degrees) | preset or 0 | fibre twist ψ |
+//! | `plies` | integer 1..=8 | preset or 1 | plies per yarn (1 = cylinder, more = curved helix) |
+//! | `helix_angle` | float (degrees) | preset or 0 | ply helix angle θ_p (sign = twist direction) |
+//! | `ply_radius` | float | touching plies | ply radius in cells |
+//! | `height_scale` | float > 0 | 1 | height-field scaling `s_h` |
+//! | `sliding` | float ∈ [0, 1) | 0 | yarn sliding strength `k_sliding` |
+//! | `sliding_wavelength` | float > 0 | 8 | sliding noise wavelength, cells |
+//! | `flyaway_density` | float ∈ [0, 1] | 0 | kept fraction of flyaway level lines (0 = none) |
+//! | `flyaway_length` | float > 0 | 4 | flyaway length scale, cells |
+//! | `flyaway_width` | float > 0 | 0.03 | flyaway fibre width, cells |
+//! | `flyaway_theta_max` | float (degrees) | 30 | maximum elevation of a flyaway fibre |
+//! | `flyaway_alpha` | float ∈ (0, 1] | 0.2 | roughness of the flyaway flakes |
+//! | `flyaway_thickness` | float ≥ 0 | 1 | optical thickness `T_f` at full coverage |
+//! | `flyaway_albedo` | rgb | the yarn's | flyaway albedo (default: the albedo of the yarn beneath) |
+//! | `diffuse_reflectance` | rgb ∈ [0, 1] | 0 | `k_dR` of the yarn diffuse lobe (0 with `diffuse_transmittance` 0: no lobe) |
+//! | `diffuse_transmittance` | rgb ∈ [0, 1] | 0 | `k_dT`, its transmission albedo |
+//! | `normal_weight` | float ∈ [0, 1] | 0.5 | `w_n`: how much the yarn normal shapes the diffuse lobe |
+//! | `multiple` | string | `lobe` | multiple scattering: `lobe`, `asggx`, `walk`, `none` |
+//! | `walks` | integer ≥ 1 | 1 | random walks per eval (`multiple = walk`) |
+//! | `unscattered_transmission` | boolean | true | delta lobe of light passing unscattered |
+//! | `seed` | integer ≥ 0 | 0 | seed of the sliding and flyaway noise |
+//!
+//! `warp_`/`weft_` prefixes apply to `albedo` (rgb or texture), `alpha`,
+//! `thickness`, `width`, `spacing`, `u_max`, `psi`, `plies`, `helix_angle`,
+//! `ply_radius`, `height_scale`, `sliding`, `sliding_wavelength`.
+//!
+//! The yarn parameters (`width` to `seed`, `flyaway_density` to
+//! `flyaway_theta_max`, and also `ply_phase` and `orthogonalize_ply`) are
+//! the woven model's parameter set, defined once in
+//! [`fabric::woven::param_set`] (names, types, ranges, per-system
+//! overrides) and shared with `fabricgen maps`.
+//!
+//! ## The BSDF built per hit: SpongeCake plus the yarn diffuse lobe
 //!
 //! [`FabricBsdf`] is what `<bsdf type="fabric">` builds at a shading point: the
 //! SpongeCake stack of the yarns there ([`SpongeCake`]) plus, when the
@@ -25,12 +106,235 @@
 //! Reference: Jin et al., "Woven Fabric Capture from a Single Photo",
 //! SIGGRAPH Asia 2022, and Tang et al. 2024 (their public code; the
 //! non-reciprocal original depends on the light direction only).
+//!
+//! ## References
+//! - Tang et al., "FabricGen: Microstructure-Aware Woven Fabric Generation",
+//!   CVPR 2026, §4.1-4.3 (curved helix eqs. 1-5, sliding eqs. 6-7, flyaways,
+//!   per-point SpongeCake layers).
+//! - Wang, Jin, Hašan, Yan, "SpongeCake", ACM TOG 42(1), 2023.
+//! - `spec/woven-model.md` §6-§7 and `spec/spongecake.md` §1, §7, §9.
+//!
+//! ## XML
+//! ```xml
+//! <bsdf type="fabric">
+//!     <string name="draft" value="twill 2/2 Z"/>
+//!     <string name="preset" value="cotton"/>
+//!     <integer name="repeat_u" value="60"/>
+//!     <integer name="repeat_v" value="60"/>
+//!     <rgb name="warp_albedo" value="0.1, 0.15, 0.4"/>
+//!     <rgb name="weft_albedo" value="0.8, 0.8, 0.75"/>
+//!     <float name="alpha" value="0.3"/>
+//!     <float name="thickness" value="2"/>
+//!     <float name="flyaway_density" value="0.2"/>
+//! </bsdf>
+//! ```
 
-use super::spongecake::SpongeCake;
-use super::{Bsdf, BsdfFlags, BsdfSample};
+mod load;
+pub mod reflectance;
+#[cfg(test)]
+mod material_tests;
+
+pub use reflectance::ReflectanceMap;
+
+use super::spongecake::{Layer, Options, SpongeCake, SpongeCakeError, MAX_LAYERS};
+use super::{AnyBsdf, Bsdf, BsdfFlags, BsdfPlugin, BsdfSample, Diffuse};
+use crate::geometry::SurfaceInteraction;
 use crate::math::{luminance, Rgb};
+use crate::texture::Texture;
+use fabric::woven::{LayerSample, System, WovenModel, YarnSample};
 use glam::{Vec2, Vec3};
 use std::f32::consts::FRAC_1_PI;
+
+
+/// Optics of one yarn system.
+#[derive(Clone, Debug)]
+pub struct SystemOptics {
+    /// Albedo `k_s` before the exponent (a constant or a texture over UV).
+    pub albedo: Texture,
+    /// SGGX fibre roughness α ∈ (0, 1].
+    pub alpha: f32,
+    /// Optical thickness T of the layer.
+    pub thickness: f32,
+}
+
+/// Optics of the flyaway layer.
+#[derive(Clone, Copy, Debug)]
+pub struct FlyawayOptics {
+    /// Roughness α_f.
+    pub alpha: f32,
+    /// Thickness `T_f` at full coverage.
+    pub thickness: f32,
+    /// Albedo; `None` = the albedo of the yarn beneath.
+    pub albedo: Option<Rgb>,
+}
+
+/// Parameters of the yarn diffuse lobe ([`YarnDiffuse`]).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct DiffuseOptics {
+    /// `k_dR`.
+    pub reflectance: Rgb,
+    /// `k_dT`.
+    pub transmittance: Rgb,
+    /// Normal weight `w_n`.
+    pub normal_weight: f32,
+}
+
+/// The empty layer that fills unused slots and stands for a hole (zero
+/// thickness: only the delta transmission remains). Built once, not per hit.
+static HOLE: std::sync::LazyLock<Layer> = std::sync::LazyLock::new(|| {
+    Layer::fiber(Vec3::X, 1.0, 0.0, Rgb::ZERO).expect("a zero-thickness layer is valid")
+});
+
+/// The scene-lifetime woven material (the procedural model plus optics).
+#[derive(Clone, Debug)]
+pub struct FabricMaterial {
+    /// The procedural yarn model (tiling included).
+    pub model: WovenModel,
+    /// UV scale and offset applied before the query: `uv' = scale·uv + offset`.
+    pub uv_scale: Vec2,
+    /// UV offset.
+    pub uv_offset: Vec2,
+    /// Warp, weft.
+    pub optics: [SystemOptics; 2],
+    /// Per-thread colours (warp, weft) replacing the albedo, linear RGB.
+    pub yarn_colors: Option<[Vec<Rgb>; 2]>,
+    /// `k_s = albedo^p`.
+    pub albedo_exponent: f32,
+    /// Flyaway layer optics.
+    pub flyaway: FlyawayOptics,
+    /// SpongeCake options (multiple scattering, delta lobe).
+    pub options: Options,
+    /// The yarn diffuse lobe, if `diffuse_reflectance` or `diffuse_transmittance` is non-zero.
+    pub diffuse: Option<DiffuseOptics>,
+    /// `albedo_mode="reflectance"`: the albedo is the cloth's reflectance,
+    /// mapped to `k_s` through the measured curve ([`reflectance`]).
+    pub reflectance: Option<ReflectanceMap>,
+}
+
+impl FabricMaterial {
+    /// The albedo `k_s` of the yarn `y` at `uv` (the surface's own UV, for textures).
+    #[inline]
+    fn albedo(&self, y: &LayerSample, uv: Vec2) -> Rgb {
+        let sys = match y.yarn.system {
+            System::Warp => 0,
+            System::Weft => 1,
+        };
+        let a = match &self.yarn_colors {
+            Some(c) => {
+                let list = &c[sys];
+                list[y.yarn.index as usize % list.len()]
+            }
+            None => self.optics[sys].albedo.eval(uv),
+        };
+        let a = a.clamp(Rgb::ZERO, Rgb::ONE);
+        let a = match &self.reflectance {
+            Some(m) => m.apply(a),
+            None => a,
+        };
+        if self.albedo_exponent == 1.0 {
+            a
+        } else {
+            a.powf(self.albedo_exponent)
+        }
+    }
+
+    #[inline]
+    fn yarn_layer(&self, y: &LayerSample, uv: Vec2) -> Result<Layer, SpongeCakeError> {
+        let o = match y.yarn.system {
+            System::Warp => &self.optics[0],
+            System::Weft => &self.optics[1],
+        };
+        Layer::fiber(y.tangent, o.alpha, o.thickness, self.albedo(y, uv))
+    }
+
+    /// The layers at `uv`, top first, in an array (no allocation), and their count.
+    pub fn layers(&self, uv: Vec2) -> Result<([Layer; MAX_LAYERS], usize), SpongeCakeError> {
+        self.stack(uv).map(|(l, n, _)| (l, n))
+    }
+
+    /// The layers, their count and the model's sample at `uv`.
+    #[inline]
+    fn stack(&self, uv: Vec2) -> Result<([Layer; MAX_LAYERS], usize, YarnSample), SpongeCakeError> {
+        let q = self.model.query(uv * self.uv_scale + self.uv_offset);
+        let mut out = [*HOLE; MAX_LAYERS];
+        let mut n = 0;
+        if let Some(f) = q.flyaway {
+            let albedo = match (self.flyaway.albedo, q.visible()) {
+                (Some(a), _) => a,
+                (None, Some(y)) => self.albedo(y, uv),
+                (None, None) => Rgb::splat(0.8),
+            };
+            let t = self.flyaway.thickness * f.mask;
+            if t > 0.0 {
+                out[n] = Layer::fiber(f.tangent, self.flyaway.alpha, t, albedo)?;
+                n += 1;
+            }
+        }
+        for y in [q.front, q.back].iter().flatten() {
+            out[n] = self.yarn_layer(y, uv)?;
+            n += 1;
+        }
+        // a hole: one empty layer, so the BSDF is the delta transmission alone
+        Ok((out, n.max(1), q))
+    }
+
+    /// The BSDF at `uv`, in the local shading frame (`x̂ = ∂P/∂U`, `z` = the
+    /// mesh shading normal): SpongeCake, plus the yarn diffuse lobe where a
+    /// yarn is present and the material has one.
+    pub fn bsdf(&self, uv: Vec2) -> Result<FabricBsdf, SpongeCakeError> {
+        let (layers, n, q) = self.stack(uv)?;
+        let mut options = self.options;
+        if layers[0].thickness() == 0.0 && n == 1 {
+            // a hole passes light whatever the option says
+            options.unscattered_transmission = true;
+        }
+        let cake = SpongeCake::new(&layers[..n], options)?;
+        let diffuse = match self.diffuse {
+            Some(d) => match (q.front, q.back) {
+                (None, None) => None,
+                (f, b) => {
+                    let top = f.or(b).map(|y| y.normal).unwrap_or(Vec3::Z);
+                    let bottom = b.or(f).map(|y| y.normal).unwrap_or(Vec3::Z);
+                    Some(YarnDiffuse {
+                        reflectance: d.reflectance,
+                        transmittance: d.transmittance,
+                        normal_weight: d.normal_weight,
+                        n_top: top,
+                        n_bottom: bottom,
+                    })
+                }
+            },
+            None => None,
+        };
+        Ok(FabricBsdf { cake, diffuse })
+    }
+}
+
+impl BsdfPlugin for FabricMaterial {
+    #[inline]
+    fn at(&self, si: &SurfaceInteraction) -> AnyBsdf {
+        match self.bsdf(si.uv) {
+            Ok(b) => AnyBsdf::Fabric(b),
+            // Parameters are validated at load time; unreachable in practice.
+            Err(_) => AnyBsdf::Diffuse(Diffuse {
+                reflectance: Rgb::ZERO,
+            }),
+        }
+    }
+
+    fn lobes(&self) -> BsdfFlags {
+        let mut f = BsdfFlags::GLOSSY_REFLECTION
+            .union(BsdfFlags::GLOSSY_TRANSMISSION)
+            .union(BsdfFlags::DELTA_TRANSMISSION);
+        if self.diffuse.is_some() {
+            f = f
+                .union(BsdfFlags::DIFFUSE_REFLECTION)
+                .union(BsdfFlags::DIFFUSE_TRANSMISSION);
+        }
+        f
+    }
+}
+
 
 /// The reciprocal yarn diffuse lobe.
 #[derive(Clone, Copy, Debug, PartialEq)]

@@ -24,6 +24,106 @@ use super::fresnel::fresnel_dielectric;
 use crate::math::warp;
 use glam::{Vec2, Vec3};
 use std::f32::consts::PI;
+use crate::error::SceneError;
+use crate::loader::{float_param, Builder};
+use crate::texture::Texture;
+use crate::xml::Props;
+
+/// Roughness parameters of a microfacet plugin, textures evaluated per hit:
+/// `distribution`, `alpha` or `alpha_u`/`alpha_v`, `sample_visible`
+/// (Mitsuba's `MicrofacetDistribution` rules).
+#[derive(Clone, Debug)]
+pub struct Roughness {
+    /// Beckmann or GGX.
+    pub kind: MicrofacetType,
+    /// Roughness along the shading tangent.
+    pub alpha_u: Texture,
+    /// Roughness along the bitangent.
+    pub alpha_v: Texture,
+    /// Visible-normal sampling.
+    pub sample_visible: bool,
+}
+
+impl Roughness {
+    /// Reads `distribution` (default `beckmann`), `alpha` (0.1) or both
+    /// `alpha_u` and `alpha_v`, `sample_visible` (true); a constant alpha
+    /// must be ≥ 0.
+    pub(crate) fn from_props(b: &mut Builder, p: &Props) -> Result<Self, SceneError> {
+        let node = p.node();
+        let kind = match p
+            .string("distribution", "beckmann")?
+            .to_lowercase()
+            .as_str()
+        {
+            "beckmann" => MicrofacetType::Beckmann,
+            "ggx" => MicrofacetType::Ggx,
+            other => {
+                return Err(SceneError::bad_value(
+                    p.loc_of("distribution"),
+                    "distribution",
+                    other,
+                    "beckmann or ggx",
+                ))
+            }
+        };
+        let (has_a, has_u, has_v) = (p.has("alpha"), p.has("alpha_u"), p.has("alpha_v"));
+        let (alpha_u, alpha_v) = if has_u || has_v {
+            if has_a {
+                return Err(SceneError::invalid(
+                    node.loc.clone(),
+                    "give either alpha or alpha_u/alpha_v, not both",
+                ));
+            }
+            if !(has_u && has_v) {
+                return Err(SceneError::invalid(
+                    node.loc.clone(),
+                    "both alpha_u and alpha_v must be given",
+                ));
+            }
+            (
+                float_param(b, p, "alpha_u", 0.1)?,
+                float_param(b, p, "alpha_v", 0.1)?,
+            )
+        } else {
+            let a = float_param(b, p, "alpha", 0.1)?;
+            (a.clone(), a)
+        };
+        for (name, t) in [("alpha", &alpha_u), ("alpha_v", &alpha_v)] {
+            if let Texture::Constant(c) = t {
+                if !(c.min_element() >= 0.0) {
+                    let name = if has_u && name == "alpha" {
+                        "alpha_u"
+                    } else {
+                        name
+                    };
+                    return Err(SceneError::bad_value(
+                        p.loc_of(name),
+                        name,
+                        c.x.to_string(),
+                        "a non-negative roughness",
+                    ));
+                }
+            }
+        }
+        Ok(Self {
+            kind,
+            alpha_u,
+            alpha_v,
+            sample_visible: p.bool("sample_visible", true)?,
+        })
+    }
+
+    /// The distribution at `uv`.
+    #[inline]
+    pub fn at(&self, uv: Vec2) -> Microfacet {
+        Microfacet::new(
+            self.kind,
+            self.alpha_u.eval_float(uv),
+            self.alpha_v.eval_float(uv),
+            self.sample_visible,
+        )
+    }
+}
 
 /// Which normal distribution.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -323,7 +423,9 @@ fn cached_rule(n: usize) -> &'static (Vec<f64>, Vec<f64>) {
     }
 }
 
-fn reflect(v: Vec3, m: Vec3) -> Vec3 {
+/// Mirror reflection of `v` about the unit normal `m`: `2(v·m)m − v`.
+#[inline]
+pub fn reflect(v: Vec3, m: Vec3) -> Vec3 {
     2.0 * v.dot(m) * m - v
 }
 

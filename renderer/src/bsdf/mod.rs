@@ -1,4 +1,32 @@
-//! BSDFs in the local shading frame.
+//! BSDFs: the `<bsdf>` plugins, one file each, both phases inside it.
+//!
+//! | plugin | file | model |
+//! |---|---|---|
+//! | `diffuse` | [`diffuse`] | Lambertian |
+//! | `conductor` | [`conductor`] | smooth metal |
+//! | `roughconductor` | [`rough_conductor`] | microfacet metal |
+//! | `dielectric` | [`dielectric`] | smooth glass boundary |
+//! | `thindielectric` | [`thin_dielectric`] | thin glass sheet |
+//! | `roughdielectric` | [`rough_dielectric`] | microfacet glass boundary |
+//! | `plastic` | [`plastic`] | smooth coated diffuse |
+//! | `roughplastic` | [`rough_plastic`] | rough coated diffuse |
+//! | `null` | [`null`] | pass-through (no interaction) |
+//! | `spongecake` (ours) | [`spongecake`] | layered SGGX microflakes |
+//! | `fabric` (ours) | [`fabric`] | the woven model shaded with SpongeCake |
+//! | `twosided` | [`twosided`] | wrapper: a BSDF per side |
+//! | `blendbsdf` | [`blendbsdf`] | wrapper: linear blend of two BSDFs |
+//! | `mask` | [`mask`] | wrapper: opacity over a BSDF |
+//! | `normalmap` | [`normalmap`] | wrapper: tangent-space normal map |
+//! | `bumpmap` | [`bumpmap`] | wrapper: height-field bump map |
+//!
+//! Two phases, as pbrt: a scene-lifetime plugin ([`Material`]) holds
+//! textures and parameters and is read from the scene by its `from_props`;
+//! at a hit, a plain BSDF plugin ([`BsdfPlugin::at`]) builds the plain BSDF
+//! ([`AnyBsdf`]) in the local shading frame, and the wrappers
+//! ([`WrapperPlugin`]) add their nodes to the hit's tree
+//! ([`shading::ShadingBsdf`]), which nests without limit. The family table
+//! at the end of this file is the one place that lists them: adding a BSDF
+//! is its file and one line there.
 //!
 //! Conventions (pbrt-v4 / Mitsuba, see the crate docs): `z` is the shading
 //! normal, `wo` points to the viewer (Mitsuba's `si.wi`), `wi` to the light,
@@ -85,92 +113,178 @@ pub trait Bsdf {
     fn sample(&self, wo: Vec3, u_lobe: f32, u: Vec2) -> Option<BsdfSample>;
 }
 
+pub mod blendbsdf;
+pub mod bumpmap;
 pub mod conductor;
 pub mod dielectric;
 pub mod diffuse;
 pub mod fabric;
 pub mod fresnel;
+pub mod mask;
 pub mod microfacet;
+pub mod normalmap;
+pub mod null;
 pub mod plastic;
 pub mod rough_conductor;
 pub mod rough_dielectric;
 pub mod rough_plastic;
+pub mod shading;
 pub mod thin_dielectric;
+pub mod twosided;
 
-pub use conductor::Conductor;
-pub use dielectric::Dielectric;
-pub use diffuse::Diffuse;
-pub use fabric::FabricBsdf;
-pub use plastic::Plastic;
-pub use rough_conductor::RoughConductor;
-pub use rough_dielectric::RoughDielectric;
-pub use rough_plastic::RoughPlastic;
+pub use blendbsdf::BlendBsdf;
+pub use bumpmap::BumpMap;
+pub use conductor::{Conductor, ConductorMaterial};
+pub use dielectric::{Dielectric, DielectricMaterial};
+pub use diffuse::{Diffuse, DiffuseMaterial};
+pub use fabric::{FabricBsdf, FabricMaterial};
+pub use mask::Mask;
+pub use normalmap::NormalMap;
+pub use null::Null;
+pub use plastic::{Plastic, PlasticMaterial};
+pub use rough_conductor::{RoughConductor, RoughConductorMaterial};
+pub use rough_dielectric::{RoughDielectric, RoughDielectricMaterial};
+pub use rough_plastic::{RoughPlastic, RoughPlasticMaterial};
+pub use shading::ShadingBsdf;
 pub use spongecake::SpongeCake;
-pub use thin_dielectric::ThinDielectric;
+pub use thin_dielectric::{ThinDielectric, ThinDielectricMaterial};
+pub use twosided::TwoSided;
 
-/// The closed set of BSDFs built at a shading point (pbrt's tagged dispatch).
-///
-/// Variants are plain `Copy` values built per hit on the stack: SpongeCake
-/// (368 bytes), FabricBsdf and RoughPlastic (its 64-entry transmittance
-/// table, about 270 bytes) set the size. Boxing would be a heap allocation
-/// per shading point; an index into scene-level tables would shrink it.
-#[allow(clippy::large_enum_variant)]
-#[derive(Clone, Copy, Debug)]
-pub enum AnyBsdf {
-    /// Lambertian.
-    Diffuse(Diffuse),
-    /// Smooth conductor.
-    Conductor(Conductor),
-    /// Smooth dielectric.
-    Dielectric(Dielectric),
-    /// Layered microflake BSDF (`spongecake`, and `fabric` per hit).
-    SpongeCake(SpongeCake),
-    /// SpongeCake plus the yarn diffuse lobe (`fabric`, per hit).
-    Fabric(FabricBsdf),
-    /// Thin dielectric sheet.
-    ThinDielectric(ThinDielectric),
-    /// Rough conductor.
-    RoughConductor(RoughConductor),
-    /// Rough dielectric.
-    RoughDielectric(RoughDielectric),
-    /// Smooth plastic.
-    Plastic(Plastic),
-    /// Rough plastic.
-    RoughPlastic(RoughPlastic),
+use crate::error::SceneError;
+use crate::geometry::SurfaceInteraction;
+use crate::loader::Builder;
+use crate::xml::Props;
+use shading::{HitFrame, HitTree, NodeRef};
+
+/// A plain BSDF plugin's scene-lifetime half: it builds the plain BSDF at a hit.
+pub trait BsdfPlugin {
+    /// The plain BSDF at hit `si` (textures evaluated at `si.uv`), in the
+    /// local shading frame.
+    fn at(&self, si: &SurfaceInteraction) -> AnyBsdf;
+    /// The lobes [`BsdfPlugin::at`] can produce (for load-time checks, as
+    /// Mitsuba's `flags()`).
+    fn lobes(&self) -> BsdfFlags;
 }
 
-macro_rules! dispatch {
-    ($self:expr, $b:ident => $e:expr) => {
-        match $self {
-            AnyBsdf::Diffuse($b) => $e,
-            AnyBsdf::Conductor($b) => $e,
-            AnyBsdf::Dielectric($b) => $e,
-            AnyBsdf::SpongeCake($b) => $e,
-            AnyBsdf::Fabric($b) => $e,
-            AnyBsdf::ThinDielectric($b) => $e,
-            AnyBsdf::RoughConductor($b) => $e,
-            AnyBsdf::RoughDielectric($b) => $e,
-            AnyBsdf::Plastic($b) => $e,
-            AnyBsdf::RoughPlastic($b) => $e,
+/// A wrapper plugin: at a hit it adds its node (over its nested materials'
+/// nodes) to the hit's BSDF tree.
+pub trait WrapperPlugin {
+    /// Adds this wrapper's subtree for the hit `si` seen from world `wo`,
+    /// in the frame `frame`; returns the subtree's root.
+    fn add_to(
+        &self,
+        tree: &mut HitTree,
+        si: &SurfaceInteraction,
+        wo: Vec3,
+        frame: HitFrame,
+    ) -> NodeRef;
+    /// The union of the lobes of the subtree (Mitsuba's `flags()`).
+    fn lobes(&self) -> BsdfFlags;
+}
+
+/// A `<bsdf>` plugin's constructor.
+pub(crate) type Constructor = fn(&mut Builder, &Props) -> Result<Material, SceneError>;
+
+/// Generates, from one line per plugin, the closed enum of plain BSDFs
+/// ([`AnyBsdf`], dispatched by one `match` per method), the closed enum of
+/// scene-lifetime plugins ([`Material`]) and the name → constructor table
+/// ([`PLUGINS`]).
+macro_rules! bsdf_family {
+    (
+        plain: [ $( $name:literal => $Var:ident($Mat:ty, $Plain:ty), )* ],
+        wrappers: [ $( $wname:literal => $WVar:ident($WMat:ty), )* ] $(,)?
+    ) => {
+        /// The closed set of plain BSDFs built at a shading point (pbrt's
+        /// tagged dispatch).
+        ///
+        /// Variants are plain `Copy` values built per hit on the stack:
+        /// SpongeCake (368 bytes), FabricBsdf and RoughPlastic (its 64-entry
+        /// transmittance table, about 270 bytes) set the size.
+        #[allow(clippy::large_enum_variant)]
+        #[derive(Clone, Copy, Debug)]
+        pub enum AnyBsdf {
+            $( #[doc = concat!("`", $name, "`: [`", stringify!($Plain), "`].")] $Var($Plain), )*
         }
+
+        impl Bsdf for AnyBsdf {
+            #[inline]
+            fn flags(&self) -> BsdfFlags {
+                match self { $( AnyBsdf::$Var(b) => Bsdf::flags(b), )* }
+            }
+            #[inline]
+            fn eval(&self, wo: Vec3, wi: Vec3) -> Rgb {
+                match self { $( AnyBsdf::$Var(b) => b.eval(wo, wi), )* }
+            }
+            #[inline]
+            fn pdf(&self, wo: Vec3, wi: Vec3) -> f32 {
+                match self { $( AnyBsdf::$Var(b) => b.pdf(wo, wi), )* }
+            }
+            #[inline]
+            fn sample(&self, wo: Vec3, u_lobe: f32, u: Vec2) -> Option<BsdfSample> {
+                match self { $( AnyBsdf::$Var(b) => b.sample(wo, u_lobe, u), )* }
+            }
+        }
+
+        /// Every `<bsdf>` plugin as loaded from the scene (the scene-lifetime phase).
+        #[allow(clippy::large_enum_variant)]
+        #[derive(Clone, Debug)]
+        pub enum Material {
+            $( #[doc = concat!("`", $name, "`: [`", stringify!($Mat), "`].")] $Var($Mat), )*
+            $( #[doc = concat!("`", $wname, "`: [`", stringify!($WMat), "`].")] $WVar($WMat), )*
+        }
+
+        impl Material {
+            /// Adds this material's subtree for the hit `si` seen from world
+            /// `wo` in `frame` to `tree`.
+            pub(crate) fn add_to(
+                &self,
+                tree: &mut HitTree,
+                si: &SurfaceInteraction,
+                wo: Vec3,
+                frame: HitFrame,
+            ) -> NodeRef {
+                match self {
+                    $( Material::$Var(m) => tree.leaf(m.at(si), frame), )*
+                    $( Material::$WVar(w) => w.add_to(tree, si, wo, frame), )*
+                }
+            }
+
+            /// The lobes this material's BSDFs can have (Mitsuba's `flags()`).
+            pub fn lobes(&self) -> BsdfFlags {
+                match self {
+                    $( Material::$Var(m) => BsdfPlugin::lobes(m), )*
+                    $( Material::$WVar(w) => WrapperPlugin::lobes(w), )*
+                }
+            }
+        }
+
+        /// The family table: `<bsdf type>` name → constructor.
+        pub(crate) const PLUGINS: &[(&str, Constructor)] = &[
+            $( ($name, |b, p| Ok(Material::$Var(<$Mat>::from_props(b, p)?))), )*
+            $( ($wname, |b, p| Ok(Material::$WVar(<$WMat>::from_props(b, p)?))), )*
+        ];
     };
 }
 
-impl Bsdf for AnyBsdf {
-    #[inline]
-    fn flags(&self) -> BsdfFlags {
-        dispatch!(self, b => b.flags())
-    }
-    #[inline]
-    fn eval(&self, wo: Vec3, wi: Vec3) -> Rgb {
-        dispatch!(self, b => b.eval(wo, wi))
-    }
-    #[inline]
-    fn pdf(&self, wo: Vec3, wi: Vec3) -> f32 {
-        dispatch!(self, b => b.pdf(wo, wi))
-    }
-    #[inline]
-    fn sample(&self, wo: Vec3, u_lobe: f32, u: Vec2) -> Option<BsdfSample> {
-        dispatch!(self, b => b.sample(wo, u_lobe, u))
-    }
+bsdf_family! {
+    plain: [
+        "diffuse" => Diffuse(DiffuseMaterial, Diffuse),
+        "conductor" => Conductor(ConductorMaterial, Conductor),
+        "roughconductor" => RoughConductor(RoughConductorMaterial, RoughConductor),
+        "dielectric" => Dielectric(DielectricMaterial, Dielectric),
+        "thindielectric" => ThinDielectric(ThinDielectricMaterial, ThinDielectric),
+        "roughdielectric" => RoughDielectric(RoughDielectricMaterial, RoughDielectric),
+        "plastic" => Plastic(PlasticMaterial, Plastic),
+        "roughplastic" => RoughPlastic(RoughPlasticMaterial, RoughPlastic),
+        "null" => Null(Null, Null),
+        "spongecake" => SpongeCake(SpongeCake, SpongeCake),
+        "fabric" => Fabric(FabricMaterial, FabricBsdf),
+    ],
+    wrappers: [
+        "twosided" => TwoSided(TwoSided),
+        "blendbsdf" => BlendBsdf(BlendBsdf),
+        "mask" => Mask(Mask),
+        "normalmap" => NormalMap(NormalMap),
+        "bumpmap" => BumpMap(BumpMap),
+    ],
 }

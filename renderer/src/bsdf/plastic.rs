@@ -32,6 +32,13 @@ use super::fresnel::fresnel_dielectric;
 use super::{Bsdf, BsdfFlags, BsdfSample};
 use crate::math::{warp, Rgb};
 use glam::{Vec2, Vec3};
+use super::{AnyBsdf, BsdfPlugin};
+use crate::error::SceneError;
+use crate::geometry::SurfaceInteraction;
+use crate::loader::{color_param, Builder};
+use crate::texture::Texture;
+use crate::xml::Props;
+use super::dielectric::relative_ior;
 
 /// Hemispherically averaged Fresnel reflectance of an interface with
 /// relative IOR `eta` (Mitsuba `fresnel_diffuse_reflectance`): the
@@ -43,6 +50,65 @@ pub fn fresnel_diffuse_reflectance(eta: f32) -> f32 {
         let inv = 1.0 / eta;
         let (i2, i3, i4, i5) = (inv * inv, inv * inv * inv, inv.powi(4), inv.powi(5));
         0.919317 - 3.4793 * inv + 6.75335 * i2 - 7.80989 * i3 + 4.98554 * i4 - 1.36881 * i5
+    }
+}
+
+/// Mitsuba's lobe weight of the plastics: `s̄/(d̄ + s̄)` from the textures' means (0.5 if both are 0).
+pub(crate) fn sampling_weight(diffuse: &Texture, specular: &Texture) -> f32 {
+    let (d, s) = (diffuse.mean(), specular.mean());
+    if d + s > 0.0 {
+        s / (d + s)
+    } else {
+        0.5
+    }
+}
+
+/// The scene-lifetime `plastic`.
+#[derive(Clone, Debug)]
+pub struct PlasticMaterial {
+    /// Relative IOR of the coating.
+    pub eta: f32,
+    /// Base albedo.
+    pub diffuse_reflectance: Texture,
+    /// Coating multiplier.
+    pub specular_reflectance: Texture,
+    /// Nonlinear internal scattering.
+    pub nonlinear: bool,
+    /// Probability weight of the specular lobe, `s̄/(d̄ + s̄)` of the
+    /// textures' means (computed once at load time).
+    pub specular_sampling_weight: f32,
+}
+
+impl PlasticMaterial {
+    /// `<bsdf type="plastic">` (parameters in the table above).
+    pub(crate) fn from_props(b: &mut Builder, p: &Props) -> Result<Self, SceneError> {
+        let diffuse_reflectance = color_param(b, p, "diffuse_reflectance", Vec3::splat(0.5))?;
+        let specular_reflectance = color_param(b, p, "specular_reflectance", Vec3::ONE)?;
+        Ok(Self {
+            eta: relative_ior(p, 1.49, false)?,
+            specular_sampling_weight: sampling_weight(&diffuse_reflectance, &specular_reflectance),
+            diffuse_reflectance,
+            specular_reflectance,
+            nonlinear: p.bool("nonlinear", false)?,
+        })
+    }
+}
+
+impl BsdfPlugin for PlasticMaterial {
+    #[inline]
+    fn at(&self, si: &SurfaceInteraction) -> AnyBsdf {
+        AnyBsdf::Plastic(Plastic {
+            eta: self.eta,
+            diffuse_reflectance: self.diffuse_reflectance.eval(si.uv),
+            specular_reflectance: self.specular_reflectance.eval(si.uv),
+            fdr_int: fresnel_diffuse_reflectance(1.0 / self.eta),
+            specular_sampling_weight: self.specular_sampling_weight,
+            nonlinear: self.nonlinear,
+        })
+    }
+
+    fn lobes(&self) -> BsdfFlags {
+        BsdfFlags::DELTA_REFLECTION.union(BsdfFlags::DIFFUSE_REFLECTION)
     }
 }
 

@@ -28,10 +28,60 @@
 //! ```
 
 use super::fresnel::fresnel_conductor;
-use super::microfacet::Microfacet;
+use super::microfacet::{reflect, Microfacet};
 use super::{Bsdf, BsdfFlags, BsdfSample};
 use crate::math::Rgb;
 use glam::{Vec2, Vec3};
+use super::{AnyBsdf, BsdfPlugin};
+use crate::error::SceneError;
+use crate::geometry::SurfaceInteraction;
+use crate::loader::{color_param, Builder};
+use crate::texture::Texture;
+use crate::xml::Props;
+use super::conductor::conductor_ior;
+use super::microfacet::Roughness;
+
+/// The scene-lifetime `roughconductor`.
+#[derive(Clone, Debug)]
+pub struct RoughConductorMaterial {
+    /// Distribution and roughness.
+    pub roughness: Roughness,
+    /// Real part of the IOR, per channel.
+    pub eta: Rgb,
+    /// Imaginary part of the IOR, per channel.
+    pub k: Rgb,
+    /// Multiplier on the reflectance.
+    pub specular_reflectance: Texture,
+}
+
+impl RoughConductorMaterial {
+    /// `<bsdf type="roughconductor">` (parameters in the table above).
+    pub(crate) fn from_props(b: &mut Builder, p: &Props) -> Result<Self, SceneError> {
+        let (eta, k) = conductor_ior(p)?;
+        Ok(Self {
+            roughness: Roughness::from_props(b, p)?,
+            eta,
+            k,
+            specular_reflectance: color_param(b, p, "specular_reflectance", Vec3::ONE)?,
+        })
+    }
+}
+
+impl BsdfPlugin for RoughConductorMaterial {
+    #[inline]
+    fn at(&self, si: &SurfaceInteraction) -> AnyBsdf {
+        AnyBsdf::RoughConductor(RoughConductor {
+            distr: self.roughness.at(si.uv),
+            eta: self.eta,
+            k: self.k,
+            specular_reflectance: self.specular_reflectance.eval(si.uv),
+        })
+    }
+
+    fn lobes(&self) -> BsdfFlags {
+        BsdfFlags::GLOSSY_REFLECTION
+    }
+}
 
 /// A rough conductor at one shading point.
 #[derive(Clone, Copy, Debug)]
@@ -44,10 +94,6 @@ pub struct RoughConductor {
     pub k: Rgb,
     /// Multiplier on the reflectance.
     pub specular_reflectance: Rgb,
-}
-
-fn reflect(v: Vec3, m: Vec3) -> Vec3 {
-    2.0 * v.dot(m) * m - v
 }
 
 impl Bsdf for RoughConductor {

@@ -36,10 +36,59 @@
 //! ```
 
 use super::fresnel::fresnel_dielectric;
-use super::microfacet::{refract, Microfacet};
+use super::microfacet::{reflect, refract, Microfacet};
 use super::{Bsdf, BsdfFlags, BsdfSample};
 use crate::math::Rgb;
 use glam::{Vec2, Vec3};
+use super::{AnyBsdf, BsdfPlugin};
+use crate::error::SceneError;
+use crate::geometry::SurfaceInteraction;
+use crate::loader::{color_param, Builder};
+use crate::texture::Texture;
+use crate::xml::Props;
+use super::dielectric::relative_ior;
+use super::microfacet::Roughness;
+
+/// The scene-lifetime `roughdielectric`.
+#[derive(Clone, Debug)]
+pub struct RoughDielectricMaterial {
+    /// Distribution and roughness.
+    pub roughness: Roughness,
+    /// Relative IOR.
+    pub eta: f32,
+    /// Reflection multiplier.
+    pub specular_reflectance: Texture,
+    /// Transmission multiplier.
+    pub specular_transmittance: Texture,
+}
+
+impl RoughDielectricMaterial {
+    /// `<bsdf type="roughdielectric">` (parameters in the table above).
+    pub(crate) fn from_props(b: &mut Builder, p: &Props) -> Result<Self, SceneError> {
+        Ok(Self {
+            eta: relative_ior(p, 1.5046, true)?,
+            roughness: Roughness::from_props(b, p)?,
+            specular_reflectance: color_param(b, p, "specular_reflectance", Vec3::ONE)?,
+            specular_transmittance: color_param(b, p, "specular_transmittance", Vec3::ONE)?,
+        })
+    }
+}
+
+impl BsdfPlugin for RoughDielectricMaterial {
+    #[inline]
+    fn at(&self, si: &SurfaceInteraction) -> AnyBsdf {
+        AnyBsdf::RoughDielectric(RoughDielectric {
+            distr: self.roughness.at(si.uv),
+            eta: self.eta,
+            specular_reflectance: self.specular_reflectance.eval(si.uv),
+            specular_transmittance: self.specular_transmittance.eval(si.uv),
+        })
+    }
+
+    fn lobes(&self) -> BsdfFlags {
+        BsdfFlags::GLOSSY_REFLECTION.union(BsdfFlags::GLOSSY_TRANSMISSION)
+    }
+}
 
 /// A rough dielectric at one shading point.
 #[derive(Clone, Copy, Debug)]
@@ -52,10 +101,6 @@ pub struct RoughDielectric {
     pub specular_reflectance: Rgb,
     /// Transmission multiplier.
     pub specular_transmittance: Rgb,
-}
-
-fn reflect(v: Vec3, m: Vec3) -> Vec3 {
-    2.0 * v.dot(m) * m - v
 }
 
 impl RoughDielectric {

@@ -39,6 +39,15 @@ use super::{Bsdf, BsdfFlags, BsdfSample};
 use crate::math::{warp, Rgb};
 use glam::{Vec2, Vec3};
 use std::f32::consts::FRAC_1_PI;
+use super::{AnyBsdf, BsdfPlugin};
+use crate::error::SceneError;
+use crate::geometry::SurfaceInteraction;
+use crate::loader::{color_param, Builder};
+use crate::texture::Texture;
+use crate::xml::Props;
+use super::dielectric::relative_ior;
+use super::microfacet::Roughness;
+use super::plastic::sampling_weight;
 
 /// Entries of the transmittance table (Mitsuba `MI_ROUGH_TRANSMITTANCE_RES`).
 pub const TRANSMITTANCE_RES: usize = 64;
@@ -87,6 +96,79 @@ impl CoatingTables {
         let i = (x.max(0.0) as usize).min(TRANSMITTANCE_RES - 2);
         let (v0, v1) = (self.transmittance[i], self.transmittance[i + 1]);
         v0 + (v1 - v0) * (x - i as f32)
+    }
+}
+
+/// The scene-lifetime `roughplastic`.
+#[derive(Clone, Debug)]
+pub struct RoughPlasticMaterial {
+    /// The coating's distribution (isotropic, constant roughness).
+    pub distr: Microfacet,
+    /// Relative IOR of the coating.
+    pub eta: f32,
+    /// Base albedo.
+    pub diffuse_reflectance: Texture,
+    /// Coating multiplier.
+    pub specular_reflectance: Texture,
+    /// Nonlinear internal scattering.
+    pub nonlinear: bool,
+    /// Probability weight of the specular lobe, `s̄/(d̄ + s̄)` of the
+    /// textures' means (computed once at load time).
+    pub specular_sampling_weight: f32,
+    /// Tabulated transmittance and internal reflectance.
+    pub tables: Box<CoatingTables>,
+}
+
+impl RoughPlasticMaterial {
+    /// `<bsdf type="roughplastic">` (parameters in the table above); the
+    /// roughness must be a constant and isotropic (the tables depend on it).
+    pub(crate) fn from_props(b: &mut Builder, p: &Props) -> Result<Self, SceneError> {
+        let node = p.node();
+        let eta = relative_ior(p, 1.49, true)?;
+        let r = Roughness::from_props(b, p)?;
+        let (Texture::Constant(au), Texture::Constant(av)) = (&r.alpha_u, &r.alpha_v) else {
+            return Err(SceneError::invalid(
+                node.loc.clone(),
+                "roughplastic takes a constant alpha (its tables depend on it), not a texture",
+            ));
+        };
+        if au != av {
+            return Err(SceneError::invalid(
+                node.loc.clone(),
+                "roughplastic does not support anisotropic roughness",
+            ));
+        }
+        let distr = Microfacet::new(r.kind, au.x, au.x, r.sample_visible);
+        let diffuse_reflectance = color_param(b, p, "diffuse_reflectance", Vec3::splat(0.5))?;
+        let specular_reflectance = color_param(b, p, "specular_reflectance", Vec3::ONE)?;
+        Ok(Self {
+            distr,
+            eta,
+            specular_sampling_weight: sampling_weight(&diffuse_reflectance, &specular_reflectance),
+            diffuse_reflectance,
+            specular_reflectance,
+            nonlinear: p.bool("nonlinear", false)?,
+            tables: Box::new(CoatingTables::new(r.kind, distr.alpha_u, eta)),
+        })
+    }
+}
+
+impl BsdfPlugin for RoughPlasticMaterial {
+    #[inline]
+    fn at(&self, si: &SurfaceInteraction) -> AnyBsdf {
+        AnyBsdf::RoughPlastic(RoughPlastic {
+            distr: self.distr,
+            eta: self.eta,
+            diffuse_reflectance: self.diffuse_reflectance.eval(si.uv),
+            specular_reflectance: self.specular_reflectance.eval(si.uv),
+            specular_sampling_weight: self.specular_sampling_weight,
+            nonlinear: self.nonlinear,
+            tables: *self.tables,
+        })
+    }
+
+    fn lobes(&self) -> BsdfFlags {
+        BsdfFlags::GLOSSY_REFLECTION.union(BsdfFlags::DIFFUSE_REFLECTION)
     }
 }
 

@@ -24,6 +24,39 @@ use super::fresnel::fresnel_dielectric;
 use super::{Bsdf, BsdfFlags, BsdfSample};
 use crate::math::Rgb;
 use glam::{Vec2, Vec3};
+use super::{AnyBsdf, BsdfPlugin};
+use crate::error::SceneError;
+use crate::geometry::SurfaceInteraction;
+use super::dielectric::DielectricMaterial;
+use crate::loader::Builder;
+use crate::xml::Props;
+
+/// The scene-lifetime `thindielectric` (the parameters of `dielectric`).
+#[derive(Clone, Debug)]
+pub struct ThinDielectricMaterial(pub DielectricMaterial);
+
+impl ThinDielectricMaterial {
+    /// `<bsdf type="thindielectric">` (parameters in the table above).
+    pub(crate) fn from_props(b: &mut Builder, p: &Props) -> Result<Self, SceneError> {
+        DielectricMaterial::from_props(b, p).map(Self)
+    }
+}
+
+impl BsdfPlugin for ThinDielectricMaterial {
+    #[inline]
+    fn at(&self, si: &SurfaceInteraction) -> AnyBsdf {
+        let m = &self.0;
+        AnyBsdf::ThinDielectric(ThinDielectric {
+            eta: m.eta,
+            specular_reflectance: m.specular_reflectance.eval(si.uv),
+            specular_transmittance: m.specular_transmittance.eval(si.uv),
+        })
+    }
+
+    fn lobes(&self) -> BsdfFlags {
+        BsdfFlags::DELTA_REFLECTION.union(BsdfFlags::NULL)
+    }
+}
 
 /// A thin dielectric sheet.
 #[derive(Clone, Copy, Debug)]

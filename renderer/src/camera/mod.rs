@@ -11,7 +11,37 @@ pub use perspective::Perspective;
 pub use thinlens::ThinLens;
 
 use crate::geometry::Ray;
-use glam::Vec2;
+use crate::error::SceneError;
+use crate::xml::Props;
+use glam::{Mat4, Vec2, Vec3};
+
+/// A float parameter that must be positive.
+pub(crate) fn positive(p: &Props, name: &str, default: f32) -> Result<f32, SceneError> {
+    let v = p.float(name, default)?;
+    if !(v > 0.0) {
+        return Err(SceneError::bad_value(
+            p.loc_of(name),
+            name,
+            v.to_string(),
+            "a positive number",
+        ));
+    }
+    Ok(v)
+}
+
+/// The sensor's `to_world` must be rigid (no scale).
+pub(crate) fn check_rigid(m: Mat4, p: &Props) -> Result<(), SceneError> {
+    for axis in [Vec3::X, Vec3::Y, Vec3::Z] {
+        let l = m.transform_vector3(axis).length();
+        if (l - 1.0).abs() > 1e-3 {
+            return Err(SceneError::invalid(
+                p.loc_of("to_world"),
+                "the sensor's to_world must not scale (expected a rotation and translation)",
+            ));
+        }
+    }
+    Ok(())
+}
 
 /// The closed set of sensors.
 #[derive(Clone, Debug)]

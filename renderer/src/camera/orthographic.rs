@@ -27,6 +27,37 @@
 
 use crate::geometry::Ray;
 use glam::{Mat4, Vec2, Vec3};
+use super::positive;
+use crate::error::SceneError;
+use crate::film::Film;
+use crate::xml::Props;
+
+impl Orthographic {
+    /// `<sensor type="orthographic">` (parameters in the table above) for `film`.
+    pub(crate) fn from_props(p: &Props, film: &Film) -> Result<Self, SceneError> {
+        let to_world = p.transform("to_world")?;
+        let near = positive(p, "near_clip", 0.01)?;
+        let far = positive(p, "far_clip", 10000.0)?;
+        if far <= near {
+            return Err(SceneError::invalid(
+                p.loc_of("far_clip"),
+                "far_clip must be larger than near_clip",
+            ));
+        }
+        if to_world.determinant().abs() < 1e-12 || !to_world.is_finite() {
+            return Err(SceneError::invalid(
+                p.loc_of("to_world"),
+                "the sensor's to_world is singular",
+            ));
+        }
+        Ok(Orthographic {
+            to_world,
+            film_size: Vec2::new(film.width as f32, film.height as f32),
+            near_clip: near,
+            far_clip: far,
+        })
+    }
+}
 
 /// An orthographic camera.
 #[derive(Clone, Debug)]

@@ -13,6 +13,104 @@
 
 use crate::geometry::Ray;
 use glam::{Mat4, Vec2, Vec3};
+use super::{check_rigid, positive};
+use crate::error::SceneError;
+use crate::film::Film;
+use crate::xml::Props;
+
+/// Field of view and clip planes shared by `perspective` and `thinlens`:
+/// `(x_fov in degrees, near_clip, far_clip)`.
+pub(crate) fn projective(p: &Props, film: &Film) -> Result<(f32, f32, f32), SceneError> {
+    let (w, h) = (film.width as f32, film.height as f32);
+    let axis_name = p.string("fov_axis", "x")?;
+    let axis = FovAxis::parse(&axis_name).ok_or_else(|| {
+        SceneError::bad_value(
+            p.loc_of("fov_axis"),
+            "fov_axis",
+            axis_name.clone(),
+            "one of x, y, diagonal, smaller, larger",
+        )
+    })?;
+    let fov = match (p.float_opt("fov")?, p.string_opt("focal_length")?) {
+        (Some(_), Some(_)) => {
+            return Err(SceneError::invalid(
+                p.node().loc.clone(),
+                "give either fov or focal_length, not both",
+            ))
+        }
+        (Some(f), None) => {
+            if !(f > 0.0 && f < 180.0) {
+                return Err(SceneError::bad_value(
+                    p.loc_of("fov"),
+                    "fov",
+                    f.to_string(),
+                    "an angle in (0, 180) degrees",
+                ));
+            }
+            x_fov(f, axis, w, h)
+        }
+        (None, focal) => {
+            let text = focal.unwrap_or_else(|| "50mm".into());
+            let mm: f32 = text
+                .trim()
+                .trim_end_matches("mm")
+                .trim()
+                .parse()
+                .map_err(|_| {
+                    SceneError::bad_value(
+                        p.loc_of("focal_length"),
+                        "focal_length",
+                        text.clone(),
+                        "a length such as \"50mm\"",
+                    )
+                })?;
+            if !(mm > 0.0) {
+                return Err(SceneError::bad_value(
+                    p.loc_of("focal_length"),
+                    "focal_length",
+                    text,
+                    "a positive length",
+                ));
+            }
+            // 35 mm film equivalent: the diagonal of 36 × 24 mm.
+            let diag = (36.0f32 * 36.0 + 24.0 * 24.0).sqrt();
+            x_fov(
+                2.0 * (diag / (2.0 * mm)).atan().to_degrees(),
+                FovAxis::Diagonal,
+                w,
+                h,
+            )
+        }
+    };
+    let near = positive(p, "near_clip", 0.01)?;
+    let far = positive(p, "far_clip", 10000.0)?;
+    if far <= near {
+        return Err(SceneError::invalid(
+            p.loc_of("far_clip"),
+            "far_clip must be larger than near_clip",
+        ));
+    }
+    for name in ["principal_point_offset_x", "principal_point_offset_y"] {
+        if p.float(name, 0.0)? != 0.0 {
+            return Err(SceneError::invalid(
+                p.loc_of(name),
+                format!("{name} other than 0 is not supported"),
+            ));
+        }
+    }
+    Ok((fov, near, far))
+}
+
+impl Perspective {
+    /// `<sensor type="perspective">` (parameters in the table above) for `film`.
+    pub(crate) fn from_props(p: &Props, film: &Film) -> Result<Self, SceneError> {
+        let to_world = p.transform("to_world")?;
+        check_rigid(to_world, p)?;
+        let (fov, near, far) = projective(p, film)?;
+        let size = Vec2::new(film.width as f32, film.height as f32);
+        Ok(Perspective::new(to_world, fov, size, near, far))
+    }
+}
 
 /// Which film axis `fov` refers to.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]

@@ -33,6 +33,60 @@
 use crate::geometry::Ray;
 use crate::math::warp;
 use glam::{Mat4, Vec2, Vec3};
+use super::perspective::projective;
+use super::{check_rigid, positive};
+use crate::error::{SceneError, Warning};
+use crate::film::Film;
+use crate::xml::Props;
+
+impl ThinLens {
+    /// `<sensor type="thinlens">` (parameters in the table above) for `film`;
+    /// an aperture of 0 becomes ε with a warning, as in Mitsuba.
+    pub(crate) fn from_props(
+        p: &Props,
+        film: &Film,
+        warnings: &mut Vec<Warning>,
+    ) -> Result<Self, SceneError> {
+        let node = p.node();
+        let to_world = p.transform("to_world")?;
+        check_rigid(to_world, p)?;
+        let (fov, near, far) = projective(p, film)?;
+        let Some(mut aperture_radius) = p.float_opt("aperture_radius")? else {
+            return Err(SceneError::missing_property(
+                node.loc.clone(),
+                node.describe(),
+                "aperture_radius",
+                "a lens radius",
+            ));
+        };
+        if !(aperture_radius >= 0.0 && aperture_radius.is_finite()) {
+            return Err(SceneError::bad_value(
+                p.loc_of("aperture_radius"),
+                "aperture_radius",
+                aperture_radius.to_string(),
+                "a finite number ≥ 0",
+            ));
+        }
+        if aperture_radius == 0.0 {
+            warnings.push(Warning {
+                loc: p.loc_of("aperture_radius"),
+                message: "aperture_radius 0 replaced by ε (as Mitsuba)".into(),
+            });
+            aperture_radius = f32::EPSILON;
+        }
+        let focus_distance = positive(p, "focus_distance", far)?;
+        let size = Vec2::new(film.width as f32, film.height as f32);
+        Ok(ThinLens {
+            to_world,
+            tan_half_x: (fov.to_radians() * 0.5).tan(),
+            film_size: size,
+            near_clip: near,
+            far_clip: far,
+            aperture_radius,
+            focus_distance,
+        })
+    }
+}
 
 /// A thin-lens camera.
 #[derive(Clone, Debug)]

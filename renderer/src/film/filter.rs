@@ -5,6 +5,42 @@
 //! | `box` | `radius` (0.5) | 1 inside the radius: each sample counts for its own pixel only |
 //! | `tent` | `radius` (1) | `max(0, 1 − |x|/r)` |
 //! | `gaussian` (the default) | `stddev` (0.5) | `max(0, exp(−x²/2σ²) − exp(−r²/2σ²))`, `r = 4σ` |
+use crate::camera::positive;
+use crate::error::SceneError;
+use crate::xml::Props;
+
+impl Filter {
+    /// `<rfilter>`: `box`, `tent` or `gaussian` (parameters in the table above).
+    pub(crate) fn from_props(p: &Props) -> Result<Self, SceneError> {
+    let node = p.node();
+    let f = match node.plugin.as_str() {
+        "box" => Self::Box {
+            radius: positive(p, "radius", 0.5)?,
+        },
+        "tent" => Self::Tent {
+            radius: positive(p, "radius", 1.0)?,
+        },
+        "gaussian" => Self::Gaussian {
+            stddev: positive(p, "stddev", 0.5)?,
+        },
+        other => {
+            return Err(SceneError::unknown_plugin(
+                node.loc.clone(),
+                "rfilter",
+                other,
+                &["box", "tent", "gaussian"],
+            ))
+        }
+    };
+    if f.radius() > 15.0 {
+        return Err(SceneError::invalid(
+            node.loc.clone(),
+            "filter radius above 15 pixels is not supported",
+        ));
+    }
+    Ok(f)
+}
+}
 
 /// A separable reconstruction filter.
 #[derive(Clone, Copy, Debug, PartialEq)]

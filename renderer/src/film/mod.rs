@@ -23,6 +23,99 @@ pub use filter::Filter;
 pub use tile::Tile;
 
 use crate::image::Image;
+use crate::error::SceneError;
+use crate::loader::Builder;
+use crate::xml::Props;
+
+/// A pixel count in 0..=65536.
+fn dimension(p: &Props, name: &str, default: i64) -> Result<u32, SceneError> {
+    let v = p.int(name, default)?;
+    if !(0..=1 << 16).contains(&v) {
+        return Err(SceneError::bad_value(
+            p.loc_of(name),
+            name,
+            v.to_string(),
+            "a pixel count between 0 and 65536",
+        ));
+    }
+    Ok(v as u32)
+}
+
+impl Film {
+    /// `<film type="hdrfilm">` (parameters in the table above) with its `<rfilter>`.
+    pub(crate) fn from_props(b: &mut Builder, p: &Props) -> Result<Self, SceneError> {
+    let node = p.node();
+        if node.plugin != "hdrfilm" {
+            return Err(SceneError::unknown_plugin(
+                node.loc.clone(),
+                "film",
+                node.plugin.clone(),
+                &["hdrfilm"],
+            ));
+        }
+        let width = dimension(p, "width", 768)?;
+        let height = dimension(p, "height", 576)?;
+        if width == 0 || height == 0 {
+            return Err(SceneError::invalid(
+                node.loc.clone(),
+                "the film must be at least 1×1 pixels",
+            ));
+        }
+        let ox = dimension(p, "crop_offset_x", 0)?;
+        let oy = dimension(p, "crop_offset_y", 0)?;
+        let cw = dimension(p, "crop_width", width.saturating_sub(ox) as i64)?;
+        let ch = dimension(p, "crop_height", height.saturating_sub(oy) as i64)?;
+        if cw == 0 || ch == 0 || ox + cw > width || oy + ch > height {
+            return Err(SceneError::invalid(
+                node.loc.clone(),
+                format!("the crop window {cw}×{ch} at ({ox}, {oy}) does not fit in the {width}×{height} film"),
+            ));
+        }
+        for (name, allowed) in [
+            (
+                "pixel_format",
+                &["rgb", "rgba", "luminance", "luminance_alpha", "xyz", "xyza"][..],
+            ),
+            ("component_format", &["float16", "float32", "uint32"][..]),
+            ("file_format", &["openexr", "exr", "rgbe", "pfm"][..]),
+        ] {
+            if let Some(v) = p.string_opt(name)? {
+                if !allowed.contains(&v.to_ascii_lowercase().as_str()) {
+                    return Err(SceneError::bad_value(
+                        p.loc_of(name),
+                        name,
+                        v,
+                        format!("one of {}", allowed.join(", ")),
+                    ));
+                }
+            }
+        }
+        if p.bool("sample_border", false)? {
+            return Err(SceneError::invalid(
+                p.loc_of("sample_border"),
+                "sample_border = true is not supported",
+            ));
+        }
+        let filters = p.children_of("rfilter");
+        if let Some(extra) = filters.get(1) {
+            return Err(SceneError::invalid(
+                extra.loc.clone(),
+                "more than one <rfilter>",
+            ));
+        }
+        let filter = match filters.first() {
+            Some(n) => b.rfilter(n)?,
+            None => Filter::default(),
+        };
+            Ok(Film {
+            width,
+            height,
+            crop_offset: (ox, oy),
+            crop_size: (cw, ch),
+            filter,
+        })
+    }
+}
 
 /// Film geometry and filter.
 #[derive(Clone, Debug)]

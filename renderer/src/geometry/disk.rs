@@ -2,11 +2,23 @@
 //! normal +z, mapped by an affine `to_world`. `uv = (r, φ/2π)`,
 //! `dp_du = M·(cos φ, sin φ, 0)`, `dp_dv = M·(−sin φ, cos φ, 0)·2πr`;
 //! `flip_normals` mirrors local z, as Mitsuba does.
+//!
+//! | parameter | type | default | meaning |
+//! |---|---|---|---|
+//! | `to_world` | transform | identity | object to world (any invertible affine map) |
+//! | `flip_normals` | boolean | false | normal along local −z |
+//!
+//! ```xml
+//! <shape type="disk"><transform name="to_world"><scale value="0.5"/></transform></shape>
+//! ```
 
 use super::{interaction::SurfaceInteraction, ray::Ray, shape::PositionSample};
 use crate::math::{warp, Frame};
 use glam::{Mat4, Vec2, Vec3};
 use std::f32::consts::PI;
+use crate::error::SceneError;
+use crate::xml::Props;
+
 
 /// A disk in world space.
 #[derive(Clone, Debug)]
@@ -21,6 +33,13 @@ pub struct Disk {
 }
 
 impl Disk {
+    /// `<shape type="disk">`; `to_world` and `flip_normals` are read by the shape family.
+    pub(crate) fn from_props(p: &Props, to_world: Mat4, flip: bool) -> Result<Self, SceneError> {
+        Disk::new(to_world, flip).ok_or_else(|| {
+            SceneError::invalid(p.loc_of("to_world"), "the disk's to_world is degenerate")
+        })
+    }
+
     /// A disk from its `to_world` transform; `None` if it is degenerate.
     pub fn new(to_world: Mat4, flip_normals: bool) -> Option<Self> {
         let m = if flip_normals {

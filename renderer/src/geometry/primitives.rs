@@ -1,7 +1,39 @@
-//! Built-in meshes: Mitsuba's `rectangle` and `cube`, with its normals and UVs.
+//! Built-in meshes: Mitsuba's `rectangle` (the square [−1, 1]² at z = 0,
+//! normal +z) and `cube` ([−1, 1]³, outward normals), with its normals and UVs.
+//!
+//! | parameter | type | default | meaning |
+//! |---|---|---|---|
+//! | `to_world` | transform | identity | object to world |
+//! | `flip_normals` | boolean | false | negate geometric and shading normals |
+//!
+//! ```xml
+//! <shape type="rectangle"><transform name="to_world"><scale value="2"/></transform></shape>
+//! ```
 
 use super::mesh::TriangleMesh;
 use glam::{Vec2, Vec3};
+use super::Shape;
+use crate::error::SceneError;
+use crate::xml::Props;
+use glam::Mat4;
+
+/// The shape of a built-in mesh.
+fn shape(p: &Props, mesh: TriangleMesh, to_world: Mat4, flip: bool) -> Result<Shape, SceneError> {
+    let node = p.node();
+    mesh.finalize(to_world, false, flip)
+        .map(Shape::Mesh)
+        .map_err(|e| SceneError::invalid(node.loc.clone(), format!("{}: {e}", node.describe())))
+}
+
+/// `<shape type="rectangle">`; `to_world` and `flip_normals` are read by the shape family.
+pub(crate) fn rectangle_from_props(p: &Props, to_world: Mat4, flip: bool) -> Result<Shape, SceneError> {
+    shape(p, rectangle(), to_world, flip)
+}
+
+/// `<shape type="cube">`; `to_world` and `flip_normals` are read by the shape family.
+pub(crate) fn cube_from_props(p: &Props, to_world: Mat4, flip: bool) -> Result<Shape, SceneError> {
+    shape(p, cube(), to_world, flip)
+}
 
 /// `[-1,1]²` in the local xy plane, normal +z, `uv = ((x+1)/2, (y+1)/2)`.
 pub fn rectangle() -> TriangleMesh {

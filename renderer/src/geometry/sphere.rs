@@ -5,11 +5,39 @@
 //! Parameterization in object space: `u = φ/2π`, `φ = atan2(y, x) ∈ [0, 2π)`,
 //! `v = θ/π` with θ measured from +z, `dp_du = 2π(−y, x, 0)`,
 //! `dp_dv = π(z cos φ, z sin φ, −sin θ)` (spec §6, verified on Mitsuba 3.9.1).
+//!
+//! | parameter | type | default | meaning |
+//! |---|---|---|---|
+//! | `center` | point | (0, 0, 0) | centre |
+//! | `radius` | float | 1 | radius (> 0) |
+//! | `to_world` | transform | identity | a rotation, uniform scale and translation |
+//! | `flip_normals` | boolean | false | normals point inward |
+//!
+//! ```xml
+//! <shape type="sphere"><point name="center" x="0" y="1" z="0"/><float name="radius" value="0.5"/></shape>
+//! ```
 
 use super::{interaction::SurfaceInteraction, ray::Ray, shape::PositionSample};
 use crate::math::{warp, Frame};
 use glam::{Mat4, Vec2, Vec3};
 use std::f32::consts::PI;
+use crate::error::SceneError;
+use crate::xml::Props;
+
+/// Whether `m` is a rotation, uniform scale and translation (what an
+/// analytic sphere can represent).
+fn is_similarity(m: Mat4) -> bool {
+    let a = m.transform_vector3(Vec3::X);
+    let b = m.transform_vector3(Vec3::Y);
+    let c = m.transform_vector3(Vec3::Z);
+    let s = a.length();
+    let tol = 1e-3 * s;
+    (b.length() - s).abs() < tol
+        && (c.length() - s).abs() < tol
+        && a.dot(b).abs() < tol * s
+        && a.dot(c).abs() < tol * s
+        && b.dot(c).abs() < tol * s
+}
 
 /// A sphere in world space.
 #[derive(Clone, Debug)]
@@ -27,6 +55,29 @@ pub struct Sphere {
 }
 
 impl Sphere {
+    /// `<shape type="sphere">` (parameters in the table above); `to_world`
+    /// and `flip_normals` are read by the shape family.
+    pub(crate) fn from_props(p: &Props, to_world: Mat4, flip: bool) -> Result<Self, SceneError> {
+        let center = p.point("center", Vec3::ZERO)?;
+        let radius = p.float("radius", 1.0)?;
+        if !(radius > 0.0) {
+            return Err(SceneError::bad_value(
+                p.loc_of("radius"),
+                "radius",
+                radius.to_string(),
+                "a positive radius",
+            ));
+        }
+        if !is_similarity(to_world) {
+            return Err(SceneError::invalid(
+                p.loc_of("to_world"),
+                "a sphere's to_world must be a rotation, uniform scale and translation",
+            ));
+        }
+        Sphere::new(center, radius, to_world, flip)
+            .ok_or_else(|| SceneError::invalid(p.node().loc.clone(), "the sphere is degenerate"))
+    }
+
     /// A sphere from Mitsuba's parameters; `to_world` must be a similarity
     /// (checked by the caller). Returns `None` for a degenerate radius.
     pub fn new(center: Vec3, radius: f32, to_world: Mat4, flip_normals: bool) -> Option<Self> {

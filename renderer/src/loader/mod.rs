@@ -1,27 +1,29 @@
 //! From a Mitsuba 3 XML file to a render-ready [`Scene`].
 //!
 //! The XML layer ([`crate::xml`]) resolves defaults, includes, references
-//! and property types; this module instantiates plugins from the tree, one
-//! file per family. Every plugin reads its parameters through
+//! and property types; this module instantiates plugins from the tree. It
+//! holds only the family tables (name → constructor, one file per family)
+//! and the helpers plugins read their parameters with; each plugin's
+//! `from_props` lives in the plugin's own file. Every plugin reads its parameters through
 //! [`Props`](crate::xml::Props) and ends with `finish`, so a misspelt
 //! parameter is an error naming the file, line and column, and a parameter
 //! Mitsuba knows but we deliberately ignore is a warning printed once.
 
 mod bsdf;
 mod emitter;
-mod fabric;
 mod integrator;
 mod sensor;
 mod shape;
 mod texture;
 
+pub(crate) use bsdf::nested_bsdfs;
 pub(crate) use texture::{color_param, float_param};
 
 use crate::accel::Accel;
 use crate::emitter::{Emitter, Light};
 use crate::error::{SceneError, Warning};
 use crate::image::Image;
-use crate::material::Material;
+use crate::bsdf::Material;
 use crate::scene::{Scene, ShapeInfo};
 use crate::xml::{self, LoadOptions, Node, Props};
 use std::collections::HashMap;
@@ -105,6 +107,21 @@ impl Builder {
         self.materials.push(m);
         self.material_ids.insert(key, i);
         Ok(i)
+    }
+
+    /// Builds the `<bsdf>` `node` nested in a wrapper (owned by it, not shared).
+    pub(crate) fn material(&mut self, node: &Node) -> Result<Material, SceneError> {
+        bsdf::build(self, node)
+    }
+
+    /// Builds the `<rfilter>` `node`.
+    pub(crate) fn rfilter(&mut self, node: &Node) -> Result<crate::film::Filter, SceneError> {
+        sensor::rfilter(self, node)
+    }
+
+    /// Builds the `<texture>` `node`.
+    pub(crate) fn texture(&mut self, node: &Node) -> Result<crate::texture::Texture, SceneError> {
+        texture::build(self, node)
     }
 
     /// Adds a material that no node owns (the default diffuse).

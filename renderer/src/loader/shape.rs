@@ -1,162 +1,50 @@
-//! `<shape>`: `obj`, `ply`, `gltf` (ours), `rectangle`, `cube`, `disk`,
-//! `sphere`, each with `to_world`, `flip_normals`, an optional nested
-//! `<bsdf>` (default: diffuse 0.5, or black when the shape emits) and
+//! `<shape>`: the family table. Every shape reads its own parameters
+//! (`from_props` in its file: [`crate::meshio`] for `obj`, `ply` and `gltf`
+//! (ours; Mitsuba 3 has no glTF shape), [`crate::geometry`] for
+//! `rectangle`, `cube`, `disk` and `sphere`); the family reads what they
+//! share: `to_world`, `flip_normals`, an optional nested `<bsdf>`
+//! (default: diffuse 0.5, or black when the shape emits) and
 //! `<emitter type="area">`.
-//!
-//! ## `gltf` (ours; Mitsuba 3 has no glTF shape)
-//!
-//! A triangle mesh from a glTF 2.0 file (`.gltf` + buffers, or `.glb`), with
-//! its node transforms, normals, UVs (used as stored: glTF's top-left uv
-//! origin is already our texture convention) and tangents
-//! ([`meshio::gltf`] documents what is read and how).
-//!
-//! | parameter | type | default | meaning |
-//! |---|---|---|---|
-//! | `filename` | string | required | the glTF file (relative to the scene) |
-//! | `mesh` | string | none | load only the instances of the mesh with this name |
-//! | `node` | string | none | load only this node and its descendants (not with `mesh`) |
-//! | `to_world` | transform | identity | applied **after** the glTF node transforms |
-//! | `face_normals` | boolean | false | ignore the file's normals: flat shading |
-//! | `flip_normals` | boolean | false | negate geometric and shading normals |
-//!
-//! Without `mesh` or `node`, every mesh instance of the file's default scene
-//! is loaded, merged into one shape.
-//!
-//! ```xml
-//! <shape type="gltf">
-//!     <string name="filename" value="garment.gltf"/>
-//!     <string name="node" value="Shirt"/>
-//!     <transform name="to_world"><scale value="0.01"/></transform>
-//!     <bsdf type="diffuse"/>
-//! </shape>
-//! ```
 
-use super::{emitter, required_file, Builder};
+use super::{emitter, Builder};
+use crate::bsdf::{DiffuseMaterial, Material};
 use crate::error::SceneError;
-use crate::geometry::{disk::Disk, primitives, sphere::Sphere, Shape, TriangleMesh};
-use crate::material::Material;
+use crate::geometry::{disk::Disk, primitives, sphere::Sphere, Shape};
 use crate::meshio;
 use crate::scene::ShapeInfo;
 use crate::texture::Texture;
 use crate::xml::{Node, Props};
 use glam::{Mat4, Vec3};
 
-const PLUGINS: &[&str] = &["obj", "ply", "gltf", "rectangle", "cube", "disk", "sphere"];
+/// A shape plugin's constructor, given `to_world` and `flip_normals`.
+type Constructor = fn(&Props, Mat4, bool) -> Result<Shape, SceneError>;
 
-fn finalize(
-    mesh: TriangleMesh,
-    node: &Node,
-    to_world: Mat4,
-    face_normals: bool,
-    flip: bool,
-) -> Result<Shape, SceneError> {
-    mesh.finalize(to_world, face_normals, flip)
-        .map(Shape::Mesh)
-        .map_err(|e| SceneError::invalid(node.loc.clone(), format!("{}: {e}", node.describe())))
-}
+/// Name → constructor.
+const PLUGINS: &[(&str, Constructor)] = &[
+    ("obj", meshio::obj::from_props),
+    ("ply", meshio::ply::from_props),
+    ("gltf", meshio::gltf::from_props),
+    ("rectangle", primitives::rectangle_from_props),
+    ("cube", primitives::cube_from_props),
+    ("disk", |p, m, f| Ok(Shape::Disk(Disk::from_props(p, m, f)?))),
+    ("sphere", |p, m, f| Ok(Shape::Sphere(Sphere::from_props(p, m, f)?))),
+];
 
-fn mesh_file(
-    p: &Props,
-    node: &Node,
-    flip_tex_default: bool,
-    to_world: Mat4,
-    flip: bool,
-) -> Result<Shape, SceneError> {
-    let path = required_file(p, "filename")?;
-    let face_normals = p.bool("face_normals", false)?;
-    let flip_tex = p.bool("flip_tex_coords", flip_tex_default)?;
-    let mesh = match node.plugin.as_str() {
-        "obj" => meshio::obj::read(&path, flip_tex),
-        _ => meshio::ply::read(&path, flip_tex),
-    }
-    .map_err(|e| SceneError::mesh(p.loc_of("filename"), &path, e.0))?;
-    mesh.finalize(to_world, face_normals, flip)
-        .map(Shape::Mesh)
-        .map_err(|e| SceneError::mesh(p.loc_of("filename"), &path, e.to_string()))
-}
-
-fn gltf_file(p: &Props, to_world: Mat4, flip: bool) -> Result<Shape, SceneError> {
-    let path = required_file(p, "filename")?;
-    let face_normals = p.bool("face_normals", false)?;
-    let mesh_name = p.string_opt("mesh")?;
-    let node_name = p.string_opt("node")?;
-    let selection = match (&mesh_name, &node_name) {
-        (Some(_), Some(_)) => {
-            return Err(SceneError::invalid(
-                p.loc_of("node"),
-                "give either mesh or node, not both",
-            ))
-        }
-        (Some(m), None) => meshio::gltf::Selection::Mesh(m),
-        (None, Some(n)) => meshio::gltf::Selection::Node(n),
-        (None, None) => meshio::gltf::Selection::All,
-    };
-    let mesh = meshio::gltf::read(&path, selection)
-        .map_err(|e| SceneError::mesh(p.loc_of("filename"), &path, e.0))?;
-    mesh.finalize(to_world, face_normals, flip)
-        .map(Shape::Mesh)
-        .map_err(|e| SceneError::mesh(p.loc_of("filename"), &path, e.to_string()))
-}
-
-/// Checks that `m` is a rotation, uniform scale and translation (what an
-/// analytic sphere can represent).
-fn is_similarity(m: Mat4) -> bool {
-    let a = m.transform_vector3(Vec3::X);
-    let b = m.transform_vector3(Vec3::Y);
-    let c = m.transform_vector3(Vec3::Z);
-    let s = a.length();
-    let tol = 1e-3 * s;
-    (b.length() - s).abs() < tol
-        && (c.length() - s).abs() < tol
-        && a.dot(b).abs() < tol * s
-        && a.dot(c).abs() < tol * s
-        && b.dot(c).abs() < tol * s
-}
-
+/// Builds the `<shape>` `node` with its BSDF and area emitter.
 pub(crate) fn build(b: &mut Builder, node: &Node) -> Result<(), SceneError> {
     let p = Props::new(node);
     let to_world = p.transform("to_world")?;
     let flip = p.bool("flip_normals", false)?;
-    let shape =
-        match node.plugin.as_str() {
-            "obj" => mesh_file(&p, node, true, to_world, flip)?,
-            "ply" => mesh_file(&p, node, false, to_world, flip)?,
-            "gltf" => gltf_file(&p, to_world, flip)?,
-            "rectangle" => finalize(primitives::rectangle(), node, to_world, false, flip)?,
-            "cube" => finalize(primitives::cube(), node, to_world, false, flip)?,
-            "disk" => Shape::Disk(Disk::new(to_world, flip).ok_or_else(|| {
-                SceneError::invalid(p.loc_of("to_world"), "the disk's to_world is degenerate")
-            })?),
-            "sphere" => {
-                let center = p.point("center", Vec3::ZERO)?;
-                let radius = p.float("radius", 1.0)?;
-                if !(radius > 0.0) {
-                    return Err(SceneError::bad_value(
-                        p.loc_of("radius"),
-                        "radius",
-                        radius.to_string(),
-                        "a positive radius",
-                    ));
-                }
-                if !is_similarity(to_world) {
-                    return Err(SceneError::invalid(
-                        p.loc_of("to_world"),
-                        "a sphere's to_world must be a rotation, uniform scale and translation",
-                    ));
-                }
-                Shape::Sphere(Sphere::new(center, radius, to_world, flip).ok_or_else(|| {
-                    SceneError::invalid(node.loc.clone(), "the sphere is degenerate")
-                })?)
-            }
-            other => {
-                return Err(SceneError::unknown_plugin(
-                    node.loc.clone(),
-                    "shape",
-                    other,
-                    PLUGINS,
-                ))
-            }
-        };
+    let Some((_, construct)) = PLUGINS.iter().find(|(n, _)| *n == node.plugin) else {
+        let names: Vec<&str> = PLUGINS.iter().map(|(n, _)| *n).collect();
+        return Err(SceneError::unknown_plugin(
+            node.loc.clone(),
+            "shape",
+            node.plugin.clone(),
+            &names,
+        ));
+    };
+    let shape = construct(&p, to_world, flip)?;
     let bsdfs = p.children_of("bsdf");
     if let Some(extra) = bsdfs.get(1) {
         return Err(SceneError::invalid(
@@ -183,9 +71,9 @@ pub(crate) fn build(b: &mut Builder, node: &Node) -> Result<(), SceneError> {
         Some(n) => b.material_index(n)?,
         None => {
             let grey = if emitter.is_some() { 0.0 } else { 0.5 };
-            b.add_material(Material::Diffuse {
+            b.add_material(Material::Diffuse(DiffuseMaterial {
                 reflectance: Texture::Constant(Vec3::splat(grey)),
-            })
+            }))
         }
     };
     p.finish(&[], &mut b.warnings)?;

@@ -25,12 +25,58 @@
 //! no `1 − v` flip (the OBJ reader flips because OBJ's v points up). A glTF
 //! quad and the equivalent OBJ quad (vt = (u, 1 − v)) therefore render the
 //! same texture the same way up (tested in `tests/gltf_shape.rs`).
+//!
+//! | parameter | type | default | meaning |
+//! |---|---|---|---|
+//! | `filename` | string | required | the glTF file (relative to the scene) |
+//! | `mesh` | string | none | load only the instances of the mesh with this name |
+//! | `node` | string | none | load only this node and its descendants (not with `mesh`) |
+//! | `to_world` | transform | identity | applied **after** the glTF node transforms |
+//! | `face_normals` | boolean | false | ignore the file's normals: flat shading |
+//! | `flip_normals` | boolean | false | negate geometric and shading normals |
+//!
+//! Without `mesh` or `node`, every mesh instance of the file's default scene
+//! is loaded, merged into one shape.
+//!
+//! ```xml
+//! <shape type="gltf">
+//!     <string name="filename" value="garment.gltf"/>
+//!     <string name="node" value="Shirt"/>
+//!     <transform name="to_world"><scale value="0.01"/></transform>
+//!     <bsdf type="diffuse"/>
+//! </shape>
+//! ```
 
 use super::MeshFileError;
 use crate::geometry::TriangleMesh;
 use glam::{Mat3, Mat4, Vec2, Vec3, Vec4};
 use gltf::mesh::Mode;
 use std::path::Path;
+use super::mesh_shape;
+use crate::error::SceneError;
+use crate::geometry::Shape;
+use crate::loader::required_file;
+use crate::xml::Props;
+
+/// `<shape type="gltf">` (parameters in the table above); `to_world` and
+/// `flip_normals` are read by the shape family.
+pub(crate) fn from_props(p: &Props, to_world: Mat4, flip: bool) -> Result<Shape, SceneError> {
+    let path = required_file(p, "filename")?;
+    let mesh_name = p.string_opt("mesh")?;
+    let node_name = p.string_opt("node")?;
+    let selection = match (&mesh_name, &node_name) {
+        (Some(_), Some(_)) => {
+            return Err(SceneError::invalid(
+                p.loc_of("node"),
+                "give either mesh or node, not both",
+            ))
+        }
+        (Some(m), None) => Selection::Mesh(m),
+        (None, Some(n)) => Selection::Node(n),
+        (None, None) => Selection::All,
+    };
+    mesh_shape(p, &path, read(&path, selection), to_world, flip)
+}
 
 /// Which part of the file to load.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]

@@ -1,11 +1,37 @@
 //! Wavefront OBJ meshes as Mitsuba's `obj` plugin reads them: every object
 //! and group merged into one mesh, polygons fan-triangulated, and
 //! `flip_tex_coords` (default true) mapping `v ← 1 − vt`.
+//!
+//! | parameter | type | default | meaning |
+//! |---|---|---|---|
+//! | `filename` | string | required | the OBJ file (relative to the scene) |
+//! | `flip_tex_coords` | boolean | true | `v ← 1 − vt` |
+//! | `face_normals` | boolean | false | ignore the file's normals: flat shading |
+//! | `flip_normals` | boolean | false | negate geometric and shading normals |
+//! | `to_world` | transform | identity | object to world |
+//!
+//! ```xml
+//! <shape type="obj"><string name="filename" value="meshes/bunny.obj"/></shape>
+//! ```
 
 use super::MeshFileError;
 use crate::geometry::TriangleMesh;
 use glam::{Vec2, Vec3};
 use std::path::Path;
+use super::mesh_shape;
+use crate::error::SceneError;
+use crate::geometry::Shape;
+use crate::loader::required_file;
+use crate::xml::Props;
+use glam::Mat4;
+
+/// `<shape type="obj">` (parameters in the table above); `to_world` and
+/// `flip_normals` are read by the shape family.
+pub(crate) fn from_props(p: &Props, to_world: Mat4, flip: bool) -> Result<Shape, SceneError> {
+    let path = required_file(p, "filename")?;
+    let flip_tex = p.bool("flip_tex_coords", true)?;
+    mesh_shape(p, &path, read(&path, flip_tex), to_world, flip)
+}
 
 /// Reads an OBJ file.
 pub fn read(path: &Path, flip_tex_coords: bool) -> Result<TriangleMesh, MeshFileError> {

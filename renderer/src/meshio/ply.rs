@@ -2,6 +2,18 @@
 //! and texture coordinates (`u v`, `s t`, `texture_u texture_v` or
 //! `texture_s texture_t`); `face` with `vertex_indices` (or `vertex_index`),
 //! polygons fan-triangulated. `flip_tex_coords` defaults to false for PLY.
+//!
+//! | parameter | type | default | meaning |
+//! |---|---|---|---|
+//! | `filename` | string | required | the PLY file (relative to the scene) |
+//! | `flip_tex_coords` | boolean | false | `v ← 1 − v` |
+//! | `face_normals` | boolean | false | ignore the file's normals: flat shading |
+//! | `flip_normals` | boolean | false | negate geometric and shading normals |
+//! | `to_world` | transform | identity | object to world |
+//!
+//! ```xml
+//! <shape type="ply"><string name="filename" value="meshes/bunny.ply"/></shape>
+//! ```
 
 use super::MeshFileError;
 use crate::geometry::TriangleMesh;
@@ -9,6 +21,20 @@ use glam::{Vec2, Vec3};
 use ply_rs_bw::parser::Parser;
 use ply_rs_bw::ply::{DefaultElement, Property};
 use std::path::Path;
+use super::mesh_shape;
+use crate::error::SceneError;
+use crate::geometry::Shape;
+use crate::loader::required_file;
+use crate::xml::Props;
+use glam::Mat4;
+
+/// `<shape type="ply">` (parameters in the table above); `to_world` and
+/// `flip_normals` are read by the shape family.
+pub(crate) fn from_props(p: &Props, to_world: Mat4, flip: bool) -> Result<Shape, SceneError> {
+    let path = required_file(p, "filename")?;
+    let flip_tex = p.bool("flip_tex_coords", false)?;
+    mesh_shape(p, &path, read(&path, flip_tex), to_world, flip)
+}
 
 fn scalar(p: &Property) -> Option<f64> {
     Some(match *p {

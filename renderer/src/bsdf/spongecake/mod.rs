@@ -124,6 +124,7 @@ pub mod layer;
 pub mod lobe;
 pub mod stack;
 pub mod walk;
+pub(crate) mod props;
 
 pub use layer::{Flakes, Layer, MsLobe};
 pub use stack::{Stack, MAX_LAYERS};

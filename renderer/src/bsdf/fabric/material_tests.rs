@@ -5,7 +5,7 @@ use super::*;
 use crate::bsdf::testing::checks;
 use crate::bsdf::testing::chi2::Chi2Test;
 use crate::bsdf::Bsdf;
-use crate::material::Material;
+use crate::bsdf::Material;
 use crate::math::Pcg32;
 use fabric::woven::{presets, SystemParams, YarnParams};
 use fabric::Draft;
