@@ -2,12 +2,12 @@
 //! accelerator, the sensor and the render settings.
 
 use crate::accel::Accel;
+use crate::bsdf::Material;
 use crate::camera::Camera;
 use crate::emitter::{DirectionSample, Emitter, Light};
 use crate::film::Film;
 use crate::geometry::{Ray, Shape, SurfaceInteraction};
 use crate::integrator::Integrator;
-use crate::bsdf::Material;
 use crate::math::Rgb;
 use glam::Vec2;
 

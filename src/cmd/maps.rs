@@ -184,7 +184,9 @@ pub fn params(a: &MapsArgs, base: YarnParams) -> YarnParams {
     let mut s = a.yarn.0.clone();
     // plies above 1 without an angle: a -25 degree helix, per system
     for t in [Target::Warp, Target::Weft] {
-        let plies_given = s.get(SystemKey::Plies, t).or(s.get(SystemKey::Plies, Target::Both));
+        let plies_given = s
+            .get(SystemKey::Plies, t)
+            .or(s.get(SystemKey::Plies, Target::Both));
         if plies_given.is_some_and(|n| n > 1.0) && s.resolved(SystemKey::HelixAngle, t).is_none() {
             s.set(SystemKey::HelixAngle, t, -25.0);
         }

@@ -190,29 +190,162 @@ const fn spec<K>(
 
 /// The per-system parameters.
 pub const SYSTEM: &[Spec<SystemKey>] = &[
-    spec(SystemKey::Width, "width", Kind::Float, None, Some("width"), "yarn width, in the unit of spacing"),
-    spec(SystemKey::Spacing, "spacing", Kind::Float, None, Some("spacing"), "yarn pitch (centre to centre)"),
-    spec(SystemKey::UMax, "u_max", Kind::Degrees, None, Some("u_max"), "maximum inclination of the yarn spine, degrees"),
-    spec(SystemKey::Psi, "psi", Kind::Degrees, None, Some("psi"), "fibre twist angle, degrees (> 0 S, < 0 Z)"),
-    spec(SystemKey::Plies, "plies", Kind::Int, Some(PLIES), Some("plies"), "plies per yarn (1 = curved cylinder, 2..8 = curved helix)"),
-    spec(SystemKey::HelixAngle, "helix_angle", Kind::Degrees, Some(HELIX), Some("helix_speed"), "ply helix angle, degrees (sign = twist direction)"),
-    spec(SystemKey::PlyRadius, "ply_radius", Kind::Float, None, Some("ply_radius"), "ply radius in cells (default: touching plies)"),
-    spec(SystemKey::PlyPhase, "ply_phase", Kind::Degrees, None, Some("ply_phase"), "initial phase of ply 0, degrees"),
-    spec(SystemKey::HeightScale, "height_scale", Kind::Float, None, Some("height_scale"), "height-field scaling s_h"),
-    spec(SystemKey::Sliding, "sliding", Kind::Float, None, Some("sliding"), "yarn sliding strength in [0, 1)"),
-    spec(SystemKey::SlidingWavelength, "sliding_wavelength", Kind::Float, None, Some("sliding_wavelength"), "sliding noise wavelength, cells"),
+    spec(
+        SystemKey::Width,
+        "width",
+        Kind::Float,
+        None,
+        Some("width"),
+        "yarn width, in the unit of spacing",
+    ),
+    spec(
+        SystemKey::Spacing,
+        "spacing",
+        Kind::Float,
+        None,
+        Some("spacing"),
+        "yarn pitch (centre to centre)",
+    ),
+    spec(
+        SystemKey::UMax,
+        "u_max",
+        Kind::Degrees,
+        None,
+        Some("u_max"),
+        "maximum inclination of the yarn spine, degrees",
+    ),
+    spec(
+        SystemKey::Psi,
+        "psi",
+        Kind::Degrees,
+        None,
+        Some("psi"),
+        "fibre twist angle, degrees (> 0 S, < 0 Z)",
+    ),
+    spec(
+        SystemKey::Plies,
+        "plies",
+        Kind::Int,
+        Some(PLIES),
+        Some("plies"),
+        "plies per yarn (1 = curved cylinder, 2..8 = curved helix)",
+    ),
+    spec(
+        SystemKey::HelixAngle,
+        "helix_angle",
+        Kind::Degrees,
+        Some(HELIX),
+        Some("helix_speed"),
+        "ply helix angle, degrees (sign = twist direction)",
+    ),
+    spec(
+        SystemKey::PlyRadius,
+        "ply_radius",
+        Kind::Float,
+        None,
+        Some("ply_radius"),
+        "ply radius in cells (default: touching plies)",
+    ),
+    spec(
+        SystemKey::PlyPhase,
+        "ply_phase",
+        Kind::Degrees,
+        None,
+        Some("ply_phase"),
+        "initial phase of ply 0, degrees",
+    ),
+    spec(
+        SystemKey::HeightScale,
+        "height_scale",
+        Kind::Float,
+        None,
+        Some("height_scale"),
+        "height-field scaling s_h",
+    ),
+    spec(
+        SystemKey::Sliding,
+        "sliding",
+        Kind::Float,
+        None,
+        Some("sliding"),
+        "yarn sliding strength in [0, 1)",
+    ),
+    spec(
+        SystemKey::SlidingWavelength,
+        "sliding_wavelength",
+        Kind::Float,
+        None,
+        Some("sliding_wavelength"),
+        "sliding noise wavelength, cells",
+    ),
 ];
 
 /// The parameters of the whole fabric.
 pub const GLOBAL: &[Spec<GlobalKey>] = &[
-    spec(GlobalKey::RepeatU, "repeat_u", Kind::Int, Some(REPEATS), Some("repeats_u"), "draft repeats across U in [0, 1]"),
-    spec(GlobalKey::RepeatV, "repeat_v", Kind::Int, Some(REPEATS), Some("repeats_v"), "draft repeats across V in [0, 1]"),
-    spec(GlobalKey::Seed, "seed", Kind::Int, Some(SEED), None, "seed of the sliding and flyaway noise"),
-    spec(GlobalKey::FlyawayDensity, "flyaway_density", Kind::Float, None, Some("flyaway.density"), "kept fraction of flyaway level lines, [0, 1]"),
-    spec(GlobalKey::FlyawayLength, "flyaway_length", Kind::Float, None, Some("flyaway.length"), "flyaway length scale, cells"),
-    spec(GlobalKey::FlyawayWidth, "flyaway_width", Kind::Float, None, Some("flyaway.fibre_width"), "flyaway fibre width, cells"),
-    spec(GlobalKey::FlyawayThetaMax, "flyaway_theta_max", Kind::Degrees, None, Some("flyaway.theta_max"), "maximum elevation of a flyaway fibre, degrees"),
-    spec(GlobalKey::OrthogonalizePly, "orthogonalize_ply", Kind::Bool, None, None, "project the helix tilt out of the ply normal"),
+    spec(
+        GlobalKey::RepeatU,
+        "repeat_u",
+        Kind::Int,
+        Some(REPEATS),
+        Some("repeats_u"),
+        "draft repeats across U in [0, 1]",
+    ),
+    spec(
+        GlobalKey::RepeatV,
+        "repeat_v",
+        Kind::Int,
+        Some(REPEATS),
+        Some("repeats_v"),
+        "draft repeats across V in [0, 1]",
+    ),
+    spec(
+        GlobalKey::Seed,
+        "seed",
+        Kind::Int,
+        Some(SEED),
+        None,
+        "seed of the sliding and flyaway noise",
+    ),
+    spec(
+        GlobalKey::FlyawayDensity,
+        "flyaway_density",
+        Kind::Float,
+        None,
+        Some("flyaway.density"),
+        "kept fraction of flyaway level lines, [0, 1]",
+    ),
+    spec(
+        GlobalKey::FlyawayLength,
+        "flyaway_length",
+        Kind::Float,
+        None,
+        Some("flyaway.length"),
+        "flyaway length scale, cells",
+    ),
+    spec(
+        GlobalKey::FlyawayWidth,
+        "flyaway_width",
+        Kind::Float,
+        None,
+        Some("flyaway.fibre_width"),
+        "flyaway fibre width, cells",
+    ),
+    spec(
+        GlobalKey::FlyawayThetaMax,
+        "flyaway_theta_max",
+        Kind::Degrees,
+        None,
+        Some("flyaway.theta_max"),
+        "maximum elevation of a flyaway fibre, degrees",
+    ),
+    spec(
+        GlobalKey::OrthogonalizePly,
+        "orthogonalize_ply",
+        Kind::Bool,
+        None,
+        None,
+        "project the helix tilt out of the ply normal",
+    ),
 ];
 
 /// Which systems a value was given for.
@@ -334,7 +467,9 @@ impl YarnSettings {
             u_max: degrees(v(SystemKey::UMax), base.u_max),
             psi: degrees(v(SystemKey::Psi), base.psi),
             plies: v(SystemKey::Plies).map_or(base.plies, |x| x as u32),
-            ply_radius: v(SystemKey::PlyRadius).map(|x| x as f32).or(base.ply_radius),
+            ply_radius: v(SystemKey::PlyRadius)
+                .map(|x| x as f32)
+                .or(base.ply_radius),
             ply_phase: degrees(v(SystemKey::PlyPhase), base.ply_phase),
             height_scale: float(SystemKey::HeightScale, base.height_scale),
             sliding: float(SystemKey::Sliding, base.sliding),
@@ -344,14 +479,14 @@ impl YarnSettings {
         // the helix angle is the kept quantity: the base's, recovered from
         // its speed on its own geometry, unless one is given
         let angle = v(SystemKey::HelixAngle)
-            .map_or_else(|| base.helix_angle().to_degrees().to_radians(), |d| (d as f32).to_radians());
+            .map_or_else(|| base.helix_angle(), |d| (d as f32).to_radians());
         s.with_helix_angle(angle)
     }
 }
 
 /// A value given in degrees, in radians; else the base value (radians).
 fn degrees(given: Option<f64>, base: f32) -> f32 {
-    given.map_or(base.to_degrees().to_radians(), |d| (d as f32).to_radians())
+    given.map_or(base, |d| (d as f32).to_radians())
 }
 
 /// The names a user may have written for the model parameter `path` of a
@@ -360,7 +495,9 @@ fn degrees(given: Option<f64>, base: f32) -> f32 {
 pub fn xml_names(path: &str) -> Vec<String> {
     for s in SYSTEM {
         for (sys, target) in [("warp", Target::Warp), ("weft", Target::Weft)] {
-            if s.model.is_some_and(|m| path.strip_prefix(sys).and_then(|r| r.strip_prefix('.')) == Some(m)) {
+            if s.model.is_some_and(|m| {
+                path.strip_prefix(sys).and_then(|r| r.strip_prefix('.')) == Some(m)
+            }) {
                 return vec![format!("{}{}", target.prefix(), s.name), s.name.to_string()];
             }
         }
@@ -380,12 +517,14 @@ mod tests {
     /// the helix angle kept when the geometry changes.
     #[test]
     fn apply_layers_values_over_the_base() {
-        let base = YarnParams::symmetric(SystemParams {
-            plies: 3,
-            width: 0.9,
-            ..SystemParams::default()
-        }
-        .with_helix_angle((-25f32).to_radians()));
+        let base = YarnParams::symmetric(
+            SystemParams {
+                plies: 3,
+                width: 0.9,
+                ..SystemParams::default()
+            }
+            .with_helix_angle((-25f32).to_radians()),
+        );
         let mut s = YarnSettings::default();
         s.set(SystemKey::UMax, Target::Both, 10.0);
         s.set(SystemKey::UMax, Target::Weft, 30.0);
@@ -410,7 +549,10 @@ mod tests {
     #[test]
     fn names_of_model_errors() {
         assert_eq!(xml_names("warp.u_max"), ["warp_u_max", "u_max"]);
-        assert_eq!(xml_names("weft.helix_speed"), ["weft_helix_angle", "helix_angle"]);
+        assert_eq!(
+            xml_names("weft.helix_speed"),
+            ["weft_helix_angle", "helix_angle"]
+        );
         assert_eq!(xml_names("flyaway.fibre_width"), ["flyaway_width"]);
         assert!(xml_names("warp.nothing").is_empty());
         let r = PLIES;

@@ -24,10 +24,9 @@
 //! </bsdf>
 //! ```
 
-use super::shading::{HitFrame, HitTree, NodeRef, Wrapper};
+use super::shading::{Hit, HitTree, NodeRef, Wrapper};
 use super::{BsdfFlags, BsdfSample, Material, WrapperPlugin};
 use crate::error::SceneError;
-use crate::geometry::SurfaceInteraction;
 use crate::loader::{float_param, nested_bsdfs, Builder};
 use crate::math::Rgb;
 use crate::texture::Texture;
@@ -68,16 +67,10 @@ impl BlendBsdf {
 }
 
 impl WrapperPlugin for BlendBsdf {
-    fn add_to(
-        &self,
-        tree: &mut HitTree,
-        si: &SurfaceInteraction,
-        wo: Vec3,
-        frame: HitFrame,
-    ) -> NodeRef {
-        let weight = self.weight.eval_float(si.uv).clamp(0.0, 1.0);
-        let first = self.first.add_to(tree, si, wo, frame);
-        let second = self.second.add_to(tree, si, wo, frame);
+    fn add_to(&self, tree: &mut HitTree, hit: Hit) -> NodeRef {
+        let weight = self.weight.eval_float(hit.si.uv).clamp(0.0, 1.0);
+        let first = self.first.add_to(tree, hit);
+        let second = self.second.add_to(tree, hit);
         tree.wrapper(Wrapper::Blend(BlendNode {
             weight,
             first,

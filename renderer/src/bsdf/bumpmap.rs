@@ -23,11 +23,10 @@
 //! </bsdf>
 //! ```
 
-use super::normalmap::PerturbedNode;
-use super::shading::{HitFrame, HitTree, NodeRef, Wrapper};
+use super::normalmap::{frame_options, PerturbedNode};
+use super::shading::{Hit, HitTree, NodeRef};
 use super::{BsdfFlags, Material, WrapperPlugin};
 use crate::error::SceneError;
-use crate::geometry::SurfaceInteraction;
 use crate::loader::{nested_bsdfs, Builder};
 use crate::texture::Texture;
 use crate::xml::Props;
@@ -64,25 +63,20 @@ impl BumpMap {
         };
         let height = b.texture(tex)?;
         let kid = nested_bsdfs(p, 1)?[0];
+        let (flip_invalid_normals, use_shadowing_function) = frame_options(p)?;
         Ok(Self {
             height,
             nested: Box::new(b.material(kid)?),
             scale: p.float("scale", 1.0)?,
-            flip_invalid_normals: p.bool("flip_invalid_normals", true)?,
-            use_shadowing_function: p.bool("use_shadowing_function", true)?,
+            flip_invalid_normals,
+            use_shadowing_function,
         })
     }
 }
 
 impl WrapperPlugin for BumpMap {
-    fn add_to(
-        &self,
-        tree: &mut HitTree,
-        si: &SurfaceInteraction,
-        wo: Vec3,
-        frame: HitFrame,
-    ) -> NodeRef {
-        let base = frame.frame;
+    fn add_to(&self, tree: &mut HitTree, hit: Hit) -> NodeRef {
+        let (si, base) = (hit.si, hit.frame.frame);
         let g = self.height.eval_float_grad(si.uv) * self.scale;
         let n = base.n;
         let dp_du = si.dp_du + n * (g.x - n.dot(si.dp_du));
@@ -92,24 +86,19 @@ impl WrapperPlugin for BumpMap {
             nw = n;
         }
         // the geometric normal, mirrored with the frame on a back side
-        let geometric = if frame.flipped { -si.n } else { si.n };
+        let geometric = if hit.frame.flipped { -si.n } else { si.n };
         if geometric.dot(nw) < 0.0 {
             nw = -nw;
         }
-        let node = PerturbedNode::new(
+        PerturbedNode::new(
             &base,
             base.to_local(nw),
             Some(base.to_local(si.dp_du)),
-            base.to_local(wo),
+            base.to_local(hit.wo),
             self.flip_invalid_normals,
             self.use_shadowing_function,
-        );
-        let inner = HitFrame {
-            frame: node.frame,
-            ..frame
-        };
-        let nested = self.nested.add_to(tree, si, wo, inner);
-        tree.wrapper(Wrapper::Perturbed(PerturbedNode { nested, ..node }))
+        )
+        .add_to(tree, hit, &self.nested)
     }
 
     fn lobes(&self) -> BsdfFlags {

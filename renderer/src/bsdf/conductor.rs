@@ -12,14 +12,14 @@
 //! ```
 
 use super::{fresnel::fresnel_conductor, Bsdf, BsdfFlags, BsdfSample};
-use crate::math::Rgb;
-use glam::{Vec2, Vec3};
 use super::{AnyBsdf, BsdfPlugin};
 use crate::error::SceneError;
 use crate::geometry::SurfaceInteraction;
 use crate::loader::{color_param, Builder};
+use crate::math::Rgb;
 use crate::texture::Texture;
 use crate::xml::Props;
+use glam::{Vec2, Vec3};
 
 /// A perfectly smooth conductor.
 #[derive(Clone, Copy, Debug)]

@@ -14,15 +14,15 @@
 //! ```
 
 use super::{fresnel::fresnel_dielectric, Bsdf, BsdfFlags, BsdfSample};
-use crate::math::Rgb;
-use glam::{Vec2, Vec3};
 use super::{AnyBsdf, BsdfPlugin};
 use crate::error::SceneError;
 use crate::geometry::SurfaceInteraction;
 use crate::loader::{color_param, Builder};
+use crate::math::Rgb;
 use crate::texture::Texture;
 use crate::xml::Props;
 use crate::xml::Value;
+use glam::{Vec2, Vec3};
 
 /// Mitsuba's named IORs.
 pub fn ior_preset(name: &str) -> Option<f32> {
@@ -83,7 +83,11 @@ pub(crate) fn ior(p: &Props, name: &str, default: f32) -> Result<f32, SceneError
 
 /// `int_ior`/`ext_ior` as a relative IOR `int/ext`; `int_default` is
 /// Mitsuba's default of the plugin; `must_differ` rejects equal indices.
-pub(crate) fn relative_ior(p: &Props, int_default: f32, must_differ: bool) -> Result<f32, SceneError> {
+pub(crate) fn relative_ior(
+    p: &Props,
+    int_default: f32,
+    must_differ: bool,
+) -> Result<f32, SceneError> {
     let int = ior(p, "int_ior", int_default)?;
     let ext = ior(p, "ext_ior", 1.000277)?;
     if must_differ && int == ext {
@@ -118,14 +122,22 @@ impl DielectricMaterial {
     }
 }
 
+impl DielectricMaterial {
+    /// The smooth boundary at `uv` (also the values of a thin sheet).
+    #[inline]
+    pub fn dielectric(&self, uv: Vec2) -> Dielectric {
+        Dielectric {
+            eta: self.eta,
+            specular_reflectance: self.specular_reflectance.eval(uv),
+            specular_transmittance: self.specular_transmittance.eval(uv),
+        }
+    }
+}
+
 impl BsdfPlugin for DielectricMaterial {
     #[inline]
     fn at(&self, si: &SurfaceInteraction) -> AnyBsdf {
-        AnyBsdf::Dielectric(Dielectric {
-            eta: self.eta,
-            specular_reflectance: self.specular_reflectance.eval(si.uv),
-            specular_transmittance: self.specular_transmittance.eval(si.uv),
-        })
+        AnyBsdf::Dielectric(self.dielectric(si.uv))
     }
 
     fn lobes(&self) -> BsdfFlags {

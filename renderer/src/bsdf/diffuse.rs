@@ -9,16 +9,16 @@
 //! <bsdf type="diffuse"><rgb name="reflectance" value="0.2, 0.25, 0.7"/></bsdf>
 //! ```
 
-use super::{Bsdf, BsdfFlags, BsdfSample};
-use crate::math::{warp, Rgb};
-use glam::{Vec2, Vec3};
-use std::f32::consts::FRAC_1_PI;
 use super::{AnyBsdf, BsdfPlugin};
+use super::{Bsdf, BsdfFlags, BsdfSample};
 use crate::error::SceneError;
 use crate::geometry::SurfaceInteraction;
 use crate::loader::{color_param, Builder};
+use crate::math::{warp, Rgb};
 use crate::texture::Texture;
 use crate::xml::Props;
+use glam::{Vec2, Vec3};
+use std::f32::consts::FRAC_1_PI;
 
 /// A Lambertian BSDF with albedo `reflectance`.
 #[derive(Clone, Copy, Debug)]

@@ -51,6 +51,7 @@
 //! | `plies` | integer 1..=8 | preset or 1 | plies per yarn (1 = cylinder, more = curved helix) |
 //! | `helix_angle` | float (degrees) | preset or 0 | ply helix angle θ_p (sign = twist direction) |
 //! | `ply_radius` | float | touching plies | ply radius in cells |
+//! | `ply_phase` | float (degrees) | 0 | initial phase of ply 0 |
 //! | `height_scale` | float > 0 | 1 | height-field scaling `s_h` |
 //! | `sliding` | float ∈ [0, 1) | 0 | yarn sliding strength `k_sliding` |
 //! | `sliding_wavelength` | float > 0 | 8 | sliding noise wavelength, cells |
@@ -68,10 +69,11 @@
 //! | `walks` | integer ≥ 1 | 1 | random walks per eval (`multiple = walk`) |
 //! | `unscattered_transmission` | boolean | true | delta lobe of light passing unscattered |
 //! | `seed` | integer ≥ 0 | 0 | seed of the sliding and flyaway noise |
+//! | `orthogonalize_ply` | boolean | false | project the helix tilt out of the ply normal |
 //!
 //! `warp_`/`weft_` prefixes apply to `albedo` (rgb or texture), `alpha`,
 //! `thickness`, `width`, `spacing`, `u_max`, `psi`, `plies`, `helix_angle`,
-//! `ply_radius`, `height_scale`, `sliding`, `sliding_wavelength`.
+//! `ply_radius`, `ply_phase`, `height_scale`, `sliding`, `sliding_wavelength`.
 //!
 //! The yarn parameters (`width` to `seed`, `flyaway_density` to
 //! `flyaway_theta_max`, and also `ply_phase` and `orthogonalize_ply`) are
@@ -130,9 +132,9 @@
 //! ```
 
 mod load;
-pub mod reflectance;
 #[cfg(test)]
 mod material_tests;
+pub mod reflectance;
 
 pub use reflectance::ReflectanceMap;
 
@@ -144,7 +146,6 @@ use crate::texture::Texture;
 use fabric::woven::{LayerSample, System, WovenModel, YarnSample};
 use glam::{Vec2, Vec3};
 use std::f32::consts::FRAC_1_PI;
-
 
 /// Optics of one yarn system.
 #[derive(Clone, Debug)]
@@ -334,7 +335,6 @@ impl BsdfPlugin for FabricMaterial {
         f
     }
 }
-
 
 /// The reciprocal yarn diffuse lobe.
 #[derive(Clone, Copy, Debug, PartialEq)]

@@ -18,10 +18,9 @@
 //! </bsdf>
 //! ```
 
-use super::shading::{HitFrame, HitTree, NodeRef, Wrapper};
+use super::shading::{Hit, HitTree, NodeRef, Wrapper};
 use super::{BsdfFlags, BsdfSample, Material, WrapperPlugin};
 use crate::error::SceneError;
-use crate::geometry::SurfaceInteraction;
 use crate::loader::{float_param, nested_bsdfs, Builder};
 use crate::math::Rgb;
 use crate::texture::Texture;
@@ -50,15 +49,9 @@ impl Mask {
 }
 
 impl WrapperPlugin for Mask {
-    fn add_to(
-        &self,
-        tree: &mut HitTree,
-        si: &SurfaceInteraction,
-        wo: Vec3,
-        frame: HitFrame,
-    ) -> NodeRef {
-        let opacity = self.opacity.eval_float(si.uv).clamp(0.0, 1.0);
-        let nested = self.nested.add_to(tree, si, wo, frame);
+    fn add_to(&self, tree: &mut HitTree, hit: Hit) -> NodeRef {
+        let opacity = self.opacity.eval_float(hit.si.uv).clamp(0.0, 1.0);
+        let nested = self.nested.add_to(tree, hit);
         tree.wrapper(Wrapper::Mask(MaskNode { opacity, nested }))
     }
 

@@ -21,13 +21,13 @@
 //! Roughness is clamped to ≥ 1e-4, as Mitsuba does.
 
 use super::fresnel::fresnel_dielectric;
-use crate::math::warp;
-use glam::{Vec2, Vec3};
-use std::f32::consts::PI;
 use crate::error::SceneError;
 use crate::loader::{float_param, Builder};
+use crate::math::warp;
 use crate::texture::Texture;
 use crate::xml::Props;
+use glam::{Vec2, Vec3};
+use std::f32::consts::PI;
 
 /// Roughness parameters of a microfacet plugin, textures evaluated per hit:
 /// `distribution`, `alpha` or `alpha_u`/`alpha_v`, `sample_visible`

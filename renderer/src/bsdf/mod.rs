@@ -123,7 +123,6 @@ pub mod fresnel;
 pub mod mask;
 pub mod microfacet;
 pub mod normalmap;
-pub mod null;
 pub mod plastic;
 pub mod rough_conductor;
 pub mod rough_dielectric;
@@ -140,7 +139,6 @@ pub use diffuse::{Diffuse, DiffuseMaterial};
 pub use fabric::{FabricBsdf, FabricMaterial};
 pub use mask::Mask;
 pub use normalmap::NormalMap;
-pub use null::Null;
 pub use plastic::{Plastic, PlasticMaterial};
 pub use rough_conductor::{RoughConductor, RoughConductorMaterial};
 pub use rough_dielectric::{RoughDielectric, RoughDielectricMaterial};
@@ -154,7 +152,7 @@ use crate::error::SceneError;
 use crate::geometry::SurfaceInteraction;
 use crate::loader::Builder;
 use crate::xml::Props;
-use shading::{HitFrame, HitTree, NodeRef};
+use shading::{Hit, HitTree, NodeRef};
 
 /// A plain BSDF plugin's scene-lifetime half: it builds the plain BSDF at a hit.
 pub trait BsdfPlugin {
@@ -169,15 +167,8 @@ pub trait BsdfPlugin {
 /// A wrapper plugin: at a hit it adds its node (over its nested materials'
 /// nodes) to the hit's BSDF tree.
 pub trait WrapperPlugin {
-    /// Adds this wrapper's subtree for the hit `si` seen from world `wo`,
-    /// in the frame `frame`; returns the subtree's root.
-    fn add_to(
-        &self,
-        tree: &mut HitTree,
-        si: &SurfaceInteraction,
-        wo: Vec3,
-        frame: HitFrame,
-    ) -> NodeRef;
+    /// Adds this wrapper's subtree for `hit`; returns the subtree's root.
+    fn add_to(&self, tree: &mut HitTree, hit: Hit) -> NodeRef;
     /// The union of the lobes of the subtree (Mitsuba's `flags()`).
     fn lobes(&self) -> BsdfFlags;
 }
@@ -188,12 +179,16 @@ pub(crate) type Constructor = fn(&mut Builder, &Props) -> Result<Material, Scene
 /// Generates, from one line per plugin, the closed enum of plain BSDFs
 /// ([`AnyBsdf`], dispatched by one `match` per method), the closed enum of
 /// scene-lifetime plugins ([`Material`]) and the name → constructor table
-/// ([`PLUGINS`]).
+/// ([`PLUGINS`]). A line that starts with `mod file:` also declares the
+/// plugin's module, so a new BSDF is its file plus one line here (as
+/// `null`).
 macro_rules! bsdf_family {
     (
-        plain: [ $( $name:literal => $Var:ident($Mat:ty, $Plain:ty), )* ],
+        plain: [ $( $(mod $module:ident:)? $name:literal => $Var:ident($Mat:ty, $Plain:ty), )* ],
         wrappers: [ $( $wname:literal => $WVar:ident($WMat:ty), )* ] $(,)?
     ) => {
+        $( $( pub mod $module; )? )*
+
         /// The closed set of plain BSDFs built at a shading point (pbrt's
         /// tagged dispatch).
         ///
@@ -234,18 +229,11 @@ macro_rules! bsdf_family {
         }
 
         impl Material {
-            /// Adds this material's subtree for the hit `si` seen from world
-            /// `wo` in `frame` to `tree`.
-            pub(crate) fn add_to(
-                &self,
-                tree: &mut HitTree,
-                si: &SurfaceInteraction,
-                wo: Vec3,
-                frame: HitFrame,
-            ) -> NodeRef {
+            /// Adds this material's subtree for `hit` to `tree`.
+            pub(crate) fn add_to(&self, tree: &mut HitTree, hit: Hit) -> NodeRef {
                 match self {
-                    $( Material::$Var(m) => tree.leaf(m.at(si), frame), )*
-                    $( Material::$WVar(w) => w.add_to(tree, si, wo, frame), )*
+                    $( Material::$Var(m) => tree.leaf(m.at(hit.si), hit.frame), )*
+                    $( Material::$WVar(w) => w.add_to(tree, hit), )*
                 }
             }
 
@@ -276,7 +264,7 @@ bsdf_family! {
         "roughdielectric" => RoughDielectric(RoughDielectricMaterial, RoughDielectric),
         "plastic" => Plastic(PlasticMaterial, Plastic),
         "roughplastic" => RoughPlastic(RoughPlasticMaterial, RoughPlastic),
-        "null" => Null(Null, Null),
+        mod null: "null" => Null(null::Null, null::Null),
         "spongecake" => SpongeCake(SpongeCake, SpongeCake),
         "fabric" => Fabric(FabricMaterial, FabricBsdf),
     ],

@@ -33,10 +33,9 @@
 //! </bsdf>
 //! ```
 
-use super::shading::{HitFrame, HitTree, NodeRef, Wrapper};
+use super::shading::{Hit, HitFrame, HitTree, NodeRef, Wrapper};
 use super::{BsdfFlags, BsdfSample, Material, WrapperPlugin};
 use crate::error::SceneError;
-use crate::geometry::SurfaceInteraction;
 use crate::loader::{nested_bsdfs, Builder};
 use crate::math::{Frame, Rgb};
 use crate::texture::Texture;
@@ -78,44 +77,43 @@ impl NormalMap {
         }
         let normalmap = b.texture(tex)?;
         let kid = nested_bsdfs(p, 1)?[0];
+        let (flip_invalid_normals, use_shadowing_function) = frame_options(p)?;
         Ok(Self {
             normalmap,
-            flip_invalid_normals: p.bool("flip_invalid_normals", true)?,
-            use_shadowing_function: p.bool("use_shadowing_function", true)?,
+            flip_invalid_normals,
+            use_shadowing_function,
             nested: Box::new(b.material(kid)?),
         })
     }
 }
 
 impl WrapperPlugin for NormalMap {
-    fn add_to(
-        &self,
-        tree: &mut HitTree,
-        si: &SurfaceInteraction,
-        wo: Vec3,
-        frame: HitFrame,
-    ) -> NodeRef {
-        let base = frame.frame;
-        let n = self.normalmap.eval(si.uv) * 2.0 - Vec3::ONE;
-        let node = PerturbedNode::new(
+    fn add_to(&self, tree: &mut HitTree, hit: Hit) -> NodeRef {
+        let base = hit.frame.frame;
+        let n = self.normalmap.eval(hit.si.uv) * 2.0 - Vec3::ONE;
+        PerturbedNode::new(
             &base,
             n,
             None,
-            base.to_local(wo),
+            base.to_local(hit.wo),
             self.flip_invalid_normals,
             self.use_shadowing_function,
-        );
-        let inner = HitFrame {
-            frame: node.frame,
-            ..frame
-        };
-        let nested = self.nested.add_to(tree, si, wo, inner);
-        tree.wrapper(Wrapper::Perturbed(PerturbedNode { nested, ..node }))
+        )
+        .add_to(tree, hit, &self.nested)
     }
 
     fn lobes(&self) -> BsdfFlags {
         self.nested.lobes()
     }
+}
+
+/// `flip_invalid_normals` and `use_shadowing_function` (both true), shared
+/// by `normalmap` and `bumpmap`.
+pub(crate) fn frame_options(p: &Props) -> Result<(bool, bool), SceneError> {
+    Ok((
+        p.bool("flip_invalid_normals", true)?,
+        p.bool("use_shadowing_function", true)?,
+    ))
 }
 
 /// Estevez et al.'s shadowing term for perturbed normal `n` and direction
@@ -179,6 +177,16 @@ impl PerturbedNode {
             shadowing,
             nested: NodeRef::Leaf(0),
         }
+    }
+
+    /// Adds this node over `nested`, built in the perturbed frame, to `tree`.
+    pub fn add_to(self, tree: &mut HitTree, hit: Hit, nested: &Material) -> NodeRef {
+        let inner = HitFrame {
+            frame: self.frame,
+            ..hit.frame
+        };
+        let nested = nested.add_to(tree, hit.with_frame(inner));
+        tree.wrapper(Wrapper::Perturbed(PerturbedNode { nested, ..self }))
     }
 
     /// The side test and terminator factor for world `wi`.

@@ -28,17 +28,17 @@
 //! </bsdf>
 //! ```
 
+use super::dielectric::relative_ior;
 use super::fresnel::fresnel_dielectric;
-use super::{Bsdf, BsdfFlags, BsdfSample};
-use crate::math::{warp, Rgb};
-use glam::{Vec2, Vec3};
 use super::{AnyBsdf, BsdfPlugin};
+use super::{Bsdf, BsdfFlags, BsdfSample};
 use crate::error::SceneError;
 use crate::geometry::SurfaceInteraction;
 use crate::loader::{color_param, Builder};
+use crate::math::{warp, Rgb};
 use crate::texture::Texture;
 use crate::xml::Props;
-use super::dielectric::relative_ior;
+use glam::{Vec2, Vec3};
 
 /// Hemispherically averaged Fresnel reflectance of an interface with
 /// relative IOR `eta` (Mitsuba `fresnel_diffuse_reflectance`): the

@@ -27,19 +27,19 @@
 //! </bsdf>
 //! ```
 
+use super::conductor::conductor_ior;
 use super::fresnel::fresnel_conductor;
+use super::microfacet::Roughness;
 use super::microfacet::{reflect, Microfacet};
-use super::{Bsdf, BsdfFlags, BsdfSample};
-use crate::math::Rgb;
-use glam::{Vec2, Vec3};
 use super::{AnyBsdf, BsdfPlugin};
+use super::{Bsdf, BsdfFlags, BsdfSample};
 use crate::error::SceneError;
 use crate::geometry::SurfaceInteraction;
 use crate::loader::{color_param, Builder};
+use crate::math::Rgb;
 use crate::texture::Texture;
 use crate::xml::Props;
-use super::conductor::conductor_ior;
-use super::microfacet::Roughness;
+use glam::{Vec2, Vec3};
 
 /// The scene-lifetime `roughconductor`.
 #[derive(Clone, Debug)]

@@ -35,19 +35,19 @@
 //! </bsdf>
 //! ```
 
+use super::dielectric::relative_ior;
 use super::fresnel::fresnel_dielectric;
+use super::microfacet::Roughness;
 use super::microfacet::{reflect, refract, Microfacet};
-use super::{Bsdf, BsdfFlags, BsdfSample};
-use crate::math::Rgb;
-use glam::{Vec2, Vec3};
 use super::{AnyBsdf, BsdfPlugin};
+use super::{Bsdf, BsdfFlags, BsdfSample};
 use crate::error::SceneError;
 use crate::geometry::SurfaceInteraction;
 use crate::loader::{color_param, Builder};
+use crate::math::Rgb;
 use crate::texture::Texture;
 use crate::xml::Props;
-use super::dielectric::relative_ior;
-use super::microfacet::Roughness;
+use glam::{Vec2, Vec3};
 
 /// The scene-lifetime `roughdielectric`.
 #[derive(Clone, Debug)]

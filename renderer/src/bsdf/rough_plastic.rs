@@ -33,21 +33,21 @@
 //! </bsdf>
 //! ```
 
+use super::dielectric::relative_ior;
 use super::fresnel::fresnel_dielectric;
+use super::microfacet::Roughness;
 use super::microfacet::{eval_reflectance, eval_transmittance, Microfacet, MicrofacetType};
-use super::{Bsdf, BsdfFlags, BsdfSample};
-use crate::math::{warp, Rgb};
-use glam::{Vec2, Vec3};
-use std::f32::consts::FRAC_1_PI;
+use super::plastic::sampling_weight;
 use super::{AnyBsdf, BsdfPlugin};
+use super::{Bsdf, BsdfFlags, BsdfSample};
 use crate::error::SceneError;
 use crate::geometry::SurfaceInteraction;
 use crate::loader::{color_param, Builder};
+use crate::math::{warp, Rgb};
 use crate::texture::Texture;
 use crate::xml::Props;
-use super::dielectric::relative_ior;
-use super::microfacet::Roughness;
-use super::plastic::sampling_weight;
+use glam::{Vec2, Vec3};
+use std::f32::consts::FRAC_1_PI;
 
 /// Entries of the transmittance table (Mitsuba `MI_ROUGH_TRANSMITTANCE_RES`).
 pub const TRANSMITTANCE_RES: usize = 64;

@@ -34,6 +34,25 @@ pub struct HitFrame {
     pub flipped: bool,
 }
 
+/// Where a subtree is built: the hit, the viewer's world direction `wo`,
+/// and the frame.
+#[derive(Clone, Copy, Debug)]
+pub struct Hit<'a> {
+    /// The surface interaction.
+    pub si: &'a SurfaceInteraction,
+    /// World direction toward the viewer.
+    pub wo: Vec3,
+    /// The frame the subtree lives in.
+    pub frame: HitFrame,
+}
+
+impl Hit<'_> {
+    /// The same hit in another frame.
+    pub fn with_frame(self, frame: HitFrame) -> Self {
+        Self { frame, ..self }
+    }
+}
+
 /// A node of the tree: a leaf or a wrapper, by index.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum NodeRef {
@@ -180,7 +199,7 @@ impl Material {
             frame: si.sh_frame,
             flipped: false,
         };
-        let root = self.add_to(&mut tree, si, wo, frame);
+        let root = self.add_to(&mut tree, Hit { si, wo, frame });
         ShadingBsdf { tree, root }
     }
 }
@@ -191,8 +210,8 @@ pub(crate) mod tests {
     use crate::bsdf::microfacet::{Microfacet, MicrofacetType, Roughness};
     use crate::bsdf::rough_plastic::CoatingTables;
     use crate::bsdf::{
-        BlendBsdf, DiffuseMaterial, Mask, PlasticMaterial, RoughConductor,
-        RoughConductorMaterial, RoughDielectricMaterial, RoughPlasticMaterial,
+        BlendBsdf, DiffuseMaterial, Mask, PlasticMaterial, RoughConductor, RoughConductorMaterial,
+        RoughDielectricMaterial, RoughPlasticMaterial,
     };
     use crate::math::Frame;
     use crate::texture::Texture;
@@ -221,6 +240,38 @@ pub(crate) mod tests {
         }))
     }
 
+    /// Samples `m`'s BSDF at [`si`] `n` times: every continuous sample's pdf
+    /// and weight must agree with `eval_pdf`, a pass-through continues the
+    /// ray. Returns the sum of the continuous samples' weights (red) and the
+    /// fraction of pass-throughs.
+    fn sample_tree(m: &Material, wo: Vec3, seed: (u64, u64), n: usize) -> (f64, f64) {
+        let b = m.bsdf(&si(), wo);
+        let mut rng = crate::math::Pcg32::new(seed.0, seed.1);
+        let (mut sum, mut nulls) = (0.0f64, 0usize);
+        for _ in 0..n {
+            let u = (rng.next_f32(), Vec2::new(rng.next_f32(), rng.next_f32()));
+            let Some(s) = b.sample(wo, u.0, u.1) else {
+                continue;
+            };
+            if s.lobe == BsdfFlags::NULL {
+                assert_eq!(s.wi, -wo);
+                nulls += 1;
+                continue;
+            }
+            let (f, p) = b.eval_pdf(wo, s.wi);
+            assert!((p - s.pdf).abs() <= 1e-3 * p, "{p} vs {}", s.pdf);
+            let w = s.weight.max_element();
+            assert!(
+                (f / p - s.weight).abs().max_element() <= 1e-3 * w + 1e-6,
+                "{} vs {}",
+                f / p,
+                s.weight
+            );
+            sum += s.weight.x as f64;
+        }
+        (sum, nulls as f64 / n as f64)
+    }
+
     /// Blend: eval is the weighted sum; sampled weights equal eval/pdf; the
     /// sampled albedo equals the blend of albedos (white furnace of the mixture).
     #[test]
@@ -247,32 +298,8 @@ pub(crate) mod tests {
         });
         let wo = Vec3::new(0.3, 0.2, 0.9).normalize();
         for (m, opacity) in [(&blend, 1.0f32), (&masked, 0.6)] {
-            let b = m.bsdf(&si(), wo);
-            let mut rng = crate::math::Pcg32::new(1, 2);
-            let (mut sum, mut nulls, n) = (0.0f64, 0usize, 200_000);
-            for _ in 0..n {
-                let s = b.sample(
-                    wo,
-                    rng.next_f32(),
-                    Vec2::new(rng.next_f32(), rng.next_f32()),
-                );
-                let Some(s) = s else { continue };
-                if s.lobe == BsdfFlags::NULL {
-                    assert_eq!(s.wi, -wo);
-                    nulls += 1;
-                    continue;
-                }
-                let (f, p) = b.eval_pdf(wo, s.wi);
-                assert!((p - s.pdf).abs() <= 1e-3 * p, "{p} vs {}", s.pdf);
-                assert!(
-                    (f / p - s.weight).abs().max_element() <= 1e-3 * s.weight.max_element() + 1e-6,
-                    "{} vs {}",
-                    f / p,
-                    s.weight
-                );
-                sum += s.weight.x as f64;
-            }
-            let frac_null = nulls as f64 / n as f64;
+            let n = 200_000;
+            let (sum, frac_null) = sample_tree(m, wo, (1, 2), n);
             assert!(
                 (frac_null - (1.0 - opacity as f64)).abs() < 5e-3,
                 "{frac_null}"
@@ -287,6 +314,67 @@ pub(crate) mod tests {
             let a = crate::bsdf::testing::checks::albedo_by_sampling(&mirror, wo, 9, 400_000);
             let albedo = sum / n as f64 / opacity as f64;
             let expected = 0.7 * 0.8 + 0.3 * a.mean.x as f64;
+            assert!((albedo - expected).abs() < 5e-3, "{albedo} vs {expected}");
+        }
+    }
+
+    /// A tree three levels deep, `blend(0.4; blend(0.5; diffuse 0.8,
+    /// mask(0.5; diffuse 0.6)), twosided(mask(0.7; rough mirror)))`, seen
+    /// from both sides: sampled pdfs and weights agree with `eval_pdf`, the
+    /// pass-through fraction is `0.6·0.5·0.5 + 0.4·0.3 = 0.27`, and the
+    /// sampled albedo is the mixture of the leaves' albedos computed
+    /// separately (`0.6·(0.5·0.8 + 0.25·0.6) + 0.28·A(mirror)`) on the front;
+    /// on the back only the rough mirror's side reflects (diffuse and masks
+    /// are one-sided), `0.28·A(mirror)` with the mask's pass-through.
+    #[test]
+    fn deep_tree_consistency() {
+        let c = |v: f32| Texture::Constant(Rgb::splat(v));
+        let rc = Material::RoughConductor(RoughConductorMaterial {
+            roughness: Roughness {
+                kind: MicrofacetType::Ggx,
+                alpha_u: c(0.3),
+                alpha_v: c(0.3),
+                sample_visible: true,
+            },
+            eta: Rgb::ZERO,
+            k: Rgb::ONE,
+            specular_reflectance: c(1.0),
+        });
+        let tree = Material::BlendBsdf(BlendBsdf {
+            weight: c(0.4),
+            first: Box::new(Material::BlendBsdf(BlendBsdf {
+                weight: c(0.5),
+                first: diffuse(0.8),
+                second: Box::new(Material::Mask(Mask {
+                    opacity: c(0.5),
+                    nested: diffuse(0.6),
+                })),
+            })),
+            second: Box::new(Material::Mask(Mask {
+                opacity: c(0.7),
+                nested: Box::new(Material::TwoSided(crate::bsdf::TwoSided {
+                    front: Box::new(rc),
+                    back: None,
+                })),
+            })),
+        });
+        let mirror = RoughConductor {
+            distr: Microfacet::new(MicrofacetType::Ggx, 0.3, 0.3, true),
+            eta: Rgb::ZERO,
+            k: Rgb::ONE,
+            specular_reflectance: Rgb::ONE,
+        };
+        let wo = Vec3::new(0.3, 0.2, 0.9).normalize();
+        let a = crate::bsdf::testing::checks::albedo_by_sampling(&mirror, wo, 9, 400_000);
+        let a = a.mean.x as f64;
+        for (wo, expected) in [
+            (wo, 0.6 * (0.5 * 0.8 + 0.25 * 0.6) + 0.28 * a),
+            (-wo, 0.28 * a),
+        ] {
+            let n = 400_000;
+            let (sum, frac_null) = sample_tree(&tree, wo, (5, 6), n);
+            assert!((frac_null - 0.27).abs() < 4e-3, "{frac_null}");
+            let albedo = sum / n as f64;
             assert!((albedo - expected).abs() < 5e-3, "{albedo} vs {expected}");
         }
     }
@@ -324,15 +412,17 @@ pub(crate) mod tests {
         let air = 1.000277f32;
         let blue = Texture::Constant(Rgb::new(0.1, 0.3, 0.8));
         let red = Texture::Constant(Rgb::new(0.8, 0.2, 0.1));
-        let rp = |kind, alpha: f32, nonlinear| Material::RoughPlastic(RoughPlasticMaterial {
-            distr: Microfacet::new(kind, alpha, alpha, true),
-            eta: 1.49 / air,
-            diffuse_reflectance: blue.clone(),
-            specular_reflectance: c(1.0),
-            nonlinear,
-            specular_sampling_weight: 1.0 / (0.4 + 1.0),
-            tables: Box::new(CoatingTables::new(kind, alpha, 1.49 / air)),
-        });
+        let rp = |kind, alpha: f32, nonlinear| {
+            Material::RoughPlastic(RoughPlasticMaterial {
+                distr: Microfacet::new(kind, alpha, alpha, true),
+                eta: 1.49 / air,
+                diffuse_reflectance: blue.clone(),
+                specular_reflectance: c(1.0),
+                nonlinear,
+                specular_sampling_weight: 1.0 / (0.4 + 1.0),
+                tables: Box::new(CoatingTables::new(kind, alpha, 1.49 / air)),
+            })
+        };
         let (al, cu) = (
             crate::bsdf::conductor::conductor_preset("Al").unwrap(),
             crate::bsdf::conductor::conductor_preset("Cu").unwrap(),

@@ -20,16 +20,16 @@
 //! <bsdf type="thindielectric"><string name="int_ior" value="bk7"/></bsdf>
 //! ```
 
+use super::dielectric::DielectricMaterial;
 use super::fresnel::fresnel_dielectric;
-use super::{Bsdf, BsdfFlags, BsdfSample};
-use crate::math::Rgb;
-use glam::{Vec2, Vec3};
 use super::{AnyBsdf, BsdfPlugin};
+use super::{Bsdf, BsdfFlags, BsdfSample};
 use crate::error::SceneError;
 use crate::geometry::SurfaceInteraction;
-use super::dielectric::DielectricMaterial;
 use crate::loader::Builder;
+use crate::math::Rgb;
 use crate::xml::Props;
+use glam::{Vec2, Vec3};
 
 /// The scene-lifetime `thindielectric` (the parameters of `dielectric`).
 #[derive(Clone, Debug)]
@@ -45,11 +45,11 @@ impl ThinDielectricMaterial {
 impl BsdfPlugin for ThinDielectricMaterial {
     #[inline]
     fn at(&self, si: &SurfaceInteraction) -> AnyBsdf {
-        let m = &self.0;
+        let d = self.0.dielectric(si.uv);
         AnyBsdf::ThinDielectric(ThinDielectric {
-            eta: m.eta,
-            specular_reflectance: m.specular_reflectance.eval(si.uv),
-            specular_transmittance: m.specular_transmittance.eval(si.uv),
+            eta: d.eta,
+            specular_reflectance: d.specular_reflectance,
+            specular_transmittance: d.specular_transmittance,
         })
     }
 

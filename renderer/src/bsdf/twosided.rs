@@ -21,14 +21,12 @@
 //! </bsdf>
 //! ```
 
-use super::shading::{HitFrame, HitTree, NodeRef};
+use super::shading::{Hit, HitFrame, HitTree, NodeRef};
 use super::{BsdfFlags, Material, WrapperPlugin};
 use crate::error::SceneError;
-use crate::geometry::SurfaceInteraction;
 use crate::loader::Builder;
 use crate::math::Frame;
 use crate::xml::Props;
-use glam::Vec3;
 
 /// The scene-lifetime `twosided`.
 #[derive(Clone, Debug)]
@@ -69,34 +67,30 @@ impl TwoSided {
         }
         let back = (sides.len() == 2).then(|| sides.pop()).flatten();
         Ok(Self {
-            front: sides.pop().unwrap_or_else(|| unreachable!("one side at least")),
+            front: sides
+                .pop()
+                .unwrap_or_else(|| unreachable!("one side at least")),
             back,
         })
     }
 }
 
 impl WrapperPlugin for TwoSided {
-    fn add_to(
-        &self,
-        tree: &mut HitTree,
-        si: &SurfaceInteraction,
-        wo: Vec3,
-        frame: HitFrame,
-    ) -> NodeRef {
-        let f = frame.frame;
-        if f.n.dot(wo) < 0.0 {
+    fn add_to(&self, tree: &mut HitTree, hit: Hit) -> NodeRef {
+        let f = hit.frame.frame;
+        if f.n.dot(hit.wo) < 0.0 {
             let mirrored = HitFrame {
                 frame: Frame {
                     s: f.s,
                     t: f.t,
                     n: -f.n,
                 },
-                flipped: !frame.flipped,
+                flipped: !hit.frame.flipped,
             };
             let back = self.back.as_deref().unwrap_or(&self.front);
-            back.add_to(tree, si, wo, mirrored)
+            back.add_to(tree, hit.with_frame(mirrored))
         } else {
-            self.front.add_to(tree, si, wo, frame)
+            self.front.add_to(tree, hit)
         }
     }
 

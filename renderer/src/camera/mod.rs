@@ -10,8 +10,8 @@ pub use orthographic::Orthographic;
 pub use perspective::Perspective;
 pub use thinlens::ThinLens;
 
-use crate::geometry::Ray;
 use crate::error::SceneError;
+use crate::geometry::Ray;
 use crate::xml::Props;
 use glam::{Mat4, Vec2, Vec3};
 
@@ -27,6 +27,19 @@ pub(crate) fn positive(p: &Props, name: &str, default: f32) -> Result<f32, Scene
         ));
     }
     Ok(v)
+}
+
+/// `near_clip` (0.01) and `far_clip` (10000): positive, `far > near`.
+pub(crate) fn clip_planes(p: &Props) -> Result<(f32, f32), SceneError> {
+    let near = positive(p, "near_clip", 0.01)?;
+    let far = positive(p, "far_clip", 10000.0)?;
+    if far <= near {
+        return Err(SceneError::invalid(
+            p.loc_of("far_clip"),
+            "far_clip must be larger than near_clip",
+        ));
+    }
+    Ok((near, far))
 }
 
 /// The sensor's `to_world` must be rigid (no scale).

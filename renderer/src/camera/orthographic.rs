@@ -25,25 +25,18 @@
 //! </sensor>
 //! ```
 
-use crate::geometry::Ray;
-use glam::{Mat4, Vec2, Vec3};
-use super::positive;
+use super::clip_planes;
 use crate::error::SceneError;
 use crate::film::Film;
+use crate::geometry::Ray;
 use crate::xml::Props;
+use glam::{Mat4, Vec2, Vec3};
 
 impl Orthographic {
     /// `<sensor type="orthographic">` (parameters in the table above) for `film`.
     pub(crate) fn from_props(p: &Props, film: &Film) -> Result<Self, SceneError> {
         let to_world = p.transform("to_world")?;
-        let near = positive(p, "near_clip", 0.01)?;
-        let far = positive(p, "far_clip", 10000.0)?;
-        if far <= near {
-            return Err(SceneError::invalid(
-                p.loc_of("far_clip"),
-                "far_clip must be larger than near_clip",
-            ));
-        }
+        let (near, far) = clip_planes(p)?;
         if to_world.determinant().abs() < 1e-12 || !to_world.is_finite() {
             return Err(SceneError::invalid(
                 p.loc_of("to_world"),

@@ -11,12 +11,12 @@
 //! | `near_clip`, `far_clip` | float | 0.01, 10000 | clip distances along the view axis |
 //! | `to_world` | transform | identity | camera to world (rotation and translation only) |
 
-use crate::geometry::Ray;
-use glam::{Mat4, Vec2, Vec3};
-use super::{check_rigid, positive};
+use super::{check_rigid, clip_planes};
 use crate::error::SceneError;
 use crate::film::Film;
+use crate::geometry::Ray;
 use crate::xml::Props;
+use glam::{Mat4, Vec2, Vec3};
 
 /// Field of view and clip planes shared by `perspective` and `thinlens`:
 /// `(x_fov in degrees, near_clip, far_clip)`.
@@ -82,14 +82,7 @@ pub(crate) fn projective(p: &Props, film: &Film) -> Result<(f32, f32, f32), Scen
             )
         }
     };
-    let near = positive(p, "near_clip", 0.01)?;
-    let far = positive(p, "far_clip", 10000.0)?;
-    if far <= near {
-        return Err(SceneError::invalid(
-            p.loc_of("far_clip"),
-            "far_clip must be larger than near_clip",
-        ));
-    }
+    let (near, far) = clip_planes(p)?;
     for name in ["principal_point_offset_x", "principal_point_offset_y"] {
         if p.float(name, 0.0)? != 0.0 {
             return Err(SceneError::invalid(

@@ -30,14 +30,14 @@
 //! </sensor>
 //! ```
 
-use crate::geometry::Ray;
-use crate::math::warp;
-use glam::{Mat4, Vec2, Vec3};
 use super::perspective::projective;
 use super::{check_rigid, positive};
 use crate::error::{SceneError, Warning};
 use crate::film::Film;
+use crate::geometry::Ray;
+use crate::math::warp;
 use crate::xml::Props;
+use glam::{Mat4, Vec2, Vec3};
 
 impl ThinLens {
     /// `<sensor type="thinlens">` (parameters in the table above) for `film`;

@@ -24,7 +24,7 @@
 //! parameterisations) is returned so textured `radiance` is evaluated where
 //! the hit interaction would evaluate it.
 
-use super::{DirectionSample, Light};
+use super::{DirectionSample, Light, Sample};
 use crate::error::SceneError;
 use crate::geometry::{Shape, SurfaceInteraction};
 use crate::loader::{color_param, Builder};
@@ -63,12 +63,7 @@ impl AreaLight {
 }
 
 impl Light for AreaLight {
-    fn sample_direction(
-        &self,
-        shapes: &[Shape],
-        ref_p: Vec3,
-        u: Vec2,
-    ) -> Option<(DirectionSample, Rgb)> {
+    fn sample_direction(&self, shapes: &[Shape], ref_p: Vec3, u: Vec2) -> Option<Sample> {
         let (ds, uv) = sample_direction(&shapes[self.shape as usize], ref_p, u)?;
         if ds.d.dot(ds.n) >= 0.0 || !(ds.pdf > 0.0) {
             return None;

@@ -12,7 +12,7 @@
 //! <emitter type="constant"><rgb name="radiance" value="0.25"/></emitter>
 //! ```
 
-use super::{DirectionSample, Light};
+use super::{DirectionSample, Light, Sample};
 use crate::error::SceneError;
 use crate::geometry::Shape;
 use crate::math::{warp, Rgb};
@@ -36,12 +36,7 @@ impl Constant {
 }
 
 impl Light for Constant {
-    fn sample_direction(
-        &self,
-        _shapes: &[Shape],
-        ref_p: Vec3,
-        u: Vec2,
-    ) -> Option<(DirectionSample, Rgb)> {
+    fn sample_direction(&self, _shapes: &[Shape], ref_p: Vec3, u: Vec2) -> Option<Sample> {
         let d = warp::square_to_uniform_sphere(u);
         let ds = DirectionSample {
             p: ref_p + d,

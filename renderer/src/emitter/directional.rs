@@ -21,7 +21,7 @@
 //! </emitter>
 //! ```
 
-use super::{DirectionSample, Light};
+use super::{DirectionSample, Light, Sample};
 use crate::error::SceneError;
 use crate::geometry::Shape;
 use crate::math::Rgb;
@@ -67,12 +67,7 @@ impl Directional {
 }
 
 impl Light for Directional {
-    fn sample_direction(
-        &self,
-        _shapes: &[Shape],
-        ref_p: Vec3,
-        _u: Vec2,
-    ) -> Option<(DirectionSample, Rgb)> {
+    fn sample_direction(&self, _shapes: &[Shape], ref_p: Vec3, _u: Vec2) -> Option<Sample> {
         let d = -self.direction;
         let ds = DirectionSample {
             p: ref_p + d,

@@ -39,7 +39,7 @@
 //! </emitter>
 //! ```
 
-use super::{DirectionSample, Light};
+use super::{DirectionSample, Light, Sample};
 use crate::error::SceneError;
 use crate::geometry::Shape;
 use crate::image::Image;
@@ -325,12 +325,7 @@ fn rotation(p: &Props) -> Result<Mat3, SceneError> {
 }
 
 impl Light for Envmap {
-    fn sample_direction(
-        &self,
-        _shapes: &[Shape],
-        ref_p: Vec3,
-        u: Vec2,
-    ) -> Option<(DirectionSample, Rgb)> {
+    fn sample_direction(&self, _shapes: &[Shape], ref_p: Vec3, u: Vec2) -> Option<Sample> {
         let (d, pdf, weight) = self.sample(u)?;
         let ds = DirectionSample {
             p: ref_p + d,

@@ -52,16 +52,36 @@ pub struct DirectionSample {
     pub delta: bool,
 }
 
+impl DirectionSample {
+    /// The delta sample of the point `p` seen from `ref_p`, with the squared
+    /// distance; `None` at `p` itself.
+    #[inline]
+    pub fn toward_point(ref_p: Vec3, p: Vec3) -> Option<(Self, f32)> {
+        let v = p - ref_p;
+        let dist2 = v.length_squared();
+        let dist = dist2.sqrt();
+        (dist > 0.0).then(|| {
+            let ds = DirectionSample {
+                p,
+                n: Vec3::ZERO,
+                d: v / dist,
+                dist,
+                pdf: 1.0,
+                delta: true,
+            };
+            (ds, dist2)
+        })
+    }
+}
+
+/// A sampled direction and its weight `L/pdf`.
+pub type Sample = (DirectionSample, Rgb);
+
 /// What every emitter does.
 pub trait Light {
     /// Samples a direction from `ref_p` toward the emitter. Returns the
     /// sample and its weight `L/pdf`, or `None` if nothing can be sampled.
-    fn sample_direction(
-        &self,
-        shapes: &[Shape],
-        ref_p: Vec3,
-        u: Vec2,
-    ) -> Option<(DirectionSample, Rgb)>;
+    fn sample_direction(&self, shapes: &[Shape], ref_p: Vec3, u: Vec2) -> Option<Sample>;
 
     /// Solid-angle density with which `sample_direction` from `ref_p`
     /// produces the point `ds.p` with normal `ds.n` (direction `ds.d`,
@@ -117,12 +137,7 @@ macro_rules! dispatch {
 
 impl Light for Emitter {
     #[inline]
-    fn sample_direction(
-        &self,
-        shapes: &[Shape],
-        ref_p: Vec3,
-        u: Vec2,
-    ) -> Option<(DirectionSample, Rgb)> {
+    fn sample_direction(&self, shapes: &[Shape], ref_p: Vec3, u: Vec2) -> Option<Sample> {
         dispatch!(self, e => e.sample_direction(shapes, ref_p, u))
     }
 

@@ -17,7 +17,7 @@
 //! </emitter>
 //! ```
 
-use super::{DirectionSample, Light};
+use super::{DirectionSample, Light, Sample};
 use crate::error::SceneError;
 use crate::geometry::Shape;
 use crate::math::Rgb;
@@ -55,26 +55,9 @@ impl Point {
 }
 
 impl Light for Point {
-    fn sample_direction(
-        &self,
-        _shapes: &[Shape],
-        ref_p: Vec3,
-        _u: Vec2,
-    ) -> Option<(DirectionSample, Rgb)> {
-        let v = self.position - ref_p;
-        let dist2 = v.length_squared();
-        let dist = dist2.sqrt();
-        (dist > 0.0).then(|| {
-            let ds = DirectionSample {
-                p: self.position,
-                n: Vec3::ZERO,
-                d: v / dist,
-                dist,
-                pdf: 1.0,
-                delta: true,
-            };
-            (ds, self.intensity / dist2)
-        })
+    fn sample_direction(&self, _shapes: &[Shape], ref_p: Vec3, _u: Vec2) -> Option<Sample> {
+        let (ds, dist2) = DirectionSample::toward_point(ref_p, self.position)?;
+        Some((ds, self.intensity / dist2))
     }
 
     fn pdf_direction(&self, _shapes: &[Shape], _ref_p: Vec3, _ds: &DirectionSample) -> f32 {

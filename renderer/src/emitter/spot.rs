@@ -25,7 +25,7 @@
 //! </emitter>
 //! ```
 
-use super::{DirectionSample, Light};
+use super::{DirectionSample, Light, Sample};
 use crate::error::SceneError;
 use crate::geometry::Shape;
 use crate::loader::{color_param, Builder};
@@ -150,31 +150,12 @@ impl Spot {
 }
 
 impl Light for Spot {
-    fn sample_direction(
-        &self,
-        _shapes: &[Shape],
-        ref_p: Vec3,
-        _u: Vec2,
-    ) -> Option<(DirectionSample, Rgb)> {
-        let v = self.position - ref_p;
-        let dist2 = v.length_squared();
-        let dist = dist2.sqrt();
-        if !(dist > 0.0) {
-            return None;
-        }
-        let d = v / dist;
-        let i = self.intensity_toward(-d);
+    fn sample_direction(&self, _shapes: &[Shape], ref_p: Vec3, _u: Vec2) -> Option<Sample> {
+        let (ds, dist2) = DirectionSample::toward_point(ref_p, self.position)?;
+        let i = self.intensity_toward(-ds.d);
         if i == Rgb::ZERO {
             return None;
         }
-        let ds = DirectionSample {
-            p: self.position,
-            n: Vec3::ZERO,
-            d,
-            dist,
-            pdf: 1.0,
-            delta: true,
-        };
         Some((ds, i / dist2))
     }
 

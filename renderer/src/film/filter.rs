@@ -12,34 +12,34 @@ use crate::xml::Props;
 impl Filter {
     /// `<rfilter>`: `box`, `tent` or `gaussian` (parameters in the table above).
     pub(crate) fn from_props(p: &Props) -> Result<Self, SceneError> {
-    let node = p.node();
-    let f = match node.plugin.as_str() {
-        "box" => Self::Box {
-            radius: positive(p, "radius", 0.5)?,
-        },
-        "tent" => Self::Tent {
-            radius: positive(p, "radius", 1.0)?,
-        },
-        "gaussian" => Self::Gaussian {
-            stddev: positive(p, "stddev", 0.5)?,
-        },
-        other => {
-            return Err(SceneError::unknown_plugin(
+        let node = p.node();
+        let f = match node.plugin.as_str() {
+            "box" => Self::Box {
+                radius: positive(p, "radius", 0.5)?,
+            },
+            "tent" => Self::Tent {
+                radius: positive(p, "radius", 1.0)?,
+            },
+            "gaussian" => Self::Gaussian {
+                stddev: positive(p, "stddev", 0.5)?,
+            },
+            other => {
+                return Err(SceneError::unknown_plugin(
+                    node.loc.clone(),
+                    "rfilter",
+                    other,
+                    &["box", "tent", "gaussian"],
+                ))
+            }
+        };
+        if f.radius() > 15.0 {
+            return Err(SceneError::invalid(
                 node.loc.clone(),
-                "rfilter",
-                other,
-                &["box", "tent", "gaussian"],
-            ))
+                "filter radius above 15 pixels is not supported",
+            ));
         }
-    };
-    if f.radius() > 15.0 {
-        return Err(SceneError::invalid(
-            node.loc.clone(),
-            "filter radius above 15 pixels is not supported",
-        ));
+        Ok(f)
     }
-    Ok(f)
-}
 }
 
 /// A separable reconstruction filter.

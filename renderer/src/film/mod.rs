@@ -22,8 +22,8 @@ pub mod tile;
 pub use filter::Filter;
 pub use tile::Tile;
 
-use crate::image::Image;
 use crate::error::SceneError;
+use crate::image::Image;
 use crate::loader::Builder;
 use crate::xml::Props;
 
@@ -44,15 +44,7 @@ fn dimension(p: &Props, name: &str, default: i64) -> Result<u32, SceneError> {
 impl Film {
     /// `<film type="hdrfilm">` (parameters in the table above) with its `<rfilter>`.
     pub(crate) fn from_props(b: &mut Builder, p: &Props) -> Result<Self, SceneError> {
-    let node = p.node();
-        if node.plugin != "hdrfilm" {
-            return Err(SceneError::unknown_plugin(
-                node.loc.clone(),
-                "film",
-                node.plugin.clone(),
-                &["hdrfilm"],
-            ));
-        }
+        let node = p.node();
         let width = dimension(p, "width", 768)?;
         let height = dimension(p, "height", 576)?;
         if width == 0 || height == 0 {
@@ -107,7 +99,7 @@ impl Film {
             Some(n) => b.rfilter(n)?,
             None => Filter::default(),
         };
-            Ok(Film {
+        Ok(Film {
             width,
             height,
             crop_offset: (ox, oy),

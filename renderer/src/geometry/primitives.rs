@@ -11,11 +11,11 @@
 //! ```
 
 use super::mesh::TriangleMesh;
-use glam::{Vec2, Vec3};
 use super::Shape;
 use crate::error::SceneError;
 use crate::xml::Props;
 use glam::Mat4;
+use glam::{Vec2, Vec3};
 
 /// The shape of a built-in mesh.
 fn shape(p: &Props, mesh: TriangleMesh, to_world: Mat4, flip: bool) -> Result<Shape, SceneError> {
@@ -26,7 +26,11 @@ fn shape(p: &Props, mesh: TriangleMesh, to_world: Mat4, flip: bool) -> Result<Sh
 }
 
 /// `<shape type="rectangle">`; `to_world` and `flip_normals` are read by the shape family.
-pub(crate) fn rectangle_from_props(p: &Props, to_world: Mat4, flip: bool) -> Result<Shape, SceneError> {
+pub(crate) fn rectangle_from_props(
+    p: &Props,
+    to_world: Mat4,
+    flip: bool,
+) -> Result<Shape, SceneError> {
     shape(p, rectangle(), to_world, flip)
 }
 

@@ -18,11 +18,11 @@
 //! ```
 
 use super::{interaction::SurfaceInteraction, ray::Ray, shape::PositionSample};
+use crate::error::SceneError;
 use crate::math::{warp, Frame};
+use crate::xml::Props;
 use glam::{Mat4, Vec2, Vec3};
 use std::f32::consts::PI;
-use crate::error::SceneError;
-use crate::xml::Props;
 
 /// Whether `m` is a rotation, uniform scale and translation (what an
 /// analytic sphere can represent).

@@ -16,10 +16,12 @@
 use super::{hit_direction_sample, mis_weight, skip_area_emitters};
 use crate::bsdf::BsdfFlags;
 use crate::emitter::Light;
+use crate::error::SceneError;
 use crate::geometry::Ray;
 use crate::math::Rgb;
 use crate::sampler::Sampler;
 use crate::scene::Scene;
+use crate::xml::Props;
 
 /// Direct illumination settings.
 #[derive(Clone, Debug)]
@@ -32,7 +34,46 @@ pub struct Direct {
     pub hide_emitters: bool,
 }
 
+/// A sample count: an integer in 0..=u32::MAX.
+fn count(p: &Props, name: &str, default: i64) -> Result<u32, SceneError> {
+    let v = p.int(name, default)?;
+    if v < 0 || v > u32::MAX as i64 {
+        return Err(SceneError::bad_value(
+            p.loc_of(name),
+            name,
+            v.to_string(),
+            "a non-negative integer",
+        ));
+    }
+    Ok(v as u32)
+}
+
 impl Direct {
+    /// `<integrator type="direct">` (parameters in the table above).
+    pub(crate) fn from_props(p: &Props) -> Result<Self, SceneError> {
+        let node = p.node();
+        if p.has("shading_samples") && (p.has("emitter_samples") || p.has("bsdf_samples")) {
+            return Err(SceneError::invalid(
+                node.loc.clone(),
+                "give either shading_samples or emitter_samples/bsdf_samples, not both",
+            ));
+        }
+        let shading = count(p, "shading_samples", 1)?;
+        let e = count(p, "emitter_samples", shading as i64)?;
+        let s = count(p, "bsdf_samples", shading as i64)?;
+        if e + s == 0 {
+            return Err(SceneError::invalid(
+                node.loc.clone(),
+                "direct needs at least one emitter or BSDF sample",
+            ));
+        }
+        Ok(Direct {
+            emitter_samples: e,
+            bsdf_samples: s,
+            hide_emitters: p.bool("hide_emitters", false)?,
+        })
+    }
+
     /// Radiance along `ray`.
     pub fn li(&self, scene: &Scene, ray: Ray, sampler: &mut impl Sampler) -> Rgb {
         let sum = (self.emitter_samples + self.bsdf_samples) as f32;

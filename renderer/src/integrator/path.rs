@@ -15,10 +15,12 @@
 use super::{hit_direction_sample, mis_weight, skip_area_emitters};
 use crate::bsdf::BsdfFlags;
 use crate::emitter::Light;
+use crate::error::SceneError;
 use crate::geometry::Ray;
 use crate::math::Rgb;
 use crate::sampler::Sampler;
 use crate::scene::Scene;
+use crate::xml::Props;
 
 /// Path tracer settings.
 #[derive(Clone, Debug)]
@@ -32,6 +34,37 @@ pub struct Path {
 }
 
 impl Path {
+    /// `<integrator type="path">` (parameters in the table above).
+    pub(crate) fn from_props(p: &Props) -> Result<Self, SceneError> {
+        let max_depth = p.int("max_depth", -1)?;
+        if max_depth < -1 {
+            return Err(SceneError::bad_value(
+                p.loc_of("max_depth"),
+                "max_depth",
+                max_depth.to_string(),
+                "-1 (unbounded) or a depth ≥ 0",
+            ));
+        }
+        let rr = p.int("rr_depth", 5)?;
+        if rr <= 0 {
+            return Err(SceneError::bad_value(
+                p.loc_of("rr_depth"),
+                "rr_depth",
+                rr.to_string(),
+                "a depth > 0",
+            ));
+        }
+        Ok(Path {
+            max_depth: if max_depth < 0 {
+                u32::MAX
+            } else {
+                max_depth as u32
+            },
+            rr_depth: rr as u32,
+            hide_emitters: p.bool("hide_emitters", false)?,
+        })
+    }
+
     /// Radiance along `ray`.
     pub fn li(&self, scene: &Scene, ray: Ray, sampler: &mut impl Sampler) -> Rgb {
         if self.max_depth == 0 {

@@ -2,7 +2,7 @@
 //! file under [`crate::bsdf`], whose family table maps the names to them);
 //! this builds one node through that table.
 
-use super::Builder;
+use super::{lookup, Builder};
 use crate::bsdf::{Material, PLUGINS};
 use crate::error::SceneError;
 use crate::xml::{Node, Props};
@@ -11,15 +11,7 @@ use crate::xml::{Node, Props};
 /// [`Builder::material`]).
 pub(crate) fn build(b: &mut Builder, node: &Node) -> Result<Material, SceneError> {
     let p = Props::new(node);
-    let Some((_, construct)) = PLUGINS.iter().find(|(n, _)| *n == node.plugin) else {
-        let names: Vec<&str> = PLUGINS.iter().map(|(n, _)| *n).collect();
-        return Err(SceneError::unknown_plugin(
-            node.loc.clone(),
-            "bsdf",
-            node.plugin.clone(),
-            &names,
-        ));
-    };
+    let construct = lookup(PLUGINS, node, "bsdf")?;
     let m = construct(b, &p)?;
     p.finish(&[], &mut b.warnings)?;
     Ok(m)

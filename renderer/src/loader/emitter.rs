@@ -20,7 +20,9 @@ const PLUGINS: &[(&str, Constructor)] = &[
     ("envmap", |b, p| {
         Ok(Emitter::Envmap(Arc::new(Envmap::from_props(b, p)?)))
     }),
-    ("spot", |b, p| Ok(Emitter::Spot(Box::new(Spot::from_props(b, p)?)))),
+    ("spot", |b, p| {
+        Ok(Emitter::Spot(Box::new(Spot::from_props(b, p)?)))
+    }),
     ("directional", |_, p| {
         Ok(Emitter::Directional(Directional::from_props(p)?))
     }),

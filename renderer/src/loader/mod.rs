@@ -20,10 +20,10 @@ pub(crate) use bsdf::nested_bsdfs;
 pub(crate) use texture::{color_param, float_param};
 
 use crate::accel::Accel;
+use crate::bsdf::Material;
 use crate::emitter::{Emitter, Light};
 use crate::error::{SceneError, Warning};
 use crate::image::Image;
-use crate::bsdf::Material;
 use crate::scene::{Scene, ShapeInfo};
 use crate::xml::{self, LoadOptions, Node, Props};
 use std::collections::HashMap;
@@ -279,6 +279,27 @@ fn build(xml: xml::LoadedXml, start: Instant) -> Result<LoadedScene, SceneError>
         warnings: b.warnings,
         stats,
     })
+}
+
+/// The constructor of `node`'s plugin in a family table (name →
+/// constructor), or the error that lists the family's plugins.
+pub(crate) fn lookup<C: Copy>(
+    table: &[(&'static str, C)],
+    node: &Node,
+    tag: &str,
+) -> Result<C, SceneError> {
+    match table.iter().find(|(n, _)| *n == node.plugin) {
+        Some((_, c)) => Ok(*c),
+        None => {
+            let names: Vec<&str> = table.iter().map(|(n, _)| *n).collect();
+            Err(SceneError::unknown_plugin(
+                node.loc.clone(),
+                tag,
+                node.plugin.clone(),
+                &names,
+            ))
+        }
+    }
 }
 
 /// A required file parameter: the resolved path, checked to exist.

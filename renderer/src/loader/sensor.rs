@@ -2,7 +2,7 @@
 //! `<rfilter>`) and `<sampler>`. Each reads its own parameters
 //! (`from_props` in [`crate::camera`], [`crate::film`], [`crate::sampler`]).
 
-use super::Builder;
+use super::{lookup, Builder};
 use crate::camera::{Camera, Orthographic, Perspective, ThinLens};
 use crate::error::SceneError;
 use crate::film::{Film, Filter};
@@ -25,7 +25,11 @@ const PLUGINS: &[(&str, Constructor)] = &[
         Ok(Camera::Perspective(Perspective::from_props(p, f)?))
     }),
     ("thinlens", |b, p, f| {
-        Ok(Camera::ThinLens(ThinLens::from_props(p, f, &mut b.warnings)?))
+        Ok(Camera::ThinLens(ThinLens::from_props(
+            p,
+            f,
+            &mut b.warnings,
+        )?))
     }),
     ("orthographic", |_, p, f| {
         Ok(Camera::Orthographic(Orthographic::from_props(p, f)?))
@@ -63,15 +67,7 @@ pub(crate) fn build(b: &mut Builder, node: &Node) -> Result<Sensor, SceneError> 
             seed: 0,
         },
     };
-    let Some((_, construct)) = PLUGINS.iter().find(|(n, _)| *n == node.plugin) else {
-        let names: Vec<&str> = PLUGINS.iter().map(|(n, _)| *n).collect();
-        return Err(SceneError::unknown_plugin(
-            node.loc.clone(),
-            "sensor",
-            node.plugin.clone(),
-            &names,
-        ));
-    };
+    let construct = lookup(PLUGINS, node, "sensor")?;
     let camera = construct(b, &p, &film)?;
     p.finish(
         &["focus_distance", "shutter_open", "shutter_close", "srf"],

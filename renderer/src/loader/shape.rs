@@ -6,7 +6,7 @@
 //! (default: diffuse 0.5, or black when the shape emits) and
 //! `<emitter type="area">`.
 
-use super::{emitter, Builder};
+use super::{emitter, lookup, Builder};
 use crate::bsdf::{DiffuseMaterial, Material};
 use crate::error::SceneError;
 use crate::geometry::{disk::Disk, primitives, sphere::Sphere, Shape};
@@ -26,8 +26,12 @@ const PLUGINS: &[(&str, Constructor)] = &[
     ("gltf", meshio::gltf::from_props),
     ("rectangle", primitives::rectangle_from_props),
     ("cube", primitives::cube_from_props),
-    ("disk", |p, m, f| Ok(Shape::Disk(Disk::from_props(p, m, f)?))),
-    ("sphere", |p, m, f| Ok(Shape::Sphere(Sphere::from_props(p, m, f)?))),
+    ("disk", |p, m, f| {
+        Ok(Shape::Disk(Disk::from_props(p, m, f)?))
+    }),
+    ("sphere", |p, m, f| {
+        Ok(Shape::Sphere(Sphere::from_props(p, m, f)?))
+    }),
 ];
 
 /// Builds the `<shape>` `node` with its BSDF and area emitter.
@@ -35,15 +39,7 @@ pub(crate) fn build(b: &mut Builder, node: &Node) -> Result<(), SceneError> {
     let p = Props::new(node);
     let to_world = p.transform("to_world")?;
     let flip = p.bool("flip_normals", false)?;
-    let Some((_, construct)) = PLUGINS.iter().find(|(n, _)| *n == node.plugin) else {
-        let names: Vec<&str> = PLUGINS.iter().map(|(n, _)| *n).collect();
-        return Err(SceneError::unknown_plugin(
-            node.loc.clone(),
-            "shape",
-            node.plugin.clone(),
-            &names,
-        ));
-    };
+    let construct = lookup(PLUGINS, node, "shape")?;
     let shape = construct(&p, to_world, flip)?;
     let bsdfs = p.children_of("bsdf");
     if let Some(extra) = bsdfs.get(1) {

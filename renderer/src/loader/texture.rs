@@ -2,7 +2,7 @@
 //! rgb value or a texture. Each texture reads its own parameters
 //! (`from_props` in its file under [`crate::texture`]).
 
-use super::Builder;
+use super::{lookup, Builder};
 use crate::error::SceneError;
 use crate::math::Rgb;
 use crate::texture::{BitmapTexture, Checkerboard, Texture};
@@ -18,7 +18,9 @@ const PLUGINS: &[(&str, Constructor)] = &[
         Ok(Texture::Bitmap(Arc::new(BitmapTexture::from_props(b, p)?)))
     }),
     ("checkerboard", |b, p| {
-        Ok(Texture::Checkerboard(Arc::new(Checkerboard::from_props(b, p)?)))
+        Ok(Texture::Checkerboard(Arc::new(Checkerboard::from_props(
+            b, p,
+        )?)))
     }),
 ];
 
@@ -59,15 +61,7 @@ pub(crate) fn float_param(
 /// Builds the `<texture>` `node`.
 pub(crate) fn build(b: &mut Builder, node: &Node) -> Result<Texture, SceneError> {
     let p = Props::new(node);
-    let Some((_, construct)) = PLUGINS.iter().find(|(n, _)| *n == node.plugin) else {
-        let names: Vec<&str> = PLUGINS.iter().map(|(n, _)| *n).collect();
-        return Err(SceneError::unknown_plugin(
-            node.loc.clone(),
-            "texture",
-            node.plugin.clone(),
-            &names,
-        ));
-    };
+    let construct = lookup(PLUGINS, node, "texture")?;
     let tex = construct(b, &p)?;
     p.finish(IGNORED, &mut b.warnings)?;
     Ok(tex)

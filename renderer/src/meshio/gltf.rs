@@ -47,16 +47,16 @@
 //! </shape>
 //! ```
 
+use super::mesh_shape;
 use super::MeshFileError;
+use crate::error::SceneError;
+use crate::geometry::Shape;
 use crate::geometry::TriangleMesh;
+use crate::loader::required_file;
+use crate::xml::Props;
 use glam::{Mat3, Mat4, Vec2, Vec3, Vec4};
 use gltf::mesh::Mode;
 use std::path::Path;
-use super::mesh_shape;
-use crate::error::SceneError;
-use crate::geometry::Shape;
-use crate::loader::required_file;
-use crate::xml::Props;
 
 /// `<shape type="gltf">` (parameters in the table above); `to_world` and
 /// `flip_normals` are read by the shape family.

@@ -14,16 +14,16 @@
 //! <shape type="obj"><string name="filename" value="meshes/bunny.obj"/></shape>
 //! ```
 
-use super::MeshFileError;
-use crate::geometry::TriangleMesh;
-use glam::{Vec2, Vec3};
-use std::path::Path;
 use super::mesh_shape;
+use super::MeshFileError;
 use crate::error::SceneError;
 use crate::geometry::Shape;
+use crate::geometry::TriangleMesh;
 use crate::loader::required_file;
 use crate::xml::Props;
 use glam::Mat4;
+use glam::{Vec2, Vec3};
+use std::path::Path;
 
 /// `<shape type="obj">` (parameters in the table above); `to_world` and
 /// `flip_normals` are read by the shape family.

@@ -15,18 +15,18 @@
 //! <shape type="ply"><string name="filename" value="meshes/bunny.ply"/></shape>
 //! ```
 
+use super::mesh_shape;
 use super::MeshFileError;
+use crate::error::SceneError;
+use crate::geometry::Shape;
 use crate::geometry::TriangleMesh;
+use crate::loader::required_file;
+use crate::xml::Props;
+use glam::Mat4;
 use glam::{Vec2, Vec3};
 use ply_rs_bw::parser::Parser;
 use ply_rs_bw::ply::{DefaultElement, Property};
 use std::path::Path;
-use super::mesh_shape;
-use crate::error::SceneError;
-use crate::geometry::Shape;
-use crate::loader::required_file;
-use crate::xml::Props;
-use glam::Mat4;
 
 /// `<shape type="ply">` (parameters in the table above); `to_world` and
 /// `flip_normals` are read by the shape family.

@@ -23,56 +23,56 @@ impl SamplerSettings {
     /// `<sampler>`: the plugin, `sample_count` (4, rounded as the pattern
     /// needs, with a warning), `seed` (0) and `jitter` (true) where it applies.
     pub(crate) fn from_props(p: &Props, warnings: &mut Vec<Warning>) -> Result<Self, SceneError> {
-    let node = p.node();
-    let Some(mut kind) = SamplerKind::from_name(&node.plugin) else {
-        return Err(SceneError::unknown_plugin(
-            node.loc.clone(),
-            "sampler",
-            node.plugin.clone(),
-            SamplerKind::NAMES,
-        ));
-    };
-    match &mut kind {
-        SamplerKind::Stratified { jitter } | SamplerKind::Multijitter { jitter } => {
-            *jitter = p.bool("jitter", true)?
+        let node = p.node();
+        let Some(mut kind) = SamplerKind::from_name(&node.plugin) else {
+            return Err(SceneError::unknown_plugin(
+                node.loc.clone(),
+                "sampler",
+                node.plugin.clone(),
+                SamplerKind::NAMES,
+            ));
+        };
+        match &mut kind {
+            SamplerKind::Stratified { jitter } | SamplerKind::Multijitter { jitter } => {
+                *jitter = p.bool("jitter", true)?
+            }
+            _ => {}
         }
-        _ => {}
+        let spp = p.int("sample_count", 4)?;
+        if !(1..=1 << 24).contains(&spp) {
+            return Err(SceneError::bad_value(
+                p.loc_of("sample_count"),
+                "sample_count",
+                spp.to_string(),
+                "a count between 1 and 16777216",
+            ));
+        }
+        let seed = p.int("seed", 0)?;
+        if seed < 0 {
+            return Err(SceneError::bad_value(
+                p.loc_of("seed"),
+                "seed",
+                seed.to_string(),
+                "a non-negative integer",
+            ));
+        }
+        // Mitsuba's set_sample_count: rounded to what the pattern needs, with a warning.
+        let rounded = kind.sample_count(spp as u32);
+        if rounded != spp as u32 {
+            warnings.push(Warning {
+                loc: p.loc_of("sample_count"),
+                message: format!(
+                    "the {} sampler needs another sample count: {spp} rounded to {rounded}",
+                    kind.name()
+                ),
+            });
+        }
+        Ok(SamplerSettings {
+            kind,
+            spp: rounded,
+            seed: seed as u64,
+        })
     }
-    let spp = p.int("sample_count", 4)?;
-    if !(1..=1 << 24).contains(&spp) {
-        return Err(SceneError::bad_value(
-            p.loc_of("sample_count"),
-            "sample_count",
-            spp.to_string(),
-            "a count between 1 and 16777216",
-        ));
-    }
-    let seed = p.int("seed", 0)?;
-    if seed < 0 {
-        return Err(SceneError::bad_value(
-            p.loc_of("seed"),
-            "seed",
-            seed.to_string(),
-            "a non-negative integer",
-        ));
-    }
-    // Mitsuba's set_sample_count: rounded to what the pattern needs, with a warning.
-    let rounded = kind.sample_count(spp as u32);
-    if rounded != spp as u32 {
-        warnings.push(Warning {
-            loc: p.loc_of("sample_count"),
-            message: format!(
-                "the {} sampler needs another sample count: {spp} rounded to {rounded}",
-                kind.name()
-            ),
-        });
-    }
-    Ok(SamplerSettings {
-        kind,
-        spp: rounded,
-        seed: seed as u64,
-    })
-}
 }
 
 pub mod independent;

@@ -111,7 +111,12 @@ fn draft(p: &Props, preset_draft: Option<Draft>) -> Result<Draft, SceneError> {
 }
 
 /// One value of the parameter set as written, if it was, range-checked.
-fn read(p: &Props, name: &str, kind: Kind, range: Option<Range>) -> Result<Option<f64>, SceneError> {
+fn read(
+    p: &Props,
+    name: &str,
+    kind: Kind,
+    range: Option<Range>,
+) -> Result<Option<f64>, SceneError> {
     let (v, text) = match kind {
         Kind::Float | Kind::Degrees => match p.float_opt(name)? {
             Some(v) => (f64::from(v), v.to_string()),
@@ -127,7 +132,12 @@ fn read(p: &Props, name: &str, kind: Kind, range: Option<Range>) -> Result<Optio
         },
     };
     if let Some(r) = range.filter(|r| !r.contains(v)) {
-        return Err(SceneError::bad_value(p.loc_of(name), name, text, r.expected));
+        return Err(SceneError::bad_value(
+            p.loc_of(name),
+            name,
+            text,
+            r.expected,
+        ));
     }
     Ok(Some(v))
 }
@@ -138,7 +148,12 @@ fn yarn_settings(p: &Props) -> Result<YarnSettings, SceneError> {
     let mut s = YarnSettings::default();
     for spec in param_set::SYSTEM {
         for t in Target::ALL {
-            if let Some(v) = read(p, &format!("{}{}", t.prefix(), spec.name), spec.kind, spec.range)? {
+            if let Some(v) = read(
+                p,
+                &format!("{}{}", t.prefix(), spec.name),
+                spec.kind,
+                spec.range,
+            )? {
                 s.set(spec.key, t, v);
             }
         }
@@ -227,7 +242,10 @@ fn albedos(
         }
         color_param(b, p, name, Rgb::splat(0.8))
     };
-    Ok(([system("warp_albedo")?, system("weft_albedo")?], yarn_colors))
+    Ok((
+        [system("warp_albedo")?, system("weft_albedo")?],
+        yarn_colors,
+    ))
 }
 
 /// A per-system float: `warp_x`/`weft_x` override `x`, which overrides `default`.

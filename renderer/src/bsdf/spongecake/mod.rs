@@ -122,9 +122,9 @@
 
 pub mod layer;
 pub mod lobe;
+pub(crate) mod props;
 pub mod stack;
 pub mod walk;
-pub(crate) mod props;
 
 pub use layer::{Flakes, Layer, MsLobe};
 pub use stack::{Stack, MAX_LAYERS};

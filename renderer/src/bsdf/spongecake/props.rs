@@ -130,9 +130,7 @@ impl SpongeCake {
         let options = Options::from_props(p)?;
         let mut layers = Vec::new();
         for k in 1..=4 {
-            let present = LAYER_PARAMS
-                .iter()
-                .any(|s| p.has(&format!("layer{k}_{s}")));
+            let present = LAYER_PARAMS.iter().any(|s| p.has(&format!("layer{k}_{s}")));
             if !present {
                 break;
             }
