@@ -23,7 +23,7 @@
 //! </bsdf>
 //! ```
 
-use super::normalmap::{frame_options, PerturbedNode};
+use super::normalmap::{FrameOptions, PerturbedNode};
 use super::shading::{Hit, HitTree, NodeRef};
 use super::{BsdfFlags, Material, WrapperPlugin};
 use crate::error::SceneError;
@@ -39,10 +39,8 @@ pub struct BumpMap {
     pub height: Texture,
     /// Height multiplier.
     pub scale: f32,
-    /// Mirror normals that face away from `wo`.
-    pub flip_invalid_normals: bool,
-    /// Estevez et al.'s terminator term.
-    pub use_shadowing_function: bool,
+    /// Invalid normals and the terminator term.
+    pub options: FrameOptions,
     /// The perturbed BSDF.
     pub nested: Box<Material>,
 }
@@ -63,13 +61,11 @@ impl BumpMap {
         };
         let height = b.texture(tex)?;
         let kid = nested_bsdfs(p, 1)?[0];
-        let (flip_invalid_normals, use_shadowing_function) = frame_options(p)?;
         Ok(Self {
             height,
             nested: Box::new(b.material(kid)?),
             scale: p.float("scale", 1.0)?,
-            flip_invalid_normals,
-            use_shadowing_function,
+            options: FrameOptions::from_props(p)?,
         })
     }
 }
@@ -95,8 +91,7 @@ impl WrapperPlugin for BumpMap {
             base.to_local(nw),
             Some(base.to_local(si.dp_du)),
             base.to_local(hit.wo),
-            self.flip_invalid_normals,
-            self.use_shadowing_function,
+            self.options,
         )
         .add_to(tree, hit, &self.nested)
     }

@@ -47,10 +47,8 @@ use glam::{Vec2, Vec3};
 pub struct NormalMap {
     /// The normal map (`2·rgb − 1`).
     pub normalmap: Texture,
-    /// Mirror normals that face away from `wo`.
-    pub flip_invalid_normals: bool,
-    /// Estevez et al.'s terminator term.
-    pub use_shadowing_function: bool,
+    /// Invalid normals and the terminator term.
+    pub options: FrameOptions,
     /// The perturbed BSDF.
     pub nested: Box<Material>,
 }
@@ -77,11 +75,9 @@ impl NormalMap {
         }
         let normalmap = b.texture(tex)?;
         let kid = nested_bsdfs(p, 1)?[0];
-        let (flip_invalid_normals, use_shadowing_function) = frame_options(p)?;
         Ok(Self {
             normalmap,
-            flip_invalid_normals,
-            use_shadowing_function,
+            options: FrameOptions::from_props(p)?,
             nested: Box::new(b.material(kid)?),
         })
     }
@@ -91,15 +87,11 @@ impl WrapperPlugin for NormalMap {
     fn add_to(&self, tree: &mut HitTree, hit: Hit) -> NodeRef {
         let base = hit.frame.frame;
         let n = self.normalmap.eval(hit.si.uv) * 2.0 - Vec3::ONE;
-        PerturbedNode::new(
-            &base,
-            n,
-            None,
-            base.to_local(hit.wo),
-            self.flip_invalid_normals,
-            self.use_shadowing_function,
+        PerturbedNode::new(&base, n, None, base.to_local(hit.wo), self.options).add_to(
+            tree,
+            hit,
+            &self.nested,
         )
-        .add_to(tree, hit, &self.nested)
     }
 
     fn lobes(&self) -> BsdfFlags {
@@ -107,13 +99,23 @@ impl WrapperPlugin for NormalMap {
     }
 }
 
-/// `flip_invalid_normals` and `use_shadowing_function` (both true), shared
-/// by `normalmap` and `bumpmap`.
-pub(crate) fn frame_options(p: &Props) -> Result<(bool, bool), SceneError> {
-    Ok((
-        p.bool("flip_invalid_normals", true)?,
-        p.bool("use_shadowing_function", true)?,
-    ))
+/// The options `normalmap` and `bumpmap` share.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct FrameOptions {
+    /// Mirror normals that face away from `wo`.
+    pub flip_invalid_normals: bool,
+    /// Estevez et al.'s terminator term.
+    pub use_shadowing_function: bool,
+}
+
+impl FrameOptions {
+    /// `flip_invalid_normals` and `use_shadowing_function` (both true).
+    pub(crate) fn from_props(p: &Props) -> Result<Self, SceneError> {
+        Ok(Self {
+            flip_invalid_normals: p.bool("flip_invalid_normals", true)?,
+            use_shadowing_function: p.bool("use_shadowing_function", true)?,
+        })
+    }
 }
 
 /// Estevez et al.'s shadowing term for perturbed normal `n` and direction
@@ -155,11 +157,10 @@ impl PerturbedNode {
         n: Vec3,
         tangent: Option<Vec3>,
         wo_local: Vec3,
-        flip_invalid: bool,
-        shadowing: bool,
+        options: FrameOptions,
     ) -> Self {
         let mut n = n;
-        if flip_invalid && wo_local.z * wo_local.dot(n) <= 0.0 {
+        if options.flip_invalid_normals && wo_local.z * wo_local.dot(n) <= 0.0 {
             n = Vec3::new(-n.x, -n.y, n.z);
         }
         let n = n.normalize_or_zero();
@@ -174,7 +175,7 @@ impl PerturbedNode {
                 n: base.to_world(local.n),
             },
             n_local: n,
-            shadowing,
+            shadowing: options.use_shadowing_function,
             nested: NodeRef::Leaf(0),
         }
     }
@@ -237,8 +238,10 @@ mod tests {
     fn normalmap_frame() {
         let flat = Material::NormalMap(NormalMap {
             normalmap: Texture::Constant(Rgb::new(0.5, 0.5, 1.0)),
-            flip_invalid_normals: true,
-            use_shadowing_function: true,
+            options: FrameOptions {
+                flip_invalid_normals: true,
+                use_shadowing_function: true,
+            },
             nested: diffuse(0.5),
         });
         let wo = Vec3::new(0.3, 0.2, 0.9).normalize();
@@ -248,8 +251,10 @@ mod tests {
         let n = Vec3::new(0.4, 0.0, 1.0).normalize();
         let tilted = Material::NormalMap(NormalMap {
             normalmap: Texture::Constant((n + Vec3::ONE) * 0.5),
-            flip_invalid_normals: true,
-            use_shadowing_function: false,
+            options: FrameOptions {
+                flip_invalid_normals: true,
+                use_shadowing_function: false,
+            },
             nested: diffuse(0.5),
         });
         let b = tilted.bsdf(&si(), wo);
