@@ -80,10 +80,15 @@ fn global_flags() -> impl Iterator<Item = &'static Spec<GlobalKey>> {
 /// One flag of the set.
 fn arg<K>(spec: &Spec<K>, name: String) -> Arg {
     let id = flag(&name);
-    let help = match spec.range {
+    let mut help = match spec.range {
         Some(r) => format!("{} ({})", spec.meaning, r.expected),
         None => spec.meaning.to_string(),
     };
+    for system in ["warp", "weft"] {
+        if name.starts_with(&format!("{system}_")) {
+            help += &format!("; {system} only");
+        }
+    }
     let a = Arg::new(id.clone()).long(id).help(help);
     match spec.kind {
         Kind::Bool => a.action(ArgAction::SetTrue),

@@ -66,3 +66,48 @@ pub(crate) fn build(b: &mut Builder, node: &Node) -> Result<Texture, SceneError>
     p.finish(IGNORED, &mut b.warnings)?;
     Ok(tex)
 }
+
+#[cfg(test)]
+mod tests {
+    use crate::bsdf::Material;
+    use crate::emitter::Emitter;
+    use crate::texture::Texture;
+    use std::path::Path;
+    use std::sync::Arc;
+
+    /// Two bitmap textures and an envmap naming the same file share one
+    /// decoded image (one allocation, not a copy each).
+    #[test]
+    fn images_are_shared() {
+        let bitmap = r#"<bsdf type="diffuse"><texture type="bitmap" name="reflectance"><string name="filename" value="tex_small.exr"/></texture></bsdf>"#;
+        let text = format!(
+            r#"<scene version="3.0.0">
+<sensor type="perspective"><film type="hdrfilm"><integer name="width" value="4"/><integer name="height" value="4"/></film></sensor>
+<shape type="sphere">{bitmap}</shape>
+<shape type="rectangle">{bitmap}</shape>
+<emitter type="envmap"><string name="filename" value="tex_small.exr"/></emitter>
+</scene>"#
+        );
+        let assets = Path::new(env!("CARGO_MANIFEST_DIR")).join("../reference/assets/scene.xml");
+        let s = crate::loader::load_scene_str(&text, &assets, &[])
+            .unwrap()
+            .scene;
+        let images: Vec<_> = s
+            .materials
+            .iter()
+            .map(|m| match m {
+                Material::Diffuse(d) => match &d.reflectance {
+                    Texture::Bitmap(b) => b.image.clone(),
+                    other => panic!("{other:?}"),
+                },
+                other => panic!("{other:?}"),
+            })
+            .collect();
+        let Emitter::Envmap(e) = &s.emitters[0] else {
+            panic!("an envmap")
+        };
+        assert_eq!(images.len(), 2);
+        assert!(Arc::ptr_eq(&images[0], &images[1]));
+        assert!(Arc::ptr_eq(&images[0], &e.image));
+    }
+}
