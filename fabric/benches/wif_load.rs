@@ -1,21 +1,14 @@
-//! Loads every shared WIF file (`shared/data/wif`) and computes its drawdown,
-//! and prints the mean time per file. Run with
-//! `cargo bench -p fabric --bench wif_load`; the data folder is found beside
-//! the repository or where `FABRICGEN_SHARED` points.
+//! Loads every WIF file of the test corpus (`fabric/data/wif`) and computes
+//! its drawdown, and prints the mean time per file. Run with
+//! `cargo bench -p fabric --bench wif_load`.
 
 use std::hint::black_box;
 use std::path::PathBuf;
 use std::time::Instant;
 
 fn main() {
-    let dir = fabric::wif::shared_data_dir().unwrap_or_else(|| PathBuf::from("shared/data/wif"));
-    let Ok(entries) = std::fs::read_dir(&dir) else {
-        eprintln!(
-            "no WIF data at {}; set FABRICGEN_SHARED to the shared/ folder",
-            dir.display()
-        );
-        std::process::exit(1);
-    };
+    let dir = PathBuf::from(concat!(env!("CARGO_MANIFEST_DIR"), "/data/wif"));
+    let entries = std::fs::read_dir(&dir).unwrap_or_else(|e| panic!("{}: {e}", dir.display()));
     let mut files: Vec<(String, Vec<u8>)> = entries
         .filter_map(Result::ok)
         .map(|e| e.path())
@@ -34,7 +27,7 @@ fn main() {
     let run = || {
         let mut cells = 0usize;
         for (_, b) in &files {
-            let w = fabric::wif::read_bytes(black_box(b)).expect("every shared file loads");
+            let w = fabric::wif::read_bytes(black_box(b)).expect("every corpus file loads");
             if let Ok(d) = w.drawdown() {
                 cells += d.cells.len();
             }

@@ -1,16 +1,13 @@
-//! End-to-end tests on every real WIF file in `shared/data/wif`
-//! (`shared/data/wif/SOURCES.md` lists them and the facts checked here).
-//!
-//! The folder is found beside the repository (`CARGO_MANIFEST_DIR/../../shared`)
-//! or where `FABRICGEN_SHARED` points; a missing folder fails the tests.
+//! End-to-end tests on every real WIF file in `fabric/data/wif`
+//! (`fabric/data/wif/SOURCES.md` lists them, their licences and the facts
+//! checked here).
 
 use fabric::wif::{self, Wif};
 use fabric::{Draft, WifError};
 use std::path::PathBuf;
 
 fn data_dir() -> PathBuf {
-    fabric::wif::shared_data_dir()
-        .expect("shared WIF data not found; set FABRICGEN_SHARED to the shared/ folder")
+    PathBuf::from(concat!(env!("CARGO_MANIFEST_DIR"), "/data/wif"))
 }
 
 fn all_files() -> Vec<PathBuf> {
@@ -22,7 +19,7 @@ fn all_files() -> Vec<PathBuf> {
     v.sort();
     assert!(
         v.len() >= 43,
-        "expected the 43 shared files, found {}",
+        "expected the 43 files of fabric/data/wif, found {}",
         v.len()
     );
     v

@@ -562,13 +562,15 @@ mod tests {
         );
         assert!(g.rules.is_ok());
         assert!(g.not_understood.is_empty(), "{:?}", g.not_understood);
+        // the plain drafts of the collection all score 1; ties go to the
+        // first name (hw-12871, Glossary of Weaves 1905, figure 1)
         let g = generate("traditional plain cotton", &quick());
-        assert!(
-            g.draft_source.contains("tiny-54235plain"),
-            "{}",
-            g.draft_source
-        );
+        assert_eq!(g.draft_source, "WIF collection `hw-12871`");
         assert_eq!(g.family, Family::Plain);
+        assert_eq!((g.draft.width, g.draft.height), (2, 2));
+        let g = generate("hw-33578 in navy", &quick());
+        assert!(g.draft_source.contains("hw-33578"), "{}", g.draft_source);
+        assert_eq!(g.family, Family::Twill);
         // an ordinary word is not a file name
         let g = generate("two colour cotton", &quick());
         assert!(g.draft_source.starts_with("library"));

@@ -1,14 +1,17 @@
 //! The WIF collection: real drafts, their structure class, and the draft
 //! similarity measure of the paper (cosine similarity of Fourier spectra).
 //!
-//! Collection: a curated copy is embedded from `fabric/data/wif/` (MIT, the
-//! notices in its `SOURCES.md` and `LICENSE-*` files), so retrieval works on
-//! a fresh machine; [`Collection::discover`] adds every file of the shared
-//! collection when it is found at run time (`$FABRICGEN_WIF_DIR`,
-//! `../shared/data/wif`, `../../shared/data/wif`). A file enters the
-//! collection when it reads, draws down, reduces to a repeat within 16 x 16
-//! and obeys the weaving rules; the rest are skipped (their reason kept), as
-//! are the deliberately broken `bad-*` test files.
+//! Collection: the real drafts of `fabric/data/wif/` (MIT, the notices in
+//! its `SOURCES.md` and `LICENSE-*` files; the deliberately broken `bad-*`
+//! test files left out) and `fabric/data/wif-collection/` (historical drafts,
+//! public domain by their own statement, and the WIF-Format examples,
+//! CC BY 4.0; see its `SOURCES.md`), compiled into the crate by `build.rs`.
+//! Nothing is looked up at run time, so the same prompt gives the same files
+//! from any working directory and after `cargo install`;
+//! [`Collection::add_dir`] adds a folder the caller names. A file enters
+//! the collection when it reads, draws down, reduces to a repeat within
+//! 16 x 16 and obeys the weaving rules; the rest are skipped (their reason
+//! kept).
 //!
 //! Similarity (paper, evaluation of the draft generator): both drafts are
 //! tiled periodically onto a 64 x 64 grid as +1 (warp up) / -1, the 2-D DFT
@@ -26,33 +29,8 @@ use crate::rules::{check_with, minimal_repeat, Limits};
 use crate::Draft;
 use std::path::{Path, PathBuf};
 
-/// The curated files, embedded.
-const EMBEDDED: &[(&str, &str)] = &[
-    (
-        "tiny-54235plain_thunderloom",
-        include_str!("../../data/wif/tiny-54235plain_thunderloom.wif"),
-    ),
-    (
-        "hwn-2202_thunderloom",
-        include_str!("../../data/wif/hwn-2202_thunderloom.wif"),
-    ),
-    (
-        "hwn-16_thunderloom",
-        include_str!("../../data/wif/hwn-16_thunderloom.wif"),
-    ),
-    (
-        "hwn-2229_thunderloom",
-        include_str!("../../data/wif/hwn-2229_thunderloom.wif"),
-    ),
-    (
-        "fw-two-color-liftplan_rowen",
-        include_str!("../../data/wif/fw-two-color-liftplan_rowen.wif"),
-    ),
-    (
-        "hwn-41753_thunderloom",
-        include_str!("../../data/wif/hwn-41753_thunderloom.wif"),
-    ),
-];
+/// The embedded files, `(file stem, bytes)`, sorted by stem (`build.rs`).
+const EMBEDDED: &[(&str, &[u8])] = include!(concat!(env!("OUT_DIR"), "/wif_collection.rs"));
 
 /// One real draft.
 #[derive(Clone, Debug)]
@@ -63,6 +41,8 @@ pub struct RealDraft {
     pub draft: Draft,
     /// Its structure class, if any.
     pub family: Option<Family>,
+    /// Its [`spectrum`], computed once.
+    pub spectrum: Vec<f64>,
 }
 
 /// The collection.
@@ -75,40 +55,31 @@ pub struct Collection {
 }
 
 impl Collection {
-    /// The embedded curated collection.
+    /// The embedded collection (built once per process, then cloned).
     pub fn embedded() -> Self {
-        let mut c = Self::default();
-        for (name, text) in EMBEDDED {
-            c.add(name, crate::wif::read_str(text).and_then(|w| w.drawdown()));
-        }
-        c
-    }
-
-    /// The embedded collection plus the shared one, when found.
-    pub fn discover() -> Self {
-        let mut c = Self::embedded();
-        let mut dirs: Vec<PathBuf> = Vec::new();
-        if let Some(d) = std::env::var_os("FABRICGEN_WIF_DIR") {
-            dirs.push(d.into());
-        }
-        dirs.push("../shared/data/wif".into());
-        dirs.push("../../shared/data/wif".into());
-        if let Some(dir) = dirs.into_iter().find(|d| d.is_dir()) {
-            c.add_dir(&dir);
-        }
-        c
+        static BUILT: std::sync::OnceLock<Collection> = std::sync::OnceLock::new();
+        BUILT
+            .get_or_init(|| {
+                let mut c = Self::default();
+                for (name, bytes) in EMBEDDED {
+                    c.add(name, crate::wif::read_bytes(bytes).and_then(|w| w.drawdown()));
+                }
+                c
+            })
+            .clone()
     }
 
     /// Adds every `.wif` file of `dir` (sorted by name, so the order and the
-    /// results are deterministic); names already present are skipped.
-    pub fn add_dir(&mut self, dir: &Path) {
-        let Ok(rd) = std::fs::read_dir(dir) else {
-            return;
-        };
-        let mut paths: Vec<PathBuf> = rd
-            .filter_map(|e| e.ok().map(|e| e.path()))
-            .filter(|p| p.extension().is_some_and(|e| e == "wif"))
-            .collect();
+    /// results are deterministic); names already present are skipped, and so
+    /// are `bad-*` files (the WIF test corpus's deliberately broken ones).
+    pub fn add_dir(&mut self, dir: &Path) -> std::io::Result<()> {
+        let mut paths: Vec<PathBuf> = Vec::new();
+        for e in std::fs::read_dir(dir)? {
+            let p = e?.path();
+            if p.extension().is_some_and(|e| e.eq_ignore_ascii_case("wif")) {
+                paths.push(p);
+            }
+        }
         paths.sort();
         for p in paths {
             let name = p
@@ -129,6 +100,7 @@ impl Collection {
             }
             self.add(&name, crate::wif::read_draft(&p));
         }
+        Ok(())
     }
 
     fn add(&mut self, name: &str, d: Result<Draft, crate::WifError>) {
@@ -164,6 +136,7 @@ impl Collection {
         let family = classify(&d);
         self.drafts.push(RealDraft {
             name: name.into(),
+            spectrum: spectrum(&d),
             draft: d,
             family,
         });
@@ -174,7 +147,7 @@ impl Collection {
         let s = spectrum(d);
         self.drafts
             .iter()
-            .map(|r| (r, cosine(&s, &spectrum(&r.draft))))
+            .map(|r| (r, cosine(&s, &r.spectrum)))
             .max_by(|a, b| a.1.total_cmp(&b.1).then_with(|| b.0.name.cmp(&a.0.name)))
     }
 
@@ -183,9 +156,10 @@ impl Collection {
         self.drafts.iter().filter(move |r| r.family == Some(f))
     }
 
-    /// The draft a prompt word names: the file stem (`hwn-2202_thunderloom`),
-    /// the stem before the repository tag (`hwn-2202`), or a handweaving.net
-    /// draft number (`2202`). Ordinary words never match.
+    /// The draft a prompt word names: the file stem (`hwn-2202_thunderloom`,
+    /// `hw-12871`), the stem before the repository tag (`hwn-2202`), or a
+    /// handweaving.net draft number (`2202`, `12871`: the number of an
+    /// `hwn-` or `hw-` file). Ordinary words never match.
     pub fn by_name(&self, word: &str) -> Option<&RealDraft> {
         let w = word.to_lowercase();
         self.drafts.iter().find(|r| {
@@ -193,6 +167,7 @@ impl Collection {
             let short = stem.split('_').next().unwrap_or("");
             let number = short
                 .strip_prefix("hwn-")
+                .or_else(|| short.strip_prefix("hw-"))
                 .filter(|n| n.bytes().all(|b| b.is_ascii_digit()));
             w == stem || w == short || number == Some(w.as_str())
         })
@@ -356,14 +331,22 @@ mod tests {
 
     #[test]
     fn embedded_collection_loads() {
+        // fabric/data/wif: 43 files, 6 of them `bad-*` (left out);
+        // fabric/data/wif-collection: 77 + 3 (the two SOURCES.md files)
+        assert_eq!(EMBEDDED.len(), 43 - 6 + 80);
         let c = Collection::embedded();
-        assert!(
-            c.skipped.is_empty(),
-            "every curated file qualifies: {:?}",
-            c.skipped
-        );
-        assert_eq!(c.drafts.len(), EMBEDDED.len());
-        assert!(c.drafts.iter().any(|r| r.family == Some(Family::Plain)));
+        assert_eq!(c.drafts.len() + c.skipped.len(), EMBEDDED.len());
+        for (name, why) in &c.skipped {
+            assert!(
+                why.contains("exceeds 16 x 16") || why.contains("breaks the weaving rules"),
+                "{name} does not read or draw down: {why}"
+            );
+        }
+        // the structure classes SOURCES.md's rough families lead one to expect
+        // (hw-12871 plain, hw-33578 twill, hw-33268 8-end sateen, hwn-16 block)
+        for f in [Family::Plain, Family::Twill, Family::Sateen, Family::Basket] {
+            assert!(c.of_family(f).next().is_some(), "no {f:?} draft");
+        }
         let (best, s) = c.nearest(&d("plain")).unwrap();
         assert_eq!(best.family, Some(Family::Plain));
         assert!((s - 1.0).abs() < 1e-9);
@@ -371,7 +354,11 @@ mod tests {
             c.by_name("2202").map(|r| r.name.as_str()),
             Some("hwn-2202_thunderloom")
         );
-        assert!(c.by_name("hwn-16").is_some());
+        assert_eq!(
+            c.by_name("12871").map(|r| r.name.as_str()),
+            Some("hw-12871")
+        );
+        assert!(c.by_name("hwn-16").is_some() && c.by_name("HW-12871").is_some());
         assert!(
             c.by_name("color").is_none()
                 && c.by_name("two").is_none()

@@ -99,27 +99,10 @@ impl fmt::Display for WifWarning {
     }
 }
 
-/// The project's shared WIF collection, `shared/data/wif`: under
-/// `FABRICGEN_SHARED` if set, else `shared/` beside the repository (where CI
-/// puts it), else inside it. For tests and benches; `None` if absent.
-#[doc(hidden)]
-pub fn shared_data_dir() -> Option<std::path::PathBuf> {
-    let candidates: Vec<std::path::PathBuf> = match std::env::var_os("FABRICGEN_SHARED") {
-        Some(v) => vec![v.into()],
-        None => vec![
-            concat!(env!("CARGO_MANIFEST_DIR"), "/../../shared").into(),
-            concat!(env!("CARGO_MANIFEST_DIR"), "/../shared").into(),
-        ],
-    };
-    candidates
-        .iter()
-        .map(|r| r.join("data/wif"))
-        .find(|d| d.is_dir())
-}
-
-/// [`shared_data_dir`], required: tests fail with a clear message without it.
+/// The WIF test corpus in the repository, `fabric/data/wif` (43 real files;
+/// their sources, licences and the facts the tests check are in its
+/// `SOURCES.md`).
 #[cfg(test)]
 pub(crate) fn test_data_dir() -> std::path::PathBuf {
-    shared_data_dir()
-        .expect("shared WIF data not found; set FABRICGEN_SHARED to the shared/ folder")
+    concat!(env!("CARGO_MANIFEST_DIR"), "/data/wif").into()
 }
