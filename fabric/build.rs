@@ -52,10 +52,15 @@ fn main() {
     }
     let mut src = String::from("&[\n");
     for (stem, path) in &entries {
-        writeln!(src, "    ({stem:?}, include_bytes!({:?})),", path.display().to_string())
-            .expect("write to a String");
+        writeln!(
+            src,
+            "    ({stem:?}, include_bytes!({:?})),",
+            path.display().to_string()
+        )
+        .expect("write to a String");
     }
     src.push_str("]\n");
-    let out = PathBuf::from(std::env::var_os("OUT_DIR").expect("OUT_DIR")).join("wif_collection.rs");
+    let out =
+        PathBuf::from(std::env::var_os("OUT_DIR").expect("OUT_DIR")).join("wif_collection.rs");
     std::fs::write(&out, src).unwrap_or_else(|e| panic!("{}: {e}", out.display()));
 }

@@ -67,6 +67,17 @@ fn list(v: impl Iterator<Item = usize>) -> String {
 
 /// Runs the subcommand.
 pub fn run(args: &DraftArgs) -> anyhow::Result<()> {
+    let input = Path::new(&args.spec_or_file);
+    let inputs: Vec<super::outputs::Named> = if input.is_file() {
+        vec![("the input draft", input)]
+    } else {
+        Vec::new()
+    };
+    let outputs: Vec<super::outputs::Named> = [("--png", &args.png), ("--wif", &args.wif)]
+        .into_iter()
+        .filter_map(|(what, p)| p.as_deref().map(|p| (what, p)))
+        .collect();
+    super::outputs::refuse_overwrite(&inputs, &outputs)?;
     let mut d = load(&args.spec_or_file)?;
     if args.repeat {
         d = d.reduce_to_repeat();

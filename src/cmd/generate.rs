@@ -1,19 +1,46 @@
-//! `fabricgen generate "PROMPT" [--image PHOTO] [--seed S] [--llm URL --model NAME] -o DIR [--render] [--mesh PATH]`
+//! `fabricgen generate "PROMPT" [--image PHOTO] [--seed S] [--llm URL --model NAME] [--mesh MESH] -o DIR [--render [--view closeup|full|both]]`
 //!
 //! Writes `DIR/draft.wif`, `DIR/params.json` (every parameter with its
-//! reason), `DIR/albedo.png` (sRGB, tileable), `DIR/cloth_draped.obj` and
-//! `DIR/scene.xml` (the fabric on the draped cloth and a flat swatch, lights,
-//! a close-up and a full-view camera; see `fabric::generate::scene_xml`).
-//! With `--render`, renders the close-up (the scene's first sensor) to
-//! `DIR/closeup.png` and `DIR/closeup.exr` with the renderer crate; when the
-//! renderer has no `fabric` material plugin yet, says so and skips.
-//! The generator itself is `fabric::generate::generate`.
+//! reason), `DIR/albedo.png` (sRGB, tileable), `DIR/cloth_draped.obj` (the
+//! generated draped cloth) and `DIR/scene.xml` (the fabric on the draped
+//! cloth and a flat swatch, lights, and two cameras: the close-up is sensor
+//! 0, the full view sensor 1; see `fabric::generate::scene_xml`).
+//!
+//! `--mesh MESH` drapes the fabric on an existing mesh instead (`.obj`,
+//! `.ply`, `.gltf` or `.glb`, with texture coordinates: the weave is mapped
+//! by UV, tiled as on the 30 cm generated cloth whose UVs span [0, 1]). The
+//! scene names MESH by its path relative to DIR (absolute when there is
+//! none), and MESH is only read, never written; no `cloth_draped.obj` is
+//! written then.
+//!
+//! With `--render`, renders the scene with the renderer crate: `--view
+//! closeup` (the default) writes `DIR/closeup.png` and `DIR/closeup.exr`,
+//! `--view full` writes `DIR/full.png` and `DIR/full.exr`, `--view both`
+//! all four (`--spp`, `--res`).
+//!
+//! Every output goes under DIR. The command refuses, before writing
+//! anything, to write over one of its inputs (`--image`, `--mesh`): see
+//! [`super::outputs`]. The generator itself is `fabric::generate::generate`;
+//! its real-draft collection is compiled into the program, so the files
+//! written do not depend on the working directory.
 
+use super::outputs::{refuse_overwrite, Named};
 use anyhow::{bail, Context, Result};
-use clap::Args;
-use fabric::generate::{self, albedo::Photo, llm::LlmConfig, retrieval::Collection, scene_xml};
-use std::path::{Path, PathBuf};
+use clap::{Args, ValueEnum};
+use fabric::generate::{self, albedo::Photo, llm::LlmConfig, scene_xml};
+use std::path::{Component, Path, PathBuf};
 use std::time::Duration;
+
+/// Which camera of the generated scene `--render` renders.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+pub enum View {
+    /// The close-up of the flat swatch (sensor 0): `closeup.{png,exr}`.
+    Closeup,
+    /// The full view of the draped cloth and the swatch (sensor 1): `full.{png,exr}`.
+    Full,
+    /// Both.
+    Both,
+}
 
 /// Arguments of `fabricgen generate`.
 #[derive(Args, Debug)]
@@ -42,19 +69,22 @@ pub struct GenerateArgs {
     /// Albedo resolution (pixels, square).
     #[arg(long, default_value_t = 512)]
     pub albedo_size: usize,
-    /// Render the close-up after writing the scene.
+    /// Render the scene after writing it (the close-up unless --view says otherwise).
     #[arg(long)]
     pub render: bool,
+    /// Which camera --render renders.
+    #[arg(long, value_enum, default_value_t = View::Closeup, requires = "render")]
+    pub view: View,
     /// Samples per pixel for --render.
     #[arg(long, default_value_t = 64)]
     pub spp: u32,
     /// Image size for --render.
     #[arg(long, default_value_t = 256)]
     pub res: u32,
-    /// Use this cloth mesh (a path as the scene should name it, relative to
-    /// DIR) instead of writing DIR/cloth_draped.obj.
+    /// An existing cloth mesh (.obj, .ply, .gltf, .glb, with UVs) to drape
+    /// the fabric on: referenced by the scene, never written.
     #[arg(long)]
-    pub mesh: Option<String>,
+    pub mesh: Option<PathBuf>,
 }
 
 fn read_photo(path: &Path) -> Result<Photo> {
@@ -79,6 +109,104 @@ fn read_photo(path: &Path) -> Result<Photo> {
     })
 }
 
+/// `p` made absolute: its longest existing prefix canonicalised (symbolic
+/// links and `..` resolved), the rest appended lexically.
+fn absolute(p: &Path) -> Result<PathBuf> {
+    let p = std::path::absolute(p).with_context(|| format!("resolving {}", p.display()))?;
+    let mut existing = p.as_path();
+    let mut rest: Vec<Component> = Vec::new();
+    loop {
+        if let Ok(c) = std::fs::canonicalize(existing) {
+            let mut out = c;
+            for comp in rest.iter().rev() {
+                match comp {
+                    Component::ParentDir => {
+                        out.pop();
+                    }
+                    Component::CurDir => {}
+                    other => out.push(other.as_os_str()),
+                }
+            }
+            return Ok(out);
+        }
+        let Some(parent) = existing.parent() else {
+            return Ok(p.clone());
+        };
+        if let Some(last) = existing.components().next_back() {
+            rest.push(last);
+        }
+        existing = parent;
+    }
+}
+
+/// How `scene.xml` in `dir` names `file`: the relative path from `dir`,
+/// `/`-separated, or the absolute path when the two share no root.
+fn scene_relative(dir: &Path, file: &Path) -> Result<String> {
+    let (dir, file) = (absolute(dir)?, absolute(file)?);
+    let d: Vec<Component> = dir.components().collect();
+    let f: Vec<Component> = file.components().collect();
+    let common = d.iter().zip(&f).take_while(|(a, b)| a == b).count();
+    let as_text = |c: &Component| {
+        c.as_os_str()
+            .to_str()
+            .map(str::to_string)
+            .with_context(|| format!("the path {} is not valid UTF-8", file.display()))
+    };
+    if common == 0 {
+        return file
+            .to_str()
+            .map(|s| s.replace('\\', "/"))
+            .with_context(|| format!("the path {} is not valid UTF-8", file.display()));
+    }
+    let mut parts: Vec<String> = vec!["..".into(); d.len() - common];
+    for c in &f[common..] {
+        parts.push(as_text(c)?);
+    }
+    Ok(parts.join("/"))
+}
+
+/// Checks the `--mesh` file (it exists, reads, has UVs) and returns its
+/// shape plugin.
+fn mesh_plugin(mesh: &Path) -> Result<&'static str> {
+    if !mesh.is_file() {
+        bail!("--mesh {}: no such file", mesh.display());
+    }
+    let ext = mesh
+        .extension()
+        .and_then(|e| e.to_str())
+        .map(str::to_ascii_lowercase)
+        .unwrap_or_default();
+    let (plugin, read) = match ext.as_str() {
+        "obj" => ("obj", renderer::meshio::obj::read(mesh, false)),
+        "ply" => ("ply", renderer::meshio::ply::read(mesh, false)),
+        "gltf" | "glb" => (
+            "gltf",
+            renderer::meshio::gltf::read(mesh, renderer::meshio::gltf::Selection::All),
+        ),
+        _ => bail!(
+            "--mesh {}: expected an .obj, .ply, .gltf or .glb file",
+            mesh.display()
+        ),
+    };
+    let m = read.map_err(|e| anyhow::anyhow!("--mesh {}: {e}", mesh.display()))?;
+    if m.uvs.is_none() {
+        bail!(
+            "--mesh {}: the mesh has no texture coordinates; the fabric is mapped by UV",
+            mesh.display()
+        );
+    }
+    Ok(plugin)
+}
+
+/// The render outputs of `view`: (sensor index, file stem).
+fn views(view: View) -> &'static [(usize, &'static str)] {
+    match view {
+        View::Closeup => &[(0, "closeup")],
+        View::Full => &[(1, "full")],
+        View::Both => &[(0, "closeup"), (1, "full")],
+    }
+}
+
 /// Runs `fabricgen generate`.
 pub fn run(args: &GenerateArgs) -> Result<()> {
     if !(8..=8192).contains(&args.albedo_size) {
@@ -87,6 +215,49 @@ pub fn run(args: &GenerateArgs) -> Result<()> {
             args.albedo_size
         );
     }
+    let dir = &args.output;
+    let mut files = scene_xml::SceneFiles::default();
+    if let Some(m) = &args.mesh {
+        files.mesh_type = mesh_plugin(m)?.into();
+        files.mesh = scene_relative(dir, m)?;
+        if files.mesh.contains('$') {
+            bail!(
+                "--mesh {}: a `$` in the path would be read as a scene variable",
+                m.display()
+            );
+        }
+    }
+
+    // every file this run writes, checked against what it reads
+    let mut outputs: Vec<(String, PathBuf)> = vec![
+        ("the draft".into(), dir.join(&files.draft)),
+        ("the parameters".into(), dir.join("params.json")),
+        ("the albedo".into(), dir.join(&files.albedo)),
+        ("the scene".into(), dir.join("scene.xml")),
+    ];
+    if args.mesh.is_none() {
+        outputs.push(("the cloth mesh".into(), dir.join(&files.mesh)));
+    }
+    if args.render {
+        for (_, stem) in views(args.view) {
+            for ext in ["png", "exr"] {
+                outputs.push(("the render".into(), dir.join(format!("{stem}.{ext}"))));
+            }
+        }
+    }
+    let mut inputs: Vec<Named> = Vec::new();
+    if let Some(p) = &args.image {
+        inputs.push(("the photo (--image)", p));
+    }
+    if let Some(m) = &args.mesh {
+        inputs.push(("the mesh (--mesh)", m));
+    }
+    let named: Vec<Named> = outputs
+        .iter()
+        .map(|(w, p)| (w.as_str(), p.as_path()))
+        .collect();
+    refuse_overwrite(&inputs, &named)?;
+
     let image = args.image.as_deref().map(read_photo).transpose()?;
     let llm = match (&args.llm, &args.model) {
         (Some(url), Some(model)) => Some(LlmConfig {
@@ -101,15 +272,10 @@ pub fn run(args: &GenerateArgs) -> Result<()> {
         albedo_size: args.albedo_size,
         image,
         llm,
-        collection: Some(Collection::discover()),
+        collection: None,
     };
     let g = generate::generate(&args.prompt, &opts);
-    let dir = &args.output;
     std::fs::create_dir_all(dir).with_context(|| format!("creating {}", dir.display()))?;
-    let mut files = scene_xml::SceneFiles::default();
-    if let Some(m) = &args.mesh {
-        files.mesh = m.clone();
-    }
 
     // draft with the yarn sizes
     let mut draft = g.draft.clone();
@@ -135,8 +301,10 @@ pub fn run(args: &GenerateArgs) -> Result<()> {
     png.save(dir.join(&files.albedo))
         .with_context(|| format!("writing {}", files.albedo))?;
 
-    std::fs::write(dir.join(&files.mesh), scene_xml::cloth_obj(96))
-        .context("writing the cloth mesh")?;
+    if args.mesh.is_none() {
+        std::fs::write(dir.join(&files.mesh), scene_xml::cloth_obj(96))
+            .context("writing the cloth mesh")?;
+    }
     let scene_path = dir.join("scene.xml");
     std::fs::write(&scene_path, scene_xml::scene_xml(&g, &files)).context("writing scene.xml")?;
 
@@ -160,45 +328,45 @@ pub fn run(args: &GenerateArgs) -> Result<()> {
     for n in &g.notes {
         println!("note: {n}");
     }
-    println!(
-        "wrote {}/{{draft.wif, params.json, albedo.png, cloth_draped.obj, scene.xml}}",
-        dir.display()
-    );
+    let mesh_note = match &args.mesh {
+        Some(_) => format!(" (the cloth is {})", files.mesh),
+        None => String::new(),
+    };
+    let written = if args.mesh.is_none() {
+        "draft.wif, params.json, albedo.png, cloth_draped.obj, scene.xml"
+    } else {
+        "draft.wif, params.json, albedo.png, scene.xml"
+    };
+    println!("wrote {}/{{{written}}}{mesh_note}", dir.display());
     if args.render {
-        render(&scene_path, args)?;
+        for &(sensor, stem) in views(args.view) {
+            render(&scene_path, args, sensor, stem)?;
+        }
     }
     Ok(())
 }
 
-fn render(scene: &Path, args: &GenerateArgs) -> Result<()> {
+fn render(scene: &Path, args: &GenerateArgs, sensor: usize, stem: &str) -> Result<()> {
     let defines = vec![
         ("spp".to_string(), args.spp.to_string()),
         ("res".to_string(), args.res.to_string()),
     ];
-    let loaded = match renderer::loader::load_scene(scene, &defines) {
-        Ok(l) => l,
-        Err(renderer::error::SceneError::UnknownPlugin { plugin, .. }) if plugin == "fabric" => {
-            println!("render skipped: this build's renderer has no `fabric` material plugin yet (issue: the fabric material); scene.xml is ready for it");
-            return Ok(());
-        }
-        Err(e) => return Err(e.into()),
-    };
+    let loaded = renderer::loader::load_scene_sensor(scene, &defines, sensor)?;
     for w in &loaded.warnings {
-        if !w.message.contains("only the first sensor") {
-            eprintln!("{w}");
-        }
+        eprintln!("{w}");
     }
     let img = renderer::render::render(&loaded.scene, args.spp, args.seed, &|_| {});
     if img.pixels.iter().any(|p| !p.is_finite()) {
         bail!("the render produced non-finite pixels; nothing written");
     }
     for ext in ["exr", "png"] {
-        let out = args.output.join(format!("closeup.{ext}"));
+        let out = args.output.join(format!("{stem}.{ext}"));
         img.write(&out)
             .with_context(|| format!("writing {}", out.display()))?;
     }
     println!(
-        "rendered the close-up: {}/closeup.{{png,exr}}",
+        "rendered the {} (sensor {sensor}): {}/{stem}.{{png,exr}}",
+        if sensor == 0 { "close-up" } else { "full view" },
         args.output.display()
     );
     Ok(())

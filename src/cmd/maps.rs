@@ -174,11 +174,44 @@ fn flat<V: Copy + Into<[f32; 3]>>(v: &[V]) -> Vec<f32> {
     v.iter().flat_map(|&c| c.into()).collect()
 }
 
+/// The files `run` may write under `-o`.
+const OUTPUT_FILES: [&str; 10] = [
+    "normal.png",
+    "tangent.png",
+    "height.png",
+    "yarn_id.png",
+    "flyaway.png",
+    "normal.exr",
+    "tangent.exr",
+    "height.exr",
+    "yarn_id.exr",
+    "flyaway.exr",
+];
+
+/// Fails when `-o` is the input draft file or one of the maps would land on it.
+fn check_outputs(a: &MapsArgs) -> anyhow::Result<()> {
+    let input = Path::new(&a.draft);
+    if !input.is_file() {
+        return Ok(());
+    }
+    if super::outputs::same_file(&a.out, input) {
+        bail!(
+            "refusing to use the input draft {} as the output folder (-o)",
+            input.display()
+        );
+    }
+    let files: Vec<PathBuf> = OUTPUT_FILES.iter().map(|f| a.out.join(f)).collect();
+    let outputs: Vec<super::outputs::Named> =
+        files.iter().map(|p| ("a map", p.as_path())).collect();
+    super::outputs::refuse_overwrite(&[("the input draft", input)], &outputs)
+}
+
 /// Runs the subcommand.
 pub fn run(a: &MapsArgs) -> anyhow::Result<()> {
     if a.size == 0 || a.size > 16384 {
         bail!("--size must lie in 1..=16384, got {}", a.size);
     }
+    check_outputs(a)?;
     let (draft, defaults) = load(&a.draft)?;
     let p = params(a, defaults);
     let model = WovenModel::new(&draft, &p).context("building the woven model")?;

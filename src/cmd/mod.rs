@@ -5,5 +5,6 @@ pub mod draft;
 pub mod generate;
 pub mod info;
 pub mod maps;
+pub mod outputs;
 pub mod render;
 pub mod similarity;

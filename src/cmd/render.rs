@@ -1,8 +1,10 @@
-//! `fabricgen render SCENE.xml [-o OUT.exr|OUT.png] [-D name=value]... [--spp N] [--sampler NAME] [-t THREADS] [--seed S]`
+//! `fabricgen render SCENE.xml [-o OUT.exr|OUT.png] [-D name=value]... [-s SENSOR] [--spp N] [--sampler NAME] [-t THREADS] [--seed S]`
 //!
 //! Mitsuba's command-line conventions: `-D` overrides a `<default>` of the
-//! scene; without `-o` the image is written next to the scene as
-//! `<scene>.exr`. The output type follows the extension: EXR is linear
+//! scene; `-s`/`--sensor N` renders the scene's sensor N, counted from 0 in
+//! file order (default 0, as `mitsuba -s N`); without `-o` the image is
+//! written next to the scene as `<scene>.exr`. The output may not be the
+//! scene or any file the scene reads (see [`super::outputs`]). The output type follows the extension: EXR is linear
 //! float RGB, PNG is sRGB-encoded 8-bit. `--sampler` replaces the scene's
 //! sampler (`independent`, `stratified`, `multijitter`, `ldsampler` or our
 //! `zsobol`; the jittered ones jitter); the sample count is rounded as that
@@ -27,6 +29,9 @@ pub struct RenderArgs {
     /// Override a scene `<default>`: `-D spp=64`.
     #[arg(short = 'D', value_name = "NAME=VALUE")]
     pub defines: Vec<String>,
+    /// The sensor to render: its index among the scene's sensors in file order.
+    #[arg(short = 's', long, default_value_t = 0)]
+    pub sensor: usize,
     /// Samples per pixel (overrides the scene's sampler).
     #[arg(long)]
     pub spp: Option<u32>,
@@ -65,6 +70,31 @@ pub fn parse_defines(defines: &[String]) -> Result<Vec<(String, String)>> {
         .collect()
 }
 
+/// Fails when `output` is the scene or a file the scene reads.
+fn refuse_overwriting_inputs(
+    scene: &std::path::Path,
+    defines: &[(String, String)],
+    output: &std::path::Path,
+) -> Result<()> {
+    let opts = renderer::xml::LoadOptions {
+        defines: defines.to_vec(),
+    };
+    let inputs = renderer::xml::load_file(scene, &opts)?.input_files();
+    let named: Vec<super::outputs::Named> = inputs
+        .iter()
+        .enumerate()
+        .map(|(i, p)| {
+            let what = if i == 0 {
+                "the scene"
+            } else {
+                "a file the scene reads"
+            };
+            (what, p.as_path())
+        })
+        .collect();
+    super::outputs::refuse_overwrite(&named, &[("the output image", output)])
+}
+
 /// Runs `fabricgen render`.
 pub fn run(args: &RenderArgs) -> Result<()> {
     let defines = parse_defines(&args.defines)?;
@@ -90,8 +120,9 @@ pub fn run(args: &RenderArgs) -> Result<()> {
         .num_threads(args.threads.unwrap_or(0))
         .build()
         .context("creating the thread pool")?;
+    refuse_overwriting_inputs(&args.scene, &defines, &output)?;
     // Scene errors name their file, line and column themselves.
-    let loaded = renderer::loader::load_scene(&args.scene, &defines)?;
+    let loaded = renderer::loader::load_scene_sensor(&args.scene, &defines, args.sensor)?;
     for w in &loaded.warnings {
         eprintln!("{w}");
     }

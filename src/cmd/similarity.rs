@@ -9,7 +9,7 @@
 //! drafts of the other families (mean). Families with no real draft in the
 //! collection are listed as such.
 
-use anyhow::Result;
+use anyhow::{Context, Result};
 use clap::Args;
 use fabric::generate::{
     self,
@@ -20,8 +20,8 @@ use std::path::PathBuf;
 /// Arguments of `fabricgen similarity`.
 #[derive(Args, Debug)]
 pub struct SimilarityArgs {
-    /// A folder of WIF files added to the embedded curated collection
-    /// (default: `$FABRICGEN_WIF_DIR`, `../shared/data/wif` or `../../shared/data/wif` when present).
+    /// A folder of WIF files to add to the embedded collection (the real
+    /// drafts of `fabric/data/wif/` and `fabric/data/wif-collection/`).
     #[arg(long)]
     pub wif_dir: Option<PathBuf>,
 }
@@ -40,14 +40,11 @@ const PROMPTS: &[&str] = &[
 
 /// Runs the bench.
 pub fn run(args: &SimilarityArgs) -> Result<()> {
-    let mut c = match &args.wif_dir {
-        Some(d) => {
-            let mut c = Collection::embedded();
-            c.add_dir(d);
-            c
-        }
-        None => Collection::discover(),
-    };
+    let mut c = Collection::embedded();
+    if let Some(d) = &args.wif_dir {
+        c.add_dir(d)
+            .with_context(|| format!("reading the WIF folder {}", d.display()))?;
+    }
     c.drafts.sort_by(|a, b| a.name.cmp(&b.name));
     println!(
         "WIF collection: {} drafts within 16 x 16 obeying the rules, {} files skipped",

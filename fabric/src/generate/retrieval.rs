@@ -62,7 +62,10 @@ impl Collection {
             .get_or_init(|| {
                 let mut c = Self::default();
                 for (name, bytes) in EMBEDDED {
-                    c.add(name, crate::wif::read_bytes(bytes).and_then(|w| w.drawdown()));
+                    c.add(
+                        name,
+                        crate::wif::read_bytes(bytes).and_then(|w| w.drawdown()),
+                    );
                 }
                 c
             })

@@ -11,12 +11,14 @@
 //! `flyaway_density`, `seed`. If they change, change [`fabric_bsdf`].
 //!
 //! Layout (1 unit = 1 cm, y up): a 200 cm ground; the draped cloth
-//! (`cloth_draped.obj`, written beside the scene by [`cloth_obj`]: a 30 cm
-//! square falling over a rounded form, with UVs over [0, 1]) at the origin;
-//! an 8 cm flat swatch at x = 24. Cameras: the **close-up** of the swatch
-//! first (the one our renderer renders; Mitsuba's sensor 0), the **full
-//! view** second (Mitsuba `sensor=1`). Light: one 30 cm area light above
-//! and a dim constant environment.
+//! ([`SceneFiles::mesh`]: by default `cloth_draped.obj`, written beside the
+//! scene by [`cloth_obj`], a 30 cm square falling over a rounded form, with
+//! UVs over [0, 1]; or a mesh of the user's, referenced where it is) at the
+//! origin; an 8 cm flat swatch at x = 24. Cameras, numbered in file order as
+//! Mitsuba numbers them: the **close-up** of the swatch is sensor 0 (what
+//! `fabricgen render` and Mitsuba render by default), the **full view**
+//! sensor 1 (`fabricgen render --sensor 1`, `mitsuba -s 1`). Light: one 30 cm
+//! area light above and a dim constant environment.
 
 use super::{ColorMode, Generated};
 
@@ -34,8 +36,11 @@ pub struct SceneFiles {
     pub draft: String,
     /// The albedo.
     pub albedo: String,
-    /// The draped mesh.
+    /// The draped mesh, as the scene names it (relative to the scene's
+    /// folder, `/`-separated; XML-escaped when written).
     pub mesh: String,
+    /// Its shape plugin: `obj`, `ply` or `gltf`.
+    pub mesh_type: String,
 }
 
 impl Default for SceneFiles {
@@ -44,8 +49,18 @@ impl Default for SceneFiles {
             draft: "draft.wif".into(),
             albedo: "albedo.png".into(),
             mesh: "cloth_draped.obj".into(),
+            mesh_type: "obj".into(),
         }
     }
+}
+
+/// `s` as XML attribute text (`&`, `<`, `>`, `"`, `'` as entities).
+fn xml_attr(s: &str) -> String {
+    s.replace('&', "&amp;")
+        .replace('<', "&lt;")
+        .replace('>', "&gt;")
+        .replace('"', "&quot;")
+        .replace('\'', "&apos;")
 }
 
 fn rgb(c: [f32; 3]) -> String {
@@ -174,7 +189,7 @@ pub fn scene_xml(g: &Generated, files: &SceneFiles) -> String {
         <rgb name="reflectance" value="0.35, 0.35, 0.35"/>
     </bsdf>
 
-    <shape type="obj">
+    <shape type="{mesh_type}">
         <string name="filename" value="{mesh}"/>
         <ref id="fabric_cloth"/>
     </shape>
@@ -210,7 +225,8 @@ pub fn scene_xml(g: &Generated, files: &SceneFiles) -> String {
 </scene>
 "#,
         seed = g.seed,
-        mesh = files.mesh,
+        mesh = xml_attr(&files.mesh),
+        mesh_type = files.mesh_type,
     )
 }
 

@@ -50,8 +50,21 @@ pub struct LoadStats {
     pub shapes: usize,
 }
 
-/// Loads a scene file; `defines` are `-D name=value` overrides.
+/// Loads a scene file; `defines` are `-D name=value` overrides. The scene
+/// is seen through its first sensor ([`load_scene_sensor`] picks another).
 pub fn load_scene(path: &Path, defines: &[(String, String)]) -> Result<LoadedScene, SceneError> {
+    load_scene_sensor(path, defines, 0)
+}
+
+/// [`load_scene`] seen through sensor `sensor`: the index among the
+/// scene's `<sensor>` elements in document order (includes in place), as
+/// Mitsuba numbers them (`mitsuba -s N`, `mi.render(scene, sensor=N)`).
+/// Every sensor is built, so an error in any of them is reported.
+pub fn load_scene_sensor(
+    path: &Path,
+    defines: &[(String, String)],
+    sensor: usize,
+) -> Result<LoadedScene, SceneError> {
     let start = Instant::now();
     let xml = xml::load_file(
         path,
@@ -59,7 +72,7 @@ pub fn load_scene(path: &Path, defines: &[(String, String)]) -> Result<LoadedSce
             defines: defines.to_vec(),
         },
     )?;
-    build(xml, start)
+    build(xml, start, sensor)
 }
 
 /// Loads a scene from a string; relative file names resolve against `virtual_path`'s folder.
@@ -76,7 +89,7 @@ pub fn load_scene_str(
             defines: defines.to_vec(),
         },
     )?;
-    build(xml, start)
+    build(xml, start, 0)
 }
 
 /// Mutable state shared by the plugin builders.
@@ -128,7 +141,7 @@ impl Builder {
     }
 }
 
-fn build(xml: xml::LoadedXml, start: Instant) -> Result<LoadedScene, SceneError> {
+fn build(xml: xml::LoadedXml, start: Instant, sensor: usize) -> Result<LoadedScene, SceneError> {
     let root = &xml.root;
     let mut b = Builder {
         warnings: xml.warnings,
@@ -153,19 +166,27 @@ fn build(xml: xml::LoadedXml, start: Instant) -> Result<LoadedScene, SceneError>
         None => integrator::default_integrator(),
     };
     let sensors = props.children_of("sensor");
-    let Some(sensor_node) = sensors.first() else {
+    if sensors.is_empty() {
         return Err(SceneError::invalid(
             root.loc.clone(),
             "the scene has no <sensor>: expected one camera",
         ));
-    };
-    if let Some(extra) = sensors.get(1) {
-        b.warnings.push(Warning {
-            loc: extra.loc.clone(),
-            message: "only the first sensor is rendered".into(),
-        });
     }
-    let sensor = sensor::build(&mut b, sensor_node)?;
+    if sensor >= sensors.len() {
+        return Err(SceneError::invalid(
+            root.loc.clone(),
+            format!(
+                "sensor {sensor} asked for, but the scene has {} sensor{} (numbered from 0 in file order)",
+                sensors.len(),
+                if sensors.len() == 1 { "" } else { "s" }
+            ),
+        ));
+    }
+    let mut built = Vec::with_capacity(sensors.len());
+    for n in &sensors {
+        built.push(sensor::build(&mut b, n)?);
+    }
+    let sensor = built.swap_remove(sensor);
     for n in props.children_of("shape") {
         shape::build(&mut b, n)?;
     }

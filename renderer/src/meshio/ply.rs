@@ -136,14 +136,14 @@ mod tests {
         let m = read(&p, false).unwrap();
         assert_eq!(m.indices, vec![[0, 1, 2], [0, 2, 3]]);
         assert_eq!(m.uvs.as_ref().unwrap()[2], Vec2::new(1.0, 1.0));
+        // the Stanford bunny of the Mitsuba tutorials, binary little-endian
+        // (its header: 35947 vertices, 69451 triangles)
         let bunny = Path::new(concat!(
             env!("CARGO_MANIFEST_DIR"),
-            "/../../shared/data/mitsuba-scenes/meshes/bunny.ply"
+            "/../reference/bunny_ply/bunny.ply"
         ));
-        if bunny.exists() {
-            let b = read(bunny, false).unwrap();
-            assert!(b.indices.len() > 10_000 && b.positions.len() > 10_000);
-        }
+        let b = read(bunny, false).unwrap();
+        assert_eq!((b.positions.len(), b.indices.len()), (35947, 69451));
         std::fs::write(
             &p,
             "ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\nend_header\n0\n",

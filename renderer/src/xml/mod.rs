@@ -75,6 +75,7 @@
 //! ```
 
 mod element;
+mod inputs;
 mod location;
 mod node;
 mod parser;
@@ -105,6 +106,10 @@ pub struct LoadedXml {
     pub root: Node,
     /// Harmless problems (an unused define, ...), in the order met.
     pub warnings: Vec<Warning>,
+    /// The XML files read: the scene file, then each included file in the
+    /// order met (as resolved, not canonicalised). See also
+    /// [`LoadedXml::input_files`].
+    pub files: Vec<std::path::PathBuf>,
 }
 
 /// Loads the scene file `path` (and what it includes).

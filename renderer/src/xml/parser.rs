@@ -125,6 +125,8 @@ struct Parser {
     /// Folder of the top-level file.
     root_dir: PathBuf,
     warnings: Vec<Warning>,
+    /// Every file read, top-level first.
+    files: Vec<PathBuf>,
 }
 
 /// Loads `text` as the top-level scene file `path`.
@@ -147,6 +149,7 @@ pub(crate) fn load(text: &str, path: &Path, opts: &LoadOptions) -> Result<Loaded
         path_dirs: Vec::new(),
         root_dir: parent_dir(path),
         warnings: Vec::new(),
+        files: vec![path.to_path_buf()],
     };
     let ctx = FileCtx {
         file: Arc::new(path.to_path_buf()),
@@ -172,6 +175,7 @@ pub(crate) fn load(text: &str, path: &Path, opts: &LoadOptions) -> Result<Loaded
     Ok(LoadedXml {
         root,
         warnings: p.warnings,
+        files: p.files,
     })
 }
 
@@ -591,6 +595,9 @@ impl Parser {
             doc_dir: parent_dir(&path),
         };
         self.include_stack.push(canon);
+        if !self.files.contains(&path) {
+            self.files.push(path.clone());
+        }
         let name = elem.attr("name").map(str::to_string);
         let result = self.document(&text, &inc_ctx, Some((parent, name, elem.loc.clone())));
         self.include_stack.pop();

@@ -3,7 +3,7 @@
 
 use super::*;
 use glam::{Mat4, Vec3};
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 use std::sync::Arc;
 
 fn load(xml: &str) -> Result<LoadedXml, SceneError> {
@@ -866,42 +866,28 @@ fn props_conversions_and_children() {
 
 // ---------------------------------------------------------------- real scenes
 
-/// The shared data folder: `shared/` beside the checkout (`/work/main` →
-/// `/work/shared`; a worktree `/work/wt/x` → `/work/shared`), or `$FABRICGEN_SHARED`.
-fn shared_data() -> Option<PathBuf> {
-    let manifest = env!("CARGO_MANIFEST_DIR");
-    std::env::var_os("FABRICGEN_SHARED")
-        .map(PathBuf::from)
-        .into_iter()
-        .chain([
-            PathBuf::from(concat!(env!("CARGO_MANIFEST_DIR"), "/../../shared")),
-            PathBuf::from(manifest).join("../../../shared"),
-        ])
-        .map(|p| p.join("data"))
-        .find(|p| p.join("mitsuba-scenes/cbox.xml").exists())
+/// Real Mitsuba scenes in the repository: the tutorial scenes beside their
+/// references (`reference/cbox`, `reference/simple`) and the documentation
+/// scenes of `mitsuba-data` (`renderer/testdata/mitsuba-data`, see its
+/// `SOURCES.md`).
+fn repo(path: &str) -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join(path)
 }
 
 #[test]
-fn shared_scenes_load() {
-    let Some(shared) = shared_data() else {
-        eprintln!("skipping: shared data folder not found");
-        return;
-    };
+fn real_mitsuba_scenes_load() {
     let mut files = vec![
-        shared.join("mitsuba-scenes/cbox.xml"),
-        shared.join("mitsuba-scenes/simple.xml"),
+        repo("../reference/cbox/scene.xml"),
+        repo("../reference/simple/scene.xml"),
     ];
-    let docs = shared.join("mitsuba-data/docs/scenes");
-    let Ok(entries) = std::fs::read_dir(&docs) else {
-        eprintln!("skipping: {} not found", docs.display());
-        return;
-    };
-    let mut doc_files: Vec<_> = entries
+    let docs = repo("testdata/mitsuba-data/docs/scenes");
+    let mut doc_files: Vec<_> = std::fs::read_dir(&docs)
+        .unwrap_or_else(|e| panic!("{}: {e}", docs.display()))
         .filter_map(|e| e.ok().map(|e| e.path()))
         .filter(|p| p.extension().is_some_and(|x| x == "xml"))
         .collect();
     doc_files.sort();
-    assert!(!doc_files.is_empty());
+    assert_eq!(doc_files.len(), 4, "{doc_files:?}");
     files.extend(doc_files);
     for f in files {
         let name = f.file_name().unwrap().to_string_lossy().to_string();
@@ -924,12 +910,8 @@ fn shared_scenes_load() {
 
 #[test]
 fn cbox_structure() {
-    let Some(shared) = shared_data() else {
-        eprintln!("skipping: shared data folder not found");
-        return;
-    };
     let l = load_file(
-        &shared.join("mitsuba-scenes/cbox.xml"),
+        &repo("../reference/cbox/scene.xml"),
         &LoadOptions::default(),
     )
     .unwrap();
@@ -953,9 +935,61 @@ fn cbox_structure() {
         .unwrap();
     let path = Props::new(&light.node).path("filename").unwrap().unwrap();
     assert!(
-        path.ends_with("mitsuba-scenes/meshes/cbox_luminaire.obj") && path.exists(),
+        path.ends_with("reference/cbox/meshes/cbox_luminaire.obj") && path.exists(),
         "{}",
         path.display()
+    );
+}
+
+#[test]
+fn input_files_are_the_scene_its_includes_and_the_files_it_names() {
+    // the veach MIS scene: one include, five meshes named in the include and
+    // found in the top-level scene's folder (not the include's, not <path>)
+    let scene = repo("testdata/mitsuba-data/docs/scenes/integrator_direct_both.xml");
+    let l = load_file(&scene, &LoadOptions::default()).unwrap();
+    let names: Vec<String> = l
+        .input_files()
+        .iter()
+        .map(|p| p.to_string_lossy().replace('\\', "/"))
+        .collect();
+    assert!(
+        names[0].ends_with("docs/scenes/integrator_direct_both.xml"),
+        "{names:?}"
+    );
+    assert!(
+        names[1].ends_with("docs/scenes/include/veach_mis.xml"),
+        "{names:?}"
+    );
+    let meshes: Vec<&String> = names.iter().filter(|n| n.ends_with(".obj")).collect();
+    assert_eq!(meshes.len(), 5, "{names:?}");
+    assert!(meshes
+        .iter()
+        .all(|m| m.contains("docs/scenes/meshes/veach/")));
+    assert_eq!(names.len(), 7, "{names:?}");
+
+    // a weave spec is not a file; a shared (referenced) node counts once
+    let dir = std::env::temp_dir().join(format!("fabricgen-xml-inputs-{}", std::process::id()));
+    std::fs::create_dir_all(dir.join("inc")).unwrap();
+    std::fs::write(dir.join("tex.png"), b"not read by the XML layer").unwrap();
+    std::fs::write(
+        dir.join("inc/part.xml"),
+        r#"<scene version="3.0.0"><default name="n" value="tex.png"/></scene>"#,
+    )
+    .unwrap();
+    let xml = r#"<scene version="3.0.0">
+        <include filename="inc/part.xml"/>
+        <texture type="bitmap" id="t"><string name="filename" value="$n"/></texture>
+        <bsdf type="fabric" id="f"><string name="draft" value="twill 2/2 Z"/><ref name="albedo" id="t"/></bsdf>
+        <bsdf type="twosided"><ref id="f"/></bsdf>
+    </scene>"#;
+    let l = load_str(xml, &dir.join("scene.xml"), &LoadOptions::default()).unwrap();
+    assert_eq!(
+        l.input_files(),
+        vec![
+            dir.join("scene.xml"),
+            dir.join("inc/part.xml"),
+            dir.join("tex.png")
+        ]
     );
 }
 
