@@ -1,8 +1,10 @@
 //! `fabricgen generate` end to end: the files it writes, that they read back
 //! (the WIF draft equals the generated one and obeys the rules, the albedo
-//! PNG is seamless, the scene loads up to the fabric plugin), determinism for
-//! a seed, `--image`, and `--render` (renders when the renderer has the
-//! `fabric` plugin, else says it skipped).
+//! PNG is seamless, the scene loads), determinism for a seed, `--image`,
+//! `--render` with `--view closeup|full|both` (the same images as `render
+//! --sensor 0|1` of the written scene), `--mesh` (the mesh is referenced and
+//! never written, also through `../`), and that the files written do not
+//! depend on the working directory or on a `shared/` folder beside it.
 
 use std::path::{Path, PathBuf};
 use std::process::Command;
@@ -146,21 +148,14 @@ fn image_becomes_a_tileable_albedo() {
 }
 
 #[test]
-fn render_renders_or_says_it_skipped() {
+fn render_views_are_the_scene_sensors() {
     let out = dir("render");
-    let o = run(&[
-        "generate",
-        "ivory silk satin",
-        "--render",
-        "--spp",
-        "1",
-        "--res",
-        "16",
-        "-o",
-        out.to_str().unwrap(),
-        "--albedo-size",
-        "32",
-    ]);
+    let small = ["--spp", "1", "--res", "16", "--albedo-size", "32"];
+    let mut args = vec!["generate", "ivory silk satin", "--render"];
+    args.extend(small);
+    let o_dir = out.to_str().unwrap();
+    args.extend(["-o", o_dir]);
+    let o = run(&args);
     let stdout = String::from_utf8_lossy(&o.stdout);
     assert!(
         o.status.success(),
@@ -168,9 +163,218 @@ fn render_renders_or_says_it_skipped() {
         stdout,
         String::from_utf8_lossy(&o.stderr)
     );
-    let rendered = out.join("closeup.png").is_file();
-    assert!(rendered || stdout.contains("render skipped"), "{stdout}");
-    if rendered {
-        assert!(out.join("closeup.exr").is_file());
+    assert!(out.join("closeup.png").is_file() && out.join("closeup.exr").is_file());
+    assert!(!out.join("full.png").exists());
+    let closeup = std::fs::read(out.join("closeup.exr")).unwrap();
+
+    args.extend(["--view", "both"]);
+    let o = run(&args);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    assert_eq!(std::fs::read(out.join("closeup.exr")).unwrap(), closeup);
+    let full = std::fs::read(out.join("full.exr")).unwrap();
+    assert_ne!(full, closeup, "the full view is another camera");
+
+    // the same images as rendering the written scene's sensors 0 and 1
+    let scene = out.join("scene.xml");
+    for (sensor, expected) in [("0", &closeup), ("1", &full)] {
+        let img = out.join(format!("sensor{sensor}.exr"));
+        let o = run(&[
+            "render",
+            scene.to_str().unwrap(),
+            "--sensor",
+            sensor,
+            "--spp",
+            "1",
+            "-D",
+            "res=16",
+            "-q",
+            "-o",
+            img.to_str().unwrap(),
+        ]);
+        assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+        assert_eq!(&std::fs::read(&img).unwrap(), expected, "sensor {sensor}");
     }
+    // --view without --render is an error
+    let o = run(&["generate", "x", "--view", "full", "-o", o_dir]);
+    assert!(!o.status.success());
+}
+
+/// A 2 x 2 cm quad with UVs, as a user's own mesh.
+const QUAD_OBJ: &str = "# a user's mesh\nv -1 0 -1\nv 1 0 -1\nv 1 0 1\nv -1 0 1\nvt 0 0\nvt 1 0\nvt 1 1\nvt 0 1\nf 1/1 2/2 3/3\nf 1/1 3/3 4/4\n";
+
+#[test]
+fn mesh_is_referenced_and_never_written() {
+    let base = dir("mesh");
+    let out = base.join("out");
+    std::fs::create_dir_all(base.join("meshes/sub")).unwrap();
+    let mesh = base.join("meshes/garment.obj");
+    std::fs::write(&mesh, QUAD_OBJ).unwrap();
+    // the mesh through `../`, and a mesh where the generated cloth would go
+    std::fs::create_dir_all(out.join("sub")).unwrap();
+    let inside = out.join("cloth_draped.obj");
+    std::fs::write(&inside, QUAD_OBJ).unwrap();
+    for (given, expected_ref) in [
+        (
+            base.join("meshes/sub/../garment.obj"),
+            "../meshes/garment.obj",
+        ),
+        (out.join("sub/../cloth_draped.obj"), "cloth_draped.obj"),
+    ] {
+        let o = run(&[
+            "generate",
+            "navy wool twill",
+            "--albedo-size",
+            "32",
+            "--mesh",
+            given.to_str().unwrap(),
+            "-o",
+            out.to_str().unwrap(),
+        ]);
+        assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+        assert_eq!(std::fs::read_to_string(&mesh).unwrap(), QUAD_OBJ);
+        assert_eq!(std::fs::read_to_string(&inside).unwrap(), QUAD_OBJ);
+        let xml = std::fs::read_to_string(out.join("scene.xml")).unwrap();
+        assert!(
+            xml.contains(&format!(
+                "<shape type=\"obj\">\n        <string name=\"filename\" value=\"{expected_ref}\"/>"
+            )),
+            "{xml}"
+        );
+        // the scene loads with the user's 2 triangles as the cloth
+        let l = renderer::loader::load_scene(&out.join("scene.xml"), &[]).unwrap();
+        assert_eq!(
+            l.stats.triangles,
+            2 + 2 + 2 + 2,
+            "quad + swatch + ground + light"
+        );
+    }
+    // not a mesh, no UVs, missing: errors naming the file, nothing written
+    let no_uv = base.join("meshes/no_uv.obj");
+    std::fs::write(&no_uv, "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n").unwrap();
+    let fresh = base.join("fresh");
+    for (m, why) in [
+        (no_uv.clone(), "no texture coordinates"),
+        (base.join("meshes/none.obj"), "no such file"),
+        (out.join("scene.xml"), "expected an .obj"),
+    ] {
+        let o = run(&[
+            "generate",
+            "x",
+            "--mesh",
+            m.to_str().unwrap(),
+            "-o",
+            fresh.to_str().unwrap(),
+        ]);
+        let err = String::from_utf8_lossy(&o.stderr);
+        assert!(!o.status.success() && err.contains(why), "{err}");
+        assert!(
+            err.contains(m.file_name().unwrap().to_str().unwrap()),
+            "{err}"
+        );
+        assert!(!fresh.exists(), "nothing is written on an error");
+    }
+}
+
+#[test]
+fn an_input_inside_the_output_folder_is_not_overwritten() {
+    let out = dir("photo_inside");
+    std::fs::create_dir_all(&out).unwrap();
+    let photo = out.join("albedo.png");
+    image::RgbImage::from_fn(16, 16, |x, y| {
+        image::Rgb([(x * 16) as u8, (y * 16) as u8, 90])
+    })
+    .save(&photo)
+    .unwrap();
+    let before = std::fs::read(&photo).unwrap();
+    let o = run(&[
+        "generate",
+        "cotton print",
+        "--image",
+        out.join("./albedo.png").to_str().unwrap(),
+        "-o",
+        out.to_str().unwrap(),
+    ]);
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert!(
+        !o.status.success() && err.contains("refusing to write the albedo"),
+        "{err}"
+    );
+    assert_eq!(std::fs::read(&photo).unwrap(), before);
+    assert!(!out.join("scene.xml").exists(), "nothing is written");
+}
+
+/// The files `generate` writes for `args`, run from `cwd` with `envs`.
+fn generate_in(cwd: &Path, out: &Path, envs: &[(&str, &Path)]) -> Vec<(String, Vec<u8>)> {
+    let mut c = Command::new(env!("CARGO_BIN_EXE_fabricgen"));
+    c.current_dir(cwd)
+        .args([
+            "generate",
+            "traditional plain cotton",
+            "--albedo-size",
+            "32",
+            "-o",
+        ])
+        .arg(out)
+        .env_remove("FABRICGEN_SHARED")
+        .env_remove("FABRICGEN_WIF_DIR");
+    for (k, v) in envs {
+        c.env(k, v);
+    }
+    let o = c.output().expect("run fabricgen");
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let mut files: Vec<(String, Vec<u8>)> = std::fs::read_dir(out)
+        .unwrap()
+        .map(|e| {
+            let p = e.unwrap().path();
+            (
+                p.file_name().unwrap().to_string_lossy().into_owned(),
+                std::fs::read(&p).unwrap(),
+            )
+        })
+        .collect();
+    files.sort();
+    files
+}
+
+#[test]
+fn output_does_not_depend_on_the_directory_or_a_shared_folder() {
+    let base = dir("cwd");
+    let alone = base.join("alone");
+    // a checkout with `shared/` beside it, whose WIF folder holds a plain
+    // weave that would win the tie of the collection's plain drafts by name
+    let work = base.join("beside/work");
+    let shared = base.join("beside/shared");
+    std::fs::create_dir_all(&alone).unwrap();
+    std::fs::create_dir_all(&work).unwrap();
+    std::fs::create_dir_all(shared.join("data/wif")).unwrap();
+    let plain = fabric::spec::parse_weave("plain").unwrap().draft().unwrap();
+    fabric::wif::write_file(&shared.join("data/wif/aaa-plain_decoy.wif"), &plain).unwrap();
+    let a = generate_in(&alone, &base.join("out_alone"), &[]);
+    let b = generate_in(
+        &work,
+        &base.join("out_beside"),
+        &[
+            ("FABRICGEN_SHARED", shared.as_path()),
+            ("FABRICGEN_WIF_DIR", shared.join("data/wif").as_path()),
+        ],
+    );
+    assert_eq!(
+        a.iter().map(|f| &f.0).collect::<Vec<_>>(),
+        [
+            "albedo.png",
+            "cloth_draped.obj",
+            "draft.wif",
+            "params.json",
+            "scene.xml"
+        ]
+    );
+    for (fa, fb) in a.iter().zip(&b) {
+        assert!(fa == fb, "{} differs", fa.0);
+    }
+    let params =
+        String::from_utf8_lossy(&a.iter().find(|f| f.0 == "params.json").unwrap().1).into_owned();
+    assert!(
+        params.contains("hw-12871") && !params.contains("decoy"),
+        "{params}"
+    );
 }
