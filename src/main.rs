@@ -1,13 +1,13 @@
 //! `fabricgen`: render Mitsuba 3 scenes, compare images, work with weaving
 //! drafts and the procedural yarn model, and generate fabrics from prompts.
 
-use clap::{Parser, Subcommand};
+use clap::{CommandFactory, FromArgMatches, Subcommand};
 use std::process::ExitCode;
 
 mod cmd;
 
 /// FabricGen-rs: a physically based path tracer for procedural woven fabric.
-#[derive(Parser)]
+#[derive(clap::Parser)]
 #[command(name = "fabricgen", version, about)]
 struct Cli {
     #[command(subcommand)]
@@ -37,7 +37,12 @@ enum Command {
 }
 
 fn main() -> ExitCode {
-    let cli = Cli::parse();
+    // An option given twice takes its last value (`--spp 64 --spp 1`), as in
+    // most command-line tools; `-D` collects every define (the last wins).
+    let matches = Cli::command()
+        .mut_subcommands(|s| s.args_override_self(true))
+        .get_matches();
+    let cli = Cli::from_arg_matches(&matches).unwrap_or_else(|e| e.exit());
     let result = match &cli.command {
         Command::Render(a) => cmd::render::run(a),
         Command::Compare(a) => cmd::compare::run(a),

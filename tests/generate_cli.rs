@@ -303,7 +303,7 @@ fn an_input_inside_the_output_folder_is_not_overwritten() {
     assert!(!out.join("scene.xml").exists(), "nothing is written");
 }
 
-/// The files `generate` writes for `args`, run from `cwd` with `envs`.
+/// The files `generate` writes, run from `cwd` with only `envs` set.
 fn generate_in(cwd: &Path, out: &Path, envs: &[(&str, &Path)]) -> Vec<(String, Vec<u8>)> {
     let mut c = Command::new(env!("CARGO_BIN_EXE_fabricgen"));
     c.current_dir(cwd)
@@ -315,8 +315,7 @@ fn generate_in(cwd: &Path, out: &Path, envs: &[(&str, &Path)]) -> Vec<(String, V
             "-o",
         ])
         .arg(out)
-        .env_remove("FABRICGEN_SHARED")
-        .env_remove("FABRICGEN_WIF_DIR");
+        .env_clear();
     for (k, v) in envs {
         c.env(k, v);
     }
@@ -340,8 +339,9 @@ fn generate_in(cwd: &Path, out: &Path, envs: &[(&str, &Path)]) -> Vec<(String, V
 fn output_does_not_depend_on_the_directory_or_a_shared_folder() {
     let base = dir("cwd");
     let alone = base.join("alone");
-    // a checkout with `shared/` beside it, whose WIF folder holds a plain
-    // weave that would win the tie of the collection's plain drafts by name
+    // a checkout with `shared/` beside it (and the variable that once named
+    // a WIF folder), whose WIF folder holds a plain weave that would win the
+    // tie of the collection's plain drafts by name if it were read
     let work = base.join("beside/work");
     let shared = base.join("beside/shared");
     std::fs::create_dir_all(&alone).unwrap();
@@ -353,10 +353,7 @@ fn output_does_not_depend_on_the_directory_or_a_shared_folder() {
     let b = generate_in(
         &work,
         &base.join("out_beside"),
-        &[
-            ("FABRICGEN_SHARED", shared.as_path()),
-            ("FABRICGEN_WIF_DIR", shared.join("data/wif").as_path()),
-        ],
+        &[("FABRICGEN_WIF_DIR", shared.join("data/wif").as_path())],
     );
     assert_eq!(
         a.iter().map(|f| &f.0).collect::<Vec<_>>(),

@@ -1,5 +1,5 @@
 //! sRGB transfer functions between 8-bit gamma-encoded values (as WIF colour
-//! tables hold them once rescaled, `spec/wif.md` section 6) and the linear RGB
+//! tables hold them once rescaled, `docs/wif.md` section 6) and the linear RGB
 //! the crate uses everywhere.
 //!
 //! Reference: IEC 61966-2-1:1999 (sRGB), the piecewise curve with the linear

@@ -3,12 +3,12 @@
 //! ## Conventions (used everywhere in this crate)
 //! - `cell(e, p)` is `true` where the **warp** end `e` lies over the weft pick
 //!   `p` on the face side (a rising-shed WIF drawdown, "warp up = 1",
-//!   `spec/wif.md` section 4).
+//!   `docs/wif.md` section 4).
 //! - Ends are columns `0..width`, left to right; end 0 is WIF end 1.
 //! - Picks are rows `0..height` in weaving order; pick 0 is WIF pick 1, the
 //!   first pick woven.
 //! - Pictures ([`Draft::to_text`], [`Draft::to_rgb8`]) put pick 0 at the
-//!   **bottom**, so a Z twill rises to the right (`spec/fabric-knowledge.md`
+//!   **bottom**, so a Z twill rises to the right (`docs/fabric-knowledge.md`
 //!   section 1). All flips happen only there.
 //! - Storage is row-major: `cells[p * width + e]`.
 //! - The warp runs along the fabric's +Y, the weft along +X.
@@ -19,7 +19,7 @@
 use crate::threads::Threads;
 
 /// Light warp and dark weft used to draw a draft whose colours are unknown
-/// (linear RGB), so the structure shows (`spec/wif.md` section 6).
+/// (linear RGB), so the structure shows (`docs/wif.md` section 6).
 pub const DEFAULT_WARP_COLOR: [f32; 3] = [0.80, 0.80, 0.80];
 /// See [`DEFAULT_WARP_COLOR`].
 pub const DEFAULT_WEFT_COLOR: [f32; 3] = [0.03, 0.03, 0.05];

@@ -6,10 +6,10 @@
 //! - **Draft matrix** `M[p][e]`: `p` = pick (weft row) `0..P` in weaving order,
 //!   `e` = end (warp column) `0..E` left to right, `true` = warp over weft on the
 //!   face side (a rising-shed WIF drawdown). Drawn with pick 0 at the **bottom**,
-//!   so a Z twill rises to the right (`spec/fabric-knowledge.md` section 1).
+//!   so a Z twill rises to the right (`docs/fabric-knowledge.md` section 1).
 //!   WIF end 1 is `e = 0`, WIF pick 1 is `p = 0`; flips happen only when drawing.
 //! - **Fabric coordinates** in cell units: `X = U·R_U·E`, `Y = V·R_V·P`; ends
-//!   (warp) run along +Y, picks (weft) along +X (`spec/woven-model.md` section 1).
+//!   (warp) run along +Y, picks (weft) along +X (`docs/woven-model.md` section 1).
 //! - Lengths are in cell units unless stated; yarn thickness and spacing in
 //!   millimetres; angles in radians in code.
 //! - Colours are linear RGB (`f32`); WIF tables (gamma-encoded sRGB) are

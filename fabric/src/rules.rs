@@ -1,5 +1,5 @@
 //! Weaving rules a valid draft obeys, checked on the repeat **cyclically**
-//! (the tile wraps), after `spec/fabric-knowledge.md` section 4.
+//! (the tile wraps), after `docs/fabric-knowledge.md` section 4.
 //!
 //! | rule | check | default limit |
 //! |---|---|---|

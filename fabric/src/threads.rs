@@ -4,12 +4,12 @@
 //! Conventions: colours are **linear** RGB in `0..=1` (WIF tables hold
 //! gamma-encoded sRGB; the reader converts). Thickness is the yarn diameter and
 //! spacing the centre-to-centre pitch (1/sett), both in **millimetres**
-//! (`spec/wif.md` section 3, "Spacing versus Thickness"). Each vector, when
+//! (`docs/wif.md` section 3, "Spacing versus Thickness"). Each vector, when
 //! present, has one entry per end (for the warp) or per pick (for the weft).
 //!
 //! Values read from WIF are the file's, converted to mm but not clamped:
 //! some writers put placeholders there (handweaving.net exports 0.0185 cm
-//! spacing, `spec/wif.md` section 3), so consumers should treat them as hints
+//! spacing, `docs/wif.md` section 3), so consumers should treat them as hints
 //! and clamp to a plausible range.
 
 /// Yarn data for the ends (warp) or the picks (weft) of a draft.

@@ -2,7 +2,7 @@
 //! face float structure and dominant albedo colour (CIEDE2000 bound); every
 //! generated draft obeys the weaving rules and every albedo is seamless.
 //!
-//! Expectations come from `spec/fabric-knowledge.md` (the fabric table, the
+//! Expectations come from `docs/fabric-knowledge.md` (the fabric table, the
 //! construction rules and the colour table), not from the generator's output.
 //! Face floats: the longest warp float on the face (a run of warp-up cells
 //! down an end) and the longest weft float on the face (a run of weft-up

@@ -9,7 +9,7 @@
 //! - World space is right-handed; units are the scene's. Angles in scene
 //!   files are degrees, radians in code.
 //! - Cameras look along their local +z, +y is image-up, +x is image-**left**
-//!   (Mitsuba 3; `spec/mitsuba-scene-format.md` §3). Image row 0 is the top.
+//!   (Mitsuba 3; `docs/mitsuba-scene-format.md` §3). Image row 0 is the top.
 //! - Shading frames have `z` = shading normal, `x` = normalised `dp_du`
 //!   projected onto the tangent plane, `y = z × x` ([`math::Frame`]).
 //! - BSDFs work in that local frame: `wo` points to the viewer (Mitsuba's

@@ -1,7 +1,7 @@
 //! Colour vocabulary: textile colour words to linear RGB, with modifiers, and
 //! CIELAB with the CIEDE2000 colour difference.
 //!
-//! Lookup order (`spec/fabric-knowledge.md` section 7): our curated textile
+//! Lookup order (`docs/fabric-knowledge.md` section 7): our curated textile
 //! table first (so `navy`, `indigo`, `khaki` and `linen` mean what a weaver
 //! means, not CSS's saturated values), then the xkcd colour survey (CC0), then
 //! the CSS named colours (MIT). Both lists are embedded from
@@ -23,7 +23,7 @@ use crate::color::srgb8_to_linear;
 const XKCD: &str = include_str!("../../data/colors/xkcd-colors.tsv");
 const CSS: &str = include_str!("../../data/colors/css-color-names.json");
 
-/// The curated textile colours (sRGB hex), `spec/fabric-knowledge.md` section 7
+/// The curated textile colours (sRGB hex), `docs/fabric-knowledge.md` section 7
 /// plus a few weaving words of ours (marked in the source).
 const TEXTILE: &[(&str, u32)] = &[
     ("raw denim", 0x22304D),

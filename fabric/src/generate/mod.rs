@@ -3,7 +3,7 @@
 //!
 //! The paper (FabricGen, section 3) used a fine-tuned LLM for drafts and a
 //! diffusion model for albedo; we cannot ship those weights, so the embedded
-//! generator is knowledge-based (`spec/fabric-knowledge.md`), deterministic
+//! generator is knowledge-based (`docs/fabric-knowledge.md`), deterministic
 //! for a seed, and an OpenAI-compatible LLM server is an option ([`llm`]).
 //!
 //! Pipeline of [`generate`]:

@@ -1,13 +1,13 @@
 //! Priors: from the fibre, the fabric and the prompt's words (fineness,
 //! sheen, wear, density) to yarn geometry and optics, each with its reason.
 //!
-//! Sources (all `spec/fabric-knowledge.md`): section 5 for counts and the
+//! Sources (all `docs/fabric-knowledge.md`): section 5 for counts and the
 //! diameter rule `d_mm = 0.0357 sqrt(tex / (rho phi))`, twist angles and
 //! plying; section 6 for the specular roughness and fuzz of each fibre,
 //! which become the SpongeCake fibre roughness `alpha` and the flyaway
 //! density of the fabric material; section 3 for typical counts per fabric.
 //! Wear follows the paper's yarn model (sliding and flyaway fibres grow with
-//! wear, `spec/woven-model.md` sections 5 and 7).
+//! wear, `docs/woven-model.md` sections 5 and 7).
 //!
 //! | output | from | rule |
 //! |---|---|---|

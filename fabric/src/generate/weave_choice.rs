@@ -1,6 +1,6 @@
 //! From prompt words to a weave: the family, its numbers and the draft.
 //!
-//! Rules (`spec/fabric-knowledge.md` sections 2, 3 and 8):
+//! Rules (`docs/fabric-knowledge.md` sections 2, 3 and 8):
 //! - a fabric name (`denim`, `gabardine`, `oxford`, `taffeta`...) picks its
 //!   row of the fabric table, which gives the weave and the defaults for
 //!   fibre and colours ([`NamedFabric`]);
@@ -105,7 +105,7 @@ pub struct NamedFabric {
     pub note: &'static str,
 }
 
-/// The fabric table (`spec/fabric-knowledge.md` section 3), binary rows and
+/// The fabric table (`docs/fabric-knowledge.md` section 3), binary rows and
 /// the stand-ins for the others.
 pub const FABRICS: &[NamedFabric] = &[
     NamedFabric {
@@ -478,7 +478,7 @@ fn default_move(n: usize) -> Option<usize> {
 }
 
 /// A crepe weave: seeded depth-first search on 8 x 8 for an irregular
-/// interlacing (`spec/fabric-knowledge.md` section 2, crepe row): rows with
+/// interlacing (`docs/fabric-knowledge.md` section 2, crepe row): rows with
 /// 3..=5 warp-up cells and cyclic floats of at most 3, columns the same, no
 /// diagonal or anti-diagonal run of 3 equal cells (no twill line), every
 /// weaving rule, minimal repeat 8 x 8. Candidate rows are tried in an order

@@ -1,6 +1,6 @@
 //! Plain weave and its relatives: basket/hopsack, oxford, warp and weft ribs.
 //!
-//! Rules from `spec/fabric-knowledge.md` section 2 (Watson's textile design
+//! Rules from `docs/fabric-knowledge.md` section 2 (Watson's textile design
 //! tradition), with `(x + 1) mod 2` so that end 0 is up on pick 0:
 //!
 //! | weave | cell rule | repeat (ends x picks) |

@@ -1,5 +1,5 @@
 //! Houndstooth: a colour-and-weave effect, 2/2 Z twill with a `k` dark + `k`
-//! light colour order in both warp and weft (`spec/fabric-knowledge.md`
+//! light colour order in both warp and weft (`docs/fabric-knowledge.md`
 //! section 2; k = 4 is the classic tooth, k = 2 the puppytooth).
 //!
 //! The draft's repeat is `lcm(4, 2k)` both ways so that weave and colour

@@ -8,7 +8,7 @@ use crate::Draft;
 
 /// Drawdown of a single-shaft threading: `cell(e, p)` = the treadle
 /// `treadling[p]` lifts the shaft `threading[e]` (rising shed,
-/// `spec/wif.md` section 4). `tieup[t]` lists the shafts treadle `t` lifts.
+/// `docs/wif.md` section 4). `tieup[t]` lists the shafts treadle `t` lifts.
 /// `None` if a sequence is empty or a treadle has no tie-up entry.
 pub fn drawdown(threading: &[usize], tieup: &[Vec<usize>], treadling: &[usize]) -> Option<Draft> {
     if treadling.iter().any(|&t| t >= tieup.len()) {

@@ -3,7 +3,7 @@
 //! A [`Weave`] is the structured form of the compact text spec
 //! (`crate::spec`): `Weave::draft` builds the repeat, `Display` prints the
 //! canonical text, which parses back to the same weave. Constructors follow
-//! `spec/fabric-knowledge.md` section 2; one file per family:
+//! `docs/fabric-knowledge.md` section 2; one file per family:
 //!
 //! | file | weaves |
 //! |---|---|

@@ -1,5 +1,5 @@
 //! Overshot and monk's belt: block weaves with a pattern weft floating over
-//! blocks, alternating with tabby picks (`spec/fabric-knowledge.md` section 2).
+//! blocks, alternating with tabby picks (`docs/fabric-knowledge.md` section 2).
 //!
 //! Shafts are 1-based in this text, 0-based in the code. Tabby is 1+3 against
 //! 2+4; threadings alternate odd and even shafts so the tabby is a true plain

@@ -1,6 +1,6 @@
 //! Regular satins and sateens: `n` harness (ends per repeat), move number `m`.
 //!
-//! Rule (`spec/fabric-knowledge.md` section 2, "Satin and move-number
+//! Rule (`docs/fabric-knowledge.md` section 2, "Satin and move-number
 //! rules"): the weft-faced form (**sateen**) has the warp up exactly where
 //! `e = m p (mod n)`; the warp-faced **satin** is its complement. A regular
 //! satin needs `1 < m < n - 1` and `gcd(m, n) = 1`: then every row and column

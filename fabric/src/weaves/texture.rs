@@ -2,7 +2,7 @@
 //!
 //! | weave | construction | repeat | floats |
 //! |---|---|---|---|
-//! | `waffle h` | point threading 1..h..2, tromp as writ, staircase tie-up: treadle 1 lifts {2..h}, treadle k >= 2 lifts {1..h+1-k} (`spec/fabric-knowledge.md` section 2) | (2h-2)^2 | 2h-3 |
+//! | `waffle h` | point threading 1..h..2, tromp as writ, staircase tie-up: treadle 1 lifts {2..h}, treadle k >= 2 lifts {1..h+1-k} (`docs/fabric-knowledge.md` section 2) | (2h-2)^2 | 2h-3 |
 //! | `huck` | 10-end unit of two 5-end blocks on a plain ground, see [`huck`] | 10 x 10 | 5 |
 
 use super::loom::{drawdown, point_sequence};

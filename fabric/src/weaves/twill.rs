@@ -2,7 +2,7 @@
 //! multi-part a/b/c/d, S or Z), broken twill, herringbone, point (chevron)
 //! twill, diamond twill, birdseye and goose-eye.
 //!
-//! Rules from `spec/fabric-knowledge.md` section 2:
+//! Rules from `docs/fabric-knowledge.md` section 2:
 //!
 //! | weave | construction | repeat (ends x picks) |
 //! |---|---|---|

@@ -1,4 +1,4 @@
-//! The drawdown of a WIF file (`spec/wif.md` section 4).
+//! The drawdown of a WIF file (`docs/wif.md` section 4).
 //!
 //! 1. Lift source per pick: the LIFTPLAN when present and non-empty, else the
 //!    union of the tie-up columns of the treadles pressed, else no drawdown.

@@ -1,4 +1,4 @@
-//! The lexical layer of WIF: an INI dialect (`spec/wif.md` section 1).
+//! The lexical layer of WIF: an INI dialect (`docs/wif.md` section 1).
 //!
 //! - Decoding: a UTF-8 BOM is dropped; valid UTF-8 is kept; otherwise every
 //!   byte is read as Latin-1 (never fails).

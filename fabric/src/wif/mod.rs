@@ -1,18 +1,18 @@
 //! WIF (Weaving Information File) 1.1: reading, the drawdown, writing.
 //!
-//! Implemented from our restatement `spec/wif.md` of the "WIF 1.1
+//! Implemented from our restatement `docs/wif.md` of the "WIF 1.1
 //! specification, April 20, 1997" (Ravi Nielsen, Maple Hill Software), which
 //! is cited, not copied. Files: [`lexer`] (the INI dialect), [`read`] (typed
 //! sections, defaults, colours, thickness), [`drawdown`] (the interlacement),
 //! [`write`](mod@write) (a draft back to WIF).
 //!
 //! ## Reading policy (real files are messy)
-//! Reading succeeds for every file in `shared/data/wif`, with warnings
+//! Reading succeeds for every file in `fabric/data/wif`, with warnings
 //! ([`WifWarning`]) for what is inconsistent but recoverable:
 //! - CONTENTS listing absent sections, or missing present ones (only warned);
-//! - `Rising Shed` absent (rising shed assumed, `spec/wif.md` section 5);
+//! - `Rising Shed` absent (rising shed assumed, `docs/wif.md` section 5);
 //! - shafts above `Shafts` (the shaft count is extended to the largest used:
-//!   `spec/wif.md` section 4 says drop them, but `SOURCES.md` requires the
+//!   `docs/wif.md` section 4 says drop them, but `SOURCES.md` requires the
 //!   `fw-two-color-liftplan-b` file, which threads shaft 18 on a 4-shaft
 //!   loom, to give its twin's drawdown, which only keeping them does);
 //! - treadles above `Treadles` (the tie-up is extended with empty treadles:

@@ -1,6 +1,6 @@
 //! Typed reading of WIF sections into a [`Wif`]: header, weaving, threading,
 //! tie-up, treadling, liftplan, colours and per-thread thickness/spacing
-//! (`spec/wif.md` sections 2, 3 and 6). The policy on messy files is in the
+//! (`docs/wif.md` sections 2, 3 and 6). The policy on messy files is in the
 //! module docs of [`crate::wif`].
 //!
 //! Value rules: numeric, list and boolean values are cut at the first `;`
@@ -101,7 +101,7 @@ fn bad(sec: &str, e: &Entry<'_>, message: impl Into<String>) -> WifError {
 }
 
 /// The value without a trailing comment: `;` (the spec's), or `[` (PixeLoom
-/// writes `[<length>]<section name>` after data values, `spec/wif.md`
+/// writes `[<length>]<section name>` after data values, `docs/wif.md`
 /// section 1).
 fn numeric(v: &str) -> &str {
     v.split([';', '[']).next().unwrap_or("").trim()

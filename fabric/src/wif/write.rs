@@ -1,4 +1,4 @@
-//! Writing a [`Draft`] as WIF 1.1 (`spec/wif.md` section 4, "From a drawdown
+//! Writing a [`Draft`] as WIF 1.1 (`docs/wif.md` section 4, "From a drawdown
 //! back to a draft", and section 3 for the minimum sections).
 //!
 //! - Threading: each distinct column pattern gets its own shaft, numbered in

@@ -1,7 +1,7 @@
 //! The single-ply curved-cylinder yarn (Irawan & Marschner, "Specular
 //! Reflection from Woven Cloth", ACM TOG 31(1) 2012; as used by Jin et al.,
 //! "Woven Fabric Capture from a Single Photo", SIGGRAPH Asia 2022).
-//! `spec/woven-model.md` section 3; FabricGen section 3 (background).
+//! `docs/woven-model.md` section 3; FabricGen section 3 (background).
 //!
 //! In the yarn-local frame `(â, b̂, N)` with `u = u_max·a/(L/2)` and `v = π b/W`
 //! (both linear, section 2.4):

@@ -33,7 +33,7 @@ pub enum WovenError {
         cells: usize,
     },
     /// A yarn never interlaces: it floats over (or under) the whole repeat
-    /// (`spec/woven-model.md` section 2.1, `fabric-knowledge.md` section 4 rules 2-3).
+    /// (`docs/woven-model.md` section 2.1, `fabric-knowledge.md` section 4 rules 2-3).
     #[error("{system} {index} never interlaces: it floats along the whole repeat on the {side}")]
     EndlessFloat {
         /// Warp or weft.

@@ -1,5 +1,5 @@
 //! Draft → visible yarn segment: the float containing each cell
-//! (`spec/woven-model.md` section 2.1 face, 2.2 back).
+//! (`docs/woven-model.md` section 2.1 face, 2.2 back).
 //!
 //! - **Face:** the visible system at cell `(p, e)` is the warp if `M[p][e] = 1`,
 //!   else the weft. A warp float extends cyclically down and up the column while

@@ -1,6 +1,6 @@
 //! Flyaway fibres: an extra SpongeCake fibre layer whose orientation field
 //! comes from two 2-D Perlin noises (FabricGen section 4.2, "Flyaway fibers";
-//! `spec/woven-model.md` section 7). The paper gives only the idea; the whole
+//! `docs/woven-model.md` section 7). The paper gives only the idea; the whole
 //! construction below is ours \[I\].
 //!
 //! 1. `q = K·N1(s1 X, s1 Y)`; fibres lie along the level lines `q = ℓ`, ℓ integer.

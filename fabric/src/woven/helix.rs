@@ -1,6 +1,6 @@
 //! The multi-ply curved-helix yarn of FabricGen (Tang et al., "FabricGen:
 //! Microstructure-Aware Woven Fabric Generation", CVPR 2026, section 4.1,
-//! eqs. 1-5; `spec/woven-model.md` section 4).
+//! eqs. 1-5; `docs/woven-model.md` section 4).
 //!
 //! The spine is a circular arc of radius R; N plies of radius `r_ply` wind
 //! about it at distance `r` with rotation speed `α_p` (rad per unit arc

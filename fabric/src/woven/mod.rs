@@ -8,7 +8,7 @@
 //! several, with fibre twist ([`twist`]), yarn sliding ([`sliding`], FabricGen
 //! eqs. 6-7) and flyaway fibres ([`flyaway`]). Nothing is baked: a close-up
 //! at any magnification stays sharp and costs no memory
-//! (`spec/woven-model.md`, FabricGen CVPR 2026 sections 4.1-4.2).
+//! (`docs/woven-model.md`, FabricGen CVPR 2026 sections 4.1-4.2).
 //!
 //! ## Frames and outputs
 //! All vectors are in the **local shading frame**: `x̂ = normalize(∂P/∂U)`
@@ -66,7 +66,7 @@
 //!   (curved cylinder, u/v mapping, presets).
 //! - Jin, Wang, Hašan, Guo, Marschner, Yan, "Woven Fabric Capture from a Single
 //!   Photo", SIGGRAPH Asia 2022 (the cylinder model with SpongeCake).
-//! - `spec/woven-model.md` (this crate's implementation spec), sections 1-9, checks in 11.
+//! - `docs/woven-model.md` (this crate's implementation spec), sections 1-9, checks in 11.
 //!
 //! ## Cost
 //! A query is a few hundred floating-point operations and no memory beyond

@@ -1,6 +1,6 @@
 //! Hashes and periodic gradient noise (1-D and 2-D Perlin).
 //!
-//! - **Hash** \[I, `spec/woven-model.md` section 7\]: the PCG hash of Jarzynski
+//! - **Hash** \[I, `docs/woven-model.md` section 7\]: the PCG hash of Jarzynski
 //!   and Olano, "Hash Functions for GPU Rendering", JCGT 2020:
 //!   `s = v·747796405 + 2891336453`, `w = ((s >> ((s >> 28) + 4)) ^ s)·277803737`,
 //!   `h = (w >> 22) ^ w` (wrapping u32), combined as `hash(x ^ hash(y ^ hash(z)))`.

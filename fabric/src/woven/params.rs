@@ -2,7 +2,7 @@
 //! weft), the flyaway layer and the global settings, with validation.
 //!
 //! Angles are radians; lengths are in **cell units** (one cell = one end by
-//! one pick) unless stated. `spec/woven-model.md` section 8.
+//! one pick) unless stated. `docs/woven-model.md` section 8.
 //!
 //! | name | type | default | meaning |
 //! |---|---|---|---|

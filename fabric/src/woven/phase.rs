@@ -1,4 +1,4 @@
-//! Ply phase along each yarn (`spec/woven-model.md` section 4.2 item 3, with
+//! Ply phase along each yarn (`docs/woven-model.md` section 4.2 item 3, with
 //! our continuity and closure rules \[I\]).
 //!
 //! Inside a segment of length L the phase advances at

@@ -1,7 +1,7 @@
 //! Irawan & Marschner's published fabrics (Irawan & Marschner, "Specular
 //! Reflection from Woven Cloth", ACM TOG 31(1) 2012; the numbers as in
 //! Mitsuba 0.5's `irawan` data, ported by LuxRender/LuxCore `cloth.cpp`),
-//! `spec/woven-model.md` section 9, and their explicit pattern lookup (section 2.5).
+//! `docs/woven-model.md` section 9, and their explicit pattern lookup (section 2.5).
 //!
 //! A preset is a tile of `W_t × H_t` cells holding 1-based yarn ids (rows top
 //! first) and a yarn list `(type, ψ, u_max, κ, w, l, centerU, centerV)`,

@@ -1,5 +1,5 @@
 //! Yarn sliding (FabricGen section 4.2, "Yarn sliding", eqs. 6-7;
-//! `spec/woven-model.md` section 5).
+//! `docs/woven-model.md` section 5).
 //!
 //! With `y = b + 1/2 ∈ (0, 1)` the across position in the yarn's strip and
 //! `P = P(x)` a 1-D noise along the yarn, the forward map is

@@ -1,4 +1,4 @@
-//! Tests of the assembled model: the checks of `spec/woven-model.md`
+//! Tests of the assembled model: the checks of `docs/woven-model.md`
 //! section 11 and the properties of issue 5.
 
 use super::*;

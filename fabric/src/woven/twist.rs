@@ -1,5 +1,5 @@
 //! Fibre twist: rotation of a yarn or ply direction about the surface normal
-//! by the twist angle ψ (`spec/woven-model.md` sections 3 and 4.1; FabricGen
+//! by the twist angle ψ (`docs/woven-model.md` sections 3 and 4.1; FabricGen
 //! eq. 3, `t = rotate(o_ply, n, ψ)`).
 //!
 //! Rodrigues' formula: `t = o cos ψ + (n × o) sin ψ + n (n·o)(1 − cos ψ)`.

@@ -4,7 +4,7 @@
 //! SpongeCake stack of the yarns there ([`SpongeCake`]) plus, when the
 //! material has a non-zero `diffuse_reflectance` or `diffuse_transmittance`,
 //! the diffuse lobe of the fabric papers in its **reciprocal** form
-//! (`spec/spongecake.md` §6):
+//! (`docs/spongecake.md` §6):
 //!
 //! `f_d = (k_d/π)·[(1 − w_n) + w_n·sqrt(Q(ωi)·Q(ωo))]`,
 //! `Q(ω) = max(0, sgn(μ)·ω·n_vis(ω)) / max(1e-4, |μ|)`,

@@ -26,7 +26,7 @@
 //!
 //! References: E. Heitz, J. Dupuy, C. Crassin, C. Dachsbacher, "The SGGX
 //! microflake distribution", ACM TOG 34(4) (SIGGRAPH 2015), eqs. for σ, D and
-//! the visible-normal sampling of its supplemental; `spec/spongecake.md` §2.
+//! the visible-normal sampling of its supplemental; `docs/spongecake.md` §2.
 
 use crate::math::Frame;
 use glam::Vec3;

@@ -1,6 +1,6 @@
 //! Triangle meshes in world space (Mitsuba `Mesh`).
 //!
-//! Conventions (measured on Mitsuba 3.9.1, `spec/mitsuba-scene-format.md` §6):
+//! Conventions (measured on Mitsuba 3.9.1, `docs/mitsuba-scene-format.md` §6):
 //! the geometric normal is `normalize(cross(p1−p0, p2−p0))` and is not flipped
 //! toward the shading normal; the shading normal is the normalised barycentric
 //! interpolation of the vertex normals; `dp_du` comes from the UV derivatives

@@ -2,7 +2,7 @@
 //!
 //! All shapes are stored in world space. Meshes are triangle lists with
 //! optional per-vertex normals and UVs; spheres and disks are analytic, as in
-//! Mitsuba 3 (`spec/mitsuba-scene-format.md` section 6).
+//! Mitsuba 3 (`docs/mitsuba-scene-format.md` section 6).
 
 pub mod disk;
 pub mod interaction;

@@ -6,13 +6,13 @@
 //! ([`crate::bsdf::SpongeCake`]):
 //!
 //! - the **slab lies along the mesh shading normal** (local `z`); the yarn
-//!   normal is never the slab normal (`spec/spongecake.md` §1, pitfall 1);
+//!   normal is never the slab normal (`docs/spongecake.md` §1, pitfall 1);
 //! - each present yarn layer becomes a **fibre-like** SGGX layer whose flakes
 //!   follow the yarn's **fibre tangent** (which carries the yarn curvature,
 //!   the fibre twist ψ, the ply helix and the height-field scaling `s_h`, all
 //!   computed by the model in the shading frame `x̂ = ∂P/∂U`, `z = N`);
 //! - the stack is, top to bottom, `[flyaway] [front yarn] [back yarn]`
-//!   (`spec/woven-model.md` §6 step 7); a **gap** in the face drops the front
+//!   (`docs/woven-model.md` §6 step 7); a **gap** in the face drops the front
 //!   layer, so the back yarn shows through; a **hole** (no yarn at all) is a
 //!   zero-thickness layer: pure delta transmission with weight 1;
 //! - the flyaway layer (§7) is a fibre layer of thickness
@@ -78,7 +78,7 @@
 //!   CVPR 2026, §4.1-4.3 (curved helix eqs. 1-5, sliding eqs. 6-7, flyaways,
 //!   per-point SpongeCake layers).
 //! - Wang, Jin, Hašan, Yan, "SpongeCake", ACM TOG 42(1), 2023.
-//! - `spec/woven-model.md` §6-§7 and `spec/spongecake.md` §1, §7, §9.
+//! - `docs/woven-model.md` §6-§7 and `docs/spongecake.md` §1, §7, §9.
 //!
 //! ## XML
 //! ```xml

@@ -20,7 +20,7 @@
 //!
 //! UVs: glTF puts the uv origin at the **top-left** of the image with v
 //! pointing down (glTF §3.7.2.1) — exactly the lookup convention of our (and
-//! Mitsuba's) bitmap textures (`spec/mitsuba-scene-format.md` §8: uv (0, 0)
+//! Mitsuba's) bitmap textures (`docs/mitsuba-scene-format.md` §8: uv (0, 0)
 //! is the first texel row of the file). So glTF UVs are used **as stored**:
 //! no `1 − v` flip (the OBJ reader flips because OBJ's v points up). A glTF
 //! quad and the equivalent OBJ quad (vt = (u, 1 − v)) therefore render the

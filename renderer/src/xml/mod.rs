@@ -4,7 +4,7 @@
 //! [`Property`] values and nested [`Child`] objects); the scene builder then
 //! reads each node through [`Props`]. The format follows Mitsuba 3.9.1
 //! (`src/core/parser.cpp`), so a file that loads here loads in Mitsuba too;
-//! `spec/mitsuba-scene-format.md` gives the conventions.
+//! `docs/mitsuba-scene-format.md` gives the conventions.
 //!
 //! # The format, as read here
 //! * Root: `<scene version="X.Y.Z">`. `version` is required and must be three

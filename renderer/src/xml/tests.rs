@@ -1,5 +1,5 @@
 //! Loader tests: transforms against hand values, substitution, references,
-//! includes, one test per error kind, `Props`, and the shared real scenes.
+//! includes, one test per error kind, `Props`, and real Mitsuba scenes.
 
 use super::*;
 use glam::{Mat4, Vec3};

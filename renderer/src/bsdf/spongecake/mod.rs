@@ -91,7 +91,7 @@
 //!   distribution", ACM TOG 34(4), 2015.
 //! - Y. Tang, Z. Li, M. Hašan, J. Yang, B. Wang, "Woven Fabric Capture with a
 //!   Reflection-Transmission Photo Pair", SIGGRAPH 2024 (the ASGGX lobe).
-//! - `spec/spongecake.md` of this project (derivations and reference values).
+//! - `docs/spongecake.md` of this project (derivations and reference values).
 //!
 //! ## XML
 //!
