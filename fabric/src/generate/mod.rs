@@ -58,7 +58,8 @@ pub struct Options {
     pub image: Option<Photo>,
     /// LLM backend.
     pub llm: Option<llm::LlmConfig>,
-    /// WIF collection (default: the embedded curated one).
+    /// WIF collection (default: [`retrieval::Collection::embedded`], the
+    /// real drafts compiled into the crate).
     pub collection: Option<retrieval::Collection>,
 }
 
