@@ -9,8 +9,14 @@
 //! <bsdf type="diffuse"><rgb name="reflectance" value="0.2, 0.25, 0.7"/></bsdf>
 //! ```
 
+use super::{AnyBsdf, BsdfPlugin};
 use super::{Bsdf, BsdfFlags, BsdfSample};
+use crate::error::SceneError;
+use crate::geometry::SurfaceInteraction;
+use crate::loader::{color_param, Builder};
 use crate::math::{warp, Rgb};
+use crate::texture::Texture;
+use crate::xml::Props;
 use glam::{Vec2, Vec3};
 use std::f32::consts::FRAC_1_PI;
 
@@ -19,6 +25,35 @@ use std::f32::consts::FRAC_1_PI;
 pub struct Diffuse {
     /// Albedo ρ.
     pub reflectance: Rgb,
+}
+
+/// The scene-lifetime `diffuse`: its albedo texture.
+#[derive(Clone, Debug)]
+pub struct DiffuseMaterial {
+    /// Albedo ρ.
+    pub reflectance: Texture,
+}
+
+impl DiffuseMaterial {
+    /// `<bsdf type="diffuse">` (parameters in the table above).
+    pub(crate) fn from_props(b: &mut Builder, p: &Props) -> Result<Self, SceneError> {
+        Ok(Self {
+            reflectance: color_param(b, p, "reflectance", Vec3::splat(0.5))?,
+        })
+    }
+}
+
+impl BsdfPlugin for DiffuseMaterial {
+    #[inline]
+    fn at(&self, si: &SurfaceInteraction) -> AnyBsdf {
+        AnyBsdf::Diffuse(Diffuse {
+            reflectance: self.reflectance.eval(si.uv),
+        })
+    }
+
+    fn lobes(&self) -> BsdfFlags {
+        BsdfFlags::DIFFUSE_REFLECTION
+    }
 }
 
 impl Bsdf for Diffuse {

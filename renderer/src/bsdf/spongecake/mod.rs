@@ -122,6 +122,7 @@
 
 pub mod layer;
 pub mod lobe;
+pub(crate) mod props;
 pub mod stack;
 pub mod walk;
 
