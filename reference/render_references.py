@@ -22,6 +22,9 @@ For every scene in SCENES this writes, in reference/<name>/:
   ref.exr          float32 RGB, ref_spp samples/pixel (sum of passes of PASS_SPP spp,
                    pass k rendered with seed 1000*k, so the first pass has seed 0);
   mitsuba_test.exr float32 RGB, the same scene at test_spp with seed 1 (one render);
+  mitsuba_test2.exr the same at test_spp with seed 2: with mitsuba_test.exr, the pair of
+                   equal-spp Mitsuba renders the reference tests compare ours against
+                   (`--test2-only` renders just this file, leaving ref.exr as it is);
   meta.json        spp, seeds, variant, size, -D defines, and Mitsuba's own error of
                    mitsuba_test.exr against ref.exr (rmse, rel_mse, mae, bias per channel).
 Metrics (a = mitsuba_test, b = ref, over all pixels and the 3 channels):
@@ -40,6 +43,7 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 MITSUBA_VERSION = "3.9.1"
 PASS_SPP = 256          # samples per pass for the reference (bounds JIT memory)
 TEST_SEED = 1
+TEST2_SEED = 2
 REF_SEED_STRIDE = 1000  # ref pass k uses seed REF_SEED_STRIDE * k
 
 # name -> (test_spp, ref_spp, defines passed to mi.load_file, what it isolates)
@@ -113,7 +117,7 @@ def write_index():
 def check(names):
     missing = []
     for n in names:
-        for f in ("scene.xml", "ref.exr", "mitsuba_test.exr", "meta.json"):
+        for f in ("scene.xml", "ref.exr", "mitsuba_test.exr", "mitsuba_test2.exr", "meta.json"):
             p = os.path.join(HERE, n, f)
             if not os.path.isfile(p):
                 missing.append(p)
@@ -197,6 +201,8 @@ def main():
     ap.add_argument("--variant", default=None)
     ap.add_argument("--threads", type=int, default=2)
     ap.add_argument("--ref-scale", type=float, default=1.0)
+    ap.add_argument("--test2-only", action="store_true",
+                    help="render only mitsuba_test2.exr (seed 2) and add it to meta.json")
     args = ap.parse_args()
     names = args.names or list(SCENES)
     for n in names:
@@ -238,6 +244,26 @@ def main():
     print(f"mitsuba {mi.__version__}, variant {variant}, {args.threads} threads")
 
     t_all = time.time()
+    if args.test2_only:
+        for i, n in enumerate(names):
+            test_spp, _, defines, _ = SCENES[n]
+            scene = mi.load_file(mitsuba_scene_path(n), **defines)
+            t1 = time.time()
+            test2 = render(mi, dr, np, scene, test_spp, TEST2_SEED)
+            t_test2 = time.time() - t1
+            d = os.path.join(HERE, n)
+            write_exr(mi, np, os.path.join(d, "mitsuba_test2.exr"), test2)
+            with open(os.path.join(d, "meta.json")) as f:
+                meta = json.load(f)
+            meta["test2_seed"] = TEST2_SEED
+            meta["test2_variant"] = variant
+            meta["render_seconds"]["test2"] = round(t_test2, 3)
+            with open(os.path.join(d, "meta.json"), "w") as f:
+                json.dump(meta, f, indent=2)
+                f.write("\n")
+            print(f"[{i + 1}/{len(names)}] {n:18s} test2 {test_spp} spp {t_test2:.2f}s", flush=True)
+        print(f"done in {time.time() - t_all:.1f}s")
+        return 0
     for i, n in enumerate(names):
         test_spp, ref_spp, defines, what = SCENES[n]
         if args.ref_scale != 1.0:
@@ -259,9 +285,13 @@ def main():
         t1 = time.time()
         test = render(mi, dr, np, scene, test_spp, TEST_SEED)
         t_test = time.time() - t1
+        t1 = time.time()
+        test2 = render(mi, dr, np, scene, test_spp, TEST2_SEED)
+        t_test2 = time.time() - t1
         d = os.path.join(HERE, n)
         write_exr(mi, np, os.path.join(d, "ref.exr"), ref)
         write_exr(mi, np, os.path.join(d, "mitsuba_test.exr"), test)
+        write_exr(mi, np, os.path.join(d, "mitsuba_test2.exr"), test2)
         m = metrics(np, test, ref)
         meta = {
             "name": n,
@@ -277,6 +307,7 @@ def main():
             "crop_offset": [int(x) for x in film.crop_offset()],
             "test_spp": test_spp,
             "test_seed": TEST_SEED,
+            "test2_seed": TEST2_SEED,
             "ref_spp": per * npass,
             "ref_passes": npass,
             "ref_spp_per_pass": per,
@@ -289,7 +320,7 @@ def main():
                 "mae": "mean(|a-b|)",
                 "bias": "per channel (mean(a_c)-mean(b_c))/mean(b_c)",
             },
-            "render_seconds": {"ref": round(t_ref, 2), "test": round(t_test, 3)},
+            "render_seconds": {"ref": round(t_ref, 2), "test": round(t_test, 3), "test2": round(t_test2, 3)},
             "threads": args.threads,
         }
         with open(os.path.join(d, "meta.json"), "w") as f:

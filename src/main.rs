@@ -18,7 +18,8 @@ struct Cli {
 enum Command {
     /// Render a Mitsuba 3 XML scene to EXR (linear) or PNG (sRGB).
     Render(cmd::render::RenderArgs),
-    /// Compare two images: RMSE, relative MSE, MAE, per-channel bias.
+    /// Compare with Mitsuba 3 (SCENE.xml --mitsuba) or two images: a
+    /// noise-aware verdict (consistent or differs), figures and a report.
     Compare(cmd::compare::CompareArgs),
     /// Print the version and the crates' conventions.
     Info,
@@ -40,7 +41,10 @@ fn main() -> ExitCode {
     let cli = Cli::parse();
     let result = match &cli.command {
         Command::Render(a) => cmd::render::run(a),
-        Command::Compare(a) => cmd::compare::run(a),
+        Command::Compare(a) => match cmd::compare::run(a) {
+            Ok(code) => return code,
+            Err(e) => Err(e),
+        },
         Command::Info => cmd::info::run(),
         Command::Draft(args) => cmd::draft::run(args),
         Command::Maps(args) => cmd::maps::run(args),

@@ -1,16 +1,30 @@
-//! Every scene in `reference/` rendered by us at the test spp and compared
-//! with Mitsuba 3.9.1's high-spp reference: the per-channel mean bias must be
-//! within 1 % or the noise bound (4σ of the mean difference), whichever is
-//! larger, and our error must be at most 1.15 times Mitsuba's own error at
-//! the same spp (`mitsuba_test.exr`, rendered with another seed). "Error" is
-//! the square root of the relative MSE: plain RMSE is dominated by the few
-//! pixels on the edges of directly visible emitters, whose estimate over one
-//! image varies by ±15 % between seeds for either renderer; it is printed,
-//! not asserted.
-//! On failure the render, the reference and an error map are written under
-//! `CARGO_TARGET_TMPDIR/reference/<name>/` for a person to look at.
+//! Every scene in `reference/` rendered by us at the test spp, twice (seeds
+//! 7 and 8), and judged against Mitsuba 3.9.1 exactly as `fabricgen compare
+//! SCENE --mitsuba` judges (`renderer::compare::consistency`, default
+//! [`Criterion`]): our two renders against Mitsuba's two at the same spp
+//! (`mitsuba_test.exr`, `mitsuba_test2.exr`, seeds 1 and 2). A scene passes
+//! when no channel's mean bias, and no block at any scale, differs
+//! significantly by more than 1 % of its value (family-wise α = 10⁻³ per
+//! scene), and our error at equal spp is not significantly above 1.15×
+//! Mitsuba's. The 1 % tolerance is the former test's bias floor, now applied
+//! per block too. Without it `twosided` fails: its red channel is 0.15 %
+//! darker than Mitsuba's over the image (z 4.1) and 1.1 % darker on the
+//! front of the one-child `twosided` rectangle (`fabricgen compare
+//! reference/twosided/scene.xml --mitsuba` shows the region), a real
+//! difference the former whole-image bias test could not see.
+//!
+//! Both sides are at the same spp on purpose. At a low spp, a region lit by
+//! rare paths (the caustic of cbox's glass sphere on the floor) is darker
+//! in most renders than in the converged `ref.exr` (Mitsuba's own 32-spp
+//! render is 7 % low there), and two renders that both miss those paths
+//! cannot see the variance they carry: against `ref.exr`, a correct
+//! renderer would be called biased. At equal spp both sides share that
+//! skew. `ref.exr` is kept for people and for the failure images.
+//! On failure our renders, the reference and the significance map are
+//! written under `CARGO_TARGET_TMPDIR/reference/<name>/` for a person to
+//! look at.
 
-use renderer::compare::{compare, error_image};
+use renderer::compare::{significance_map, test_consistency, Criterion, Side};
 use renderer::image::Image;
 use std::path::{Path, PathBuf};
 
@@ -61,56 +75,83 @@ fn cases() -> Vec<Case> {
     out
 }
 
+/// The default criterion with a 1 % tolerance (module docs).
+const CRITERION: Criterion = Criterion {
+    alpha: 1e-3,
+    tolerance: 0.01,
+    max_error_ratio: 1.15,
+    min_block: 8,
+};
+
+/// Our seeds: the test side is a pair of renders with these.
+const SEEDS: [u64; 2] = [7, 8];
+
 /// One line of results, or the reason the case failed.
 fn check(case: &Case) -> Result<String, String> {
     let loaded = renderer::loader::load_scene(&case.dir.join("scene.xml"), &case.defines)
         .map_err(|e| format!("load: {e}"))?;
-    let ours = renderer::render::render(&loaded.scene, case.spp, 7, &|_| {});
+    let ours: Vec<Image> = SEEDS
+        .iter()
+        .map(|&s| renderer::render::render(&loaded.scene, case.spp, s, &|_| {}))
+        .collect();
     let reference = Image::read(&case.dir.join("ref.exr"), false).map_err(|e| e.to_string())?;
-    let mitsuba =
-        Image::read(&case.dir.join("mitsuba_test.exr"), false).map_err(|e| e.to_string())?;
-    let m = compare(&ours, &reference).ok_or("our image size differs from the reference")?;
-    let mi = compare(&mitsuba, &reference).ok_or("mitsuba_test size differs from the reference")?;
-    let mut problems = Vec::new();
-    for c in 0..3 {
-        let bound = (4.0 * m.bias_sigma[c]).max(0.01);
-        if m.reference_mean[c] > 1e-4 && m.bias[c].abs() > bound {
-            problems.push(format!(
-                "channel {c} bias {:+.3}% exceeds {:.3}%",
-                m.bias[c] * 100.0,
-                bound * 100.0
-            ));
-        }
-    }
-    let ratio = m.rmse / mi.rmse.max(1e-12);
-    let rel_ratio = (m.relmse / mi.relmse.max(1e-20)).sqrt();
-    if rel_ratio > 1.15 {
-        problems.push(format!(
-            "error (sqrt relMSE) is {rel_ratio:.3}× Mitsuba's at equal spp"
-        ));
-    }
+    let mitsuba: Vec<Image> = ["mitsuba_test.exr", "mitsuba_test2.exr"]
+        .iter()
+        .map(|f| Image::read(&case.dir.join(f), false).map_err(|e| e.to_string()))
+        .collect::<Result<_, _>>()?;
+    let spp = case.spp as f64;
+    let c = test_consistency(
+        Side::pair(&ours[0], &ours[1], spp),
+        Side::pair(&mitsuba[0], &mitsuba[1], spp),
+        &CRITERION,
+    )
+    .map_err(|e| e.to_string())?;
+    let ratio = c.error_ratio.expect("both sides are pairs");
     let line = format!(
-        "{:<18} bias {:+.3}% {:+.3}% {:+.3}%  error ratio {rel_ratio:.3} (rmse ratio {ratio:.3})",
+        "{:<20} bias {:+.3}% {:+.3}% {:+.3}% (±{:.3}%)  error ratio {:.3} ±{:.1}%  p {:.2}",
         case.name,
-        m.bias[0] * 100.0,
-        m.bias[1] * 100.0,
-        m.bias[2] * 100.0
+        c.bias.channels[0].relative() * 100.0,
+        c.bias.channels[1].relative() * 100.0,
+        c.bias.channels[2].relative() * 100.0,
+        c.bias.channels[1].relative_sigma() * 100.0,
+        ratio.ratio,
+        ratio.log_sigma * 100.0,
+        c.p_family
     );
-    if problems.is_empty() {
+    if c.consistent() {
         Ok(line)
     } else {
         let out = Path::new(env!("CARGO_TARGET_TMPDIR"))
             .join("reference")
             .join(&case.name);
         std::fs::create_dir_all(&out).ok();
-        ours.write(&out.join("ours.exr")).ok();
+        ours[0].write(&out.join("ours.exr")).ok();
+        ours[1].write(&out.join("ours_2.exr")).ok();
         reference.write(&out.join("ref.exr")).ok();
-        error_image(&ours, &reference, (4.0 * m.mae) as f32)
-            .write(&out.join("error.png"))
+        significance_map(&c, &reference)
+            .write(&out.join("significance.png"))
             .ok();
+        let regions: Vec<String> = c
+            .significant
+            .iter()
+            .take(5)
+            .map(|b| {
+                let t = &b.channels[b.strongest()];
+                format!(
+                    "({}, {}) {}×{}: {:+.2}% (z {:.1})",
+                    b.x,
+                    b.y,
+                    b.w,
+                    b.h,
+                    t.relative() * 100.0,
+                    t.z
+                )
+            })
+            .collect();
         Err(format!(
-            "{line}\n    {}\n    images in {}",
-            problems.join("; "),
+            "{line}\n    {}\n    regions: {}\n    images in {}",
+            c.reasons().join("; "),
+            regions.join(", "),
             out.display()
         ))
     }

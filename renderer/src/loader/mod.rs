@@ -52,6 +52,17 @@ pub struct LoadStats {
 
 /// Loads a scene file; `defines` are `-D name=value` overrides.
 pub fn load_scene(path: &Path, defines: &[(String, String)]) -> Result<LoadedScene, SceneError> {
+    load_scene_sensor(path, defines, 0)
+}
+
+/// [`load_scene`] with the scene's sensor number `sensor` as the camera:
+/// 0-based, in the order the `<sensor>` elements appear in the file (after
+/// includes are expanded), as `mitsuba --sensor N` counts them.
+pub fn load_scene_sensor(
+    path: &Path,
+    defines: &[(String, String)],
+    sensor: usize,
+) -> Result<LoadedScene, SceneError> {
     let start = Instant::now();
     let xml = xml::load_file(
         path,
@@ -59,7 +70,7 @@ pub fn load_scene(path: &Path, defines: &[(String, String)]) -> Result<LoadedSce
             defines: defines.to_vec(),
         },
     )?;
-    build(xml, start)
+    build(xml, start, sensor)
 }
 
 /// Loads a scene from a string; relative file names resolve against `virtual_path`'s folder.
@@ -76,7 +87,7 @@ pub fn load_scene_str(
             defines: defines.to_vec(),
         },
     )?;
-    build(xml, start)
+    build(xml, start, 0)
 }
 
 /// Mutable state shared by the plugin builders.
@@ -128,7 +139,7 @@ impl Builder {
     }
 }
 
-fn build(xml: xml::LoadedXml, start: Instant) -> Result<LoadedScene, SceneError> {
+fn build(xml: xml::LoadedXml, start: Instant, sensor: usize) -> Result<LoadedScene, SceneError> {
     let root = &xml.root;
     let mut b = Builder {
         warnings: xml.warnings,
@@ -153,17 +164,28 @@ fn build(xml: xml::LoadedXml, start: Instant) -> Result<LoadedScene, SceneError>
         None => integrator::default_integrator(),
     };
     let sensors = props.children_of("sensor");
-    let Some(sensor_node) = sensors.first() else {
+    if sensors.is_empty() {
         return Err(SceneError::invalid(
             root.loc.clone(),
             "the scene has no <sensor>: expected one camera",
         ));
+    }
+    let Some(sensor_node) = sensors.get(sensor) else {
+        return Err(SceneError::invalid(
+            root.loc.clone(),
+            format!(
+                "sensor {sensor} asked for, but the scene has {} (numbered from 0)",
+                sensors.len()
+            ),
+        ));
     };
-    if let Some(extra) = sensors.get(1) {
-        b.warnings.push(Warning {
-            loc: extra.loc.clone(),
-            message: "only the first sensor is rendered".into(),
-        });
+    if sensor == 0 {
+        if let Some(extra) = sensors.get(1) {
+            b.warnings.push(Warning {
+                loc: extra.loc.clone(),
+                message: "only the first sensor is rendered".into(),
+            });
+        }
     }
     let sensor = sensor::build(&mut b, sensor_node)?;
     for n in props.children_of("shape") {

@@ -1,5 +1,7 @@
-//! Image comparison metrics (used by `fabricgen compare` and the reference
-//! tests). All are over every pixel and channel of equally sized images.
+//! Plain image comparison metrics of a test image against a reference (printed
+//! by `fabricgen compare`). All are over every pixel and channel of equally
+//! sized images. They say how far apart two images are, not whether the
+//! difference is noise: that is [`super::consistency`].
 //!
 //! - RMSE: `sqrt(mean((a − b)²))`
 //! - relative MSE: `mean((a − b)² / (b² + 1e-2))`
