@@ -183,6 +183,18 @@ def _write_exr(mi, np, path, arr):
     assert back.channel_count() == 3
 
 
+def load(mi, path, defines):
+    # Mitsuba 3.9.1 deadlocks reading an EXR texture (envmap.exr) with a
+    # one-worker Dr.Jit pool, as in write_exr: load with two.
+    import drjit as dr
+    saved = dr.thread_count()
+    dr.set_thread_count(max(2, saved))
+    try:
+        return mi.load_file(path, **defines)
+    finally:
+        dr.set_thread_count(saved)
+
+
 def render(mi, dr, np, scene, spp, seed):
     img = mi.render(scene, spp=spp, seed=seed)
     a = np.array(img, dtype=np.float32)
@@ -247,7 +259,7 @@ def main():
     if args.test2_only:
         for i, n in enumerate(names):
             test_spp, _, defines, _ = SCENES[n]
-            scene = mi.load_file(mitsuba_scene_path(n), **defines)
+            scene = load(mi, mitsuba_scene_path(n), defines)
             t1 = time.time()
             test2 = render(mi, dr, np, scene, test_spp, TEST2_SEED)
             t_test2 = time.time() - t1
@@ -269,7 +281,7 @@ def main():
         if args.ref_scale != 1.0:
             ref_spp = max(1, int(round(ref_spp * args.ref_scale)))
         t0 = time.time()
-        scene = mi.load_file(mitsuba_scene_path(n), **defines)
+        scene = load(mi, mitsuba_scene_path(n), defines)
         film = scene.sensors()[0].film()
         # reference: passes of PASS_SPP, seeds 0, 1000, 2000, ...
         npass = max(1, -(-ref_spp // PASS_SPP))

@@ -43,7 +43,15 @@ fn render(dir: &Path, name: &str, seed: u64, defines: &[&str]) -> PathBuf {
     let seed = seed.to_string();
     let s = scene().to_string_lossy().into_owned();
     let o_ = out.to_string_lossy().into_owned();
-    let mut args = vec!["render", s.as_str(), "-o", o_.as_str(), "--seed", &seed, "-q"];
+    let mut args = vec![
+        "render",
+        s.as_str(),
+        "-o",
+        o_.as_str(),
+        "--seed",
+        &seed,
+        "-q",
+    ];
     for d in defines {
         args.push("-D");
         args.push(d);
@@ -105,11 +113,19 @@ fn independent_renders_are_consistent_and_altered_scenes_differ_where_altered() 
     assert!(!local.is_empty(), "no region found: {out}");
     for &&(x, y, w, h) in &local {
         // Every block found lies on the floor's left half (rows below the horizon).
-        assert!(x < 32 && x + w <= 32 + 8 && y + h > 24, "({x}, {y}) {w}×{h}: {out}");
+        assert!(
+            x < 32 && x + w <= 32 + 8 && y + h > 24,
+            "({x}, {y}) {w}×{h}: {out}"
+        );
     }
     let first = out.lines().find(|l| l.starts_with("region ")).unwrap();
-    assert!(first.contains("% ") && first.split_whitespace().any(|w| w.starts_with('+') && w.ends_with('%')),
-        "the test side is brighter: {first}");
+    assert!(
+        first.contains("% ")
+            && first
+                .split_whitespace()
+                .any(|w| w.starts_with('+') && w.ends_with('%')),
+        "the test side is brighter: {first}"
+    );
 
     // The light moved by 8 % of its width along +x.
     let m1 = render(&d, "moved1", 7, &["light_x=0.08"]);
@@ -133,7 +149,10 @@ fn plain_metrics_still_work_and_bad_images_fail() {
     for key in ["rmse", "relmse", "mae", "bias"] {
         assert!(out.contains(key), "{out}");
     }
-    assert!(!out.contains("verdict"), "no verdict without --test2: {out}");
+    assert!(
+        !out.contains("verdict"),
+        "no verdict without --test2: {out}"
+    );
     assert!(diff.is_file());
 
     // A NaN pixel: exit code 1, the file and pixel named.
@@ -179,7 +198,12 @@ fn the_report_folder_holds_the_images_and_the_page() {
         assert!(dir.join(f).is_file(), "{f} missing");
     }
     let html = std::fs::read_to_string(dir.join("index.html")).unwrap();
-    for src in ["test.png", "reference.png", "significance.png", "difference.png"] {
+    for src in [
+        "test.png",
+        "reference.png",
+        "significance.png",
+        "difference.png",
+    ] {
         assert!(html.contains(&format!("src=\"{src}\"")), "{src} not shown");
     }
     assert!(html.contains("differs"));
@@ -194,7 +218,12 @@ fn the_report_folder_holds_the_images_and_the_page() {
         renderer::image::Image::read(&a2, false).unwrap(),
     );
     let i = 64 * 40 + 20;
-    assert!((mean.pixels[i] - (x1.pixels[i] + x2.pixels[i]) * 0.5).abs().max_element() < 1e-6);
+    assert!(
+        (mean.pixels[i] - (x1.pixels[i] + x2.pixels[i]) * 0.5)
+            .abs()
+            .max_element()
+            < 1e-6
+    );
     // The significance map marks the left half, not the right.
     let map = renderer::image::Image::read(&dir.join("significance.png"), false).unwrap();
     let tinted = |x: u32, y: u32| {
@@ -205,7 +234,13 @@ fn the_report_folder_holds_the_images_and_the_page() {
     assert!(!(40..60).any(|y| (40..60).any(|x| tinted(x, y))));
 
     // The report never replaces an input.
-    let o = compare(&dir.join("test.exr"), &b1, &a2, &b2, &["-o", &dir.to_string_lossy()]);
+    let o = compare(
+        &dir.join("test.exr"),
+        &b1,
+        &a2,
+        &b2,
+        &["-o", &dir.to_string_lossy()],
+    );
     assert_eq!(o.status.code(), Some(1), "{}", text(&o));
     assert!(text(&o).contains("is an input"), "{}", text(&o));
 }

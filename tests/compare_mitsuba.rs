@@ -110,7 +110,10 @@ fn a_scene_altered_on_mitsubas_side_differs_where_altered() {
     let json: serde_json::Value =
         serde_json::from_str(&std::fs::read_to_string(dir.join("report.json")).unwrap()).unwrap();
     let regions = json["regions"].as_array().unwrap();
-    let local: Vec<_> = regions.iter().filter(|r| r["w"].as_u64().unwrap() < 64).collect();
+    let local: Vec<_> = regions
+        .iter()
+        .filter(|r| r["w"].as_u64().unwrap() < 64)
+        .collect();
     assert!(!local.is_empty(), "{out}");
     for r in local {
         let (x, w) = (r["x"].as_u64().unwrap(), r["w"].as_u64().unwrap());

@@ -46,7 +46,10 @@ fn load_status(dom: &str) -> (u32, u32) {
         .unwrap_or_else(|| panic!("no #load-status in {dom}"));
     let attr = |name: &str| -> u32 {
         let key = format!("{name}=\"");
-        let start = line.find(&key).unwrap_or_else(|| panic!("{name} not set: {line}")) + key.len();
+        let start = line
+            .find(&key)
+            .unwrap_or_else(|| panic!("{name} not set: {line}"))
+            + key.len();
         line[start..].split('"').next().unwrap().parse().unwrap()
     };
     (attr("data-loaded"), attr("data-total"))
@@ -88,7 +91,12 @@ fn the_report_page_shows_every_image_in_a_browser() {
         "-o",
         &report.to_string_lossy(),
     ]);
-    assert_eq!(o.status.code(), Some(0), "{}", String::from_utf8_lossy(&o.stdout));
+    assert_eq!(
+        o.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&o.stdout)
+    );
     let page = report.join("index.html");
     let dom = dump_dom(&page, &d.join("profile1"));
     assert_eq!(load_status(&dom), (4, 4), "not every image loaded");

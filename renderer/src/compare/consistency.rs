@@ -254,7 +254,9 @@ pub enum CompareError {
     #[error("an image has no pixels")]
     Empty,
     /// A pixel is NaN or infinite.
-    #[error("image {image} (0-based, test side first) holds a non-finite value at pixel ({x}, {y})")]
+    #[error(
+        "image {image} (0-based, test side first) holds a non-finite value at pixel ({x}, {y})"
+    )]
     NonFinite {
         /// Which image: the test side's, then the reference side's.
         image: usize,
@@ -403,9 +405,8 @@ impl Consistency {
 
     /// Whether the error ratio is significantly above `max_error_ratio`.
     pub fn error_ratio_exceeds(&self) -> bool {
-        self.error_ratio.is_some_and(|r| {
-            r.exceeds(self.criterion.max_error_ratio, self.criterion.alpha)
-        })
+        self.error_ratio
+            .is_some_and(|r| r.exceeds(self.criterion.max_error_ratio, self.criterion.alpha))
     }
 
     /// What made the verdict "differs", one line each.
@@ -514,6 +515,9 @@ impl Correlation {
     }
 }
 
+/// One level: its nominal block edge and its column and row runs.
+type Partition = (u32, Vec<(u32, u32)>, Vec<(u32, u32)>);
+
 /// Splits `[0, len)` into runs of `s`; a remainder shorter than `s/2` joins
 /// the last run.
 fn splits(len: u32, s: u32) -> Vec<(u32, u32)> {
@@ -606,10 +610,7 @@ pub fn test_consistency(
     let mean_t: Vec<DVec3> = (0..n).map(|i| test.mean_at(i)).collect();
     let mean_r: Vec<DVec3> = (0..n).map(|i| reference.mean_at(i)).collect();
     let corr = Correlation::estimate(&noise, w, h);
-    let image_mean = mean_r
-        .iter()
-        .fold(DVec3::ZERO, |a, m| a + m.abs())
-        / n as f64;
+    let image_mean = mean_r.iter().fold(DVec3::ZERO, |a, m| a + m.abs()) / n as f64;
     let dof_factor = corr.dof_factor();
 
     // Levels: min_block, 2·min_block, ... below the larger side, then the whole image.
@@ -619,7 +620,7 @@ pub fn test_consistency(
         scales.push(s);
         s *= 2;
     }
-    let mut partitions: Vec<(u32, Vec<(u32, u32)>, Vec<(u32, u32)>)> = scales
+    let mut partitions: Vec<Partition> = scales
         .iter()
         .map(|&s| (s, splits(w, s), splits(h, s)))
         .filter(|(_, xs, ys)| xs.len() * ys.len() > 1)
@@ -801,7 +802,7 @@ pub fn significance_map(result: &Consistency, background: &Image) -> Image {
             .collect(),
     };
     let mut blocks = result.significant.clone();
-    blocks.sort_by(|a, b| b.scale.cmp(&a.scale));
+    blocks.sort_by_key(|b| std::cmp::Reverse(b.scale));
     for b in &blocks {
         let c = b.strongest();
         let colour = if b.channels[c].diff > 0.0 {

@@ -235,7 +235,10 @@ mod tests {
         std::fs::create_dir_all(&dir).unwrap();
         let f = dir.join("mitsuba");
         std::fs::write(&f, "#!/opt/venv/bin/python3\nimport sys\n").unwrap();
-        assert_eq!(shebang_python(&f), Some(PathBuf::from("/opt/venv/bin/python3")));
+        assert_eq!(
+            shebang_python(&f),
+            Some(PathBuf::from("/opt/venv/bin/python3"))
+        );
         std::fs::write(&f, "#!/usr/bin/env python3\n").unwrap();
         assert_eq!(shebang_python(&f), Some(PathBuf::from("python3")));
         std::fs::write(&f, "\x7fELF\x02\x01").unwrap();
@@ -247,6 +250,9 @@ mod tests {
     fn a_python_without_mitsuba_is_a_clear_error() {
         // `false` is no Python: the probe fails and the error says what to install.
         let e = find(Some(Path::new("/bin/false"))).unwrap_err().to_string();
-        assert!(e.contains("Mitsuba 3 not found") && e.contains("pip install mitsuba"), "{e}");
+        assert!(
+            e.contains("Mitsuba 3 not found") && e.contains("pip install mitsuba"),
+            "{e}"
+        );
     }
 }

@@ -435,9 +435,10 @@ fn scene_mode(args: &CompareArgs, criterion: &Criterion) -> Result<ExitCode> {
         outputs: &outputs,
     });
     spinner.finish_and_clear();
-    let read: Result<Vec<Image>> = run.as_ref().map_err(|e| anyhow::anyhow!("{e:#}")).and_then(|_| {
-        outputs.iter().map(|p| read_image(p)).collect()
-    });
+    let read: Result<Vec<Image>> = run
+        .as_ref()
+        .map_err(|e| anyhow::anyhow!("{e:#}"))
+        .and_then(|_| outputs.iter().map(|p| read_image(p)).collect());
     std::fs::remove_dir_all(&tmp).ok();
     let run = run?;
     let theirs = read?;
@@ -460,7 +461,13 @@ fn scene_mode(args: &CompareArgs, criterion: &Criterion) -> Result<ExitCode> {
             label: "ours".into(),
             load_s: load_ours,
             render_s: our_times.clone(),
-            note: format!("{} threads", args.threads.map_or_else(|| rayon::current_num_threads().to_string(), |t| t.to_string())),
+            note: format!(
+                "{} threads",
+                args.threads.map_or_else(
+                    || rayon::current_num_threads().to_string(),
+                    |t| t.to_string()
+                )
+            ),
         },
         report::Timing {
             label: format!("Mitsuba {} {}", mitsuba.version, run.variant),
@@ -496,7 +503,10 @@ fn scene_mode(args: &CompareArgs, criterion: &Criterion) -> Result<ExitCode> {
         timings[1].note
     );
     if let (Some(o), Some(m)) = (our_times.last(), run.render_s.last()) {
-        println!("time     ours / mitsuba (second render) {:.2}", o / m.max(1e-9));
+        println!(
+            "time     ours / mitsuba (second render) {:.2}",
+            o / m.max(1e-9)
+        );
     }
     if let Some(dir) = &args.output {
         let (ma, mb) = (test.mean_image(), reference.mean_image());

@@ -233,7 +233,10 @@ fn html(r: &Report, diff_scale: f32) -> String {
         .iter()
         .map(|s| format!("<li>{}</li>", esc(s)))
         .collect::<String>();
-    let spp = r.spp.map(|s| format!(", {s} spp per render")).unwrap_or_default();
+    let spp = r
+        .spp
+        .map(|s| format!(", {s} spp per render"))
+        .unwrap_or_default();
     format!(
         r#"<!DOCTYPE html>
 <html lang="en"><head><meta charset="utf-8">

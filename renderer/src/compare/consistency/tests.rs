@@ -241,8 +241,12 @@ fn a_biased_image_against_an_exact_reference_differs() {
     };
     let a1 = render(&biased, 64, MILD, &mut rng);
     let a2 = render(&biased, 64, MILD, &mut rng);
-    let c = test_consistency(Side::pair(&a1, &a2, 64.0), Side::Exact(&exact), &Criterion::default())
-        .unwrap();
+    let c = test_consistency(
+        Side::pair(&a1, &a2, 64.0),
+        Side::Exact(&exact),
+        &Criterion::default(),
+    )
+    .unwrap();
     assert!(!c.consistent());
     assert!(c.bias.significant.iter().all(|&s| s));
     assert!((c.bias.channels[0].relative() - 0.03).abs() < 0.01);
@@ -250,8 +254,12 @@ fn a_biased_image_against_an_exact_reference_differs() {
     // An unbiased pair against the same exact reference is consistent.
     let u1 = render(&t, 64, MILD, &mut rng);
     let u2 = render(&t, 64, MILD, &mut rng);
-    let c = test_consistency(Side::pair(&u1, &u2, 64.0), Side::Exact(&exact), &Criterion::default())
-        .unwrap();
+    let c = test_consistency(
+        Side::pair(&u1, &u2, 64.0),
+        Side::Exact(&exact),
+        &Criterion::default(),
+    )
+    .unwrap();
     assert!(c.consistent(), "{:?}", c.reasons());
     // A tolerance of 5 % accepts the 3 % bias.
     let tol = Criterion {
@@ -259,7 +267,10 @@ fn a_biased_image_against_an_exact_reference_differs() {
         ..Criterion::default()
     };
     let c = test_consistency(Side::pair(&a1, &a2, 64.0), Side::Exact(&exact), &tol).unwrap();
-    assert!(c.bias.significant.iter().all(|&s| !s), "3 % is within a 5 % tolerance");
+    assert!(
+        c.bias.significant.iter().all(|&s| !s),
+        "3 % is within a 5 % tolerance"
+    );
 }
 
 #[test]
@@ -316,16 +327,28 @@ fn bad_inputs_are_errors() {
     let a = Image::new(8, 8);
     let b = Image::new(8, 6);
     assert_eq!(
-        test_consistency(Side::pair(&a, &a, 1.0), Side::Exact(&b), &Criterion::default())
-            .unwrap_err(),
+        test_consistency(
+            Side::pair(&a, &a, 1.0),
+            Side::Exact(&b),
+            &Criterion::default()
+        )
+        .unwrap_err(),
         CompareError::Size(8, 8, 8, 6)
     );
     let mut nan = Image::new(8, 8);
     nan.pixels[8 * 3 + 5].y = f32::NAN;
     assert_eq!(
-        test_consistency(Side::pair(&a, &nan, 1.0), Side::Exact(&a), &Criterion::default())
-            .unwrap_err(),
-        CompareError::NonFinite { image: 1, x: 5, y: 3 }
+        test_consistency(
+            Side::pair(&a, &nan, 1.0),
+            Side::Exact(&a),
+            &Criterion::default()
+        )
+        .unwrap_err(),
+        CompareError::NonFinite {
+            image: 1,
+            x: 5,
+            y: 3
+        }
     );
     assert_eq!(
         test_consistency(Side::Exact(&a), Side::Exact(&a), &Criterion::default()).unwrap_err(),
@@ -339,7 +362,10 @@ fn student_t_tails_match_closed_forms() {
     // large ν: the normal, p(1.959964) = 0.05.
     for z in [0.3, 1.0, 2.5, 10.0, 300.0] {
         let cauchy = 1.0 - 2.0 / std::f64::consts::PI * f64::atan(z);
-        assert!((t_two_sided(z, 1.0) / cauchy - 1.0).abs() < 1e-6, "ν=1 z={z}");
+        assert!(
+            (t_two_sided(z, 1.0) / cauchy - 1.0).abs() < 1e-6,
+            "ν=1 z={z}"
+        );
         let t2 = 1.0 - z / (z * z + 2.0).sqrt();
         assert!((t_two_sided(z, 2.0) / t2 - 1.0).abs() < 1e-6, "ν=2 z={z}");
     }
