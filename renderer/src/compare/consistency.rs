@@ -40,6 +40,13 @@
 //!   with `ρ(δ)` the autocorrelation of `Y` at lags `|δx|, |δy| ≤ 3`
 //!   (pooled over sides, channels and the image; a filter of radius up to
 //!   1.5 pixels is covered exactly, Mitsuba's default Gaussian to 1 %);
+//! - a floor under that variance: never below the block's pixel share
+//!   `k/K` of the variance of the block of the next level that holds it
+//!   (`Σ_B u·k/K`, degrees of freedom scaled alike). Noise is local but not
+//!   pixel-sharp; without the floor, a block whose few noisy pixels happen
+//!   to repeat their value in both renders of each side (an emitter's edge
+//!   pixel covered by the same number of samples twice) looks noise-free,
+//!   and its difference infinitely significant;
 //! - degrees of freedom by Satterthwaite's approximation with the terms'
 //!   own fourth moments: `ν = 3(Σ Y²)² / (Σ Y⁴ · Σ_δ ρ(δ)²)` over the
 //!   block's per-side terms (`E[Y⁴] = 3E[Y²]²` for Gaussian noise, so
@@ -515,6 +522,19 @@ impl Correlation {
     }
 }
 
+/// Sums over one block: `Σ D`, `Σ X̄_B`, `Σ Y²` and `Σ Y⁴` (all sides).
+#[derive(Clone, Copy, Debug, Default)]
+struct BlockSums {
+    x: u32,
+    y: u32,
+    w: u32,
+    h: u32,
+    d: DVec3,
+    m: DVec3,
+    u: DVec3,
+    u2: DVec3,
+}
+
 /// One level: its nominal block edge and its column and row runs.
 type Partition = (u32, Vec<(u32, u32)>, Vec<(u32, u32)>);
 
@@ -628,12 +648,45 @@ pub fn test_consistency(
     partitions.push((w.max(h), vec![(0, w)], vec![(0, h)]));
     let n_levels = partitions.len() as f64;
 
+    // Sums over every block of every level: difference, reference, Σ Y², Σ Y⁴.
+    let stats: Vec<Vec<BlockSums>> = partitions
+        .iter()
+        .map(|(_, xs, ys)| {
+            let mut out = Vec::with_capacity(xs.len() * ys.len());
+            for &(y0, y1) in ys {
+                for &(x0, x1) in xs {
+                    let mut b = BlockSums {
+                        x: x0,
+                        y: y0,
+                        w: x1 - x0,
+                        h: y1 - y0,
+                        ..BlockSums::default()
+                    };
+                    for y in y0..y1 {
+                        for x in x0..x1 {
+                            let i = (y * w + x) as usize;
+                            b.d += mean_t[i] - mean_r[i];
+                            b.m += mean_r[i];
+                            for nz in &noise {
+                                let q = nz[i] * nz[i];
+                                b.u += q;
+                                b.u2 += q * q;
+                            }
+                        }
+                    }
+                    out.push(b);
+                }
+            }
+            out
+        })
+        .collect();
+
     let mut levels = Vec::new();
     let mut all_blocks = Vec::new();
     let mut p_family: f64 = 1.0;
     let mut tests = 0;
-    for (scale, xs, ys) in &partitions {
-        let count = xs.len() * ys.len();
+    for (l, (scale, _, _)) in partitions.iter().enumerate() {
+        let count = stats[l].len();
         let bonferroni = n_levels * 3.0 * count as f64;
         let alpha_per_test = criterion.alpha / bonferroni;
         levels.push(Level {
@@ -642,71 +695,69 @@ pub fn test_consistency(
             alpha_per_test,
         });
         tests += 3 * count;
-        for &(y0, y1) in ys {
-            for &(x0, x1) in xs {
-                let (bw, bh) = (x1 - x0, y1 - y0);
-                let k = (bw * bh) as f64;
-                let (mut sd, mut sm, mut su, mut su2) =
-                    (DVec3::ZERO, DVec3::ZERO, DVec3::ZERO, DVec3::ZERO);
-                for y in y0..y1 {
-                    for x in x0..x1 {
-                        let i = (y * w + x) as usize;
-                        sd += mean_t[i] - mean_r[i];
-                        sm += mean_r[i];
-                        for nz in &noise {
-                            let q = nz[i] * nz[i];
-                            su += q;
-                            su2 += q * q;
-                        }
+        for blk in &stats[l] {
+            let k = (blk.w * blk.h) as f64;
+            // The enclosing block of the next level, for the variance floor.
+            let parent = partitions.get(l + 1).map(|(_, pxs, pys)| {
+                let (cx, cy) = (blk.x + blk.w / 2, blk.y + blk.h / 2);
+                let ix = pxs.iter().position(|r| cx < r.1).unwrap_or(pxs.len() - 1);
+                let iy = pys.iter().position(|r| cy < r.1).unwrap_or(pys.len() - 1);
+                &stats[l + 1][iy * pxs.len() + ix]
+            });
+            let kappa = corr.inflation(blk.w, blk.h);
+            let mut channels = [ChannelTest::default(); 3];
+            let mut significant = [false; 3];
+            for c in 0..3 {
+                let (mut su, mut su2) = (blk.u[c], blk.u2[c]);
+                if let Some(p) = parent {
+                    let share = k / (p.w * p.h) as f64;
+                    if p.u[c] * share > su {
+                        (su, su2) = (p.u[c] * share, p.u2[c] * share);
                     }
                 }
-                let kappa = corr.inflation(bw, bh);
-                let mut channels = [ChannelTest::default(); 3];
-                let mut significant = [false; 3];
-                for c in 0..3 {
-                    let diff = sd[c] / k;
-                    let refm = sm[c] / k;
-                    let sigma = (kappa * su[c]).sqrt() / k;
-                    let dof = if su2[c] > 0.0 {
-                        3.0 * su[c] * su[c] / (su2[c] * dof_factor)
-                    } else {
-                        f64::INFINITY
-                    };
-                    let excess = (diff.abs()
-                        - criterion.tolerance * refm.abs()
-                        - PRECISION * (refm.abs() + image_mean[c]))
-                        .max(0.0);
-                    let (z, p) = if sigma > 0.0 {
-                        let z = excess / sigma;
-                        (z, t_two_sided(z, dof))
-                    } else if excess > 0.0 {
-                        (f64::INFINITY, 0.0)
-                    } else {
-                        (0.0, 1.0)
-                    };
-                    let p_adjusted = (p * bonferroni).min(1.0);
-                    p_family = p_family.min(p_adjusted);
-                    significant[c] = p_adjusted < criterion.alpha;
-                    channels[c] = ChannelTest {
-                        diff,
-                        reference: refm,
-                        sigma,
-                        z,
-                        dof,
-                        p,
-                        p_adjusted,
-                    };
-                }
-                all_blocks.push(BlockTest {
-                    x: x0,
-                    y: y0,
-                    w: bw,
-                    h: bh,
-                    scale: *scale,
-                    channels,
-                    significant,
-                });
+                let diff = blk.d[c] / k;
+                let refm = blk.m[c] / k;
+                let sigma = (kappa * su).sqrt() / k;
+                let dof = if su2 > 0.0 {
+                    3.0 * su * su / (su2 * dof_factor)
+                } else {
+                    0.0
+                };
+                let excess = (diff.abs()
+                    - criterion.tolerance * refm.abs()
+                    - PRECISION * (refm.abs() + image_mean[c]))
+                    .max(0.0);
+                let (z, p) = if sigma > 0.0 {
+                    let z = excess / sigma;
+                    (z, t_two_sided(z, dof))
+                } else if excess > 0.0 {
+                    // Noise-free on both sides (and around): a deterministic difference.
+                    (f64::INFINITY, 0.0)
+                } else {
+                    (0.0, 1.0)
+                };
+                let p_adjusted = (p * bonferroni).min(1.0);
+                p_family = p_family.min(p_adjusted);
+                significant[c] = p_adjusted < criterion.alpha;
+                channels[c] = ChannelTest {
+                    diff,
+                    reference: refm,
+                    sigma,
+                    z,
+                    dof,
+                    p,
+                    p_adjusted,
+                };
             }
+            all_blocks.push(BlockTest {
+                x: blk.x,
+                y: blk.y,
+                w: blk.w,
+                h: blk.h,
+                scale: *scale,
+                channels,
+                significant,
+            });
         }
     }
     let bias = *all_blocks.last().expect("the whole-image level");
