@@ -85,13 +85,28 @@
 //! `ln(ratio/max_error_ratio) > z_{1−α}·σ_ln` (`max_error_ratio` 1.15).
 //!
 //! ## Measured false-alarm rate
-//! `cargo run --release --example compare_false_alarms` renders every
-//! scene of `reference/` with our renderer at its test spp, four times per
-//! trial with fresh seeds, and applies the test to renders that agree by
-//! construction (our renderer against itself). The unit tests below do the
-//! same on synthetic heavy-tailed Monte Carlo images, where they also check
-//! that a 2 % change of one region is found and located. The rates measured
-//! are in the README (`## Comparing with Mitsuba`).
+//! - Real renders, `cargo run --release --example compare_false_alarms`:
+//!   every scene of `reference/` at its test spp, our renderer against
+//!   itself (four fresh seeds per trial, so the sides agree by
+//!   construction), 5 trials per scene, 195 verdicts: **0 false alarms at
+//!   the default α = 10⁻³**; 4 (2.1 %) at α = 10⁻², 13 (6.7 %) at
+//!   α = 5·10⁻² (three of each come from `rfilter_box`, `_gaussian` and
+//!   `_tent`, one scene under three filters with the same seeds); the error
+//!   ratio was never significantly above 1.15.
+//! - Synthetic renders (the unit tests below; log-normal samples with
+//!   fireflies of 100× the mean carrying over half the variance, splatted
+//!   with Mitsuba's Gaussian filter): 240 trials, 0 false alarms at
+//!   α = 10⁻² and 1 at α = 5·10⁻²; the whole-image `bias/σ` has variance
+//!   1.11 (1 if σ is right), `ln(ratio)/σ_ln` 1.55 (σ_ln is somewhat
+//!   optimistic under such fireflies; the 1.15 bound leaves room for it).
+//! - Ours against Mitsuba 3.9.1 over seeds (`fabricgen compare --mitsuba
+//!   --seed S`): see the README, `## Comparing with Mitsuba`.
+//!
+//! Power, from the same tests: a 2 % brighter quadrant of a synthetic
+//! image at 64 spp, and the left half of `tests/data/compare_quads.xml`'s
+//! floor 2 % brighter or its light moved by 8 % of its width
+//! (`tests/compare_cli.rs`, `tests/compare_mitsuba.rs`), are found, in the
+//! right place.
 //!
 //! ```
 //! use renderer::compare::{test_consistency, Criterion, Side};
