@@ -479,7 +479,7 @@ fn scene_mode(args: &CompareArgs, criterion: &Criterion) -> Result<ExitCode> {
                 if run.variant.starts_with("scalar") {
                     ""
                 } else {
-                    "; the first render includes JIT compilation"
+                    "; the first render includes JIT compilation (unless cached)"
                 }
             ),
         },
