@@ -3,7 +3,7 @@
 //!
 //! The paper (FabricGen, section 3) used a fine-tuned LLM for drafts and a
 //! diffusion model for albedo; we cannot ship those weights, so the embedded
-//! generator is knowledge-based (`spec/fabric-knowledge.md`), deterministic
+//! generator is knowledge-based (`docs/fabric-knowledge.md`), deterministic
 //! for a seed, and an OpenAI-compatible LLM server is an option ([`llm`]).
 //!
 //! Pipeline of [`generate`]:
@@ -58,7 +58,8 @@ pub struct Options {
     pub image: Option<Photo>,
     /// LLM backend.
     pub llm: Option<llm::LlmConfig>,
-    /// WIF collection (default: the embedded curated one).
+    /// WIF collection (default: [`retrieval::Collection::embedded`], the
+    /// real drafts compiled into the crate).
     pub collection: Option<retrieval::Collection>,
 }
 
@@ -562,13 +563,15 @@ mod tests {
         );
         assert!(g.rules.is_ok());
         assert!(g.not_understood.is_empty(), "{:?}", g.not_understood);
+        // the plain drafts of the collection all score 1; ties go to the
+        // first name (hw-12871, Glossary of Weaves 1905, figure 1)
         let g = generate("traditional plain cotton", &quick());
-        assert!(
-            g.draft_source.contains("tiny-54235plain"),
-            "{}",
-            g.draft_source
-        );
+        assert_eq!(g.draft_source, "WIF collection `hw-12871`");
         assert_eq!(g.family, Family::Plain);
+        assert_eq!((g.draft.width, g.draft.height), (2, 2));
+        let g = generate("hw-33578 in navy", &quick());
+        assert!(g.draft_source.contains("hw-33578"), "{}", g.draft_source);
+        assert_eq!(g.family, Family::Twill);
         // an ordinary word is not a file name
         let g = generate("two colour cotton", &quick());
         assert!(g.draft_source.starts_with("library"));

@@ -50,14 +50,16 @@ pub struct LoadStats {
     pub shapes: usize,
 }
 
-/// Loads a scene file; `defines` are `-D name=value` overrides.
+/// Loads a scene file; `defines` are `-D name=value` overrides. The scene
+/// is seen through its first sensor ([`load_scene_sensor`] picks another).
 pub fn load_scene(path: &Path, defines: &[(String, String)]) -> Result<LoadedScene, SceneError> {
     load_scene_sensor(path, defines, 0)
 }
 
-/// [`load_scene`] with the scene's sensor number `sensor` as the camera:
-/// 0-based, in the order the `<sensor>` elements appear in the file (after
-/// includes are expanded), as `mitsuba --sensor N` counts them.
+/// [`load_scene`] seen through sensor `sensor`: the index among the
+/// scene's `<sensor>` elements in document order (includes in place), as
+/// Mitsuba numbers them (`mitsuba -s N`, `mi.render(scene, sensor=N)`).
+/// Every sensor is built, so an error in any of them is reported.
 pub fn load_scene_sensor(
     path: &Path,
     defines: &[(String, String)],
@@ -170,24 +172,21 @@ fn build(xml: xml::LoadedXml, start: Instant, sensor: usize) -> Result<LoadedSce
             "the scene has no <sensor>: expected one camera",
         ));
     }
-    let Some(sensor_node) = sensors.get(sensor) else {
+    if sensor >= sensors.len() {
         return Err(SceneError::invalid(
             root.loc.clone(),
             format!(
-                "sensor {sensor} asked for, but the scene has {} (numbered from 0)",
-                sensors.len()
+                "sensor {sensor} asked for, but the scene has {} sensor{} (numbered from 0 in file order)",
+                sensors.len(),
+                if sensors.len() == 1 { "" } else { "s" }
             ),
         ));
-    };
-    if sensor == 0 {
-        if let Some(extra) = sensors.get(1) {
-            b.warnings.push(Warning {
-                loc: extra.loc.clone(),
-                message: "only the first sensor is rendered".into(),
-            });
-        }
     }
-    let sensor = sensor::build(&mut b, sensor_node)?;
+    let mut built = Vec::with_capacity(sensors.len());
+    for n in &sensors {
+        built.push(sensor::build(&mut b, n)?);
+    }
+    let sensor = built.swap_remove(sensor);
     for n in props.children_of("shape") {
         shape::build(&mut b, n)?;
     }

@@ -4,7 +4,7 @@
 //! [`Property`] values and nested [`Child`] objects); the scene builder then
 //! reads each node through [`Props`]. The format follows Mitsuba 3.9.1
 //! (`src/core/parser.cpp`), so a file that loads here loads in Mitsuba too;
-//! `spec/mitsuba-scene-format.md` gives the conventions.
+//! `docs/mitsuba-scene-format.md` gives the conventions.
 //!
 //! # The format, as read here
 //! * Root: `<scene version="X.Y.Z">`. `version` is required and must be three
@@ -75,6 +75,7 @@
 //! ```
 
 mod element;
+mod inputs;
 mod location;
 mod node;
 mod parser;
@@ -105,6 +106,10 @@ pub struct LoadedXml {
     pub root: Node,
     /// Harmless problems (an unused define, ...), in the order met.
     pub warnings: Vec<Warning>,
+    /// The XML files read: the scene file, then each included file in the
+    /// order met (as resolved, not canonicalised). See also
+    /// [`LoadedXml::input_files`].
+    pub files: Vec<std::path::PathBuf>,
 }
 
 /// Loads the scene file `path` (and what it includes).

@@ -32,6 +32,7 @@
 pub mod mitsuba;
 pub mod report;
 
+use super::outputs::{refuse_overwrite, Named};
 use anyhow::{bail, Context, Result};
 use clap::Args;
 use indicatif::{ProgressBar, ProgressStyle};
@@ -66,8 +67,8 @@ pub struct CompareArgs {
     /// Override a scene `<default>` (both renderers): `-D res=64`.
     #[arg(short = 'D', value_name = "NAME=VALUE")]
     pub defines: Vec<String>,
-    /// The sensor to render, 0-based in file order (as `mitsuba --sensor`).
-    #[arg(long, default_value_t = 0)]
+    /// The sensor to render, 0-based in file order (as `mitsuba -s N`).
+    #[arg(short, long, default_value_t = 0)]
     pub sensor: usize,
     /// First seed; the second render of each renderer uses seed + 1.
     #[arg(long, default_value_t = 0)]
@@ -181,6 +182,9 @@ fn image_mode(args: &CompareArgs, criterion: &Criterion) -> Result<ExitCode> {
     let a = read_image(pa)?;
     let b = read_image(pb)?;
     check_size(&a, &b, pa, pb)?;
+    if let Some(dir) = &args.output {
+        report::refuse(dir, ["test", "reference"], &image_inputs(args))?;
+    }
     let a2 = args.test2.as_deref().map(read_image).transpose()?;
     let b2 = args.ref2.as_deref().map(read_image).transpose()?;
     if let (Some(img), Some(p)) = (&a2, &args.test2) {
@@ -204,12 +208,7 @@ fn image_mode(args: &CompareArgs, criterion: &Criterion) -> Result<ExitCode> {
     );
     if let Some(diff) = &args.diff {
         let scale = args.scale.unwrap_or((4.0 * m.mae) as f32);
-        if [pa, pb]
-            .iter()
-            .any(|p| std::fs::canonicalize(p).ok() == std::fs::canonicalize(diff).ok())
-        {
-            bail!("--diff {} is an input image", diff.display());
-        }
+        refuse_overwrite(&image_inputs(args), &[("--diff", diff.as_path())])?;
         error_image(&a, &b, scale)
             .write(diff)
             .with_context(|| format!("writing {}", diff.display()))?;
@@ -229,11 +228,7 @@ fn image_mode(args: &CompareArgs, criterion: &Criterion) -> Result<ExitCode> {
     let result = test_consistency(test, reference, criterion)?;
     print_verdict(&result, if b2.is_some() { "the reference" } else { "B" });
     if let Some(dir) = &args.output {
-        let inputs: Vec<&Path> = [Some(pa), Some(pb), args.test2.as_ref(), args.ref2.as_ref()]
-            .into_iter()
-            .flatten()
-            .map(|p| p.as_path())
-            .collect();
+        let inputs = image_inputs(args);
         let (ma, mb) = (test.mean_image(), reference.mean_image());
         let page = report::write(
             dir,
@@ -250,6 +245,34 @@ fn image_mode(args: &CompareArgs, criterion: &Criterion) -> Result<ExitCode> {
         println!("report   {}", page.display());
     }
     Ok(exit_code(&result))
+}
+
+/// The images of image mode, named for error messages.
+fn image_inputs(args: &CompareArgs) -> Vec<Named<'_>> {
+    let mut out: Vec<Named> = vec![("A", &args.inputs[0]), ("B", &args.inputs[1])];
+    if let Some(p) = &args.test2 {
+        out.push(("--test2", p));
+    }
+    if let Some(p) = &args.ref2 {
+        out.push(("--ref2", p));
+    }
+    out
+}
+
+/// The scene files (and every file they read) of scene mode.
+fn scene_inputs(args: &CompareArgs, defines: &[(String, String)]) -> Result<Vec<PathBuf>> {
+    let opts = renderer::xml::LoadOptions {
+        defines: defines.to_vec(),
+    };
+    let mut out = renderer::xml::load_file(&args.inputs[0], &opts)?.input_files();
+    if let Some(m) = &args.mitsuba_scene {
+        // Mitsuba's file may use plugins we lack; its own path is an input regardless.
+        match renderer::xml::load_file(m, &opts) {
+            Ok(x) => out.extend(x.input_files()),
+            Err(_) => out.push(m.clone()),
+        }
+    }
+    Ok(out)
 }
 
 fn exit_code(c: &Consistency) -> ExitCode {
@@ -387,6 +410,14 @@ fn scene_mode(args: &CompareArgs, criterion: &Criterion) -> Result<ExitCode> {
         bail!("--spp must be at least 1");
     }
     let loaded = renderer::loader::load_scene_sensor(scene_path, &defines, args.sensor)?;
+    if let Some(dir) = &args.output {
+        let files = scene_inputs(args, &defines)?;
+        let inputs: Vec<Named> = files
+            .iter()
+            .map(|p| ("a file the scene reads", p.as_path()))
+            .collect();
+        report::refuse(dir, ["ours", "mitsuba"], &inputs)?;
+    }
     for w in &loaded.warnings {
         eprintln!("{w}");
     }
@@ -510,10 +541,11 @@ fn scene_mode(args: &CompareArgs, criterion: &Criterion) -> Result<ExitCode> {
     }
     if let Some(dir) = &args.output {
         let (ma, mb) = (test.mean_image(), reference.mean_image());
-        let mut inputs: Vec<&Path> = vec![scene_path.as_path()];
-        if let Some(m) = &args.mitsuba_scene {
-            inputs.push(m);
-        }
+        let files = scene_inputs(args, &defines)?;
+        let inputs: Vec<Named> = files
+            .iter()
+            .map(|p| ("a file the scene reads", p.as_path()))
+            .collect();
         let page = report::write(
             dir,
             &report::Report {

@@ -8,7 +8,8 @@
 //! at its end records whether every image loaded (`#load-status`, read by
 //! the browser test).
 
-use anyhow::{bail, Context, Result};
+use crate::cmd::outputs::{refuse_overwrite, Named};
+use anyhow::{Context, Result};
 use renderer::compare::{error_image, significance_map, Consistency};
 use renderer::image::Image;
 use serde_json::{json, Value};
@@ -81,11 +82,10 @@ pub fn figures(r: &Report) -> Value {
     })
 }
 
-/// Writes the report into `dir`, refusing to replace any of `inputs`.
-pub fn write(dir: &Path, r: &Report, inputs: &[&Path]) -> Result<PathBuf> {
-    std::fs::create_dir_all(dir).with_context(|| format!("creating {}", dir.display()))?;
-    let [a, b] = r.labels;
-    let names = [
+/// The files a report with `labels` writes into `dir`.
+pub fn paths(dir: &Path, labels: [&str; 2]) -> Vec<PathBuf> {
+    let [a, b] = labels;
+    [
         format!("{a}.exr"),
         format!("{a}.png"),
         format!("{b}.exr"),
@@ -94,19 +94,27 @@ pub fn write(dir: &Path, r: &Report, inputs: &[&Path]) -> Result<PathBuf> {
         "difference.png".into(),
         "report.json".into(),
         "index.html".into(),
-    ];
-    let canon = |p: &Path| std::fs::canonicalize(p).ok();
-    let inputs: Vec<PathBuf> = inputs.iter().filter_map(|p| canon(p)).collect();
-    for n in &names {
-        if let Some(p) = canon(&dir.join(n)) {
-            if inputs.contains(&p) {
-                bail!(
-                    "{} is an input of this comparison; choose another report folder",
-                    p.display()
-                );
-            }
-        }
-    }
+    ]
+    .iter()
+    .map(|n: &String| dir.join(n))
+    .collect()
+}
+
+/// Fails when a report file in `dir` would replace one of `inputs`.
+pub fn refuse(dir: &Path, labels: [&str; 2], inputs: &[Named]) -> Result<()> {
+    let paths = paths(dir, labels);
+    let outputs: Vec<Named> = paths
+        .iter()
+        .map(|p| ("a report file", p.as_path()))
+        .collect();
+    refuse_overwrite(inputs, &outputs)
+}
+
+/// Writes the report into `dir`, refusing (before anything is written) to
+/// replace any of `inputs`.
+pub fn write(dir: &Path, r: &Report, inputs: &[Named]) -> Result<PathBuf> {
+    refuse(dir, r.labels, inputs)?;
+    std::fs::create_dir_all(dir).with_context(|| format!("creating {}", dir.display()))?;
     let path = |n: &str| dir.join(n);
     for (img, label) in r.images.iter().zip(r.labels) {
         for ext in ["exr", "png"] {
