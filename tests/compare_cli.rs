@@ -242,7 +242,7 @@ fn the_report_folder_holds_the_images_and_the_page() {
         &["-o", &dir.to_string_lossy()],
     );
     assert_eq!(o.status.code(), Some(1), "{}", text(&o));
-    assert!(text(&o).contains("is an input"), "{}", text(&o));
+    assert!(text(&o).contains("refusing"), "{}", text(&o));
 }
 
 #[test]
