@@ -30,6 +30,7 @@
 pub mod color;
 pub mod draft;
 pub mod error;
+pub mod limits;
 pub mod generate;
 pub mod load;
 pub mod rules;

@@ -346,6 +346,12 @@ impl SceneError {
         }
     }
 
+    /// A file named at `loc` that [`crate::limits::read_regular`] refused
+    /// (not a regular file, too large) or could not read.
+    pub fn input(loc: Option<Location>, path: &Path, e: crate::limits::InputError) -> Self {
+        Self::io(loc, path, e.into())
+    }
+
     /// An unknown plugin `type` for object tag `tag`.
     pub fn unknown_plugin(
         loc: Location,

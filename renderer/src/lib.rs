@@ -30,6 +30,7 @@ pub mod film;
 pub mod geometry;
 pub mod image;
 pub mod integrator;
+pub use fabric::limits;
 pub mod loader;
 pub mod math;
 pub mod meshio;

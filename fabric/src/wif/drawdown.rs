@@ -111,14 +111,15 @@ impl Wif {
             });
         }
         let (w, h) = (self.ends, self.picks);
-        if w.saturating_mul(h) > super::read::MAX_CELLS {
+        let max_cells = crate::limits::get().draft_cells;
+        if (w as u64).saturating_mul(h as u64) > max_cells {
             return Err(WifError::BadValue {
                 section: "WARP".into(),
                 key: "threads".into(),
                 line: self.lines.warp_threads,
                 message: format!(
-                    "{w} x {h} cells is more than the supported {}",
-                    super::read::MAX_CELLS
+                    "{w} ends x {h} picks is more than the limit of {max_cells} cells \
+                     (raise it with --limit draft-cells=N)"
                 ),
             });
         }

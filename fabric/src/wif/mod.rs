@@ -33,6 +33,14 @@
 //! the "really broken" files: they load, but a draft cannot be made from them,
 //! and the error names the section, the key and the line.
 //!
+//! ## Limits
+//! A WIF file is small text that may declare a huge draft. Before anything
+//! is allocated: shaft and treadle numbers at most [`read::MAX_SHAFTS`],
+//! thread counts and keys at most [`read::MAX_THREADS`]; the drawdown at
+//! most `draft-cells` cells (ends × picks, default 2²⁴ = 4096², raised with
+//! `fabricgen --limit draft-cells=N`, see [`crate::limits`]); the file must
+//! be a regular file within the `file-bytes` limit.
+//!
 //! ## Drawdown choices
 //! - Ends = the largest of `[WARP] Threads` and every warp data key; extra
 //!   unthreaded ends are **kept** (always down), so indices never shift. The

@@ -79,9 +79,9 @@ pub struct Wif {
 
 /// Reads a WIF file.
 pub fn read_file(path: &Path) -> Result<Wif, WifError> {
-    let bytes = std::fs::read(path).map_err(|source| WifError::Io {
+    let bytes = crate::limits::read_regular(path).map_err(|e| WifError::Io {
         path: path.to_path_buf(),
-        source,
+        source: e.into(),
     })?;
     read_bytes(&bytes)
 }
@@ -188,8 +188,6 @@ fn first_int(sec: &str, e: &Entry<'_>) -> Result<Option<i64>, WifError> {
 pub const MAX_SHAFTS: u32 = 1024;
 /// Largest thread count, data key or colour index accepted.
 pub const MAX_THREADS: usize = 100_000;
-/// Largest drawdown accepted, in cells.
-pub const MAX_CELLS: usize = 64 << 20;
 
 fn find<'s, 'a>(sections: &'s [Section<'a>], name: &str) -> Option<&'s Section<'a>> {
     sections.iter().find(|s| s.name == name)

@@ -323,14 +323,18 @@ pub(crate) fn lookup<C: Copy>(
     }
 }
 
-/// A required file parameter: the resolved path, checked to exist.
+/// A required file parameter: the resolved path, checked to be a regular
+/// file within the `file-bytes` limit ([`crate::limits::check_regular`]:
+/// a device, FIFO or folder is refused before anything opens it).
 pub fn required_file(p: &Props, name: &str) -> Result<PathBuf, SceneError> {
     let node = p.node();
     let path = p.path(name)?.ok_or_else(|| {
         SceneError::missing_property(node.loc.clone(), node.describe(), name, "a file name")
     })?;
-    if !path.is_file() {
+    if !path.exists() {
         return Err(SceneError::missing_file(p.loc_of(name), path));
     }
+    crate::limits::check_regular(&path)
+        .map_err(|e| SceneError::input(Some(p.loc_of(name)), &path, e))?;
     Ok(path)
 }

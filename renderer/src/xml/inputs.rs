@@ -32,23 +32,33 @@ impl LoadedXml {
     /// The scene file, its includes and every existing file a string
     /// property names, in document order, without repeats.
     pub fn input_files(&self) -> Vec<PathBuf> {
-        let mut out: Vec<PathBuf> = Vec::new();
+        let mut out = Unique::default();
         for f in &self.files {
-            push_unique(&mut out, f.clone());
+            out.push(f.clone());
         }
         let mut seen = HashSet::new();
         collect(&self.root, &mut seen, &mut out);
-        out
+        out.list
     }
 }
 
-fn push_unique(out: &mut Vec<PathBuf>, p: PathBuf) {
-    if !out.contains(&p) {
-        out.push(p);
+/// Paths in first-seen order, without repeats (a set beside the list keeps
+/// a scene of many meshes linear).
+#[derive(Default)]
+struct Unique {
+    list: Vec<PathBuf>,
+    set: HashSet<PathBuf>,
+}
+
+impl Unique {
+    fn push(&mut self, p: PathBuf) {
+        if self.set.insert(p.clone()) {
+            self.list.push(p);
+        }
     }
 }
 
-fn collect(node: &Node, seen: &mut HashSet<*const Node>, out: &mut Vec<PathBuf>) {
+fn collect(node: &Node, seen: &mut HashSet<*const Node>, out: &mut Unique) {
     if !seen.insert(node as *const Node) {
         return;
     }
@@ -60,7 +70,7 @@ fn collect(node: &Node, seen: &mut HashSet<*const Node>, out: &mut Vec<PathBuf>)
             let first = p.loc.file.parent().unwrap_or(Path::new(""));
             if let Some(path) = resolve(Path::new(s), first, &node.search_paths) {
                 if path.is_file() {
-                    push_unique(out, path);
+                    out.push(path);
                 }
             }
         }

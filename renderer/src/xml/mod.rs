@@ -57,6 +57,15 @@
 //! * File names (includes, and [`Props::path`]) are looked for in the folder
 //!   of the XML file that names them, then the `<path>` folders (last
 //!   declared first), then the top-level scene's folder.
+//! * Limits ([`crate::limits`], each raised by `fabricgen --limit NAME=N`):
+//!   objects nest at most `xml-depth` (256) deep, counting nesting through
+//!   `<ref>`; entity and `$name` expansion produce at most `xml-expansion`
+//!   (64 MiB) in one load (see `entities.rs`: measured before parsing);
+//!   at most `includes` (1024) `<include>` elements are read in one load;
+//!   the scene and included files must be regular files (a FIFO or device
+//!   is refused before it is opened) within `file-bytes`. Loading is
+//!   linear in the size of the files: lines and columns are counted in one
+//!   pass as the document is walked.
 //! * Anything else (an unknown element or attribute, an element inside a
 //!   property, a transform op outside `<transform>`) is an error with file,
 //!   line and column.
@@ -75,6 +84,7 @@
 //! ```
 
 mod element;
+mod entities;
 mod inputs;
 mod location;
 mod node;
@@ -114,7 +124,8 @@ pub struct LoadedXml {
 
 /// Loads the scene file `path` (and what it includes).
 pub fn load_file(path: &Path, opts: &LoadOptions) -> Result<LoadedXml, SceneError> {
-    let text = std::fs::read_to_string(path).map_err(|e| SceneError::io(None, path, e))?;
+    let text =
+        crate::limits::read_regular_string(path).map_err(|e| SceneError::input(None, path, e))?;
     parser::load(&text, path, opts)
 }
 

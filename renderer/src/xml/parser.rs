@@ -6,13 +6,14 @@
 //! with `id="x"`; a cycle of references is an error.
 
 use super::element::{check_version, property_value, Elem};
+use super::location::Cursor;
 use super::node::{Child, Node, Property};
 use super::transform::apply_op;
 use super::value::Value;
 use super::{LoadOptions, LoadedXml, Location};
 use crate::error::{SceneError, Warning};
 use glam::DMat4;
-use std::collections::HashMap;
+use std::collections::{BTreeSet, HashMap, HashSet};
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
 
@@ -78,6 +79,8 @@ struct RawNode {
     loc: Location,
     props: Vec<Property>,
     children: Vec<RawChild>,
+    /// Names of `props` and named `children`, for the uniqueness check.
+    names: HashSet<String>,
 }
 
 /// A substitution variable: a `-D` define or a `<default>`.
@@ -127,6 +130,20 @@ struct Parser {
     warnings: Vec<Warning>,
     /// Every file read, top-level first.
     files: Vec<PathBuf>,
+    /// Line and column of the document being walked.
+    cursor: Cursor,
+    /// Index into `vars` of each variable name.
+    var_index: HashMap<String, usize>,
+    /// The distinct lengths of the variable names, for the longest match.
+    var_lengths: BTreeSet<usize>,
+    /// Bytes produced by `$name` substitution so far.
+    expanded: u64,
+    /// Object elements open (nesting depth, includes included).
+    depth: usize,
+    /// `<include>` elements read so far.
+    includes: usize,
+    /// The limits of this load.
+    limits: crate::limits::Limits,
 }
 
 /// Loads `text` as the top-level scene file `path`.
@@ -150,7 +167,18 @@ pub(crate) fn load(text: &str, path: &Path, opts: &LoadOptions) -> Result<Loaded
         root_dir: parent_dir(path),
         warnings: Vec::new(),
         files: vec![path.to_path_buf()],
+        cursor: Cursor::default(),
+        var_index: HashMap::new(),
+        var_lengths: BTreeSet::new(),
+        expanded: 0,
+        depth: 0,
+        includes: 0,
+        limits: crate::limits::get(),
     };
+    for (i, v) in p.vars.iter().enumerate() {
+        p.var_index.entry(v.name.clone()).or_insert(i);
+        p.var_lengths.insert(v.name.len());
+    }
     let ctx = FileCtx {
         file: Arc::new(path.to_path_buf()),
         doc_dir: parent_dir(path),
@@ -187,13 +215,14 @@ fn canonical(path: &Path) -> PathBuf {
     std::fs::canonicalize(path).unwrap_or_else(|_| path.to_path_buf())
 }
 
-/// The 1-based line and column of byte offset `pos`.
-fn loc_at(doc: &roxmltree::Document, file: &Arc<PathBuf>, pos: usize) -> Location {
-    let tp = doc.text_pos_at(pos);
-    Location::new(file.clone(), tp.row, tp.col)
-}
-
 impl Parser {
+    /// The location of byte offset `pos` of `doc` (see [`Cursor`]: linear
+    /// over a document walked in order).
+    fn loc_at(&mut self, doc: &roxmltree::Document, file: &Arc<PathBuf>, pos: usize) -> Location {
+        let (line, col) = self.cursor.at(doc.input_text(), pos);
+        Location::new(file.clone(), line, col)
+    }
+
     /// Reads one file's document. `include` is `Some((parent, name, loc))`
     /// for an included file: a `<scene>` root merges its children into
     /// `parent`, any other object root becomes a child of `parent` named
@@ -204,6 +233,17 @@ impl Parser {
         ctx: &FileCtx,
         include: Option<(usize, Option<String>, Location)>,
     ) -> Result<(), SceneError> {
+        if let Some((pos, size)) = super::entities::expansion(text, self.limits.xml_expansion) {
+            let (line, col) = Cursor::default().at(text, pos);
+            return Err(SceneError::Xml {
+                loc: Location::new(ctx.file.clone(), line, col),
+                message: format!(
+                    "the entities declared here expand to at least {size} bytes, more than the \
+                     limit of {} (raise it with --limit xml-expansion=N)",
+                    self.limits.xml_expansion
+                ),
+            });
+        }
         let options = roxmltree::ParsingOptions {
             allow_dtd: true,
             ..Default::default()
@@ -220,8 +260,21 @@ impl Parser {
                     .to_string(),
             }
         })?;
+        let saved_cursor = std::mem::take(&mut self.cursor);
+        let result = self.document_root(&doc, ctx, include);
+        self.cursor = saved_cursor;
+        result
+    }
+
+    /// [`Parser::document`] after parsing.
+    fn document_root(
+        &mut self,
+        doc: &roxmltree::Document,
+        ctx: &FileCtx,
+        include: Option<(usize, Option<String>, Location)>,
+    ) -> Result<(), SceneError> {
         let root = doc.root_element();
-        let elem = self.elem(&doc, root, ctx)?;
+        let elem = self.elem(doc, root, ctx)?;
         check_version(&elem)?;
         let is_scene = elem.tag == "scene";
         match include {
@@ -241,6 +294,7 @@ impl Parser {
                     loc: elem.loc.clone(),
                     props: Vec::new(),
                     children: Vec::new(),
+                    names: HashSet::new(),
                 }));
                 if let Some(id) = elem.attr("id") {
                     self.register_id(id, 0, &elem.loc)?;
@@ -248,11 +302,11 @@ impl Parser {
                         n.id = Some(id.to_string());
                     }
                 }
-                self.children(&doc, root, 0, ctx, true)
+                self.children(doc, root, 0, ctx, true)
             }
             Some((parent, _, _)) if is_scene => {
                 elem.check_attrs(&["version", "type", "id", "name"], &["version"])?;
-                self.children(&doc, root, parent, ctx, true)
+                self.children(doc, root, parent, ctx, true)
             }
             Some((parent, name, inc_loc)) => {
                 if !OBJECT_TAGS.contains(&elem.tag.as_str()) {
@@ -263,7 +317,7 @@ impl Parser {
                             .into(),
                     });
                 }
-                self.object(&doc, root, elem, parent, name, Some(inc_loc), ctx)
+                self.object(doc, root, elem, parent, name, Some(inc_loc), ctx)
             }
         }
     }
@@ -275,7 +329,7 @@ impl Parser {
         xml: roxmltree::Node,
         ctx: &FileCtx,
     ) -> Result<Elem, SceneError> {
-        let loc = loc_at(doc, &ctx.file, xml.range().start);
+        let loc = self.loc_at(doc, &ctx.file, xml.range().start);
         let mut attrs = Vec::new();
         for a in xml.attributes() {
             let value = self.substitute(a.value(), &loc)?;
@@ -306,12 +360,12 @@ impl Parser {
             out.push_str(&rest[..i]);
             let after = &rest[i + 1..];
             let best = self
-                .vars
+                .var_lengths
                 .iter()
-                .enumerate()
-                .filter(|(_, v)| !v.name.is_empty() && after.starts_with(v.name.as_str()))
-                .max_by_key(|(_, v)| v.name.len())
-                .map(|(k, _)| k);
+                .rev()
+                .filter(|&&n| n > 0)
+                .find_map(|&n| after.get(..n).and_then(|pre| self.var_index.get(pre)))
+                .copied();
             let Some(k) = best else {
                 if !after.starts_with(|c: char| c.is_ascii_alphanumeric() || c == '_') {
                     return Err(SceneError::bad_value(
@@ -331,6 +385,17 @@ impl Parser {
                 });
             };
             let var = &self.vars[k];
+            let total = self.expanded + (out.len() + var.value.len()) as u64;
+            if total > self.limits.xml_expansion {
+                return Err(SceneError::invalid(
+                    loc.clone(),
+                    format!(
+                        "${} expands this load's attributes past the limit of {} bytes \
+                         (raise it with --limit xml-expansion=N)",
+                        var.name, self.limits.xml_expansion
+                    ),
+                ));
+            }
             out.push_str(&var.value);
             rest = &after[var.name.len()..];
             if let Some(d) = var.define {
@@ -338,6 +403,7 @@ impl Parser {
             }
         }
         out.push_str(rest);
+        self.expanded += out.len() as u64;
         Ok(out)
     }
 
@@ -378,7 +444,7 @@ impl Parser {
             if let Some(bad) = xml.children().find(|c| c.is_element()) {
                 if tag != "transform" {
                     return Err(SceneError::UnknownTag {
-                        loc: loc_at(doc, &ctx.file, bad.range().start),
+                        loc: self.loc_at(doc, &ctx.file, bad.range().start),
                         tag: bad.tag_name().name().to_string(),
                         expected: format!("no elements inside the property <{tag}>"),
                     });
@@ -399,11 +465,14 @@ impl Parser {
                     self.check_unique(parent, n, &elem.loc)?;
                 }
                 let id = elem.require("id")?.to_string();
-                self.raw_mut(parent).children.push(RawChild {
-                    name,
-                    target: Target::Ref(id),
-                    loc: elem.loc,
-                });
+                self.push_child(
+                    parent,
+                    RawChild {
+                        name,
+                        target: Target::Ref(id),
+                        loc: elem.loc,
+                    },
+                );
                 Ok(())
             }
             "default" => {
@@ -417,8 +486,10 @@ impl Parser {
                         "a non-empty variable name",
                     ));
                 }
-                if !self.vars.iter().any(|v| v.name == name) {
+                if !self.var_index.contains_key(name) {
                     let value = elem.require("value")?.to_string();
+                    self.var_index.insert(name.to_string(), self.vars.len());
+                    self.var_lengths.insert(name.len());
                     self.vars.push(Var {
                         name: name.to_string(),
                         value,
@@ -511,6 +582,15 @@ impl Parser {
         if let Some(n) = &name {
             self.check_unique(parent, n, &elem.loc)?;
         }
+        if self.depth >= self.limits.xml_depth {
+            return Err(SceneError::invalid(
+                elem.loc.clone(),
+                format!(
+                    "objects nested deeper than {} (raise it with --limit xml-depth=N)",
+                    self.limits.xml_depth
+                ),
+            ));
+        }
         let idx = self.nodes.len();
         let id = elem.attr("id").map(str::to_string);
         if let Some(id) = &id {
@@ -523,14 +603,21 @@ impl Parser {
             loc: elem.loc.clone(),
             props: Vec::new(),
             children: Vec::new(),
+            names: HashSet::new(),
         }));
         let child_loc = include_loc.unwrap_or_else(|| elem.loc.clone());
-        self.raw_mut(parent).children.push(RawChild {
-            name,
-            target: Target::Inline(idx),
-            loc: child_loc,
-        });
-        self.children(doc, xml, idx, ctx, false)
+        self.push_child(
+            parent,
+            RawChild {
+                name,
+                target: Target::Inline(idx),
+                loc: child_loc,
+            },
+        );
+        self.depth += 1;
+        let result = self.children(doc, xml, idx, ctx, false);
+        self.depth -= 1;
+        result
     }
 
     /// `<transform name>`: the product of its operations.
@@ -548,7 +635,7 @@ impl Parser {
             let op_elem = self.elem(doc, op, ctx)?;
             if let Some(bad) = op.children().find(|c| c.is_element()) {
                 return Err(SceneError::UnknownTag {
-                    loc: loc_at(doc, &ctx.file, bad.range().start),
+                    loc: self.loc_at(doc, &ctx.file, bad.range().start),
                     tag: bad.tag_name().name().to_string(),
                     expected: format!("no elements inside <{}>", op_elem.tag),
                 });
@@ -588,8 +675,18 @@ impl Parser {
                 format!("includes nested deeper than {MAX_INCLUDE_DEPTH} files"),
             ));
         }
-        let text = std::fs::read_to_string(&path)
-            .map_err(|e| SceneError::io(Some(elem.loc.clone()), &path, e))?;
+        self.includes += 1;
+        if self.includes > self.limits.includes {
+            return Err(SceneError::invalid(
+                elem.loc.clone(),
+                format!(
+                    "more than {} includes in one scene (raise it with --limit includes=N)",
+                    self.limits.includes
+                ),
+            ));
+        }
+        let text = crate::limits::read_regular_string(&path)
+            .map_err(|e| SceneError::input(Some(elem.loc.clone()), &path, e))?;
         let inc_ctx = FileCtx {
             file: Arc::new(path.clone()),
             doc_dir: parent_dir(&path),
@@ -631,6 +728,9 @@ impl Parser {
         let Some(node) = self.nodes[parent].as_ref() else {
             return Ok(());
         };
+        if !node.names.contains(name) {
+            return Ok(());
+        }
         let first = node
             .props
             .iter()
@@ -660,10 +760,19 @@ impl Parser {
         loc: Location,
     ) -> Result<(), SceneError> {
         self.check_unique(parent, &name, &loc)?;
-        self.raw_mut(parent)
-            .props
-            .push(Property { name, value, loc });
+        let raw = self.raw_mut(parent);
+        raw.names.insert(name.clone());
+        raw.props.push(Property { name, value, loc });
         Ok(())
+    }
+
+    /// Appends a child to `parent`, recording its name.
+    fn push_child(&mut self, parent: usize, child: RawChild) {
+        let raw = self.raw_mut(parent);
+        if let Some(n) = &child.name {
+            raw.names.insert(n.clone());
+        }
+        raw.children.push(child);
     }
 
     /// Second pass: the tree, references resolved, shared nodes built once.
@@ -689,6 +798,20 @@ impl Parser {
     }
 
     fn build(&mut self, idx: usize, ctx: &mut BuildCtx) -> Result<Node, SceneError> {
+        if ctx.stack.len() > self.limits.xml_depth {
+            let loc = self.nodes[idx]
+                .as_ref()
+                .map(|n| n.loc.clone())
+                .unwrap_or_else(|| Location::start_of(""));
+            return Err(SceneError::invalid(
+                loc,
+                format!(
+                    "objects nested deeper than {} through references \
+                     (raise it with --limit xml-depth=N)",
+                    self.limits.xml_depth
+                ),
+            ));
+        }
         ctx.states[idx] = BuildState::InProgress;
         ctx.stack.push(idx);
         let raw = self.nodes[idx].take().expect("each raw node is built once");
