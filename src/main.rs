@@ -10,8 +10,27 @@ mod cmd;
 #[derive(clap::Parser)]
 #[command(name = "fabricgen", version, about)]
 struct Cli {
+    /// Raise or lower an input limit, e.g. `--limit texture-pixels=1e9`
+    /// (names and defaults: `renderer::limits`; any subcommand).
+    #[arg(long = "limit", value_name = "NAME=N", global = true)]
+    limits: Vec<String>,
     #[command(subcommand)]
     command: Command,
+}
+
+/// Applies `--limit NAME=N` options.
+fn set_limits(given: &[String]) -> anyhow::Result<()> {
+    let mut limits = renderer::limits::get();
+    for g in given {
+        let Some((name, value)) = g.split_once('=') else {
+            anyhow::bail!("--limit expects NAME=N, got {g:?}");
+        };
+        limits
+            .set_named(name.trim(), value)
+            .map_err(anyhow::Error::msg)?;
+    }
+    renderer::limits::set(limits);
+    Ok(())
 }
 
 #[derive(Subcommand)]
@@ -44,6 +63,10 @@ fn main() -> ExitCode {
         .mut_subcommands(|s| s.args_override_self(true))
         .get_matches();
     let cli = Cli::from_arg_matches(&matches).unwrap_or_else(|e| e.exit());
+    if let Err(e) = set_limits(&cli.limits) {
+        eprintln!("error: {e:#}");
+        return ExitCode::from(1);
+    }
     let result = match &cli.command {
         Command::Render(a) => cmd::render::run(a),
         Command::Compare(a) => match cmd::compare::run(a) {

@@ -14,8 +14,8 @@
 //! | `xml-expansion` | 64 MiB | bytes produced by `<!ENTITY>` and `$name` expansion in one load | `renderer::xml` |
 //! | `includes` | 1024 | `<include>` elements read in one load (all files) | `renderer::xml` |
 //! | `file-bytes` | 2 GiB | size of any one input file read into memory | [`read_regular`] |
-//! | `texture-pixels` | 2²⁸ (16384²) | pixels of a texture or image read | `renderer::image` |
-//! | `film-pixels` | 2²⁷ (≈ 11585²) | pixels of a rendered image (`<film>`) | `renderer::loader` |
+//! | `texture-pixels` | 2²⁶ (8192²) | pixels of a texture or image read | `renderer::image` |
+//! | `film-pixels` | 2²⁶ (8192²) | pixels of a rendered image (`<film>`) | `renderer::loader` |
 //! | `mesh-elements` | 2²⁸ | vertices or faces a mesh file declares | `renderer::meshio` |
 //! | `draft-cells` | 2²⁴ (4096²) | ends × picks of a WIF draft | [`crate::wif`] |
 //! | `draft-pixels` | 2²⁶ (8192²) | pixels of `fabricgen draft --png` | `fabricgen draft` |
@@ -77,8 +77,8 @@ const DEFAULT: Limits = Limits {
     xml_expansion: 64 << 20,
     includes: 1024,
     file_bytes: 2 << 30,
-    texture_pixels: 1 << 28,
-    film_pixels: 1 << 27,
+    texture_pixels: 1 << 26,
+    film_pixels: 1 << 26,
     mesh_elements: 1 << 28,
     draft_cells: 1 << 24,
     draft_pixels: 1 << 26,

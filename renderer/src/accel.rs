@@ -6,11 +6,23 @@
 //! Möller–Trumbore; spheres and disks call their analytic intersectors.
 //! The ids `obvhs` hands back are slots in its `primitive_indices`; the
 //! records are reordered at build time so a slot indexes them directly.
+//!
+//! Degenerate triangles (zero area, or a non-finite edge product) can never
+//! be hit by Möller–Trumbore (their determinant is zero), so they are not
+//! put in the BVH: a mesh of coincident vertices costs nothing to build.
+//! The loader keeps world coordinates within ±[`MAX_COORDINATE`], so box
+//! areas and the builder's summed costs stay finite in `f32` (about 1e19
+//! overflows them and `obvhs` fails).
 
 use crate::geometry::{Ray, Shape};
 use glam::{Vec2, Vec3};
 use obvhs::{aabb::Aabb, cwbvh::CwBvh, ray::Ray as BvhRay, Boundable, BvhBuildParams};
 use std::time::{Duration, Instant};
+
+/// The largest world-space coordinate magnitude a shape may reach: a box
+/// of this extent has a surface area of 6e24, and a sum of 1e8 such areas
+/// stays far below `f32::MAX` (3.4e38).
+pub const MAX_COORDINATE: f32 = 1e12;
 
 #[derive(Clone, Copy, Debug)]
 enum Geom {
@@ -103,11 +115,12 @@ impl Accel {
                 let geom = match shape {
                     Shape::Mesh(m) => {
                         let [a, b, c] = m.triangle(prim);
-                        Geom::Triangle {
-                            p0: a,
-                            e1: b - a,
-                            e2: c - a,
+                        let (e1, e2) = (b - a, c - a);
+                        let n = e1.cross(e2);
+                        if !(n.length_squared() > 0.0) || !n.is_finite() {
+                            continue;
                         }
+                        Geom::Triangle { p0: a, e1, e2 }
                     }
                     _ => Geom::Analytic,
                 };

@@ -2,6 +2,11 @@
 //! crate) and PNG/JPEG/HDR (the `image` crate; 8-bit files are sRGB-encoded).
 //! Files are written to a temporary sibling and renamed, so a failed write
 //! never leaves a half-written output.
+//!
+//! Reading is bounded: the file must be a regular file within `file-bytes`,
+//! and the pixels its header declares at most `texture-pixels` (2²⁶ =
+//! 8192², raised with `fabricgen --limit texture-pixels=N`; see
+//! [`crate::limits`]), checked before a pixel is decoded.
 
 use crate::math::Rgb;
 use glam::Vec3;
@@ -38,6 +43,21 @@ fn file_err(path: &Path, message: impl std::fmt::Display) -> ImageError {
     }
 }
 
+/// Refuses a `w × h` image over the `texture-pixels` limit.
+fn check_pixels(path: &Path, w: u64, h: u64) -> Result<(), ImageError> {
+    let max = crate::limits::get().texture_pixels;
+    if w.saturating_mul(h) > max || w > u32::MAX as u64 || h > u32::MAX as u64 {
+        return Err(file_err(
+            path,
+            format!(
+                "{w} x {h} pixels, more than the limit of {max} \
+                 (raise it with --limit texture-pixels=N)"
+            ),
+        ));
+    }
+    Ok(())
+}
+
 /// The sRGB transfer functions (IEC 61966-2-1), one definition for both crates.
 pub use fabric::color::{linear_to_srgb, srgb_to_linear};
 
@@ -47,14 +67,14 @@ impl Image {
         Self {
             width,
             height,
-            pixels: vec![Vec3::ZERO; (width * height) as usize],
+            pixels: vec![Vec3::ZERO; width as usize * height as usize],
         }
     }
 
     /// Pixel `(x, y)`.
     #[inline]
     pub fn get(&self, x: u32, y: u32) -> Rgb {
-        self.pixels[(y * self.width + x) as usize]
+        self.pixels[y as usize * self.width as usize + x as usize]
     }
 
     /// Reads an EXR (first RGB(A) layer, linear) or any format the `image`
@@ -68,17 +88,26 @@ impl Image {
         if ext == "exr" {
             return Self::read_exr(path);
         }
-        let mut bytes = std::fs::read(path).map_err(|e| file_err(path, e))?;
+        let mut bytes = crate::limits::read_regular(path).map_err(|e| file_err(path, e))?;
         // Radiance files may start with `#?RGBE` (as Mitsuba writes them) instead
         // of `#?RADIANCE`; the `image` crate only accepts the latter.
         if bytes.starts_with(b"#?RGBE\n") {
             bytes.splice(0..6, b"#?RADIANCE".iter().copied());
         }
-        let img = image::ImageReader::new(std::io::Cursor::new(bytes))
-            .with_guessed_format()
-            .map_err(|e| file_err(path, e))?
-            .decode()
+        let reader = || {
+            image::ImageReader::new(std::io::Cursor::new(&bytes[..]))
+                .with_guessed_format()
+                .map_err(|e| file_err(path, e))
+        };
+        let (w, h) = reader()?
+            .into_dimensions()
             .map_err(|e| file_err(path, e))?;
+        check_pixels(path, w as u64, h as u64)?;
+        let mut reader = reader()?;
+        // The size is checked above; the decoder's own default cap (512 MiB)
+        // would refuse textures the limit allows.
+        reader.no_limits();
+        let img = reader.decode().map_err(|e| file_err(path, e))?;
         let is_float = matches!(
             img,
             image::DynamicImage::ImageRgb32F(_) | image::DynamicImage::ImageRgba32F(_)
@@ -104,6 +133,12 @@ impl Image {
     }
 
     fn read_exr(path: &Path) -> Result<Self, ImageError> {
+        crate::limits::check_regular(path).map_err(|e| file_err(path, e))?;
+        let meta = exr::meta::MetaData::read_from_file(path, false).map_err(|e| file_err(path, e))?;
+        for h in &meta.headers {
+            let size = h.layer_size;
+            check_pixels(path, size.width() as u64, size.height() as u64)?;
+        }
         let img = exr::prelude::read_first_rgba_layer_from_file(
             path,
             |res, _| Image::new(res.width() as u32, res.height() as u32),

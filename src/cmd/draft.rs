@@ -91,6 +91,16 @@ pub fn run(args: &DraftArgs) -> anyhow::Result<()> {
     }
 
     if let Some(png) = &args.png {
+        let (w, h) = (d.width as u64, d.height as u64);
+        let s = args.scale as u64;
+        let pixels = w.saturating_mul(s).saturating_mul(h.saturating_mul(s));
+        let max = renderer::limits::get().draft_pixels;
+        if pixels > max {
+            anyhow::bail!(
+                "--png: {w}×{h} cells at --scale {s} is {pixels} pixels, more than the limit of \
+                 {max} (lower --scale, or raise it with --limit draft-pixels=N)"
+            );
+        }
         let (w, h, px) = d.to_rgb8(args.scale);
         let img = image::RgbImage::from_raw(w as u32, h as u32, px).context("image buffer size")?;
         img.save(png)

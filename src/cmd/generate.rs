@@ -60,8 +60,8 @@ pub struct GenerateArgs {
     /// Model name on the --llm server.
     #[arg(long, requires = "llm")]
     pub model: Option<String>,
-    /// Seconds to wait for the --llm server.
-    #[arg(long, default_value_t = 60)]
+    /// Seconds to wait for the --llm server (1 to 86400).
+    #[arg(long, default_value_t = 60, value_parser = clap::value_parser!(u64).range(1..=86_400))]
     pub llm_timeout: u64,
     /// Output folder (created).
     #[arg(short, long)]
@@ -75,8 +75,8 @@ pub struct GenerateArgs {
     /// Which camera --render renders.
     #[arg(long, value_enum, default_value_t = View::Closeup, requires = "render")]
     pub view: View,
-    /// Samples per pixel for --render.
-    #[arg(long, default_value_t = 64)]
+    /// Samples per pixel for --render (1 to 2^24, as a scene's sample_count).
+    #[arg(long, default_value_t = 64, value_parser = super::render::parse_spp)]
     pub spp: u32,
     /// Image size for --render.
     #[arg(long, default_value_t = 256)]
@@ -87,8 +87,25 @@ pub struct GenerateArgs {
     pub mesh: Option<PathBuf>,
 }
 
+/// Decodes a photo: a regular file within `file-bytes`, at most
+/// `texture-pixels` pixels (checked from its header before decoding).
+fn read_photo_pixels(path: &Path) -> Result<image::DynamicImage> {
+    let bytes = renderer::limits::read_regular(path)?;
+    let reader = || image::ImageReader::new(std::io::Cursor::new(&bytes[..])).with_guessed_format();
+    let (w, h) = reader()?.into_dimensions()?;
+    let max = renderer::limits::get().texture_pixels;
+    if (w as u64) * (h as u64) > max {
+        anyhow::bail!(
+            "{w} x {h} pixels, more than the limit of {max} (raise it with --limit texture-pixels=N)"
+        );
+    }
+    let mut r = reader()?;
+    r.no_limits();
+    Ok(r.decode()?)
+}
+
 fn read_photo(path: &Path) -> Result<Photo> {
-    let img = image::open(path)
+    let img = read_photo_pixels(path)
         .with_context(|| format!("reading the photo {}", path.display()))?
         .to_rgb8();
     let (w, h) = (img.width() as usize, img.height() as usize);

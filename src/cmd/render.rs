@@ -32,8 +32,8 @@ pub struct RenderArgs {
     /// The sensor to render: its index among the scene's sensors in file order.
     #[arg(short = 's', long, default_value_t = 0)]
     pub sensor: usize,
-    /// Samples per pixel (overrides the scene's sampler).
-    #[arg(long)]
+    /// Samples per pixel (overrides the scene's sampler; 1 to 2^24, as `sample_count`).
+    #[arg(long, value_parser = parse_spp)]
     pub spp: Option<u32>,
     /// Sampler (overrides the scene's): independent, stratified, multijitter, ldsampler, zsobol.
     #[arg(long, value_parser = parse_sampler)]
@@ -47,6 +47,18 @@ pub struct RenderArgs {
     /// No progress bar or statistics.
     #[arg(short, long)]
     pub quiet: bool,
+}
+
+/// Parses `--spp`: 1 to 2²⁴ ([`renderer::limits::MAX_SPP`], Mitsuba's cap
+/// on `sample_count`).
+pub fn parse_spp(s: &str) -> Result<u32, String> {
+    match s.trim().parse::<u64>() {
+        Ok(n) if (1..=renderer::limits::MAX_SPP).contains(&n) => Ok(n as u32),
+        _ => Err(format!(
+            "expected a sample count from 1 to {}, found {s:?}",
+            renderer::limits::MAX_SPP
+        )),
+    }
 }
 
 /// Parses a `--sampler` name.

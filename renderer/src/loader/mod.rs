@@ -164,6 +164,19 @@ impl Builder {
                 format!("{}: image holds NaN or infinite texels", path.display()),
             ));
         }
+        let mut img = img;
+        let negative = img.pixels.iter().filter(|v| v.min_element() < 0.0).count();
+        if negative > 0 {
+            // A negative texel would be a negative reflectance or radiance.
+            img.pixels.iter_mut().for_each(|v| *v = v.max(glam::Vec3::ZERO));
+            self.warnings.push(Warning {
+                loc: p.loc_of("filename"),
+                message: format!(
+                    "{}: {negative} texels with negative values, clamped to 0",
+                    path.display()
+                ),
+            });
+        }
         let img = Arc::new(img);
         self.images.insert(key, img.clone());
         Ok(img)

@@ -50,7 +50,11 @@ fn single<'a>(p: &Props<'a>, tag: &str) -> Result<Option<&'a Node>, SceneError> 
 pub(crate) fn build(b: &mut Builder, node: &Node) -> Result<Sensor, SceneError> {
     let p = Props::new(node);
     let film = match single(&p, "film")? {
-        Some(n) => film(b, n)?,
+        Some(n) => {
+            let f = film(b, n)?;
+            check_film_pixels(&f, n)?;
+            f
+        }
         None => Film {
             width: 768,
             height: 576,
@@ -78,6 +82,24 @@ pub(crate) fn build(b: &mut Builder, node: &Node) -> Result<Sensor, SceneError> 
         film,
         sampler,
     })
+}
+
+/// Refuses a film over the `film-pixels` limit ([`crate::limits`]; 2²⁶ =
+/// 8192² by default): the image and its per-pixel sums are allocated
+/// before the first sample.
+fn check_film_pixels(f: &Film, node: &Node) -> Result<(), SceneError> {
+    let max = crate::limits::get().film_pixels;
+    let (w, h) = (f.width as u64, f.height as u64);
+    if w.saturating_mul(h) > max {
+        return Err(SceneError::invalid(
+            node.loc.clone(),
+            format!(
+                "a {w}×{h} film has more than the limit of {max} pixels \
+                 (raise it with --limit film-pixels=N)"
+            ),
+        ));
+    }
+    Ok(())
 }
 
 fn film(b: &mut Builder, node: &Node) -> Result<Film, SceneError> {

@@ -34,6 +34,26 @@ const PLUGINS: &[(&str, Constructor)] = &[
     }),
 ];
 
+/// Refuses a shape reaching farther than [`crate::accel::MAX_COORDINATE`]
+/// from the origin in world space.
+fn check_extent(shape: &Shape, node: &Node) -> Result<(), SceneError> {
+    let max = crate::accel::MAX_COORDINATE;
+    for prim in 0..shape.primitive_count() {
+        let (lo, hi) = shape.primitive_bounds(prim);
+        let far = lo.abs().max(hi.abs()).max_element();
+        if !(far <= max) {
+            return Err(SceneError::invalid(
+                node.loc.clone(),
+                format!(
+                    "the shape reaches {far:e} from the origin in world space (primitive {prim}); \
+                     coordinates must lie within ±{max:e}"
+                ),
+            ));
+        }
+    }
+    Ok(())
+}
+
 /// Builds the `<shape>` `node` with its BSDF and area emitter.
 pub(crate) fn build(b: &mut Builder, node: &Node) -> Result<(), SceneError> {
     let p = Props::new(node);
@@ -41,6 +61,7 @@ pub(crate) fn build(b: &mut Builder, node: &Node) -> Result<(), SceneError> {
     let flip = p.bool("flip_normals", false)?;
     let construct = lookup(PLUGINS, node, "shape")?;
     let shape = construct(&p, to_world, flip)?;
+    check_extent(&shape, node)?;
     let bsdfs = p.children_of("bsdf");
     if let Some(extra) = bsdfs.get(1) {
         return Err(SceneError::invalid(

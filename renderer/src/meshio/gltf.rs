@@ -38,6 +38,14 @@
 //! Without `mesh` or `node`, every mesh instance of the file's default scene
 //! is loaded, merged into one shape.
 //!
+//! Hostile files: the file and every external buffer must be regular files
+//! within the `file-bytes` limit ([`crate::limits`]); a GLB header's length
+//! must match the file; every accessor read is checked before the `gltf`
+//! crate's reader touches it (a component type and shape fit for its
+//! attribute, integer indices, a `byteStride` at least the element's size,
+//! the whole range inside its buffer view and the view inside its buffer,
+//! at most `mesh-elements` elements). Sparse accessors are not read.
+//!
 //! ```xml
 //! <shape type="gltf">
 //!     <string name="filename" value="garment.gltf"/>
@@ -96,11 +104,14 @@ fn err(msg: impl Into<String>) -> MeshFileError {
 /// Reads the selected meshes of a glTF file, in the file's space with node
 /// transforms applied.
 pub fn read(path: &Path, selection: Selection) -> Result<TriangleMesh, MeshFileError> {
-    let gltf =
-        gltf::Gltf::open(path).map_err(|e| err(format!("not a readable glTF 2.0 file: {e}")))?;
+    let bytes = crate::limits::read_regular(path)
+        .map_err(|e| err(format!("cannot read the glTF file: {e}")))?;
+    check_glb_header(&bytes)?;
+    let gltf = gltf::Gltf::from_slice(&bytes)
+        .map_err(|e| err(format!("not a readable glTF 2.0 file: {e}")))?;
+    drop(bytes);
     let base = path.parent().unwrap_or(Path::new("."));
-    let buffers = gltf::import_buffers(&gltf.document, Some(base), gltf.blob.clone())
-        .map_err(|e| err(format!("cannot load the glTF buffers: {e}")))?;
+    let buffers = load_buffers(&gltf.document, base, gltf.blob.clone())?;
     let doc = &gltf.document;
 
     // Global transforms of every node reachable from a root (a node without parent).
@@ -207,8 +218,10 @@ pub fn read(path: &Path, selection: Selection) -> Result<TriangleMesh, MeshFileE
             ) {
                 continue;
             }
-            let reader = prim.reader(|b| buffers.get(b.index()).map(|d| &d.0[..]));
             let mesh_name = m.name().unwrap_or("(unnamed)");
+            check_primitive(&prim, &buffers)
+                .map_err(|e| err(format!("mesh {mesh_name:?}: {}", e.0)))?;
+            let reader = prim.reader(|b| buffers.get(b.index()).map(|d| &d[..]));
             let pos: Vec<Vec3> = reader
                 .read_positions()
                 .ok_or_else(|| err(format!("mesh {mesh_name:?}: a primitive has no POSITION")))?
@@ -294,6 +307,201 @@ pub fn read(path: &Path, selection: Selection) -> Result<TriangleMesh, MeshFileE
     mesh.uvs = uvs;
     mesh.tangents = tangents;
     Ok(mesh)
+}
+
+/// A GLB file's 12-byte header: magic `glTF`, version 2, and a total length
+/// within the file (the `gltf` crate would allocate what it claims).
+fn check_glb_header(bytes: &[u8]) -> Result<(), MeshFileError> {
+    if !bytes.starts_with(b"glTF") {
+        return Ok(());
+    }
+    let word = |i: usize| {
+        bytes
+            .get(i..i + 4)
+            .map(|b| u32::from_le_bytes([b[0], b[1], b[2], b[3]]) as u64)
+    };
+    let (Some(version), Some(length)) = (word(4), word(8)) else {
+        return Err(err("a GLB file shorter than its 12-byte header"));
+    };
+    if version != 2 {
+        return Err(err(format!("GLB version {version}; expected 2")));
+    }
+    if length < 20 || length > bytes.len() as u64 {
+        return Err(err(format!(
+            "the GLB header claims {length} bytes but the file has {}",
+            bytes.len()
+        )));
+    }
+    Ok(())
+}
+
+/// The data of every buffer: the GLB blob, a `data:` URI, or a file next to
+/// the glTF (percent-decoded, `file:` allowed), read as a regular file.
+fn load_buffers(
+    doc: &gltf::Document,
+    base: &Path,
+    mut blob: Option<Vec<u8>>,
+) -> Result<Vec<Vec<u8>>, MeshFileError> {
+    let mut out = Vec::new();
+    for b in doc.buffers() {
+        let data = match b.source() {
+            gltf::buffer::Source::Bin => blob
+                .take()
+                .ok_or_else(|| err(format!("buffer {} refers to a missing GLB BIN chunk", b.index())))?,
+            gltf::buffer::Source::Uri(uri) if uri.starts_with("data:") => {
+                gltf::buffer::Data::from_source(b.source(), None)
+                    .map_err(|e| err(format!("buffer {}: bad data URI: {e}", b.index())))?
+                    .0
+            }
+            gltf::buffer::Source::Uri(uri) => {
+                let rel = uri
+                    .strip_prefix("file://")
+                    .or_else(|| uri.strip_prefix("file:"))
+                    .unwrap_or(uri);
+                if rel.contains(':') && !uri.starts_with("file:") {
+                    return Err(err(format!(
+                        "buffer {}: unsupported URI {uri:?} (expected a relative file or data:)",
+                        b.index()
+                    )));
+                }
+                let decoded = percent_decode(rel)
+                    .ok_or_else(|| err(format!("buffer {}: malformed URI {uri:?}", b.index())))?;
+                let file = base.join(decoded);
+                crate::limits::read_regular(&file).map_err(|e| {
+                    err(format!("buffer {}: {}: {e}", b.index(), file.display()))
+                })?
+            }
+        };
+        if data.len() < b.length() {
+            return Err(err(format!(
+                "buffer {} has {} bytes; its byteLength is {}",
+                b.index(),
+                data.len(),
+                b.length()
+            )));
+        }
+        out.push(data);
+    }
+    Ok(out)
+}
+
+/// `%XX` decoding of a URI path; `None` for a malformed escape or a result
+/// that is not UTF-8.
+fn percent_decode(s: &str) -> Option<String> {
+    let b = s.as_bytes();
+    let mut out = Vec::with_capacity(b.len());
+    let mut i = 0;
+    while i < b.len() {
+        if b[i] == b'%' {
+            let hex = std::str::from_utf8(b.get(i + 1..i + 3)?).ok()?;
+            out.push(u8::from_str_radix(hex, 16).ok()?);
+            i += 3;
+        } else {
+            out.push(b[i]);
+            i += 1;
+        }
+    }
+    String::from_utf8(out).ok()
+}
+
+/// Checks every accessor a primitive's reads touch (see the module docs).
+fn check_primitive(prim: &gltf::Primitive, buffers: &[Vec<u8>]) -> Result<(), MeshFileError> {
+    use gltf::accessor::{DataType as T, Dimensions as D};
+    use gltf::Semantic as S;
+    let float = |t: T, _: bool| t == T::F32;
+    let uv = |t: T, norm: bool| t == T::F32 || (norm && matches!(t, T::U8 | T::U16));
+    let checks: [(&str, Option<gltf::Accessor>, D, &dyn Fn(T, bool) -> bool, &str); 4] = [
+        ("POSITION", prim.get(&S::Positions), D::Vec3, &float, "float VEC3"),
+        ("NORMAL", prim.get(&S::Normals), D::Vec3, &float, "float VEC3"),
+        (
+            "TEXCOORD_0",
+            prim.get(&S::TexCoords(0)),
+            D::Vec2,
+            &uv,
+            "float or normalized unsigned byte/short VEC2",
+        ),
+        ("TANGENT", prim.get(&S::Tangents), D::Vec4, &float, "float VEC4"),
+    ];
+    for (what, acc, dims, ok, expected) in checks {
+        if let Some(acc) = acc {
+            if acc.dimensions() != dims || !ok(acc.data_type(), acc.normalized()) {
+                return Err(err(format!(
+                    "{what} accessor {} is {:?} {:?}; expected {expected}",
+                    acc.index(),
+                    acc.data_type(),
+                    acc.dimensions()
+                )));
+            }
+            check_accessor(what, &acc, buffers)?;
+        }
+    }
+    if let Some(acc) = prim.indices() {
+        if acc.dimensions() != D::Scalar || !matches!(acc.data_type(), T::U8 | T::U16 | T::U32) {
+            return Err(err(format!(
+                "index accessor {} is {:?} {:?}; expected unsigned byte, short or int SCALAR",
+                acc.index(),
+                acc.data_type(),
+                acc.dimensions()
+            )));
+        }
+        check_accessor("index", &acc, buffers)?;
+    }
+    Ok(())
+}
+
+/// An accessor's bytes lie inside its view, and the view inside its buffer.
+fn check_accessor(
+    what: &str,
+    acc: &gltf::Accessor,
+    buffers: &[Vec<u8>],
+) -> Result<(), MeshFileError> {
+    let i = acc.index();
+    if acc.sparse().is_some() {
+        return Err(err(format!("{what} accessor {i} is sparse (not supported)")));
+    }
+    let Some(view) = acc.view() else {
+        return Err(err(format!("{what} accessor {i} has no bufferView")));
+    };
+    let max = crate::limits::get().mesh_elements;
+    if acc.count() as u64 > max {
+        return Err(err(format!(
+            "{what} accessor {i} has {} elements, more than the limit of {max} \
+             (raise it with --limit mesh-elements=N)",
+            acc.count()
+        )));
+    }
+    let elem = acc.size() as u64;
+    let stride = view.stride().map_or(elem, |s| s as u64);
+    if stride < elem {
+        return Err(err(format!(
+            "{what} accessor {i}: bufferView {} has byteStride {stride}, smaller than its {elem}-byte element",
+            view.index()
+        )));
+    }
+    let end = if acc.count() == 0 {
+        acc.offset() as u64
+    } else {
+        acc.offset() as u64 + stride * (acc.count() as u64 - 1) + elem
+    };
+    if end > view.length() as u64 {
+        return Err(err(format!(
+            "{what} accessor {i} ({} elements from byte {}) runs past its bufferView {} of {} bytes",
+            acc.count(),
+            acc.offset(),
+            view.index(),
+            view.length()
+        )));
+    }
+    let buffer_len = buffers.get(view.buffer().index()).map_or(0, Vec::len) as u64;
+    if view.offset() as u64 + view.length() as u64 > buffer_len {
+        return Err(err(format!(
+            "bufferView {} (bytes {}..{}) runs past its buffer of {buffer_len} bytes",
+            view.index(),
+            view.offset(),
+            view.offset() as u64 + view.length() as u64
+        )));
+    }
+    Ok(())
 }
 
 fn names<'a>(it: impl Iterator<Item = Option<&'a str>>) -> String {

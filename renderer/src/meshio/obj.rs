@@ -10,6 +10,12 @@
 //! | `flip_normals` | boolean | false | negate geometric and shading normals |
 //! | `to_world` | transform | identity | object to world |
 //!
+//! Materials are not read from OBJ files (the scene's `<bsdf>` gives them),
+//! so an `mtllib` line is never followed: a `.mtl` that is a device or a
+//! FIFO cannot hang the load. The OBJ itself must be a regular file within
+//! the `file-bytes` limit ([`crate::limits`]); a mesh is as large as its
+//! file (tobj allocates per line read, not per count declared).
+//!
 //! ```xml
 //! <shape type="obj"><string name="filename" value="meshes/bunny.obj"/></shape>
 //! ```
@@ -35,14 +41,23 @@ pub(crate) fn from_props(p: &Props, to_world: Mat4, flip: bool) -> Result<Shape,
 
 /// Reads an OBJ file.
 pub fn read(path: &Path, flip_tex_coords: bool) -> Result<TriangleMesh, MeshFileError> {
+    let bytes = crate::limits::read_regular(path)
+        .map_err(|e| MeshFileError(format!("cannot read the OBJ file: {e}")))?;
+    read_bytes(&bytes, flip_tex_coords)
+}
+
+/// Reads an OBJ file's contents (`mtllib` is not followed).
+pub fn read_bytes(bytes: &[u8], flip_tex_coords: bool) -> Result<TriangleMesh, MeshFileError> {
     let opts = tobj::LoadOptions {
         triangulate: true,
         single_index: true,
         ignore_points: true,
         ignore_lines: true,
     };
-    let (models, _materials) = tobj::load_obj(path, &opts)
-        .map_err(|e| MeshFileError(format!("not a readable OBJ file: {e}")))?;
+    let mut reader = std::io::Cursor::new(bytes);
+    let (models, _materials) =
+        tobj::load_obj_buf(&mut reader, &opts, |_| Err(tobj::LoadError::OpenFileFailed))
+            .map_err(|e| MeshFileError(format!("not a readable OBJ file: {e}")))?;
     let mut mesh = TriangleMesh::default();
     let mut normals = Vec::new();
     let mut uvs = Vec::new();

@@ -11,6 +11,10 @@
 //! | `flip_normals` | boolean | false | negate geometric and shading normals |
 //! | `to_world` | transform | identity | object to world |
 //!
+//! The file must be a regular file within the `file-bytes` limit, and each
+//! element count its header declares at most `mesh-elements` (2²⁸;
+//! [`crate::limits`]).
+//!
 //! ```xml
 //! <shape type="ply"><string name="filename" value="meshes/bunny.ply"/></shape>
 //! ```
@@ -72,17 +76,35 @@ fn get3(e: &DefaultElement, a: &str, b: &str, c: &str) -> Option<Vec3> {
 
 /// Reads a PLY file.
 pub fn read(path: &Path, flip_tex_coords: bool) -> Result<TriangleMesh, MeshFileError> {
-    let file = std::fs::File::open(path).map_err(|e| MeshFileError(format!("cannot open: {e}")))?;
-    let mut reader = std::io::BufReader::new(file);
-    let ply = Parser::<DefaultElement>::new()
-        .read_ply(&mut reader)
-        .map_err(|e| MeshFileError(format!("not a readable PLY file: {e}")))?;
-    let vertices = ply
-        .payload
+    let bytes = crate::limits::read_regular(path)
+        .map_err(|e| MeshFileError(format!("cannot read the PLY file: {e}")))?;
+    read_bytes(&bytes, flip_tex_coords)
+}
+
+/// Reads a PLY file's contents. Element counts the header declares above
+/// the `mesh-elements` limit are refused before the payload is read.
+pub fn read_bytes(bytes: &[u8], flip_tex_coords: bool) -> Result<TriangleMesh, MeshFileError> {
+    let parser = Parser::<DefaultElement>::new();
+    let mut reader = ply_rs_bw::parser::Reader::new(std::io::Cursor::new(bytes));
+    fn bad(e: impl std::fmt::Display) -> MeshFileError {
+        MeshFileError(format!("not a readable PLY file: {e}"))
+    }
+    let header = parser.read_header(&mut reader).map_err(bad)?;
+    let max = crate::limits::get().mesh_elements;
+    for (name, def) in header.elements.iter() {
+        if def.count as u64 > max {
+            return Err(MeshFileError(format!(
+                "the header declares {} `{name}` elements, more than the limit of {max} \
+                 (raise it with --limit mesh-elements=N)",
+                def.count
+            )));
+        }
+    }
+    let payload = parser.read_payload(&mut reader, &header).map_err(bad)?;
+    let vertices = payload
         .get("vertex")
         .ok_or_else(|| MeshFileError("no `vertex` element".into()))?;
-    let faces = ply
-        .payload
+    let faces = payload
         .get("face")
         .ok_or_else(|| MeshFileError("no `face` element".into()))?;
     let mut mesh = TriangleMesh::default();
