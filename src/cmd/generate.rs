@@ -1,4 +1,4 @@
-//! `fabricgen generate "PROMPT" [--image PHOTO] [--seed S] [--llm URL --model NAME] [--mesh MESH] -o DIR [--render [--view closeup|full|both]]`
+//! `fabricgen generate ("PROMPT" | --prompt-file FILE|-) [--image PHOTO] [--seed S] [--llm URL --model NAME] [--mesh MESH] -o DIR [--render [--view closeup|full|both]]`
 //!
 //! Writes `DIR/draft.wif`, `DIR/params.json` (every parameter with its
 //! reason), `DIR/albedo.png` (sRGB, tileable), `DIR/cloth_draped.obj` (the
@@ -46,7 +46,11 @@ pub enum View {
 #[derive(Args, Debug)]
 pub struct GenerateArgs {
     /// What to make: "navy wool herringbone, slightly worn".
-    pub prompt: String,
+    #[arg(required_unless_present = "prompt_file", conflicts_with = "prompt_file")]
+    pub prompt: Option<String>,
+    /// Read the prompt from a file instead (`-`: standard input; UTF-8, at most 64 KiB).
+    #[arg(long, value_name = "FILE")]
+    pub prompt_file: Option<PathBuf>,
     /// A photo of the fabric: made tileable, shading and weave detail removed,
     /// and used as the albedo.
     #[arg(long)]
@@ -102,6 +106,43 @@ fn read_photo_pixels(path: &Path) -> Result<image::DynamicImage> {
     let mut r = reader()?;
     r.no_limits();
     Ok(r.decode()?)
+}
+
+/// The largest prompt read from a file or standard input.
+const MAX_PROMPT_BYTES: u64 = 64 << 10;
+
+/// The prompt: the argument, or `--prompt-file` (a regular file, or `-` for
+/// standard input), at most [`MAX_PROMPT_BYTES`] of UTF-8.
+fn read_prompt(args: &GenerateArgs) -> Result<String> {
+    use std::io::Read;
+    let Some(path) = &args.prompt_file else {
+        return Ok(args.prompt.clone().unwrap_or_default());
+    };
+    let mut bytes = Vec::new();
+    let what = if path.as_os_str() == "-" {
+        std::io::stdin()
+            .lock()
+            .take(MAX_PROMPT_BYTES + 1)
+            .read_to_end(&mut bytes)
+            .context("reading the prompt from standard input")?;
+        "standard input".to_string()
+    } else {
+        renderer::limits::check_regular(path)
+            .with_context(|| format!("--prompt-file {}", path.display()))?;
+        std::fs::File::open(path)
+            .and_then(|f| f.take(MAX_PROMPT_BYTES + 1).read_to_end(&mut bytes))
+            .with_context(|| format!("reading the prompt from {}", path.display()))?;
+        path.display().to_string()
+    };
+    if bytes.len() as u64 > MAX_PROMPT_BYTES {
+        bail!("the prompt in {what} is longer than {MAX_PROMPT_BYTES} bytes");
+    }
+    let text = String::from_utf8(bytes).map_err(|_| anyhow::anyhow!("the prompt in {what} is not UTF-8"))?;
+    let text = text.trim();
+    if text.is_empty() {
+        bail!("the prompt in {what} is empty");
+    }
+    Ok(text.to_string())
 }
 
 fn read_photo(path: &Path) -> Result<Photo> {
@@ -291,7 +332,8 @@ pub fn run(args: &GenerateArgs) -> Result<()> {
         llm,
         collection: None,
     };
-    let g = generate::generate(&args.prompt, &opts);
+    let prompt = read_prompt(args)?;
+    let g = generate::generate(&prompt, &opts);
     std::fs::create_dir_all(dir).with_context(|| format!("creating {}", dir.display()))?;
 
     // draft with the yarn sizes
@@ -327,7 +369,7 @@ pub fn run(args: &GenerateArgs) -> Result<()> {
 
     println!(
         "{}: {} ({}), {} x {} repeat, {} shafts",
-        args.prompt,
+        scene_xml::comment_text(&prompt),
         g.family.name(),
         g.draft_source,
         g.draft.width,

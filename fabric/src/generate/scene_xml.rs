@@ -166,11 +166,34 @@ pub fn fabric_bsdf(g: &Generated, files: &SceneFiles, id: &str, size_mm: f32) ->
     x + "    </bsdf>\n"
 }
 
+/// `text` made safe inside an XML comment on one line: characters XML 1.0
+/// forbids (controls other than tab, `U+FFFE`, `U+FFFF`) and line breaks
+/// become spaces, `<`, `>` and `&` too (for readers that mis-scan comments),
+/// and no `--` remains (not even from `---`), nor a trailing `-`.
+pub fn comment_text(text: &str) -> String {
+    let mut out = String::with_capacity(text.len());
+    for c in text.chars() {
+        let c = if c.is_control() || matches!(c, '\u{FFFE}' | '\u{FFFF}' | '<' | '>' | '&') {
+            ' '
+        } else {
+            c
+        };
+        if c == '-' && out.ends_with('-') {
+            out.push(' ');
+        }
+        out.push(c);
+    }
+    if out.ends_with('-') {
+        out.push(' ');
+    }
+    out
+}
+
 /// The whole scene.
 pub fn scene_xml(g: &Generated, files: &SceneFiles) -> String {
     let cloth = fabric_bsdf(g, files, "fabric_cloth", CLOTH_MM);
     let swatch = fabric_bsdf(g, files, "fabric_swatch", SWATCH_MM);
-    let prompt = g.prompt.replace("--", "- -").replace(['<', '>', '&'], " ");
+    let prompt = comment_text(&g.prompt);
     let close_up = sensor(11, "24, 4.5, 3.2", "24, 0.02, 0");
     let full_view = sensor(40, "10, 42, 62", "8, 3, 0");
     format!(
@@ -286,4 +309,22 @@ pub fn cloth_obj(n: usize) -> String {
         }
     }
     s
+}
+
+#[cfg(test)]
+mod comment_tests {
+    use super::comment_text;
+
+    /// XML 1.0 §2.5: a comment may not contain `--` nor end in `-`; §2.2:
+    /// no control characters but tab, line feed and carriage return.
+    #[test]
+    fn comment_text_is_valid_inside_a_comment() {
+        for text in ["a\u{0}b\u{1b}[31m", "x---y--", "-", "<!-- -->", "\u{FFFF}\r\n\t"] {
+            let c = comment_text(text);
+            assert!(!c.contains("--") && !c.ends_with('-'), "{c:?}");
+            assert!(c.chars().all(|ch| !ch.is_control() && ch != '\u{FFFF}'), "{c:?}");
+            assert!(!c.contains(['<', '>', '&']), "{c:?}");
+        }
+        assert_eq!(comment_text("navy wool 3--1"), "navy wool 3- -1");
+    }
 }
