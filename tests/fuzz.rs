@@ -443,6 +443,14 @@ mod regressions {
         (t.run)(input);
     }
 
+    /// A POSITION accessor index past the accessors: the gltf crate's
+    /// lookup unwrapped.
+    #[test]
+    fn gltf_attribute_index_past_the_accessors() {
+        let json = super::gltf_json("").replace("\"POSITION\": 0", "\"POSITION\": 4294967295");
+        check("gltf", json.as_bytes());
+    }
+
     /// NUL bytes in a prompt went into the scene's XML comment, which then
     /// did not parse.
     #[test]

@@ -107,12 +107,17 @@ pub fn read(path: &Path, selection: Selection) -> Result<TriangleMesh, MeshFileE
     let bytes = crate::limits::read_regular(path)
         .map_err(|e| err(format!("cannot read the glTF file: {e}")))?;
     check_glb_header(&bytes)?;
-    let gltf = gltf::Gltf::from_slice(&bytes)
+    let unchecked = gltf::Gltf::from_slice_without_validation(&bytes)
         .map_err(|e| err(format!("not a readable glTF 2.0 file: {e}")))?;
     drop(bytes);
+    // The gltf crate's validation indexes the accessors by every POSITION
+    // attribute unchecked: the indices are checked first.
+    check_attribute_indices(&unchecked.document)?;
+    let document = gltf::Document::from_json(unchecked.document.into_json())
+        .map_err(|e| err(format!("not a valid glTF 2.0 file: {e}")))?;
     let base = path.parent().unwrap_or(Path::new("."));
-    let buffers = load_buffers(&gltf.document, base, gltf.blob.clone())?;
-    let doc = &gltf.document;
+    let buffers = load_buffers(&document, base, unchecked.blob)?;
+    let doc = &document;
 
     // Global transforms of every node reachable from a root (a node without parent).
     let n = doc.nodes().len();
@@ -307,6 +312,24 @@ pub fn read(path: &Path, selection: Selection) -> Result<TriangleMesh, MeshFileE
     mesh.uvs = uvs;
     mesh.tangents = tangents;
     Ok(mesh)
+}
+
+/// Every primitive's attribute and index accessor exists (the `gltf`
+/// crate's validation does not check attribute maps, and its lookup unwraps).
+fn check_attribute_indices(doc: &gltf::Document) -> Result<(), MeshFileError> {
+    let root = doc.as_json();
+    let n = root.accessors.len();
+    for (mi, m) in root.meshes.iter().enumerate() {
+        for (pi, p) in m.primitives.iter().enumerate() {
+            let attrs = p.attributes.values().map(|i| i.value());
+            if let Some(bad) = attrs.chain(p.indices.map(|i| i.value())).find(|&i| i >= n) {
+                return Err(err(format!(
+                    "mesh {mi} primitive {pi} names accessor {bad}, but the file has {n}"
+                )));
+            }
+        }
+    }
+    Ok(())
 }
 
 /// A GLB file's 12-byte header: magic `glTF`, version 2, and a total length
