@@ -10,6 +10,10 @@
 //! Degenerate triangles (zero area, or a non-finite edge product) can never
 //! be hit by Möller–Trumbore (their determinant is zero), so they are not
 //! put in the BVH: a mesh of coincident vertices costs nothing to build.
+//! Coincident triangles (exactly the same three corners, in any order, in
+//! any shape) are put in once, the first in scene order: a ray meets them
+//! all at the same distance, and PLOC, whose merge costs then tie, would
+//! merge one pair per pass (quadratic: 30 000 copies took 36 s).
 //! The loader keeps world coordinates within ±[`MAX_COORDINATE`], so box
 //! areas and the builder's summed costs stay finite in `f32` (about 1e19
 //! overflows them and `obvhs` fails).
@@ -17,7 +21,31 @@
 use crate::geometry::{Ray, Shape};
 use glam::{Vec2, Vec3};
 use obvhs::{aabb::Aabb, cwbvh::CwBvh, ray::Ray as BvhRay, Boundable, BvhBuildParams};
+use std::collections::HashMap;
 use std::time::{Duration, Instant};
+
+/// A triangle's corners as bit patterns, sorted (so any order of the same
+/// corners gives the same key).
+fn sorted_corners(a: Vec3, b: Vec3, c: Vec3) -> [[u32; 3]; 3] {
+    let mut k = [a, b, c].map(|p| p.to_array().map(f32::to_bits));
+    k.sort_unstable();
+    k
+}
+
+/// FNV-1a over the key's words.
+fn hash_corners(k: &[[u32; 3]; 3]) -> u64 {
+    k.iter()
+        .flatten()
+        .fold(0xcbf2_9ce4_8422_2325, |h, &w| (h ^ w as u64).wrapping_mul(0x100_0000_01b3))
+}
+
+/// Whether `rec` is a triangle with exactly the corners `key`.
+fn same_corners(rec: &Record, key: &[[u32; 3]; 3]) -> bool {
+    match rec.geom {
+        Geom::Triangle { p0, e1, e2 } => sorted_corners(p0, p0 + e1, p0 + e2) == *key,
+        Geom::Analytic => false,
+    }
+}
 
 /// The largest world-space coordinate magnitude a shape may reach: a box
 /// of this extent has a surface area of 6e24, and a sum of 1e8 such areas
@@ -110,6 +138,8 @@ impl Accel {
         let start = Instant::now();
         let mut records = Vec::new();
         let mut bounds = Vec::new();
+        // First record of each set of triangle corners (see the module docs).
+        let mut corners_seen: HashMap<u64, usize> = HashMap::new();
         for (si, shape) in shapes.iter().enumerate() {
             for prim in 0..shape.primitive_count() {
                 let geom = match shape {
@@ -119,6 +149,15 @@ impl Accel {
                         let n = e1.cross(e2);
                         if !(n.length_squared() > 0.0) || !n.is_finite() {
                             continue;
+                        }
+                        let key = sorted_corners(a, b, c);
+                        let h = hash_corners(&key);
+                        match corners_seen.get(&h) {
+                            Some(&first) if same_corners(&records[first], &key) => continue,
+                            Some(_) => {}
+                            None => {
+                                corners_seen.insert(h, records.len());
+                            }
                         }
                         Geom::Triangle { p0: a, e1, e2 }
                     }
@@ -265,5 +304,36 @@ mod tests {
         // Axis-aligned rays with negative zeros (-Vec3::Z is (-0, -0, -1)) still hit.
         let up = Ray::new(Vec3::new(0.1, 0.2, -5.0), Vec3::new(-0.0, -0.0, 1.0));
         assert_eq!(accel.intersect(&shapes, &up).unwrap().shape, 0);
+    }
+
+    #[test]
+    fn degenerate_and_coincident_triangles_are_left_out() {
+        use crate::geometry::TriangleMesh;
+        // Two copies of a triangle (the second with its corners rotated),
+        // one degenerate triangle, then a distinct one.
+        let mesh = TriangleMesh {
+            positions: vec![
+                Vec3::new(0.0, 0.0, 0.0),
+                Vec3::new(1.0, 0.0, 0.0),
+                Vec3::new(0.0, 1.0, 0.0),
+                Vec3::new(2.0, 0.0, 0.0),
+            ],
+            indices: vec![[0, 1, 2], [1, 2, 0], [3, 3, 3], [1, 3, 2]],
+            ..Default::default()
+        }
+        .finalize(Mat4::IDENTITY, false, false)
+        .unwrap();
+        let shapes = vec![Shape::Mesh(mesh)];
+        let accel = Accel::build(&shapes);
+        assert_eq!(accel.records.len(), 2);
+        // The first copy is the one kept, and both surfaces are still hit.
+        let h = accel
+            .intersect(&shapes, &Ray::new(Vec3::new(0.2, 0.2, 1.0), -Vec3::Z))
+            .unwrap();
+        assert_eq!(h.prim, 0);
+        let h = accel
+            .intersect(&shapes, &Ray::new(Vec3::new(1.2, 0.3, 1.0), -Vec3::Z))
+            .unwrap();
+        assert_eq!(h.prim, 3);
     }
 }
