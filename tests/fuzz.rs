@@ -52,16 +52,64 @@ const NUMBERS: &[&str] = &[
 
 /// Tokens a mutation may insert (format keywords).
 const TOKENS: &[&str] = &[
-    "<", ">", "/>", "</", "\"", "'", "=", "&", ";", "$", "$a", "<!ENTITY a \"&a;&a;\">",
-    "<include filename=\"x.xml\"/>", "<ref id=\"a\"/>", "id=\"a\"", "<default name=\"a\" value=\"$a$a\"/>",
-    "<transform name=\"to_world\">", "<scale value=\"0\"/>", "<shape type=\"obj\">",
-    "<bsdf type=\"fabric\">", "<texture type=\"bitmap\">", "\n", "\r\n", "\0", "\u{ff}",
-    "mtllib /dev/zero\n", "f 1 2 3\n", "v 1e39 0 0\n", "vt ", "vn ", "f -1 -2 -3\n",
-    "element vertex ", "property list uchar int vertex_indices\n", "end_header\n",
-    "\"byteStride\": 4,", "\"componentType\": 5126,", "\"count\": 4294967295,",
-    "\"uri\": \"/dev/zero\",", "\"uri\": \"%FF\",", "[LIFTPLAN]\n", "[THREADING]\n",
-    "Threads=100000\n", "Shafts=1024\n", "1=1,2,3\n", "twill ", "satin ", "/", " Z", " S",
-    "{", "}", "[", "]", ",", ":", "null", "\"weave\"", "\"colors\"",
+    "<",
+    ">",
+    "/>",
+    "</",
+    "\"",
+    "'",
+    "=",
+    "&",
+    ";",
+    "$",
+    "$a",
+    "<!ENTITY a \"&a;&a;\">",
+    "<include filename=\"x.xml\"/>",
+    "<ref id=\"a\"/>",
+    "id=\"a\"",
+    "<default name=\"a\" value=\"$a$a\"/>",
+    "<transform name=\"to_world\">",
+    "<scale value=\"0\"/>",
+    "<shape type=\"obj\">",
+    "<bsdf type=\"fabric\">",
+    "<texture type=\"bitmap\">",
+    "\n",
+    "\r\n",
+    "\0",
+    "\u{ff}",
+    "mtllib /dev/zero\n",
+    "f 1 2 3\n",
+    "v 1e39 0 0\n",
+    "vt ",
+    "vn ",
+    "f -1 -2 -3\n",
+    "element vertex ",
+    "property list uchar int vertex_indices\n",
+    "end_header\n",
+    "\"byteStride\": 4,",
+    "\"componentType\": 5126,",
+    "\"count\": 4294967295,",
+    "\"uri\": \"/dev/zero\",",
+    "\"uri\": \"%FF\",",
+    "[LIFTPLAN]\n",
+    "[THREADING]\n",
+    "Threads=100000\n",
+    "Shafts=1024\n",
+    "1=1,2,3\n",
+    "twill ",
+    "satin ",
+    "/",
+    " Z",
+    " S",
+    "{",
+    "}",
+    "[",
+    "]",
+    ",",
+    ":",
+    "null",
+    "\"weave\"",
+    "\"colors\"",
 ];
 
 fn mutate(rng: &mut StdRng, input: &[u8], seeds: &[Vec<u8>], max_len: usize) -> Vec<u8> {
@@ -69,7 +117,11 @@ fn mutate(rng: &mut StdRng, input: &[u8], seeds: &[Vec<u8>], max_len: usize) -> 
     let rounds = 1 + rng.random_range(0..4);
     for _ in 0..rounds {
         let len = v.len();
-        let at = if len == 0 { 0 } else { rng.random_range(0..=len) };
+        let at = if len == 0 {
+            0
+        } else {
+            rng.random_range(0..=len)
+        };
         match rng.random_range(0..10) {
             0 if len > 0 => {
                 let i = rng.random_range(0..len);
@@ -104,7 +156,9 @@ fn mutate(rng: &mut StdRng, input: &[u8], seeds: &[Vec<u8>], max_len: usize) -> 
                     let start = at + off;
                     let end = v[start..]
                         .iter()
-                        .position(|b| !(b.is_ascii_digit() || *b == b'.' || *b == b'e' || *b == b'-'))
+                        .position(|b| {
+                            !(b.is_ascii_digit() || *b == b'.' || *b == b'e' || *b == b'-')
+                        })
                         .map_or(v.len(), |e| start + e);
                     let n = NUMBERS[rng.random_range(0..NUMBERS.len())];
                     v.splice(start..end, n.bytes());
@@ -123,7 +177,8 @@ fn mutate(rng: &mut StdRng, input: &[u8], seeds: &[Vec<u8>], max_len: usize) -> 
             8 if len > 3 => {
                 // overwrite 4 bytes with an extreme little-endian integer (binary formats)
                 let i = rng.random_range(0..len - 3);
-                let x: u32 = [0, 1, 4, 0x7fff_ffff, 0xffff_ffff, 0x8000_0000, 65536][rng.random_range(0..7)];
+                let x: u32 =
+                    [0, 1, 4, 0x7fff_ffff, 0xffff_ffff, 0x8000_0000, 65536][rng.random_range(0..7)];
                 v[i..i + 4].copy_from_slice(&x.to_le_bytes());
             }
             _ => {
@@ -136,15 +191,20 @@ fn mutate(rng: &mut StdRng, input: &[u8], seeds: &[Vec<u8>], max_len: usize) -> 
     v
 }
 
-/// One fuzz target: valid seeds and a function that must not panic.
+/// A target's function: it must not panic on any input.
+type Run = Box<dyn Fn(&[u8])>;
+
+/// One fuzz target: valid seeds and its function.
 struct Target {
     name: &'static str,
     seeds: Vec<Vec<u8>>,
-    run: Box<dyn Fn(&[u8])>,
+    run: Run,
 }
 
 fn work_dir(name: &str) -> PathBuf {
-    let d = Path::new(env!("CARGO_TARGET_TMPDIR")).join("fuzz").join(name);
+    let d = Path::new(env!("CARGO_TARGET_TMPDIR"))
+        .join("fuzz")
+        .join(name);
     std::fs::create_dir_all(&d).unwrap();
     d
 }
@@ -196,7 +256,7 @@ fn gltf_bin() -> Vec<u8> {
 
 fn glb() -> Vec<u8> {
     let mut j = gltf_json("").into_bytes();
-    while j.len() % 4 != 0 {
+    while !j.len().is_multiple_of(4) {
         j.push(b' ');
     }
     let b = gltf_bin();
@@ -218,7 +278,9 @@ fn data_uri_gltf() -> Vec<u8> {
     let bin = gltf_bin();
     let mut s = String::new();
     for c in bin.chunks(3) {
-        let n = (c[0] as u32) << 16 | (*c.get(1).unwrap_or(&0) as u32) << 8 | *c.get(2).unwrap_or(&0) as u32;
+        let n = (c[0] as u32) << 16
+            | (*c.get(1).unwrap_or(&0) as u32) << 8
+            | *c.get(2).unwrap_or(&0) as u32;
         for k in 0..4 {
             if k <= c.len() {
                 s.push(B64[(n >> (18 - 6 * k) & 63) as usize] as char);
@@ -227,7 +289,10 @@ fn data_uri_gltf() -> Vec<u8> {
             }
         }
     }
-    gltf_json(&format!("\"uri\": \"data:application/octet-stream;base64,{s}\",")).into_bytes()
+    gltf_json(&format!(
+        "\"uri\": \"data:application/octet-stream;base64,{s}\","
+    ))
+    .into_bytes()
 }
 
 fn small_image(dir: &Path, name: &str) -> Vec<u8> {
@@ -267,7 +332,11 @@ fn targets() -> Vec<Target> {
     std::fs::write(dir.join("m.ply"), quad_ply_ascii()).unwrap();
     std::fs::write(dir.join("m.glb"), glb()).unwrap();
     std::fs::write(dir.join("d.wif"), wif_seed()).unwrap();
-    std::fs::write(dir.join("inc.xml"), "<scene version=\"3.0.0\"><shape type=\"sphere\"/></scene>").unwrap();
+    std::fs::write(
+        dir.join("inc.xml"),
+        "<scene version=\"3.0.0\"><shape type=\"sphere\"/></scene>",
+    )
+    .unwrap();
     let png = small_image(&dir, "t.png");
     let exr = small_image(&dir, "t.exr");
     let scene_path = dir.join("scene.xml");
@@ -285,7 +354,10 @@ fn targets() -> Vec<Target> {
         },
         Target {
             name: "obj",
-            seeds: vec![QUAD_OBJ.into(), "o a\nv 0 0 0\nv 1 0 0\nv 0 1 0\ng b\nf 1 2 3\nf -3 -2 -1\n".into()],
+            seeds: vec![
+                QUAD_OBJ.into(),
+                "o a\nv 0 0 0\nv 1 0 0\nv 0 1 0\ng b\nf 1 2 3\nf -3 -2 -1\n".into(),
+            ],
             run: Box::new(|b| {
                 let _ = renderer::meshio::obj::read_bytes(b, true)
                     .map(|m| m.finalize(glam::Mat4::IDENTITY, false, false));
@@ -303,7 +375,11 @@ fn targets() -> Vec<Target> {
             name: "gltf",
             seeds: vec![glb(), data_uri_gltf()],
             run: Box::new(move |b| {
-                let path = gltf_dir.join(if b.starts_with(b"glTF") { "m.glb" } else { "m.gltf" });
+                let path = gltf_dir.join(if b.starts_with(b"glTF") {
+                    "m.glb"
+                } else {
+                    "m.gltf"
+                });
                 std::fs::write(&path, b).unwrap();
                 let _ = renderer::meshio::gltf::read(&path, renderer::meshio::gltf::Selection::All)
                     .map(|m| m.finalize(glam::Mat4::IDENTITY, false, false));
@@ -313,7 +389,11 @@ fn targets() -> Vec<Target> {
             name: "texture",
             seeds: vec![png, exr],
             run: Box::new(move |b| {
-                let name = if b.starts_with(&[0x76, 0x2f, 0x31, 0x01]) { "t.exr" } else { "t.png" };
+                let name = if b.starts_with(&[0x76, 0x2f, 0x31, 0x01]) {
+                    "t.exr"
+                } else {
+                    "t.png"
+                };
                 let path = image_dir.join(name);
                 std::fs::write(&path, b).unwrap();
                 let _ = renderer::image::Image::read(&path, false);
@@ -332,10 +412,17 @@ fn targets() -> Vec<Target> {
         },
         Target {
             name: "weave-spec",
-            seeds: ["twill 2/2 Z", "satin 8/3", "plain", "basket 2", "herringbone 4/4 8", "hopsack 3"]
-                .iter()
-                .map(|s| s.as_bytes().to_vec())
-                .collect(),
+            seeds: [
+                "twill 2/2 Z",
+                "satin 8/3",
+                "plain",
+                "basket 2",
+                "herringbone 4/4 8",
+                "hopsack 3",
+            ]
+            .iter()
+            .map(|s| s.as_bytes().to_vec())
+            .collect(),
             run: Box::new(|b| {
                 if let Ok(s) = std::str::from_utf8(b) {
                     let _ = fabric::load_draft(s);
@@ -345,10 +432,12 @@ fn targets() -> Vec<Target> {
         Target {
             name: "llm-reply",
             seeds: vec![
-                br#"{"weave": "twill 2/2 Z", "colors": ["navy", "white"], "fibre": "wool"}"#.to_vec(),
+                br#"{"weave": "twill 2/2 Z", "colors": ["navy", "white"], "fibre": "wool"}"#
+                    .to_vec(),
                 br#"```json
 {"weave": "satin 5/2", "colors": []}
-```"#.to_vec(),
+```"#
+                    .to_vec(),
             ],
             run: Box::new(|b| {
                 if let Ok(s) = std::str::from_utf8(b) {
@@ -359,18 +448,28 @@ fn targets() -> Vec<Target> {
         },
         Target {
             name: "prompt",
-            seeds: ["navy wool herringbone, slightly worn", "hw-33578 in navy", "red and white gingham 4mm", "traditional plain cotton"]
-                .iter()
-                .map(|s| s.as_bytes().to_vec())
-                .collect(),
+            seeds: [
+                "navy wool herringbone, slightly worn",
+                "hw-33578 in navy",
+                "red and white gingham 4mm",
+                "traditional plain cotton",
+            ]
+            .iter()
+            .map(|s| s.as_bytes().to_vec())
+            .collect(),
             run: Box::new(|b| {
                 let text = String::from_utf8_lossy(b);
-                let opts = fabric::generate::Options { albedo_size: 8, ..Default::default() };
+                let opts = fabric::generate::Options {
+                    albedo_size: 8,
+                    ..Default::default()
+                };
                 let g = fabric::generate::generate(&text, &opts);
                 // The scene written for any prompt must load (the XML layer).
                 let files = fabric::generate::scene_xml::SceneFiles::default();
                 let xml = fabric::generate::scene_xml::scene_xml(&g, &files);
-                if let Err(e) = renderer::xml::load_str(&xml, "scene.xml".as_ref(), &Default::default()) {
+                if let Err(e) =
+                    renderer::xml::load_str(&xml, "scene.xml".as_ref(), &Default::default())
+                {
                     panic!("generate wrote a scene that does not load: {e}\n{xml}");
                 }
             }),
@@ -382,17 +481,32 @@ fn targets() -> Vec<Target> {
 fn report(target: &str, input: &[u8]) -> String {
     let dir = Path::new(env!("CARGO_TARGET_TMPDIR")).join("fuzz-crashes");
     std::fs::create_dir_all(&dir).unwrap();
-    let hash = input.iter().fold(0xcbf29ce484222325u64, |h, &b| (h ^ b as u64).wrapping_mul(0x100000001b3));
+    let hash = input.iter().fold(0xcbf29ce484222325u64, |h, &b| {
+        (h ^ b as u64).wrapping_mul(0x100000001b3)
+    });
     let path = dir.join(format!("{target}-{hash:016x}.bin"));
     std::fs::write(&path, input).unwrap();
-    let escaped: String = input.iter().flat_map(|&b| std::ascii::escape_default(b)).map(char::from).collect();
-    format!("{target}: panicked on {} (saved as {}):\nb\"{escaped}\"", input.len(), path.display())
+    let escaped: String = input
+        .iter()
+        .flat_map(|&b| std::ascii::escape_default(b))
+        .map(char::from)
+        .collect();
+    format!(
+        "{target}: panicked on {} (saved as {}):\nb\"{escaped}\"",
+        input.len(),
+        path.display()
+    )
 }
 
 #[test]
 fn fuzz_targets_never_panic() {
-    let seconds: Option<f64> = std::env::var("FABRICGEN_FUZZ_SECONDS").ok().and_then(|s| s.parse().ok());
-    let seed: u64 = std::env::var("FABRICGEN_FUZZ_SEED").ok().and_then(|s| s.parse().ok()).unwrap_or(14);
+    let seconds: Option<f64> = std::env::var("FABRICGEN_FUZZ_SECONDS")
+        .ok()
+        .and_then(|s| s.parse().ok());
+    let seed: u64 = std::env::var("FABRICGEN_FUZZ_SEED")
+        .ok()
+        .and_then(|s| s.parse().ok())
+        .unwrap_or(14);
     let targets = targets();
     let per_target = seconds.map(|s| Duration::from_secs_f64(s / targets.len() as f64));
     // Panics are caught and reported here; the default hook would print each.
@@ -414,7 +528,11 @@ fn fuzz_targets_never_panic() {
                 break;
             }
             let base = corpus[rng.random_range(0..corpus.len())].clone();
-            let input = if n < t.seeds.len() as u64 { base } else { mutate(&mut rng, &base, &t.seeds, 1 << 16) };
+            let input = if n < t.seeds.len() as u64 {
+                base
+            } else {
+                mutate(&mut rng, &base, &t.seeds, 1 << 16)
+            };
             n += 1;
             let result = catch_unwind(AssertUnwindSafe(|| (t.run)(&input)));
             if result.is_err() {
@@ -426,7 +544,11 @@ fn fuzz_targets_never_panic() {
                 corpus.push(input);
             }
         }
-        summary.push(format!("{}: {n} inputs in {:.1} s", t.name, start.elapsed().as_secs_f64()));
+        summary.push(format!(
+            "{}: {n} inputs in {:.1} s",
+            t.name,
+            start.elapsed().as_secs_f64()
+        ));
     }
     std::panic::set_hook(hook);
     eprintln!("fuzz (seed {seed}): {}", summary.join("; "));

@@ -30,8 +30,8 @@
 pub mod color;
 pub mod draft;
 pub mod error;
-pub mod limits;
 pub mod generate;
+pub mod limits;
 pub mod load;
 pub mod rules;
 pub mod spec;

@@ -157,7 +157,9 @@ pub enum InputError {
     #[error("not a regular file (it is {0})")]
     NotRegular(&'static str),
     /// The file is larger than the `file-bytes` limit.
-    #[error("{size} bytes, more than the limit of {limit} bytes (raise it with --limit file-bytes=N)")]
+    #[error(
+        "{size} bytes, more than the limit of {limit} bytes (raise it with --limit file-bytes=N)"
+    )]
     TooLarge {
         /// The file's size.
         size: u64,

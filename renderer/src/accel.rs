@@ -34,9 +34,9 @@ fn sorted_corners(a: Vec3, b: Vec3, c: Vec3) -> [[u32; 3]; 3] {
 
 /// FNV-1a over the key's words.
 fn hash_corners(k: &[[u32; 3]; 3]) -> u64 {
-    k.iter()
-        .flatten()
-        .fold(0xcbf2_9ce4_8422_2325, |h, &w| (h ^ w as u64).wrapping_mul(0x100_0000_01b3))
+    k.iter().flatten().fold(0xcbf2_9ce4_8422_2325, |h, &w| {
+        (h ^ w as u64).wrapping_mul(0x100_0000_01b3)
+    })
 }
 
 /// Whether `rec` is a triangle with exactly the corners `key`.

@@ -99,9 +99,7 @@ impl Image {
                 .with_guessed_format()
                 .map_err(|e| file_err(path, e))
         };
-        let (w, h) = reader()?
-            .into_dimensions()
-            .map_err(|e| file_err(path, e))?;
+        let (w, h) = reader()?.into_dimensions().map_err(|e| file_err(path, e))?;
         check_pixels(path, w as u64, h as u64)?;
         let mut reader = reader()?;
         // The size is checked above; the decoder's own default cap (512 MiB)
@@ -134,7 +132,8 @@ impl Image {
 
     fn read_exr(path: &Path) -> Result<Self, ImageError> {
         crate::limits::check_regular(path).map_err(|e| file_err(path, e))?;
-        let meta = exr::meta::MetaData::read_from_file(path, false).map_err(|e| file_err(path, e))?;
+        let meta =
+            exr::meta::MetaData::read_from_file(path, false).map_err(|e| file_err(path, e))?;
         for h in &meta.headers {
             let size = h.layer_size;
             check_pixels(path, size.width() as u64, size.height() as u64)?;

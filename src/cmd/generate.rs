@@ -46,7 +46,10 @@ pub enum View {
 #[derive(Args, Debug)]
 pub struct GenerateArgs {
     /// What to make: "navy wool herringbone, slightly worn".
-    #[arg(required_unless_present = "prompt_file", conflicts_with = "prompt_file")]
+    #[arg(
+        required_unless_present = "prompt_file",
+        conflicts_with = "prompt_file"
+    )]
     pub prompt: Option<String>,
     /// Read the prompt from a file instead (`-`: standard input; UTF-8, at most 64 KiB).
     #[arg(long, value_name = "FILE")]
@@ -137,7 +140,8 @@ fn read_prompt(args: &GenerateArgs) -> Result<String> {
     if bytes.len() as u64 > MAX_PROMPT_BYTES {
         bail!("the prompt in {what} is longer than {MAX_PROMPT_BYTES} bytes");
     }
-    let text = String::from_utf8(bytes).map_err(|_| anyhow::anyhow!("the prompt in {what} is not UTF-8"))?;
+    let text = String::from_utf8(bytes)
+        .map_err(|_| anyhow::anyhow!("the prompt in {what} is not UTF-8"))?;
     let text = text.trim();
     if text.is_empty() {
         bail!("the prompt in {what} is empty");

@@ -73,7 +73,10 @@ pub fn render_fails(name: &str, files: &[(&str, &[u8])], expect: &[&str]) {
     let dir = write_case(name, files);
     let run = run_capped(&dir, &["render", files[0].0, "-o", "out.exr", "-q"]);
     assert_clean_failure(name, &run, expect);
-    assert!(!dir.join("out.exr").exists(), "{name}: an image was written");
+    assert!(
+        !dir.join("out.exr").exists(),
+        "{name}: an image was written"
+    );
 }
 
 /// Renders `files[0]` of case `name` and checks it succeeds.

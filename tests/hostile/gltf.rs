@@ -42,7 +42,11 @@ fn a_good_quad_renders() {
     let d = doc(&uri("m.bin"), None, 5123, 4, 60);
     render_succeeds(
         "gltf_good",
-        &[("s.xml", s.as_bytes()), ("m.gltf", d.as_bytes()), ("m.bin", &quad_bin())],
+        &[
+            ("s.xml", s.as_bytes()),
+            ("m.gltf", d.as_bytes()),
+            ("m.bin", &quad_bin()),
+        ],
     );
 }
 
@@ -52,22 +56,54 @@ fn bad_accessors_fail_cleanly() {
     let bin = quad_bin();
     let cases: Vec<(&str, String, &[&str])> = vec![
         // byteStride 4 for a 12-byte element (the gltf crate panicked).
-        ("gltf_stride", doc(&uri("m.bin"), Some(4), 5123, 4, 60), &["m.gltf", "byteStride 4"]),
+        (
+            "gltf_stride",
+            doc(&uri("m.bin"), Some(4), 5123, 4, 60),
+            &["m.gltf", "byteStride 4"],
+        ),
         // float indices (the gltf crate panicked).
-        ("gltf_float_index", doc(&uri("m.bin"), None, 5126, 4, 60), &["m.gltf", "index accessor"]),
+        (
+            "gltf_float_index",
+            doc(&uri("m.bin"), None, 5126, 4, 60),
+            &["m.gltf", "index accessor"],
+        ),
         // 1000 positions in a 48-byte view (was reported as "no POSITION").
-        ("gltf_past_view", doc(&uri("m.bin"), None, 5123, 1000, 60), &["m.gltf", "runs past"]),
+        (
+            "gltf_past_view",
+            doc(&uri("m.bin"), None, 5123, 1000, 60),
+            &["m.gltf", "runs past"],
+        ),
         // a buffer shorter than its byteLength
-        ("gltf_short_buffer", doc(&uri("m.bin"), None, 5123, 4, 6000), &["m.gltf", "byteLength"]),
-        ("gltf_dev_zero", doc(&uri("/dev/zero"), None, 5123, 4, 60), &["m.gltf", "a device"]),
-        ("gltf_bad_escape", doc(&uri("m%FF.bin"), None, 5123, 4, 60), &["m.gltf", "malformed URI"]),
-        ("gltf_scheme", doc(&uri("http://example.com/m.bin"), None, 5123, 4, 60), &["m.gltf", "unsupported URI"]),
+        (
+            "gltf_short_buffer",
+            doc(&uri("m.bin"), None, 5123, 4, 6000),
+            &["m.gltf", "byteLength"],
+        ),
+        (
+            "gltf_dev_zero",
+            doc(&uri("/dev/zero"), None, 5123, 4, 60),
+            &["m.gltf", "a device"],
+        ),
+        (
+            "gltf_bad_escape",
+            doc(&uri("m%FF.bin"), None, 5123, 4, 60),
+            &["m.gltf", "malformed URI"],
+        ),
+        (
+            "gltf_scheme",
+            doc(&uri("http://example.com/m.bin"), None, 5123, 4, 60),
+            &["m.gltf", "unsupported URI"],
+        ),
         ("gltf_not_json", "{ not json".into(), &["m.gltf"]),
     ];
     for (name, d, expect) in &cases {
         render_fails(
             name,
-            &[("s.xml", s.as_bytes()), ("m.gltf", d.as_bytes()), ("m.bin", &bin)],
+            &[
+                ("s.xml", s.as_bytes()),
+                ("m.gltf", d.as_bytes()),
+                ("m.bin", &bin),
+            ],
             expect,
         );
     }
@@ -82,11 +118,11 @@ fn bad_accessors_fail_cleanly() {
 /// A GLB: header (magic, version 2, `length`), a JSON chunk, a BIN chunk.
 fn glb(json: &str, bin: &[u8], claimed_length: Option<u32>) -> Vec<u8> {
     let mut j = json.as_bytes().to_vec();
-    while j.len() % 4 != 0 {
+    while !j.len().is_multiple_of(4) {
         j.push(b' ');
     }
     let mut b = bin.to_vec();
-    while b.len() % 4 != 0 {
+    while !b.len().is_multiple_of(4) {
         b.push(0);
     }
     let total = 12 + 8 + j.len() + 8 + b.len();
@@ -117,6 +153,14 @@ fn glb_headers_are_checked_against_the_file() {
     );
     let mut chunk = good.clone();
     chunk[12..16].copy_from_slice(&u32::MAX.to_le_bytes()); // the JSON chunk's length
-    render_fails("glb_chunk", &[("s.xml", s.as_bytes()), ("m.glb", &chunk)], &["m.glb"]);
-    render_fails("glb_short", &[("s.xml", s.as_bytes()), ("m.glb", b"glTF\x02\0\0")], &["m.glb"]);
+    render_fails(
+        "glb_chunk",
+        &[("s.xml", s.as_bytes()), ("m.glb", &chunk)],
+        &["m.glb"],
+    );
+    render_fails(
+        "glb_short",
+        &[("s.xml", s.as_bytes()), ("m.glb", b"glTF\x02\0\0")],
+        &["m.glb"],
+    );
 }

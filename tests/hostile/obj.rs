@@ -20,9 +20,17 @@ fn mtllib_is_never_opened() {
 #[test]
 fn bad_obj_files_fail_cleanly() {
     let cases: &[(&str, &str, &[&str])] = &[
-        ("obj_index", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 9\n", &["m.obj"]),
+        (
+            "obj_index",
+            "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 9\n",
+            &["m.obj"],
+        ),
         ("obj_negative", "v 0 0 0\nf -5 -6 -7\n", &["m.obj"]),
-        ("obj_nan", "v nan 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n", &["m.obj"]),
+        (
+            "obj_nan",
+            "v nan 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n",
+            &["m.obj"],
+        ),
         ("obj_no_faces", "v 0 0 0\n", &["m.obj", "no faces"]),
         ("obj_binary", "\u{0}\u{1}\u{2}\u{ff}garbage", &["m.obj"]),
     ];

@@ -9,21 +9,118 @@ fn out_of_range_numbers_are_refused() {
     for spp in ["4294967295", "16777217", "0", "-1"] {
         let arg = format!("--spp={spp}");
         let run = run_capped(&dir, &["render", "s.xml", &arg, "-q"]);
-        assert_eq!(run.code, Some(2), "--spp {spp}: clap's usage error: {}", run.stderr);
+        assert_eq!(
+            run.code,
+            Some(2),
+            "--spp {spp}: clap's usage error: {}",
+            run.stderr
+        );
         assert!(run.stderr.contains("--spp"), "{}", run.stderr);
     }
     assert!(!dir.join("s.exr").exists());
-    let run = run_capped(&dir, &["render", "s.xml", "--spp", "16777216", "-q", "-o", "/nonexistent-dir/x.exr"]);
-    assert!(!run.stderr.contains("--spp"), "2^24 is allowed: {}", run.stderr);
+    let run = run_capped(
+        &dir,
+        &[
+            "render",
+            "s.xml",
+            "--spp",
+            "16777216",
+            "-q",
+            "-o",
+            "/nonexistent-dir/x.exr",
+        ],
+    );
+    assert!(
+        !run.stderr.contains("--spp"),
+        "2^24 is allowed: {}",
+        run.stderr
+    );
     let out = dir.join("g");
     let run = run_capped(
         &dir,
-        &["generate", "plain cotton", "-o", out.to_str().unwrap(), "--llm", "http://127.0.0.1:9",
-          "--model", "m", "--llm-timeout", "18446744073709551615"],
+        &[
+            "generate",
+            "plain cotton",
+            "-o",
+            out.to_str().unwrap(),
+            "--llm",
+            "http://127.0.0.1:9",
+            "--model",
+            "m",
+            "--llm-timeout",
+            "18446744073709551615",
+        ],
     );
     assert_eq!(run.code, Some(2), "{}", run.stderr);
     assert!(run.stderr.contains("--llm-timeout"), "{}", run.stderr);
     assert!(!run.stderr.contains("panicked"), "{}", run.stderr);
     let run = run_capped(&dir, &["--limit", "film-pixels", "render", "s.xml"]);
     assert_clean_failure("limit_syntax", &run, &["--limit expects NAME=N"]);
+}
+
+#[test]
+fn a_prompt_comes_from_a_file_or_stdin() {
+    let dir = write_case(
+        "prompt_file",
+        &[(
+            "p.txt",
+            "navy wool herringbone\u{0}\u{1b}[31m --\n".as_bytes(),
+        )],
+    );
+    let run = run_capped(
+        &dir,
+        &[
+            "generate",
+            "--prompt-file",
+            "p.txt",
+            "-o",
+            "g",
+            "--albedo-size",
+            "16",
+        ],
+    );
+    assert_eq!(run.code, Some(0), "{}", run.stderr);
+    // The scene it wrote loads, control characters and all.
+    let run = run_capped(
+        &dir,
+        &[
+            "render",
+            "g/scene.xml",
+            "-o",
+            "x.png",
+            "-D",
+            "res=8",
+            "-D",
+            "spp=1",
+            "-q",
+        ],
+    );
+    assert_eq!(run.code, Some(0), "{}", run.stderr);
+    let big = "wool ".repeat(20_000);
+    std::fs::write(dir.join("big.txt"), big).unwrap();
+    let run = run_capped(&dir, &["generate", "--prompt-file", "big.txt", "-o", "h"]);
+    assert_clean_failure("prompt_big", &run, &["big.txt", "longer than 65536 bytes"]);
+    mkfifo(&dir.join("fifo"));
+    let run = run_capped(&dir, &["generate", "--prompt-file", "fifo", "-o", "h"]);
+    assert_clean_failure("prompt_fifo", &run, &["fifo", "a FIFO"]);
+    let out = std::process::Command::new(env!("CARGO_BIN_EXE_fabricgen"))
+        .args([
+            "generate",
+            "--prompt-file",
+            "-",
+            "-o",
+            "s",
+            "--albedo-size",
+            "16",
+        ])
+        .current_dir(&dir)
+        .stdin(std::fs::File::open(dir.join("p.txt")).unwrap())
+        .output()
+        .unwrap();
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    assert!(dir.join("s/scene.xml").is_file());
 }

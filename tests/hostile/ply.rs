@@ -12,7 +12,10 @@ fn header(format: &str, vertices: u64, faces: u64) -> String {
 #[test]
 fn declared_counts_beyond_the_limit_are_refused() {
     let s = mesh_scene("ply", "m.ply");
-    for (name, v, f) in [("ply_vertices", 1u64 << 40, 1), ("ply_faces", 3, u32::MAX as u64)] {
+    for (name, v, f) in [
+        ("ply_vertices", 1u64 << 40, 1),
+        ("ply_faces", 3, u32::MAX as u64),
+    ] {
         let ply = header("binary_little_endian", v, f);
         let run_expect: &[&str] = if v > 1 << 28 || f > 1 << 28 {
             &["m.ply", "--limit mesh-elements"]

@@ -10,7 +10,9 @@ fn wif(ends: usize, picks: usize) -> String {
          [CONTENTS]\nWEAVING=yes\nWARP=yes\nWEFT=yes\nTHREADING=yes\nLIFTPLAN=yes\n\
          [WEAVING]\nShafts=2\nTreadles=2\nRising Shed=yes\n",
     );
-    s.push_str(&format!("[WARP]\nThreads={ends}\n[WEFT]\nThreads={picks}\n[THREADING]\n"));
+    s.push_str(&format!(
+        "[WARP]\nThreads={ends}\n[WEFT]\nThreads={picks}\n[THREADING]\n"
+    ));
     for e in 1..=ends {
         s.push_str(&format!("{e}={}\n", 1 + e % 2));
     }
@@ -53,9 +55,21 @@ fn an_8192_squared_draft_is_refused() {
 #[test]
 fn malformed_wif_values_fail_cleanly() {
     let cases: Vec<(&str, String, &str)> = vec![
-        ("wif_shafts", wif(4, 4).replace("Shafts=2", "Shafts=4000000000"), "shafts"),
-        ("wif_threads", wif(4, 4).replace("Threads=4\n[WEFT]", "Threads=99999999999\n[WEFT]"), "threads"),
-        ("wif_key", wif(4, 4).replace("[LIFTPLAN]\n", "[LIFTPLAN]\n18446744073709551615=1\n"), "LIFTPLAN"),
+        (
+            "wif_shafts",
+            wif(4, 4).replace("Shafts=2", "Shafts=4000000000"),
+            "shafts",
+        ),
+        (
+            "wif_threads",
+            wif(4, 4).replace("Threads=4\n[WEFT]", "Threads=99999999999\n[WEFT]"),
+            "threads",
+        ),
+        (
+            "wif_key",
+            wif(4, 4).replace("[LIFTPLAN]\n", "[LIFTPLAN]\n18446744073709551615=1\n"),
+            "LIFTPLAN",
+        ),
         ("wif_not_wif", "\u{0}\u{1}binary".into(), "WIF"),
     ];
     for (name, text, expect) in &cases {
@@ -73,12 +87,35 @@ fn malformed_wif_values_fail_cleanly() {
 fn draft_png_sizes_are_bounded() {
     let dir = write_case("draft_png", &[]);
     // --scale 100000 on a 4 × 4 twill: 1.6e11 pixels asked.
-    let run = run_capped(&dir, &["draft", "twill 2/2 Z", "--png", "o.png", "--scale", "100000"]);
+    let run = run_capped(
+        &dir,
+        &[
+            "draft",
+            "twill 2/2 Z",
+            "--png",
+            "o.png",
+            "--scale",
+            "100000",
+        ],
+    );
     assert_clean_failure("draft_png_scale", &run, &["--png", "--limit draft-pixels"]);
     assert!(!dir.join("o.png").exists());
-    let run = run_capped(&dir, &["draft", "twill 2/2 Z", "--png", "o.png", "--scale", "18446744073709551615"]);
+    let run = run_capped(
+        &dir,
+        &[
+            "draft",
+            "twill 2/2 Z",
+            "--png",
+            "o.png",
+            "--scale",
+            "18446744073709551615",
+        ],
+    );
     assert_clean_failure("draft_png_overflow", &run, &["--png"]);
-    let run = run_capped(&dir, &["draft", "twill 2/2 Z", "--png", "o.png", "--scale", "4"]);
+    let run = run_capped(
+        &dir,
+        &["draft", "twill 2/2 Z", "--png", "o.png", "--scale", "4"],
+    );
     assert_eq!(run.code, Some(0), "{}", run.stderr);
     assert!(dir.join("o.png").is_file());
 }

@@ -49,7 +49,10 @@ fn entity_expansion_is_bounded() {
     // Billion laughs: 10 levels of 10 references, 1.2 KB of text.
     let mut dtd = String::from("<!ENTITY l0 \"lollollollollollollollollollol\">\n");
     for i in 1..10 {
-        dtd.push_str(&format!("<!ENTITY l{i} \"{}\">\n", format!("&l{};", i - 1).repeat(10)));
+        dtd.push_str(&format!(
+            "<!ENTITY l{i} \"{}\">\n",
+            format!("&l{};", i - 1).repeat(10)
+        ));
     }
     let text = format!(
         "<?xml version=\"1.0\"?>\n<!DOCTYPE scene [\n{dtd}]>\n{}",
@@ -109,11 +112,7 @@ fn include_fan_out_is_bounded() {
 fn fifos_and_devices_are_refused_before_opening() {
     let dir = case_dir("xml_fifo");
     mkfifo(&dir.join("pipe.xml"));
-    std::fs::write(
-        dir.join("s.xml"),
-        scene("<include filename=\"pipe.xml\"/>"),
-    )
-    .unwrap();
+    std::fs::write(dir.join("s.xml"), scene("<include filename=\"pipe.xml\"/>")).unwrap();
     let run = run_capped(&dir, &["render", "s.xml", "-o", "out.exr", "-q"]);
     assert_clean_failure("xml_fifo", &run, &["s.xml:", "pipe.xml", "a FIFO"]);
     // The scene itself.

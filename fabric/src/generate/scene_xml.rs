@@ -319,10 +319,19 @@ mod comment_tests {
     /// no control characters but tab, line feed and carriage return.
     #[test]
     fn comment_text_is_valid_inside_a_comment() {
-        for text in ["a\u{0}b\u{1b}[31m", "x---y--", "-", "<!-- -->", "\u{FFFF}\r\n\t"] {
+        for text in [
+            "a\u{0}b\u{1b}[31m",
+            "x---y--",
+            "-",
+            "<!-- -->",
+            "\u{FFFF}\r\n\t",
+        ] {
             let c = comment_text(text);
             assert!(!c.contains("--") && !c.ends_with('-'), "{c:?}");
-            assert!(c.chars().all(|ch| !ch.is_control() && ch != '\u{FFFF}'), "{c:?}");
+            assert!(
+                c.chars().all(|ch| !ch.is_control() && ch != '\u{FFFF}'),
+                "{c:?}"
+            );
             assert!(!c.contains(['<', '>', '&']), "{c:?}");
         }
         assert_eq!(comment_text("navy wool 3--1"), "navy wool 3- -1");

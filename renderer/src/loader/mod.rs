@@ -168,7 +168,9 @@ impl Builder {
         let negative = img.pixels.iter().filter(|v| v.min_element() < 0.0).count();
         if negative > 0 {
             // A negative texel would be a negative reflectance or radiance.
-            img.pixels.iter_mut().for_each(|v| *v = v.max(glam::Vec3::ZERO));
+            img.pixels
+                .iter_mut()
+                .for_each(|v| *v = v.max(glam::Vec3::ZERO));
             self.warnings.push(Warning {
                 loc: p.loc_of("filename"),
                 message: format!(

@@ -368,9 +368,12 @@ fn load_buffers(
     let mut out = Vec::new();
     for b in doc.buffers() {
         let data = match b.source() {
-            gltf::buffer::Source::Bin => blob
-                .take()
-                .ok_or_else(|| err(format!("buffer {} refers to a missing GLB BIN chunk", b.index())))?,
+            gltf::buffer::Source::Bin => blob.take().ok_or_else(|| {
+                err(format!(
+                    "buffer {} refers to a missing GLB BIN chunk",
+                    b.index()
+                ))
+            })?,
             gltf::buffer::Source::Uri(uri) if uri.starts_with("data:") => {
                 gltf::buffer::Data::from_source(b.source(), None)
                     .map_err(|e| err(format!("buffer {}: bad data URI: {e}", b.index())))?
@@ -390,9 +393,8 @@ fn load_buffers(
                 let decoded = percent_decode(rel)
                     .ok_or_else(|| err(format!("buffer {}: malformed URI {uri:?}", b.index())))?;
                 let file = base.join(decoded);
-                crate::limits::read_regular(&file).map_err(|e| {
-                    err(format!("buffer {}: {}: {e}", b.index(), file.display()))
-                })?
+                crate::limits::read_regular(&file)
+                    .map_err(|e| err(format!("buffer {}: {}: {e}", b.index(), file.display())))?
             }
         };
         if data.len() < b.length() {
@@ -433,9 +435,29 @@ fn check_primitive(prim: &gltf::Primitive, buffers: &[Vec<u8>]) -> Result<(), Me
     use gltf::Semantic as S;
     let float = |t: T, _: bool| t == T::F32;
     let uv = |t: T, norm: bool| t == T::F32 || (norm && matches!(t, T::U8 | T::U16));
-    let checks: [(&str, Option<gltf::Accessor>, D, &dyn Fn(T, bool) -> bool, &str); 4] = [
-        ("POSITION", prim.get(&S::Positions), D::Vec3, &float, "float VEC3"),
-        ("NORMAL", prim.get(&S::Normals), D::Vec3, &float, "float VEC3"),
+    /// (attribute, accessor, shape, accepted component type, expected).
+    type Check<'a, 'f> = (
+        &'static str,
+        Option<gltf::Accessor<'a>>,
+        D,
+        &'f dyn Fn(T, bool) -> bool,
+        &'static str,
+    );
+    let checks: [Check; 4] = [
+        (
+            "POSITION",
+            prim.get(&S::Positions),
+            D::Vec3,
+            &float,
+            "float VEC3",
+        ),
+        (
+            "NORMAL",
+            prim.get(&S::Normals),
+            D::Vec3,
+            &float,
+            "float VEC3",
+        ),
         (
             "TEXCOORD_0",
             prim.get(&S::TexCoords(0)),
@@ -443,7 +465,13 @@ fn check_primitive(prim: &gltf::Primitive, buffers: &[Vec<u8>]) -> Result<(), Me
             &uv,
             "float or normalized unsigned byte/short VEC2",
         ),
-        ("TANGENT", prim.get(&S::Tangents), D::Vec4, &float, "float VEC4"),
+        (
+            "TANGENT",
+            prim.get(&S::Tangents),
+            D::Vec4,
+            &float,
+            "float VEC4",
+        ),
     ];
     for (what, acc, dims, ok, expected) in checks {
         if let Some(acc) = acc {
@@ -480,7 +508,9 @@ fn check_accessor(
 ) -> Result<(), MeshFileError> {
     let i = acc.index();
     if acc.sparse().is_some() {
-        return Err(err(format!("{what} accessor {i} is sparse (not supported)")));
+        return Err(err(format!(
+            "{what} accessor {i} is sparse (not supported)"
+        )));
     }
     let Some(view) = acc.view() else {
         return Err(err(format!("{what} accessor {i} has no bufferView")));

@@ -120,7 +120,8 @@ mod tests {
     /// body references the top one once. Expanded size: `3 · fanˡᵉᵛᵉˡˢ⁻¹` for
     /// the innermost "lol" plus the rest of the document.
     fn laughs(levels: usize, fan: usize) -> String {
-        let mut s = String::from("<?xml version=\"1.0\"?>\n<!DOCTYPE scene [\n<!ENTITY l0 \"lol\">\n");
+        let mut s =
+            String::from("<?xml version=\"1.0\"?>\n<!DOCTYPE scene [\n<!ENTITY l0 \"lol\">\n");
         for i in 1..levels {
             let refs: String = (0..fan).map(|_| format!("&l{};", i - 1)).collect();
             s.push_str(&format!("<!ENTITY l{i} \"{refs}\">\n"));
