@@ -78,6 +78,9 @@ pub fn run(args: &DraftArgs) -> anyhow::Result<()> {
         .filter_map(|(what, p)| p.as_deref().map(|p| (what, p)))
         .collect();
     super::outputs::refuse_overwrite(&inputs, &outputs)?;
+    for (what, p) in &outputs {
+        super::atomic::check_output(what, p)?;
+    }
     let mut d = load(&args.spec_or_file)?;
     if args.repeat {
         d = d.reduce_to_repeat();
@@ -103,12 +106,14 @@ pub fn run(args: &DraftArgs) -> anyhow::Result<()> {
         }
         let (w, h, px) = d.to_rgb8(args.scale);
         let img = image::RgbImage::from_raw(w as u32, h as u32, px).context("image buffer size")?;
-        img.save(png)
-            .with_context(|| format!("writing {}", png.display()))?;
+        super::atomic::write_atomic(png, |tmp| {
+            img.save_with_format(tmp, image::ImageFormat::Png)
+                .with_context(|| format!("writing {}", png.display()))
+        })?;
         eprintln!("wrote {}", png.display());
     }
     if let Some(out) = &args.wif {
-        wif::write_file(out, &d)?;
+        super::atomic::write_bytes(out, wif::write(&d).as_bytes())?;
         eprintln!("wrote {}", out.display());
     }
     Ok(())

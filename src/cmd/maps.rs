@@ -202,16 +202,19 @@ pub fn params(a: &MapsArgs, base: YarnParams) -> YarnParams {
 }
 
 fn save_png(path: &Path, size: u32, data: Vec<u8>, gray: bool) -> anyhow::Result<()> {
-    if gray {
-        image::GrayImage::from_raw(size, size, data)
-            .context("image buffer")?
-            .save(path)
-    } else {
-        image::RgbImage::from_raw(size, size, data)
-            .context("image buffer")?
-            .save(path)
-    }
-    .with_context(|| format!("writing {}", path.display()))
+    let png = image::ImageFormat::Png;
+    super::atomic::write_atomic(path, |tmp| {
+        if gray {
+            image::GrayImage::from_raw(size, size, data)
+                .context("image buffer")?
+                .save_with_format(tmp, png)
+        } else {
+            image::RgbImage::from_raw(size, size, data)
+                .context("image buffer")?
+                .save_with_format(tmp, png)
+        }
+        .with_context(|| format!("writing {}", path.display()))
+    })
 }
 
 fn save_exr(path: &Path, size: u32, data: &[Rgb]) -> anyhow::Result<()> {
@@ -264,9 +267,13 @@ pub fn run(a: &MapsArgs) -> anyhow::Result<()> {
     check_outputs(a)?;
     let (draft, defaults) = load(&a.draft)?;
     let p = params(a, defaults);
+    // The folder and every file in it are checked before the maps are made.
+    std::fs::create_dir_all(&a.out).with_context(|| format!("creating {}", a.out.display()))?;
+    for f in OUTPUT_FILES {
+        super::atomic::check_output("a map", &a.out.join(f))?;
+    }
     let model = WovenModel::new(&draft, &p).context("building the woven model")?;
     let maps = MicroMaps::render(&model, a.size as usize);
-    std::fs::create_dir_all(&a.out).with_context(|| format!("creating {}", a.out.display()))?;
     let n = a.size;
     let o = |name: &str| a.out.join(name);
     save_png(&o("normal.png"), n, maps.normal_rgb8(), false)?;

@@ -1,5 +1,6 @@
 //! One file per subcommand: its clap arguments and its `run`.
 
+pub mod atomic;
 pub mod compare;
 pub mod draft;
 pub mod generate;

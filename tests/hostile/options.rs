@@ -20,15 +20,7 @@ fn out_of_range_numbers_are_refused() {
     assert!(!dir.join("s.exr").exists());
     let run = run_capped(
         &dir,
-        &[
-            "render",
-            "s.xml",
-            "--spp",
-            "16777216",
-            "-q",
-            "-o",
-            "/nonexistent-dir/x.exr",
-        ],
+        &["render", "s.xml", "--spp", "16777216", "-q", "-o", "x.txt"],
     );
     assert!(
         !run.stderr.contains("--spp"),
