@@ -39,11 +39,15 @@ fn hash_corners(k: &[[u32; 3]; 3]) -> u64 {
     })
 }
 
-/// Whether `rec` is a triangle with exactly the corners `key`.
-fn same_corners(rec: &Record, key: &[[u32; 3]; 3]) -> bool {
-    match rec.geom {
-        Geom::Triangle { p0, e1, e2 } => sorted_corners(p0, p0 + e1, p0 + e2) == *key,
-        Geom::Analytic => false,
+/// Whether `rec` is a triangle with exactly the corners `key` (read from
+/// its mesh: `p0 + e1` need not round back to the corner).
+fn same_corners(shapes: &[Shape], rec: &Record, key: &[[u32; 3]; 3]) -> bool {
+    match &shapes[rec.shape as usize] {
+        Shape::Mesh(m) => {
+            let [a, b, c] = m.triangle(rec.prim as usize);
+            sorted_corners(a, b, c) == *key
+        }
+        _ => false,
     }
 }
 
@@ -153,7 +157,7 @@ impl Accel {
                         let key = sorted_corners(a, b, c);
                         let h = hash_corners(&key);
                         match corners_seen.get(&h) {
-                            Some(&first) if same_corners(&records[first], &key) => continue,
+                            Some(&first) if same_corners(shapes, &records[first], &key) => continue,
                             Some(_) => {}
                             None => {
                                 corners_seen.insert(h, records.len());
@@ -312,11 +316,13 @@ mod tests {
         // Two copies of a triangle (the second with its corners rotated),
         // one degenerate triangle, then a distinct one.
         let mesh = TriangleMesh {
+            // 0.5 + (0.1 - 0.5) is not 0.1 in f32: the kept copy's p0 + e1
+            // does not give back its corner.
             positions: vec![
-                Vec3::new(0.0, 0.0, 0.0),
-                Vec3::new(1.0, 0.0, 0.0),
-                Vec3::new(0.0, 1.0, 0.0),
-                Vec3::new(2.0, 0.0, 0.0),
+                Vec3::new(0.5, 0.5, 0.3),
+                Vec3::new(0.1, 0.5, 0.3),
+                Vec3::new(0.5, 0.1, 0.3),
+                Vec3::new(0.1, 0.1, 0.3),
             ],
             indices: vec![[0, 1, 2], [1, 2, 0], [3, 3, 3], [1, 3, 2]],
             ..Default::default()
@@ -328,11 +334,11 @@ mod tests {
         assert_eq!(accel.records.len(), 2);
         // The first copy is the one kept, and both surfaces are still hit.
         let h = accel
-            .intersect(&shapes, &Ray::new(Vec3::new(0.2, 0.2, 1.0), -Vec3::Z))
+            .intersect(&shapes, &Ray::new(Vec3::new(0.4, 0.4, 1.0), -Vec3::Z))
             .unwrap();
         assert_eq!(h.prim, 0);
         let h = accel
-            .intersect(&shapes, &Ray::new(Vec3::new(1.2, 0.3, 1.0), -Vec3::Z))
+            .intersect(&shapes, &Ray::new(Vec3::new(0.2, 0.2, 1.0), -Vec3::Z))
             .unwrap();
         assert_eq!(h.prim, 3);
     }
