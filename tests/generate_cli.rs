@@ -24,10 +24,10 @@ fn dir(name: &str) -> PathBuf {
     d
 }
 
-fn albedo(path: &Path) -> fabric::generate::albedo::Albedo {
+fn albedo(path: &Path) -> fabric_generate::albedo::Albedo {
     let img = image::open(path).expect("albedo.png").to_rgb8();
     assert_eq!(img.width(), img.height());
-    fabric::generate::albedo::Albedo {
+    fabric_generate::albedo::Albedo {
         size: img.width() as usize,
         pixels: img
             .pixels()
@@ -71,7 +71,7 @@ fn writes_the_files_and_they_read_back() {
     assert!(p["yarn"]["sliding"]["value"].as_f64().unwrap() > 0.0);
     let a = albedo(&out.join("albedo.png"));
     assert_eq!(a.size, 128);
-    assert!(fabric::generate::albedo::seam_energy(&a).seamless());
+    assert!(fabric_generate::albedo::seam_energy(&a).seamless());
     let xml = std::fs::read_to_string(out.join("scene.xml")).unwrap();
     assert!(
         xml.contains("type=\"fabric\"")
@@ -133,7 +133,7 @@ fn image_becomes_a_tileable_albedo() {
         out.to_str().unwrap(),
     ]);
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
-    assert!(fabric::generate::albedo::seam_energy(&albedo(&out.join("albedo.png"))).seamless());
+    assert!(fabric_generate::albedo::seam_energy(&albedo(&out.join("albedo.png"))).seamless());
     // a missing photo is an error naming it
     let o = run(&[
         "generate",

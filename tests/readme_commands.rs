@@ -136,6 +136,7 @@ fn package_dir(name: &str) -> Option<PathBuf> {
     match name {
         "fabricgen" => Some(root().to_path_buf()),
         "renderer" | "fabric" => Some(root().join(name)),
+        "fabric-generate" => Some(root().join("fabric/generate")),
         _ => None,
     }
 }
@@ -369,7 +370,11 @@ fn gallery_scenes_are_what_generate_writes() {
 #[test]
 fn the_checker_rejects_what_does_not_exist() {
     let w = |s: &str| shlex::split(s).unwrap();
-    assert!(check_cargo(&w("cargo test --release -p fabric --test prompt_suite")).is_ok());
+    assert!(check_cargo(&w(
+        "cargo test --release -p fabric-generate --test prompt_suite"
+    ))
+    .is_ok());
+    assert!(check_cargo(&w("cargo test --release -p fabric --test prompt_suite")).is_err());
     assert!(check_cargo(&w("cargo test --release -p fabric --test no_such_test")).is_err());
     assert!(check_cargo(&w("cargo bench -p nopkg --bench fabric")).is_err());
     assert!(check_cargo(&w("cargo test --release -p renderer no_such_test_name_xyz")).is_err());

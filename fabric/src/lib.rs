@@ -1,6 +1,9 @@
-//! # fabric: weaving drafts, WIF files, the procedural yarn model, generation
+//! # fabric: weaving drafts, WIF files and the procedural yarn model
 //!
 //! This crate knows nothing about rendering; the `renderer` crate depends on it.
+//! Generation (a prompt to a draft, yarn parameters, albedo and scene) is the
+//! `fabric-generate` crate beside it (`fabric/generate/`), which depends on
+//! this one; nothing here depends on it or on a network client.
 //!
 //! ## Conventions
 //! - **Draft matrix** `M[p][e]`: `p` = pick (weft row) `0..P` in weaving order,
@@ -24,13 +27,10 @@
 //! - [`load_draft`]: a spec or a `.wif` path to a draft.
 //! - [`woven`]: the procedural yarn model, [`WovenModel`]: a UV point to the
 //!   normal, fibre tangent, height and yarn id of the microstructure under it.
-//! - [`generate`]: a text prompt (and a photo) to a draft, yarn parameters
-//!   with reasons, a tileable albedo and a scene (`fabricgen generate`).
 
 pub mod color;
 pub mod draft;
 pub mod error;
-pub mod generate;
 pub mod load;
 pub mod rules;
 pub mod spec;

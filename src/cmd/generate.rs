@@ -4,7 +4,7 @@
 //! reason), `DIR/albedo.png` (sRGB, tileable), `DIR/cloth_draped.obj` (the
 //! generated draped cloth) and `DIR/scene.xml` (the fabric on the draped
 //! cloth and a flat swatch, lights, and two cameras: the close-up is sensor
-//! 0, the full view sensor 1; see `fabric::generate::scene_xml`).
+//! 0, the full view sensor 1; see `fabric_generate::scene_xml`).
 //!
 //! `--mesh MESH` drapes the fabric on an existing mesh instead (`.obj`,
 //! `.ply`, `.gltf` or `.glb`, with texture coordinates: the weave is mapped
@@ -20,14 +20,14 @@
 //!
 //! Every output goes under DIR. The command refuses, before writing
 //! anything, to write over one of its inputs (`--image`, `--mesh`): see
-//! [`super::outputs`]. The generator itself is `fabric::generate::generate`;
+//! [`super::outputs`]. The generator itself is `fabric_generate::generate`;
 //! its real-draft collection is compiled into the program, so the files
 //! written do not depend on the working directory.
 
 use super::outputs::{refuse_overwrite, Named};
 use anyhow::{bail, Context, Result};
 use clap::{Args, ValueEnum};
-use fabric::generate::{self, albedo::Photo, llm::LlmConfig, scene_xml};
+use fabric_generate::{self as generate, albedo::Photo, llm::LlmConfig, scene_xml};
 use std::path::{Component, Path, PathBuf};
 use std::time::Duration;
 

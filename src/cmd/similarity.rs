@@ -2,17 +2,17 @@
 //!
 //! The paper's draft measure: the cosine similarity of the Fourier magnitude
 //! spectra of a generated draft and real drafts of the same family
-//! (`fabric::generate::retrieval::similarity`). For each family prompt below,
+//! (`fabric_generate::retrieval::similarity`). For each family prompt below,
 //! the generated draft is compared with every real draft of the WIF
-//! collection that [`classify`](fabric::generate::retrieval::classify) puts
+//! collection that [`classify`](fabric_generate::retrieval::classify) puts
 //! in the same family (best and mean), and, as the baseline, with the real
 //! drafts of the other families (mean). Families with no real draft in the
 //! collection are listed as such.
 
 use anyhow::{Context, Result};
 use clap::Args;
-use fabric::generate::{
-    self,
+use fabric_generate::{
+    self as generate,
     retrieval::{similarity, Collection},
 };
 use std::path::PathBuf;

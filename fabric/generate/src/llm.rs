@@ -31,12 +31,12 @@
 //! timeout, HTTP error, malformed JSON) the caller keeps the knowledge-based
 //! result and reports why.
 
-use super::albedo::Pattern;
-use super::colors::Vocabulary;
-use super::priors::Fibre;
-use super::weave_choice::{family_of, limits_for, Family};
-use crate::rules::check_with;
-use crate::Draft;
+use crate::albedo::Pattern;
+use crate::colors::Vocabulary;
+use crate::priors::Fibre;
+use crate::weave_choice::{family_of, limits_for, Family};
+use fabric::rules::check_with;
+use fabric::Draft;
 use std::time::Duration;
 
 /// Largest reply body read, bytes.
@@ -259,7 +259,7 @@ pub fn parse_reply(content: &str, vocab: &Vocabulary) -> Result<LlmAdvice, Strin
             return Err("`weave` is longer than 64 characters".into());
         }
         let weave =
-            crate::spec::parse_weave(w).map_err(|e| format!("`weave` does not parse: {e}"))?;
+            fabric::spec::parse_weave(w).map_err(|e| format!("`weave` does not parse: {e}"))?;
         if let Some(f) = adv.family {
             if f != family_of(&weave) && !(f == Family::Houndstooth || f == Family::Crepe) {
                 adv.notes.push(format!(
@@ -290,7 +290,7 @@ pub fn parse_reply(content: &str, vocab: &Vocabulary) -> Result<LlmAdvice, Strin
         }
         let fam = adv
             .family
-            .or(super::retrieval::classify(&reduced))
+            .or(crate::retrieval::classify(&reduced))
             .unwrap_or(Family::Twill);
         let report = check_with(&reduced, &limits_for(fam));
         if let Some(v) = report.violations.first() {
@@ -310,7 +310,7 @@ pub fn parse_reply(content: &str, vocab: &Vocabulary) -> Result<LlmAdvice, Strin
             let t = s.trim().trim_start_matches('#');
             let rgb = if t.len() == 6 && t.chars().all(|c| c.is_ascii_hexdigit()) {
                 u32::from_str_radix(t, 16).ok().map(|h| {
-                    crate::color::srgb8_to_linear3([(h >> 16) as u8, (h >> 8) as u8, h as u8])
+                    fabric::color::srgb8_to_linear3([(h >> 16) as u8, (h >> 8) as u8, h as u8])
                 })
             } else {
                 vocab.lookup(&s.trim().to_lowercase()).map(|n| n.rgb)

@@ -5,9 +5,9 @@
 //! a refused connection and a timeout. The generator must use only validated
 //! advice and otherwise fall back to the knowledge-based result, saying why.
 
-use fabric::generate::llm::LlmConfig;
-use fabric::generate::weave_choice::Family;
-use fabric::generate::{generate, Generated, Options};
+use fabric_generate::llm::LlmConfig;
+use fabric_generate::weave_choice::Family;
+use fabric_generate::{generate, Generated, Options};
 use std::io::{Read, Write};
 use std::net::TcpListener;
 use std::sync::mpsc;
@@ -173,7 +173,7 @@ fn huge_values_are_rejected_or_clamped() {
         g.notes
     );
     // a body over the limit
-    let big = "x".repeat(fabric::generate::llm::MAX_BODY as usize + 10);
+    let big = "x".repeat(fabric_generate::llm::MAX_BODY as usize + 10);
     let (url, _rx) = serve(Reply::Raw(200, big));
     assert!(fell_back(
         &run("plain", &url, T),

@@ -18,7 +18,7 @@
 //! test data, and mathematical observations", Color Res. Appl. 30(1), 2005,
 //! eqs. 1-22 (the tests use its Table 1 pairs).
 
-use crate::color::srgb8_to_linear;
+use fabric::color::srgb8_to_linear;
 
 const XKCD: &str = include_str!("../../data/colors/xkcd-colors.tsv");
 const CSS: &str = include_str!("../../data/colors/css-color-names.json");

@@ -8,12 +8,12 @@
 //! down an end) and the longest weft float on the face (a run of weft-up
 //! cells along a pick), both cyclic.
 
-use fabric::generate::albedo::{dominant_color, seam_energy};
-use fabric::generate::colors::{delta_e_rgb, Vocabulary};
-use fabric::generate::weave_choice::{limits_for, Family};
-use fabric::generate::{generate, Options};
 use fabric::rules::check_with;
 use fabric::Draft;
+use fabric_generate::albedo::{dominant_color, seam_energy};
+use fabric_generate::colors::{delta_e_rgb, Vocabulary};
+use fabric_generate::weave_choice::{limits_for, Family};
+use fabric_generate::{generate, Options};
 
 /// Expected dominant colour of the albedo.
 enum Col {

@@ -14,9 +14,9 @@
 //! Colours are written as sRGB hex (what a person reads) with the linear
 //! values beside them.
 
-use super::priors::Choice;
-use super::{ColorMode, Generated};
-use crate::color::linear_to_srgb8_3;
+use crate::priors::Choice;
+use crate::{ColorMode, Generated};
+use fabric::color::linear_to_srgb8_3;
 use serde_json::{json, Value};
 
 fn hex(c: [f32; 3]) -> String {

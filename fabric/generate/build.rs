@@ -1,7 +1,7 @@
-//! Embeds the real-draft collection: every `.wif` file of `data/wif/`
+//! Embeds the real-draft collection: every `.wif` file of `fabric/data/wif/`
 //! (except the deliberately broken `bad-*` test files) and of the folders of
-//! `data/wif-collection/`, as `(file stem, bytes)` pairs sorted by stem, in
-//! `$OUT_DIR/wif_collection.rs` (read by `src/generate/retrieval.rs`).
+//! `fabric/data/wif-collection/`, as `(file stem, bytes)` pairs sorted by
+//! stem, in `$OUT_DIR/wif_collection.rs` (read by `src/retrieval.rs`).
 //! The files are compiled into the crate, so generation gives the same
 //! result from any working directory and after `cargo install`.
 
@@ -21,10 +21,16 @@ fn wif_files(dir: &Path, out: &mut Vec<PathBuf>) {
 }
 
 fn main() {
-    let root = PathBuf::from(std::env::var_os("CARGO_MANIFEST_DIR").expect("CARGO_MANIFEST_DIR"));
+    let manifest =
+        PathBuf::from(std::env::var_os("CARGO_MANIFEST_DIR").expect("CARGO_MANIFEST_DIR"));
+    // the data lives beside this crate, in the `fabric` folder it belongs to
+    let data = manifest
+        .parent()
+        .expect("fabric/generate has a parent")
+        .join("data");
     let mut files = Vec::new();
-    for dir in ["data/wif", "data/wif-collection"] {
-        let d = root.join(dir);
+    for dir in ["wif", "wif-collection"] {
+        let d = data.join(dir);
         println!("cargo:rerun-if-changed={}", d.display());
         wif_files(&d, &mut files);
     }

@@ -18,10 +18,10 @@
 //! Structures a binary 16 x 16 draft cannot hold (velvet, corduroy, terry,
 //! leno, jacquard, damask) get the stand-in of section 3 and a note.
 
-use super::prompt::Prompt;
-use crate::rules::{check_with, Limits};
-use crate::weaves::{Direction, Weave};
-use crate::Draft;
+use crate::prompt::Prompt;
+use fabric::rules::{check_with, Limits};
+use fabric::weaves::{Direction, Weave};
+use fabric::Draft;
 
 /// The weave family, as the prompt suite checks it.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
@@ -562,7 +562,7 @@ pub fn crepe(seed: u64) -> Draft {
             if let Some(d) = d.filter(|d| {
                 closed
                     && check_with(d, &limits).is_ok()
-                    && crate::rules::minimal_repeat(d) == (8, 8)
+                    && fabric::rules::minimal_repeat(d) == (8, 8)
             }) {
                 let balanced =
                     (0..8).all(|e| (3..=5).contains(&d.column(e).iter().filter(|&&b| b).count()));
@@ -673,7 +673,7 @@ pub fn choose(p: &mut Prompt, seed: u64) -> WeaveChoice {
         }
     }
     // a twill number with no word means a twill
-    let fabric_weave = fabric.and_then(|f| crate::spec::parse_weave(f.weave).ok());
+    let fabric_weave = fabric.and_then(|f| fabric::spec::parse_weave(f.weave).ok());
     let family = match family {
         Some(f) => {
             reasons.push(format!("`{}` named in the prompt", f.name()));

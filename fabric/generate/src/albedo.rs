@@ -33,7 +33,7 @@
 //! | `polka` | dot grid, radius | dots |
 //! | `floral` | seeded flowers | noise-shaped printed flowers |
 
-use super::colors::delta_e_rgb;
+use crate::colors::delta_e_rgb;
 
 /// A linear-RGB square image, row-major, row 0 at the top.
 #[derive(Clone, Debug, PartialEq)]
@@ -551,7 +551,7 @@ pub fn dominant_color(a: &Albedo) -> [f32; 3] {
     use std::collections::HashMap;
     let mut bins: HashMap<(i32, i32, i32), (usize, [f64; 3])> = HashMap::new();
     for &c in &a.pixels {
-        let l = super::colors::linear_to_lab(c);
+        let l = crate::colors::linear_to_lab(c);
         let key = (
             (l[0] / 6.0).floor() as i32,
             (l[1] / 6.0).floor() as i32,

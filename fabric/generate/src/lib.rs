@@ -44,8 +44,8 @@ use priors::{Fibre, YarnPriors};
 use prompt::{Prompt, Unparsed};
 use weave_choice::Family;
 
-use crate::rules::{check_with, RulesReport};
-use crate::Draft;
+use fabric::rules::{check_with, RulesReport};
+use fabric::Draft;
 
 /// Options of [`generate`].
 #[derive(Clone, Debug)]

@@ -24,9 +24,9 @@
 //! move, `1 < m < n-1`), twill (each row the previous one cyclically shifted
 //! by a constant step coprime to n), basket (2a x 2a blocks), else none.
 
-use super::weave_choice::Family;
-use crate::rules::{check_with, minimal_repeat, Limits};
-use crate::Draft;
+use crate::weave_choice::Family;
+use fabric::rules::{check_with, minimal_repeat, Limits};
+use fabric::Draft;
 use std::path::{Path, PathBuf};
 
 /// The embedded files, `(file stem, bytes)`, sorted by stem (`build.rs`).
@@ -64,7 +64,7 @@ impl Collection {
                 for (name, bytes) in EMBEDDED {
                     c.add(
                         name,
-                        crate::wif::read_bytes(bytes).and_then(|w| w.drawdown()),
+                        fabric::wif::read_bytes(bytes).and_then(|w| w.drawdown()),
                     );
                 }
                 c
@@ -101,12 +101,12 @@ impl Collection {
                 ));
                 continue;
             }
-            self.add(&name, crate::wif::read_draft(&p));
+            self.add(&name, fabric::wif::read_draft(&p));
         }
         Ok(())
     }
 
-    fn add(&mut self, name: &str, d: Result<Draft, crate::WifError>) {
+    fn add(&mut self, name: &str, d: Result<Draft, fabric::WifError>) {
         let d = match d {
             Ok(d) => d,
             Err(e) => {
@@ -302,10 +302,10 @@ pub fn classify(d: &Draft) -> Option<Family> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::Weave;
+    use fabric::Weave;
 
     fn d(spec: &str) -> Draft {
-        crate::spec::parse_weave(spec).unwrap().draft().unwrap()
+        fabric::spec::parse_weave(spec).unwrap().draft().unwrap()
     }
 
     #[test]

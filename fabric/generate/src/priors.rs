@@ -20,7 +20,7 @@
 //! | `flyaway_density` | fibre fuzz, `brushed`, wear | section 6 ranking, + `0.35 w` |
 //! | `tex`, `diameter_mm`, `spacing_mm` | fibre, fabric, fineness | section 5 counts, x0.5 fine, x2 coarse |
 
-use super::prompt::Prompt;
+use crate::prompt::Prompt;
 
 /// A fibre (with its spinning where that changes the character).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]

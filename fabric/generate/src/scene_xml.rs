@@ -20,7 +20,7 @@
 //! sensor 1 (`fabricgen render --sensor 1`, `mitsuba -s 1`). Light: one 30 cm
 //! area light above and a dim constant environment.
 
-use super::{ColorMode, Generated};
+use crate::{ColorMode, Generated};
 
 /// Size of the draped cloth, mm.
 pub const CLOTH_MM: f32 = 300.0;
