@@ -226,6 +226,12 @@ pub fn run(args: &GenerateArgs) -> Result<()> {
                 m.display()
             );
         }
+        if !generate::xml::representable(&files.mesh) {
+            bail!(
+                "--mesh {}: the path holds a control character, which an XML scene cannot name",
+                m.display()
+            );
+        }
     }
 
     // every file this run writes, checked against what it reads

@@ -44,8 +44,10 @@ pub struct Albedo {
     pub pixels: Vec<[f32; 3]>,
 }
 
-/// A print or yarn-dyed pattern.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+/// A print or yarn-dyed pattern; [`Pattern::name`] is its lower-case
+/// name, `Pattern::VARIANTS` ([`strum::VariantArray`]) the list.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, strum::VariantArray, strum::IntoStaticStr)]
+#[strum(serialize_all = "lowercase")]
 pub enum Pattern {
     /// One colour.
     Solid,
@@ -60,6 +62,7 @@ pub enum Pattern {
     /// Tartan / plaid sett.
     Tartan,
     /// Polka dots.
+    #[strum(serialize = "polka dots")]
     Polka,
     /// Noise-based florals.
     Floral,
@@ -84,18 +87,9 @@ impl Pattern {
         })
     }
 
-    /// Lower-case name.
+    /// Lower-case name (`polka dots`).
     pub fn name(self) -> &'static str {
-        match self {
-            Self::Solid => "solid",
-            Self::Stripes => "stripes",
-            Self::Pinstripe => "pinstripe",
-            Self::Checks => "checks",
-            Self::Gingham => "gingham",
-            Self::Tartan => "tartan",
-            Self::Polka => "polka dots",
-            Self::Floral => "floral",
-        }
+        self.into()
     }
 }
 
@@ -599,16 +593,9 @@ mod tests {
 
     #[test]
     fn every_pattern_is_seamless() {
-        for p in [
-            Pattern::Solid,
-            Pattern::Stripes,
-            Pattern::Pinstripe,
-            Pattern::Checks,
-            Pattern::Gingham,
-            Pattern::Tartan,
-            Pattern::Polka,
-            Pattern::Floral,
-        ] {
+        use strum::VariantArray;
+        assert_eq!(Pattern::VARIANTS.len(), 8);
+        for &p in Pattern::VARIANTS {
             let a = generate(&spec(p), 128);
             let e = seam_energy(&a);
             assert!(e.seamless(), "{p:?}: {e:?}");

@@ -19,6 +19,7 @@
 //! eqs. 1-22 (the tests use its Table 1 pairs).
 
 use fabric::color::srgb8_to_linear;
+use std::collections::BTreeMap;
 
 const XKCD: &str = include_str!("../../data/colors/xkcd-colors.tsv");
 const CSS: &str = include_str!("../../data/colors/css-color-names.json");
@@ -116,6 +117,13 @@ fn hex_to_linear(h: u32) -> [f32; 3] {
     ]
 }
 
+/// The CSS list: one JSON object of `"name": "#rrggbb"` (embedded, so its
+/// parsing is checked by the tests; a failure would leave the CSS names out,
+/// never the textile or xkcd ones).
+fn css_names() -> BTreeMap<String, String> {
+    serde_json::from_str(CSS).unwrap_or_default()
+}
+
 fn parse_hex(s: &str) -> Option<u32> {
     let s = s.trim().trim_start_matches('#');
     if s.len() != 6 {
@@ -151,17 +159,13 @@ impl Vocabulary {
                 });
             }
         }
-        // the CSS list is a flat JSON object of "name": "#rrggbb"
-        for pair in CSS.split(',') {
-            let parts: Vec<&str> = pair.split('"').collect();
-            if parts.len() >= 4 {
-                if let Some(h) = parse_hex(parts[3]) {
-                    entries.push(NamedColor {
-                        name: parts[1].to_string(),
-                        rgb: hex_to_linear(h),
-                        source: "css",
-                    });
-                }
+        for (name, hex) in css_names() {
+            if let Some(h) = parse_hex(&hex) {
+                entries.push(NamedColor {
+                    name,
+                    rgb: hex_to_linear(h),
+                    source: "css",
+                });
             }
         }
         Self { entries }
@@ -381,6 +385,9 @@ mod tests {
         assert_eq!(navy.source, "textile");
         assert!(delta_e_rgb(navy.rgb, hex_to_linear(0x1F2A44)) < 0.01);
         assert_eq!(v.lookup("rebeccapurple").unwrap().source, "css");
+        // the whole CSS list (148 names, W3C CSS Color 4) parses
+        assert_eq!(css_names().len(), 148);
+        assert_eq!(css_names()["rebeccapurple"], "#663399");
         assert_eq!(v.lookup("cloudy blue").unwrap().source, "xkcd");
         assert!(v.lookup("blue/green").is_none());
     }

@@ -22,14 +22,18 @@
 
 use crate::prompt::Prompt;
 
-/// A fibre (with its spinning where that changes the character).
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+/// A fibre (with its spinning where that changes the character);
+/// [`Fibre::name`] is its lower-case name.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, strum::VariantArray, strum::IntoStaticStr)]
+#[strum(serialize_all = "lowercase")]
 pub enum Fibre {
     /// Spun cotton.
     Cotton,
     /// Woolen-spun wool (hairy, bulky).
+    #[strum(serialize = "woolen wool")]
     Woolen,
     /// Worsted wool (smooth, parallel fibres).
+    #[strum(serialize = "worsted wool")]
     Worsted,
     /// Filament silk.
     Silk,
@@ -67,20 +71,9 @@ impl Fibre {
         })
     }
 
-    /// Lower-case name.
+    /// Lower-case name (`woolen wool`).
     pub fn name(self) -> &'static str {
-        match self {
-            Self::Cotton => "cotton",
-            Self::Woolen => "woolen wool",
-            Self::Worsted => "worsted wool",
-            Self::Silk => "silk",
-            Self::Linen => "linen",
-            Self::Polyester => "polyester",
-            Self::Nylon => "nylon",
-            Self::Viscose => "viscose",
-            Self::Acetate => "acetate",
-            Self::Acrylic => "acrylic",
-        }
+        self.into()
     }
 
     /// Continuous filament (no fuzz, high lustre).
@@ -485,6 +478,18 @@ mod tests {
             "{}",
             y.diameter_mm.value
         );
+    }
+
+    #[test]
+    fn every_fibre_name_reads_back_as_the_fibre() {
+        use strum::VariantArray;
+        for &f in Fibre::VARIANTS {
+            // the name's first word is a fibre word of the prompt
+            let first = f.name().split(' ').next().unwrap_or("");
+            assert_eq!(Fibre::from_word(first), Some(f), "{}", f.name());
+        }
+        assert_eq!(Fibre::Woolen.name(), "woolen wool");
+        assert_eq!(Fibre::Silk.name(), "silk");
     }
 
     #[test]

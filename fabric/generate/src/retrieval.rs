@@ -21,11 +21,14 @@
 //!
 //! Structure classes ([`classify`]) are decided from the matrix alone:
 //! plain (checkerboard), satin (one interlacing per row and column, constant
-//! move, `1 < m < n-1`), twill (each row the previous one cyclically shifted
+//! move valid by [`fabric::weaves::satin`]'s rule: `1 < m < n-1`,
+//! `gcd(m, n) = 1`), twill (each row the previous one cyclically shifted
 //! by a constant step coprime to n), basket (2a x 2a blocks), else none.
 
-use crate::weave_choice::Family;
+use crate::family::Family;
 use fabric::rules::{check_with, minimal_repeat, Limits};
+use fabric::weaves::loom::gcd;
+use fabric::weaves::satin;
 use fabric::Draft;
 use std::path::{Path, PathBuf};
 
@@ -247,13 +250,6 @@ pub fn similarity(a: &Draft, b: &Draft) -> f64 {
     cosine(&spectrum(a), &spectrum(b))
 }
 
-fn gcd(mut a: usize, mut b: usize) -> usize {
-    while b != 0 {
-        (a, b) = (b, a % b);
-    }
-    a
-}
-
 /// The structure class of a repeat.
 pub fn classify(d: &Draft) -> Option<Family> {
     let d = d.reduce_to_repeat();
@@ -273,7 +269,7 @@ pub fn classify(d: &Draft) -> Option<Family> {
                     .collect();
                 let m = (pos[1] + n - pos[0]) % n;
                 let constant = (1..n).all(|p| (pos[p] + n - pos[p - 1]) % n == m);
-                if constant && m > 1 && m < n - 1 && gcd(m, n) == 1 {
+                if constant && satin::invalid_move_reason(n, m).is_none() {
                     return Some(if warp { Family::Sateen } else { Family::Satin });
                 }
             }

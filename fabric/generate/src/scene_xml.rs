@@ -1,14 +1,17 @@
 //! `scene.xml`: the generated fabric on a draped cloth and a flat swatch,
 //! with lights and two cameras, in Mitsuba 3 XML for the renderer crate.
 //!
-//! This is the one place that knows the XML parameter names of the
-//! renderer's `<bsdf type="fabric">` plugin (`renderer/src/material/fabric.rs`):
-//! `draft`, `repeat_u`, `repeat_v`, `albedo`
-//! (texture, rgb or `"yarn"`), `warp_albedo`, `weft_albedo`, `albedo_mode`
-//! (always `reflectance`: the generated colours are the cloth's
-//! reflectance, not the flakes' single-scattering albedo), `alpha`,
-//! `thickness`, `width`, `psi`, `plies`, `helix_angle`, `sliding`,
-//! `flyaway_density`, `seed`. If they change, change [`fabric_bsdf`].
+//! The parameter names of the renderer's `<bsdf type="fabric">` plugin
+//! (`renderer/src/material/fabric.rs`) that this file writes are the one
+//! table [`param`]: `draft`, `repeat_u`, `repeat_v`, `albedo` (texture, rgb
+//! or `"yarn"`), `warp_albedo`, `weft_albedo`, `albedo_mode` (always
+//! `reflectance`: the generated colours are the cloth's reflectance, not
+//! the flakes' single-scattering albedo), `alpha`, `thickness`, `width`,
+//! `psi`, `plies`, `helix_angle`, `sliding`, `flyaway_density`, `seed`.
+//!
+//! The file is written by the escaping writer of [`crate::xml`]: the prompt
+//! (in the header comment), the file names and the mesh path cannot break
+//! it.
 //!
 //! Layout (1 unit = 1 cm, y up): a 200 cm ground; the draped cloth
 //! ([`SceneFiles::mesh`]: by default `cloth_draped.obj`, written beside the
@@ -20,6 +23,7 @@
 //! sensor 1 (`fabricgen render --sensor 1`, `mitsuba -s 1`). Light: one 30 cm
 //! area light above and a dim constant environment.
 
+use crate::xml::{Document, Element};
 use crate::{ColorMode, Generated};
 
 /// Size of the draped cloth, mm.
@@ -54,14 +58,80 @@ impl Default for SceneFiles {
     }
 }
 
-/// `s` as XML attribute text (`&`, `<`, `>`, `"`, `'` as entities).
-fn xml_attr(s: &str) -> String {
-    s.replace('&', "&amp;")
-        .replace('<', "&lt;")
-        .replace('>', "&gt;")
-        .replace('"', "&quot;")
-        .replace('\'', "&apos;")
+/// The fabric material's parameters this writer names: the XML name and
+/// the property tag of each. (These are the renderer's `<bsdf
+/// type="fabric">` names; the yarn ones are also the woven model's
+/// parameter set, `fabricgen maps`' flags.)
+pub mod param {
+    /// A parameter: its name in the scene and its tag.
+    #[derive(Clone, Copy, Debug, PartialEq, Eq)]
+    pub struct Param {
+        /// `name="..."`.
+        pub name: &'static str,
+        /// `<float>`, `<integer>`, `<string>` or `<rgb>`.
+        pub tag: &'static str,
+    }
+
+    const fn p(name: &'static str, tag: &'static str) -> Param {
+        Param { name, tag }
+    }
+
+    /// The draft file.
+    pub const DRAFT: Param = p("draft", "string");
+    /// Draft repeats across U.
+    pub const REPEAT_U: Param = p("repeat_u", "integer");
+    /// Draft repeats across V.
+    pub const REPEAT_V: Param = p("repeat_v", "integer");
+    /// The albedo: a texture, an rgb, or the string `yarn` (per-thread
+    /// colours of the draft).
+    pub const ALBEDO: Param = p("albedo", "string");
+    /// The warp's colour.
+    pub const WARP_ALBEDO: Param = p("warp_albedo", "rgb");
+    /// The weft's colour.
+    pub const WEFT_ALBEDO: Param = p("weft_albedo", "rgb");
+    /// What the albedo colours mean.
+    pub const ALBEDO_MODE: Param = p("albedo_mode", "string");
+    /// SpongeCake fibre roughness.
+    pub const ALPHA: Param = p("alpha", "float");
+    /// Optical thickness of a yarn layer.
+    pub const THICKNESS: Param = p("thickness", "float");
+    /// Yarn width relative to its spacing.
+    pub const WIDTH: Param = p("width", "float");
+    /// Fibre twist angle, degrees.
+    pub const PSI: Param = p("psi", "float");
+    /// Plies per yarn.
+    pub const PLIES: Param = p("plies", "integer");
+    /// Ply helix angle, degrees.
+    pub const HELIX_ANGLE: Param = p("helix_angle", "float");
+    /// Yarn sliding strength.
+    pub const SLIDING: Param = p("sliding", "float");
+    /// Flyaway density.
+    pub const FLYAWAY_DENSITY: Param = p("flyaway_density", "float");
+    /// Seed of the model's noise.
+    pub const SEED: Param = p("seed", "integer");
+
+    /// Every parameter, in the order the writer writes them.
+    pub const ALL: &[Param] = &[
+        DRAFT,
+        REPEAT_U,
+        REPEAT_V,
+        ALBEDO,
+        WARP_ALBEDO,
+        WEFT_ALBEDO,
+        ALBEDO_MODE,
+        ALPHA,
+        THICKNESS,
+        WIDTH,
+        PSI,
+        PLIES,
+        HELIX_ANGLE,
+        SLIDING,
+        FLYAWAY_DENSITY,
+        SEED,
+    ];
 }
+
+use param::Param;
 
 fn rgb(c: [f32; 3]) -> String {
     format!("{:.5}, {:.5}, {:.5}", c[0], c[1], c[2])
@@ -74,160 +144,216 @@ pub fn repeats(g: &Generated, size_mm: f32) -> (u32, u32) {
     (r(g.draft.width), r(g.draft.height))
 }
 
-/// Appends one `<KIND name="NAME" value="VALUE"/>` property line.
-fn prop(x: &mut String, kind: &str, name: &str, value: impl std::fmt::Display) {
-    *x += &format!("        <{kind} name=\"{name}\" value=\"{value}\"/>\n");
+/// `<TAG name="NAME" value="VALUE"/>`.
+fn prop(tag: &'static str, name: &'static str, value: impl std::fmt::Display) -> Element {
+    Element::new(tag).attr("name", name).attr("value", value)
+}
+
+/// The property of a fabric parameter.
+fn fabric_prop(p: Param, value: impl std::fmt::Display) -> Element {
+    prop(p.tag, p.name, value)
 }
 
 /// A perspective sensor looking from `origin` at `target` with `fov` degrees.
-fn sensor(fov: u32, origin: &str, target: &str) -> String {
-    format!(
-        r#"    <sensor type="perspective">
-        <float name="fov" value="{fov}"/>
-        <transform name="to_world">
-            <lookat origin="{origin}" target="{target}" up="0, 1, 0"/>
-        </transform>
-        <sampler type="independent"><integer name="sample_count" value="$spp"/></sampler>
-        <film type="hdrfilm">
-            <integer name="width" value="$res"/>
-            <integer name="height" value="$res"/>
-            <rfilter type="gaussian"/>
-        </film>
-    </sensor>
-"#
-    )
+fn sensor(fov: u32, origin: &str, target: &str) -> Element {
+    Element::new("sensor")
+        .attr("type", "perspective")
+        .child(prop("float", "fov", fov))
+        .child(
+            Element::new("transform").attr("name", "to_world").child(
+                Element::new("lookat")
+                    .attr("origin", origin)
+                    .attr("target", target)
+                    .attr("up", "0, 1, 0"),
+            ),
+        )
+        .child(
+            Element::new("sampler")
+                .attr("type", "independent")
+                .inline()
+                .child(prop("integer", "sample_count", "$spp")),
+        )
+        .child(
+            Element::new("film")
+                .attr("type", "hdrfilm")
+                .child(prop("integer", "width", "$res"))
+                .child(prop("integer", "height", "$res"))
+                .child(Element::new("rfilter").attr("type", "gaussian")),
+        )
 }
 
 /// The `<bsdf type="fabric">` element for a piece `size_mm` across.
-pub fn fabric_bsdf(g: &Generated, files: &SceneFiles, id: &str, size_mm: f32) -> String {
+pub fn fabric_bsdf(g: &Generated, files: &SceneFiles, id: &str, size_mm: f32) -> Element {
+    use param::*;
     let y = &g.yarn;
     let (ru, rv) = repeats(g, size_mm);
     let tile = size_mm / ALBEDO_TILE_MM;
-    let albedo = match &g.color_mode {
-        ColorMode::Texture => format!(
-            "        <texture type=\"bitmap\" name=\"albedo\">\n            <string name=\"filename\" value=\"{}\"/>\n            <transform name=\"to_uv\"><scale x=\"{tile:.4}\" y=\"{tile:.4}\"/></transform>\n        </texture>\n",
-            files.albedo
+    let mut b = Element::new("bsdf")
+        .attr("type", "fabric")
+        .attr("id", id)
+        .child(fabric_prop(DRAFT, &files.draft))
+        .child(fabric_prop(REPEAT_U, ru))
+        .child(fabric_prop(REPEAT_V, rv));
+    match &g.color_mode {
+        ColorMode::Texture => b.push(
+            Element::new("texture")
+                .attr("type", "bitmap")
+                .attr("name", ALBEDO.name)
+                .child(prop("string", "filename", &files.albedo))
+                .child(
+                    Element::new("transform")
+                        .attr("name", "to_uv")
+                        .inline()
+                        .child(
+                            Element::new("scale")
+                                .attr("x", format!("{tile:.4}"))
+                                .attr("y", format!("{tile:.4}")),
+                        ),
+                ),
         ),
-        ColorMode::Systems { warp, weft } => format!(
-            "        <rgb name=\"warp_albedo\" value=\"{}\"/>\n        <rgb name=\"weft_albedo\" value=\"{}\"/>\n",
-            rgb(*warp),
-            rgb(*weft)
-        ),
-        ColorMode::Threads => "        <string name=\"albedo\" value=\"yarn\"/>\n".to_string(),
-    };
-    let mut x = format!("    <bsdf type=\"fabric\" id=\"{id}\">\n");
-    prop(&mut x, "string", "draft", files.draft.clone());
-    prop(&mut x, "integer", "repeat_u", ru.to_string());
-    prop(&mut x, "integer", "repeat_v", rv.to_string());
-    x += &albedo;
+        ColorMode::Systems { warp, weft } => {
+            b.push(fabric_prop(WARP_ALBEDO, rgb(*warp)));
+            b.push(fabric_prop(WEFT_ALBEDO, rgb(*weft)));
+        }
+        ColorMode::Threads => b.push(fabric_prop(ALBEDO, "yarn")),
+    }
     // the colours are what the cloth should reflect; the renderer maps them
     // to the flakes' single-scattering albedo by its measured curve
-    prop(&mut x, "string", "albedo_mode", "reflectance");
-    prop(&mut x, "float", "alpha", format!("{:.4}", y.alpha.value));
-    prop(
-        &mut x,
-        "float",
-        "thickness",
-        format!("{:.4}", y.thickness.value),
-    );
-    prop(
-        &mut x,
-        "float",
-        "width",
-        format!("{:.4}", y.width.value.min(1.0)),
-    );
-    prop(&mut x, "float", "psi", format!("{:.2}", y.psi.value));
-    prop(&mut x, "integer", "plies", y.plies.value.to_string());
-    prop(
-        &mut x,
-        "float",
-        "helix_angle",
-        format!("{:.2}", y.helix_angle.value),
-    );
-    prop(
-        &mut x,
-        "float",
-        "sliding",
-        format!("{:.4}", y.sliding.value.min(0.95)),
-    );
-    prop(
-        &mut x,
-        "float",
-        "flyaway_density",
-        format!("{:.4}", y.flyaway_density.value.clamp(0.0, 1.0)),
-    );
-    prop(
-        &mut x,
-        "integer",
-        "seed",
-        (g.seed % (u32::MAX as u64 + 1)).to_string(),
-    );
-    x + "    </bsdf>\n"
+    b.child(fabric_prop(ALBEDO_MODE, "reflectance"))
+        .child(fabric_prop(ALPHA, format!("{:.4}", y.alpha.value)))
+        .child(fabric_prop(THICKNESS, format!("{:.4}", y.thickness.value)))
+        .child(fabric_prop(WIDTH, format!("{:.4}", y.width.value.min(1.0))))
+        .child(fabric_prop(PSI, format!("{:.2}", y.psi.value)))
+        .child(fabric_prop(PLIES, y.plies.value))
+        .child(fabric_prop(
+            HELIX_ANGLE,
+            format!("{:.2}", y.helix_angle.value),
+        ))
+        .child(fabric_prop(
+            SLIDING,
+            format!("{:.4}", y.sliding.value.min(0.95)),
+        ))
+        .child(fabric_prop(
+            FLYAWAY_DENSITY,
+            format!("{:.4}", y.flyaway_density.value.clamp(0.0, 1.0)),
+        ))
+        .child(fabric_prop(SEED, g.seed % (u32::MAX as u64 + 1)))
+}
+
+/// A `<transform name="to_world">` of the given steps.
+fn to_world(steps: Vec<Element>) -> Element {
+    steps.into_iter().fold(
+        Element::new("transform").attr("name", "to_world"),
+        Element::child,
+    )
+}
+
+/// `<rotate x="1" angle="ANGLE"/>`.
+fn rotate_x(angle: &str) -> Element {
+    Element::new("rotate").attr("x", "1").attr("angle", angle)
+}
+
+/// `<scale value="S"/>`.
+fn scale(s: &str) -> Element {
+    Element::new("scale").attr("value", s)
+}
+
+/// `<ref id="ID"/>`.
+fn reference(id: &str) -> Element {
+    Element::new("ref").attr("id", id)
+}
+
+/// `<rgb name="NAME" value="V"/>`.
+fn rgb_prop(name: &'static str, v: &str) -> Element {
+    prop("rgb", name, v)
 }
 
 /// The whole scene.
 pub fn scene_xml(g: &Generated, files: &SceneFiles) -> String {
-    let cloth = fabric_bsdf(g, files, "fabric_cloth", CLOTH_MM);
-    let swatch = fabric_bsdf(g, files, "fabric_swatch", SWATCH_MM);
-    let prompt = g.prompt.replace("--", "- -").replace(['<', '>', '&'], " ");
-    let close_up = sensor(11, "24, 4.5, 3.2", "24, 0.02, 0");
-    let full_view = sensor(40, "10, 42, 62", "8, 3, 0");
-    format!(
-        r#"<?xml version="1.0" encoding="utf-8"?>
-<!-- Generated by `fabricgen generate` from the prompt: {prompt}
-     seed {seed}; parameters and their reasons in params.json.
-     Sensor 0: close-up of the flat swatch; sensor 1: full view. 1 unit = 1 cm. -->
-<scene version="3.0.0">
-    <default name="spp" value="64"/>
-    <default name="res" value="256"/>
-    <integrator type="path">
-        <integer name="max_depth" value="8"/>
-    </integrator>
-
-{close_up}{full_view}
-{cloth}{swatch}    <bsdf type="diffuse" id="ground">
-        <rgb name="reflectance" value="0.35, 0.35, 0.35"/>
-    </bsdf>
-
-    <shape type="{mesh_type}">
-        <string name="filename" value="{mesh}"/>
-        <ref id="fabric_cloth"/>
-    </shape>
-    <shape type="rectangle">
-        <transform name="to_world">
-            <rotate x="1" angle="-90"/>
-            <scale value="4"/>
-            <translate x="24" y="0.02" z="0"/>
-        </transform>
-        <ref id="fabric_swatch"/>
-    </shape>
-    <shape type="rectangle">
-        <transform name="to_world">
-            <rotate x="1" angle="-90"/>
-            <scale value="100"/>
-        </transform>
-        <ref id="ground"/>
-    </shape>
-
-    <shape type="rectangle">
-        <transform name="to_world">
-            <rotate x="1" angle="90"/>
-            <scale value="15"/>
-            <translate x="10" y="70" z="25"/>
-        </transform>
-        <emitter type="area">
-            <rgb name="radiance" value="16, 16, 16"/>
-        </emitter>
-    </shape>
-    <emitter type="constant">
-        <rgb name="radiance" value="0.15, 0.15, 0.16"/>
-    </emitter>
-</scene>
-"#,
-        seed = g.seed,
-        mesh = xml_attr(&files.mesh),
-        mesh_type = files.mesh_type,
-    )
+    let scene = Element::new("scene")
+        .attr("version", "3.0.0")
+        .child(
+            Element::new("default")
+                .attr("name", "spp")
+                .attr("value", 64),
+        )
+        .child(
+            Element::new("default")
+                .attr("name", "res")
+                .attr("value", 256),
+        )
+        .child(Element::new("integrator").attr("type", "path").child(prop(
+            "integer",
+            "max_depth",
+            8,
+        )))
+        .blank()
+        .child(sensor(11, "24, 4.5, 3.2", "24, 0.02, 0"))
+        .child(sensor(40, "10, 42, 62", "8, 3, 0"))
+        .blank()
+        .child(fabric_bsdf(g, files, "fabric_cloth", CLOTH_MM))
+        .child(fabric_bsdf(g, files, "fabric_swatch", SWATCH_MM))
+        .child(
+            Element::new("bsdf")
+                .attr("type", "diffuse")
+                .attr("id", "ground")
+                .child(rgb_prop("reflectance", "0.35, 0.35, 0.35")),
+        )
+        .blank()
+        .child(
+            Element::new("shape")
+                .attr("type", &files.mesh_type)
+                .child(prop("string", "filename", &files.mesh))
+                .child(reference("fabric_cloth")),
+        )
+        .child(
+            Element::new("shape")
+                .attr("type", "rectangle")
+                .child(to_world(vec![
+                    rotate_x("-90"),
+                    scale("4"),
+                    Element::new("translate")
+                        .attr("x", "24")
+                        .attr("y", "0.02")
+                        .attr("z", "0"),
+                ]))
+                .child(reference("fabric_swatch")),
+        )
+        .child(
+            Element::new("shape")
+                .attr("type", "rectangle")
+                .child(to_world(vec![rotate_x("-90"), scale("100")]))
+                .child(reference("ground")),
+        )
+        .blank()
+        .child(
+            Element::new("shape")
+                .attr("type", "rectangle")
+                .child(to_world(vec![
+                    rotate_x("90"),
+                    scale("15"),
+                    Element::new("translate")
+                        .attr("x", "10")
+                        .attr("y", "70")
+                        .attr("z", "25"),
+                ]))
+                .child(
+                    Element::new("emitter")
+                        .attr("type", "area")
+                        .child(rgb_prop("radiance", "16, 16, 16")),
+                ),
+        )
+        .child(
+            Element::new("emitter")
+                .attr("type", "constant")
+                .child(rgb_prop("radiance", "0.15, 0.15, 0.16")),
+        );
+    Document::new(scene)
+        .comment(format!(
+            "Generated by `fabricgen generate` from the prompt: {}\n     seed {}; parameters and their reasons in params.json.\n     Sensor 0: close-up of the flat swatch; sensor 1: full view. 1 unit = 1 cm.",
+            g.prompt, g.seed
+        ))
+        .to_string()
 }
 
 /// The draped cloth: a `CLOTH_MM` square (in cm) on a `n` x `n` vertex grid
@@ -285,4 +411,100 @@ pub fn cloth_obj(n: usize) -> String {
         }
     }
     s
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::{generate, Options};
+
+    fn gen(prompt: &str) -> Generated {
+        generate(
+            prompt,
+            &Options {
+                albedo_size: 8,
+                ..Options::default()
+            },
+        )
+    }
+
+    #[test]
+    fn a_hostile_prompt_and_path_cannot_break_the_scene() {
+        let prompt = "navy <twill> & \"denim\" 'x' -- ---> <!-- ]]> \u{1}\u{7f} tab\tend-";
+        let g = gen(prompt);
+        let files = SceneFiles {
+            mesh: "../my \"cloth\" & <folds>'s.obj".into(),
+            ..SceneFiles::default()
+        };
+        let text = scene_xml(&g, &files);
+        let doc = roxmltree::Document::parse(&text).unwrap_or_else(|e| panic!("{e}\n{text}"));
+        let root = doc.root_element();
+        assert_eq!(root.tag_name().name(), "scene");
+        // one comment, holding the prompt's words
+        let comments: Vec<&str> = doc
+            .root()
+            .children()
+            .filter_map(|n| n.is_comment().then(|| n.text()).flatten())
+            .collect();
+        assert_eq!(comments.len(), 1);
+        for w in ["<twill>", "&", "\"denim\"", "'x'", "]]>", "tab\tend-"] {
+            assert!(
+                comments[0].contains(w),
+                "{w} missing from {:?}",
+                comments[0]
+            );
+        }
+        // the mesh path reads back exactly
+        let filenames: Vec<&str> = root
+            .descendants()
+            .filter(|n| n.attribute("name") == Some("filename"))
+            .filter_map(|n| n.attribute("value"))
+            .collect();
+        assert!(filenames.contains(&files.mesh.as_str()), "{filenames:?}");
+        // everything else is the usual scene: two sensors, two fabrics
+        let count = |tag: &str| root.children().filter(|n| n.has_tag_name(tag)).count();
+        assert_eq!((count("sensor"), count("bsdf"), count("shape")), (2, 3, 4));
+    }
+
+    #[test]
+    fn the_fabric_takes_the_parameters_of_the_table() {
+        for (prompt, colours) in [
+            ("red floral cotton", &[param::ALBEDO][..]),
+            (
+                "raw indigo denim",
+                &[param::WARP_ALBEDO, param::WEFT_ALBEDO][..],
+            ),
+            ("black and white houndstooth", &[param::ALBEDO][..]),
+        ] {
+            let g = gen(prompt);
+            let text = scene_xml(&g, &SceneFiles::default());
+            let doc = roxmltree::Document::parse(&text).unwrap();
+            let bsdf = doc
+                .descendants()
+                .find(|n| n.attribute("id") == Some("fabric_swatch"))
+                .unwrap();
+            let written: Vec<(&str, &str)> = bsdf
+                .children()
+                .filter(|n| n.is_element())
+                .map(|n| (n.tag_name().name(), n.attribute("name").unwrap()))
+                .collect();
+            let want: Vec<(&str, &str)> = param::ALL
+                .iter()
+                .filter(|p| {
+                    ![param::ALBEDO, param::WARP_ALBEDO, param::WEFT_ALBEDO].contains(p)
+                        || colours.contains(p)
+                })
+                .map(|p| {
+                    // a texture albedo is a <texture name="albedo">
+                    let tag = if *p == param::ALBEDO && g.color_mode == ColorMode::Texture {
+                        "texture"
+                    } else {
+                        p.tag
+                    };
+                    (tag, p.name)
+                })
+                .collect();
+            assert_eq!(written, want, "{prompt}");
+        }
+    }
 }

@@ -6,8 +6,7 @@
 //! advice and otherwise fall back to the knowledge-based result, saying why.
 
 use fabric_generate::llm::LlmConfig;
-use fabric_generate::weave_choice::Family;
-use fabric_generate::{generate, Generated, Options};
+use fabric_generate::{generate, DraftSource, Family, Generated, Options};
 use std::io::{Read, Write};
 use std::net::TcpListener;
 use std::sync::mpsc;
@@ -113,7 +112,13 @@ fn a_valid_reply_is_used_and_the_request_carries_the_knowledge() {
     );
     assert!(req.contains("something elegant"));
     assert_eq!(g.family, Family::Twill);
-    assert!(g.draft_source.starts_with("LLM"), "{}", g.draft_source);
+    assert_eq!(
+        g.draft_source,
+        DraftSource::Llm {
+            model: "test-model".into(),
+            url: url.clone()
+        }
+    );
     assert_eq!((g.draft.width, g.draft.height), (4, 4));
     assert_eq!(g.yarn.fibre.value.name(), "silk");
     assert!((g.yarn.alpha.value - 0.2).abs() < 1e-6);
@@ -126,7 +131,7 @@ fn malformed_json_falls_back() {
     let g = run("navy 2/2 twill", &url, T);
     assert!(fell_back(&g, "not JSON"), "{:?}", g.notes);
     assert_eq!(g.family, Family::Twill);
-    assert!(g.draft_source.starts_with("library"));
+    assert!(matches!(g.draft_source, DraftSource::Library(_)));
     // content that is not an object
     let (url, _rx) = serve(Reply::Content(
         "Sure! Here is a lovely fabric for you.".into(),

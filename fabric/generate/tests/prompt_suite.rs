@@ -12,8 +12,7 @@ use fabric::rules::check_with;
 use fabric::Draft;
 use fabric_generate::albedo::{dominant_color, seam_energy};
 use fabric_generate::colors::{delta_e_rgb, Vocabulary};
-use fabric_generate::weave_choice::{limits_for, Family};
-use fabric_generate::{generate, Options};
+use fabric_generate::{generate, Family, Options};
 
 /// Expected dominant colour of the albedo.
 enum Col {
@@ -543,7 +542,7 @@ fn prompt_suite() {
         };
         let dom = dominant_color(&g.albedo);
         let de = delta_e_rgb(dom, want);
-        let rules = check_with(&g.draft, &limits_for(g.family));
+        let rules = check_with(&g.draft, &g.family.limits());
         let seam = seam_energy(&g.albedo);
         let mut why = Vec::new();
         if g.family != *family {

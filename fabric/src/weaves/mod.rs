@@ -13,9 +13,11 @@
 //! | [`texture`] | waffle, huck |
 //! | [`houndstooth`] | houndstooth (weave plus colour order) |
 //! | [`overshot`] | overshot, monk's belt |
+//! | [`crepe`] | crepe: a seeded search for an irregular interlacing (no text form: a seed, not a name, picks it) |
 //! | [`loom`] | threading/tie-up/treadling drawdown and shared sequences |
 
 pub mod basic;
+pub mod crepe;
 pub mod houndstooth;
 pub mod loom;
 pub mod overshot;
