@@ -240,7 +240,8 @@ fn family_for(
 /// Builds the draft of `weave` (`None`: the crepe search) and checks it
 /// against the family's limits; the family follows the weave built (a
 /// warp-faced `sateen` is a satin). A draft that does not fit 16 x 16 or
-/// breaks a rule gives plain weave and the reason.
+/// breaks a rule, or a crepe search that finds none, gives plain weave and
+/// the reason.
 fn build(
     weave: Option<Weave>,
     family: Family,
@@ -254,7 +255,7 @@ fn build(
         }
         None => (
             DraftSource::Crepe { seed },
-            Some(fabric::weaves::crepe::crepe(seed)),
+            fabric::weaves::crepe::crepe(seed),
         ),
     };
     let family = match &source {
@@ -265,18 +266,29 @@ fn build(
         Some(d) if d.width <= 16 && d.height <= 16 && check_with(&d, &family.limits()).is_ok() => {
             (source, d, family)
         }
+        None if source == (DraftSource::Crepe { seed }) => {
+            reasons.push(format!(
+                "the crepe search found no draft for seed {seed} within its budget: plain weave"
+            ));
+            plain()
+        }
         _ => {
             reasons.push(format!(
                 "the {} draft did not fit 16 x 16 or broke a weaving rule: plain weave",
                 family.name()
             ));
-            (
-                DraftSource::Library(Weave::Plain),
-                Weave::Plain.draft().unwrap_or_else(|_| unreachable!()),
-                Family::Plain,
-            )
+            plain()
         }
     }
+}
+
+/// Plain weave, the fallback of [`build`].
+fn plain() -> (DraftSource, Draft, Family) {
+    (
+        DraftSource::Library(Weave::Plain),
+        Weave::Plain.draft().unwrap_or_else(|_| unreachable!()),
+        Family::Plain,
+    )
 }
 
 /// The numbers of the prompt and the named fabric's weave, which refine a
@@ -543,11 +555,30 @@ mod tests {
         );
         assert_eq!(pick("glen check wool").family, Family::Twill);
         assert_eq!(pick("silk crepe de chine").family, Family::Plain);
-        let c = pick("crepe");
-        assert_eq!(
-            (c.family, c.source),
-            (Family::Crepe, DraftSource::Crepe { seed: 1 })
-        );
+        // the crepe search, or plain weave with the reason where it finds none
+        for seed in 0..8 {
+            let c = choose(&mut Prompt::new("crepe"), seed);
+            match fabric::weaves::crepe::crepe(seed) {
+                Some(d) => {
+                    assert_eq!(
+                        (c.family, c.source),
+                        (Family::Crepe, DraftSource::Crepe { seed })
+                    );
+                    assert_eq!(c.draft, d);
+                }
+                None => {
+                    assert_eq!(
+                        (c.family, c.source),
+                        (Family::Plain, DraftSource::Library(Weave::Plain))
+                    );
+                    assert!(
+                        c.reasons.iter().any(|r| r.contains("found no draft")),
+                        "{:?}",
+                        c.reasons
+                    );
+                }
+            }
+        }
         let c = pick("velvet");
         assert!(c.fabric.is_some_and(|f| f.stand_in));
         assert_eq!(pick("zxqv").source, DraftSource::Library(Weave::Plain));

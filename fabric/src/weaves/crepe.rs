@@ -11,10 +11,19 @@
 //! cells and cyclic floats of at most 3; no diagonal or anti-diagonal run of
 //! 3 equal cells; every weaving rule of [`crate::rules`] with floats at most
 //! 3 ([`limits`]); the minimal repeat is the whole 8 x 8. The result is
-//! deterministic for a seed.
+//! deterministic for a seed; a seed whose search exhausts its budget gives
+//! none (the caller chooses another weave and says so).
 
 use crate::rules::{check_with, minimal_repeat, Limits};
+use crate::woven::noise::{hash3, pcg};
 use crate::Draft;
+
+/// Nodes the depth-first search may visit before it gives up (about half a
+/// second); about 5 % of seeds exhaust it without a draft.
+pub const BUDGET: u64 = 5_000_000;
+
+/// Salt of the shuffle's hash.
+const SHUFFLE_SALT: u32 = 0x0c2e_9e00;
 
 /// The weaving-rule limits a crepe obeys: the 16 x 16 target with floats of
 /// at most 3.
@@ -30,15 +39,10 @@ pub fn limits() -> Limits {
 /// 3..=5 warp-up cells and cyclic floats of at most 3, columns the same, no
 /// diagonal or anti-diagonal run of 3 equal cells (no twill line), every
 /// weaving rule, minimal repeat 8 x 8. Candidate rows are tried in an order
-/// shuffled by `seed`, so the result is deterministic for a seed.
-pub fn crepe(seed: u64) -> Draft {
-    let mut state = seed ^ 0x9E37_79B9_7F4A_7C15;
-    let mut next = || {
-        state = state
-            .wrapping_mul(6_364_136_223_846_793_005)
-            .wrapping_add(1_442_695_040_888_963_407);
-        (state >> 33) as u32
-    };
+/// shuffled by `seed` (the PCG hash of [`crate::woven::noise`]), so the
+/// result is deterministic for a seed; `None` when the search visits
+/// [`BUDGET`] nodes without finding one.
+pub fn crepe(seed: u64) -> Option<Draft> {
     let bit = |row: u8, e: i64| row >> (e.rem_euclid(8) as u32) & 1 == 1;
     let max_run = |get: &dyn Fn(i64) -> bool| {
         let mut best = 0;
@@ -54,8 +58,10 @@ pub fn crepe(seed: u64) -> Draft {
     let mut cands: Vec<u8> = (0..=255u8)
         .filter(|&r| (3..=5).contains(&r.count_ones()) && max_run(&|e| bit(r, e)) <= 3)
         .collect();
+    // Fisher-Yates with the crate's one hash: swap i with pcg(h ^ i) mod (i + 1)
+    let h = hash3(seed as u32, (seed >> 32) as u32, SHUFFLE_SALT);
     for i in (1..cands.len()).rev() {
-        cands.swap(i, next() as usize % (i + 1));
+        cands.swap(i, pcg(h ^ i as u32) as usize % (i + 1));
     }
     let limits = limits();
     // local rules between row p and the rows before it (non-cyclic in p)
@@ -82,7 +88,7 @@ pub fn crepe(seed: u64) -> Draft {
     let mut nodes = 0u64;
     while let Some(i) = idx.last_mut() {
         nodes += 1;
-        if nodes > 5_000_000 {
+        if nodes > BUDGET {
             break;
         }
         if *i >= cands.len() {
@@ -110,7 +116,7 @@ pub fn crepe(seed: u64) -> Draft {
                 let balanced =
                     (0..8).all(|e| (3..=5).contains(&d.column(e).iter().filter(|&&b| b).count()));
                 if balanced {
-                    return d;
+                    return Some(d);
                 }
             }
             rows.pop();
@@ -121,35 +127,44 @@ pub fn crepe(seed: u64) -> Draft {
         }
         idx.push(0);
     }
-    // not reached for any seed tried (the tests run several); a valid
-    // fallback keeps the contract
-    super::Weave::Plain
-        .draft()
-        .unwrap_or_else(|_| unreachable!())
+    None
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
 
+    /// Seeds 0..40 and the drafts their searches find (searched once).
+    fn found() -> &'static [(u64, Draft)] {
+        static FOUND: std::sync::OnceLock<Vec<(u64, Draft)>> = std::sync::OnceLock::new();
+        FOUND.get_or_init(|| (0..40).filter_map(|s| crepe(s).map(|d| (s, d))).collect())
+    }
+
     #[test]
     fn crepe_search_is_deterministic_and_valid() {
-        for seed in [0, 1, 7, 12345] {
-            let a = crepe(seed);
-            assert_eq!(a, crepe(seed));
-            assert!(check_with(&a, &limits()).is_ok(), "seed {seed}");
-            assert_eq!((a.width, a.height), (8, 8), "seed {seed}");
-            assert_eq!(minimal_repeat(&a), (8, 8), "seed {seed}");
+        let found = found();
+        // the budget is what keeps the search bounded; most seeds succeed
+        assert!(
+            found.len() >= 36,
+            "{} of 40 seeds found a crepe",
+            found.len()
+        );
+        for (seed, d) in found.iter().take(4) {
+            assert_eq!(Some(d), crepe(*seed).as_ref());
         }
-        assert_ne!(crepe(0), crepe(1), "the seed changes the search order");
+        for (seed, d) in found {
+            assert!(check_with(d, &limits()).is_ok(), "seed {seed}");
+            assert_eq!((d.width, d.height), (8, 8), "seed {seed}");
+            assert_eq!(minimal_repeat(d), (8, 8), "seed {seed}");
+        }
+        assert_ne!(found[0].1, found[1].1, "the seed changes the search order");
     }
 
     #[test]
     fn no_twill_line_and_balanced_threads() {
         // an independent check of the constraints on the finished draft,
         // cyclic in both directions
-        for seed in [0, 1, 7] {
-            let d = crepe(seed);
+        for (seed, d) in found() {
             let at = |e: usize, p: usize| d.cell(e % 8, p % 8);
             for i in 0..8 {
                 let row = (0..8).filter(|&e| at(e, i)).count();
