@@ -2,8 +2,9 @@
 //! with lights and two cameras, in Mitsuba 3 XML for the renderer crate.
 //!
 //! The parameter names of the renderer's `<bsdf type="fabric">` plugin
-//! (`renderer/src/material/fabric.rs`) that this file writes are the one
-//! table [`param`]: `draft`, `repeat_u`, `repeat_v`, `albedo` (texture, rgb
+//! (`renderer/src/bsdf/fabric.rs`) that this file writes are the one table
+//! [`param`], whose yarn parameters come from the woven model's parameter
+//! set ([`fabric::woven::param_set`]): `draft`, `repeat_u`, `repeat_v`, `albedo` (texture, rgb
 //! or `"yarn"`), `warp_albedo`, `weft_albedo`, `albedo_mode` (always
 //! `reflectance`: the generated colours are the cloth's reflectance, not
 //! the flakes' single-scattering albedo), `alpha`, `thickness`, `width`,
@@ -59,16 +60,19 @@ impl Default for SceneFiles {
 }
 
 /// The fabric material's parameters this writer names: the XML name and
-/// the property tag of each. (These are the renderer's `<bsdf
-/// type="fabric">` names; the yarn ones are also the woven model's
-/// parameter set, `fabricgen maps`' flags.)
+/// the property tag of each. The yarn parameters are the woven model's
+/// parameter set, [`fabric::woven::param_set`] (names and kinds, the ones
+/// the renderer's loader and `fabricgen maps` read); the others belong to
+/// the renderer's material (`renderer/src/bsdf/fabric.rs`).
 pub mod param {
+    use fabric::woven::param_set::{GlobalKey, Kind, Spec, SystemKey, GLOBAL, SYSTEM};
+
     /// A parameter: its name in the scene and its tag.
     #[derive(Clone, Copy, Debug, PartialEq, Eq)]
     pub struct Param {
         /// `name="..."`.
         pub name: &'static str,
-        /// `<float>`, `<integer>`, `<string>` or `<rgb>`.
+        /// `<float>`, `<integer>`, `<boolean>`, `<string>` or `<rgb>`.
         pub tag: &'static str,
     }
 
@@ -76,12 +80,50 @@ pub mod param {
         Param { name, tag }
     }
 
+    /// The tag a value of `kind` is written with (degrees are floats).
+    const fn tag(kind: Kind) -> &'static str {
+        match kind {
+            Kind::Float | Kind::Degrees => "float",
+            Kind::Int => "integer",
+            Kind::Bool => "boolean",
+        }
+    }
+
+    /// A per-system yarn parameter, written for both systems (looked up
+    /// at compile time: a key without a spec does not compile).
+    const fn system(key: SystemKey) -> Param {
+        let mut i = 0;
+        while i < SYSTEM.len() {
+            if SYSTEM[i].key as usize == key as usize {
+                return spec(&SYSTEM[i]);
+            }
+            i += 1;
+        }
+        panic!("a per-system yarn parameter without a spec")
+    }
+
+    /// A yarn parameter of the whole fabric (looked up at compile time).
+    const fn global(key: GlobalKey) -> Param {
+        let mut i = 0;
+        while i < GLOBAL.len() {
+            if GLOBAL[i].key as usize == key as usize {
+                return spec(&GLOBAL[i]);
+            }
+            i += 1;
+        }
+        panic!("a global yarn parameter without a spec")
+    }
+
+    const fn spec<K>(s: &Spec<K>) -> Param {
+        p(s.name, tag(s.kind))
+    }
+
     /// The draft file.
     pub const DRAFT: Param = p("draft", "string");
     /// Draft repeats across U.
-    pub const REPEAT_U: Param = p("repeat_u", "integer");
+    pub const REPEAT_U: Param = global(GlobalKey::RepeatU);
     /// Draft repeats across V.
-    pub const REPEAT_V: Param = p("repeat_v", "integer");
+    pub const REPEAT_V: Param = global(GlobalKey::RepeatV);
     /// The albedo: a texture, an rgb, or the string `yarn` (per-thread
     /// colours of the draft).
     pub const ALBEDO: Param = p("albedo", "string");
@@ -96,19 +138,19 @@ pub mod param {
     /// Optical thickness of a yarn layer.
     pub const THICKNESS: Param = p("thickness", "float");
     /// Yarn width relative to its spacing.
-    pub const WIDTH: Param = p("width", "float");
+    pub const WIDTH: Param = system(SystemKey::Width);
     /// Fibre twist angle, degrees.
-    pub const PSI: Param = p("psi", "float");
+    pub const PSI: Param = system(SystemKey::Psi);
     /// Plies per yarn.
-    pub const PLIES: Param = p("plies", "integer");
+    pub const PLIES: Param = system(SystemKey::Plies);
     /// Ply helix angle, degrees.
-    pub const HELIX_ANGLE: Param = p("helix_angle", "float");
+    pub const HELIX_ANGLE: Param = system(SystemKey::HelixAngle);
     /// Yarn sliding strength.
-    pub const SLIDING: Param = p("sliding", "float");
+    pub const SLIDING: Param = system(SystemKey::Sliding);
     /// Flyaway density.
-    pub const FLYAWAY_DENSITY: Param = p("flyaway_density", "float");
+    pub const FLYAWAY_DENSITY: Param = global(GlobalKey::FlyawayDensity);
     /// Seed of the model's noise.
-    pub const SEED: Param = p("seed", "integer");
+    pub const SEED: Param = global(GlobalKey::Seed);
 
     /// Every parameter, in the order the writer writes them.
     pub const ALL: &[Param] = &[

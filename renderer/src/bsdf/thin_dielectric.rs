@@ -20,10 +20,43 @@
 //! <bsdf type="thindielectric"><string name="int_ior" value="bk7"/></bsdf>
 //! ```
 
+use super::dielectric::DielectricMaterial;
 use super::fresnel::fresnel_dielectric;
+use super::{AnyBsdf, BsdfPlugin};
 use super::{Bsdf, BsdfFlags, BsdfSample};
+use crate::error::SceneError;
+use crate::geometry::SurfaceInteraction;
+use crate::loader::Builder;
 use crate::math::Rgb;
+use crate::xml::Props;
 use glam::{Vec2, Vec3};
+
+/// The scene-lifetime `thindielectric` (the parameters of `dielectric`).
+#[derive(Clone, Debug)]
+pub struct ThinDielectricMaterial(pub DielectricMaterial);
+
+impl ThinDielectricMaterial {
+    /// `<bsdf type="thindielectric">` (parameters in the table above).
+    pub(crate) fn from_props(b: &mut Builder, p: &Props) -> Result<Self, SceneError> {
+        DielectricMaterial::from_props(b, p).map(Self)
+    }
+}
+
+impl BsdfPlugin for ThinDielectricMaterial {
+    #[inline]
+    fn at(&self, si: &SurfaceInteraction) -> AnyBsdf {
+        let d = self.0.dielectric(si.uv);
+        AnyBsdf::ThinDielectric(ThinDielectric {
+            eta: d.eta,
+            specular_reflectance: d.specular_reflectance,
+            specular_transmittance: d.specular_transmittance,
+        })
+    }
+
+    fn lobes(&self) -> BsdfFlags {
+        BsdfFlags::DELTA_REFLECTION.union(BsdfFlags::NULL)
+    }
+}
 
 /// A thin dielectric sheet.
 #[derive(Clone, Copy, Debug)]

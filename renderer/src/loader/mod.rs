@@ -1,25 +1,29 @@
 //! From a Mitsuba 3 XML file to a render-ready [`Scene`].
 //!
 //! The XML layer ([`crate::xml`]) resolves defaults, includes, references
-//! and property types; this module instantiates plugins from the tree, one
-//! file per family. Every plugin reads its parameters through
+//! and property types; this module instantiates plugins from the tree. It
+//! holds only the family tables (name → constructor, one file per family)
+//! and the helpers plugins read their parameters with; each plugin's
+//! `from_props` lives in the plugin's own file. Every plugin reads its parameters through
 //! [`Props`](crate::xml::Props) and ends with `finish`, so a misspelt
 //! parameter is an error naming the file, line and column, and a parameter
 //! Mitsuba knows but we deliberately ignore is a warning printed once.
 
 mod bsdf;
 mod emitter;
-mod fabric;
 mod integrator;
 mod sensor;
 mod shape;
 mod texture;
 
+pub(crate) use bsdf::nested_bsdfs;
+pub(crate) use texture::{color_param, float_param};
+
 use crate::accel::Accel;
-use crate::emitter::Emitter;
+use crate::bsdf::Material;
+use crate::emitter::{Emitter, Light};
 use crate::error::{SceneError, Warning};
 use crate::image::Image;
-use crate::material::Material;
 use crate::scene::{Scene, ShapeInfo};
 use crate::xml::{self, LoadOptions, Node, Props};
 use std::collections::HashMap;
@@ -118,10 +122,51 @@ impl Builder {
         Ok(i)
     }
 
+    /// Builds the `<bsdf>` `node` nested in a wrapper (owned by it, not shared).
+    pub(crate) fn material(&mut self, node: &Node) -> Result<Material, SceneError> {
+        bsdf::build(self, node)
+    }
+
+    /// Builds the `<rfilter>` `node`.
+    pub(crate) fn rfilter(&mut self, node: &Node) -> Result<crate::film::Filter, SceneError> {
+        sensor::rfilter(self, node)
+    }
+
+    /// Builds the `<texture>` `node`.
+    pub(crate) fn texture(&mut self, node: &Node) -> Result<crate::texture::Texture, SceneError> {
+        texture::build(self, node)
+    }
+
     /// Adds a material that no node owns (the default diffuse).
     pub(crate) fn add_material(&mut self, m: Material) -> u32 {
         self.materials.push(m);
         self.materials.len() as u32 - 1
+    }
+
+    /// The image `path` decoded once per (file, `raw`) and shared by every
+    /// texture and emitter that names it; non-finite texels are an error at
+    /// the `filename` parameter of `p`.
+    pub(crate) fn image(
+        &mut self,
+        p: &Props,
+        path: &Path,
+        raw: bool,
+    ) -> Result<Arc<Image>, SceneError> {
+        let key = (path.to_path_buf(), raw);
+        if let Some(i) = self.images.get(&key) {
+            return Ok(i.clone());
+        }
+        let img = Image::read(path, raw)
+            .map_err(|e| SceneError::invalid(p.loc_of("filename"), e.to_string()))?;
+        if img.pixels.iter().any(|v| !v.is_finite()) {
+            return Err(SceneError::invalid(
+                p.loc_of("filename"),
+                format!("{}: image holds NaN or infinite texels", path.display()),
+            ));
+        }
+        let img = Arc::new(img);
+        self.images.insert(key, img.clone());
+        Ok(img)
     }
 
     /// Records an environment emitter; only one is allowed.
@@ -257,8 +302,29 @@ fn build(xml: xml::LoadedXml, start: Instant, sensor: usize) -> Result<LoadedSce
     })
 }
 
+/// The constructor of `node`'s plugin in a family table (name →
+/// constructor), or the error that lists the family's plugins.
+pub(crate) fn lookup<C: Copy>(
+    table: &[(&'static str, C)],
+    node: &Node,
+    tag: &str,
+) -> Result<C, SceneError> {
+    match table.iter().find(|(n, _)| *n == node.plugin) {
+        Some((_, c)) => Ok(*c),
+        None => {
+            let names: Vec<&str> = table.iter().map(|(n, _)| *n).collect();
+            Err(SceneError::unknown_plugin(
+                node.loc.clone(),
+                tag,
+                node.plugin.clone(),
+                &names,
+            ))
+        }
+    }
+}
+
 /// A required file parameter: the resolved path, checked to exist.
-pub(crate) fn required_file(p: &Props, name: &str) -> Result<PathBuf, SceneError> {
+pub fn required_file(p: &Props, name: &str) -> Result<PathBuf, SceneError> {
     let node = p.node();
     let path = p.path(name)?.ok_or_else(|| {
         SceneError::missing_property(node.loc.clone(), node.describe(), name, "a file name")
