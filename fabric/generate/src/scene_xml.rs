@@ -89,29 +89,30 @@ pub mod param {
         }
     }
 
-    /// A per-system yarn parameter, written for both systems (looked up
-    /// at compile time: a key without a spec does not compile).
-    const fn system(key: SystemKey) -> Param {
-        let mut i = 0;
-        while i < SYSTEM.len() {
-            if SYSTEM[i].key as usize == key as usize {
-                return spec(&SYSTEM[i]);
+    /// The parameter of `set` with `key`, looked up at compile time (a key
+    /// without a spec does not compile). A macro: const functions cannot
+    /// compare the two key types through a trait.
+    macro_rules! lookup {
+        ($set:expr, $key:expr) => {{
+            let mut i = 0;
+            while i < $set.len() {
+                if $set[i].key as usize == $key as usize {
+                    return spec(&$set[i]);
+                }
+                i += 1;
             }
-            i += 1;
-        }
-        panic!("a per-system yarn parameter without a spec")
+            panic!("a yarn parameter key without a spec")
+        }};
     }
 
-    /// A yarn parameter of the whole fabric (looked up at compile time).
+    /// A per-system yarn parameter, written for both systems.
+    const fn system(key: SystemKey) -> Param {
+        lookup!(SYSTEM, key)
+    }
+
+    /// A yarn parameter of the whole fabric.
     const fn global(key: GlobalKey) -> Param {
-        let mut i = 0;
-        while i < GLOBAL.len() {
-            if GLOBAL[i].key as usize == key as usize {
-                return spec(&GLOBAL[i]);
-            }
-            i += 1;
-        }
-        panic!("a global yarn parameter without a spec")
+        lookup!(GLOBAL, key)
     }
 
     const fn spec<K>(s: &Spec<K>) -> Param {
