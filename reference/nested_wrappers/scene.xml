@@ -3,7 +3,9 @@
      top-left:     blendbsdf (weight ramp.png) of blendbsdf (0.5: diffuse red / roughconductor
                    ggx 0.15 Au) and roughplastic blue, on a sphere
      top-right:    blendbsdf (0.4) of normalmap (bumps_normal.png, raw) over diffuse and a
-                   conductor (Cu), on a rectangle facing the camera
+                   roughconductor (Cu, ggx 0.08), on a rectangle facing the camera. Not a smooth
+                   conductor: Mitsuba 3.9.1's blendbsdf adds the other child's value to a delta
+                   sample (see renderer/src/bsdf/blendbsdf.rs), so it cannot be the reference there
      bottom-left:  twosided of blendbsdf (0.5: diffuse yellow / normalmap over diffuse) with a
                    second (back) side bumpmap (bumps_height.png, scale 0.2) over diffuse green;
                    two rectangles, the left seen from the front, the right from the back
@@ -46,7 +48,7 @@
                 <texture type="bitmap" name="normalmap"><string name="filename" value="../assets/bumps_normal.png"/><boolean name="raw" value="true"/></texture>
                 <bsdf type="diffuse"><rgb name="reflectance" value="0.7"/></bsdf>
             </bsdf>
-            <bsdf type="conductor"><string name="material" value="Cu"/></bsdf>
+            <bsdf type="roughconductor"><string name="material" value="Cu"/><string name="distribution" value="ggx"/><float name="alpha" value="0.08"/></bsdf>
         </bsdf>
     </shape>
     <bsdf type="twosided" id="sides">

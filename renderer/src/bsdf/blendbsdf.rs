@@ -14,6 +14,20 @@
 //! | `weight` | float or texture | required | weight of the second BSDF (luminance of a texture) |
 //! | (nested) | bsdf | required | exactly two BSDFs |
 //!
+//! **Where Mitsuba 3.9.1 differs.** Its `blendbsdf` gives a *delta* sample
+//! the pdf `own·1 + (1 − own)·p_other` and the weight
+//! `(1 − own)·f_other·|cos θi| / pdf`: the other child's value in the delta
+//! direction is counted again, although that child's own samples already
+//! count it. This creates energy: `blendbsdf(0.5; diffuse 0.8, conductor
+//! with specular_reflectance 0)` in a white furnace (constant environment of
+//! radiance 1, `path`) renders 0.4956 in Mitsuba 3.9.1, where the exact
+//! value, and Mitsuba's own `diffuse 0.4`, give 0.400 (ours: 0.4003 at 1024
+//! spp). Mitsuba is therefore no reference for a blend of a smooth (delta)
+//! BSDF with a continuous one; the reference scene `nested_wrappers` blends
+//! only continuous BSDFs, and `shading::tests::blend_with_a_delta_child_keeps_energy`
+//! checks the delta case against the exact albedo. Blends of continuous
+//! children agree with Mitsuba in expectation (both use the mixture pdf).
+//!
 //! Reference: W. Jakob et al., Mitsuba 3 `src/bsdfs/blendbsdf.cpp`.
 //!
 //! ```xml

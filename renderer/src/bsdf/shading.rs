@@ -318,6 +318,53 @@ pub(crate) mod tests {
         }
     }
 
+    /// A blend of a continuous and a delta child: `blend(0.5; diffuse 0.8,
+    /// smooth conductor with specular reflectance s)`. Its albedo is, by
+    /// linearity, `0.5·0.8 + 0.5·s` (the mirror's albedo is `s`, the
+    /// diffuse's 0.8): 0.4 for a black mirror, 0.9 for a white one. A delta
+    /// sample carries only the mirror's own weight `s`, never the diffuse
+    /// child's value in the mirror direction (which the diffuse child's own
+    /// samples already count). Mitsuba 3.9.1 adds it (module docs of
+    /// `blendbsdf`) and returns 0.496 for the black mirror under a white
+    /// furnace; this test fails on that estimator.
+    #[test]
+    fn blend_with_a_delta_child_keeps_energy() {
+        let wo = Vec3::new(0.3, 0.2, 0.9).normalize();
+        for s in [0.0f32, 1.0] {
+            let blend = Material::BlendBsdf(BlendBsdf {
+                weight: Texture::Constant(Rgb::splat(0.5)),
+                first: diffuse(0.8),
+                second: Box::new(Material::Conductor(crate::bsdf::ConductorMaterial {
+                    eta: Rgb::ZERO,
+                    k: Rgb::ONE,
+                    specular_reflectance: Texture::Constant(Rgb::splat(s)),
+                })),
+            });
+            let b = blend.bsdf(&si(), wo);
+            let mut rng = crate::math::Pcg32::new(3, 4);
+            let n = 400_000;
+            let mut sum = 0.0f64;
+            for _ in 0..n {
+                let (u1, u) = (rng.next_f32(), Vec2::new(rng.next_f32(), rng.next_f32()));
+                let Some(bs) = b.sample(wo, u1, u) else {
+                    continue;
+                };
+                if bs.lobe.has(BsdfFlags::DELTA) {
+                    assert!(
+                        (bs.weight.x - s).abs() < 1e-5,
+                        "delta weight {} for a mirror of reflectance {s}",
+                        bs.weight.x
+                    );
+                }
+                sum += bs.weight.x as f64;
+            }
+            // Standard deviation of the mean: at most 0.8/sqrt(n) ≈ 1.3e-3.
+            let albedo = sum / n as f64;
+            let expected = 0.5 * 0.8 + 0.5 * s as f64;
+            assert!((albedo - expected).abs() < 5e-3, "{albedo} vs {expected}");
+        }
+    }
+
     /// A tree three levels deep, `blend(0.4; blend(0.5; diffuse 0.8,
     /// mask(0.5; diffuse 0.6)), twosided(mask(0.7; rough mirror)))`, seen
     /// from both sides: sampled pdfs and weights agree with `eval_pdf`, the
