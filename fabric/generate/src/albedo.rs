@@ -3,10 +3,10 @@
 //!
 //! Seamless by construction: every pattern is a function of the pixel's
 //! position on a torus. Stripes, checks, gingham, tartan setts and dot grids
-//! use periods that divide the tile; the noise is value noise on an integer
-//! lattice whose hash wraps with the lattice period (one octave per power of
-//! two), so the left and right (top and bottom) edges meet as any two
-//! interior neighbours do. Florals are noise-shaped five-petal flowers on a
+//! use periods that divide the tile; the noise is the woven model's periodic
+//! gradient noise (`fabric::woven::noise::perlin2`, its lattice taken modulo
+//! the period; one octave per power of two), so the left and right (top and
+//! bottom) edges meet as any two interior neighbours do. Florals are noise-shaped five-petal flowers on a
 //! jittered periodic grid, drawn with wrapped distances.
 //!
 //! Nothing at the weave scale is drawn: the woven model supplies yarn
@@ -34,6 +34,7 @@
 //! | `floral` | seeded flowers | noise-shaped printed flowers |
 
 use crate::colors::delta_e_rgb;
+use fabric::woven::noise;
 
 /// A linear-RGB square image, row-major, row 0 at the top.
 #[derive(Clone, Debug, PartialEq)]
@@ -93,35 +94,19 @@ impl Pattern {
     }
 }
 
-/// Integer hash (lowbias32 by C. Wellons), for lattice noise.
-fn hash(mut x: u32) -> u32 {
-    x ^= x >> 16;
-    x = x.wrapping_mul(0x7feb_352d);
-    x ^= x >> 15;
-    x = x.wrapping_mul(0x846c_a68b);
-    x ^ (x >> 16)
-}
-
-fn lattice(ix: i64, iy: i64, period: i64, seed: u32) -> f32 {
-    let (x, y) = (ix.rem_euclid(period) as u32, iy.rem_euclid(period) as u32);
-    (hash(x ^ hash(y ^ hash(seed))) as f32) / (u32::MAX as f32)
-}
-
-/// Periodic value noise in `[0, 1]` at `(u, v)` in tile units, `period`
-/// lattice cells per tile (smoothstep interpolation).
+/// Periodic noise in `[0, 1]` at `(u, v)` in tile units, `period` lattice
+/// cells per tile: the woven model's gradient noise
+/// ([`fabric::woven::noise::perlin2`], range `[−1, 1]`) mapped by
+/// `(1 + N)/2`, so the albedo and the yarn model share one noise and one hash.
 pub fn periodic_noise(u: f32, v: f32, period: u32, seed: u32) -> f32 {
-    let p = period.max(1) as i64;
-    let (x, y) = (u * p as f32, v * p as f32);
-    let (x0, y0) = (x.floor(), y.floor());
-    let (fx, fy) = (x - x0, y - y0);
-    let s = |t: f32| t * t * (3.0 - 2.0 * t);
-    let (sx, sy) = (s(fx), s(fy));
-    let (ix, iy) = (x0 as i64, y0 as i64);
-    let a = lattice(ix, iy, p, seed);
-    let b = lattice(ix + 1, iy, p, seed);
-    let c = lattice(ix, iy + 1, p, seed);
-    let d = lattice(ix + 1, iy + 1, p, seed);
-    (a + (b - a) * sx) + ((c + (d - c) * sx) - (a + (b - a) * sx)) * sy
+    let p = period.max(1);
+    let (n, _) = noise::perlin2(u as f64 * p as f64, v as f64 * p as f64, (p, p), seed);
+    0.5 + 0.5 * n
+}
+
+/// A hash of `(i, j, k)` and the seed in `[0, 1)` (the woven model's hash).
+fn unit_hash(seed: u32, i: u32, j: u32, k: u32) -> f32 {
+    noise::unit(noise::hash3(seed ^ k.wrapping_mul(0x9e37_79b9), i, j))
 }
 
 /// Periodic fBm: `octaves` octaves from `base` cells per tile, doubling.
@@ -209,8 +194,7 @@ pub fn generate(spec: &AlbedoSpec, size: usize) -> Albedo {
         let n = spec.repeats.max(1);
         for j in 0..n {
             for i in 0..n {
-                let h =
-                    |k: u32| hash(spec.seed ^ hash(i * 131 + j * 977 + k)) as f32 / u32::MAX as f32;
+                let h = |k: u32| unit_hash(spec.seed, i, j, k);
                 // flowers stay inside their cell, so cell edges (and the tile
                 // edge) are ground
                 let (cx, cy) = (
