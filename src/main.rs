@@ -18,6 +18,9 @@ struct Cli {
 enum Command {
     /// Render a Mitsuba 3 XML scene to EXR (linear) or PNG (sRGB).
     Render(cmd::render::RenderArgs),
+    /// Merge the parts of a split render (render --pass/--tile/--crop) into
+    /// the image a single render gives, bit for bit.
+    Merge(cmd::merge::MergeArgs),
     /// Compare two images: RMSE, relative MSE, MAE, per-channel bias.
     Compare(cmd::compare::CompareArgs),
     /// Print the version and the crates' conventions.
@@ -40,6 +43,7 @@ fn main() -> ExitCode {
     let cli = Cli::parse();
     let result = match &cli.command {
         Command::Render(a) => cmd::render::run(a),
+        Command::Merge(a) => cmd::merge::run(a),
         Command::Compare(a) => cmd::compare::run(a),
         Command::Info => cmd::info::run(),
         Command::Draft(args) => cmd::draft::run(args),
@@ -50,6 +54,10 @@ fn main() -> ExitCode {
     match result {
         Ok(()) => ExitCode::SUCCESS,
         Err(e) => {
+            if let Some(i) = e.downcast_ref::<cmd::render::Interrupted>() {
+                // the render said what it wrote; exit as the signal asks (130, 143)
+                return ExitCode::from((128 + i.signal).clamp(1, 255) as u8);
+            }
             eprintln!("error: {e:#}");
             ExitCode::from(1)
         }

@@ -1,7 +1,9 @@
 //! Linear RGB images and their files: OpenEXR (linear float, the `exr`
 //! crate) and PNG/JPEG/HDR (the `image` crate; 8-bit files are sRGB-encoded).
 //! Files are written to a temporary sibling and renamed, so a failed write
-//! never leaves a half-written output.
+//! never leaves a half-written output. EXR files are written by
+//! [`crate::render_file`] (ZIP, scan lines in increasing order), so their
+//! bytes do not depend on the thread count.
 
 use crate::math::Rgb;
 use glam::Vec3;
@@ -142,16 +144,10 @@ impl Image {
             .to_ascii_lowercase();
         let tmp = temp_sibling(path);
         let result = match ext.as_str() {
-            "exr" => exr::prelude::write_rgb_file(
-                &tmp,
-                self.width as usize,
-                self.height as usize,
-                |x, y| {
-                    let p = self.get(x as u32, y as u32);
-                    (p.x, p.y, p.z)
-                },
-            )
-            .map_err(|e| file_err(path, e)),
+            "exr" => {
+                return crate::render_file::write_rgb(path, self)
+                    .map_err(|e| file_err(path, e.message))
+            }
             "png" => self
                 .to_srgb8()
                 .save_with_format(&tmp, image::ImageFormat::Png)

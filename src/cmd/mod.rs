@@ -5,5 +5,7 @@ pub mod draft;
 pub mod generate;
 pub mod info;
 pub mod maps;
+pub mod merge;
 pub mod render;
 pub mod similarity;
+pub mod task;

@@ -8,6 +8,15 @@
 //! generated, so border pixels see splats from the inside only
 //! (`sample_border = false`). Spec §4.
 //!
+//! The sums are exact fixed-point integers ([`exact`]), so they do not
+//! depend on the order in which samples are splatted. A render of a
+//! [`Rect`] `region` of the crop window (`render --tile`/`--crop`) splats
+//! into its [`Film::window`]: the region grown by the filter's border
+//! ([`Film::border`]) and clipped to the crop window. Neighbouring regions'
+//! windows overlap by that border, and adding their sums where they overlap
+//! gives every pixel exactly the splats a render of the whole window gives
+//! it, across the seam too.
+//!
 //! | parameter | type | default | meaning |
 //! |---|---|---|---|
 //! | `width`, `height` | integer | 768, 576 | full film size in pixels |
@@ -16,6 +25,7 @@
 //! | `pixel_format`, `component_format`, `file_format` | string | rgb, float16, openexr | accepted; output is RGB float32 EXR or PNG by file extension |
 //! | `rfilter` | nested | `gaussian` | reconstruction filter, see [`filter`] |
 
+pub mod exact;
 pub mod filter;
 pub mod tile;
 
@@ -23,6 +33,73 @@ pub use filter::Filter;
 pub use tile::Tile;
 
 use crate::image::Image;
+use exact::Sums;
+
+/// A rectangle of pixels `[x, x+w) × [y, y+h)`, crop-relative unless said otherwise.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub struct Rect {
+    /// Left column.
+    pub x: u32,
+    /// Top row.
+    pub y: u32,
+    /// Width in pixels.
+    pub w: u32,
+    /// Height in pixels.
+    pub h: u32,
+}
+
+impl Rect {
+    /// The rectangle `[x, x+w) × [y, y+h)`.
+    pub const fn new(x: u32, y: u32, w: u32, h: u32) -> Self {
+        Self { x, y, w, h }
+    }
+
+    /// Number of pixels.
+    pub fn area(&self) -> u64 {
+        self.w as u64 * self.h as u64
+    }
+
+    /// Whether the rectangle has no pixel.
+    pub fn is_empty(&self) -> bool {
+        self.w == 0 || self.h == 0
+    }
+
+    /// Whether `other` lies inside this rectangle.
+    pub fn contains(&self, other: &Rect) -> bool {
+        other.x >= self.x
+            && other.y >= self.y
+            && other.x as u64 + other.w as u64 <= self.x as u64 + self.w as u64
+            && other.y as u64 + other.h as u64 <= self.y as u64 + self.h as u64
+    }
+
+    /// Whether pixel `(x, y)` lies inside.
+    #[inline]
+    pub fn contains_pixel(&self, x: u32, y: u32) -> bool {
+        x >= self.x && y >= self.y && x - self.x < self.w && y - self.y < self.h
+    }
+
+    /// The index of pixel `(x, y)` (inside) in a row-major buffer of this rectangle.
+    #[inline]
+    pub fn index(&self, x: u32, y: u32) -> usize {
+        ((y - self.y) as usize) * self.w as usize + (x - self.x) as usize
+    }
+
+    /// Splits the rectangle into tiles of `size` pixels, in row-major order.
+    pub fn tiles(&self, size: u32) -> Vec<Rect> {
+        let mut out = Vec::new();
+        for y in (0..self.h).step_by(size as usize) {
+            for x in (0..self.w).step_by(size as usize) {
+                out.push(Rect::new(
+                    self.x + x,
+                    self.y + y,
+                    size.min(self.w - x),
+                    size.min(self.h - y),
+                ));
+            }
+        }
+        out
+    }
+}
 
 /// Film geometry and filter.
 #[derive(Clone, Debug)]
@@ -40,32 +117,56 @@ pub struct Film {
 }
 
 impl Film {
-    /// Splits the crop window into square tiles of `size` pixels, in row-major order.
-    pub fn tiles(&self, size: u32) -> Vec<(u32, u32, u32, u32)> {
-        let (cw, ch) = self.crop_size;
-        let mut out = Vec::new();
-        for y in (0..ch).step_by(size as usize) {
-            for x in (0..cw).step_by(size as usize) {
-                out.push((x, y, size.min(cw - x), size.min(ch - y)));
-            }
-        }
-        out
+    /// The crop window, crop-relative: `(0, 0, crop width, crop height)`.
+    pub fn crop_rect(&self) -> Rect {
+        Rect::new(0, 0, self.crop_size.0, self.crop_size.1)
     }
 
-    /// Merges developed tiles (in a fixed order, so the sum is deterministic)
-    /// and divides by the filter weight.
-    pub fn develop(&self, tiles: &[Tile]) -> Image {
-        let (cw, ch) = self.crop_size;
-        let mut acc = vec![[0.0f32; 4]; (cw * ch) as usize];
-        for t in tiles {
-            t.merge_into(&mut acc, cw, ch);
+    /// How many pixels beyond its own a sample can reach: `⌈r − ½⌉` for a
+    /// filter of radius `r` (0 for the pixel box).
+    pub fn border(&self) -> u32 {
+        if self.filter.is_pixel_box() {
+            0
+        } else {
+            (self.filter.radius() - 0.5).ceil().max(0.0) as u32
         }
-        let mut img = Image::new(cw, ch);
-        for (p, a) in img.pixels.iter_mut().zip(&acc) {
-            if a[3] > 0.0 {
-                *p = glam::Vec3::new(a[0], a[1], a[2]) / a[3];
-            }
-        }
-        img
     }
+
+    /// The pixels the samples of `region` splat into: `region` grown by
+    /// [`border`](Self::border) on every side, clipped to the crop window.
+    pub fn window(&self, region: &Rect) -> Rect {
+        let b = self.border();
+        let (cw, ch) = self.crop_size;
+        let x0 = region.x.saturating_sub(b);
+        let y0 = region.y.saturating_sub(b);
+        let x1 = (region.x + region.w + b).min(cw);
+        let y1 = (region.y + region.h + b).min(ch);
+        Rect::new(x0, y0, x1 - x0, y1 - y0)
+    }
+
+    /// Splits the crop window into square tiles of `size` pixels, in row-major order.
+    pub fn tiles(&self, size: u32) -> Vec<Rect> {
+        self.crop_rect().tiles(size)
+    }
+
+    /// Adds the tiles' sums (their order does not matter, see [`exact`]) and
+    /// develops the crop window.
+    pub fn develop(&self, tiles: &[Tile]) -> Image {
+        let window = self.crop_rect();
+        let mut acc = vec![[0i128; 4]; window.area() as usize];
+        for t in tiles {
+            t.merge_into(&mut acc, &window);
+        }
+        develop(&acc, &window)
+    }
+}
+
+/// The image of the sums `acc` of `window` (row-major): `Σ w·L / Σ w` per
+/// pixel, black where no sample reached.
+pub fn develop(acc: &[Sums], window: &Rect) -> Image {
+    let mut img = Image::new(window.w, window.h);
+    for (p, a) in img.pixels.iter_mut().zip(acc) {
+        *p = glam::Vec3::from_array(exact::ratio(a));
+    }
+    img
 }

@@ -1,7 +1,9 @@
 //! A rectangular block of the crop window with a border as wide as the
-//! filter, accumulating `(Σ w·L, Σ w)` per pixel (Mitsuba `ImageBlock`).
+//! filter, accumulating `(Σ w·L, Σ w)` per pixel (Mitsuba `ImageBlock`) in
+//! exact fixed point ([`super::exact`]).
 
-use super::Filter;
+use super::exact::{self, RadianceRounding, Sums};
+use super::{Filter, Rect};
 use crate::math::Rgb;
 
 /// Accumulated samples of one tile.
@@ -13,28 +15,31 @@ pub struct Tile {
     y0: i32,
     w: u32,
     h: u32,
-    acc: Vec<[f32; 4]>,
+    acc: Vec<Sums>,
     filter: Filter,
     border: i32,
+    /// Radiance channels clamped so far.
+    pub rounding: RadianceRounding,
 }
 
 impl Tile {
-    /// An empty tile covering crop-relative pixels `[x, x+w) × [y, y+h)`.
-    pub fn new(x: u32, y: u32, w: u32, h: u32, filter: Filter) -> Self {
+    /// An empty tile covering crop-relative pixels `rect`, plus the filter border.
+    pub fn new(rect: Rect, filter: Filter) -> Self {
         let border = if filter.is_pixel_box() {
             0
         } else {
             (filter.radius() - 0.5).ceil().max(0.0) as i32
         };
-        let (bw, bh) = (w + 2 * border as u32, h + 2 * border as u32);
+        let (bw, bh) = (rect.w + 2 * border as u32, rect.h + 2 * border as u32);
         Self {
-            x0: x as i32 - border,
-            y0: y as i32 - border,
+            x0: rect.x as i32 - border,
+            y0: rect.y as i32 - border,
             w: bw,
             h: bh,
-            acc: vec![[0.0; 4]; (bw * bh) as usize],
+            acc: vec![[0; 4]; (bw * bh) as usize],
             filter,
             border,
+            rounding: RadianceRounding::default(),
         }
     }
 
@@ -44,15 +49,18 @@ impl Tile {
         if !l.is_finite() {
             return;
         }
+        let r = &mut self.rounding;
+        let lq = [
+            exact::radiance(l.x, r),
+            exact::radiance(l.y, r),
+            exact::radiance(l.z, r),
+        ];
         if self.border == 0 && self.filter.is_pixel_box() {
             let ix = px.floor() as i32 - self.x0;
             let iy = py.floor() as i32 - self.y0;
             if ix >= 0 && iy >= 0 && (ix as u32) < self.w && (iy as u32) < self.h {
                 let a = &mut self.acc[(iy as u32 * self.w + ix as u32) as usize];
-                a[0] += l.x;
-                a[1] += l.y;
-                a[2] += l.z;
-                a[3] += 1.0;
+                exact::splat(a, &lq, exact::weight(1.0));
             }
             return;
         }
@@ -72,35 +80,29 @@ impl Tile {
             }
             let row = ((y - self.y0) as u32 * self.w) as usize;
             for (k, x) in (lo_x..=hi_x).enumerate().take(32) {
-                let w = wx[k] * wy;
-                if w != 0.0 {
-                    let a = &mut self.acc[row + (x - self.x0) as usize];
-                    a[0] += w * l.x;
-                    a[1] += w * l.y;
-                    a[2] += w * l.z;
-                    a[3] += w;
+                let w = exact::weight(wx[k] * wy);
+                if w != 0 {
+                    exact::splat(&mut self.acc[row + (x - self.x0) as usize], &lq, w);
                 }
             }
         }
     }
 
-    /// Adds this tile into a crop-sized accumulation buffer, clipping the border.
-    pub fn merge_into(&self, acc: &mut [[f32; 4]], cw: u32, ch: u32) {
+    /// Adds this tile into the sums `acc` of `window` (row-major, crop-relative),
+    /// dropping what falls outside the window.
+    pub fn merge_into(&self, acc: &mut [Sums], window: &Rect) {
         for ty in 0..self.h {
             let y = self.y0 + ty as i32;
-            if y < 0 || y >= ch as i32 {
+            if y < 0 || !(window.y..window.y + window.h).contains(&(y as u32)) {
                 continue;
             }
             for tx in 0..self.w {
                 let x = self.x0 + tx as i32;
-                if x < 0 || x >= cw as i32 {
+                if x < 0 || !(window.x..window.x + window.w).contains(&(x as u32)) {
                     continue;
                 }
-                let s = self.acc[(ty * self.w + tx) as usize];
-                let d = &mut acc[(y as u32 * cw + x as u32) as usize];
-                for c in 0..4 {
-                    d[c] += s[c];
-                }
+                let s = &self.acc[(ty * self.w + tx) as usize];
+                exact::add(&mut acc[window.index(x as u32, y as u32)], s);
             }
         }
     }
@@ -130,10 +132,10 @@ mod tests {
             let tiles: Vec<Tile> = film
                 .tiles(4)
                 .into_iter()
-                .map(|(x, y, w, h)| {
-                    let mut t = Tile::new(x, y, w, h, filter);
-                    for py in y..y + h {
-                        for px in x..x + w {
+                .map(|r| {
+                    let mut t = Tile::new(r, filter);
+                    for py in r.y..r.y + r.h {
+                        for px in r.x..r.x + r.w {
                             for _ in 0..4 {
                                 t.put(
                                     px as f32 + rng.next_f32(),

@@ -3,7 +3,14 @@
 //! | parameter | type | default | meaning |
 //! |---|---|---|---|
 //! | `sample_count` | integer | 4 | samples per pixel |
-//! | `seed` | integer | 0 | seed; each pixel gets its own PCG32 stream |
+//! | `seed` | integer | 0 | seed; each pixel gets its own PCG32 stream, each sample its own place in it |
+//!
+//! Sample `i` of pixel `p` starts the stream of `p` at the state
+//! `mix64(key(p) ⊕ i)`, so it is a function of `(seed, p, i)` alone: samples
+//! may be rendered in any order, split into passes on other machines, or
+//! resumed (`render --pass`, `--resume`), and give the same numbers.
+//! (Mitsuba's scalar `independent` draws a pixel's samples one after the
+//! other from one stream; only the distribution matters, which is the same.)
 
 use super::Sampler;
 use crate::math::Pcg32;
@@ -14,6 +21,7 @@ pub struct Independent {
     seed: u64,
     rng: Pcg32,
     pixel: u64,
+    key: u64,
 }
 
 /// SplitMix64 finaliser, to decorrelate seeds.
@@ -31,16 +39,18 @@ impl Independent {
             seed,
             rng: Pcg32::new(mix64(seed), 0),
             pixel: u64::MAX,
+            key: 0,
         }
     }
 }
 
 impl Sampler for Independent {
-    fn start(&mut self, pixel: u64, _index: u32) {
+    fn start(&mut self, pixel: u64, index: u32) {
         if pixel != self.pixel {
             self.pixel = pixel;
-            self.rng = Pcg32::new(mix64(self.seed ^ mix64(pixel)), pixel);
+            self.key = mix64(self.seed ^ mix64(pixel));
         }
+        self.rng = Pcg32::new(mix64(self.key ^ index as u64), pixel);
     }
 
     #[inline]

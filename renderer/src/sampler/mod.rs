@@ -1,5 +1,10 @@
-//! Sample generators. A sampler is seeded per pixel (and per sample), so
-//! results do not depend on the thread count or the tile order.
+//! Sample generators. Every sampler is seeded per pixel *and* per sample:
+//! after [`Sampler::start`]`(pixel, i)` its numbers are a function of the
+//! seed, the pixel, `i` and the total sample count alone, never of the
+//! samples drawn before. So results do not depend on the thread count or
+//! the tile order, and any share of a pixel's sample indices can be
+//! rendered apart (`render --pass K/N`, `--resume`) and merged into the
+//! same image, bit for bit ([`crate::render`]).
 //!
 //! | plugin | file | samples per pixel | per pixel and dimension |
 //! |---|---|---|---|

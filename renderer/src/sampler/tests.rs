@@ -434,10 +434,7 @@ fn deterministic_for_a_seed_and_any_order() {
             })
             .collect();
         backward.reverse();
-        if kind != SamplerKind::Independent {
-            // Independent keeps one stream per pixel (order-dependent by design).
-            assert_eq!(forward, backward, "{}", kind.name());
-        }
+        assert_eq!(forward, backward, "{}", kind.name());
         let _ = draw(&mut a, 124, spp, &CALLS);
         assert_eq!(forward, draw(&mut a, 123, spp, &CALLS), "{}", kind.name());
         if kind != (SamplerKind::Stratified { jitter: false }) {

@@ -105,6 +105,9 @@ pub struct LoadedXml {
     pub root: Node,
     /// Harmless problems (an unused define, ...), in the order met.
     pub warnings: Vec<Warning>,
+    /// Every XML file read: the scene file first, then its includes in
+    /// reading order (a file included twice appears twice).
+    pub files: Vec<std::path::PathBuf>,
 }
 
 /// Loads the scene file `path` (and what it includes).

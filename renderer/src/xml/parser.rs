@@ -125,6 +125,8 @@ struct Parser {
     /// Folder of the top-level file.
     root_dir: PathBuf,
     warnings: Vec<Warning>,
+    /// Every XML file read, the top-level one first, then includes in reading order.
+    files: Vec<PathBuf>,
 }
 
 /// Loads `text` as the top-level scene file `path`.
@@ -147,6 +149,7 @@ pub(crate) fn load(text: &str, path: &Path, opts: &LoadOptions) -> Result<Loaded
         path_dirs: Vec::new(),
         root_dir: parent_dir(path),
         warnings: Vec::new(),
+        files: vec![path.to_path_buf()],
     };
     let ctx = FileCtx {
         file: Arc::new(path.to_path_buf()),
@@ -172,6 +175,7 @@ pub(crate) fn load(text: &str, path: &Path, opts: &LoadOptions) -> Result<Loaded
     Ok(LoadedXml {
         root,
         warnings: p.warnings,
+        files: p.files,
     })
 }
 
@@ -586,6 +590,7 @@ impl Parser {
         }
         let text = std::fs::read_to_string(&path)
             .map_err(|e| SceneError::io(Some(elem.loc.clone()), &path, e))?;
+        self.files.push(path.clone());
         let inc_ctx = FileCtx {
             file: Arc::new(path.clone()),
             doc_dir: parent_dir(&path),
