@@ -174,3 +174,104 @@ fn render_renders_or_says_it_skipped() {
         assert!(out.join("closeup.exr").is_file());
     }
 }
+
+#[test]
+fn a_prompt_collection_runs_as_an_array_job() {
+    let out = dir("collection");
+    std::fs::create_dir_all(&out).unwrap();
+    let list = out.join("prompts.txt");
+    std::fs::write(
+        &list,
+        "# a collection\nraw indigo denim\n\nred tartan wool\n  ivory silk satin, 8-end  \n",
+    )
+    .unwrap();
+    let gen = |task: &[(&str, &str)], args: &[&str], to: &Path| {
+        let o = Command::new(env!("CARGO_BIN_EXE_fabricgen"))
+            .args([
+                "generate",
+                "--prompts",
+                list.to_str().unwrap(),
+                "--albedo-size",
+                "32",
+                "-o",
+            ])
+            .arg(to)
+            .args(args)
+            .env_remove("SLURM_ARRAY_TASK_ID")
+            .env_remove("JOB_COMPLETION_INDEX")
+            .envs(task.iter().copied())
+            .output()
+            .unwrap();
+        assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+        String::from_utf8_lossy(&o.stdout).into_owned()
+    };
+    let names = [
+        "001-raw-indigo-denim",
+        "002-red-tartan-wool",
+        "003-ivory-silk-satin-8-end",
+    ];
+    let all = out.join("all");
+    gen(&[], &[], &all);
+    let mut listed: Vec<String> = std::fs::read_dir(&all)
+        .unwrap()
+        .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+        .collect();
+    listed.sort();
+    assert_eq!(listed, names);
+
+    // two Slurm array tasks split the collection; the folders are the same
+    let split = out.join("split");
+    for id in ["1", "2"] {
+        let env = [
+            ("SLURM_ARRAY_TASK_ID", id),
+            ("SLURM_ARRAY_TASK_MIN", "1"),
+            ("SLURM_ARRAY_TASK_COUNT", "2"),
+        ];
+        let said = gen(&env, &["--task", "auto"], &split);
+        assert!(
+            said.contains(&format!("task {id}/2 (from Slurm array task {id})")),
+            "{said}"
+        );
+    }
+    for name in names {
+        for f in ["draft.wif", "params.json", "albedo.png", "scene.xml"] {
+            assert_eq!(
+                std::fs::read(all.join(name).join(f)).unwrap(),
+                std::fs::read(split.join(name).join(f)).unwrap(),
+                "{name}/{f}"
+            );
+        }
+    }
+    // a Kubernetes task beyond the prompts has nothing to do, and says so
+    let said = gen(
+        &[("JOB_COMPLETION_INDEX", "0"), ("FABRICGEN_TASK_COUNT", "5")],
+        &["--task", "auto"],
+        &out.join("k8s"),
+    );
+    assert!(said.contains("none of the 3 prompts"), "{said}");
+
+    let empty = out.join("empty.txt");
+    std::fs::write(&empty, "# nothing\n\n").unwrap();
+    let o = run(&[
+        "generate",
+        "--prompts",
+        empty.to_str().unwrap(),
+        "-o",
+        out.to_str().unwrap(),
+    ]);
+    assert!(!o.status.success());
+    let e = String::from_utf8_lossy(&o.stderr);
+    assert!(e.contains("empty.txt") && e.contains("no prompts"), "{e}");
+    let o = run(&[
+        "generate",
+        "a prompt",
+        "--prompts",
+        list.to_str().unwrap(),
+        "-o",
+        "x",
+    ]);
+    assert!(
+        !o.status.success(),
+        "a prompt and --prompts exclude each other"
+    );
+}

@@ -178,6 +178,17 @@ impl Image {
     }
 }
 
+/// Writes `bytes` to `path` through a temporary sibling and a rename, so a
+/// reader never sees a half-written file and a failed write leaves none.
+pub fn write_atomic(path: &Path, bytes: &[u8]) -> std::io::Result<()> {
+    let tmp = temp_sibling(path);
+    let result = std::fs::write(&tmp, bytes).and_then(|()| std::fs::rename(&tmp, path));
+    if result.is_err() {
+        let _ = std::fs::remove_file(&tmp);
+    }
+    result
+}
+
 /// A temporary file name next to `path` (same directory, so rename is atomic).
 pub fn temp_sibling(path: &Path) -> PathBuf {
     let name = path
