@@ -358,7 +358,7 @@ fn interrupted_and_killed_renders_resume_to_the_same_file() {
         }
         // resume refuses another render's state
         let cut = d.join("cut.exr");
-        if let Some(_) = interrupt(
+        let cut_is_part = interrupt(
             &[
                 "render",
                 s(&sc),
@@ -371,21 +371,23 @@ fn interrupted_and_killed_renders_resume_to_the_same_file() {
             ],
             &cut,
             "INT",
-        ) {
-            let e = fails(&[
-                "render",
-                s(&sc),
-                "--seed",
-                "4",
-                "--resume",
-                s(&cut),
-                "-o",
-                s(&d.join("x.exr")),
-            ]);
-            assert!(
-                e.contains("is not a state of this render: its seed is 0"),
-                "{e}"
-            );
+        )
+        .is_some();
+        let e = fails(&[
+            "render",
+            s(&sc),
+            "--seed",
+            "4",
+            "--resume",
+            s(&cut),
+            "-o",
+            s(&d.join("x.exr")),
+        ]);
+        assert!(
+            e.contains("is not a state of this render: its seed is 0"),
+            "{e}"
+        );
+        if cut_is_part {
             let e = fails(&[
                 "render",
                 s(&sc),

@@ -99,7 +99,8 @@ fn slurm_array_of_four_merges_to_the_single_render() {
     let dir = Path::new(env!("CARGO_TARGET_TMPDIR")).join("slurm_array");
     let _ = std::fs::remove_dir_all(&dir);
     std::fs::create_dir_all(&dir).unwrap();
-    let start = Command::new("bash")
+    let start = Command::new("timeout")
+        .args(["180", "bash"])
         .arg(root().join("tests/slurm/cluster.sh"))
         .arg("start")
         .arg(dir.join("cluster"))
@@ -142,7 +143,8 @@ fn slurm_array_of_four_merges_to_the_single_render() {
     )
     .unwrap();
 
-    let submit = Command::new("bash")
+    let submit = Command::new("timeout")
+        .args(["120", "bash"])
         .arg(root().join("examples/slurm/submit.sh"))
         .args(["scene.xml", "4", "parts", "merged.exr"])
         .current_dir(&dir)

@@ -204,8 +204,10 @@ fn write_layer(
     display: (u32, u32),
     text: Option<&str>,
 ) -> Result<(), RenderFileError> {
-    let mut attributes = x::LayerAttributes::default();
-    attributes.layer_position = x::Vec2(window.x as i32, window.y as i32);
+    let mut attributes = x::LayerAttributes {
+        layer_position: x::Vec2(window.x as i32, window.y as i32),
+        ..Default::default()
+    };
     if let Some(t) = text {
         let t =
             x::Text::new_or_none(t).ok_or_else(|| err(path, "the header text is not Latin-1"))?;
@@ -376,23 +378,17 @@ pub fn read(path: &Path) -> Result<RenderFile, RenderFileError> {
         return Err(err(path, "the data window lies outside the display window"));
     }
     let n = window.area() as usize;
-    let channel = |name: &str| {
-        layer
-            .channel_data
-            .list
-            .iter()
-            .find(|c| c.name == x::Text::from(name))
-    };
+    let channel = |name: &str| layer.channel_data.list.iter().find(|c| c.name == *name);
     let f32s = |name: &str| -> Result<&Vec<f32>, RenderFileError> {
         match channel(name).map(|c| &c.sample_data) {
-            Some(x::FlatSamples::F32(v)) if v.len() == n => Ok(v.as_ref()),
+            Some(x::FlatSamples::F32(v)) if v.len() == n => Ok(v),
             Some(_) => Err(err(path, format!("channel {name} is not float32"))),
             None => Err(err(path, format!("channel {name} is missing"))),
         }
     };
     let u32s = |name: &str| -> Result<&Vec<u32>, RenderFileError> {
         match channel(name).map(|c| &c.sample_data) {
-            Some(x::FlatSamples::U32(v)) if v.len() == n => Ok(v.as_ref()),
+            Some(x::FlatSamples::U32(v)) if v.len() == n => Ok(v),
             Some(_) => Err(err(path, format!("channel {name} is not uint32"))),
             None => Err(err(
                 path,

@@ -172,7 +172,7 @@ fn merge_refuses_gaps_overlaps_and_incomplete_parts() {
     let all = scene.film.crop_rect();
     let p0 = part(&scene, &full, 0..4, all);
     let p1 = part(&scene, &full, 4..8, all);
-    let e = merged(&scene, &full, &[p0.clone()]).unwrap_err();
+    let e = merged(&scene, &full, std::slice::from_ref(&p0)).unwrap_err();
     assert!(e.contains("no part holds samples 4..8"), "{e}");
     let e = merged(&scene, &full, &[p0.clone(), p1.clone(), p1.clone()]).unwrap_err();
     assert!(e.contains("part1 and part2 both hold samples 4..8"), "{e}");
