@@ -44,8 +44,9 @@ fn say(msg: &str) {
     let _ = writeln!(std::io::stderr(), "{msg}");
 }
 
-/// `scontrol show job ID` fields of every record of that job (an array has one per task).
-fn job_states(conf: &str, id: &str) -> Vec<String> {
+/// `(JobId, ArrayTaskId, JobState)` of every record of job `id` from
+/// `scontrol show job` (an array has one record per task).
+fn job_records(conf: &str, id: &str) -> Vec<(String, String, String)> {
     let out = Command::new("timeout")
         .args(["10", "scontrol", "-o", "show", "job", id])
         .env("SLURM_CONF", conf)
@@ -54,11 +55,22 @@ fn job_states(conf: &str, id: &str) -> Vec<String> {
     String::from_utf8_lossy(&out.stdout)
         .lines()
         .filter_map(|l| {
-            l.split_whitespace()
-                .find_map(|f| f.strip_prefix("JobState="))
-                .map(str::to_string)
+            let field = |k: &str| {
+                l.split_whitespace()
+                    .find_map(|f| f.strip_prefix(k))
+                    .map(str::to_string)
+            };
+            Some((
+                field("JobId=")?,
+                field("ArrayTaskId=").unwrap_or_default(),
+                field("JobState=")?,
+            ))
         })
         .collect()
+}
+
+fn job_states(conf: &str, id: &str) -> Vec<String> {
+    job_records(conf, id).into_iter().map(|r| r.2).collect()
 }
 
 fn wait_for(conf: &str, id: &str, what: &str, logs: &Path) {
@@ -191,8 +203,15 @@ fn slurm_array_of_four_merges_to_the_single_render() {
     assert!(r.status.success(), "{}", String::from_utf8_lossy(&r.stderr));
     let merged = dir.join("merged.exr");
     let (hm, hs) = (sha256(&merged), sha256(&single));
+    let mut tasks = job_records(&cluster.conf, &render);
+    tasks.sort_by(|a, b| a.1.cmp(&b.1));
+    let tasks: Vec<String> = tasks
+        .iter()
+        .map(|(job, task, state)| format!("{render}_{task} = job {job} {state}"))
+        .collect();
     say(&format!(
-        "slurm: render array job {render} (4 tasks), merge job {merge}; merged.exr sha256 {hm}, single.exr sha256 {hs}"
+        "slurm: render array job {render} ({}), merge job {merge} (afterok); merged.exr sha256 {hm}, single.exr sha256 {hs}",
+        tasks.join(", ")
     ));
     assert_eq!(
         std::fs::read(&merged).unwrap(),
