@@ -210,7 +210,10 @@ fn merge_refuses_parts_of_other_renders_and_bad_sets() {
     assert!(!out.exists(), "nothing is written when merge refuses");
     // merge never writes a file it reads
     let e = fails(&["merge", s(&p1), s(&p2), "-o", s(&p2)]);
-    assert!(e.contains("one of the parts"), "{e}");
+    assert!(
+        e.contains("refusing to write") && e.contains("a part"),
+        "{e}"
+    );
     // splits that cannot be made
     let e = fails(&["render", s(&sc), "--pass", "5/8", "-o", s(&out)]);
     assert!(e.contains("at most 4 passes"), "{e}");

@@ -6,11 +6,11 @@
 //! its bytes (so no two different inputs concatenate alike):
 //! 1. the scene file and every file it includes, in reading order
 //!    ([`crate::xml::LoadedXml::files`]);
-//! 2. every asset: each string property of the scene tree that resolves,
-//!    as [`Props::path`](crate::xml::Props::path) resolves file names, to an
-//!    existing file (meshes, textures, environment maps, weaving drafts),
-//!    in document order, each file once; for a glTF file also the external
-//!    buffers and images it names;
+//! 2. every asset: the other files of
+//!    [`LoadedXml::input_files`](crate::xml::LoadedXml::input_files) (each
+//!    string property that names an existing file: meshes, textures,
+//!    environment maps, weaving drafts), in document order, each file once;
+//!    for a glTF file also the external buffers and images it names;
 //! 3. the `-D` defines, as `name=value` in their order;
 //! 4. the options, as `name=value` pairs given by the caller (the sampler,
 //!    sample count and seed, the program version, ...).
@@ -22,7 +22,7 @@
 //! stricter.
 
 use crate::error::SceneError;
-use crate::xml::{self, LoadOptions, Node, Props, Value};
+use crate::xml::{self, LoadOptions};
 use sha2::{Digest, Sha256};
 use std::collections::HashSet;
 use std::io::Read;
@@ -56,13 +56,22 @@ pub fn identity(
         hash_file(&mut hasher, "xml", f)?;
         files.push(f.clone());
     }
-    let mut assets = Vec::new();
-    let mut seen_nodes = HashSet::new();
-    let mut seen_files = HashSet::new();
-    collect_assets(&loaded.root, &mut seen_nodes, &mut seen_files, &mut assets);
-    for f in &assets {
-        hash_file(&mut hasher, "asset", f)?;
-        files.push(f.clone());
+    let mut seen: HashSet<PathBuf> = files.iter().map(|f| canonical(f)).collect();
+    for f in loaded.input_files() {
+        let mut found = vec![f];
+        if found[0]
+            .extension()
+            .and_then(|e| e.to_str())
+            .is_some_and(|e| e.eq_ignore_ascii_case("gltf"))
+        {
+            found.extend(gltf_uris(&found[0]));
+        }
+        for f in found {
+            if seen.insert(canonical(&f)) {
+                hash_file(&mut hasher, "asset", &f)?;
+                files.push(f);
+            }
+        }
     }
     for (name, value) in defines {
         let line = format!("{name}={value}");
@@ -112,42 +121,8 @@ fn hash_file(h: &mut Sha256, tag: &str, path: &Path) -> Result<(), SceneError> {
     Ok(())
 }
 
-fn collect_assets(
-    node: &Node,
-    seen_nodes: &mut HashSet<*const Node>,
-    seen_files: &mut HashSet<PathBuf>,
-    out: &mut Vec<PathBuf>,
-) {
-    if !seen_nodes.insert(node as *const Node) {
-        return;
-    }
-    let props = Props::new(node);
-    for p in &node.props {
-        if !matches!(p.value, Value::String(_)) {
-            continue;
-        }
-        let Ok(Some(path)) = props.path(&p.name) else {
-            continue;
-        };
-        if !path.is_file() {
-            continue;
-        }
-        let mut found = vec![path];
-        if let Some(ext) = found[0].extension().and_then(|e| e.to_str()) {
-            if ext.eq_ignore_ascii_case("gltf") {
-                found.extend(gltf_uris(&found[0]));
-            }
-        }
-        for f in found {
-            let key = f.canonicalize().unwrap_or_else(|_| f.clone());
-            if seen_files.insert(key) {
-                out.push(f);
-            }
-        }
-    }
-    for c in &node.children {
-        collect_assets(&c.node, seen_nodes, seen_files, out);
-    }
+fn canonical(p: &Path) -> PathBuf {
+    p.canonicalize().unwrap_or_else(|_| p.to_path_buf())
 }
 
 /// The external files (buffers, images) a `.gltf` names; `data:` URIs are

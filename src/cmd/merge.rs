@@ -31,15 +31,9 @@ pub struct MergeArgs {
 
 /// Runs `fabricgen merge`.
 pub fn run(args: &MergeArgs) -> Result<()> {
-    let out_canon = args.output.canonicalize().ok();
-    for p in &args.parts {
-        if out_canon.is_some() && p.canonicalize().ok() == out_canon {
-            bail!(
-                "-o {}: that is one of the parts; merge never writes a file it reads",
-                args.output.display()
-            );
-        }
-    }
+    let inputs: Vec<super::outputs::Named> =
+        args.parts.iter().map(|p| ("a part", p.as_path())).collect();
+    super::outputs::refuse_overwrite(&inputs, &[("the merged image", args.output.as_path())])?;
     match args
         .output
         .extension()

@@ -6,6 +6,7 @@ pub mod generate;
 pub mod info;
 pub mod maps;
 pub mod merge;
+pub mod outputs;
 pub mod render;
 pub mod similarity;
 pub mod task;

@@ -1,9 +1,11 @@
-//! `fabricgen render SCENE.xml [-o OUT.exr|OUT.png] [-D name=value]... [--spp N] [--sampler NAME] [-t THREADS] [--seed S]
+//! `fabricgen render SCENE.xml [-o OUT.exr|OUT.png] [-D name=value]... [-s SENSOR] [--spp N] [--sampler NAME] [-t THREADS] [--seed S]
 //! [--pass K/N|auto] [--tile K/N|auto | --crop X,Y,W,H] [--resume FILE] [--checkpoint-every MINUTES]`
 //!
 //! Mitsuba's command-line conventions: `-D` overrides a `<default>` of the
-//! scene; without `-o` the image is written next to the scene as
-//! `<scene>.exr`. The output type follows the extension: EXR is linear
+//! scene; `-s`/`--sensor N` renders the scene's sensor N, counted from 0 in
+//! file order (default 0, as `mitsuba -s N`); without `-o` the image is
+//! written next to the scene as `<scene>.exr`. The output may not be the
+//! scene or any file the scene reads (see [`super::outputs`]). The output type follows the extension: EXR is linear
 //! float RGB, PNG is sRGB-encoded 8-bit. `--sampler` replaces the scene's
 //! sampler (`independent`, `stratified`, `multijitter`, `ldsampler` or our
 //! `zsobol`; the jittered ones jitter); the sample count is rounded as that
@@ -29,8 +31,11 @@
 //!   (to `OUT`, or to `OUT.partial.exr` when `OUT` is a PNG) and exits with
 //!   130 or 143; a second signal exits at once. `--resume FILE` continues
 //!   such a file to the full count, again bit for bit what an uninterrupted
-//!   render gives; FILE may be `OUT` itself (the usual case: it is replaced
-//!   only when the new file is complete on disk).
+//!   render gives. FILE may be `OUT` itself, the one case where a command
+//!   writes a file it reads: the state is the render's own output, being
+//!   continued, and it is replaced (atomically) only by a state of the same
+//!   render with more samples, so it is never lost or damaged; this is what
+//!   a requeued scheduler task does.
 //! - `--checkpoint-every MINUTES` writes that state at most every MINUTES,
 //!   through a temporary file and a rename, so the last one survives a
 //!   SIGKILL or a crash and `--resume` takes it.
@@ -60,6 +65,9 @@ pub struct RenderArgs {
     /// Override a scene `<default>`: `-D spp=64`.
     #[arg(short = 'D', value_name = "NAME=VALUE")]
     pub defines: Vec<String>,
+    /// The sensor to render: its index among the scene's sensors in file order.
+    #[arg(short = 's', long, default_value_t = 0)]
+    pub sensor: usize,
     /// Samples per pixel (overrides the scene's sampler).
     #[arg(long)]
     pub spp: Option<u32>,
@@ -114,6 +122,31 @@ pub fn parse_crop(s: &str) -> Result<Rect, String> {
         [_, _, _, _] => Err(format!("{s:?}: the width and height must be at least 1")),
         _ => Err(format!("{s:?}: expected X,Y,W,H (four whole numbers)")),
     }
+}
+
+/// Fails when an output is the scene or a file the scene reads.
+fn refuse_overwriting_inputs(
+    scene: &Path,
+    defines: &[(String, String)],
+    outputs: &[super::outputs::Named],
+) -> Result<()> {
+    let opts = renderer::xml::LoadOptions {
+        defines: defines.to_vec(),
+    };
+    let inputs = renderer::xml::load_file(scene, &opts)?.input_files();
+    let named: Vec<super::outputs::Named> = inputs
+        .iter()
+        .enumerate()
+        .map(|(i, p)| {
+            let what = if i == 0 {
+                "the scene"
+            } else {
+                "a file the scene reads"
+            };
+            (what, p.as_path())
+        })
+        .collect();
+    super::outputs::refuse_overwrite(&named, outputs)
 }
 
 /// Parses `-D name=value` pairs.
@@ -324,11 +357,13 @@ fn resumed_state(file: &Path, info: &RenderInfo, scene: &Scene, job: &Job) -> Re
 pub fn render_info(
     scene_path: &Path,
     defines: &[(String, String)],
+    sensor: usize,
     kind: SamplerKind,
     spp: u32,
     seed: u64,
 ) -> Result<RenderInfo> {
     let options = vec![
+        ("sensor".to_string(), sensor.to_string()),
         ("sampler".to_string(), render_file::sampler_text(kind)),
         ("spp".to_string(), spp.to_string()),
         ("seed".to_string(), seed.to_string()),
@@ -409,15 +444,18 @@ pub fn run(args: &RenderArgs) -> Result<()> {
             output.display()
         ),
     }
-    if output == args.scene {
-        bail!("output {}: that is the scene file", output.display());
+    let state_file = state_path(&output);
+    let mut outputs = vec![("the output image", output.as_path())];
+    if state_file != output {
+        outputs.push(("the interrupted render's state", state_file.as_path()));
     }
+    refuse_overwriting_inputs(&args.scene, &defines, &outputs)?;
     let pool = rayon::ThreadPoolBuilder::new()
         .num_threads(args.threads.unwrap_or(0))
         .build()
         .context("creating the thread pool")?;
     // Scene errors name their file, line and column themselves.
-    let loaded = renderer::loader::load_scene(&args.scene, &defines)?;
+    let loaded = renderer::loader::load_scene_sensor(&args.scene, &defines, args.sensor)?;
     for w in &loaded.warnings {
         eprintln!("{w}");
     }
@@ -433,12 +471,11 @@ pub fn run(args: &RenderArgs) -> Result<()> {
     }
     let seed = args.seed.unwrap_or(scene.sampler.seed);
     let job = job_of(scene, kind, spp, seed, &split)?;
-    let info = render_info(&args.scene, &defines, kind, spp, seed)?;
+    let info = render_info(&args.scene, &defines, args.sensor, kind, spp, seed)?;
     let part = PartInfo {
         samples: job.samples.clone(),
         region: job.region,
     };
-    let state_file = state_path(&output);
     let state = match &args.resume {
         Some(f) => resumed_state(f, &info, scene, &job)?,
         None => RenderState::new(scene, &job),

@@ -10,6 +10,8 @@
 # Needs Debian's slurm-wlm and munge (.ci/run installs them) and root, as
 # slurmd must start jobs as their user.
 set -uo pipefail
+# the daemons live in sbin, which a clean environment's PATH may lack
+export PATH="$PATH:/usr/sbin:/sbin"
 
 cmd=${1:-}
 dir=${2:-}

@@ -125,7 +125,7 @@ struct Parser {
     /// Folder of the top-level file.
     root_dir: PathBuf,
     warnings: Vec<Warning>,
-    /// Every XML file read, the top-level one first, then includes in reading order.
+    /// Every file read, top-level first.
     files: Vec<PathBuf>,
 }
 
@@ -590,12 +590,14 @@ impl Parser {
         }
         let text = std::fs::read_to_string(&path)
             .map_err(|e| SceneError::io(Some(elem.loc.clone()), &path, e))?;
-        self.files.push(path.clone());
         let inc_ctx = FileCtx {
             file: Arc::new(path.clone()),
             doc_dir: parent_dir(&path),
         };
         self.include_stack.push(canon);
+        if !self.files.contains(&path) {
+            self.files.push(path.clone());
+        }
         let name = elem.attr("name").map(str::to_string);
         let result = self.document(&text, &inc_ctx, Some((parent, name, elem.loc.clone())));
         self.include_stack.pop();
