@@ -69,7 +69,9 @@ fn sensor_n_is_the_nth_in_file_order() {
     std::fs::write(d.join("only0.xml"), scene(&[s0])).unwrap();
     std::fs::write(d.join("only1.xml"), scene(&[s1])).unwrap();
 
-    let read = |p: &Path| std::fs::read(p).unwrap();
+    // the pixels, bit for bit (the EXR headers differ: each names the
+    // identity of its own scene file)
+    let read = |p: &Path| renderer::image::Image::read(p, false).unwrap();
     for (args, alone, size) in [
         (vec![], "only0.xml", (12, 8)),
         (vec!["--sensor", "0"], "only0.xml", (12, 8)),
