@@ -18,6 +18,9 @@ struct Cli {
 enum Command {
     /// Render a Mitsuba 3 XML scene to EXR (linear) or PNG (sRGB).
     Render(cmd::render::RenderArgs),
+    /// Merge the parts of a split render (render --pass/--tile/--crop) into
+    /// the image a single render gives, bit for bit.
+    Merge(cmd::merge::MergeArgs),
     /// Compare with Mitsuba 3 (SCENE.xml --mitsuba) or two images: a
     /// noise-aware verdict (consistent or differs), figures and a report.
     Compare(cmd::compare::CompareArgs),
@@ -46,6 +49,7 @@ fn main() -> ExitCode {
     let cli = Cli::from_arg_matches(&matches).unwrap_or_else(|e| e.exit());
     let result = match &cli.command {
         Command::Render(a) => cmd::render::run(a),
+        Command::Merge(a) => cmd::merge::run(a),
         Command::Compare(a) => match cmd::compare::run(a) {
             Ok(code) => return code,
             Err(e) => Err(e),
@@ -59,6 +63,10 @@ fn main() -> ExitCode {
     match result {
         Ok(()) => ExitCode::SUCCESS,
         Err(e) => {
+            if let Some(i) = e.downcast_ref::<cmd::render::Interrupted>() {
+                // the render said what it wrote; exit as the signal asks (130, 143)
+                return ExitCode::from((128 + i.signal).clamp(1, 255) as u8);
+            }
             eprintln!("error: {e:#}");
             ExitCode::from(1)
         }
