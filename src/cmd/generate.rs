@@ -5,7 +5,7 @@
 //! reason), `DIR/albedo.png` (sRGB, tileable), `DIR/cloth_draped.obj` (the
 //! generated draped cloth) and `DIR/scene.xml` (the fabric on the draped
 //! cloth and a flat swatch, lights, and two cameras: the close-up is sensor
-//! 0, the full view sensor 1; see `fabric::generate::scene_xml`).
+//! 0, the full view sensor 1; see `fabric_generate::scene_xml`).
 //!
 //! `--mesh MESH` drapes the fabric on an existing mesh instead (`.obj`,
 //! `.ply`, `.gltf` or `.glb`, with texture coordinates: the weave is mapped
@@ -21,7 +21,7 @@
 //!
 //! Every output goes under DIR. The command refuses, before writing
 //! anything, to write over one of its inputs (`--image`, `--mesh`): see
-//! [`super::outputs`]. The generator itself is `fabric::generate::generate`;
+//! [`super::outputs`]. The generator itself is `fabric_generate::generate`;
 //! its real-draft collection is compiled into the program, so the files
 //! written do not depend on the working directory.
 //!
@@ -40,7 +40,7 @@ use super::outputs::{refuse_overwrite, Named};
 use crate::cmd::task::{self, Share, ShareArg};
 use anyhow::{bail, Context, Result};
 use clap::{Args, ValueEnum};
-use fabric::generate::{self, albedo::Photo, llm::LlmConfig, scene_xml};
+use fabric_generate::{self as generate, albedo::Photo, llm::LlmConfig, scene_xml};
 use renderer::image::write_atomic;
 use std::path::{Component, Path, PathBuf};
 use std::time::Duration;
@@ -333,6 +333,12 @@ fn generate_one(prompt: &str, dir: &Path, args: &GenerateArgs) -> Result<()> {
         if files.mesh.contains('$') {
             bail!(
                 "--mesh {}: a `$` in the path would be read as a scene variable",
+                m.display()
+            );
+        }
+        if !generate::xml::representable(&files.mesh) {
+            bail!(
+                "--mesh {}: the path holds a control character, which an XML scene cannot name",
                 m.display()
             );
         }
