@@ -1,9 +1,11 @@
 //! No command writes to a file it was given to read: `render -o` naming the
-//! scene or a file the scene reads, `draft --wif`/`--png` naming the input
-//! WIF, `maps -o` naming the input WIF (or a folder where a map would land
-//! on it). Each is refused with an error naming both paths, also when the
-//! path is spelt through `..`, and the input keeps its bytes. (`generate
-//! --mesh` and `--image`: `tests/generate_cli.rs`.)
+//! scene or a file the scene reads (also given as the `--resume` state),
+//! `draft --wif`/`--png` naming the input WIF, `maps -o` naming the input
+//! WIF (or a folder where a map would land on it). Each is refused with an
+//! error naming both paths, also when the path is spelt through `..`, and
+//! the input keeps its bytes. (`generate --mesh` and `--image`:
+//! `tests/generate_cli.rs`; `render --resume FILE -o FILE`, the one file a
+//! command reads and writes: `tests/render_split.rs`.)
 
 use std::path::{Path, PathBuf};
 use std::process::Command;
@@ -69,6 +71,21 @@ fn render_refuses_to_write_over_the_scene_or_what_it_reads() {
     );
     // without -o the output is <scene>.exr: here the scene itself
     refused(&["render", s], &scene, xml.as_bytes());
+    // `--resume FILE -o FILE` continues a render's own state in place (the
+    // one exception, tests/render_split.rs); a file the scene reads is no
+    // such state and stays refused
+    refused(
+        &[
+            "render",
+            s,
+            "--resume",
+            &via("tex.png"),
+            "-o",
+            &via("tex.png"),
+        ],
+        &tex,
+        &tex_bytes,
+    );
     // an output that is no input renders
     let out = d.join("out.exr");
     let o = run(&["render", s, "-q", "--spp", "1", "-o", out.to_str().unwrap()]);
