@@ -37,6 +37,9 @@ fn set_limits(given: &[String]) -> anyhow::Result<()> {
 enum Command {
     /// Render a Mitsuba 3 XML scene to EXR (linear) or PNG (sRGB).
     Render(cmd::render::RenderArgs),
+    /// Merge the parts of a split render (render --pass/--tile/--crop) into
+    /// the image a single render gives, bit for bit.
+    Merge(cmd::merge::MergeArgs),
     /// Compare with Mitsuba 3 (SCENE.xml --mitsuba) or two images: a
     /// noise-aware verdict (consistent or differs), figures and a report.
     Compare(cmd::compare::CompareArgs),
@@ -69,6 +72,7 @@ fn main() -> ExitCode {
     }
     let result = match &cli.command {
         Command::Render(a) => cmd::render::run(a),
+        Command::Merge(a) => cmd::merge::run(a),
         Command::Compare(a) => match cmd::compare::run(a) {
             Ok(code) => return code,
             Err(e) => Err(e),
@@ -82,6 +86,10 @@ fn main() -> ExitCode {
     match result {
         Ok(()) => ExitCode::SUCCESS,
         Err(e) => {
+            if let Some(i) = e.downcast_ref::<cmd::render::Interrupted>() {
+                // the render said what it wrote; exit as the signal asks (130, 143)
+                return ExitCode::from((128 + i.signal).clamp(1, 255) as u8);
+            }
             eprintln!("error: {e:#}");
             ExitCode::from(1)
         }

@@ -441,8 +441,8 @@ fn targets() -> Vec<Target> {
             ],
             run: Box::new(|b| {
                 if let Ok(s) = std::str::from_utf8(b) {
-                    let vocab = fabric::generate::colors::Vocabulary::embedded();
-                    let _ = fabric::generate::llm::parse_reply(s, &vocab);
+                    let vocab = fabric_generate::colors::Vocabulary::embedded();
+                    let _ = fabric_generate::llm::parse_reply(s, &vocab);
                 }
             }),
         },
@@ -459,14 +459,14 @@ fn targets() -> Vec<Target> {
             .collect(),
             run: Box::new(|b| {
                 let text = String::from_utf8_lossy(b);
-                let opts = fabric::generate::Options {
+                let opts = fabric_generate::Options {
                     albedo_size: 8,
                     ..Default::default()
                 };
-                let g = fabric::generate::generate(&text, &opts);
+                let g = fabric_generate::generate(&text, &opts);
                 // The scene written for any prompt must load (the XML layer).
-                let files = fabric::generate::scene_xml::SceneFiles::default();
-                let xml = fabric::generate::scene_xml::scene_xml(&g, &files);
+                let files = fabric_generate::scene_xml::SceneFiles::default();
+                let xml = fabric_generate::scene_xml::scene_xml(&g, &files);
                 if let Err(e) =
                     renderer::xml::load_str(&xml, "scene.xml".as_ref(), &Default::default())
                 {

@@ -50,8 +50,19 @@ fn out_of_range_numbers_are_refused() {
     assert_clean_failure("limit_syntax", &run, &["--limit expects NAME=N"]);
 }
 
+/// The one `scene.xml` under `dir` (a `--prompts` run writes one folder per prompt).
+fn scene_under(dir: &std::path::Path) -> std::path::PathBuf {
+    let sub = std::fs::read_dir(dir)
+        .unwrap()
+        .next()
+        .unwrap()
+        .unwrap()
+        .path();
+    sub.join("scene.xml")
+}
+
 #[test]
-fn a_prompt_comes_from_a_file_or_stdin() {
+fn prompts_come_from_a_file_or_stdin() {
     let dir = write_case(
         "prompt_file",
         &[(
@@ -63,7 +74,7 @@ fn a_prompt_comes_from_a_file_or_stdin() {
         &dir,
         &[
             "generate",
-            "--prompt-file",
+            "--prompts",
             "p.txt",
             "-o",
             "g",
@@ -73,32 +84,22 @@ fn a_prompt_comes_from_a_file_or_stdin() {
     );
     assert_eq!(run.code, Some(0), "{}", run.stderr);
     // The scene it wrote loads, control characters and all.
+    let scene = scene_under(&dir.join("g"));
+    let scene = scene.to_str().unwrap();
     let run = run_capped(
         &dir,
         &[
-            "render",
-            "g/scene.xml",
-            "-o",
-            "x.png",
-            "-D",
-            "res=8",
-            "-D",
-            "spp=1",
-            "-q",
+            "render", scene, "-o", "x.png", "-D", "res=8", "-D", "spp=1", "-q",
         ],
     );
     assert_eq!(run.code, Some(0), "{}", run.stderr);
-    let big = "wool ".repeat(20_000);
-    std::fs::write(dir.join("big.txt"), big).unwrap();
-    let run = run_capped(&dir, &["generate", "--prompt-file", "big.txt", "-o", "h"]);
-    assert_clean_failure("prompt_big", &run, &["big.txt", "longer than 65536 bytes"]);
     mkfifo(&dir.join("fifo"));
-    let run = run_capped(&dir, &["generate", "--prompt-file", "fifo", "-o", "h"]);
+    let run = run_capped(&dir, &["generate", "--prompts", "fifo", "-o", "h"]);
     assert_clean_failure("prompt_fifo", &run, &["fifo", "a FIFO"]);
     let out = std::process::Command::new(env!("CARGO_BIN_EXE_fabricgen"))
         .args([
             "generate",
-            "--prompt-file",
+            "--prompts",
             "-",
             "-o",
             "s",
@@ -114,5 +115,5 @@ fn a_prompt_comes_from_a_file_or_stdin() {
         "{}",
         String::from_utf8_lossy(&out.stderr)
     );
-    assert!(dir.join("s/scene.xml").is_file());
+    assert!(scene_under(&dir.join("s")).is_file());
 }

@@ -1,0 +1,586 @@
+//! From prompt words to a weave: the family, its numbers and the draft.
+//!
+//! Rules (`docs/fabric-knowledge.md` sections 2, 3 and 8), in the order
+//! [`choose`] applies them:
+//! 1. a fabric name (`denim`, `gabardine`, `oxford`, `taffeta`...) picks its
+//!    row of the fabric table, which gives the weave and the defaults for
+//!    fibre and colours ([`crate::fabrics`]);
+//! 2. numbers and hand words are read ([`Numbers`]);
+//! 3. a structure word (`twill`, `satin`, `herringbone`, `basket`,
+//!    `waffle`... [`STRUCTURE_WORDS`], most specific first) overrides the
+//!    fabric's weave; crepe with silk is the crepe-yarn plain weave
+//!    (section 8);
+//! 4. without one: a/b numbers mean a twill, a named fabric its weave, a
+//!    tartan or glen check a 2/2 twill, and nothing at all plain weave, the
+//!    maximum-interlacement default;
+//! 5. the numbers refine the family's library weave; numbers that would
+//!    break the 16 x 16 target or the family's rules (a satin move not
+//!    coprime to n) are replaced by the nearest valid ones and the change is
+//!    reported;
+//! 6. the draft is built (the crepe family by the seeded search of
+//!    [`fabric::weaves::crepe`]) and checked; one that does not fit 16 x 16
+//!    or breaks a rule is replaced by plain weave, with the reason.
+//!
+//! Structures a binary 16 x 16 draft cannot hold (velvet, corduroy, terry,
+//! leno, jacquard, damask) get the stand-in of section 3
+//! ([`crate::fabrics::NamedFabric::stand_in`]).
+
+use crate::fabrics::{named_fabric, NamedFabric};
+use crate::family::Family;
+use crate::numbers::Numbers;
+use crate::prompt::Prompt;
+use crate::DraftSource;
+use fabric::rules::check_with;
+use fabric::weaves::{satin, Direction, Weave};
+use fabric::Draft;
+
+/// What the weave choice decided.
+#[derive(Clone, Debug)]
+pub struct WeaveChoice {
+    /// Family.
+    pub family: Family,
+    /// Where the draft comes from: a library weave or the crepe search.
+    pub source: DraftSource,
+    /// The draft (within 16 x 16, rules checked).
+    pub draft: Draft,
+    /// The named fabric, if one was recognised.
+    pub fabric: Option<&'static NamedFabric>,
+    /// Reasons, in the order the decisions were taken.
+    pub reasons: Vec<String>,
+}
+
+/// Structure words and the family each names, most specific first: every
+/// group's first unused word is marked; the first group found names the
+/// family.
+pub const STRUCTURE_WORDS: &[(&[&str], Family)] = &[
+    (
+        &[
+            "houndstooth",
+            "hounds-tooth",
+            "dogtooth",
+            "puppytooth",
+            "pied-de-poule",
+        ],
+        Family::Houndstooth,
+    ),
+    (&["herringbone", "chevron-twill"], Family::Herringbone),
+    (
+        &[
+            "birdseye",
+            "bird's-eye",
+            "birds-eye",
+            "goose-eye",
+            "diamond",
+            "diamonds",
+            "diaper",
+        ],
+        Family::Diamond,
+    ),
+    (
+        &["chevron", "point", "zigzag", "zig-zag"],
+        Family::PointTwill,
+    ),
+    (&["broken"], Family::BrokenTwill),
+    (&["sateen"], Family::Sateen),
+    (&["satin"], Family::Satin),
+    (&["waffle", "honeycomb"], Family::Waffle),
+    (&["huck", "huckaback"], Family::Huck),
+    (&["overshot", "coverlet"], Family::Overshot),
+    (&["monk's", "monks"], Family::MonksBelt),
+    (&["crepe", "crêpe", "crape"], Family::Crepe),
+    (
+        &["basket", "hopsack", "panama", "matt", "basketweave"],
+        Family::Basket,
+    ),
+    (&["rib", "ribbed", "repp", "rep"], Family::Rib),
+    (&["twill", "twilled", "twills"], Family::Twill),
+    (&["plain", "tabby"], Family::Plain),
+];
+
+/// Diamond words that mean the 6 x 6 birdseye.
+const BIRDSEYE_WORDS: &[&str] = &["birdseye", "bird's-eye", "birds-eye", "diaper"];
+
+/// Words that make a crepe the crepe-yarn plain weave (section 8).
+const SILK_WORDS: &[&str] = &["silk", "chine", "chiffon", "georgette"];
+
+/// Check words woven in 2/2 twill (section 2).
+const CHECK_WORDS: &[&str] = &["tartan", "plaid", "glen", "prince"];
+
+/// What the structure words named.
+#[derive(Clone, Copy, Debug, Default)]
+struct Structure {
+    /// The family of the first group found.
+    family: Option<Family>,
+    /// A birdseye word.
+    birdseye: bool,
+    /// `goose-eye`, or `goose` and `eye`.
+    goose: bool,
+}
+
+/// Chooses the weave for the prompt. `seed` drives the crepe search.
+pub fn choose(p: &mut Prompt, seed: u64) -> WeaveChoice {
+    let fabric = named_fabric(p);
+    let nums = Numbers::read(p);
+    let mut reasons = Vec::new();
+    let structure = structure_words(p);
+    let named = crepe_with_silk(p, structure.family, &mut reasons);
+    let fabric_weave = fabric.and_then(|f| fabric::spec::parse_weave(f.weave).ok());
+    let family = family_for(p, named, fabric, fabric_weave.as_ref(), &nums, &mut reasons);
+    let refine = Refine {
+        nums: &nums,
+        fabric_weave: fabric_weave.as_ref(),
+    };
+    let weave = refine.weave(p, family, structure, &mut reasons);
+    let (source, draft, family) = build(weave, family, seed, &mut reasons);
+    if let DraftSource::Library(w) = &source {
+        reasons.push(format!(
+            "draft `{w}`, {} x {} repeat",
+            draft.width, draft.height
+        ));
+    }
+    WeaveChoice {
+        family,
+        source,
+        draft,
+        fabric,
+        reasons,
+    }
+}
+
+/// Marks the structure words of every group and reports what they named.
+fn structure_words(p: &mut Prompt) -> Structure {
+    let mut s = Structure::default();
+    for &(words, family) in STRUCTURE_WORDS {
+        if let Some(i) = p.find(words) {
+            s.birdseye |= BIRDSEYE_WORDS.contains(&p.word(i));
+            s.goose |= p.word(i) == "goose-eye";
+            p.mark(i..i + 1);
+            if family == Family::MonksBelt {
+                p.take(&["belt"]);
+            }
+            s.family.get_or_insert(family);
+        }
+    }
+    if p.find(&["goose"]).is_some() && p.find(&["eye"]).is_some() {
+        p.take(&["goose"]);
+        p.take(&["eye"]);
+        s.goose = true;
+        s.family.get_or_insert(Family::Diamond);
+    }
+    s
+}
+
+/// Crepe with silk is plain weave in high-twist crepe yarns (section 8);
+/// `crepe de chine` takes its words.
+fn crepe_with_silk(
+    p: &mut Prompt,
+    named: Option<Family>,
+    reasons: &mut Vec<String>,
+) -> Option<Family> {
+    let silk = SILK_WORDS
+        .iter()
+        .any(|w| p.tokens.iter().any(|t| t.text == *w));
+    if named != Some(Family::Crepe) || !silk {
+        return named;
+    }
+    reasons.push(
+        "crepe with silk: plain weave in high-twist crepe yarns (fabric-knowledge section 8)"
+            .into(),
+    );
+    if p.take(&["de"]) {
+        p.take(&["chine"]);
+    }
+    Some(Family::Plain)
+}
+
+/// The family: the one a structure word named, else what the numbers, the
+/// named fabric or a check word imply, else plain weave.
+fn family_for(
+    p: &Prompt,
+    named: Option<Family>,
+    fabric: Option<&NamedFabric>,
+    fabric_weave: Option<&Weave>,
+    nums: &Numbers,
+    reasons: &mut Vec<String>,
+) -> Family {
+    if let Some(f) = named {
+        reasons.push(format!("`{}` named in the prompt", f.name()));
+        return f;
+    }
+    match (fabric_weave, &nums.runs) {
+        (_, Some(r)) if r.len() >= 2 && r.len() % 2 == 0 && fabric.is_none() => {
+            reasons.push("a/b numbers without a structure word: a twill".into());
+            Family::Twill
+        }
+        (Some(w), _) => {
+            reasons.push(format!(
+                "{} (fabric-knowledge section 3)",
+                fabric.map_or("", |f| f.note)
+            ));
+            Family::of_weave(w)
+        }
+        _ if p
+            .tokens
+            .iter()
+            .any(|t| CHECK_WORDS.contains(&t.text.as_str())) =>
+        {
+            reasons.push(
+                "tartan and glen checks are woven in 2/2 twill (fabric-knowledge section 2)".into(),
+            );
+            Family::Twill
+        }
+        _ => {
+            reasons
+                .push("no weave named: plain weave, the default of maximum interlacement".into());
+            Family::Plain
+        }
+    }
+}
+
+/// Builds the draft of `weave` (`None`: the crepe search) and checks it
+/// against the family's limits; the family follows the weave built (a
+/// warp-faced `sateen` is a satin). A draft that does not fit 16 x 16 or
+/// breaks a rule, or a crepe search that finds none, gives plain weave and
+/// the reason.
+fn build(
+    weave: Option<Weave>,
+    family: Family,
+    seed: u64,
+    reasons: &mut Vec<String>,
+) -> (DraftSource, Draft, Family) {
+    let (source, built) = match weave {
+        Some(w) => {
+            let d = w.draft().ok();
+            (DraftSource::Library(w), d)
+        }
+        None => (
+            DraftSource::Crepe { seed },
+            fabric::weaves::crepe::crepe(seed),
+        ),
+    };
+    let family = match &source {
+        DraftSource::Library(w) => Family::of_weave(w),
+        _ => family,
+    };
+    match built {
+        Some(d) if d.width <= 16 && d.height <= 16 && check_with(&d, &family.limits()).is_ok() => {
+            (source, d, family)
+        }
+        None if source == (DraftSource::Crepe { seed }) => {
+            reasons.push(format!(
+                "the crepe search found no draft for seed {seed} within its budget: plain weave"
+            ));
+            plain()
+        }
+        _ => {
+            reasons.push(format!(
+                "the {} draft did not fit 16 x 16 or broke a weaving rule: plain weave",
+                family.name()
+            ));
+            plain()
+        }
+    }
+}
+
+/// Plain weave, the fallback of [`build`].
+fn plain() -> (DraftSource, Draft, Family) {
+    (
+        DraftSource::Library(Weave::Plain),
+        Weave::Plain.draft().unwrap_or_else(|_| unreachable!()),
+        Family::Plain,
+    )
+}
+
+/// The numbers of the prompt and the named fabric's weave, which refine a
+/// family into its library weave.
+struct Refine<'a> {
+    nums: &'a Numbers,
+    fabric_weave: Option<&'a Weave>,
+}
+
+impl Refine<'_> {
+    /// The library weave of `family` (`None` for the crepe search).
+    fn weave(
+        &self,
+        p: &mut Prompt,
+        family: Family,
+        s: Structure,
+        reasons: &mut Vec<String>,
+    ) -> Option<Weave> {
+        Some(match family {
+            Family::Plain => Weave::Plain,
+            Family::Basket => Weave::Basket(self.basket_size()),
+            Family::Oxford => Weave::Oxford,
+            Family::Rib => self.rib(p),
+            Family::Twill => self.twill(),
+            Family::BrokenTwill => self.broken_twill(),
+            Family::Herringbone => self.herringbone(reasons),
+            Family::PointTwill => Weave::PointTwill {
+                runs: self.twill_runs(&[2, 2]),
+            },
+            Family::Diamond if s.goose => Weave::GooseEye,
+            Family::Diamond if s.birdseye || self.nums.runs.is_none() => Weave::Birdseye,
+            Family::Diamond => Weave::Diamond {
+                runs: self.twill_runs(&[2, 2]),
+            },
+            Family::Satin | Family::Sateen => self.satin(family, reasons),
+            Family::Waffle => self.waffle(reasons),
+            Family::Huck => Weave::Huck,
+            Family::Houndstooth => {
+                let puppy = p.tokens.iter().any(|t| t.text == "puppytooth");
+                Weave::Houndstooth(if puppy { 2 } else { 4 })
+            }
+            Family::Overshot => Weave::Overshot([4, 2, 4, 2]),
+            Family::MonksBelt => Weave::MonksBelt(2),
+            Family::Crepe => return None,
+        })
+    }
+
+    /// The twill direction: written, else the named fabric's, else Z.
+    fn dir(&self) -> Direction {
+        self.nums.dir.unwrap_or(match self.fabric_weave {
+            Some(Weave::Twill { dir, .. }) => *dir,
+            _ => Direction::Z,
+        })
+    }
+
+    /// The named fabric's twill runs.
+    fn fabric_runs(&self) -> Option<Vec<usize>> {
+        match self.fabric_weave {
+            Some(Weave::Twill { runs, .. }) => Some(runs.clone()),
+            _ => None,
+        }
+    }
+
+    /// Written runs that make a twill within 8 threads, else the named
+    /// fabric's, else `default`.
+    fn twill_runs(&self, default: &[usize]) -> Vec<usize> {
+        match &self.nums.runs {
+            Some(r)
+                if r.len() % 2 == 0
+                    && r.iter().all(|&x| x >= 1)
+                    && r.iter().sum::<usize>() <= 8 =>
+            {
+                r.clone()
+            }
+            _ => self.fabric_runs().unwrap_or(default.to_vec()),
+        }
+    }
+
+    fn basket_size(&self) -> usize {
+        let n = self.nums;
+        n.runs
+            .as_ref()
+            .map(|r| r[0])
+            .or(n.harness)
+            .or(n.bare)
+            .unwrap_or(2)
+            .clamp(2, 8)
+    }
+
+    /// Warp rib unless `weft` is written; a named fabric's warp rib unless
+    /// a number is.
+    fn rib(&self, p: &mut Prompt) -> Weave {
+        let n = self.nums;
+        let k = n
+            .harness
+            .or(n.bare)
+            .or(n.runs.as_ref().map(|r| r[0]))
+            .unwrap_or(2)
+            .clamp(2, 8);
+        if p.take(&["weft"]) {
+            return Weave::WeftRib(k);
+        }
+        p.take(&["warp"]);
+        match self.fabric_weave {
+            Some(w @ Weave::WarpRib(_)) if n.harness.is_none() && n.bare.is_none() => w.clone(),
+            _ => Weave::WarpRib(k),
+        }
+    }
+
+    /// `weft-faced` turns a warp-faced run pair around.
+    fn twill(&self) -> Weave {
+        let mut runs = self.twill_runs(&[2, 2]);
+        if let (Some(false), true) = (self.nums.warp_faced, runs[0] > runs[1]) {
+            runs.reverse();
+        }
+        Weave::Twill {
+            runs,
+            dir: self.dir(),
+        }
+    }
+
+    /// Runs summing to 4 (written, else the named fabric's, else 2/2).
+    fn broken_twill(&self) -> Weave {
+        let runs = match &self.nums.runs {
+            Some(r)
+                if r.len() == 2 && r.iter().sum::<usize>() == 4 && r.iter().all(|&x| x >= 1) =>
+            {
+                r.clone()
+            }
+            _ => self
+                .fabric_runs()
+                .filter(|r| r.iter().sum::<usize>() == 4)
+                .unwrap_or(vec![2, 2]),
+        };
+        Weave::BrokenTwill { runs }
+    }
+
+    /// The stripe is the harness number (default 8), at least the run sum,
+    /// at most 8 (two stripes within 16 ends).
+    fn herringbone(&self, reasons: &mut Vec<String>) -> Weave {
+        let runs = self.twill_runs(&[2, 2]);
+        let n: usize = runs.iter().sum();
+        let mut period = self.nums.harness.unwrap_or(8).max(n);
+        if 2 * period > 16 {
+            reasons.push(format!(
+                "herringbone stripe {period} would exceed 16 ends: 8"
+            ));
+            period = 8;
+        }
+        Weave::Herringbone { runs, period }
+    }
+
+    /// `n` ends (written, else 8 for satin, 5 for sateen) and move `m`
+    /// (written when valid, else the smallest valid: [`satin::default_move`]).
+    fn satin(&self, family: Family, reasons: &mut Vec<String>) -> Weave {
+        let warp_faced = self.nums.warp_faced.unwrap_or(family == Family::Satin);
+        let default_n = if family == Family::Satin { 8 } else { 5 };
+        let mut n = self.nums.harness.unwrap_or(default_n);
+        if !(5..=16).contains(&n) || satin::default_move(n).is_none() {
+            reasons.push(format!(
+                "no regular {n}-end satin within 16 (n = 4 and 6 have none): {default_n}-end"
+            ));
+            n = default_n;
+        }
+        let default_m = satin::default_move(n).unwrap_or(2);
+        let m = match self.nums.moves {
+            Some(m) if satin::invalid_move_reason(n, m).is_none() => m,
+            Some(m) => {
+                reasons.push(format!("move {m} is not valid for {n}-end satin (needs 1 < m < n-1, gcd(m, n) = 1): move {default_m}"));
+                default_m
+            }
+            None => default_m,
+        };
+        Weave::Satin { n, m, warp_faced }
+    }
+
+    /// 3..=9 shafts fit 16 x 16 ((2h - 2)^2); default 4.
+    fn waffle(&self, reasons: &mut Vec<String>) -> Weave {
+        let h = match self.nums.harness {
+            Some(h) if (3..=9).contains(&h) => h,
+            Some(h) => {
+                reasons.push(format!("waffle on {h} shafts exceeds 16 x 16: 4 shafts"));
+                4
+            }
+            None => 4,
+        };
+        Weave::Waffle(h)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn pick(s: &str) -> WeaveChoice {
+        choose(&mut Prompt::new(s), 1)
+    }
+
+    fn library(s: &str) -> Weave {
+        match pick(s).source {
+            DraftSource::Library(w) => w,
+            other => panic!("{s}: {other}"),
+        }
+    }
+
+    #[test]
+    fn numbers_refine_the_family() {
+        assert_eq!(
+            library("navy 3/1 twill, left-hand"),
+            Weave::Twill {
+                runs: vec![3, 1],
+                dir: Direction::S
+            }
+        );
+        assert_eq!(
+            library("5-harness satin"),
+            Weave::Satin {
+                n: 5,
+                m: 2,
+                warp_faced: true
+            }
+        );
+        assert_eq!(
+            library("8 shaft satin move 5"),
+            Weave::Satin {
+                n: 8,
+                m: 5,
+                warp_faced: true
+            }
+        );
+    }
+
+    #[test]
+    fn invalid_numbers_are_repaired_with_a_reason() {
+        let c = pick("satin 8-harness move 4");
+        assert_eq!(
+            c.source,
+            DraftSource::Library(Weave::Satin {
+                n: 8,
+                m: 3,
+                warp_faced: true
+            })
+        );
+        assert!(c.reasons.iter().any(|r| r.contains("move 4 is not valid")));
+        let c = pick("6-harness satin");
+        assert!(c.reasons.iter().any(|r| r.contains("n = 4 and 6")));
+    }
+
+    #[test]
+    fn fabric_names_structure_words_and_the_default() {
+        // the fabric's weave, then a structure word over it
+        assert_eq!(
+            library("denim"),
+            Weave::Twill {
+                runs: vec![3, 1],
+                dir: Direction::Z
+            }
+        );
+        assert_eq!(pick("denim").family, Family::Twill);
+        assert_eq!(pick("herringbone denim").family, Family::Herringbone);
+        assert_eq!(
+            pick("goose eye linen").source,
+            DraftSource::Library(Weave::GooseEye)
+        );
+        assert_eq!(pick("glen check wool").family, Family::Twill);
+        assert_eq!(pick("silk crepe de chine").family, Family::Plain);
+        // the crepe search, or plain weave with the reason where it finds none
+        for seed in 0..8 {
+            let c = choose(&mut Prompt::new("crepe"), seed);
+            match fabric::weaves::crepe::crepe(seed) {
+                Some(d) => {
+                    assert_eq!(
+                        (c.family, c.source),
+                        (Family::Crepe, DraftSource::Crepe { seed })
+                    );
+                    assert_eq!(c.draft, d);
+                }
+                None => {
+                    assert_eq!(
+                        (c.family, c.source),
+                        (Family::Plain, DraftSource::Library(Weave::Plain))
+                    );
+                    assert!(
+                        c.reasons.iter().any(|r| r.contains("found no draft")),
+                        "{:?}",
+                        c.reasons
+                    );
+                }
+            }
+        }
+        let c = pick("velvet");
+        assert!(c.fabric.is_some_and(|f| f.stand_in));
+        assert_eq!(pick("zxqv").source, DraftSource::Library(Weave::Plain));
+    }
+}
