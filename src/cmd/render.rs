@@ -468,6 +468,8 @@ pub fn run(args: &RenderArgs) -> Result<()> {
         outputs.push(("the interrupted render's state", state_file.as_path()));
     }
     refuse_overwriting_inputs(&args.scene, &defines, args.resume.as_deref(), &outputs)?;
+    // A missing folder or a read-only output is reported before the render.
+    super::atomic::check_output("the output image", &output)?;
     let pool = rayon::ThreadPoolBuilder::new()
         .num_threads(args.threads.unwrap_or(0))
         .build()

@@ -117,3 +117,35 @@ fn prompts_come_from_a_file_or_stdin() {
     );
     assert!(scene_under(&dir.join("s")).is_file());
 }
+
+#[test]
+fn output_problems_are_reported_before_the_render() {
+    // 2^24 samples per pixel would take minutes: the error must come first.
+    let s = scene("<shape type=\"sphere\"/>");
+    let dir = write_case("out_dir", &[("s.xml", s.as_bytes())]);
+    let run = run_capped(
+        &dir,
+        &[
+            "render",
+            "s.xml",
+            "--spp",
+            "16777216",
+            "-q",
+            "-o",
+            "missing/x.exr",
+        ],
+    );
+    assert_clean_failure("out_missing_dir", &run, &["missing", "does not exist"]);
+    std::fs::write(dir.join("ro.exr"), b"keep").unwrap();
+    let mut p = std::fs::metadata(dir.join("ro.exr")).unwrap().permissions();
+    p.set_readonly(true);
+    std::fs::set_permissions(dir.join("ro.exr"), p).unwrap();
+    let run = run_capped(
+        &dir,
+        &["render", "s.xml", "--spp", "16777216", "-q", "-o", "ro.exr"],
+    );
+    assert_clean_failure("out_read_only", &run, &["ro.exr", "read-only"]);
+    assert_eq!(std::fs::read(dir.join("ro.exr")).unwrap(), b"keep");
+    let run = run_capped(&dir, &["draft", "twill 2/2 Z", "--png", "missing/d.png"]);
+    assert_clean_failure("draft_missing_dir", &run, &["--png", "does not exist"]);
+}
