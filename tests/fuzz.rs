@@ -326,6 +326,10 @@ fn scene_seeds() -> Vec<Vec<u8>> {
 }
 
 fn targets() -> Vec<Target> {
+    // The tests of this file build the targets in parallel; their files are
+    // written once.
+    static SETUP: std::sync::Mutex<()> = std::sync::Mutex::new(());
+    let _guard = SETUP.lock().unwrap_or_else(|e| e.into_inner());
     let dir = work_dir("files");
     // Files the scene seeds name, next to the virtual scene path.
     std::fs::write(dir.join("m.obj"), QUAD_OBJ).unwrap();
