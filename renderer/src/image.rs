@@ -160,13 +160,9 @@ impl Image {
             .and_then(|e| e.to_str())
             .unwrap_or("")
             .to_ascii_lowercase();
-        let tmp = temp_sibling(path);
-        let result = match ext.as_str() {
-            "exr" => write_exr_file(&tmp, &ExrLayer::rgb(self)).map_err(|e| file_err(path, e)),
-            "png" => self
-                .to_srgb8()
-                .save_with_format(&tmp, image::ImageFormat::Png)
-                .map_err(|e| file_err(path, e)),
+        let png = match ext.as_str() {
+            "exr" => false,
+            "png" => true,
             _ => {
                 return Err(file_err(
                     path,
@@ -174,13 +170,16 @@ impl Image {
                 ))
             }
         };
-        match result {
-            Ok(()) => std::fs::rename(&tmp, path).map_err(|e| file_err(path, e)),
-            Err(e) => {
-                let _ = std::fs::remove_file(&tmp);
-                Err(e)
+        write_with(path, |tmp| {
+            if png {
+                self.to_srgb8()
+                    .save_with_format(tmp, image::ImageFormat::Png)
+                    .map_err(|e| e.to_string())
+            } else {
+                write_exr_file(tmp, &ExrLayer::rgb(self))
             }
-        }
+        })
+        .map_err(|e| file_err(path, e))
     }
 
     /// sRGB-encoded 8-bit copy (values clamped to `[0, 1]`).
@@ -248,14 +247,7 @@ impl ExrLayer {
 /// Writes `layer` to `path` through a temporary sibling and a rename (see
 /// [`ExrLayer`] for the encoding).
 pub fn write_exr(path: &Path, layer: &ExrLayer) -> Result<(), ImageError> {
-    let tmp = temp_sibling(path);
-    match write_exr_file(&tmp, layer) {
-        Ok(()) => std::fs::rename(&tmp, path).map_err(|e| file_err(path, e)),
-        Err(e) => {
-            let _ = std::fs::remove_file(&tmp);
-            Err(file_err(path, e))
-        }
-    }
+    write_with(path, |tmp| write_exr_file(tmp, layer)).map_err(|e| file_err(path, e))
 }
 
 /// Writes `layer` to `path` directly (the caller renames it into place).
@@ -326,15 +318,89 @@ pub fn write_exr_rgba(
     write_exr(path, &layer)
 }
 
-/// Writes `bytes` to `path` through a temporary sibling and a rename, so a
-/// reader never sees a half-written file and a failed write leaves none.
+/// Writes `bytes` to `path` through [`write_with`].
 pub fn write_atomic(path: &Path, bytes: &[u8]) -> std::io::Result<()> {
-    let tmp = temp_sibling(path);
-    let result = std::fs::write(&tmp, bytes).and_then(|()| std::fs::rename(&tmp, path));
+    write_with(path, |tmp| {
+        std::fs::write(tmp, bytes).map_err(|e| e.to_string())
+    })
+    .map_err(std::io::Error::other)
+}
+
+/// The one way every output file is written: `write` fills a temporary
+/// sibling `.NAME.PID.tmp.EXT` (same folder, so the rename is atomic; same
+/// extension, so encoders that choose the format by extension still do),
+/// which is synced and renamed over the output. A reader never sees half a
+/// file; a failed write leaves the old file as it was and no temporary file.
+/// A symbolic link as output is followed ([`resolve_link`]: its target is
+/// replaced, the link stays), and temporary siblings that a killed earlier
+/// run left for the same output (their process gone) are removed first.
+pub fn write_with(
+    path: &Path,
+    write: impl FnOnce(&Path) -> Result<(), String>,
+) -> Result<(), String> {
+    let dest = resolve_link(path);
+    remove_stale_temps(&dest);
+    let tmp = temp_sibling(&dest);
+    let result = write(&tmp).and_then(|()| {
+        std::fs::File::open(&tmp)
+            .and_then(|f| f.sync_all())
+            .map_err(|e| format!("syncing {}: {e}", tmp.display()))?;
+        std::fs::rename(&tmp, &dest)
+            .map_err(|e| format!("renaming {} to {}: {e}", tmp.display(), dest.display()))
+    });
     if result.is_err() {
         let _ = std::fs::remove_file(&tmp);
     }
     result
+}
+
+/// The path a write to `path` lands on: a symbolic link's target, else `path`.
+pub fn resolve_link(path: &Path) -> PathBuf {
+    let is_link = std::fs::symlink_metadata(path).is_ok_and(|m| m.file_type().is_symlink());
+    if is_link {
+        if let Ok(target) = std::fs::canonicalize(path) {
+            return target;
+        }
+    }
+    path.to_path_buf()
+}
+
+/// The folder a path is written in (`.` for a bare name).
+pub fn folder_of(path: &Path) -> &Path {
+    match path.parent() {
+        Some(d) if !d.as_os_str().is_empty() => d,
+        _ => Path::new("."),
+    }
+}
+
+/// Removes `.NAME.PID.tmp.EXT` siblings of `dest` whose process is gone
+/// (checked through `/proc`; nothing is removed where it does not exist).
+fn remove_stale_temps(dest: &Path) {
+    let (Some(name), Ok(entries)) = (dest.file_name(), std::fs::read_dir(folder_of(dest))) else {
+        return;
+    };
+    let prefix = format!(".{}.", name.to_string_lossy());
+    for e in entries.flatten() {
+        let file = e.file_name().to_string_lossy().into_owned();
+        let Some(rest) = file.strip_prefix(&prefix) else {
+            continue;
+        };
+        let Some((pid, tail)) = rest.split_once('.') else {
+            continue;
+        };
+        if !tail.starts_with("tmp") {
+            continue;
+        }
+        let Ok(pid) = pid.parse::<u32>() else {
+            continue;
+        };
+        if pid != std::process::id()
+            && !Path::new("/proc").join(pid.to_string()).exists()
+            && Path::new("/proc/self").exists()
+        {
+            let _ = std::fs::remove_file(e.path());
+        }
+    }
 }
 
 /// A temporary file name next to `path` (same directory, so rename is atomic).

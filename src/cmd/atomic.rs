@@ -6,7 +6,8 @@
 //!   exist and accept a new file (probed by creating and removing one), and
 //!   an existing output must be a file that is not read-only. A read-only
 //!   output is never replaced (rename would replace it without a word).
-//! * [`write_atomic`] writes through `.NAME.PID.tmp.EXT` beside the output
+//! * [`write_atomic`] writes through [`renderer::image::write_with`] (the one
+//!   writer of every output file, renders included): `.NAME.PID.tmp.EXT` beside the output
 //!   (same folder, so the rename is atomic; same extension, so encoders that
 //!   choose the format by extension still do), syncs it, and renames it. A
 //!   symbolic link as output is followed: its target is replaced (the link
@@ -14,21 +15,14 @@
 //!   left for the same output (their process no longer exists) are removed.
 
 use anyhow::{bail, Context, Result};
-use std::path::{Path, PathBuf};
-
-/// The folder a path is written in (`.` for a bare name).
-fn folder(path: &Path) -> &Path {
-    match path.parent() {
-        Some(d) if !d.as_os_str().is_empty() => d,
-        _ => Path::new("."),
-    }
-}
+use renderer::image::resolve_link;
+use std::path::Path;
 
 /// Fails, naming `what` and the path, when `path` cannot be written; call
 /// it before the work (see the module docs).
 pub fn check_output(what: &str, path: &Path) -> Result<()> {
     let dest = resolve_link(path);
-    let dir = folder(&dest);
+    let dir = renderer::image::folder_of(&dest);
     if !dir.is_dir() {
         bail!(
             "{what} {}: the folder {} does not exist",
@@ -59,53 +53,9 @@ pub fn check_output(what: &str, path: &Path) -> Result<()> {
     Ok(())
 }
 
-/// The path a write to `path` lands on: a symbolic link's target.
-fn resolve_link(path: &Path) -> PathBuf {
-    let is_link = std::fs::symlink_metadata(path).is_ok_and(|m| m.file_type().is_symlink());
-    if is_link {
-        if let Ok(target) = std::fs::canonicalize(path) {
-            return target;
-        }
-    }
-    path.to_path_buf()
-}
-
-/// The temporary sibling a write to `dest` goes through.
-pub fn temp_path(dest: &Path) -> PathBuf {
-    renderer::image::temp_sibling(dest)
-}
-
-/// Removes `.NAME.PID.tmp.EXT` siblings of `dest` whose process is gone.
-fn remove_stale_temps(dest: &Path) {
-    let (Some(name), Ok(entries)) = (dest.file_name(), std::fs::read_dir(folder(dest))) else {
-        return;
-    };
-    let prefix = format!(".{}.", name.to_string_lossy());
-    for e in entries.flatten() {
-        let file = e.file_name().to_string_lossy().into_owned();
-        let Some(rest) = file.strip_prefix(&prefix) else {
-            continue;
-        };
-        let Some((pid, tail)) = rest.split_once('.') else {
-            continue;
-        };
-        if !tail.starts_with("tmp") {
-            continue;
-        }
-        let Ok(pid) = pid.parse::<u32>() else {
-            continue;
-        };
-        if pid != std::process::id()
-            && !Path::new("/proc").join(pid.to_string()).exists()
-            && Path::new("/proc/self").exists()
-        {
-            let _ = std::fs::remove_file(e.path());
-        }
-    }
-}
-
 /// Writes `path` by calling `write` on a temporary sibling, then renaming
-/// it (see the module docs). The temporary file is removed on failure.
+/// it ([`renderer::image::write_with`], the one writer of every output); a
+/// note says when the output is a symbolic link whose target is replaced.
 pub fn write_atomic(path: &Path, write: impl FnOnce(&Path) -> Result<()>) -> Result<()> {
     let dest = resolve_link(path);
     if dest != path {
@@ -115,19 +65,19 @@ pub fn write_atomic(path: &Path, write: impl FnOnce(&Path) -> Result<()>) -> Res
             dest.display()
         );
     }
-    remove_stale_temps(&dest);
-    let tmp = temp_path(&dest);
-    let result = write(&tmp).and_then(|()| {
-        std::fs::File::open(&tmp)
-            .and_then(|f| f.sync_all())
-            .with_context(|| format!("syncing {}", tmp.display()))?;
-        std::fs::rename(&tmp, &dest)
-            .with_context(|| format!("renaming {} to {}", tmp.display(), dest.display()))
+    let mut error = None;
+    let result = renderer::image::write_with(&dest, |tmp| {
+        write(tmp).map_err(|e| {
+            let text = format!("{e:#}");
+            error = Some(e);
+            text
+        })
     });
-    if result.is_err() {
-        let _ = std::fs::remove_file(&tmp);
+    match (result, error) {
+        (Ok(()), _) => Ok(()),
+        (Err(_), Some(e)) => Err(e),
+        (Err(e), None) => bail!("writing {}: {e}", path.display()),
     }
-    result
 }
 
 /// [`write_atomic`] of bytes.
@@ -140,6 +90,7 @@ pub fn write_bytes(path: &Path, bytes: &[u8]) -> Result<()> {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use std::path::PathBuf;
 
     fn dir(name: &str) -> PathBuf {
         let d =

@@ -36,12 +36,12 @@
 //! names do not depend on the split. Every file is written to a temporary
 //! sibling and renamed, so an interrupted task leaves no half-written file.
 
+use super::atomic::write_bytes as write_atomic;
 use super::outputs::{refuse_overwrite, Named};
 use crate::cmd::task::{self, Share, ShareArg};
 use anyhow::{bail, Context, Result};
 use clap::{Args, ValueEnum};
 use fabric_generate::{self as generate, albedo::Photo, llm::LlmConfig, scene_xml};
-use renderer::image::write_atomic;
 use std::path::{Component, Path, PathBuf};
 use std::time::Duration;
 

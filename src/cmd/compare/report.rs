@@ -141,9 +141,7 @@ pub fn write(dir: &Path, r: &Report, inputs: &[Named]) -> Result<PathBuf> {
 }
 
 fn write_atomic(path: &Path, text: &str) -> Result<()> {
-    let tmp = renderer::image::temp_sibling(path);
-    std::fs::write(&tmp, text).with_context(|| format!("writing {}", tmp.display()))?;
-    std::fs::rename(&tmp, path).with_context(|| format!("writing {}", path.display()))
+    crate::cmd::atomic::write_bytes(path, text.as_bytes())
 }
 
 fn html(r: &Report, diff_scale: f32) -> String {
