@@ -39,6 +39,9 @@ pub struct Scene {
     pub shape_info: Vec<ShapeInfo>,
     /// Materials.
     pub materials: Vec<Material>,
+    /// Per material: whether its BSDF may let a ray straight through (a
+    /// null or delta-transmission lobe), so that shadow rays look at it.
+    pub passes: Vec<bool>,
     /// All emitters (area, point, environment).
     pub emitters: Vec<Emitter>,
     /// The environment emitter, if any.
@@ -69,6 +72,46 @@ impl Scene {
         self.accel.occluded(&self.shapes, ray)
     }
 
+    /// The transmittance of the segment `ray` (from `ray.o` to `ray.tmax`,
+    /// infinite for a direction): the product of the null transmission
+    /// ([`crate::bsdf::null_transmission`]) of every surface it crosses, for
+    /// the ray's direction, or 0 when it meets an opaque one or more than
+    /// `max_crossings` surfaces. With `max_crossings = 0` this is plain
+    /// visibility, as Mitsuba's `path` tests it.
+    pub fn transmittance(&self, ray: &Ray, max_crossings: u32) -> Rgb {
+        if !self.occluded(ray) {
+            return Rgb::ONE;
+        }
+        if max_crossings == 0 {
+            return Rgb::ZERO;
+        }
+        let mut ray = *ray;
+        let mut t = Rgb::ONE;
+        for _ in 0..max_crossings {
+            let Some(si) = self.intersect(&ray) else {
+                return t;
+            };
+            let m = self.shape_info[si.shape as usize].material as usize;
+            if !self.passes[m] {
+                return Rgb::ZERO;
+            }
+            t *= self.materials[m]
+                .bsdf(&si, -ray.d)
+                .null_transmission(-ray.d);
+            if !(t.max_element() > 0.0) {
+                return Rgb::ZERO;
+            }
+            let rest = ray.tmax - si.t;
+            ray = si.spawn_ray(ray.d);
+            ray.tmax = rest;
+        }
+        if self.occluded(&ray) {
+            Rgb::ZERO
+        } else {
+            t
+        }
+    }
+
     /// The area emitter of a hit shape.
     #[inline]
     pub fn emitter_of(&self, si: &SurfaceInteraction) -> Option<&Emitter> {
@@ -77,13 +120,15 @@ impl Scene {
             .map(|e| &self.emitters[e as usize])
     }
 
-    /// Samples an emitter uniformly, then a direction on it, and tests
-    /// visibility. The density includes the selection probability; the
-    /// weight is `L / pdf`. `None` when nothing is sampled or it is occluded.
+    /// Samples an emitter uniformly, then a direction on it, and finds the
+    /// shadow ray's [`Scene::transmittance`] through at most `max_crossings`
+    /// surfaces. The density includes the selection probability; the weight
+    /// is `L·T / pdf`. `None` when nothing is sampled or nothing arrives.
     pub fn sample_emitter_direction(
         &self,
         si: &SurfaceInteraction,
         u: Vec2,
+        max_crossings: u32,
     ) -> Option<(DirectionSample, Rgb)> {
         let n = self.emitters.len();
         if n == 0 {
@@ -103,10 +148,11 @@ impl Scene {
         } else {
             si.spawn_ray(ds.d)
         };
-        if self.occluded(&shadow) {
+        let t = self.transmittance(&shadow, max_crossings);
+        if !(t.max_element() > 0.0) {
             return None;
         }
-        Some((ds, weight))
+        Some((ds, weight * t))
     }
 
     /// The density of [`Scene::sample_emitter_direction`] for a point found by

@@ -118,6 +118,14 @@ impl BlendNode {
         (f0 * (1.0 - w) + f1 * w, p0 * (1.0 - w) + p1 * w)
     }
 
+    /// `(1 − w)·T_first + w·T_second` ([`crate::bsdf::null_transmission`]).
+    #[inline]
+    pub fn null_transmission(&self, tree: &HitTree, wo: Vec3) -> Rgb {
+        let w = self.weight;
+        tree.null_transmission(self.first, wo) * (1.0 - w)
+            + tree.null_transmission(self.second, wo) * w
+    }
+
     /// One child sampled, the sample's pdf and weight those of the mixture.
     #[inline]
     pub fn sample(&self, tree: &HitTree, wo: Vec3, u1: f32, u: Vec2) -> Option<BsdfSample> {

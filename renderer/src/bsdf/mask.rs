@@ -77,6 +77,12 @@ impl MaskNode {
         (f * self.opacity, p * self.opacity)
     }
 
+    /// `(1 − opacity) + opacity·T_nested` ([`crate::bsdf::null_transmission`]).
+    #[inline]
+    pub fn null_transmission(&self, tree: &HitTree, wo: Vec3) -> Rgb {
+        Rgb::splat(1.0 - self.opacity) + tree.null_transmission(self.nested, wo) * self.opacity
+    }
+
     /// Pass through with probability `1 − opacity`, else the nested BSDF.
     #[inline]
     pub fn sample(&self, tree: &HitTree, wo: Vec3, u_lobe: f32, u: Vec2) -> Option<BsdfSample> {

@@ -64,7 +64,9 @@ impl BsdfFlags {
     pub const DIFFUSE_TRANSMISSION: Self = Self(32);
     /// Pass-through without scattering (`wi = −wo`; Mitsuba's `Null`, used by
     /// `mask` and `thindielectric`). Like Mitsuba 3's `path`, the integrators
-    /// treat it as a delta lobe: it counts as a bounce and blocks shadow rays.
+    /// treat it as a delta lobe that counts as a bounce; shadow rays pass
+    /// through it attenuated by [`AnyBsdf::null_transmission`] (as Mitsuba's
+    /// `volpath`; see [`crate::integrator`]).
     pub const NULL: Self = Self(64);
     /// All delta lobes (Mitsuba's `Delta = Null | DeltaReflection | DeltaTransmission`).
     pub const DELTA: Self = Self(8 | 16 | 64);
@@ -123,6 +125,7 @@ pub mod fresnel;
 pub mod mask;
 pub mod microfacet;
 pub mod normalmap;
+pub mod null_transmission;
 pub mod plastic;
 pub mod rough_conductor;
 pub mod rough_dielectric;

@@ -214,6 +214,16 @@ impl PerturbedNode {
         (f * s, p)
     }
 
+    /// `T_nested` times the factor for `−wo` ([`crate::bsdf::null_transmission`]).
+    #[inline]
+    pub fn null_transmission(&self, tree: &HitTree, wo: Vec3) -> Rgb {
+        let s = self.factor(-wo);
+        if s == 0.0 {
+            return Rgb::ZERO;
+        }
+        tree.null_transmission(self.nested, wo) * s
+    }
+
     /// The nested sample, its weight times the factor.
     #[inline]
     pub fn sample(&self, tree: &HitTree, wo: Vec3, u_lobe: f32, u: Vec2) -> Option<BsdfSample> {

@@ -141,6 +141,22 @@ impl HitTree {
         }
     }
 
+    /// The null transmission of the subtree `n` for the world direction `wo`
+    /// ([`super::null_transmission`]).
+    pub fn null_transmission(&self, n: NodeRef, wo: Vec3) -> Rgb {
+        match n {
+            NodeRef::Leaf(i) => {
+                let l = &self.leaves[i as usize];
+                l.bsdf.null_transmission(l.frame.to_local(wo))
+            }
+            NodeRef::Wrapper(i) => match &self.wrappers[i as usize] {
+                Wrapper::Blend(b) => b.null_transmission(self, wo),
+                Wrapper::Mask(m) => m.null_transmission(self, wo),
+                Wrapper::Perturbed(p) => p.null_transmission(self, wo),
+            },
+        }
+    }
+
     /// Samples the subtree `n`; the sample's `wi` is in world space.
     #[inline]
     pub fn sample(&self, n: NodeRef, wo: Vec3, u_lobe: f32, u: Vec2) -> Option<BsdfSample> {
@@ -180,6 +196,14 @@ impl ShadingBsdf {
     #[inline]
     pub fn eval_pdf(&self, wo: Vec3, wi: Vec3) -> (Rgb, f32) {
         self.tree.eval_pdf(self.root, wo, wi)
+    }
+
+    /// The weight of the straight-through lobes for the world direction `wo`
+    /// (toward the viewer): what a shadow ray along `−wo` keeps
+    /// ([`super::null_transmission`]).
+    #[inline]
+    pub fn null_transmission(&self, wo: Vec3) -> Rgb {
+        self.tree.null_transmission(self.root, wo)
     }
 
     /// Samples a world direction; the sample's `wi` is in world space. A

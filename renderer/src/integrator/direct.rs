@@ -8,12 +8,21 @@
 //! | `emitter_samples` | integer | `shading_samples` | emitter samples per hit |
 //! | `bsdf_samples` | integer | `shading_samples` | BSDF samples per hit |
 //! | `hide_emitters` | boolean | false | camera rays pass through area lights |
+//! | `shadow_crossings` | integer | 16 | surfaces a shadow ray may pass through (0: every surface occludes, as Mitsuba's `direct`) |
+//!
+//! Shadow rays pass through surfaces with a straight-through lobe, attenuated
+//! by its null transmission ([`crate::bsdf::null_transmission`]), as in
+//! [`super::path`]; a BSDF sample's ray crosses the same surfaces with the
+//! same attenuation before it looks for an emitter, so the two strategies
+//! reach the same paths and MIS counts each once. Mitsuba 3.9.1's `direct`
+//! stops both at the first surface: light behind a cloth, a mask or a null
+//! surface is black there (`shadow_crossings = 0` renders that way).
 //!
 //! ```xml
 //! <integrator type="direct"><integer name="emitter_samples" value="4"/></integrator>
 //! ```
 
-use super::{hit_direction_sample, mis_weight, skip_area_emitters};
+use super::{hit_direction_sample, mis_weight, shadow_crossings, skip_area_emitters};
 use crate::bsdf::BsdfFlags;
 use crate::emitter::Light;
 use crate::error::SceneError;
@@ -32,6 +41,8 @@ pub struct Direct {
     pub bsdf_samples: u32,
     /// Hide directly visible emitters.
     pub hide_emitters: bool,
+    /// Most surfaces a shadow ray passes through (0: all occlude).
+    pub shadow_crossings: u32,
 }
 
 /// A sample count: an integer in 0..=u32::MAX.
@@ -71,6 +82,7 @@ impl Direct {
             emitter_samples: e,
             bsdf_samples: s,
             hide_emitters: p.bool("hide_emitters", false)?,
+            shadow_crossings: shadow_crossings(p)?,
         })
     }
 
@@ -104,7 +116,7 @@ impl Direct {
         if bsdf.flags().has(BsdfFlags::SMOOTH) {
             for _ in 0..self.emitter_samples {
                 if let Some((ds, em_weight)) =
-                    scene.sample_emitter_direction(&si, sampler.next_2d())
+                    scene.sample_emitter_direction(&si, sampler.next_2d(), self.shadow_crossings)
                 {
                     let (f, pdf) = bsdf.eval_pdf(wo, ds.d);
                     let w = if ds.delta {
@@ -125,44 +137,53 @@ impl Direct {
             if bs.weight == Rgb::ZERO {
                 continue;
             }
-            let ray2 = si.spawn_ray(bs.wi);
             let delta = bs.lobe.has(BsdfFlags::DELTA);
-            match scene.intersect(&ray2) {
-                Some(hit) => {
-                    let Some(em) = scene.emitter_of(&hit) else {
-                        continue;
-                    };
+            let mut ray2 = si.spawn_ray(bs.wi);
+            let mut weight = bs.weight / self.bsdf_samples as f32;
+            // Along the sampled direction, every emitter met, through the
+            // surfaces an emitter sample's shadow ray would pass.
+            for crossings in 0..=self.shadow_crossings {
+                let Some(hit) = scene.intersect(&ray2) else {
+                    if let Some(env) = scene.environment {
+                        let em = &scene.emitters[env as usize];
+                        let le = em.eval_environment(ray2.d);
+                        let ds = crate::emitter::DirectionSample {
+                            p: si.p + ray2.d,
+                            n: -ray2.d,
+                            d: ray2.d,
+                            dist: f32::INFINITY,
+                            pdf: 0.0,
+                            delta: false,
+                        };
+                        let em_pdf = if delta {
+                            0.0
+                        } else {
+                            scene.pdf_emitter_direction(em, si.p, &ds)
+                        };
+                        result += weight * le * mis_weight(bs.pdf * frac_bsdf, em_pdf * frac_lum);
+                    }
+                    break;
+                };
+                if let Some(em) = scene.emitter_of(&hit) {
                     let le = em.eval_surface(&hit, -ray2.d);
                     let em_pdf = if delta {
                         0.0
                     } else {
                         scene.pdf_emitter_direction(em, si.p, &hit_direction_sample(si.p, &hit))
                     };
-                    result += bs.weight * le * mis_weight(bs.pdf * frac_bsdf, em_pdf * frac_lum)
-                        / self.bsdf_samples as f32;
+                    result += weight * le * mis_weight(bs.pdf * frac_bsdf, em_pdf * frac_lum);
                 }
-                None => {
-                    let Some(env) = scene.environment else {
-                        continue;
-                    };
-                    let em = &scene.emitters[env as usize];
-                    let le = em.eval_environment(ray2.d);
-                    let ds = crate::emitter::DirectionSample {
-                        p: si.p + ray2.d,
-                        n: -ray2.d,
-                        d: ray2.d,
-                        dist: f32::INFINITY,
-                        pdf: 0.0,
-                        delta: false,
-                    };
-                    let em_pdf = if delta {
-                        0.0
-                    } else {
-                        scene.pdf_emitter_direction(em, si.p, &ds)
-                    };
-                    result += bs.weight * le * mis_weight(bs.pdf * frac_bsdf, em_pdf * frac_lum)
-                        / self.bsdf_samples as f32;
+                let m = scene.shape_info[hit.shape as usize].material as usize;
+                if crossings == self.shadow_crossings || !scene.passes[m] {
+                    break;
                 }
+                weight *= scene.materials[m]
+                    .bsdf(&hit, -ray2.d)
+                    .null_transmission(-ray2.d);
+                if !(weight.max_element() > 0.0) {
+                    break;
+                }
+                ray2 = hit.spawn_ray(ray2.d);
             }
         }
         if result.is_finite() {

@@ -59,6 +59,23 @@ pub fn hit_direction_sample(from: glam::Vec3, hit: &SurfaceInteraction) -> Direc
     }
 }
 
+/// The default `shadow_crossings` of `path` and `direct`.
+pub const DEFAULT_SHADOW_CROSSINGS: u32 = 16;
+
+/// `shadow_crossings` of `path` and `direct`: an integer in `0..=2²⁰`.
+pub(crate) fn shadow_crossings(p: &crate::xml::Props) -> Result<u32, crate::error::SceneError> {
+    let v = p.int("shadow_crossings", DEFAULT_SHADOW_CROSSINGS as i64)?;
+    if !(0..=1 << 20).contains(&v) {
+        return Err(crate::error::SceneError::bad_value(
+            p.loc_of("shadow_crossings"),
+            "shadow_crossings",
+            v.to_string(),
+            "an integer in 0..=1048576",
+        ));
+    }
+    Ok(v as u32)
+}
+
 /// Continues a camera ray through area emitters (Mitsuba's
 /// `skip_area_emitters`, used by `hide_emitters`).
 pub fn skip_area_emitters(scene: &Scene, mut ray: Ray) -> Option<SurfaceInteraction> {

@@ -7,12 +7,37 @@
 //! | `max_depth` | integer | −1 (∞) | longest path, in segments: 1 = emitters seen directly, 2 = direct light |
 //! | `rr_depth` | integer | 5 | depth from which Russian roulette starts |
 //! | `hide_emitters` | boolean | false | camera rays pass through area lights and see black background |
+//! | `shadow_crossings` | integer | 16 | surfaces a shadow ray may pass through (0: every surface occludes, as Mitsuba's `path`) |
+//!
+//! ## Shadow rays through cloth, masks and null surfaces
+//!
+//! A shadow ray passes through a surface with a straight-through lobe (a
+//! fabric's holes and unscattered transmission, `mask`, `null`,
+//! `thindielectric`) and is attenuated by its null transmission for the
+//! ray's direction ([`crate::bsdf::null_transmission`]), through at most
+//! `shadow_crossings` surfaces and no more than the depth left (each
+//! crossing counts as a bounce, as a BSDF-sampled crossing does). This is
+//! how Mitsuba's `volpath` treats null interfaces, with one difference:
+//! crossings count toward `max_depth` here, as in Mitsuba's `path`. A
+//! BSDF-sampled crossing is not a scattering vertex: the path keeps the last
+//! real vertex, and an emitter reached through crossings is weighted by MIS
+//! against that vertex's emitter sample (weight 1 when that sample could
+//! not have reached it), so each path is counted once.
+//!
+//! Mitsuba 3.9.1's `path` treats every surface as an occluder of shadow
+//! rays: behind a cloth, a mask or a null surface, light from area and
+//! environment emitters arrives only through BSDF sampling (the same
+//! expectation, more noise: the reference scenes `null_bsdf`,
+//! `nested_wrappers`, `normalmap` and `glass` agree with it), and light from
+//! point, spot and directional emitters not at all (a sunlit curtain casts a
+//! black shadow there). `shadow_crossings = 0` renders as Mitsuba's `path`.
 //!
 //! ```xml
 //! <integrator type="path"><integer name="max_depth" value="8"/></integrator>
 //! ```
 
-use super::{hit_direction_sample, mis_weight, skip_area_emitters};
+use super::{hit_direction_sample, mis_weight, shadow_crossings, skip_area_emitters};
+use crate::bsdf::null_transmission::is_straight_through;
 use crate::bsdf::BsdfFlags;
 use crate::emitter::Light;
 use crate::error::SceneError;
@@ -31,6 +56,8 @@ pub struct Path {
     pub rr_depth: u32,
     /// Hide directly visible emitters.
     pub hide_emitters: bool,
+    /// Most surfaces a shadow ray passes through (0: all occlude).
+    pub shadow_crossings: u32,
 }
 
 impl Path {
@@ -62,6 +89,7 @@ impl Path {
             },
             rr_depth: rr as u32,
             hide_emitters: p.bool("hide_emitters", false)?,
+            shadow_crossings: shadow_crossings(p)?,
         })
     }
 
@@ -75,9 +103,14 @@ impl Path {
         let mut result = Rgb::ZERO;
         let mut eta = 1.0f32;
         let mut depth = 0u32;
+        // The last scattering vertex (straight-through crossings are not
+        // vertices), its BSDF pdf, whether it sampled a delta lobe, how many
+        // crossings its emitter sample could pass, and the crossings since.
         let mut prev: Option<crate::geometry::SurfaceInteraction> = None;
         let mut prev_pdf = 1.0f32;
         let mut prev_delta = true;
+        let mut prev_reach = 0u32;
+        let mut crossings = 0u32;
         let mut hit = if self.hide_emitters {
             skip_area_emitters(scene, ray)
         } else {
@@ -94,7 +127,7 @@ impl Path {
                         let le = em.eval_surface(si, -ray.d);
                         if le != Rgb::ZERO {
                             let w = match (&prev, prev_delta) {
-                                (Some(p), false) => {
+                                (Some(p), false) if crossings <= prev_reach => {
                                     let ds = hit_direction_sample(p.p, si);
                                     mis_weight(prev_pdf, scene.pdf_emitter_direction(em, p.p, &ds))
                                 }
@@ -109,7 +142,7 @@ impl Path {
                         let em = &scene.emitters[env as usize];
                         let le = em.eval_environment(ray.d);
                         let w = match (&prev, prev_delta) {
-                            (Some(p), false) => {
+                            (Some(p), false) if crossings <= prev_reach => {
                                 let ds = crate::emitter::DirectionSample {
                                     p: p.p + ray.d,
                                     n: -ray.d,
@@ -134,10 +167,13 @@ impl Path {
             let wo = -ray.d;
             let bsdf = scene.materials[scene.shape_info[si.shape as usize].material as usize]
                 .bsdf(&si, wo);
-            // Emitter sampling.
+            // Emitter sampling, through at most as many surfaces as depth is left.
+            let reach = self
+                .shadow_crossings
+                .min(self.max_depth.saturating_sub(depth + 2));
             if bsdf.flags().has(BsdfFlags::SMOOTH) {
                 if let Some((ds, em_weight)) =
-                    scene.sample_emitter_direction(&si, sampler.next_2d())
+                    scene.sample_emitter_direction(&si, sampler.next_2d(), reach)
                 {
                     let (f, pdf) = bsdf.eval_pdf(wo, ds.d);
                     let w = if ds.delta {
@@ -156,10 +192,16 @@ impl Path {
             };
             throughput *= bs.weight;
             eta *= bs.eta;
-            prev_pdf = bs.pdf;
-            prev_delta = bs.lobe.has(BsdfFlags::DELTA);
+            if prev.is_some() && is_straight_through(&bs) {
+                crossings += 1;
+            } else {
+                prev_pdf = bs.pdf;
+                prev_delta = bs.lobe.has(BsdfFlags::DELTA);
+                prev_reach = reach;
+                crossings = 0;
+                prev = Some(si);
+            }
             ray = si.spawn_ray(bs.wi);
-            prev = Some(si);
             depth += 1;
             // Russian roulette.
             let tmax = throughput.max_element();

@@ -24,6 +24,7 @@ pub(crate) fn default_integrator() -> Integrator {
         max_depth: u32::MAX,
         rr_depth: 5,
         hide_emitters: false,
+        shadow_crossings: crate::integrator::DEFAULT_SHADOW_CROSSINGS,
     })
 }
 

@@ -20,7 +20,7 @@ pub(crate) use bsdf::nested_bsdfs;
 pub(crate) use texture::{color_param, float_param};
 
 use crate::accel::Accel;
-use crate::bsdf::Material;
+use crate::bsdf::{BsdfFlags, Material};
 use crate::emitter::{Emitter, Light};
 use crate::error::{SceneError, Warning};
 use crate::image::Image;
@@ -286,6 +286,14 @@ fn build(xml: xml::LoadedXml, start: Instant, sensor: usize) -> Result<LoadedSce
     let scene = Scene {
         shapes: b.shapes,
         shape_info: b.shape_info,
+        passes: b
+            .materials
+            .iter()
+            .map(|m| {
+                m.lobes()
+                    .has(BsdfFlags::NULL.union(BsdfFlags::DELTA_TRANSMISSION))
+            })
+            .collect(),
         materials: b.materials,
         emitters: b.emitters,
         environment: b.environment,
