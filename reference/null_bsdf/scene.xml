@@ -1,7 +1,8 @@
 <!-- null_bsdf: the null BSDF, under a constant environment (radiance 0.3) and an area light
      above.  path max_depth=5.
      left:   a sphere with a null BSDF in front of a red diffuse sphere (invisible itself,
-             but it blocks shadow rays: the red sphere is lit only through BSDF sampling)
+             but Mitsuba's path stops shadow rays there: the red sphere is lit only through BSDF
+             sampling; ours passes them through, the same image with less noise)
      middle: blendbsdf (0.5) of null and diffuse white on a sphere (half transparent)
      right:  mask (0.6) over blendbsdf (0.3) of null and roughconductor ggx 0.1 on a sphere,
              in front of a green diffuse rectangle

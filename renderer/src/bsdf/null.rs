@@ -1,9 +1,13 @@
 //! Null BSDF (Mitsuba `null`): no interaction. A ray reaching the surface
 //! continues unchanged (`wi = −wo`, weight 1); `eval` and `pdf` are 0
 //! everywhere, so the surface is invisible to emitter sampling, and it is a
-//! [`BsdfFlags::NULL`] lobe, which the integrators treat as a delta bounce
-//! that blocks shadow rays (as Mitsuba 3.9.1's `path` does in its RGB
-//! variants). Use it for shapes that only bound a medium or carry an emitter.
+//! [`BsdfFlags::NULL`] lobe, which the integrators treat as a delta bounce.
+//! Shadow rays pass through it (null transmission 1,
+//! [`crate::bsdf::null_transmission`]) up to the integrator's
+//! `shadow_crossings`; Mitsuba 3.9.1's `path` stops them there instead (same
+//! image in expectation under area and environment light, none through it
+//! from point, spot and directional lights; `crate::integrator::path`).
+//! Use it for shapes that only bound a medium or carry an emitter.
 //!
 //! No parameters.
 //!
