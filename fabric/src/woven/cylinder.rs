@@ -11,6 +11,12 @@
 //! - height `h = (R + R_y cos v) cos u`, `R_y = W/2`, spine radius
 //!   `R = L/(2 sin u_max) − R_y`, valid when `W sin u_max < L`.
 //!
+//! The **underside** ([`eval_under`]) is the same tube's lower surface at the
+//! same across position: `cos v → −cos v`, so the outward normal is
+//! `n⁻ = (−sin u cos v, sin v, −cos u cos v)`, the fibre `t = T cos ψ + (n⁻ × T) sin ψ`
+//! (a helix keeps its handedness all round the tube, so seen from below its
+//! fibres lean the other way in the plane), and `h = (R − R_y cos v) cos u`.
+//!
 //! The model reports heights above the fabric mid-plane \[I\]: the spine meets
 //! the mid-plane at the float ends, so `h_mid = h − R cos u_max` for a face
 //! yarn (section 4 glue, see [`WovenModel`](super::WovenModel)).
@@ -57,6 +63,24 @@ pub fn eval(u: f32, v: f32, r_spine: f32, r_y: f32, tw: Twist) -> YarnPoint {
         normal,
         tangent: twist_orthogonal(spine, normal, tw),
         height: (r_spine + r_y * cv) * cu,
+        cos_u: cu,
+    }
+}
+
+/// The lower surface of the tube at `(u, v)` (module docs): the outward
+/// normal `n⁻` (`n_z ≤ 0`), the fibre direction there and the height of
+/// that surface above the arc centre.
+#[inline(always)]
+pub fn eval_under(u: f32, v: f32, r_spine: f32, r_y: f32, tw: Twist) -> YarnPoint {
+    let (su, cu) = sin_cos_small(u);
+    let (sv, cv) = sin_cos_small(v);
+    let cv = cv.max(0.0);
+    let normal = Vec3::new(-su * cv, sv, -cu * cv);
+    let spine = Vec3::new(cu, 0.0, -su);
+    YarnPoint {
+        normal,
+        tangent: twist_orthogonal(spine, normal, tw),
+        height: (r_spine - r_y * cv) * cu,
         cos_u: cu,
     }
 }

@@ -15,7 +15,12 @@
 //! `v_k = (π/2)(b − c_k)/r_ply`; the visible ply is the covering one of largest
 //! `h_k`. No covering ply means the point lies between plies (not covered).
 //! For N = 1, `r = 0` and `r α_p = 0`, so the model reduces to the curved
-//! cylinder exactly. The printed normal ignores the helix tilt (`n·ô` up to 0.58
+//! cylinder exactly.
+//!
+//! The **underside** ([`Helix::eval_under`], what is seen from below): ply k's
+//! lower surface at `b` lies at `h⁻_k = r cos φ_k + cos u (R − r_ply cos v_k)`;
+//! the visible ply is the covering one of *lowest* `h⁻_k`, its outward normal
+//! `n⁻ = (−sin u cos v, sin v, −cos u cos v)` and its fibre `rotate(o_ply, n⁻, ψ)`. The printed normal ignores the helix tilt (`n·ô` up to 0.58
 //! for a 30° helix); [`Helix::orthogonalize`] optionally projects it out
 //! (`n' = normalize(n − (n·ô)ô)`), default off as in the paper.
 
@@ -82,8 +87,17 @@ impl Helix {
     /// Four plies of one lane group at `b`: their heights `h_k` (`−∞` where
     /// ply k does not cover `b` or does not exist), `sin φ_k`, `cos φ_k`,
     /// `sin v_k` and `cos v_k` (clamped ≥ 0).
+    /// With `UNDER`, `h` holds `−h⁻_k` (the lower surfaces, negated so that
+    /// the lowest ply is the largest lane).
     #[inline(always)]
-    fn group(&self, g: usize, b: f32, (sp, cp): (f32, f32), cu: f32, r_spine: f32) -> Lanes {
+    fn group<const UNDER: bool>(
+        &self,
+        g: usize,
+        b: f32,
+        (sp, cp): (f32, f32),
+        cu: f32,
+        r_spine: f32,
+    ) -> Lanes {
         // φ_k = φ + 2πk/N by the angle-addition formulas
         let (rc, rs) = (self.rot_cos[g], self.rot_sin[g]);
         let sk = rc * sp + rs * cp;
@@ -93,7 +107,11 @@ impl Helix {
         let cv = cos_small(v).max(Vec4::ZERO);
         // h = r cos φ_k + cos u (R + r_ply cos v_k), the v-free part first
         let base = ck * self.offset + Vec4::splat(cu * r_spine);
-        let h = base + cv * (cu * self.ply_radius);
+        let h = if UNDER {
+            -(base - cv * (cu * self.ply_radius))
+        } else {
+            base + cv * (cu * self.ply_radius)
+        };
         let covers = d.abs().cmple(Vec4::splat(self.ply_radius)) & self.live[g];
         Lanes {
             h: Vec4::select(covers, h, Vec4::NEG_INFINITY),
@@ -118,12 +136,39 @@ impl Helix {
         r_spine: f32,
         tw: Twist,
     ) -> Option<(YarnPoint, u32)> {
+        self.eval_side::<false>(u, b, phase, r_spine, tw)
+    }
+
+    /// The underside seen from below at `(u, b)` (module docs): the covering
+    /// ply of lowest lower surface, its outward normal (`n_z ≤ 0`), fibre
+    /// direction and lower-surface height; `None` between plies.
+    #[inline(always)]
+    pub fn eval_under(
+        &self,
+        u: f32,
+        b: f32,
+        phase: f32,
+        r_spine: f32,
+        tw: Twist,
+    ) -> Option<(YarnPoint, u32)> {
+        self.eval_side::<true>(u, b, phase, r_spine, tw)
+    }
+
+    #[inline(always)]
+    fn eval_side<const UNDER: bool>(
+        &self,
+        u: f32,
+        b: f32,
+        phase: f32,
+        r_spine: f32,
+        tw: Twist,
+    ) -> Option<(YarnPoint, u32)> {
         let (su, cu) = sin_cos_small(u);
         let (sp, cp) = sin_cos_any(phase);
-        let mut lanes = self.group(0, b, (sp, cp), cu, r_spine);
+        let mut lanes = self.group::<UNDER>(0, b, (sp, cp), cu, r_spine);
         let (mut h, mut k) = lane_max(lanes.h);
         if self.plies > 4 {
-            let hi = self.group(1, b, (sp, cp), cu, r_spine);
+            let hi = self.group::<UNDER>(1, b, (sp, cp), cu, r_spine);
             let (h1, k1) = lane_max(hi.h);
             if h1 > h {
                 (h, k, lanes) = (h1, k1 + 4, hi);
@@ -136,7 +181,11 @@ impl Helix {
         let pick = |x: Vec4| x.to_array()[lane];
         let (sphi, cphi) = (pick(lanes.sin_phi), pick(lanes.cos_phi));
         let (sv, cv) = (pick(lanes.sin_v), pick(lanes.cos_v));
-        let mut normal = Vec3::new(su * cv, sv, cu * cv);
+        let mut normal = if UNDER {
+            Vec3::new(-su * cv, sv, -cu * cv)
+        } else {
+            Vec3::new(su * cv, sv, cu * cv)
+        };
         let o = Vec3::new(cu, -self.r_alpha * cphi, -su - self.r_alpha * sphi).normalize();
         if self.orthogonalize {
             normal = (normal - o * normal.dot(o)).normalize_or(normal);
@@ -145,7 +194,7 @@ impl Helix {
             YarnPoint {
                 normal,
                 tangent: twist(o, normal, tw),
-                height: h,
+                height: if UNDER { -h } else { h },
                 cos_u: cu,
             },
             k,

@@ -3,8 +3,8 @@
 //! microstructure can be inspected or taken to another renderer.
 //!
 //! Pixel `(i, j)` (row 0 at the top) samples `uv = ((i + ½)/n, 1 − (j + ½)/n)`
-//! and shows the visible layer: the face yarn, else the back yarn seen through
-//! a gap. In a hole the normal is `(0, 0, 1)`, the tangent 0, the height the
+//! and shows the layer visible from above ([`WovenModel::query_above`]): the
+//! face yarn, else the upper surface of the back yarn seen through a gap. In a hole the normal is `(0, 0, 1)`, the tangent 0, the height the
 //! tile minimum and the id 0.
 //!
 //! | map | float (EXR) | 8-bit (PNG) |
@@ -54,7 +54,7 @@ impl MicroMaps {
                     (i as f32 + 0.5) / size as f32,
                     1.0 - (j as f32 + 0.5) / size as f32,
                 );
-                let s = model.query(uv);
+                let s = model.query_above(uv);
                 m.flyaway
                     .push(s.flyaway.map_or(Vec4::ZERO, |f| f.tangent.extend(f.mask)));
                 match s.visible() {

@@ -17,17 +17,20 @@
 //! for a weft and `(−l_b, l_a, l_z)` for a warp (spec section 1): both are
 //! proper rotations, so ψ has the same handedness for warp and weft.
 //!
-//! [`WovenModel::query`] returns a [`YarnSample`]: the face layer, the back
-//! layer (the complement draft with `u → −u`, spec section 2.2) and the
-//! flyaway fibre, each `None` where absent. `front == None` is a gap between
+//! [`WovenModel::query`] returns a [`YarnSample`]: the face layer (the upper
+//! surface of the face yarn), the back layer (the complement draft with
+//! `u → −u`, spec section 2.2; the **underside** of the back yarn, what is
+//! seen from below: the lowest ply, the fibres of the lower surface, whose
+//! twist leans the other way in the plane, [`cylinder::eval_under`],
+//! [`Helix::eval_under`]) and the flyaway fibre, each `None` where absent. `front == None` is a gap between
 //! yarns (or between plies); front and back both `None` is a hole.
 //!
 //! ## Heights \[I\]
 //! Heights are in cells above the fabric mid-plane, where the spines of face and
 //! back yarns cross at the interlacings: a face yarn has
 //! `h = r cos φ + cos u (R + r_ply cos v) − R cos u_max` (eq. 4 shifted), a back
-//! yarn's spine is the mirror image below the plane,
-//! `h = r cos φ + cos u·r_ply cos v − (R cos u − R cos u_max)`. The
+//! yarn's spine is the mirror image below the plane, and its layer is the
+//! underside, `h = r cos φ − cos u·r_ply cos v − (R cos u − R cos u_max)`. The
 //! height-field scaling `s_h` (spec section 3.2) multiplies h and tilts n, t.
 //!
 //! ## Ply phase \[I, improves on spec section 4.2 item 3\]
@@ -155,7 +158,10 @@ pub struct YarnRef {
 /// One yarn layer at a point.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct LayerSample {
-    /// Unit shading normal (n_z ≥ 0), shading frame.
+    /// Unit shading normal (n_z ≥ 0), shading frame. The face layer gives
+    /// its yarn's upper surface; the back layer its yarn's **underside**
+    /// (the surface seen from below: lowest ply, its fibres), whose outward
+    /// normal is `−normal`.
     pub normal: Vec3,
     /// Unit fibre direction, shading frame (sign arbitrary: fibre SGGX is even).
     pub tangent: Vec3,
@@ -406,20 +412,34 @@ impl WovenModel {
     pub fn query_front(&self, uv: Vec2) -> Option<LayerSample> {
         let c = self.locate(f64::from(uv.x) * self.tile.x, f64::from(uv.y) * self.tile.y);
         let cl = &self.face[c.idx];
-        self.layer(cl, &c, self.across(cl, &c))
+        self.layer::<false>(cl, &c, self.across(cl, &c))
     }
 
-    /// Everything at fabric coordinates `(x, y)` in cells (`X = U·R_U·E`).
+    /// Everything at fabric coordinates `(x, y)` in cells (`X = U·R_U·E`),
+    /// the back layer as the back yarn's underside (what the BSDF stacks).
     #[inline]
     pub fn query_xy(&self, x: f64, y: f64) -> YarnSample {
+        self.query_xy_side::<true>(x, y)
+    }
+
+    /// The cloth as seen from above at `uv`: as [`Self::query`], but the back
+    /// layer is the back yarn's upper surface, the one seen through a gap
+    /// from above (the maps show this view).
+    #[inline]
+    pub fn query_above(&self, uv: Vec2) -> YarnSample {
+        self.query_xy_side::<false>(f64::from(uv.x) * self.tile.x, f64::from(uv.y) * self.tile.y)
+    }
+
+    #[inline(always)]
+    fn query_xy_side<const BACK_UNDER: bool>(&self, x: f64, y: f64) -> YarnSample {
         let c = self.locate(x, y);
         let (face, back) = (&self.face[c.idx], &self.back[c.idx]);
         // both across positions first: the two sliding chains (noise, then
         // the inverse map) are independent and overlap in the pipeline
         let (bf, bb) = (self.across(face, &c), self.across(back, &c));
         YarnSample {
-            front: self.layer(face, &c, bf),
-            back: self.layer(back, &c, bb),
+            front: self.layer::<false>(face, &c, bf),
+            back: self.layer::<BACK_UNDER>(back, &c, bb),
             flyaway: self.flyaway.as_ref().and_then(|f| f.eval(c.x, c.y)),
         }
     }
@@ -469,7 +489,8 @@ impl WovenModel {
 
     /// The layer of `cl` at `c`, given its across coordinate `b`.
     #[inline(always)]
-    fn layer(&self, cl: &CellLayer, c: &Located, b: f32) -> Option<LayerSample> {
+    /// `UNDER`: the lower surface of the yarn (the back layer, seen from below).
+    fn layer<const UNDER: bool>(&self, cl: &CellLayer, c: &Located, b: f32) -> Option<LayerSample> {
         let w = cl.warp; // 1 for a warp, 0 for a weft
         let sc = &self.systems[cl.sys];
         let along = c.fx + w * (c.fy - c.fx);
@@ -480,14 +501,21 @@ impl WovenModel {
         }
         let u = cl.u_scale * a;
         let (pt, ply) = if sc.cylinder {
-            (
-                cylinder::eval(u, sc.pi_over_w * b, cl.r_spine, sc.r_y, sc.twist),
-                0,
-            )
+            let v = sc.pi_over_w * b;
+            let pt = if UNDER {
+                cylinder::eval_under(u, v, cl.r_spine, sc.r_y, sc.twist)
+            } else {
+                cylinder::eval(u, v, cl.r_spine, sc.r_y, sc.twist)
+            };
+            (pt, 0)
         } else {
             let tile_j = select(cl.sys == 0, c.tile_v, c.tile_u);
             let phase = sc.ply_phase + cl.phase + cl.nu * a + tile_j as f32 * cl.turn;
-            sc.helix.eval(u, b, phase, cl.r_spine, sc.twist)?
+            if UNDER {
+                sc.helix.eval_under(u, b, phase, cl.r_spine, sc.twist)?
+            } else {
+                sc.helix.eval(u, b, phase, cl.r_spine, sc.twist)?
+            }
         };
         // heights above the mid-plane: face h − R cos u_max; back h − 2R cos u + R cos u_max
         let mut height =
@@ -495,6 +523,10 @@ impl WovenModel {
         // yarn-local to shading frame: weft (l_a, l_b, l_z), warp (−l_b, l_a, l_z)
         let frame = |l: Vec3| Vec3::new(l.x + w * (-l.y - l.x), l.y + w * (l.x - l.y), l.z);
         let (mut normal, mut tangent) = (frame(pt.normal), frame(pt.tangent));
+        if UNDER {
+            // reported toward +z, as the face's (the underside faces −normal)
+            normal = -normal;
+        }
         if sc.height_scale != 1.0 {
             (normal, tangent) = scale_height(normal, tangent, sc.height_scale);
             height *= sc.height_scale;
@@ -569,6 +601,8 @@ struct Located {
 
 #[cfg(test)]
 mod tests;
+#[cfg(test)]
+mod underside_tests;
 
 #[cfg(test)]
 mod div_tests {
