@@ -64,7 +64,7 @@ impl Explicit {
         self.centre(k, phase, x) + (ey * th.sin() + ez * th.cos()) * self.r_ply
     }
 
-    fn from_below(&self, b: f64, phase: f64) -> Option<Seen> {
+    fn seen_from_below(&self, b: f64, phase: f64) -> Option<Seen> {
         let mut hits: Vec<(f64, usize, f64)> = (0..self.plies)
             .filter_map(|k| {
                 let c = self.centre(k, phase, 0.0);
@@ -121,7 +121,7 @@ fn helix_underside_is_the_explicit_yarns_lowest_ply() {
             let phase = j as f64 * TAU / 24.0 + 0.1;
             for i in 0..41 {
                 let b = (-0.5 + i as f64 / 40.0) * 0.96 * w;
-                let Some(seen) = ex.from_below(b, phase) else {
+                let Some(seen) = ex.seen_from_below(b, phase) else {
                     continue;
                 };
                 // clear of ply crossovers and of the ply edges, where the
@@ -170,7 +170,7 @@ fn cylinder_underside_is_the_explicit_tubes_lower_surface() {
     let mut upper_fails = 0;
     for i in 0..31 {
         let b = (-0.5 + i as f64 / 30.0) * 1.6 * r_y;
-        let seen = ex.from_below(b, 0.0).unwrap();
+        let seen = ex.seen_from_below(b, 0.0).unwrap();
         let v = std::f32::consts::FRAC_PI_2 * (b / r_y) as f32;
         let p = cylinder::eval_under(0.0, v, 1.0, r_y as f32, tw);
         let m = misalign(p.tangent, seen.fibre);
@@ -214,7 +214,7 @@ fn model_back_layer_is_the_underside() {
                 let Some(back) = s.back.filter(|l| l.yarn.system == System::Weft) else {
                     continue;
                 };
-                let seen = ex.from_below(fy - 0.5, 0.0).unwrap();
+                let seen = ex.seen_from_below(fy - 0.5, 0.0).unwrap();
                 let mis = misalign(back.tangent, seen.fibre);
                 assert!(
                     mis < 0.03,
