@@ -36,7 +36,7 @@
 //! | name | type | default | meaning |
 //! |---|---|---|---|
 //! | `draft` | string | `plain` | weave as text (`plain`, `twill 2/2 Z`, `satin 8/3`, `basket 2`, ...) or a `.wif` file, relative to the scene |
-//! | `preset` | string | none | yarn preset: `cotton` (W 0.9, ψ −30°), `three-ply` (3 touching plies, helix −25°, ψ −30°), or an Irawan fabric (`cotton-denim`, `silk-charmeuse`, `cotton-twill`, `wool-gabardine`, `polyester-lining`, `silk-shantung`, which also give the draft when `draft` is absent) |
+//! | `preset` | string | none | yarn preset: `cotton` (W 0.9, ψ −30°), `three-ply` (3 touching plies, helix −25°, ψ −30°), or an Irawan fabric (`cotton-denim`, `silk-charmeuse`, `cotton-twill`, `wool-gabardine`, `polyester-lining`, `silk-shantung`, which also give the draft when `draft` is absent; approximations, see below) |
 //! | `repeat_u`, `repeat_v` | integer ≥ 1 | 1 | draft repeats across UV [0, 1] (seamless tiling) |
 //! | `to_uv` | transform | identity | scale/translate applied to UV before the query (no rotation or shear) |
 //! | `albedo` | rgb, texture or `"yarn"` | 0.8 | single-scattering albedo `k_s` of the flakes; `"yarn"` takes the draft's per-thread colours (WIF `[COLOR TABLE]`) |
@@ -70,6 +70,18 @@
 //! | `unscattered_transmission` | boolean | true | delta lobe of light passing unscattered |
 //! | `seed` | integer ≥ 0 | 0 | seed of the sliding and flyaway noise |
 //! | `orthogonalize_ply` | boolean | false | project the helix tilt out of the ply normal |
+//!
+//! The Irawan presets are approximations of Irawan & Marschner's fabrics
+//! ([`fabric::woven::presets`]): the draft model makes every yarn one cell
+//! wide and takes the first warp and weft yarn's ψ, u_max and width, so
+//! `cotton-twill`, `wool-gabardine` and `silk-shantung`, whose yarns span more
+//! than one cell, become one-cell yarns, and `silk-charmeuse`'s back weft is
+//! straight rather than curved. `cotton-denim` and `polyester-lining` match
+//! Irawan's own lookup.
+//!
+//! Neighbouring yarns do not mask each other: the cover (gaps, holes) is the
+//! same from every direction, so at grazing angles gaps stay as open as at
+//! normal incidence, where real cloth closes.
 //!
 //! `warp_`/`weft_` prefixes apply to `albedo` (rgb or texture), `alpha`,
 //! `thickness`, `width`, `spacing`, `u_max`, `psi`, `plies`, `helix_angle`,
