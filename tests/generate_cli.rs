@@ -176,7 +176,7 @@ fn render_views_are_the_scene_sensors() {
 
     // the same images as rendering the written scene's sensors 0 and 1
     let scene = out.join("scene.xml");
-    for (sensor, expected) in [("0", &closeup), ("1", &full)] {
+    for (sensor, name) in [("0", "closeup.exr"), ("1", "full.exr")] {
         let img = out.join(format!("sensor{sensor}.exr"));
         let o = run(&[
             "render",
@@ -192,7 +192,10 @@ fn render_views_are_the_scene_sensors() {
             img.to_str().unwrap(),
         ]);
         assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
-        assert_eq!(&std::fs::read(&img).unwrap(), expected, "sensor {sensor}");
+        // the same pixels, bit for bit (render's header also names the
+        // render's identity, which generate's close-up does not)
+        let pixels = |p: &Path| renderer::image::Image::read(p, false).unwrap();
+        assert_eq!(pixels(&img), pixels(&out.join(name)), "sensor {sensor}");
     }
     // --view without --render is an error
     let o = run(&["generate", "x", "--view", "full", "-o", o_dir]);
@@ -373,5 +376,106 @@ fn output_does_not_depend_on_the_directory_or_a_shared_folder() {
     assert!(
         params.contains("hw-12871") && !params.contains("decoy"),
         "{params}"
+    );
+}
+
+#[test]
+fn a_prompt_collection_runs_as_an_array_job() {
+    let out = dir("collection");
+    std::fs::create_dir_all(&out).unwrap();
+    let list = out.join("prompts.txt");
+    std::fs::write(
+        &list,
+        "# a collection\nraw indigo denim\n\nred tartan wool\n  ivory silk satin, 8-end  \n",
+    )
+    .unwrap();
+    let gen = |task: &[(&str, &str)], args: &[&str], to: &Path| {
+        let o = Command::new(env!("CARGO_BIN_EXE_fabricgen"))
+            .args([
+                "generate",
+                "--prompts",
+                list.to_str().unwrap(),
+                "--albedo-size",
+                "32",
+                "-o",
+            ])
+            .arg(to)
+            .args(args)
+            .env_remove("SLURM_ARRAY_TASK_ID")
+            .env_remove("JOB_COMPLETION_INDEX")
+            .envs(task.iter().copied())
+            .output()
+            .unwrap();
+        assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+        String::from_utf8_lossy(&o.stdout).into_owned()
+    };
+    let names = [
+        "001-raw-indigo-denim",
+        "002-red-tartan-wool",
+        "003-ivory-silk-satin-8-end",
+    ];
+    let all = out.join("all");
+    gen(&[], &[], &all);
+    let mut listed: Vec<String> = std::fs::read_dir(&all)
+        .unwrap()
+        .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+        .collect();
+    listed.sort();
+    assert_eq!(listed, names);
+
+    // two Slurm array tasks split the collection; the folders are the same
+    let split = out.join("split");
+    for id in ["1", "2"] {
+        let env = [
+            ("SLURM_ARRAY_TASK_ID", id),
+            ("SLURM_ARRAY_TASK_MIN", "1"),
+            ("SLURM_ARRAY_TASK_COUNT", "2"),
+        ];
+        let said = gen(&env, &["--task", "auto"], &split);
+        assert!(
+            said.contains(&format!("task {id}/2 (from Slurm array task {id})")),
+            "{said}"
+        );
+    }
+    for name in names {
+        for f in ["draft.wif", "params.json", "albedo.png", "scene.xml"] {
+            assert_eq!(
+                std::fs::read(all.join(name).join(f)).unwrap(),
+                std::fs::read(split.join(name).join(f)).unwrap(),
+                "{name}/{f}"
+            );
+        }
+    }
+    // a Kubernetes task beyond the prompts has nothing to do, and says so
+    let said = gen(
+        &[("JOB_COMPLETION_INDEX", "0"), ("FABRICGEN_TASK_COUNT", "5")],
+        &["--task", "auto"],
+        &out.join("k8s"),
+    );
+    assert!(said.contains("none of the 3 prompts"), "{said}");
+
+    let empty = out.join("empty.txt");
+    std::fs::write(&empty, "# nothing\n\n").unwrap();
+    let o = run(&[
+        "generate",
+        "--prompts",
+        empty.to_str().unwrap(),
+        "-o",
+        out.to_str().unwrap(),
+    ]);
+    assert!(!o.status.success());
+    let e = String::from_utf8_lossy(&o.stderr);
+    assert!(e.contains("empty.txt") && e.contains("no prompts"), "{e}");
+    let o = run(&[
+        "generate",
+        "a prompt",
+        "--prompts",
+        list.to_str().unwrap(),
+        "-o",
+        "x",
+    ]);
+    assert!(
+        !o.status.success(),
+        "a prompt and --prompts exclude each other"
     );
 }

@@ -1,7 +1,10 @@
 //! Linear RGB images and their files: OpenEXR (linear float, the `exr`
 //! crate) and PNG/JPEG/HDR (the `image` crate; 8-bit files are sRGB-encoded).
 //! Files are written to a temporary sibling and renamed, so a failed write
-//! never leaves a half-written output.
+//! never leaves a half-written output. Every EXR file is written by
+//! [`write_exr`] (ZIP, scan lines in increasing order), so its bytes do not
+//! depend on the thread count; [`crate::render_file`] adds a render's
+//! header text and, for parts, its exact sums.
 
 use crate::math::Rgb;
 use glam::Vec3;
@@ -125,10 +128,7 @@ impl Image {
             .to_ascii_lowercase();
         let tmp = temp_sibling(path);
         let result = match ext.as_str() {
-            "exr" => write_exr_to(&tmp, self.width, self.height, None, |x, y| {
-                self.pixels[(y * self.width + x) as usize]
-            })
-            .map_err(|e| file_err(path, e)),
+            "exr" => write_exr_file(&tmp, &ExrLayer::rgb(self)).map_err(|e| file_err(path, e)),
             "png" => self
                 .to_srgb8()
                 .save_with_format(&tmp, image::ImageFormat::Png)
@@ -159,41 +159,118 @@ impl Image {
     }
 }
 
-/// Writes a float32 OpenEXR file of `rgb(x, y)` (row 0 at the top), with an
-/// alpha channel `alpha(x, y)` if given. Blocks are compressed and written
-/// in order on one thread, so the same pixels give the same bytes.
-fn write_exr_to(
-    path: &Path,
-    width: u32,
-    height: u32,
-    alpha: Option<&(dyn Fn(u32, u32) -> f32 + Sync)>,
-    rgb: impl Fn(u32, u32) -> Rgb + Sync,
-) -> exr::error::UnitResult {
-    use exr::prelude::{Image as Exr, SpecificChannels, Vec2, WritableImage};
-    let size = (width as usize, height as usize);
-    match alpha {
-        None => {
-            let channels = SpecificChannels::rgb(|Vec2(x, y): Vec2<usize>| {
-                let p = rgb(x as u32, y as u32);
-                (p.x, p.y, p.z)
-            });
-            Exr::from_channels(size, channels)
-                .write()
-                .non_parallel()
-                .to_file(path)
-        }
-        Some(a) => {
-            let channels = SpecificChannels::rgba(|Vec2(x, y): Vec2<usize>| {
-                let (x, y) = (x as u32, y as u32);
-                let p = rgb(x, y);
-                (p.x, p.y, p.z, a(x, y))
-            });
-            Exr::from_channels(size, channels)
-                .write()
-                .non_parallel()
-                .to_file(path)
+/// One layer of an OpenEXR file for [`write_exr`]: its channels, where its
+/// data window lies in the display window, and its text attributes.
+///
+/// Every EXR this crate writes goes through [`write_exr`]: ZIP compression
+/// in blocks of 16 scan lines, written in increasing order (the `exr`
+/// crate's sorted writer stashes blocks compressed out of order until their
+/// turn), with the channels sorted by name and the attributes in the order
+/// given, so the same pixels and attributes give the same bytes for any
+/// thread count.
+#[derive(Clone, Debug)]
+pub struct ExrLayer {
+    /// Channels, each row-major over the data window (row 0 at the top).
+    pub channels: Vec<exr::prelude::AnyChannel<exr::prelude::FlatSamples>>,
+    /// The data window: top-left corner in the display window, and size.
+    pub position: (u32, u32),
+    /// Size of the data window in pixels.
+    pub size: (u32, u32),
+    /// Size of the display window, which starts at `(0, 0)`.
+    pub display: (u32, u32),
+    /// Text attributes of the layer header, `(name, value)`, Latin-1.
+    pub text: Vec<(String, String)>,
+}
+
+impl ExrLayer {
+    /// float32 channels `R`, `G`, `B` of `img`, data window = display window.
+    pub fn rgb(img: &Image) -> Self {
+        let ch = |c: usize| img.pixels.iter().map(|p| p[c]).collect::<Vec<f32>>();
+        Self::f32_channels(
+            (img.width, img.height),
+            [("R", ch(0)), ("G", ch(1)), ("B", ch(2))],
+        )
+    }
+
+    /// float32 channels named as given, data window = display window = `size`.
+    pub fn f32_channels<'a>(
+        size: (u32, u32),
+        channels: impl IntoIterator<Item = (&'a str, Vec<f32>)>,
+    ) -> Self {
+        use exr::prelude::{AnyChannel, FlatSamples};
+        Self {
+            channels: channels
+                .into_iter()
+                .map(|(name, v)| AnyChannel::new(name, FlatSamples::F32(v)))
+                .collect(),
+            position: (0, 0),
+            size,
+            display: size,
+            text: Vec::new(),
         }
     }
+}
+
+/// Writes `layer` to `path` through a temporary sibling and a rename (see
+/// [`ExrLayer`] for the encoding).
+pub fn write_exr(path: &Path, layer: &ExrLayer) -> Result<(), ImageError> {
+    let tmp = temp_sibling(path);
+    match write_exr_file(&tmp, layer) {
+        Ok(()) => std::fs::rename(&tmp, path).map_err(|e| file_err(path, e)),
+        Err(e) => {
+            let _ = std::fs::remove_file(&tmp);
+            Err(file_err(path, e))
+        }
+    }
+}
+
+/// Writes `layer` to `path` directly (the caller renames it into place).
+fn write_exr_file(path: &Path, layer: &ExrLayer) -> Result<(), String> {
+    use exr::prelude as x;
+    use exr::prelude::WritableImage;
+    let (w, h) = layer.size;
+    let n = w as usize * h as usize;
+    for c in &layer.channels {
+        if c.sample_data.len() != n {
+            return Err(format!(
+                "channel {} has {} samples for a {w}×{h} data window",
+                c.name,
+                c.sample_data.len()
+            ));
+        }
+    }
+    let (px, py) = layer.position;
+    if px as u64 + w as u64 > layer.display.0 as u64
+        || py as u64 + h as u64 > layer.display.1 as u64
+    {
+        return Err("the data window lies outside the display window".into());
+    }
+    let mut attributes = x::LayerAttributes {
+        layer_position: x::Vec2(px as i32, py as i32),
+        ..Default::default()
+    };
+    for (name, value) in &layer.text {
+        let value = x::Text::new_or_none(value)
+            .ok_or_else(|| format!("the header attribute {name} is not Latin-1"))?;
+        attributes
+            .other
+            .insert(x::Text::from(name.as_str()), x::AttributeValue::Text(value));
+    }
+    let encoding = x::Encoding {
+        compression: x::Compression::ZIP16,
+        blocks: x::Blocks::ScanLines,
+        line_order: x::LineOrder::Increasing,
+    };
+    let channels = x::AnyChannels::sort(x::SmallVec::from_vec(layer.channels.clone()));
+    let mut image = x::Image::from_layer(x::Layer::new(
+        (w as usize, h as usize),
+        attributes,
+        encoding,
+        channels,
+    ));
+    image.attributes.display_window =
+        x::IntegerBounds::new((0, 0), (layer.display.0 as usize, layer.display.1 as usize));
+    image.write().to_file(path).map_err(|e| e.to_string())
 }
 
 /// Writes a float32 RGBA OpenEXR file (`rgba` row-major, row 0 at the top)
@@ -207,19 +284,23 @@ pub fn write_exr_rgba(
     if rgba.len() != (width * height) as usize {
         return Err(file_err(path, "pixel count does not match the size"));
     }
+    let ch = |c: usize| rgba.iter().map(|p| p[c]).collect::<Vec<f32>>();
+    let layer = ExrLayer::f32_channels(
+        (width, height),
+        [("R", ch(0)), ("G", ch(1)), ("B", ch(2)), ("A", ch(3))],
+    );
+    write_exr(path, &layer)
+}
+
+/// Writes `bytes` to `path` through a temporary sibling and a rename, so a
+/// reader never sees a half-written file and a failed write leaves none.
+pub fn write_atomic(path: &Path, bytes: &[u8]) -> std::io::Result<()> {
     let tmp = temp_sibling(path);
-    let at = |x: u32, y: u32| rgba[(y * width + x) as usize];
-    let alpha = |x: u32, y: u32| at(x, y)[3];
-    match write_exr_to(&tmp, width, height, Some(&alpha), |x, y| {
-        let p = at(x, y);
-        Vec3::new(p[0], p[1], p[2])
-    }) {
-        Ok(()) => std::fs::rename(&tmp, path).map_err(|e| file_err(path, e)),
-        Err(e) => {
-            let _ = std::fs::remove_file(&tmp);
-            Err(file_err(path, e))
-        }
+    let result = std::fs::write(&tmp, bytes).and_then(|()| std::fs::rename(&tmp, path));
+    if result.is_err() {
+        let _ = std::fs::remove_file(&tmp);
     }
+    result
 }
 
 /// A temporary file name next to `path` (same directory, so rename is atomic).

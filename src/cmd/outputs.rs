@@ -9,6 +9,18 @@
 //! device and inode on Unix, volume and file index on Windows). A path that
 //! does not exist yet is compared by its canonical folder and file name, so
 //! two outputs spelt differently that would land on one file are caught too.
+//!
+//! One file is both read and written, by design, and only through
+//! [`refuse_overwrite_resuming`]: the state that `render --resume FILE`
+//! continues. FILE may be the render's own output (`--resume OUT.exr -o
+//! OUT.exr`, what a requeued scheduler task runs): it is the render's own
+//! state, read whole before anything is written, checked to be a state of
+//! the same render (scene identity, options, share), and replaced through a
+//! temporary file and a rename only by a later state of that render (more
+//! samples, or the finished image), so it is never lost or damaged. FILE
+//! itself may not be the scene or a file the scene reads, and every output
+//! is still refused when it is one of those; `merge` refuses an output that
+//! is one of its parts.
 
 use anyhow::{bail, Result};
 use std::path::{Path, PathBuf};
@@ -69,6 +81,27 @@ pub fn refuse_overwrite(inputs: &[Named], outputs: &[Named]) -> Result<()> {
     Ok(())
 }
 
+/// [`refuse_overwrite`] for a command that continues the state `resumed`
+/// (`render --resume FILE`): the one input an output may be (see the module
+/// docs). `resumed` is refused when it is one of `inputs`, so no output
+/// that is the resumed state can be anything else the command reads.
+pub fn refuse_overwrite_resuming(
+    inputs: &[Named],
+    resumed: Option<Named>,
+    outputs: &[Named],
+) -> Result<()> {
+    if let Some((what, state)) = resumed {
+        if let Some(&(in_what, input)) = inputs.iter().find(|(_, p)| same_file(state, p)) {
+            bail!(
+                "refusing to resume {what} {}: it is {} ({in_what}), not the state of a render",
+                state.display(),
+                input.display()
+            );
+        }
+    }
+    refuse_overwrite(inputs, outputs)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -122,5 +155,39 @@ mod tests {
         assert!(e.to_string().contains("are the same file"), "{e}");
         refuse_overwrite(&[("the scene", &scene)], &[("-o", &d.join("out.exr"))]).unwrap();
         assert_eq!(std::fs::read(&scene).unwrap(), b"<scene/>");
+    }
+
+    #[test]
+    fn the_resumed_state_may_be_an_output_and_nothing_else_may() {
+        let d = tmp("resume");
+        let scene = d.join("scene.xml");
+        std::fs::write(&scene, "<scene/>").unwrap();
+        let state = d.join("out.exr");
+        std::fs::write(&state, "state").unwrap();
+        let inputs = [("the scene", scene.as_path())];
+        let resumed = Some(("--resume", state.as_path()));
+        // continued in place, also spelt another way
+        let alias = d.join("sub/../out.exr");
+        refuse_overwrite_resuming(&inputs, resumed, &[("-o", &alias)]).unwrap();
+        // refuse_overwrite alone knows no exception
+        let e = refuse_overwrite(&[("--resume", &state)], &[("-o", &alias)]).unwrap_err();
+        assert!(e.to_string().contains("refusing to write -o"), "{e}");
+        // the scene stays protected while a state is resumed
+        let e = refuse_overwrite_resuming(&inputs, resumed, &[("-o", &scene)]).unwrap_err();
+        assert!(e.to_string().contains("(the scene)"), "{e}");
+        // and cannot be passed off as the state
+        let e = refuse_overwrite_resuming(
+            &inputs,
+            Some(("--resume", &d.join("sub/../scene.xml"))),
+            &[("-o", &d.join("sub/../scene.xml"))],
+        )
+        .unwrap_err();
+        assert!(
+            e.to_string().contains("refusing to resume --resume")
+                && e.to_string().contains("(the scene)"),
+            "{e}"
+        );
+        assert_eq!(std::fs::read(&scene).unwrap(), b"<scene/>");
+        assert_eq!(std::fs::read(&state).unwrap(), b"state");
     }
 }
