@@ -82,7 +82,9 @@ impl Scene {
         if !self.occluded(ray) {
             return Rgb::ONE;
         }
-        if max_crossings == 0 {
+        // Without a material that lets light through, the blocked ray is
+        // blocked: no closest-hit search (the scan is over a few bools).
+        if max_crossings == 0 || !self.passes.contains(&true) {
             return Rgb::ZERO;
         }
         let mut ray = *ray;
