@@ -470,6 +470,14 @@ pub fn run(args: &RenderArgs) -> Result<()> {
     refuse_overwriting_inputs(&args.scene, &defines, args.resume.as_deref(), &outputs)?;
     // A missing folder or a read-only output is reported before the render.
     super::atomic::check_output("the output image", &output)?;
+    let target = renderer::image::resolve_link(&output);
+    if target != output {
+        eprintln!(
+            "note: {} is a symbolic link; writing its target {}",
+            output.display(),
+            target.display()
+        );
+    }
     let pool = rayon::ThreadPoolBuilder::new()
         .num_threads(args.threads.unwrap_or(0))
         .build()
