@@ -19,6 +19,9 @@
 //! mutations know each format's tokens instead, and every input a run
 //! found to panic is kept in [`regressions`].
 
+#[path = "common/glb.rs"]
+mod glb;
+
 use rand::rngs::StdRng;
 use rand::{Rng, SeedableRng};
 use std::panic::{catch_unwind, AssertUnwindSafe};
@@ -255,22 +258,7 @@ fn gltf_bin() -> Vec<u8> {
 }
 
 fn glb() -> Vec<u8> {
-    let mut j = gltf_json("").into_bytes();
-    while !j.len().is_multiple_of(4) {
-        j.push(b' ');
-    }
-    let b = gltf_bin();
-    let total = 12 + 8 + j.len() + 8 + b.len();
-    let mut out = b"glTF".to_vec();
-    out.extend(2u32.to_le_bytes());
-    out.extend((total as u32).to_le_bytes());
-    out.extend((j.len() as u32).to_le_bytes());
-    out.extend(b"JSON");
-    out.extend(j);
-    out.extend((b.len() as u32).to_le_bytes());
-    out.extend(b"BIN\0");
-    out.extend(b);
-    out
+    glb::glb(&gltf_json(""), &gltf_bin(), None)
 }
 
 fn data_uri_gltf() -> Vec<u8> {

@@ -9,19 +9,11 @@
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
-fn run(args: &[&str]) -> std::process::Output {
-    Command::new(env!("CARGO_BIN_EXE_fabricgen"))
-        .args(args)
-        .output()
-        .expect("run fabricgen")
-}
+mod common;
+use common::run;
 
 fn dir(name: &str) -> PathBuf {
-    let d = PathBuf::from(env!("CARGO_TARGET_TMPDIR"))
-        .join("generate_cli")
-        .join(name);
-    let _ = std::fs::remove_dir_all(&d);
-    d
+    common::scratch("generate_cli", name)
 }
 
 fn albedo(path: &Path) -> fabric_generate::albedo::Albedo {

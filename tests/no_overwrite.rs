@@ -8,20 +8,12 @@
 //! command reads and writes: `tests/render_split.rs`.)
 
 use std::path::{Path, PathBuf};
-use std::process::Command;
 
-fn run(args: &[&str]) -> std::process::Output {
-    Command::new(env!("CARGO_BIN_EXE_fabricgen"))
-        .args(args)
-        .output()
-        .expect("run fabricgen")
-}
+mod common;
+use common::run;
 
 fn dir(name: &str) -> PathBuf {
-    let d = PathBuf::from(env!("CARGO_TARGET_TMPDIR"))
-        .join("no_overwrite")
-        .join(name);
-    let _ = std::fs::remove_dir_all(&d);
+    let d = common::scratch("no_overwrite", name);
     std::fs::create_dir_all(d.join("sub")).unwrap();
     d
 }

@@ -7,20 +7,12 @@
 //! seed), and the film size tells the two sensors apart.
 
 use std::path::{Path, PathBuf};
-use std::process::Command;
 
-fn run(args: &[&str]) -> std::process::Output {
-    Command::new(env!("CARGO_BIN_EXE_fabricgen"))
-        .args(args)
-        .output()
-        .expect("run fabricgen")
-}
+mod common;
+use common::run;
 
 fn dir(name: &str) -> PathBuf {
-    let d = PathBuf::from(env!("CARGO_TARGET_TMPDIR"))
-        .join("render_sensor")
-        .join(name);
-    let _ = std::fs::remove_dir_all(&d);
+    let d = common::scratch("render_sensor", name);
     std::fs::create_dir_all(&d).unwrap();
     d
 }

@@ -42,6 +42,9 @@ pub struct Scene {
     /// Per material: whether its BSDF may let a ray straight through (a
     /// null or delta-transmission lobe), so that shadow rays look at it.
     pub passes: Vec<bool>,
+    /// Whether any entry of `passes` is true (computed once at load): when
+    /// none is, shadow rays are plain visibility tests.
+    pub any_passes: bool,
     /// All emitters (area, point, environment).
     pub emitters: Vec<Emitter>,
     /// The environment emitter, if any.
@@ -79,13 +82,15 @@ impl Scene {
     /// `max_crossings` surfaces. With `max_crossings = 0` this is plain
     /// visibility, as Mitsuba's `path` tests it.
     pub fn transmittance(&self, ray: &Ray, max_crossings: u32) -> Rgb {
-        if !self.occluded(ray) {
-            return Rgb::ONE;
-        }
-        // Without a material that lets light through, the blocked ray is
-        // blocked: no closest-hit search (the scan is over a few bools).
-        if max_crossings == 0 || !self.passes.contains(&true) {
-            return Rgb::ZERO;
+        // Plain visibility: one any-hit traversal. Otherwise the crossing
+        // loop's closest-hit traversal is the only one for an unblocked or
+        // opaquely blocked ray.
+        if max_crossings == 0 || !self.any_passes {
+            return if self.occluded(ray) {
+                Rgb::ZERO
+            } else {
+                Rgb::ONE
+            };
         }
         let mut ray = *ray;
         let mut t = Rgb::ONE;

@@ -5,6 +5,8 @@
 //! aborts and a hang times out: both fail the test), and never a panic.
 
 mod common;
+#[path = "../common/glb.rs"]
+mod glb;
 mod gltf;
 mod images;
 mod obj;

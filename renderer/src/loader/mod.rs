@@ -298,17 +298,19 @@ fn build(xml: xml::LoadedXml, start: Instant, sensor: usize) -> Result<LoadedSce
             .sum(),
         shapes: b.shapes.len(),
     };
+    let passes: Vec<bool> = b
+        .materials
+        .iter()
+        .map(|m| {
+            m.lobes()
+                .has(BsdfFlags::NULL.union(BsdfFlags::DELTA_TRANSMISSION))
+        })
+        .collect();
     let scene = Scene {
         shapes: b.shapes,
         shape_info: b.shape_info,
-        passes: b
-            .materials
-            .iter()
-            .map(|m| {
-                m.lobes()
-                    .has(BsdfFlags::NULL.union(BsdfFlags::DELTA_TRANSMISSION))
-            })
-            .collect(),
+        any_passes: passes.contains(&true),
+        passes,
         materials: b.materials,
         emitters: b.emitters,
         environment: b.environment,
