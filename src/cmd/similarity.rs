@@ -5,7 +5,8 @@
 //! (`fabric_generate::retrieval::similarity`). For each family prompt below,
 //! the generated draft is compared with every real draft of the WIF
 //! collection that [`classify`](fabric_generate::retrieval::classify) puts
-//! in the same family (best and mean), and, as the baseline, with the real
+//! in the same structure (best and mean; satin and sateen are one structure,
+//! [`Collection::of_structure`]), and, as the baseline, with the real
 //! drafts of the other families (mean). Families with no real draft in the
 //! collection are listed as such.
 
@@ -35,7 +36,10 @@ const PROMPTS: &[&str] = &[
     "ivory silk satin",
     "white cotton sateen",
     "grey wool hopsack",
+    "charcoal wool herringbone",
+    "cotton point twill",
     "linen birdseye",
+    "wool overshot coverlet",
 ];
 
 /// Runs the bench.
@@ -73,13 +77,13 @@ pub fn run(args: &SimilarityArgs) -> Result<()> {
             },
         );
         let same: Vec<f64> = c
-            .of_family(g.family)
+            .of_structure(g.family)
             .map(|r| similarity(&g.draft, &r.draft))
             .collect();
         let other: Vec<f64> = c
             .drafts
             .iter()
-            .filter(|r| r.family != Some(g.family))
+            .filter(|r| !c.of_structure(g.family).any(|s| s.name == r.name))
             .map(|r| similarity(&g.draft, &r.draft))
             .collect();
         let mean = |v: &[f64]| {

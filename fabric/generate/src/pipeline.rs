@@ -240,11 +240,26 @@ pub(crate) fn real_draft(t: &mut Tally, mut w: Weaving, collection: &Collection)
             Some((r, s))
                 if s >= REAL_DRAFT_SIMILARITY && check_with(&r.draft, &w.family.limits()).is_ok() =>
             {
+                // the spectrum does not see the face: a real sateen for a
+                // satin is taken turned over, so the face asked for stays
+                let warp_faced = |d: &Draft| d.warp_fraction() > 0.5;
+                let turn = warp_faced(&r.draft) != warp_faced(&w.draft)
+                    && (r.draft.warp_fraction() - 0.5).abs() > 1e-9
+                    && (w.draft.warp_fraction() - 0.5).abs() > 1e-9;
                 t.reasons.push(format!(
-                    "a real draft asked for: `{}` from the WIF collection, spectral similarity {s:.3}",
-                    r.name
+                    "a real draft asked for: `{}` from the WIF collection, spectral similarity {s:.3}{}",
+                    r.name,
+                    if turn {
+                        ", turned over (its back is the face the prompt asks for)"
+                    } else {
+                        ""
+                    }
                 ));
-                w.draft = r.draft.clone();
+                w.draft = if turn {
+                    r.draft.complement()
+                } else {
+                    r.draft.clone()
+                };
                 w.source = DraftSource::Collection(r.name.clone());
             }
             Some((r, s)) => t.notes.push(format!(

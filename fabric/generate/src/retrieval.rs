@@ -19,11 +19,22 @@
 //! are compared by cosine similarity. The magnitude spectrum does not change
 //! under cyclic shifts, so a draft and any phase of it score 1.
 //!
-//! Structure classes ([`classify`]) are decided from the matrix alone:
-//! plain (checkerboard), satin (one interlacing per row and column, constant
-//! move valid by [`fabric::weaves::satin`]'s rule: `1 < m < n-1`,
-//! `gcd(m, n) = 1`), twill (each row the previous one cyclically shifted
-//! by a constant step coprime to n), basket (2a x 2a blocks), else none.
+//! Structure classes ([`classify`]) are decided from the matrix alone, in
+//! this order:
+//!
+//! | class | test on the repeat (n = its side) |
+//! |---|---|
+//! | plain | checkerboard |
+//! | satin / sateen | one interlacing per row and column (weft / warp interlacing), constant move valid by [`fabric::weaves::satin`]'s rule (`1 < m < n-1`, `gcd(m, n) = 1`) |
+//! | twill | each row the previous one cyclically shifted by a constant step coprime to n |
+//! | herringbone | along one axis every line (end or pick) is the first one cyclically shifted; the shifts run in diagonals of +1 and of -1, each at least 2 steps long, and every reversal is a cut (a step other than +-1), so the diagonals meet offset, not in a point |
+//! | point twill | as herringbone, but every reversal is a point (only +-1 steps): the zigzag of a point threading or treadling |
+//! | basket | 2a x 2a blocks of a plain weave |
+//! | overshot / monk's belt | every other pick a tabby (plain) pick, the tabby picks alternating; every pattern pick floats the weft over at least 3 ends; monk's belt has 2 kinds of pattern pick (its 2 blocks), overshot more |
+//!
+//! Anything else has no class. A real draft whose class is satin and a
+//! generated sateen (or the reverse) are the same structure seen from the
+//! two faces ([`Collection::of_structure`]).
 
 use crate::family::Family;
 use fabric::rules::{check_with, minimal_repeat, Limits};
@@ -162,6 +173,16 @@ impl Collection {
         self.drafts.iter().filter(move |r| r.family == Some(f))
     }
 
+    /// Real drafts of a family's structure: the family's own drafts, and for
+    /// satin and sateen also those of the other face (a sateen is a satin
+    /// turned over; the spectra of the two are equal).
+    pub fn of_structure(&self, f: Family) -> impl Iterator<Item = &RealDraft> {
+        self.drafts.iter().filter(move |r| {
+            r.family
+                .is_some_and(|g| g == f || (f.satin_like() && g.satin_like()))
+        })
+    }
+
     /// The draft a prompt word names: the file stem (`hwn-2202_thunderloom`,
     /// `hw-12871`), the stem before the repository tag (`hwn-2202`), or a
     /// handweaving.net draft number (`2202`, `12871`: the number of an
@@ -284,12 +305,132 @@ pub fn classify(d: &Draft) -> Option<Family> {
             }
         }
     }
+    if let Some(f) = reversing_twill(&d) {
+        return Some(f);
+    }
     // basket: 2a x 2a blocks of a plain weave
     if w == h && w >= 4 && w % 2 == 0 {
         let a = w / 2;
         let phase = d.cell(0, 0);
         if (0..w).all(|p| (0..w).all(|e| d.cell(e, p) == (((p / a + e / a) % 2 == 0) == phase))) {
             return Some(Family::Basket);
+        }
+    }
+    float_weave(&d)
+}
+
+/// The shift of each line against the first (`line = first` shifted by
+/// `k`, `line[i + k] = first[i]`, the smallest such `k`), or `None` when a
+/// line is not a cyclic shift of the first.
+fn line_shifts(lines: &[Vec<bool>]) -> Option<Vec<usize>> {
+    let first = lines.first()?;
+    let n = first.len();
+    lines
+        .iter()
+        .map(|l| (0..n).find(|&k| (0..n).all(|i| l[(i + k) % n] == first[i])))
+        .collect()
+}
+
+/// How a sequence of lines of length `n` reverses: `Some(true)` for a
+/// herringbone (diagonal runs of +1 and -1 steps, each run at least 2 long,
+/// every reversal a single cut step), `Some(false)` for a point (runs of
+/// +1 and -1 meeting directly), `None` for anything else (straight lines,
+/// broken twills, fancy threadings).
+fn reversal(lines: &[Vec<bool>]) -> Option<bool> {
+    let n = lines.first()?.len();
+    if n < 3 || lines.len() < 4 {
+        return None;
+    }
+    let k = line_shifts(lines)?;
+    let m = k.len();
+    let steps: Vec<usize> = (0..m).map(|i| (k[(i + 1) % m] + n - k[i]) % n).collect();
+    let (up, down) = (1, n - 1);
+    if !steps.contains(&up) || !steps.contains(&down) {
+        return None;
+    }
+    // cyclic runs of equal steps, starting where a run starts
+    let start = (0..m).find(|&i| steps[i] != steps[(i + m - 1) % m])?;
+    let mut runs: Vec<(usize, usize)> = Vec::new();
+    for j in 0..m {
+        let s = steps[(start + j) % m];
+        match runs.last_mut() {
+            Some((v, len)) if *v == s => *len += 1,
+            _ => runs.push((s, 1)),
+        }
+    }
+    let diagonal = |s: usize| s == up || s == down;
+    let r = runs.len();
+    let mut cut = false;
+    for (i, &(s, len)) in runs.iter().enumerate() {
+        if diagonal(s) {
+            if len < 2 {
+                return None;
+            }
+        } else {
+            // a cut: a single step between diagonals of opposite directions
+            let (before, after) = (runs[(i + r - 1) % r].0, runs[(i + 1) % r].0);
+            if len != 1 || !diagonal(before) || !diagonal(after) || before == after {
+                return None;
+            }
+            cut = true;
+        }
+    }
+    Some(cut)
+}
+
+/// Herringbone or point twill: the ends (a reversing threading) or the
+/// picks (a reversing treadling) of a twill reverse direction.
+fn reversing_twill(d: &Draft) -> Option<Family> {
+    let columns: Vec<Vec<bool>> = (0..d.width).map(|e| d.column(e)).collect();
+    let rows: Vec<Vec<bool>> = (0..d.height).map(|p| d.row(p).to_vec()).collect();
+    match reversal(&columns).or_else(|| reversal(&rows))? {
+        true => Some(Family::Herringbone),
+        false => Some(Family::PointTwill),
+    }
+}
+
+/// Overshot or monk's belt: tabby picks alternating with pattern picks
+/// whose weft floats over blocks of at least 3 ends.
+fn float_weave(d: &Draft) -> Option<Family> {
+    let (w, h) = (d.width, d.height);
+    if h < 4 || !h.is_multiple_of(4) || !w.is_multiple_of(2) {
+        return None;
+    }
+    let tabby = |p: usize| (0..w).all(|e| d.cell(e, p) != d.cell((e + 1) % w, p));
+    let longest_weft_float = |p: usize| {
+        let row = d.row(p);
+        if row.iter().all(|&up| !up) {
+            return w;
+        }
+        let start = (0..w).find(|&e| row[e]).unwrap_or(0);
+        let (mut best, mut run) = (0, 0);
+        for j in 1..=w {
+            if row[(start + j) % w] {
+                run = 0;
+            } else {
+                run += 1;
+                best = best.max(run);
+            }
+        }
+        best
+    };
+    for parity in 0..2 {
+        let tabby_rows: Vec<usize> = (parity..h).step_by(2).collect();
+        let pattern_rows: Vec<usize> = ((1 - parity)..h).step_by(2).collect();
+        let alternating = tabby_rows.iter().all(|&p| tabby(p))
+            && (0..tabby_rows.len()).all(|i| {
+                let next = tabby_rows[(i + 1) % tabby_rows.len()];
+                d.cell(0, tabby_rows[i]) != d.cell(0, next)
+            });
+        if alternating && pattern_rows.iter().all(|&p| longest_weft_float(p) >= 3) {
+            let mut kinds: Vec<&[bool]> = pattern_rows.iter().map(|&p| d.row(p)).collect();
+            kinds.sort();
+            kinds.dedup();
+            return Some(if kinds.len() <= 2 {
+                Family::MonksBelt
+            } else {
+                Family::Overshot
+            });
         }
     }
     None
@@ -329,10 +470,112 @@ mod tests {
     }
 
     #[test]
+    fn classify_reversing_twills_and_float_weaves() {
+        // knowledge base: herringbone is reversed with a cut, point twill at a point
+        let h = d("herringbone 2/2 period 4");
+        assert_eq!(classify(&h), Some(Family::Herringbone));
+        assert_eq!(
+            classify(&d("herringbone 3/1 period 8")),
+            Some(Family::Herringbone)
+        );
+        assert_eq!(classify(&d("point twill 2/2")), Some(Family::PointTwill));
+        assert_eq!(classify(&d("point twill 3/1")), Some(Family::PointTwill));
+        // the same weaves turned a quarter (a reversing treadling)
+        let turned = |x: &Draft| Draft::from_fn(x.height, x.width, |e, p| x.cell(p, e)).unwrap();
+        assert_eq!(classify(&turned(&h)), Some(Family::Herringbone));
+        assert_eq!(
+            classify(&turned(&d("point twill 2/2"))),
+            Some(Family::PointTwill)
+        );
+        // a herringbone stripe of 2 ends has diagonals of one step: a broken
+        // twill pattern, not a herringbone; nor is the broken twill itself
+        assert_eq!(classify(&d("herringbone 2/2 period 2")), None);
+        assert_eq!(classify(&d("broken twill 2/2")), None);
+        // tabby between pattern picks: 4 kinds of pattern pick, or monk's belt's 2
+        let o = Weave::Overshot([4, 4, 4, 4]).draft().unwrap();
+        assert_eq!(classify(&o), Some(Family::Overshot));
+        assert_eq!(
+            classify(&Weave::MonksBelt(2).draft().unwrap()),
+            Some(Family::MonksBelt)
+        );
+        // without its tabby picks it is no longer an overshot
+        let no_tabby = Draft::from_fn(o.width, o.height / 2, |e, p| o.cell(e, 2 * p)).unwrap();
+        assert_ne!(classify(&no_tabby), Some(Family::Overshot));
+    }
+
+    #[test]
+    fn real_drafts_classify_as_their_threading_and_treadling_say() {
+        let c = Collection::embedded();
+        let class = |name: &str| {
+            c.drafts
+                .iter()
+                .find(|r| r.name == name)
+                .unwrap_or_else(|| panic!("{name} is not in the collection"))
+                .family
+        };
+        // Oelsner figs. 389 and 1525: threading 1234 2143 and 12341234
+        // 21432143 on a 2/2 twill tie-up, straight treadling: reversed with a cut
+        assert_eq!(class("hw-33976"), Some(Family::Herringbone));
+        assert_eq!(class("hw-33582"), Some(Family::Herringbone));
+        // Bronson's "No. 5. Herring Bone": straight threading, treadling
+        // 1234 3214, a point (the old name for a point twill)
+        assert_eq!(class("hw-115"), Some(Family::PointTwill));
+        // 2 shafts, threading and treadling 1122 and 111222: 2/2 and 3/3 basket
+        assert_eq!(class("hw-13160"), Some(Family::Basket));
+        assert_eq!(class("hw-50097"), Some(Family::Basket));
+        // one shaft per treadle in the orders 3,6,1,4,7,2,5,8 and 3,1,4,2,5:
+        // weft-faced satins of 8 (move 3) and 5 (move 2)
+        assert_eq!(class("hw-33136"), Some(Family::Sateen));
+        assert_eq!(class("hw-50092"), Some(Family::Sateen));
+        // both faces count as one structure
+        assert!(c.of_structure(Family::Satin).count() >= 4);
+        assert_eq!(
+            c.of_structure(Family::Satin).count(),
+            c.of_structure(Family::Sateen).count()
+        );
+    }
+
+    #[test]
+    fn retrieval_triggers_for_each_family() {
+        let opts = crate::Options {
+            albedo_size: 8,
+            ..Default::default()
+        };
+        let c = Collection::embedded();
+        for (prompt, family) in [
+            ("traditional white cotton poplin", Family::Plain),
+            ("traditional navy wool 2/2 twill", Family::Twill),
+            ("traditional ivory silk satin", Family::Satin),
+            ("traditional grey wool hopsack", Family::Basket),
+            ("traditional charcoal wool herringbone", Family::Herringbone),
+        ] {
+            let g = crate::generate(prompt, &opts);
+            assert_eq!(g.family, family, "{prompt}");
+            let crate::DraftSource::Collection(name) = &g.draft_source else {
+                panic!(
+                    "{prompt}: no real draft ({:?}, notes {:?})",
+                    g.draft_source, g.notes
+                );
+            };
+            let real = c.drafts.iter().find(|r| &r.name == name).unwrap();
+            let structure = real.family.unwrap_or_else(|| panic!("{name} has no class"));
+            assert!(
+                structure == family || (structure.satin_like() && family.satin_like()),
+                "{prompt}: {name} is {structure:?}"
+            );
+            // the face the prompt asks for: a satin is warp-faced, a sateen weft-faced
+            if family == Family::Satin {
+                assert!(g.draft.warp_fraction() > 0.5, "{prompt}");
+            }
+            assert!(g.rules.is_ok(), "{prompt}");
+        }
+    }
+
+    #[test]
     fn embedded_collection_loads() {
         // fabric/data/wif: 43 files, 6 of them `bad-*` (left out);
-        // fabric/data/wif-collection: 77 + 3 (the two SOURCES.md files)
-        assert_eq!(EMBEDDED.len(), 43 - 6 + 80);
+        // fabric/data/wif-collection: 84 + 3 (the two SOURCES.md files)
+        assert_eq!(EMBEDDED.len(), 43 - 6 + 87);
         let c = Collection::embedded();
         assert_eq!(c.drafts.len() + c.skipped.len(), EMBEDDED.len());
         for (name, why) in &c.skipped {
