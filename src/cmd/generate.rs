@@ -69,8 +69,8 @@ pub struct GenerateArgs {
     /// With --prompts, do only the K-th of N shares of the prompts (K/N, auto, auto/N).
     #[arg(long, value_name = "K/N", value_parser = task::parse_share, requires = "prompts")]
     pub task: Option<ShareArg>,
-    /// A photo of the fabric: made tileable, shading and weave detail removed,
-    /// and used as the albedo.
+    /// A photo of the fabric, used as the albedo: shading divided out
+    /// (intrinsic-image decomposition) and made tileable by image quilting.
     #[arg(long)]
     pub image: Option<PathBuf>,
     /// Seed of every random choice (deterministic for a seed).

@@ -13,14 +13,13 @@
 //! structure, so the albedo only carries print, yarn-dyed pattern and colour
 //! (paper section "Albedo generation", which used a diffusion model).
 //!
-//! With a photo ([`from_photo`]): resample to the tile, divide out the
-//! large-scale shading (the photo's luminance blurred at a quarter of the
-//! tile), blur away weave-scale detail (a periodic Gaussian at 1/128 of the
-//! tile), and make it tileable by blending four shifted copies with weights
-//! that vanish at the edges (the classic "offset and cross-fade": each edge
-//! then shows only copies that are continuous across it); the shift is
-//! chosen so that the new seam is the photo's quietest interior line in the
-//! middle half, not a print edge.
+//! With a photo ([`from_photo`]): resample its central square to the tile,
+//! divide out the shading by an intrinsic-image decomposition (colour
+//! Retinex with a Poisson solve, [`crate::intrinsic`]: the light gradient,
+//! wrinkles and low-contrast relief go, print edges stay sharp), and make it
+//! tileable by image quilting on a torus ([`crate::quilt`], Efros and
+//! Freeman 2001: patches of the photo joined along minimal-error cuts, no
+//! cross-fading, so no ghosted double images and every pixel a photo pixel).
 //!
 //! | pattern | parameters | look |
 //! |---|---|---|
@@ -359,7 +358,9 @@ fn resample(p: &Photo, size: usize) -> Vec<[f32; 3]> {
     out
 }
 
-/// Periodic separable Gaussian blur of a `size` x `size` image.
+/// Periodic separable Gaussian blur of a `size` x `size` image (the test's
+/// baseline shading estimate).
+#[cfg(test)]
 fn blur(img: &[[f32; 3]], size: usize, sigma: f32) -> Vec<[f32; 3]> {
     if sigma < 0.3 {
         return img.to_vec();
@@ -395,77 +396,49 @@ fn blur(img: &[[f32; 3]], size: usize, sigma: f32) -> Vec<[f32; 3]> {
     pass(&pass(img, true), false)
 }
 
-/// The photo made into a tileable, shading-free, weave-free albedo.
+/// The photo made into a tileable, shading-free albedo: its central square
+/// resampled to `size`, the shading divided out by the intrinsic-image
+/// decomposition of [`crate::intrinsic`] (light gradient, wrinkles and
+/// low-contrast relief), then quilted into a tile by [`crate::quilt`]
+/// (patches joined along minimal-error cuts, no blending), its origin on
+/// its quietest column and row boundary.
 pub fn from_photo(photo: &Photo, size: usize) -> Albedo {
     let size = size.max(8);
     let base = resample(photo, size);
-    // make tileable: the original and copies shifted by (hx, hy), weights
-    // zero at the tile edges (there only shifted copies show, continuous
-    // across the edge) and one where a shifted copy has its own edge. The
-    // shift puts the new seam on the photo's quietest interior line in the
-    // middle half (a straight-line version of quilting's minimum cut), so a
-    // print edge does not land on the seam.
+    let m = size.min(crate::intrinsic::WORK_SIZE);
+    let work = if m == size {
+        base.clone()
+    } else {
+        resample(photo, m)
+    };
+    let (albedo, _shading) = crate::intrinsic::decompose(&base, size, &work, m);
+    let tile = crate::quilt::quilt(&albedo, size);
+    // the tile repeats; its origin goes to the quietest column and row
+    // boundary, so that (as in the drawn patterns) no print edge lies on
+    // the tile edge
     let d2 = |p: [f32; 3], q: [f32; 3]| (0..3).map(|k| (p[k] - q[k]).powi(2)).sum::<f32>();
     let quietest = |col: bool| {
-        (size / 4..3 * size / 4)
+        (0..size)
             .min_by(|&a, &b| {
                 let e = |i: usize| -> f32 {
                     (0..size)
                         .map(|j| {
-                            if col {
-                                d2(base[j * size + i], base[j * size + i + 1])
+                            let (p, q) = if col {
+                                (j * size + i, j * size + (i + 1) % size)
                             } else {
-                                d2(base[i * size + j], base[(i + 1) * size + j])
-                            }
+                                (i * size + j, ((i + 1) % size) * size + j)
+                            };
+                            d2(tile[p], tile[q])
                         })
                         .sum()
                 };
                 e(a).total_cmp(&e(b)).then(a.cmp(&b))
             })
-            .map_or(size / 2, |i| i + 1)
+            .map_or(0, |i| (i + 1) % size)
     };
-    let (hx, hy) = (quietest(true), quietest(false));
-    let wgt = |i: usize, h: usize| {
-        // 0 at both edges, 1 at size - h (where the shifted copy has its seam)
-        let (t, peak) = (i as f32 + 0.5, (size - h) as f32);
-        let u = if t <= peak {
-            t / peak
-        } else {
-            (size as f32 - t) / h as f32
-        };
-        (std::f32::consts::FRAC_PI_2 * u.clamp(0.0, 1.0))
-            .sin()
-            .powi(2)
-    };
-    let mut tiled = vec![[0.0f32; 3]; size * size];
-    for y in 0..size {
-        for x in 0..size {
-            let (wx, wy) = (wgt(x, hx), wgt(y, hy));
-            let at = |dx: usize, dy: usize| base[((y + dy) % size) * size + (x + dx) % size];
-            let mut c = [0.0; 3];
-            for (cc, ww) in [
-                (at(0, 0), wx * wy),
-                (at(hx, 0), (1.0 - wx) * wy),
-                (at(0, hy), wx * (1.0 - wy)),
-                (at(hx, hy), (1.0 - wx) * (1.0 - wy)),
-            ] {
-                for k in 0..3 {
-                    c[k] += cc[k] * ww;
-                }
-            }
-            tiled[y * size + x] = c;
-        }
-    }
-    // strip weave-scale detail
-    let detail_free = blur(&tiled, size, size as f32 / 128.0);
-    // divide out large-scale shading (luminance), keep the mean
-    let lum = |c: [f32; 3]| 0.2126 * c[0] + 0.7152 * c[1] + 0.0722 * c[2];
-    let shade = blur(&detail_free, size, size as f32 / 4.0);
-    let mean: f32 = shade.iter().map(|&c| lum(c)).sum::<f32>() / (size * size) as f32;
-    let pixels = detail_free
-        .iter()
-        .zip(&shade)
-        .map(|(&c, &s)| scale3(c, mean / lum(s).max(1e-4)))
+    let (ox, oy) = (quietest(true), quietest(false));
+    let pixels = (0..size * size)
+        .map(|i| tile[((i / size + oy) % size) * size + (i % size + ox) % size])
         .collect();
     Albedo { size, pixels }
 }
@@ -640,6 +613,131 @@ mod tests {
         };
         let (l, r) = (half(true), half(false));
         assert!((l - r).abs() / (l + r) < 0.1, "{l} {r}");
+    }
+
+    /// A synthetic photo with known albedo and shading: an ecru ground with
+    /// navy stripes and red dots (sharp edges), under a light gradient
+    /// (0.55 to 1.45 across), diagonal wrinkles (25 % amplitude, 5 per
+    /// tile) and a faint yarn relief (4 %, a 2-pixel checker); the shading
+    /// has mean 1, the convention of [`crate::intrinsic::decompose`].
+    fn synthetic_photo(n: usize) -> (Vec<[f32; 3]>, Vec<f32>) {
+        let (ecru, navy, red) = ([0.70, 0.60, 0.45], [0.05, 0.07, 0.20], [0.60, 0.08, 0.06]);
+        let mut albedo = Vec::with_capacity(n * n);
+        let mut shading = Vec::with_capacity(n * n);
+        for y in 0..n {
+            for x in 0..n {
+                let (u, v) = (x as f32 / n as f32, y as f32 / n as f32);
+                let (cx, cy) = ((u * 6.0).fract() - 0.5, (v * 6.0).fract() - 0.5);
+                let a = if (u * 8.0).fract() < 0.25 {
+                    navy
+                } else if cx * cx + cy * cy < 0.2 * 0.2 {
+                    red
+                } else {
+                    ecru
+                };
+                albedo.push(a);
+                let wrinkle = 1.0 + 0.25 * (std::f32::consts::TAU * 5.0 * (u + 0.6 * v)).sin();
+                let relief = if (x / 2 + y / 2) % 2 == 0 { 1.04 } else { 0.96 };
+                shading.push((0.55 + 0.9 * u) * wrinkle * relief);
+            }
+        }
+        let mean = shading.iter().sum::<f32>() / shading.len() as f32;
+        shading.iter_mut().for_each(|s| *s /= mean);
+        (albedo, shading)
+    }
+
+    /// Relative RMS error of an albedo estimate (all channels).
+    fn rel_rms(est: &[[f32; 3]], truth: &[[f32; 3]]) -> f32 {
+        let (mut e, mut t) = (0.0f64, 0.0f64);
+        for (a, b) in est.iter().zip(truth) {
+            for k in 0..3 {
+                e += ((a[k] - b[k]) as f64).powi(2);
+                t += (b[k] as f64).powi(2);
+            }
+        }
+        (e / t).sqrt() as f32
+    }
+
+    #[test]
+    fn photo_albedo_is_free_of_shading_and_wrinkles() {
+        let n = 128;
+        let (truth, shading) = synthetic_photo(n);
+        let photo: Vec<[f32; 3]> = truth
+            .iter()
+            .zip(&shading)
+            .map(|(a, &s)| [a[0] * s, a[1] * s, a[2] * s])
+            .collect();
+        let (est, s_est) = crate::intrinsic::decompose(&photo, n, &photo, n);
+        let err = rel_rms(&est, &truth);
+        // baseline: the photo as is, and the photo divided by its luminance
+        // blurred at a quarter of the tile (a large-scale estimate only)
+        let raw = rel_rms(&photo, &truth);
+        let lum = crate::intrinsic::luminance;
+        let big = blur(&photo, n, n as f32 / 4.0);
+        let mean = big.iter().map(|&c| lum(c)).sum::<f32>() / (n * n) as f32;
+        let large_only: Vec<[f32; 3]> = photo
+            .iter()
+            .zip(&big)
+            .map(|(&c, &b)| scale3(c, mean / lum(b).max(1e-4)))
+            .collect();
+        let base = rel_rms(&large_only, &truth);
+        eprintln!("albedo relative RMS error: photo {raw:.4}, large-scale division {base:.4}, intrinsic {err:.4}");
+        assert!(
+            err < 0.05,
+            "albedo error {err} (baseline {base}, photo {raw})"
+        );
+        assert!(err < base / 3.0, "albedo error {err} vs baseline {base}");
+        // the wrinkles are gone: the albedo's log-luminance residual against
+        // the truth correlates little with the true log shading
+        let res: Vec<f32> = est
+            .iter()
+            .zip(&truth)
+            .map(|(a, b)| (lum(*a).max(1e-4) / lum(*b)).ln())
+            .collect();
+        let ls: Vec<f32> = shading.iter().map(|s| s.ln()).collect();
+        let std = |v: &[f32]| {
+            let m = v.iter().sum::<f32>() / v.len() as f32;
+            (v.iter().map(|x| (x - m).powi(2)).sum::<f32>() / v.len() as f32).sqrt()
+        };
+        let (r, s) = (std(&res), std(&ls));
+        eprintln!("log shading std {s:.4}; left in the albedo {r:.4}");
+        assert!(r < 0.15 * s, "residual shading {r} of {s}");
+        // and the estimated shading is the true one
+        let se: Vec<f32> = s_est
+            .iter()
+            .zip(&shading)
+            .map(|(a, b)| (a / b).ln())
+            .collect();
+        assert!(std(&se) < 0.15 * s, "shading error {}", std(&se));
+    }
+
+    #[test]
+    fn photo_tile_is_quilted_not_blended() {
+        let n = 128;
+        let (truth, shading) = synthetic_photo(n);
+        let px: Vec<[f32; 3]> = truth
+            .iter()
+            .zip(&shading)
+            .map(|(a, &s)| [a[0] * s, a[1] * s, a[2] * s])
+            .collect();
+        let photo = Photo {
+            width: n,
+            height: n,
+            pixels: px,
+        };
+        let a = from_photo(&photo, n);
+        let e = seam_energy(&a);
+        assert!(e.seamless(), "{e:?}");
+        // no ghosting or blur: every pixel is a pixel of the decomposed
+        // photo, so a print edge is as sharp as in the photo
+        let base = resample(&photo, n);
+        let (flat, _) = crate::intrinsic::decompose(&base, n, &base, n);
+        assert!(a.pixels.iter().all(|c| flat.contains(c)));
+        // the print's colours survive: each of the three is dominant somewhere
+        for c in [[0.70, 0.60, 0.45], [0.05, 0.07, 0.20], [0.60, 0.08, 0.06]] {
+            let near = a.pixels.iter().filter(|&&p| close(p, c, 6.0)).count();
+            assert!(near > n * n / 50, "{c:?}: {near} pixels");
+        }
     }
 
     #[test]

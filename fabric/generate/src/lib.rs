@@ -22,7 +22,7 @@
 //! | 6. the pattern word and the colour words with their modifiers | [`colors`], [`albedo::Pattern`] | the colours |
 //! | 7. when configured, the LLM's validated advice overrides draft, fibre, colours, pattern and roughness; a failure keeps 1-6 and says why | [`llm`] | the same three, advised |
 //! | 8. how the yarns are coloured (albedo texture, warp and weft colours, or per-thread colours) and the palette | | the colour plan |
-//! | 9. the tileable albedo, or the photo made tileable | [`albedo`] | the albedo |
+//! | 9. the tileable albedo, or the photo with its shading divided out and quilted into a tile | [`albedo`], [`intrinsic`], [`quilt`] | the albedo |
 //! | 10. the rules report, and the words no step used, with their spans ([`Generated::not_understood`]) | | [`Generated`] |
 //!
 //! [`params_json`] and [`scene_xml`] write the outputs. A prompt with
@@ -46,12 +46,14 @@ pub mod albedo;
 pub mod colors;
 pub mod fabrics;
 pub mod family;
+pub mod intrinsic;
 pub mod llm;
 pub mod numbers;
 pub mod params_json;
 mod pipeline;
 pub mod priors;
 pub mod prompt;
+pub mod quilt;
 pub mod retrieval;
 pub mod scene_xml;
 pub mod weave_choice;

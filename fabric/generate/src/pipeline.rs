@@ -532,7 +532,7 @@ fn houndstooth_threads(
 pub(crate) fn albedo(t: &mut Tally, plan: &ColourPlan, opts: &Options) -> Albedo {
     match &opts.image {
         Some(photo) => {
-            t.reasons.push("albedo from the photo: made tileable, shading divided out, weave-scale detail blurred".into());
+            t.reasons.push("albedo from the photo: shading (light gradient, wrinkles) divided out by an intrinsic-image decomposition, made tileable by image quilting along minimal-error cuts".into());
             albedo::from_photo(photo, opts.albedo_size)
         }
         None => albedo::generate(
