@@ -487,7 +487,12 @@ fn generate_one(prompt: &str, dir: &Path, args: &GenerateArgs) -> Result<()> {
         g.yarn.sliding.value,
         g.pattern.name()
     );
+    // a number of the prompt that could not be woven as written goes to
+    // stderr too, so it is not lost in a batch's output
     for n in &g.notes {
+        if n.starts_with("repaired: ") {
+            eprintln!("warning: {n}");
+        }
         println!("note: {n}");
     }
     let mesh_note = match &args.mesh {

@@ -202,6 +202,7 @@ pub(crate) fn textile_colours(t: &mut Tally, vocab: &Vocabulary) -> TextileColou
 pub(crate) fn weave(t: &mut Tally, seed: u64) -> Weaving {
     let choice = weave_choice::choose(&mut t.prompt, seed);
     t.reasons.extend(choice.reasons);
+    t.notes.extend(choice.repairs);
     if let Some(f) = choice.fabric.filter(|f| f.stand_in) {
         t.notes.push(f.note.to_string());
     }

@@ -13,10 +13,12 @@
 //! 4. without one: a/b numbers mean a twill, a named fabric its weave, a
 //!    tartan or glen check a 2/2 twill, and nothing at all plain weave, the
 //!    maximum-interlacement default;
-//! 5. the numbers refine the family's library weave; numbers that would
-//!    break the 16 x 16 target or the family's rules (a satin move not
-//!    coprime to n) are replaced by the nearest valid ones and the change is
-//!    reported;
+//! 5. the numbers refine the family's library weave, as written when they
+//!    fit the 16 x 16 target and the family's rules (`twill 5/5` is a 10-end
+//!    twill, `satin 11/4` an 11-end satin); a number that does not fit (a
+//!    float over 8, a repeat over 16, a satin move not coprime to n) is
+//!    replaced by the nearest one that does, and the repair is stated
+//!    ([`WeaveChoice::repairs`]: the notes of `params.json`, and stderr);
 //! 6. the draft is built (the crepe family by the seeded search of
 //!    [`fabric::weaves::crepe`]) and checked; one that does not fit 16 x 16
 //!    or breaks a rule is replaced by plain weave, with the reason.
@@ -47,6 +49,9 @@ pub struct WeaveChoice {
     pub fabric: Option<&'static NamedFabric>,
     /// Reasons, in the order the decisions were taken.
     pub reasons: Vec<String>,
+    /// Numbers of the prompt that could not be woven as written, each with
+    /// what was woven instead (`repaired: ...`; notes and stderr).
+    pub repairs: Vec<String>,
 }
 
 /// Structure words and the family each names, most specific first: every
@@ -59,6 +64,9 @@ pub const STRUCTURE_WORDS: &[(&[&str], Family)] = &[
             "hounds-tooth",
             "dogtooth",
             "puppytooth",
+            "puppy-tooth",
+            "dogstooth",
+            "dog's-tooth",
             "pied-de-poule",
         ],
         Family::Houndstooth,
@@ -97,6 +105,9 @@ pub const STRUCTURE_WORDS: &[(&[&str], Family)] = &[
     (&["plain", "tabby"], Family::Plain),
 ];
 
+/// Houndstooth words that mean the small (2-thread block) houndstooth.
+const PUPPY_WORDS: &[&str] = &["puppytooth", "puppy-tooth"];
+
 /// Diamond words that mean the 6 x 6 birdseye.
 const BIRDSEYE_WORDS: &[&str] = &["birdseye", "bird's-eye", "birds-eye", "diaper"];
 
@@ -126,11 +137,13 @@ pub fn choose(p: &mut Prompt, seed: u64) -> WeaveChoice {
     let named = crepe_with_silk(p, structure.family, &mut reasons);
     let fabric_weave = fabric.and_then(|f| fabric::spec::parse_weave(f.weave).ok());
     let family = family_for(p, named, fabric, fabric_weave.as_ref(), &nums, &mut reasons);
-    let refine = Refine {
+    let mut refine = Refine {
         nums: &nums,
         fabric_weave: fabric_weave.as_ref(),
+        repairs: Vec::new(),
     };
-    let weave = refine.weave(p, family, structure, &mut reasons);
+    let weave = refine.weave(p, family, structure);
+    let repairs = refine.repairs;
     let (source, draft, family) = build(weave, family, seed, &mut reasons);
     if let DraftSource::Library(w) = &source {
         reasons.push(format!(
@@ -144,6 +157,7 @@ pub fn choose(p: &mut Prompt, seed: u64) -> WeaveChoice {
         draft,
         fabric,
         reasons,
+        repairs,
     }
 }
 
@@ -292,21 +306,46 @@ fn plain() -> (DraftSource, Draft, Family) {
 }
 
 /// The numbers of the prompt and the named fabric's weave, which refine a
-/// family into its library weave.
+/// family into its library weave; every number that cannot be woven as
+/// written is changed to the nearest one that can and the change goes to
+/// `repairs`.
 struct Refine<'a> {
     nums: &'a Numbers,
     fabric_weave: Option<&'a Weave>,
+    repairs: Vec<String>,
+}
+
+/// Longest float of the twill-derived families ([`Family::limits`]).
+const TWILL_FLOAT: usize = 8;
+
+/// The runs as written (`5/5`).
+fn runs_text(r: &[usize]) -> String {
+    r.iter()
+        .map(|x| x.to_string())
+        .collect::<Vec<_>>()
+        .join("/")
+}
+
+/// The nearest runs to `r` with every run in `1..=max_float` and a sum of
+/// at most `max_sum`: runs are clamped, then the longest is shortened one
+/// thread at a time (`None` when `r` fits already).
+fn fit_runs(r: &[usize], max_float: usize, max_sum: usize) -> Option<Vec<usize>> {
+    let mut out: Vec<usize> = r.iter().map(|&x| x.clamp(1, max_float)).collect();
+    while out.iter().sum::<usize>() > max_sum {
+        let Some(i) = (0..out.len())
+            .filter(|&i| out[i] > 1)
+            .max_by_key(|&i| (out[i], usize::MAX - i))
+        else {
+            break;
+        };
+        out[i] -= 1;
+    }
+    (out != r).then_some(out)
 }
 
 impl Refine<'_> {
     /// The library weave of `family` (`None` for the crepe search).
-    fn weave(
-        &self,
-        p: &mut Prompt,
-        family: Family,
-        s: Structure,
-        reasons: &mut Vec<String>,
-    ) -> Option<Weave> {
+    fn weave(&mut self, p: &mut Prompt, family: Family, s: Structure) -> Option<Weave> {
         Some(match family {
             Family::Plain => Weave::Plain,
             Family::Basket => Weave::Basket(self.basket_size()),
@@ -314,20 +353,24 @@ impl Refine<'_> {
             Family::Rib => self.rib(p),
             Family::Twill => self.twill(),
             Family::BrokenTwill => self.broken_twill(),
-            Family::Herringbone => self.herringbone(reasons),
+            Family::Herringbone => self.herringbone(),
+            // (2n - 2) ends within 16: n <= 9
             Family::PointTwill => Weave::PointTwill {
-                runs: self.twill_runs(&[2, 2]),
+                runs: self.twill_runs(&[2, 2], 9, "point twill"),
             },
             Family::Diamond if s.goose => Weave::GooseEye,
             Family::Diamond if s.birdseye || self.nums.runs.is_none() => Weave::Birdseye,
             Family::Diamond => Weave::Diamond {
-                runs: self.twill_runs(&[2, 2]),
+                runs: self.twill_runs(&[2, 2], 9, "diamond"),
             },
-            Family::Satin | Family::Sateen => self.satin(family, reasons),
-            Family::Waffle => self.waffle(reasons),
+            Family::Satin | Family::Sateen => self.satin(family),
+            Family::Waffle => self.waffle(),
             Family::Huck => Weave::Huck,
             Family::Houndstooth => {
-                let puppy = p.tokens.iter().any(|t| t.text == "puppytooth");
+                let puppy = p
+                    .tokens
+                    .iter()
+                    .any(|t| PUPPY_WORDS.contains(&t.text.as_str()));
                 Weave::Houndstooth(if puppy { 2 } else { 4 })
             }
             Family::Overshot => Weave::Overshot([4, 2, 4, 2]),
@@ -352,42 +395,66 @@ impl Refine<'_> {
         }
     }
 
-    /// Written runs that make a twill within 8 threads, else the named
-    /// fabric's, else `default`.
-    fn twill_runs(&self, default: &[usize]) -> Vec<usize> {
+    /// The written runs (up/down pairs) as written when every float is at
+    /// most 8 and the twill repeat (their sum) at most `max_sum`, else
+    /// fitted ([`fit_runs`]) and the repair noted; without written runs the
+    /// named fabric's, else `default`.
+    fn twill_runs(&mut self, default: &[usize], max_sum: usize, what: &str) -> Vec<usize> {
         match &self.nums.runs {
-            Some(r)
-                if r.len() % 2 == 0
-                    && r.iter().all(|&x| x >= 1)
-                    && r.iter().sum::<usize>() <= 8 =>
-            {
-                r.clone()
+            Some(r) if r.len() % 2 == 0 => match fit_runs(r, TWILL_FLOAT, max_sum) {
+                None => r.clone(),
+                Some(fit) => {
+                    self.repairs.push(format!(
+                        "repaired: {what} {} cannot be woven within the 16 x 16 target (floats at most {TWILL_FLOAT}, a repeat of at most {max_sum} ends): {what} {}",
+                        runs_text(r),
+                        runs_text(&fit)
+                    ));
+                    fit
+                }
+            },
+            Some(r) => {
+                self.repairs.push(format!(
+                    "repaired: {} is not a twill (twill runs come in up/down pairs): {what} {}",
+                    runs_text(r),
+                    runs_text(&self.fabric_runs().unwrap_or(default.to_vec()))
+                ));
+                self.fabric_runs().unwrap_or(default.to_vec())
             }
-            _ => self.fabric_runs().unwrap_or(default.to_vec()),
+            None => self.fabric_runs().unwrap_or(default.to_vec()),
         }
     }
 
-    fn basket_size(&self) -> usize {
+    /// A written size in `2..=max`, or the nearest with the repair noted.
+    fn size(&mut self, written: Option<usize>, default: usize, max: usize, what: &str) -> usize {
+        let Some(k) = written else { return default };
+        let fit = k.clamp(2, max);
+        if fit != k {
+            self.repairs.push(format!(
+                "repaired: {what} {k} cannot be woven within the 16 x 16 target (sizes 2 to {max}): {what} {fit}"
+            ));
+        }
+        fit
+    }
+
+    fn basket_size(&mut self) -> usize {
         let n = self.nums;
-        n.runs
-            .as_ref()
-            .map(|r| r[0])
-            .or(n.harness)
-            .or(n.bare)
-            .unwrap_or(2)
-            .clamp(2, 8)
+        let written = n.runs.as_ref().map(|r| r[0]).or(n.harness).or(n.bare);
+        if let Some(r) = n.runs.as_ref().filter(|r| r.iter().any(|&x| x != r[0])) {
+            self.repairs.push(format!(
+                "repaired: basket {} has unequal blocks; the library's basket is square: basket {}",
+                runs_text(r),
+                r[0].clamp(2, 8)
+            ));
+        }
+        self.size(written, 2, 8, "basket")
     }
 
     /// Warp rib unless `weft` is written; a named fabric's warp rib unless
     /// a number is.
-    fn rib(&self, p: &mut Prompt) -> Weave {
+    fn rib(&mut self, p: &mut Prompt) -> Weave {
         let n = self.nums;
-        let k = n
-            .harness
-            .or(n.bare)
-            .or(n.runs.as_ref().map(|r| r[0]))
-            .unwrap_or(2)
-            .clamp(2, 8);
+        let written = n.harness.or(n.bare).or(n.runs.as_ref().map(|r| r[0]));
+        let k = self.size(written, 2, 8, "rib");
         if p.take(&["weft"]) {
             return Weave::WeftRib(k);
         }
@@ -399,8 +466,8 @@ impl Refine<'_> {
     }
 
     /// `weft-faced` turns a warp-faced run pair around.
-    fn twill(&self) -> Weave {
-        let mut runs = self.twill_runs(&[2, 2]);
+    fn twill(&mut self) -> Weave {
+        let mut runs = self.twill_runs(&[2, 2], 16, "twill");
         if let (Some(false), true) = (self.nums.warp_faced, runs[0] > runs[1]) {
             runs.reverse();
         }
@@ -411,14 +478,21 @@ impl Refine<'_> {
     }
 
     /// Runs summing to 4 (written, else the named fabric's, else 2/2).
-    fn broken_twill(&self) -> Weave {
+    fn broken_twill(&mut self) -> Weave {
         let runs = match &self.nums.runs {
             Some(r)
                 if r.len() == 2 && r.iter().sum::<usize>() == 4 && r.iter().all(|&x| x >= 1) =>
             {
                 r.clone()
             }
-            _ => self
+            Some(r) => {
+                self.repairs.push(format!(
+                    "repaired: broken twill {} is not a 4-shaft twill (runs summing to 4): broken twill 2/2",
+                    runs_text(r)
+                ));
+                vec![2, 2]
+            }
+            None => self
                 .fabric_runs()
                 .filter(|r| r.iter().sum::<usize>() == 4)
                 .unwrap_or(vec![2, 2]),
@@ -427,37 +501,48 @@ impl Refine<'_> {
     }
 
     /// The stripe is the harness number (default 8), at least the run sum,
-    /// at most 8 (two stripes within 16 ends).
-    fn herringbone(&self, reasons: &mut Vec<String>) -> Weave {
-        let runs = self.twill_runs(&[2, 2]);
+    /// at most 8 (two stripes within 16 ends); the runs sum to at most 8.
+    fn herringbone(&mut self) -> Weave {
+        let runs = self.twill_runs(&[2, 2], 8, "herringbone");
         let n: usize = runs.iter().sum();
         let mut period = self.nums.harness.unwrap_or(8).max(n);
         if 2 * period > 16 {
-            reasons.push(format!(
-                "herringbone stripe {period} would exceed 16 ends: 8"
+            self.repairs.push(format!(
+                "repaired: a herringbone stripe of {period} ends would exceed 16 ends: stripes of 8"
             ));
             period = 8;
         }
         Weave::Herringbone { runs, period }
     }
 
-    /// `n` ends (written, else 8 for satin, 5 for sateen) and move `m`
-    /// (written when valid, else the smallest valid: [`satin::default_move`]).
-    fn satin(&self, family: Family, reasons: &mut Vec<String>) -> Weave {
+    /// `n` ends (`N-end`, or `satin n/m` as the library writes it; else 8
+    /// for satin, 5 for sateen) and move `m` (written when valid, else the
+    /// smallest valid: [`satin::default_move`]).
+    fn satin(&mut self, family: Family) -> Weave {
         let warp_faced = self.nums.warp_faced.unwrap_or(family == Family::Satin);
         let default_n = if family == Family::Satin { 8 } else { 5 };
-        let mut n = self.nums.harness.unwrap_or(default_n);
-        if !(5..=16).contains(&n) || satin::default_move(n).is_none() {
-            reasons.push(format!(
-                "no regular {n}-end satin within 16 (n = 4 and 6 have none): {default_n}-end"
+        let pair = self.nums.runs.as_ref().filter(|r| r.len() == 2);
+        let written_n = self.nums.harness.or(pair.map(|r| r[0]));
+        let written_m = self.nums.moves.or(pair.map(|r| r[1]));
+        let mut n = written_n.unwrap_or(default_n);
+        if n > 16 {
+            self.repairs.push(format!(
+                "repaired: a {n}-end satin cannot be woven within the 16 x 16 target: 16-end"
+            ));
+            n = 16;
+        } else if n < 5 || satin::default_move(n).is_none() {
+            self.repairs.push(format!(
+                "repaired: no regular {n}-end satin exists (n = 4 and 6 have none, fewer than 5 ends none): {default_n}-end"
             ));
             n = default_n;
         }
         let default_m = satin::default_move(n).unwrap_or(2);
-        let m = match self.nums.moves {
+        let m = match written_m {
             Some(m) if satin::invalid_move_reason(n, m).is_none() => m,
             Some(m) => {
-                reasons.push(format!("move {m} is not valid for {n}-end satin (needs 1 < m < n-1, gcd(m, n) = 1): move {default_m}"));
+                self.repairs.push(format!(
+                    "repaired: move {m} is not valid for {n}-end satin (needs 1 < m < n-1, gcd(m, n) = 1): move {default_m}"
+                ));
                 default_m
             }
             None => default_m,
@@ -466,11 +551,13 @@ impl Refine<'_> {
     }
 
     /// 3..=9 shafts fit 16 x 16 ((2h - 2)^2); default 4.
-    fn waffle(&self, reasons: &mut Vec<String>) -> Weave {
+    fn waffle(&mut self) -> Weave {
         let h = match self.nums.harness {
             Some(h) if (3..=9).contains(&h) => h,
             Some(h) => {
-                reasons.push(format!("waffle on {h} shafts exceeds 16 x 16: 4 shafts"));
+                self.repairs.push(format!(
+                    "repaired: waffle on {h} shafts cannot be woven within 16 x 16 (3 to 9 shafts): 4 shafts"
+                ));
                 4
             }
             None => 4,
@@ -532,9 +619,66 @@ mod tests {
                 warp_faced: true
             })
         );
-        assert!(c.reasons.iter().any(|r| r.contains("move 4 is not valid")));
+        assert!(c.repairs.iter().any(|r| r.contains("move 4 is not valid")));
         let c = pick("6-harness satin");
-        assert!(c.reasons.iter().any(|r| r.contains("n = 4 and 6")));
+        assert!(c.repairs.iter().any(|r| r.contains("n = 4 and 6")));
+    }
+
+    #[test]
+    fn written_numbers_are_woven_or_repaired_aloud() {
+        // within the limits: as written
+        assert_eq!(
+            library("twill 6/6"),
+            Weave::Twill {
+                runs: vec![6, 6],
+                dir: Direction::Z
+            }
+        );
+        assert_eq!(
+            library("satin 13/5"),
+            Weave::Satin {
+                n: 13,
+                m: 5,
+                warp_faced: true
+            }
+        );
+        // a float of 60 cannot be woven (at most 8): the nearest that can
+        let c = pick("twill 60/3");
+        assert_eq!(
+            c.source,
+            DraftSource::Library(Weave::Twill {
+                runs: vec![8, 3],
+                dir: Direction::Z
+            })
+        );
+        assert!(c
+            .repairs
+            .iter()
+            .any(|r| r.contains("60/3") && r.contains("8/3")));
+        let c = pick("satin 24/5");
+        assert_eq!(
+            c.source,
+            DraftSource::Library(Weave::Satin {
+                n: 16,
+                m: 5,
+                warp_faced: true
+            })
+        );
+        assert!(c.repairs.iter().any(|r| r.contains("24-end")));
+        // nothing repaired, nothing said
+        assert!(pick("twill 3/1").repairs.is_empty());
+    }
+
+    #[test]
+    fn fitting_runs_keeps_floats_and_repeat_within_bounds() {
+        assert_eq!(fit_runs(&[3, 1], 8, 16), None);
+        assert_eq!(fit_runs(&[9, 9], 8, 16), Some(vec![8, 8]));
+        assert_eq!(fit_runs(&[8, 8, 8, 8], 8, 16), Some(vec![4, 4, 4, 4]));
+        assert_eq!(fit_runs(&[5, 5], 8, 8), Some(vec![4, 4]));
+        for r in [[1, 40], [40, 40], [2, 9]] {
+            let f = fit_runs(&r, 8, 9).unwrap();
+            assert!(f.iter().all(|&x| (1..=8).contains(&x)) && f.iter().sum::<usize>() <= 9);
+        }
     }
 
     #[test]

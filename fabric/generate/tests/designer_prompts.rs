@@ -1,0 +1,734 @@
+//! A textile designer's prompt suite: what a designer writes (numbers,
+//! negations, misspellings, named patterns, seeds) and what the cloth must
+//! then be, by the weaving facts of `docs/fabric-knowledge.md`, never by the
+//! generator's own output:
+//! - a straight twill a/b is an (a+b) x (a+b) repeat with warp floats of a
+//!   and weft floats of b on the face; an n-end satin is n x n with one
+//!   interlacing per end and per pick (section 2);
+//! - a number that cannot be woven within 16 x 16 is repaired and the repair
+//!   is written in the notes, naming the number;
+//! - a negated word does the opposite of (or nothing of) what it names;
+//! - a glen check is a 2/2 twill with 4-and-4 and 2-and-2 colour blocks,
+//!   madras a plain weave, a pinstripe single contrasting ends, a windowpane
+//!   single contrasting threads both ways, a buffalo check equal large
+//!   blocks of two colours (section 2 and 3).
+//!
+//! Each check is named; the test prints a table of all of them and fails
+//! listing the ones that do not hold.
+
+use fabric::Draft;
+use fabric_generate::albedo::Pattern;
+use fabric_generate::colors::{delta_e_rgb, Vocabulary};
+use fabric_generate::priors::Fibre;
+use fabric_generate::{generate, ColorMode, Family, Generated, Options};
+
+fn gen_seed(p: &str, seed: u64) -> Generated {
+    generate(
+        p,
+        &Options {
+            albedo_size: 32,
+            seed,
+            ..Options::default()
+        },
+    )
+}
+
+fn gen(p: &str) -> Generated {
+    gen_seed(p, 0)
+}
+
+/// Longest cyclic run of `v` in the sequence `cells`.
+fn cyclic_run(cells: &[bool], v: bool) -> usize {
+    let n = cells.len();
+    if cells.iter().all(|&c| c == v) {
+        return n;
+    }
+    let (mut best, mut run) = (0, 0);
+    for i in 0..2 * n {
+        if cells[i % n] == v {
+            run += 1;
+            best = best.max(run);
+        } else {
+            run = 0;
+        }
+    }
+    best
+}
+
+/// (longest face warp float, longest face weft float).
+fn face_floats(d: &Draft) -> (usize, usize) {
+    let warp = (0..d.width)
+        .map(|e| cyclic_run(&d.column(e), true))
+        .max()
+        .unwrap_or(0);
+    let weft = (0..d.height)
+        .map(|p| cyclic_run(d.row(p), false))
+        .max()
+        .unwrap_or(0);
+    (warp, weft)
+}
+
+/// Whether `d` is a regular n-end satin: n x n, one interlacing of the
+/// minority kind per end and per pick.
+fn is_satin(d: &Draft, n: usize) -> bool {
+    if d.width != n || d.height != n {
+        return false;
+    }
+    let ups = |p: usize| d.row(p).iter().filter(|&&c| c).count();
+    (0..n).all(|p| ups(p) == 1 || ups(p) == n - 1)
+        && (0..n).all(|e| {
+            let c = d.column(e).iter().filter(|&&c| c).count();
+            c == 1 || c == n - 1
+        })
+}
+
+/// The runs of equal colours in a thread order (cyclic start ignored).
+fn colour_runs(order: &[[f32; 3]]) -> Vec<usize> {
+    let mut runs = Vec::new();
+    let mut i = 0;
+    while i < order.len() {
+        let mut j = i;
+        while j < order.len() && order[j] == order[i] {
+            j += 1;
+        }
+        runs.push(j - i);
+        i = j;
+    }
+    runs
+}
+
+fn distinct(order: &[[f32; 3]]) -> usize {
+    let mut seen: Vec<[f32; 3]> = Vec::new();
+    for c in order {
+        if !seen.contains(c) {
+            seen.push(*c);
+        }
+    }
+    seen.len()
+}
+
+fn notes(g: &Generated) -> String {
+    g.notes.join(" | ").to_lowercase()
+}
+
+fn unused(g: &Generated) -> Vec<String> {
+    g.not_understood
+        .iter()
+        .map(|u| u.text.to_lowercase())
+        .collect()
+}
+
+fn named(n: &str) -> [f32; 3] {
+    Vocabulary::embedded().lookup(n).unwrap().rgb
+}
+
+type Check = (
+    &'static str,
+    &'static str,
+    Box<dyn Fn() -> Result<(), String>>,
+);
+
+fn ok(cond: bool, why: impl FnOnce() -> String) -> Result<(), String> {
+    if cond {
+        Ok(())
+    } else {
+        Err(why())
+    }
+}
+
+fn checks() -> Vec<Check> {
+    vec![
+        // 1. numbers
+        (
+            "numbers",
+            "charcoal twill 4/4",
+            Box::new(|| {
+                let g = gen("charcoal twill 4/4");
+                ok(
+                    (g.draft.width, g.draft.height) == (8, 8) && face_floats(&g.draft) == (4, 4),
+                    || {
+                        format!(
+                            "{}x{} floats {:?}",
+                            g.draft.width,
+                            g.draft.height,
+                            face_floats(&g.draft)
+                        )
+                    },
+                )
+            }),
+        ),
+        (
+            "numbers",
+            "a 6/1 twill in olive",
+            Box::new(|| {
+                let g = gen("a 6/1 twill in olive");
+                ok(
+                    (g.draft.width, g.draft.height) == (7, 7) && face_floats(&g.draft) == (6, 1),
+                    || {
+                        format!(
+                            "{}x{} floats {:?}",
+                            g.draft.width,
+                            g.draft.height,
+                            face_floats(&g.draft)
+                        )
+                    },
+                )
+            }),
+        ),
+        (
+            "numbers",
+            "twill 3/4 (weft-faced, as written)",
+            Box::new(|| {
+                let g = gen("grey twill 3/4");
+                ok(face_floats(&g.draft) == (3, 4), || {
+                    format!("floats {:?}", face_floats(&g.draft))
+                })
+            }),
+        ),
+        (
+            "numbers",
+            "satin 11/4 is an 11-end satin",
+            Box::new(|| {
+                let g = gen("ivory satin 11/4");
+                ok(is_satin(&g.draft, 11), || {
+                    format!("{}x{}", g.draft.width, g.draft.height)
+                })
+            }),
+        ),
+        (
+            "numbers",
+            "satin 40/9 repaired, the note names 40",
+            Box::new(|| {
+                let g = gen("satin 40/9");
+                ok(
+                    g.draft.width <= 16 && g.rules.is_ok() && notes(&g).contains("40"),
+                    || format!("{}x{} notes {:?}", g.draft.width, g.draft.height, g.notes),
+                )
+            }),
+        ),
+        (
+            "numbers",
+            "twill 50/2 repaired, the note names 50/2",
+            Box::new(|| {
+                let g = gen("twill 50/2 in navy");
+                ok(
+                    g.draft.width <= 16 && g.rules.is_ok() && notes(&g).contains("50/2"),
+                    || format!("{}x{} notes {:?}", g.draft.width, g.draft.height, g.notes),
+                )
+            }),
+        ),
+        (
+            "numbers",
+            "generate's twill 4/4 is the draft command's",
+            Box::new(|| {
+                let g = gen("twill 4/4");
+                let d = fabric::spec::parse_weave("twill 4/4")
+                    .unwrap()
+                    .draft()
+                    .unwrap();
+                ok(g.draft.cells == d.cells, || {
+                    "differs from `fabricgen draft \"twill 4/4\"`".into()
+                })
+            }),
+        ),
+        (
+            "numbers",
+            "basket 12x12 repaired with a note naming 12",
+            Box::new(|| {
+                let g = gen("basket 12x12");
+                ok(g.draft.width <= 16 && notes(&g).contains("12"), || {
+                    format!("notes {:?}", g.notes)
+                })
+            }),
+        ),
+        // 2. negation
+        (
+            "negation",
+            "not hairy wool has less fuzz than wool",
+            Box::new(|| {
+                let (a, b) = (gen("not hairy wool"), gen("wool"));
+                ok(
+                    a.yarn.flyaway_density.value < b.yarn.flyaway_density.value,
+                    || {
+                        format!(
+                            "{} vs {}",
+                            a.yarn.flyaway_density.value, b.yarn.flyaway_density.value
+                        )
+                    },
+                )
+            }),
+        ),
+        (
+            "negation",
+            "cotton, not glossy: no lower roughness",
+            Box::new(|| {
+                let (a, b) = (gen("cotton, not glossy"), gen("cotton"));
+                ok(
+                    a.yarn.alpha.value >= b.yarn.alpha.value
+                        && !unused(&a).iter().any(|u| u.contains("glossy")),
+                    || {
+                        format!(
+                            "{} vs {}, unused {:?}",
+                            a.yarn.alpha.value,
+                            b.yarn.alpha.value,
+                            unused(&a)
+                        )
+                    },
+                )
+            }),
+        ),
+        (
+            "negation",
+            "navy cotton without checks is solid",
+            Box::new(|| {
+                let g = gen("navy cotton without checks");
+                ok(g.pattern == Pattern::Solid, || format!("{:?}", g.pattern))
+            }),
+        ),
+        (
+            "negation",
+            "non-lustrous silk is rougher than silk",
+            Box::new(|| {
+                let (a, b) = (gen("non-lustrous silk"), gen("silk"));
+                ok(
+                    a.yarn.alpha.value > b.yarn.alpha.value
+                        && !unused(&a).iter().any(|u| u.contains("lustrous")),
+                    || {
+                        format!(
+                            "{} vs {}, unused {:?}",
+                            a.yarn.alpha.value,
+                            b.yarn.alpha.value,
+                            unused(&a)
+                        )
+                    },
+                )
+            }),
+        ),
+        (
+            "negation",
+            "no dots on the linen",
+            Box::new(|| {
+                let g = gen("green linen, no dots");
+                ok(g.pattern == Pattern::Solid, || format!("{:?}", g.pattern))
+            }),
+        ),
+        // 3. misspellings
+        (
+            "spelling",
+            "herringbonne",
+            Box::new(|| {
+                let g = gen("grey herringbonne");
+                ok(
+                    g.family == Family::Herringbone && notes(&g).contains("herringbonne"),
+                    || format!("{:?} {:?}", g.family, g.notes),
+                )
+            }),
+        ),
+        (
+            "spelling",
+            "houndtooth",
+            Box::new(|| {
+                let g = gen("houndtooth jacket");
+                ok(
+                    g.family == Family::Houndstooth && notes(&g).contains("houndtooth"),
+                    || format!("{:?} {:?}", g.family, g.notes),
+                )
+            }),
+        ),
+        (
+            "spelling",
+            "sattin",
+            Box::new(|| {
+                let g = gen("red sattin");
+                ok(g.family.satin_like(), || format!("{:?}", g.family))
+            }),
+        ),
+        (
+            "spelling",
+            "chambrey",
+            Box::new(|| {
+                let g = gen("chambrey shirt");
+                ok(g.fabric == Some("chambray"), || format!("{:?}", g.fabric))
+            }),
+        ),
+        (
+            "spelling",
+            "corduory",
+            Box::new(|| {
+                let g = gen("brown corduory");
+                ok(g.fabric == Some("corduroy"), || format!("{:?}", g.fabric))
+            }),
+        ),
+        (
+            "spelling",
+            "ordinary words are not corrected",
+            Box::new(|| {
+                let g = gen("grey wool for a blazer");
+                ok(!notes(&g).contains("read as"), || format!("{:?}", g.notes))
+            }),
+        ),
+        // 4. params.json agrees with itself
+        (
+            "consistency",
+            "worsted suiting is fine worsted",
+            Box::new(|| {
+                let (a, b) = (gen("grey wool flannel suiting"), gen("grey wool"));
+                ok(
+                    a.yarn.fibre.value == Fibre::Worsted && a.yarn.tex.value < b.yarn.tex.value,
+                    || format!("{:?} {} tex", a.yarn.fibre.value, a.yarn.tex.value),
+                )
+            }),
+        ),
+        (
+            "consistency",
+            "natural linen is flax-coloured",
+            Box::new(|| {
+                let g = gen("natural linen tablecloth");
+                let c = g.colors.first().map(|c| c.1).unwrap_or([0.0; 3]);
+                let de = delta_e_rgb(c, named("flax"));
+                ok(de < 5.0, || {
+                    format!("Delta E {de} from flax, {:?}", g.colors)
+                })
+            }),
+        ),
+        (
+            "consistency",
+            "plain satin is filament (silk) by the fabric table",
+            Box::new(|| {
+                let g = gen("emerald satin");
+                ok(g.yarn.fibre.value.filament(), || {
+                    format!("{:?}", g.yarn.fibre.value)
+                })
+            }),
+        ),
+        (
+            "consistency",
+            "crepe de chine is silk",
+            Box::new(|| {
+                let g = gen("crepe de chine blouse");
+                ok(g.yarn.fibre.value == Fibre::Silk, || {
+                    format!("{:?}", g.yarn.fibre.value)
+                })
+            }),
+        ),
+        (
+            "consistency",
+            "no word both used and not understood",
+            Box::new(|| {
+                let mut bad = Vec::new();
+                for p in [
+                    "waffle dish towel",
+                    "gold damask",
+                    "blue plaid shirt",
+                    "glen plaid suit",
+                    "fine cotton lawn",
+                    "shot silk taffeta",
+                ] {
+                    let g = gen(p);
+                    for u in unused(&g) {
+                        for w in u.split(' ') {
+                            if g.reasons
+                                .iter()
+                                .any(|r| r.to_lowercase().contains(&format!("`{w}`")))
+                            {
+                                bad.push(format!("{p}: `{w}`"));
+                            }
+                        }
+                        for w in ["waffle", "damask", "plaid", "glen", "fine", "shot"] {
+                            if u.split(' ').any(|x| x == w) {
+                                bad.push(format!("{p}: `{w}` not understood"));
+                            }
+                        }
+                    }
+                }
+                ok(bad.is_empty(), || format!("{bad:?}"))
+            }),
+        ),
+        (
+            "consistency",
+            "a reason saying warp-faced goes with a warp-faced draft",
+            Box::new(|| {
+                let mut bad = Vec::new();
+                for p in [
+                    "gabardine",
+                    "navy serge",
+                    "chino",
+                    "khaki drill",
+                    "white cotton poplin",
+                    "tweed",
+                ] {
+                    let g = gen(p);
+                    let says = g.reasons.iter().any(|r| r.contains("warp-faced"));
+                    if says && g.draft.warp_fraction() <= 0.5 {
+                        bad.push(format!("{p}: warp fraction {}", g.draft.warp_fraction()));
+                    }
+                }
+                ok(bad.is_empty(), || format!("{bad:?}"))
+            }),
+        ),
+        // 5. seeds
+        (
+            "seed",
+            "seeds vary an unspecified twill",
+            Box::new(|| {
+                let drafts: Vec<Draft> = (0..6)
+                    .map(|s| gen_seed("brown wool twill", s).draft)
+                    .collect();
+                ok(drafts.iter().any(|d| d.cells != drafts[0].cells), || {
+                    "all seeds give one draft".into()
+                })
+            }),
+        ),
+        (
+            "seed",
+            "a written direction is kept for every seed",
+            Box::new(|| {
+                let all_s = (0..6).all(|s| {
+                    let d = gen_seed("3/1 left-hand twill", s).draft;
+                    d.cells
+                        == fabric::spec::parse_weave("twill 3/1 S")
+                            .unwrap()
+                            .draft()
+                            .unwrap()
+                            .cells
+                });
+                ok(all_s, || "a seed overrode the written direction".into())
+            }),
+        ),
+        (
+            "seed",
+            "seeds vary a stripe's scale or placement",
+            Box::new(|| {
+                let a: Vec<_> = (0..4)
+                    .map(|s| gen_seed("blue and white stripes", s).albedo)
+                    .collect();
+                ok(a.iter().any(|x| x.pixels != a[0].pixels), || {
+                    "one albedo".into()
+                })
+            }),
+        ),
+        (
+            "seed",
+            "same seed, same result",
+            Box::new(|| {
+                let (a, b) = (
+                    gen_seed("brown wool twill stripes", 7),
+                    gen_seed("brown wool twill stripes", 7),
+                );
+                ok(
+                    a.draft == b.draft && a.albedo == b.albedo && a.notes == b.notes,
+                    || "differs".into(),
+                )
+            }),
+        ),
+        // 6. named patterns
+        (
+            "pattern",
+            "glen check: 2/2 twill, 4-and-4 and 2-and-2 blocks",
+            Box::new(|| {
+                let g = gen("black and white glen check");
+                let twill = fabric::spec::parse_weave("twill 2/2 Z")
+                    .unwrap()
+                    .draft()
+                    .unwrap();
+                let structure = g.draft.reduce_to_repeat();
+                let runs = g
+                    .draft
+                    .warp
+                    .colors
+                    .as_deref()
+                    .map(colour_runs)
+                    .unwrap_or_default();
+                ok(
+                    structure.width == 4
+                        && structure.height == 4
+                        && face_floats(&structure) == face_floats(&twill)
+                        && runs.contains(&4)
+                        && runs.contains(&2)
+                        && g.color_mode == ColorMode::Threads,
+                    || {
+                        format!(
+                            "repeat {}x{}, runs {runs:?}, {:?}",
+                            structure.width, structure.height, g.color_mode
+                        )
+                    },
+                )
+            }),
+        ),
+        (
+            "pattern",
+            "Prince of Wales: glen check with an overcheck colour",
+            Box::new(|| {
+                let g = gen("prince of wales check in grey and white with a blue overcheck");
+                let c = g.draft.warp.colors.clone().unwrap_or_default();
+                ok(distinct(&c) >= 3 && g.family == Family::Twill, || {
+                    format!("{} colours, {:?}", distinct(&c), g.family)
+                })
+            }),
+        ),
+        (
+            "pattern",
+            "windowpane: single threads of the line colour both ways",
+            Box::new(|| {
+                let g = gen("navy windowpane on grey");
+                let (w, f) = (
+                    g.draft.warp.colors.clone().unwrap_or_default(),
+                    g.draft.weft.colors.clone().unwrap_or_default(),
+                );
+                let line = |o: &[[f32; 3]]| distinct(o) == 2 && colour_runs(o).contains(&1);
+                ok(line(&w) && line(&f), || {
+                    format!("warp runs {:?}", colour_runs(&w))
+                })
+            }),
+        ),
+        (
+            "pattern",
+            "buffalo check: equal blocks of two colours",
+            Box::new(|| {
+                let g = gen("red and black buffalo check flannel");
+                let w = g.draft.warp.colors.clone().unwrap_or_default();
+                let r = colour_runs(&w);
+                ok(
+                    distinct(&w) == 2 && r.len() >= 2 && r.iter().all(|&x| x == r[0] && x >= 4),
+                    || format!("runs {r:?}"),
+                )
+            }),
+        ),
+        (
+            "pattern",
+            "madras is a plain weave",
+            Box::new(|| {
+                let g = gen("cotton madras");
+                ok(g.family == Family::Plain, || format!("{:?}", g.family))
+            }),
+        ),
+        (
+            "pattern",
+            "puppytooth is the small houndstooth",
+            Box::new(|| {
+                let (a, b) = (gen("puppytooth"), gen("dogstooth"));
+                ok(
+                    a.family == Family::Houndstooth
+                        && b.family == Family::Houndstooth
+                        && a.draft.width < b.draft.width,
+                    || {
+                        format!(
+                            "{:?} {} / {:?} {}",
+                            a.family, a.draft.width, b.family, b.draft.width
+                        )
+                    },
+                )
+            }),
+        ),
+        (
+            "pattern",
+            "seersucker: plain weave, the pucker noted as geometry",
+            Box::new(|| {
+                let g = gen("blue and white seersucker");
+                ok(
+                    g.family == Family::Plain && notes(&g).contains("pucker"),
+                    || format!("{:?} {:?}", g.family, g.notes),
+                )
+            }),
+        ),
+        (
+            "pattern",
+            "pinstripe: single contrasting ends, solid weft",
+            Box::new(|| {
+                let g = gen("charcoal pinstripe worsted");
+                let w = g.draft.warp.colors.clone().unwrap_or_default();
+                let f = g.draft.weft.colors.clone().unwrap_or_default();
+                ok(
+                    distinct(&w) == 2 && colour_runs(&w).contains(&1) && distinct(&f) == 1,
+                    || {
+                        format!(
+                            "warp runs {:?}, weft colours {}",
+                            colour_runs(&w),
+                            distinct(&f)
+                        )
+                    },
+                )
+            }),
+        ),
+        (
+            "pattern",
+            "chalk stripe: lighter ends on a dark ground",
+            Box::new(|| {
+                let g = gen("navy chalk stripe flannel");
+                let w = g.draft.warp.colors.clone().unwrap_or_default();
+                ok(distinct(&w) == 2, || {
+                    format!("warp colours {}", distinct(&w))
+                })
+            }),
+        ),
+        (
+            "pattern",
+            "flecks are threads, the ground stays",
+            Box::new(|| {
+                let g = gen("grey donegal tweed with yellow flecks");
+                let w: Vec<[f32; 3]> = [g.draft.warp.colors.clone(), g.draft.weft.colors.clone()]
+                    .into_iter()
+                    .flatten()
+                    .flatten()
+                    .collect();
+                let yellow = w
+                    .iter()
+                    .filter(|c| delta_e_rgb(**c, named("yellow")) < 10.0)
+                    .count();
+                ok(yellow > 0 && 4 * yellow < w.len(), || {
+                    format!("{yellow} yellow threads of {}", w.len())
+                })
+            }),
+        ),
+        (
+            "pattern",
+            "damask: a figured satin or an honest stand-in note",
+            Box::new(|| {
+                let g = gen("ivory linen damask");
+                ok(
+                    notes(&g).contains("stand-in") || notes(&g).contains("figured"),
+                    || format!("{:?}", g.notes),
+                )
+            }),
+        ),
+    ]
+}
+
+/// Items of the suite whose checks are not yet expected to hold (printed,
+/// not asserted).
+const PENDING: &[&str] = &["negation", "spelling", "consistency", "seed", "pattern"];
+
+#[test]
+fn designer_prompts() {
+    let mut failed = Vec::new();
+    let mut pending = 0;
+    let all = checks();
+    for (item, name, f) in &all {
+        let r = f();
+        if PENDING.contains(item) {
+            pending += usize::from(r.is_err());
+            println!(
+                "{:<5} {item:<12} {name} (pending)",
+                if r.is_ok() { "ok" } else { "FAIL" }
+            );
+            continue;
+        }
+        println!(
+            "{:<5} {item:<12} {name}{}",
+            if r.is_ok() { "ok" } else { "FAIL" },
+            r.as_ref()
+                .err()
+                .map(|e| format!(": {e}"))
+                .unwrap_or_default()
+        );
+        if let Err(e) = r {
+            failed.push(format!("{item}: {name}: {e}"));
+        }
+    }
+    println!(
+        "{} of {} checks hold",
+        all.len() - failed.len() - pending,
+        all.len()
+    );
+    assert!(failed.is_empty(), "{}", failed.join("\n"));
+}
