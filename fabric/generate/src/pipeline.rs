@@ -154,7 +154,7 @@ fn with_modifiers(
 ) -> ColourWord {
     let mut mods = Vec::new();
     let mut j = i;
-    while j > 0 && !p.is_used(j - 1) {
+    while j > 0 && !p.is_used(j - 1) && !p.is_negated(j - 1) {
         let Some(m) = Modifier::from_word(p.word(j - 1)) else {
             break;
         };
@@ -222,7 +222,7 @@ pub(crate) fn real_draft(t: &mut Tally, mut w: Weaving, collection: &Collection)
     let p = &mut t.prompt;
     let wants_real = p.take(REAL_WORDS);
     let by_name = (0..p.len())
-        .filter(|&i| !p.is_used(i) && p.word(i).len() >= 4)
+        .filter(|&i| !p.is_used(i) && !p.is_negated(i) && p.word(i).len() >= 4)
         .find_map(|i| collection.by_name(p.word(i)).map(|r| (i, r)));
     if let Some((i, r)) = by_name {
         p.mark(i..i + 1);
@@ -279,8 +279,18 @@ pub(crate) fn colours(t: &mut Tally, vocab: &Vocabulary, textile: TextileColours
     let p = &mut t.prompt;
     let mut heather = textile.heather;
     let mut pattern = Pattern::Solid;
+    // `no stripes`, `without checks`: the pattern is left out
+    for i in 0..p.len() {
+        if !p.is_used(i) && p.is_negated(i) && Pattern::from_word(p.word(i)).is_some() {
+            p.mark(i..i + 1);
+            t.reasons.push(format!(
+                "`{}`: that pattern is left out",
+                p.negation_text(i)
+            ));
+        }
+    }
     let first_pattern = (0..p.len())
-        .filter(|&i| !p.is_used(i))
+        .filter(|&i| !p.is_used(i) && !p.is_negated(i))
         .find_map(|i| Pattern::from_word(p.word(i)).map(|pt| (i, pt)));
     if let Some((i, pt)) = first_pattern {
         pattern = pt;
@@ -293,6 +303,11 @@ pub(crate) fn colours(t: &mut Tally, vocab: &Vocabulary, textile: TextileColours
         if p.take(&[w]) {
             heather = true;
         }
+    }
+    if let Some(n) = p.take_negated(HEATHER_WORDS) {
+        heather = false;
+        t.reasons
+            .push(format!("`{n}`: solid-dyed yarn, no heather"));
     }
     let mut words = textile.words;
     words.extend(colour_words(p, vocab, false, &mut heather));
@@ -311,7 +326,7 @@ pub(crate) fn colours(t: &mut Tally, vocab: &Vocabulary, textile: TextileColours
     let mut words: Vec<(String, [f32; 3])> = words.into_iter().map(|c| (c.label, c.rgb)).collect();
     // modifiers left alone apply to the first colour
     for i in 0..p.len() {
-        if p.is_used(i) {
+        if p.is_used(i) || p.is_negated(i) {
             continue;
         }
         if let (Some(m), Some(first)) = (Modifier::from_word(p.word(i)), words.first_mut()) {
@@ -545,6 +560,16 @@ pub(crate) fn finish(
     plan: ColourPlan,
     albedo: Albedo,
 ) -> Generated {
+    // `not red`, `without white`: a colour left out
+    let vocab = Vocabulary::embedded();
+    let p = &mut t.prompt;
+    for i in 0..p.len() {
+        if !p.is_used(i) && p.is_negated(i) && vocab.lookup(p.word(i)).is_some() {
+            p.mark(i..i + 1);
+            t.reasons
+                .push(format!("`{}`: that colour is left out", p.negation_text(i)));
+        }
+    }
     let p = &t.prompt;
     let rules = check_with(&w.draft, &w.family.limits());
     let not_understood = p.unused();

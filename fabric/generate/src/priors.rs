@@ -201,8 +201,16 @@ pub struct YarnPriors {
 
 /// Reads the fibre words of the prompt, or takes the fabric's default.
 pub fn fibre(p: &mut Prompt, fabric_default: Option<&str>) -> Choice<Fibre> {
+    // `not wool`, `without silk`: fibres the default may not be
+    let mut excluded = Vec::new();
     for i in 0..p.len() {
-        if p.is_used(i) {
+        if let Some(f) = Fibre::from_word(p.word(i)).filter(|_| p.is_negated(i) && !p.is_used(i)) {
+            p.mark(i..i + 1);
+            excluded.push((f, p.negation_text(i)));
+        }
+    }
+    for i in 0..p.len() {
+        if p.is_used(i) || p.is_negated(i) {
             continue;
         }
         if let Some(f) = Fibre::from_word(p.word(i)) {
@@ -218,21 +226,35 @@ pub fn fibre(p: &mut Prompt, fabric_default: Option<&str>) -> Choice<Fibre> {
             return c(f, format!("`{}` in the prompt", p.word(i)));
         }
     }
-    match fabric_default.and_then(Fibre::from_word) {
+    let is_out = |f: Fibre| excluded.iter().any(|(x, _)| *x == f);
+    let said: Vec<String> = excluded.iter().map(|(_, n)| format!("`{n}`")).collect();
+    let said = if said.is_empty() {
+        String::new()
+    } else {
+        format!(" ({} excluded)", said.join(", "))
+    };
+    match fabric_default
+        .and_then(Fibre::from_word)
+        .filter(|&f| !is_out(f))
+    {
         Some(f) => c(
             f,
-            "the named fabric's typical fibre (fabric-knowledge section 3)",
+            format!("the named fabric's typical fibre (fabric-knowledge section 3){said}"),
+        ),
+        None if !is_out(Fibre::Cotton) => c(
+            Fibre::Cotton,
+            format!("no fibre named: cotton, the commonest weaving fibre{said}"),
         ),
         None => c(
-            Fibre::Cotton,
-            "no fibre named: cotton, the commonest weaving fibre",
+            Fibre::Polyester,
+            format!("no fibre named: polyester, the commonest fibre after cotton{said}"),
         ),
     }
 }
 
 /// Degree words before `worn`.
 fn wear(p: &mut Prompt) -> Choice<f32> {
-    let Some(i) = p.find(&[
+    const WORN: &[&str] = &[
         "worn",
         "used",
         "threadbare",
@@ -242,10 +264,16 @@ fn wear(p: &mut Prompt) -> Choice<f32> {
         "aged",
         "old",
         "vintage",
-        "new",
-        "crisp",
-        "pristine",
-    ]) else {
+    ];
+    const NEW: &[&str] = &["new", "crisp", "pristine"];
+    if let Some(n) = p.take_negated(WORN) {
+        return c(0.0, format!("`{n}`: new cloth"));
+    }
+    if let Some(n) = p.take_negated(NEW) {
+        return c(0.4, format!("`{n}`: lightly worn, 0.4"));
+    }
+    let words: Vec<&str> = WORN.iter().chain(NEW).copied().collect();
+    let Some(i) = p.find(&words) else {
         return c(0.0, "no wear named: new cloth");
     };
     let w = p.word(i).to_string();
@@ -278,6 +306,48 @@ fn wear(p: &mut Prompt) -> Choice<f32> {
     )
 }
 
+/// Sheen words (roughness x0.7).
+const SHINY_WORDS: &[&str] = &[
+    "shiny",
+    "lustrous",
+    "glossy",
+    "sheen",
+    "sheeny",
+    "shimmering",
+    "shimmery",
+    "lustre",
+    "luster",
+];
+/// Matte words (roughness x1.3).
+const MATTE_WORDS: &[&str] = &["matte", "matt", "dull", "flat"];
+/// Raised-surface words (flyaways 0.7).
+const BRUSHED_WORDS: &[&str] = &["brushed", "napped", "fuzzy", "hairy", "fluffy", "felted"];
+/// Sheer words (thin optical layer, open cover).
+const SHEER_WORDS: &[&str] = &["sheer", "transparent", "see-through"];
+/// Open-sett words.
+const OPEN_WORDS: &[&str] = &["open", "loose", "airy", "gauzy"];
+/// Dense-sett words.
+const DENSE_WORDS: &[&str] = &["dense", "tight", "tightly", "compact", "heavy-duty"];
+/// Fineness words (half the count).
+const FINE_WORDS: &[&str] = &[
+    "fine",
+    "lightweight",
+    "light-weight",
+    "delicate",
+    "thin",
+    "superfine",
+];
+/// Coarseness words (twice the count).
+const COARSE_WORDS: &[&str] = &[
+    "coarse",
+    "heavy",
+    "heavyweight",
+    "chunky",
+    "thick",
+    "rugged",
+    "rustic",
+];
+
 /// All priors for the prompt and the chosen fabric.
 pub fn priors(
     p: &mut Prompt,
@@ -288,41 +358,40 @@ pub fn priors(
     let fibre = fibre(p, fabric_fibre);
     let f = fibre.value;
     let mercerized = p.take(&["mercerized", "mercerised"]);
-    let shiny = p.take(&[
-        "shiny",
-        "lustrous",
-        "glossy",
-        "sheen",
-        "sheeny",
-        "shimmering",
-        "shimmery",
-        "lustre",
-        "luster",
-    ]);
-    let matte = p.take(&["matte", "matt", "dull", "flat"]);
-    let brushed = p.take(&["brushed", "napped", "fuzzy", "hairy", "fluffy", "felted"])
-        || fabric_name == Some("flannel");
-    let sheer = p.take(&["sheer", "transparent", "see-through"])
-        || matches!(fabric_name, Some("organza" | "chiffon" | "leno"));
-    let open = p.take(&["open", "loose", "airy", "gauzy"]);
-    let dense = p.take(&["dense", "tight", "tightly", "compact", "heavy-duty"]);
-    let fine = p.take(&[
-        "fine",
-        "lightweight",
-        "light-weight",
-        "delicate",
-        "thin",
-        "superfine",
-    ]);
-    let coarse = p.take(&[
-        "coarse",
-        "heavy",
-        "heavyweight",
-        "chunky",
-        "thick",
-        "rugged",
-        "rustic",
-    ]);
+    let mut shiny = p.take(SHINY_WORDS);
+    let mut matte = p.take(MATTE_WORDS);
+    let brushed = p.take(BRUSHED_WORDS) || fabric_name == Some("flannel");
+    let sheer = p.take(SHEER_WORDS) || matches!(fabric_name, Some("organza" | "chiffon" | "leno"));
+    let open = p.take(OPEN_WORDS);
+    let mut dense = p.take(DENSE_WORDS);
+    let fine = p.take(FINE_WORDS);
+    let coarse = p.take(COARSE_WORDS);
+    // negations: the opposite where the scale has one, else the typical value
+    let mut negations = Vec::new();
+    if let Some(n) = p.take_negated(SHINY_WORDS) {
+        matte = true;
+        negations.push(format!("`{n}`: matte"));
+    }
+    if let Some(n) = p.take_negated(MATTE_WORDS) {
+        shiny = true;
+        negations.push(format!("`{n}`: sheen"));
+    }
+    let unbrushed = p.take_negated(BRUSHED_WORDS);
+    for words in [SHEER_WORDS, OPEN_WORDS] {
+        if let Some(n) = p.take_negated(words) {
+            dense = true;
+            negations.push(format!("`{n}`: dense sett"));
+        }
+    }
+    for (words, what) in [
+        (DENSE_WORDS, "typical cover"),
+        (FINE_WORDS, "typical count"),
+        (COARSE_WORDS, "typical count"),
+    ] {
+        if let Some(n) = p.take_negated(words) {
+            negations.push(format!("`{n}`: {what}"));
+        }
+    }
     let wear = wear(p);
 
     let mut alpha = f.roughness();
@@ -346,6 +415,9 @@ pub fn priors(
     if matte {
         alpha *= 1.3;
         why += "; matte asked for: x1.3";
+    }
+    for n in &negations {
+        why += &format!("; {n}");
     }
     let alpha = c(alpha.clamp(0.05, 1.0), why);
 
@@ -372,10 +444,9 @@ pub fn priors(
     } else {
         c(0.85, "typical cover 0.85 (section 5)")
     };
-    let crepe = p
-        .tokens
+    let crepe = ["crepe", "crêpe", "georgette", "chiffon"]
         .iter()
-        .any(|t| ["crepe", "crêpe", "georgette", "chiffon"].contains(&t.text.as_str()));
+        .any(|w| p.has(w));
     let psi = if crepe {
         c(
             -40.0,
@@ -410,6 +481,10 @@ pub fn priors(
     if brushed {
         fuzz = fuzz.max(0.7);
         why += "; brushed/napped: 0.7 (fibres hide the weave)";
+    }
+    if let Some(n) = &unbrushed {
+        fuzz *= 0.3;
+        why += &format!("; `{n}`: a clean (singed, cropped) surface, x0.3");
     }
     if w > 0.0 && !f.filament() {
         fuzz += 0.35 * w;
@@ -502,5 +577,25 @@ mod tests {
         assert!(pri("shiny cotton").alpha.value < pri("cotton").alpha.value);
         assert_eq!(pri("silk").flyaway_density.value, 0.0);
         assert!((pri("slightly worn wool").wear.value - 0.4).abs() < 1e-6);
+    }
+
+    #[test]
+    fn negations_turn_the_word_around() {
+        assert!(pri("not fuzzy wool").flyaway_density.value < pri("wool").flyaway_density.value);
+        assert!(pri("cotton, not shiny").alpha.value > pri("cotton").alpha.value);
+        assert!(pri("silk, not matte").alpha.value < pri("silk").alpha.value);
+        assert_eq!(pri("wool, not worn").wear.value, 0.0);
+        assert!(pri("linen, not sheer").width.value > pri("linen").width.value);
+        assert_eq!(pri("not fine cotton").tex.value, pri("cotton").tex.value);
+        assert_eq!(pri("not wool").fibre.value, Fibre::Cotton);
+        assert_eq!(pri("not cotton, not wool").fibre.value, Fibre::Polyester);
+        let y = priors(
+            &mut Prompt::new("tweed, not wool"),
+            Some("woolen"),
+            None,
+            false,
+        );
+        assert_eq!(y.fibre.value, Fibre::Cotton);
+        assert!(y.fibre.reason.contains("`not wool`"), "{}", y.fibre.reason);
     }
 }

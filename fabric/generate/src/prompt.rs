@@ -6,6 +6,16 @@
 //! dots and dashes are dropped. Text is compared lower-case. Every consumer
 //! marks the tokens it used ([`Prompt::mark`]); [`Prompt::unused`] lists the
 //! rest (minus filler words such as "a", "with", "fabric").
+//!
+//! ## Negation
+//! `not`, `no`, `without`, `never` and `nor` govern the next word that is
+//! not an intensifier (`not very shiny` governs `shiny`); a `non-` prefix
+//! governs the rest of its word (`non-shiny`, read as `shiny`, negated).
+//! A governed word is invisible to [`Prompt::find`], [`Prompt::take`],
+//! [`Prompt::phrase`] and [`Prompt::has`]; the rules that know what its
+//! negation means read it with [`Prompt::take_negated`]. Marking a governed
+//! word marks its negator, so `not` is reported as not understood exactly
+//! when the word it governs is.
 
 use std::ops::Range;
 
@@ -35,7 +45,32 @@ pub struct Prompt {
     /// Its tokens in order.
     pub tokens: Vec<Token>,
     used: Vec<bool>,
+    /// For a governed token, the index of its negator (`None` for `non-`
+    /// words, whose negator is inside the token).
+    negated: Vec<Option<Option<usize>>>,
 }
+
+/// Words that negate the word they govern.
+const NEGATORS: &[&str] = &["not", "no", "without", "never", "nor"];
+
+/// Words skipped between a negator and the word it governs.
+const INTENSIFIERS: &[&str] = &[
+    "very",
+    "too",
+    "overly",
+    "so",
+    "at",
+    "all",
+    "any",
+    "much",
+    "a",
+    "an",
+    "the",
+    "particularly",
+    "especially",
+    "really",
+    "remotely",
+];
 
 /// Words that carry no meaning for the generator and are never reported.
 const FILLER: &[&str] = &[
@@ -76,11 +111,60 @@ impl Prompt {
             }
         }
         let used = vec![false; tokens.len()];
+        let mut negated = vec![None; tokens.len()];
+        for (i, t) in tokens.iter_mut().enumerate() {
+            if let Some(rest) = t.text.strip_prefix("non-").filter(|r| !r.is_empty()) {
+                t.text = rest.to_string();
+                negated[i] = Some(None);
+            }
+        }
+        for i in 0..tokens.len() {
+            if !NEGATORS.contains(&tokens[i].text.as_str()) || negated[i].is_some() {
+                continue;
+            }
+            let governed =
+                (i + 1..tokens.len()).find(|&j| !INTENSIFIERS.contains(&tokens[j].text.as_str()));
+            if let Some(j) = governed.filter(|&j| negated[j].is_none()) {
+                negated[j] = Some(Some(i));
+            }
+        }
         Self {
             text: text.to_string(),
             tokens,
             used,
+            negated,
         }
+    }
+
+    /// Whether token `i` is governed by a negation.
+    pub fn is_negated(&self, i: usize) -> bool {
+        self.negated.get(i).is_some_and(|n| n.is_some())
+    }
+
+    /// The negation as written (`not shiny`, `non-shiny`) of a governed
+    /// token `i`.
+    pub fn negation_text(&self, i: usize) -> String {
+        match self.negated.get(i) {
+            Some(Some(Some(n))) => {
+                format!("{} {}", self.word(*n), self.word(i))
+            }
+            _ => self.text[self.tokens[i].span.clone()].to_lowercase(),
+        }
+    }
+
+    /// Whether a token not governed by a negation equals `word` (used or
+    /// not).
+    pub fn has(&self, word: &str) -> bool {
+        (0..self.len()).any(|i| !self.is_negated(i) && self.word(i) == word)
+    }
+
+    /// Finds and marks the first unused governed token equal to one of
+    /// `words`; returns the negation as written.
+    pub fn take_negated(&mut self, words: &[&str]) -> Option<String> {
+        let i = (0..self.len())
+            .find(|&i| !self.used[i] && self.is_negated(i) && words.contains(&self.word(i)))?;
+        self.mark(i..i + 1);
+        Some(self.negation_text(i))
     }
 
     /// Number of tokens.
@@ -103,11 +187,15 @@ impl Prompt {
         self.used.get(i).copied().unwrap_or(true)
     }
 
-    /// Marks tokens `range` as understood.
+    /// Marks tokens `range` as understood, and the negators of the
+    /// governed ones among them.
     pub fn mark(&mut self, range: Range<usize>) {
         for i in range {
             if let Some(u) = self.used.get_mut(i) {
                 *u = true;
+            }
+            if let Some(Some(Some(n))) = self.negated.get(i) {
+                self.used[*n] = true;
             }
         }
     }
@@ -115,7 +203,10 @@ impl Prompt {
     /// The unused tokens `i..i+n` joined by single spaces, if all exist and
     /// are unused.
     pub fn phrase(&self, i: usize, n: usize) -> Option<String> {
-        if n == 0 || i + n > self.tokens.len() || (i..i + n).any(|k| self.used[k]) {
+        if n == 0
+            || i + n > self.tokens.len()
+            || (i..i + n).any(|k| self.used[k] || self.is_negated(k))
+        {
             return None;
         }
         Some(
@@ -129,7 +220,8 @@ impl Prompt {
 
     /// Index of the first unused token equal to one of `words`.
     pub fn find(&self, words: &[&str]) -> Option<usize> {
-        (0..self.len()).find(|&i| !self.used[i] && words.contains(&self.word(i)))
+        (0..self.len())
+            .find(|&i| !self.used[i] && !self.is_negated(i) && words.contains(&self.word(i)))
     }
 
     /// Finds, marks and reports whether any of `words` occurs.
@@ -200,6 +292,20 @@ mod tests {
         assert_eq!(u.len(), 1);
         assert_eq!(u[0].text, "zorbly glimmer");
         assert_eq!(u[0].span, 2..16);
+    }
+
+    #[test]
+    fn a_negation_governs_the_next_word_past_intensifiers() {
+        let mut p = Prompt::new("wool, not very fuzzy, non-shiny, no stripes");
+        assert!(!p.take(&["fuzzy"]) && !p.take(&["shiny"]) && !p.has("stripes"));
+        assert_eq!(p.take_negated(&["fuzzy"]).as_deref(), Some("not fuzzy"));
+        assert_eq!(p.take_negated(&["shiny"]).as_deref(), Some("non-shiny"));
+        assert!(p.take(&["wool"]));
+        // `no` stays not understood with the word it governs
+        let u: Vec<_> = p.unused().into_iter().map(|u| u.text).collect();
+        assert_eq!(u, ["no stripes"]);
+        // `not` itself was marked with `fuzzy`
+        assert!(p.is_used(1));
     }
 
     #[test]

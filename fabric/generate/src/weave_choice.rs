@@ -133,7 +133,7 @@ pub fn choose(p: &mut Prompt, seed: u64) -> WeaveChoice {
     let fabric = named_fabric(p);
     let nums = Numbers::read(p);
     let mut reasons = Vec::new();
-    let structure = structure_words(p);
+    let structure = structure_words(p, &mut reasons);
     let named = crepe_with_silk(p, structure.family, &mut reasons);
     let fabric_weave = fabric.and_then(|f| fabric::spec::parse_weave(f.weave).ok());
     let family = family_for(p, named, fabric, fabric_weave.as_ref(), &nums, &mut reasons);
@@ -162,9 +162,12 @@ pub fn choose(p: &mut Prompt, seed: u64) -> WeaveChoice {
 }
 
 /// Marks the structure words of every group and reports what they named.
-fn structure_words(p: &mut Prompt) -> Structure {
+fn structure_words(p: &mut Prompt, reasons: &mut Vec<String>) -> Structure {
     let mut s = Structure::default();
     for &(words, family) in STRUCTURE_WORDS {
+        if let Some(n) = p.take_negated(words) {
+            reasons.push(format!("`{n}`: not woven as {}", family.name()));
+        }
         if let Some(i) = p.find(words) {
             s.birdseye |= BIRDSEYE_WORDS.contains(&p.word(i));
             s.goose |= p.word(i) == "goose-eye";
@@ -191,9 +194,7 @@ fn crepe_with_silk(
     named: Option<Family>,
     reasons: &mut Vec<String>,
 ) -> Option<Family> {
-    let silk = SILK_WORDS
-        .iter()
-        .any(|w| p.tokens.iter().any(|t| t.text == *w));
+    let silk = SILK_WORDS.iter().any(|w| p.has(w));
     if named != Some(Family::Crepe) || !silk {
         return named;
     }
@@ -233,11 +234,7 @@ fn family_for(
             ));
             Family::of_weave(w)
         }
-        _ if p
-            .tokens
-            .iter()
-            .any(|t| CHECK_WORDS.contains(&t.text.as_str())) =>
-        {
+        _ if CHECK_WORDS.iter().any(|w| p.has(w)) => {
             reasons.push(
                 "tartan and glen checks are woven in 2/2 twill (fabric-knowledge section 2)".into(),
             );
@@ -367,10 +364,7 @@ impl Refine<'_> {
             Family::Waffle => self.waffle(),
             Family::Huck => Weave::Huck,
             Family::Houndstooth => {
-                let puppy = p
-                    .tokens
-                    .iter()
-                    .any(|t| PUPPY_WORDS.contains(&t.text.as_str()));
+                let puppy = PUPPY_WORDS.iter().any(|w| p.has(w));
                 Weave::Houndstooth(if puppy { 2 } else { 4 })
             }
             Family::Overshot => Weave::Overshot([4, 2, 4, 2]),
