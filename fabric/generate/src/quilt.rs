@@ -7,11 +7,13 @@
 //! The `n` x `n` output is cut into `k` x `k` cells (`k` from
 //! [`cells_per_side`]); the patch of cell `(i, j)` covers the cell and an
 //! overlap of `o` pixels (a quarter of a cell) into the next cell right and
-//! below, modulo `n`. Patches are placed in raster order. For each, every
+//! below, modulo `n`; a patch of the first column also reaches `o` pixels
+//! left across the wrap, so that it cuts against the last column of the
+//! band above where the two meet. Patches are placed in raster order. For each, every
 //! source position on a grid (at most 49 x 49 positions) is scored by the
 //! sum of squared differences with what is already in its overlaps (the
-//! cells left and above; for the last column and row also the first column
-//! and row, across the wrap), and one is taken among those within 10 % of
+//! cells left and above, across the wrap for the first column; for the
+//! last column and row also the first column and row), and one is taken among those within 10 % of
 //! the best (a hash of the cell chooses, so the result is deterministic).
 //! In each overlap a minimal-error path (dynamic programming over the
 //! squared-difference map, one pixel step sideways per row) divides the old
@@ -26,6 +28,10 @@
 //! | overlap `o` | a quarter of a cell, at least 1 pixel |
 //! | candidates | source positions on a grid of at most 49 x 49 |
 //! | tolerance | 10 % above the best overlap error |
+//! | search | each candidate scored on at most 2048 overlap pixels, evenly spread |
+
+/// Most overlap pixels a candidate patch is scored on (the cut uses all).
+const SEARCH_PIXELS: usize = 2048;
 
 /// Cells per side for an `n`-pixel tile.
 pub fn cells_per_side(n: usize) -> usize {
@@ -87,15 +93,25 @@ pub fn quilt(src: &[[f32; 3]], n: usize) -> Vec<[f32; 3]> {
             let (x0, y0) = (edge(i), edge(j));
             let (cw, ch) = (edge(i + 1) - x0, edge(j + 1) - y0);
             let o = (cw.min(ch) / 4).max(1);
-            let (bw, bh) = (cw + o, ch + o);
+            // the first column reaches o pixels left, across the wrap, to
+            // cut against the last column of the band above
+            let ext = if i == 0 { o } else { 0 };
+            let (bw, bh) = (ext + cw + o, ch + o);
             if bw > n || bh > n {
                 return src.to_vec();
             }
-            let at = |px: usize, py: usize| ((y0 + py) % n) * n + (x0 + px) % n;
-            // overlap pixels already filled (search on every other one)
-            let overlap: Vec<(usize, usize)> = (0..bh)
+            let xs = (x0 + n - ext) % n;
+            let at = |px: usize, py: usize| ((y0 + py) % n) * n + (xs + px) % n;
+            // overlap pixels already filled; the search scores at most
+            // SEARCH_PIXELS of them, evenly spread
+            let filled_overlap: Vec<(usize, usize)> = (0..bh)
                 .flat_map(|py| (0..bw).map(move |px| (px, py)))
-                .filter(|&(px, py)| filled[at(px, py)] && (px + py) % 2 == 0)
+                .filter(|&(px, py)| filled[at(px, py)])
+                .collect();
+            let overlap: Vec<(usize, usize)> = filled_overlap
+                .iter()
+                .copied()
+                .step_by(filled_overlap.len().div_ceil(SEARCH_PIXELS).max(1))
                 .collect();
             let (rx, ry) = (n - bw, n - bh);
             let (sx_step, sy_step) = ((rx / 48).max(1), (ry / 48).max(1));
@@ -141,7 +157,7 @@ pub fn quilt(src: &[[f32; 3]], n: usize) -> Vec<[f32; 3]> {
                     .collect();
                 min_cut(&cost, h, bw)
             };
-            if i > 0 {
+            if i > 0 || ext > 0 {
                 let cut = vertical_cut(0..o);
                 for py in 0..bh {
                     for px in 0..cut[py] {
@@ -150,9 +166,10 @@ pub fn quilt(src: &[[f32; 3]], n: usize) -> Vec<[f32; 3]> {
                 }
             }
             if i == k - 1 {
-                let cut = vertical_cut(cw..bw);
+                let start = ext + cw;
+                let cut = vertical_cut(start..bw);
                 for py in 0..bh {
-                    for px in cw + cut[py] + 1..bw {
+                    for px in start + cut[py] + 1..bw {
                         keep[py * bw + px] = true;
                     }
                 }
