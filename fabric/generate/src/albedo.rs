@@ -69,6 +69,49 @@ pub enum Pattern {
     Floral,
 }
 
+/// Every word [`Pattern::from_word`] reads.
+pub const PATTERN_WORDS: &[&str] = &[
+    "stripe",
+    "stripes",
+    "striped",
+    "stripy",
+    "awning",
+    "ticking",
+    "pinstripe",
+    "pinstripes",
+    "pinstriped",
+    "pin-stripe",
+    "chalkstripe",
+    "chalk-stripe",
+    "check",
+    "checks",
+    "checked",
+    "checkered",
+    "chequered",
+    "windowpane",
+    "gingham",
+    "vichy",
+    "tartan",
+    "plaid",
+    "madras",
+    "buffalo",
+    "polka",
+    "dots",
+    "dotted",
+    "spots",
+    "spotted",
+    "dot",
+    "floral",
+    "florals",
+    "flowers",
+    "flowered",
+    "flower",
+    "botanical",
+    "paisley",
+    "liberty",
+    "chintz",
+];
+
 impl Pattern {
     /// The pattern a word names.
     pub fn from_word(w: &str) -> Option<Self> {

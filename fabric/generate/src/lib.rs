@@ -14,7 +14,7 @@
 //!
 //! | step | module | result |
 //! |---|---|---|
-//! | 1. words with byte spans | [`prompt`] | the tokenised prompt |
+//! | 1. words with byte spans, negations, misspelt weaving terms corrected (each noted) | [`prompt`], [`spelling`] | the tokenised prompt |
 //! | 2. multi-word textile colours (`oxford grey`, `bottle green`), first, so fabric words inside them are not misread | [`colors`] | colour words |
 //! | 3. fabric name, structure words and numbers to the family and the draft (16 x 16, weaving rules checked) | [`weave_choice`] | the weaving |
 //! | 4. with `traditional`/`handwoven`/`historical`/`real`, or a collection file's name in the prompt, the nearest real draft of the WIF collection replaces the library draft when it is similar enough (cosine of Fourier spectra >= 0.8); the nearest is reported always | [`retrieval`] | the weaving, with its nearest real draft |
@@ -47,6 +47,7 @@ pub mod colors;
 pub mod fabrics;
 pub mod family;
 pub mod llm;
+pub mod named_pattern;
 pub mod numbers;
 pub mod params_json;
 mod pipeline;
@@ -54,6 +55,7 @@ pub mod priors;
 pub mod prompt;
 pub mod retrieval;
 pub mod scene_xml;
+pub mod spelling;
 pub mod weave_choice;
 pub mod xml;
 
@@ -196,6 +198,7 @@ pub fn generate(text: &str, opts: &Options) -> Generated {
         .clone()
         .unwrap_or_else(retrieval::Collection::embedded);
     let mut tally = Tally::new(text);
+    respell(&mut tally);
     let textile = textile_colours(&mut tally, &vocab);
     let weaving = weave(&mut tally, opts.seed);
     let mut weaving = real_draft(&mut tally, weaving, &collection);

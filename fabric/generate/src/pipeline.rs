@@ -82,7 +82,7 @@ pub(crate) struct ColourPlan {
 }
 
 /// Words that ask for a real draft (step 4).
-const REAL_WORDS: &[&str] = &[
+pub(crate) const REAL_WORDS: &[&str] = &[
     "traditional",
     "handwoven",
     "hand-woven",
@@ -93,7 +93,7 @@ const REAL_WORDS: &[&str] = &[
 ];
 
 /// Words that ask for heathered yarn (step 6).
-const HEATHER_WORDS: &[&str] = &["heathered", "heather", "melange", "marled", "flecked"];
+pub(crate) const HEATHER_WORDS: &[&str] = &["heathered", "heather", "melange", "marled", "flecked"];
 
 /// Spectral similarity from which a real draft replaces the library one.
 const REAL_DRAFT_SIMILARITY: f64 = 0.8;
@@ -188,6 +188,13 @@ fn mix(a: [f32; 3], b: [f32; 3], t: f32) -> [f32; 3] {
         a[1] * t + b[1] * (1.0 - t),
         a[2] * t + b[2] * (1.0 - t),
     ]
+}
+
+/// Step 1, second half: misspelt weaving terms read as the term, each
+/// noted.
+pub(crate) fn respell(t: &mut Tally) {
+    let notes = crate::spelling::correct(&mut t.prompt);
+    t.notes.extend(notes);
 }
 
 /// Step 2: multi-word textile colours, before the fabric words are read.

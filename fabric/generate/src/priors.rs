@@ -51,6 +51,36 @@ pub enum Fibre {
     Acrylic,
 }
 
+/// Every word [`Fibre::from_word`] reads.
+pub const FIBRE_WORDS: &[&str] = &[
+    "cotton",
+    "cottons",
+    "wool",
+    "woolen",
+    "woollen",
+    "shetland",
+    "cheviot",
+    "lambswool",
+    "tweedy",
+    "worsted",
+    "merino",
+    "silk",
+    "silken",
+    "silky",
+    "linen",
+    "flax",
+    "polyester",
+    "poly",
+    "nylon",
+    "viscose",
+    "rayon",
+    "modal",
+    "lyocell",
+    "tencel",
+    "acetate",
+    "acrylic",
+];
+
 impl Fibre {
     /// The fibre a word names.
     pub fn from_word(w: &str) -> Option<Self> {
@@ -307,7 +337,7 @@ fn wear(p: &mut Prompt) -> Choice<f32> {
 }
 
 /// Sheen words (roughness x0.7).
-const SHINY_WORDS: &[&str] = &[
+pub(crate) const SHINY_WORDS: &[&str] = &[
     "shiny",
     "lustrous",
     "glossy",
@@ -319,17 +349,18 @@ const SHINY_WORDS: &[&str] = &[
     "luster",
 ];
 /// Matte words (roughness x1.3).
-const MATTE_WORDS: &[&str] = &["matte", "matt", "dull", "flat"];
+pub(crate) const MATTE_WORDS: &[&str] = &["matte", "matt", "dull", "flat"];
 /// Raised-surface words (flyaways 0.7).
-const BRUSHED_WORDS: &[&str] = &["brushed", "napped", "fuzzy", "hairy", "fluffy", "felted"];
+pub(crate) const BRUSHED_WORDS: &[&str] =
+    &["brushed", "napped", "fuzzy", "hairy", "fluffy", "felted"];
 /// Sheer words (thin optical layer, open cover).
-const SHEER_WORDS: &[&str] = &["sheer", "transparent", "see-through"];
+pub(crate) const SHEER_WORDS: &[&str] = &["sheer", "transparent", "see-through"];
 /// Open-sett words.
-const OPEN_WORDS: &[&str] = &["open", "loose", "airy", "gauzy"];
+pub(crate) const OPEN_WORDS: &[&str] = &["open", "loose", "airy", "gauzy"];
 /// Dense-sett words.
-const DENSE_WORDS: &[&str] = &["dense", "tight", "tightly", "compact", "heavy-duty"];
+pub(crate) const DENSE_WORDS: &[&str] = &["dense", "tight", "tightly", "compact", "heavy-duty"];
 /// Fineness words (half the count).
-const FINE_WORDS: &[&str] = &[
+pub(crate) const FINE_WORDS: &[&str] = &[
     "fine",
     "lightweight",
     "light-weight",
@@ -338,7 +369,7 @@ const FINE_WORDS: &[&str] = &[
     "superfine",
 ];
 /// Coarseness words (twice the count).
-const COARSE_WORDS: &[&str] = &[
+pub(crate) const COARSE_WORDS: &[&str] = &[
     "coarse",
     "heavy",
     "heavyweight",
@@ -577,6 +608,13 @@ mod tests {
         assert!(pri("shiny cotton").alpha.value < pri("cotton").alpha.value);
         assert_eq!(pri("silk").flyaway_density.value, 0.0);
         assert!((pri("slightly worn wool").wear.value - 0.4).abs() < 1e-6);
+    }
+
+    #[test]
+    fn the_fibre_word_list_is_what_from_word_reads() {
+        for w in FIBRE_WORDS {
+            assert!(Fibre::from_word(w).is_some(), "{w}");
+        }
     }
 
     #[test]

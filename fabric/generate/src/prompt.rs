@@ -51,10 +51,10 @@ pub struct Prompt {
 }
 
 /// Words that negate the word they govern.
-const NEGATORS: &[&str] = &["not", "no", "without", "never", "nor"];
+pub(crate) const NEGATORS: &[&str] = &["not", "no", "without", "never", "nor"];
 
 /// Words skipped between a negator and the word it governs.
-const INTENSIFIERS: &[&str] = &[
+pub(crate) const INTENSIFIERS: &[&str] = &[
     "very",
     "too",
     "overly",
@@ -73,7 +73,7 @@ const INTENSIFIERS: &[&str] = &[
 ];
 
 /// Words that carry no meaning for the generator and are never reported.
-const FILLER: &[&str] = &[
+pub(crate) const FILLER: &[&str] = &[
     "a", "an", "the", "and", "with", "of", "in", "on", "for", "fabric", "cloth", "material",
     "textile", "woven", "weave", "made", "from", "some", "very", "slightly", "bit", "little",
     "quite", "kind", "style", "like", "look", "looking", "type", "its", "it", "is", "to", "or",
@@ -110,11 +110,26 @@ impl Prompt {
                 _ => {}
             }
         }
-        let used = vec![false; tokens.len()];
+        let mut p = Self {
+            text: text.to_string(),
+            used: vec![false; tokens.len()],
+            negated: Vec::new(),
+            tokens,
+        };
+        p.find_negations();
+        p
+    }
+
+    /// Which tokens each negation governs (module docs).
+    fn find_negations(&mut self) {
+        let tokens = &mut self.tokens;
         let mut negated = vec![None; tokens.len()];
         for (i, t) in tokens.iter_mut().enumerate() {
-            if let Some(rest) = t.text.strip_prefix("non-").filter(|r| !r.is_empty()) {
-                t.text = rest.to_string();
+            let written = self.text[t.span.clone()].to_lowercase();
+            if written.len() > 4 && written.starts_with("non-") {
+                if let Some(rest) = t.text.strip_prefix("non-") {
+                    t.text = rest.to_string();
+                }
                 negated[i] = Some(None);
             }
         }
@@ -128,12 +143,46 @@ impl Prompt {
                 negated[j] = Some(Some(i));
             }
         }
-        Self {
-            text: text.to_string(),
-            tokens,
-            used,
-            negated,
+        self.negated = negated;
+    }
+
+    /// Replaces every token for which `fix` gives words: one word is a
+    /// correction (the span stays), two split the token at the first
+    /// word's length (`terrycloth` into `terry` `cloth`). Returns
+    /// `(as written, read as)` per change. Called before any word is
+    /// used; negations are found again afterwards.
+    pub fn respell(&mut self, fix: impl Fn(&str) -> Option<Vec<String>>) -> Vec<(String, String)> {
+        let mut changes = Vec::new();
+        let mut out = Vec::with_capacity(self.tokens.len());
+        for t in std::mem::take(&mut self.tokens) {
+            let Some(words) = fix(&t.text).filter(|w| !w.is_empty() && w.len() <= 2) else {
+                out.push(t);
+                continue;
+            };
+            let written = self.text[t.span.clone()].to_string();
+            changes.push((written.clone(), words.join(" ")));
+            match words.as_slice() {
+                [a, b] if a.len() < t.span.len() && written.is_char_boundary(a.len()) => {
+                    let cut = t.span.start + a.len();
+                    out.push(Token {
+                        text: a.clone(),
+                        span: t.span.start..cut,
+                    });
+                    out.push(Token {
+                        text: b.clone(),
+                        span: cut..t.span.end,
+                    });
+                }
+                _ => out.push(Token {
+                    text: words.join(" "),
+                    span: t.span,
+                }),
+            }
         }
+        self.tokens = out;
+        self.used = vec![false; self.tokens.len()];
+        self.find_negations();
+        changes
     }
 
     /// Whether token `i` is governed by a negation.

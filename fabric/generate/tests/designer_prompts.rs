@@ -696,7 +696,7 @@ fn checks() -> Vec<Check> {
 
 /// Items of the suite whose checks are not yet expected to hold (printed,
 /// not asserted).
-const PENDING: &[&str] = &["spelling", "consistency", "seed", "pattern"];
+const PENDING: &[&str] = &["consistency", "seed", "pattern"];
 
 #[test]
 fn designer_prompts() {
