@@ -121,7 +121,7 @@ pub const FABRICS: &[NamedFabric] = &[
         fibre: "worsted",
         warp: "khaki",
         weft: None,
-        note: "gabardine: warp-faced 2/2 twill, worsted",
+        note: "gabardine: steep 2/2 twill in worsted (its warp dominates the face through a warp sett about twice the weft's, which one thread spacing for both systems does not model)",
         stand_in: false,
     },
     NamedFabric {
@@ -212,6 +212,15 @@ pub const FABRICS: &[NamedFabric] = &[
         warp: "ivory",
         weft: None,
         note: "shantung: plain weave with a slubbed weft",
+        stand_in: false,
+    },
+    NamedFabric {
+        words: &["chine"],
+        weave: "plain",
+        fibre: "silk",
+        warp: "ivory",
+        weft: None,
+        note: "crepe de chine: plain weave in high-twist silk crepe yarns",
         stand_in: false,
     },
     NamedFabric {

@@ -23,6 +23,9 @@ pub(crate) struct Tally {
     prompt: Prompt,
     reasons: Vec<String>,
     notes: Vec<String>,
+    /// Where the weave step's reasons lie in `reasons` (replaced when
+    /// another draft replaces the weave step's).
+    weave_reasons: std::ops::Range<usize>,
 }
 
 impl Tally {
@@ -32,6 +35,7 @@ impl Tally {
             prompt: Prompt::new(text),
             reasons: Vec::new(),
             notes: Vec::new(),
+            weave_reasons: 0..0,
         }
     }
 }
@@ -208,7 +212,9 @@ pub(crate) fn textile_colours(t: &mut Tally, vocab: &Vocabulary) -> TextileColou
 /// stand-in fabric's note goes to the notes.
 pub(crate) fn weave(t: &mut Tally, seed: u64) -> Weaving {
     let choice = weave_choice::choose(&mut t.prompt, seed);
+    let start = t.reasons.len();
     t.reasons.extend(choice.reasons);
+    t.weave_reasons = start..t.reasons.len();
     t.notes.extend(choice.repairs);
     if let Some(f) = choice.fabric.filter(|f| f.stand_in) {
         t.notes.push(f.note.to_string());
@@ -271,12 +277,31 @@ pub(crate) fn real_draft(t: &mut Tally, mut w: Weaving, collection: &Collection)
 /// Step 5: the yarn priors from the prompt's fibre and character words and
 /// the named fabric.
 pub(crate) fn yarn(t: &mut Tally, w: &Weaving) -> YarnPriors {
-    priors::priors(
+    let mut y = priors::priors(
         &mut t.prompt,
-        w.fabric.map(|f| f.fibre),
+        w.fabric.map(|f| f.fibre).or(weave_fibre(w.family)),
         w.fabric.map(|f| f.name()),
         w.family.satin_like(),
-    )
+    );
+    if w.fabric.is_none() {
+        let weave = format!(
+            "the typical fibre of {} (fabric-knowledge sections 2 and 3)",
+            w.family.name()
+        );
+        y.fibre.reason = y.fibre.reason.replace(priors::FABRIC_FIBRE_REASON, &weave);
+    }
+    y
+}
+
+/// The traditional fibre of a weave named without a fabric
+/// (fabric-knowledge sections 2 and 3: satin is filament, silk first;
+/// sateen spun cotton).
+fn weave_fibre(family: Family) -> Option<&'static str> {
+    match family {
+        Family::Satin => Some("silk"),
+        Family::Sateen => Some("cotton"),
+        _ => None,
+    }
 }
 
 /// Step 6: the pattern word, heather words and the remaining colour words;
@@ -370,16 +395,36 @@ pub(crate) fn llm_advice(
             return;
         }
     };
-    // the priors follow the family the prompt gave, before the LLM's draft
-    let satin_like = w.family.satin_like();
+    let satin_before = w.family.satin_like();
     if let Some(d) = adv.draft {
         w.family = adv.family.or(retrieval::classify(&d)).unwrap_or(w.family);
+        // the knowledge-based draft's reasons no longer describe the draft
+        let gone = t.weave_reasons.clone();
+        t.reasons.drain(gone.clone());
+        t.reasons.insert(
+            gone.start,
+            format!(
+                "draft from the LLM `{}`: {} x {} repeat, family {} ({})",
+                cfg.model,
+                d.width,
+                d.height,
+                w.family.name(),
+                if adv.family.is_some() {
+                    "as the LLM named it"
+                } else {
+                    "classified from the draft"
+                }
+            ),
+        );
+        t.weave_reasons = gone.start..gone.start + 1;
         w.draft = d;
         w.source = DraftSource::Llm {
             model: cfg.model.clone(),
             url: cfg.url.clone(),
         };
     }
+    // the priors follow the draft written: satin floats lower the roughness
+    let satin_like = w.family.satin_like();
     if let Some(f) = adv.fibre {
         *yarn = priors::priors(
             &mut Prompt::new(f.name()),
@@ -388,6 +433,16 @@ pub(crate) fn llm_advice(
             satin_like,
         );
         yarn.fibre.reason = "the LLM's fibre".into();
+    } else if satin_like != satin_before {
+        let a = &mut yarn.alpha;
+        if satin_before {
+            a.value = (a.value / priors::SATIN_ROUGHNESS).clamp(0.05, 1.0);
+            a.reason = a.reason.replace(priors::SATIN_REASON, "");
+            a.reason += "; the LLM's draft has no satin floats";
+        } else {
+            a.value = (a.value * priors::SATIN_ROUGHNESS).clamp(0.05, 1.0);
+            a.reason += priors::SATIN_REASON;
+        }
     }
     if !adv.colors.is_empty() {
         colours.words = adv
@@ -411,6 +466,16 @@ pub(crate) fn llm_advice(
         "LLM `{}` answered; its validated advice was used",
         cfg.model
     ));
+}
+
+/// Words for a cloth whose warp and weft differ in colour.
+const SHOT_WORDS: &[&str] = &["shot", "changeant", "iridescent"];
+
+/// The colour opposite `c` in CIELAB (same lightness, `a*` and `b*`
+/// negated).
+fn complement(c: [f32; 3]) -> [f32; 3] {
+    let [l, a, b] = colors::linear_to_lab(c);
+    colors::lab_to_linear([l, -a, -b])
 }
 
 /// The undyed colour of a fibre (fabric-knowledge section 7).
@@ -444,18 +509,29 @@ pub(crate) fn colour_plan(
         .or(fabric.map(|f| named(vocab, f.warp)))
         .unwrap_or_else(|| named(vocab, fibre_default));
     let second = words.get(1).map(|c| c.1);
+    let shot = t.prompt.take(SHOT_WORDS);
     let (mode, palette) = if w.family == Family::Houndstooth {
         houndstooth_threads(t, vocab, &mut w.draft, words)
     } else if colours.pattern == Pattern::Solid
         && !has_photo
-        && (fabric.is_some_and(|f| f.weft.is_some()) || second.is_some())
+        && (fabric.is_some_and(|f| f.weft.is_some()) || second.is_some() || shot)
     {
         let warp = ground;
         let weft = second
             .or(fabric.and_then(|f| f.weft).map(|c| named(vocab, c)))
-            .unwrap_or(ground);
-        t.reasons
-            .push("two yarn colours: warp and weft dyed separately (yarn-dyed)".into());
+            .unwrap_or_else(|| if shot { complement(ground) } else { ground });
+        t.reasons.push(if shot {
+            format!(
+                "shot: warp and weft in different colours, so the face changes colour with the view (fabric-knowledge section 3, taffeta){}",
+                if second.is_none() {
+                    "; one colour named: the weft is its complement (opposite a*, b*)"
+                } else {
+                    ""
+                }
+            )
+        } else {
+            "two yarn colours: warp and weft dyed separately (yarn-dyed)".into()
+        });
         let wf = w.draft.warp_fraction() as f32;
         (ColorMode::Systems { warp, weft }, vec![mix(warp, weft, wf)])
     } else {

@@ -253,6 +253,13 @@ pub fn fibre(p: &mut Prompt, fabric_default: Option<&str>) -> Choice<Fibre> {
             if ["wool"].contains(&p.word(i + 1)) {
                 p.mark(i + 1..i + 2);
             }
+            // suiting is woven from worsted (fabric-knowledge section 3)
+            if f == Fibre::Woolen && p.word(i) == "wool" && suiting(p) {
+                return c(
+                    Fibre::Worsted,
+                    "`wool` for suiting: worsted, the suiting yarn (fabric-knowledge section 3)",
+                );
+            }
             return c(f, format!("`{}` in the prompt", p.word(i)));
         }
     }
@@ -263,14 +270,16 @@ pub fn fibre(p: &mut Prompt, fabric_default: Option<&str>) -> Choice<Fibre> {
     } else {
         format!(" ({} excluded)", said.join(", "))
     };
+    let suit = suiting(p);
     match fabric_default
         .and_then(Fibre::from_word)
         .filter(|&f| !is_out(f))
     {
-        Some(f) => c(
-            f,
-            format!("the named fabric's typical fibre (fabric-knowledge section 3){said}"),
+        Some(Fibre::Woolen) if suit => c(
+            Fibre::Worsted,
+            format!("suiting: worsted, the suiting yarn (fabric-knowledge section 3){said}"),
         ),
+        Some(f) => c(f, format!("{FABRIC_FIBRE_REASON}{said}")),
         None if !is_out(Fibre::Cotton) => c(
             Fibre::Cotton,
             format!("no fibre named: cotton, the commonest weaving fibre{said}"),
@@ -280,6 +289,25 @@ pub fn fibre(p: &mut Prompt, fabric_default: Option<&str>) -> Choice<Fibre> {
             format!("no fibre named: polyester, the commonest fibre after cotton{said}"),
         ),
     }
+}
+
+/// The reason of a fibre taken from the named fabric.
+pub const FABRIC_FIBRE_REASON: &str =
+    "the named fabric's typical fibre (fabric-knowledge section 3)";
+
+/// Roughness factor of satin floats (their sheen).
+pub const SATIN_ROUGHNESS: f32 = 0.85;
+/// The reason [`SATIN_ROUGHNESS`] adds.
+pub const SATIN_REASON: &str = "; satin floats: lower roughness for sheen";
+
+/// Words that make a wool cloth a worsted suiting.
+const SUITING_WORDS: &[&str] = &["suiting", "suit", "suits", "worsteds"];
+
+/// Whether the cloth is a suiting; a suiting word no other rule used (the
+/// named fabric is another, `flannel suiting`) is marked here.
+fn suiting(p: &mut Prompt) -> bool {
+    p.take(SUITING_WORDS);
+    SUITING_WORDS.iter().any(|w| p.has(w))
 }
 
 /// Degree words before `worn`.
@@ -436,8 +464,8 @@ pub fn priors(
         why = "mercerized cotton: roughness 0.38 (section 6)".into();
     }
     if satin_like {
-        alpha *= 0.85;
-        why += "; satin floats: lower roughness for sheen";
+        alpha *= SATIN_ROUGHNESS;
+        why += SATIN_REASON;
     }
     if shiny {
         alpha *= 0.7;

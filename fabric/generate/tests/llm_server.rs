@@ -126,6 +126,40 @@ fn a_valid_reply_is_used_and_the_request_carries_the_knowledge() {
 }
 
 #[test]
+fn the_reasons_describe_the_llms_draft() {
+    // the prompt alone would give a 5-end satin; the LLM answers a 2/2 twill
+    let (url, _rx) = serve(Reply::Content(
+        "{\"rows\": [\"##..\", \".##.\", \"..##\", \"#..#\"]}".into(),
+    ));
+    let g = run("5-harness satin", &url, T);
+    assert_eq!((g.draft.width, g.draft.height), (4, 4));
+    assert!(
+        g.reasons
+            .iter()
+            .any(|r| r.contains("draft from the LLM") && r.contains("4 x 4")),
+        "{:?}",
+        g.reasons
+    );
+    assert!(
+        !g.reasons.iter().any(|r| r.contains("satin")),
+        "a reason still describes the knowledge-based satin: {:?}",
+        g.reasons
+    );
+    // satin's fibre (silk, roughness 0.17, fabric-knowledge section 6),
+    // without the satin floats' lower roughness
+    assert!(
+        !g.yarn.alpha.reason.contains("lower roughness"),
+        "{}",
+        g.yarn.alpha.reason
+    );
+    assert!(
+        (g.yarn.alpha.value - 0.17).abs() < 1e-6,
+        "{}",
+        g.yarn.alpha.value
+    );
+}
+
+#[test]
 fn malformed_json_falls_back() {
     let (url, _rx) = serve(Reply::Raw(200, "{\"choices\": [ this is not json".into()));
     let g = run("navy 2/2 twill", &url, T);
