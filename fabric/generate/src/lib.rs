@@ -56,6 +56,7 @@ pub mod prompt;
 pub mod retrieval;
 pub mod scene_xml;
 pub mod spelling;
+pub mod variety;
 pub mod weave_choice;
 pub mod xml;
 
@@ -220,6 +221,7 @@ pub fn generate(text: &str, opts: &Options) -> Generated {
         &yarn,
         &colours,
         opts.image.is_some(),
+        opts.seed,
     );
     let albedo = albedo(&mut tally, &plan, opts);
     finish(tally, opts.seed, weaving, yarn, colours, plan, albedo)

@@ -12,6 +12,7 @@ use crate::llm::LlmConfig;
 use crate::priors::{self, Fibre, YarnPriors};
 use crate::prompt::Prompt;
 use crate::retrieval::{self, Collection};
+use crate::variety;
 use crate::weave_choice;
 use crate::{ColorMode, DraftSource, Generated, Options};
 use fabric::rules::check_with;
@@ -499,6 +500,7 @@ pub(crate) fn colour_plan(
     yarn: &YarnPriors,
     colours: &Colours,
     has_photo: bool,
+    seed: u64,
 ) -> ColourPlan {
     let words = &colours.words;
     let fabric = w.fabric;
@@ -547,6 +549,13 @@ pub(crate) fn colour_plan(
                 .map(|c| c.1)
                 .unwrap_or(named(vocab, "bottle green")),
         );
+        // both accents unnamed: their order is free
+        if words.len() < 2 && variety::draw(seed, variety::key::ACCENTS, 2) == 1 {
+            pal.swap(1, 2);
+            t.reasons.push(format!(
+                "seed {seed}: the unnamed accent colours in the other order"
+            ));
+        }
         if let Some(c) = words.get(3) {
             pal.push(c.1);
         }
@@ -612,24 +621,36 @@ fn houndstooth_threads(
 }
 
 /// Step 9: the albedo: the photo made tileable, or the pattern drawn from
-/// the palette (8 repeats per tile).
+/// the palette (8 repeats per tile for seed 0, else drawn: [`variety`]).
 pub(crate) fn albedo(t: &mut Tally, plan: &ColourPlan, opts: &Options) -> Albedo {
     match &opts.image {
         Some(photo) => {
             t.reasons.push("albedo from the photo: made tileable, shading divided out, weave-scale detail blurred".into());
             albedo::from_photo(photo, opts.albedo_size)
         }
-        None => albedo::generate(
-            &AlbedoSpec {
-                pattern: plan.pattern,
-                palette: plan.palette.clone(),
-                repeats: 8,
-                heather: plan.heather,
-                mottle: plan.mottle,
-                seed: opts.seed as u32,
-            },
-            opts.albedo_size,
-        ),
+        None => {
+            // scale and placement where the prompt leaves them free
+            let seed = opts.seed;
+            let repeats = [8, 6, 10, 12][variety::draw(seed, variety::key::REPEATS, 4) as usize];
+            let a = albedo::generate(
+                &AlbedoSpec {
+                    pattern: plan.pattern,
+                    palette: plan.palette.clone(),
+                    repeats,
+                    heather: plan.heather,
+                    mottle: plan.mottle,
+                    seed: seed as u32,
+                },
+                opts.albedo_size,
+            );
+            if plan.pattern != Pattern::Solid && plan.mode == ColorMode::Texture && seed != 0 {
+                t.reasons.push(format!(
+                    "seed {seed}: the {} pattern {repeats} times per tile",
+                    plan.pattern.name()
+                ));
+            }
+            a
+        }
     }
 }
 

@@ -31,6 +31,7 @@ use crate::fabrics::{named_fabric, NamedFabric};
 use crate::family::Family;
 use crate::numbers::Numbers;
 use crate::prompt::Prompt;
+use crate::variety;
 use crate::DraftSource;
 use fabric::rules::check_with;
 use fabric::weaves::{satin, Direction, Weave};
@@ -141,9 +142,12 @@ pub fn choose(p: &mut Prompt, seed: u64) -> WeaveChoice {
         nums: &nums,
         fabric_weave: fabric_weave.as_ref(),
         repairs: Vec::new(),
+        seed,
+        free: Vec::new(),
     };
     let weave = refine.weave(p, family, structure);
     let repairs = refine.repairs;
+    reasons.extend(refine.free);
     let (source, draft, family) = build(weave, family, seed, &mut reasons);
     if let DraftSource::Library(w) = &source {
         reasons.push(format!(
@@ -310,6 +314,10 @@ struct Refine<'a> {
     nums: &'a Numbers,
     fabric_weave: Option<&'a Weave>,
     repairs: Vec<String>,
+    /// The seed of the choices the prompt leaves free ([`crate::variety`]).
+    seed: u64,
+    /// Reasons of those choices.
+    free: Vec<String>,
 }
 
 /// Longest float of the twill-derived families ([`Family::limits`]).
@@ -373,12 +381,24 @@ impl Refine<'_> {
         })
     }
 
-    /// The twill direction: written, else the named fabric's, else Z.
-    fn dir(&self) -> Direction {
-        self.nums.dir.unwrap_or(match self.fabric_weave {
-            Some(Weave::Twill { dir, .. }) => *dir,
-            _ => Direction::Z,
-        })
+    /// The twill direction: written, else the named fabric's, else drawn
+    /// from the seed (Z for seed 0).
+    fn dir(&mut self) -> Direction {
+        if let Some(d) = self.nums.dir {
+            return d;
+        }
+        if let Some(Weave::Twill { dir, .. }) = self.fabric_weave {
+            return *dir;
+        }
+        let d = [Direction::Z, Direction::S]
+            [variety::draw(self.seed, variety::key::DIRECTION, 2) as usize];
+        if self.seed != 0 {
+            self.free.push(format!(
+                "no twill direction written: {d:?}, drawn from seed {}",
+                self.seed
+            ));
+        }
+        d
     }
 
     /// The named fabric's twill runs.
@@ -461,7 +481,16 @@ impl Refine<'_> {
 
     /// `weft-faced` turns a warp-faced run pair around.
     fn twill(&mut self) -> Weave {
-        let mut runs = self.twill_runs(&[2, 2], 16, "twill");
+        const FREE_RUNS: [[usize; 2]; 4] = [[2, 2], [2, 1], [3, 1], [3, 3]];
+        let free = FREE_RUNS[variety::draw(self.seed, variety::key::RUNS, 4) as usize];
+        if self.nums.runs.is_none() && self.fabric_runs().is_none() && self.seed != 0 {
+            self.free.push(format!(
+                "no twill runs written: {}, drawn from seed {}",
+                runs_text(&free),
+                self.seed
+            ));
+        }
+        let mut runs = self.twill_runs(&free, 16, "twill");
         if let (Some(false), true) = (self.nums.warp_faced, runs[0] > runs[1]) {
             runs.reverse();
         }
@@ -499,7 +528,16 @@ impl Refine<'_> {
     fn herringbone(&mut self) -> Weave {
         let runs = self.twill_runs(&[2, 2], 8, "herringbone");
         let n: usize = runs.iter().sum();
-        let mut period = self.nums.harness.unwrap_or(8).max(n);
+        let free = 4 + variety::draw(self.seed, variety::key::STRIPE, 5) as usize;
+        if self.nums.harness.is_none() && self.seed != 0 {
+            self.free.push(format!(
+                "no herringbone stripe written: {} ends, drawn from seed {}",
+                free.max(n),
+                self.seed
+            ));
+        }
+        let free = if self.seed == 0 { 8 } else { free };
+        let mut period = self.nums.harness.unwrap_or(free).max(n);
         if 2 * period > 16 {
             self.repairs.push(format!(
                 "repaired: a herringbone stripe of {period} ends would exceed 16 ends: stripes of 8"
@@ -565,7 +603,7 @@ mod tests {
     use super::*;
 
     fn pick(s: &str) -> WeaveChoice {
-        choose(&mut Prompt::new(s), 1)
+        choose(&mut Prompt::new(s), 0)
     }
 
     fn library(s: &str) -> Weave {

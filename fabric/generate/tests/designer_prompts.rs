@@ -521,6 +521,27 @@ fn checks() -> Vec<Check> {
                 )
             }),
         ),
+        (
+            "seed",
+            "every seed's tile is seamless and obeys the rules",
+            Box::new(|| {
+                let bad: Vec<u64> = (1..8)
+                    .filter(|&s| {
+                        let g = generate(
+                            "brown and cream striped herringbone",
+                            &Options {
+                                albedo_size: 96,
+                                seed: s,
+                                ..Options::default()
+                            },
+                        );
+                        !fabric_generate::albedo::seam_energy(&g.albedo).seamless()
+                            || !g.rules.is_ok()
+                    })
+                    .collect();
+                ok(bad.is_empty(), || format!("seeds {bad:?}"))
+            }),
+        ),
         // 6. named patterns
         (
             "pattern",
@@ -696,7 +717,7 @@ fn checks() -> Vec<Check> {
 
 /// Items of the suite whose checks are not yet expected to hold (printed,
 /// not asserted).
-const PENDING: &[&str] = &["consistency", "seed", "pattern"];
+const PENDING: &[&str] = &["consistency", "pattern"];
 
 #[test]
 fn designer_prompts() {

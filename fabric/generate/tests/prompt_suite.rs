@@ -519,11 +519,13 @@ fn prompt_suite() {
     let cases = cases();
     assert!(cases.len() >= 60, "{} prompts", cases.len());
     let mut failures = Vec::new();
-    for (i, (prompt, family, repeat, floats, col, bound)) in cases.iter().enumerate() {
+    for (prompt, family, repeat, floats, col, bound) in cases.iter() {
+        // seed 0: the textbook choice where the prompt leaves freedom
+        // (other seeds draw twill runs and direction, stripes, scale)
         let g = generate(
             prompt,
             &Options {
-                seed: i as u64,
+                seed: 0,
                 albedo_size: 96,
                 ..Options::default()
             },
