@@ -9,6 +9,7 @@ use crate::colors::{self, Modifier, Vocabulary};
 use crate::fabrics::NamedFabric;
 use crate::family::Family;
 use crate::llm::LlmConfig;
+use crate::named_pattern::NamedPattern;
 use crate::priors::{self, Fibre, YarnPriors};
 use crate::prompt::Prompt;
 use crate::retrieval::{self, Collection};
@@ -71,6 +72,10 @@ pub(crate) struct Colours {
     words: Vec<(String, [f32; 3])>,
     pattern: Pattern,
     heather: bool,
+    /// A yarn-dyed pattern woven from coloured threads.
+    named: Option<NamedPattern>,
+    /// The token index of the first colour phrase.
+    first_at: Option<usize>,
 }
 
 /// Step 8: how the scene colours the yarns, and what the albedo is drawn
@@ -322,8 +327,9 @@ pub(crate) fn colours(t: &mut Tally, vocab: &Vocabulary, textile: TextileColours
             ));
         }
     }
+    let named = NamedPattern::read(p);
     let first_pattern = (0..p.len())
-        .filter(|&i| !p.is_used(i) && !p.is_negated(i))
+        .filter(|&i| !p.is_used(i) && !p.is_negated(i) && named.is_none())
         .find_map(|i| Pattern::from_word(p.word(i)).map(|pt| (i, pt)));
     if let Some((i, pt)) = first_pattern {
         pattern = pt;
@@ -356,6 +362,7 @@ pub(crate) fn colours(t: &mut Tally, vocab: &Vocabulary, textile: TextileColours
             words[1].label, words[0].label, words[0].label
         ));
     }
+    let first_at = words.first().map(|c| c.at);
     let mut words: Vec<(String, [f32; 3])> = words.into_iter().map(|c| (c.label, c.rgb)).collect();
     // modifiers left alone apply to the first colour
     for i in 0..p.len() {
@@ -372,6 +379,8 @@ pub(crate) fn colours(t: &mut Tally, vocab: &Vocabulary, textile: TextileColours
         words,
         pattern,
         heather,
+        named,
+        first_at,
     }
 }
 
@@ -469,6 +478,9 @@ pub(crate) fn llm_advice(
     ));
 }
 
+/// Words of flecks (nep yarn).
+const FLECK_WORDS: &[&str] = &["fleck", "flecks", "nep", "neps", "nepped"];
+
 /// Words for a cloth whose warp and weft differ in colour.
 const SHOT_WORDS: &[&str] = &["shot", "changeant", "iridescent"];
 
@@ -514,6 +526,25 @@ pub(crate) fn colour_plan(
     let shot = t.prompt.take(SHOT_WORDS);
     let (mode, palette) = if w.family == Family::Houndstooth {
         houndstooth_threads(t, vocab, &mut w.draft, words)
+    } else if let Some(np) = colours.named.filter(|_| !has_photo) {
+        let unnamed_ground = fabric
+            .map(|f| named(vocab, f.warp))
+            .unwrap_or_else(|| named(vocab, fibre_default));
+        // `tweed with flecks of orange`: colours after the fleck word are
+        // the flecks', the ground is the cloth's own
+        let fleck_at = t
+            .prompt
+            .tokens
+            .iter()
+            .position(|k| FLECK_WORDS.contains(&k.text.as_str()));
+        let first_at = colours.first_at;
+        if np == NamedPattern::Flecks && fleck_at.zip(first_at).is_some_and(|(f, c)| c > f) {
+            let mut flecks = vec![(String::new(), unnamed_ground)];
+            flecks.extend(words.iter().cloned());
+            named_threads(t, vocab, &mut w.draft, np, unnamed_ground, &flecks)
+        } else {
+            named_threads(t, vocab, &mut w.draft, np, ground, words)
+        }
     } else if colours.pattern == Pattern::Solid
         && !has_photo
         && (fabric.is_some_and(|f| f.weft.is_some()) || second.is_some() || shot)
@@ -618,6 +649,75 @@ fn houndstooth_threads(
             .into(),
     );
     (ColorMode::Threads, vec![mix(dark, light, 0.5)])
+}
+
+/// A named yarn-dyed pattern's colour order in warp and weft
+/// ([`NamedPattern::weave_into`]): ground, second and third colour as named,
+/// else the pattern's traditional ones; the palette is the face mix.
+fn named_threads(
+    t: &mut Tally,
+    vocab: &Vocabulary,
+    draft: &mut Draft,
+    np: NamedPattern,
+    ground: [f32; 3],
+    words: &[(String, [f32; 3])],
+) -> (ColorMode, Vec<[f32; 3]>) {
+    let nth = |i: usize| words.get(i).map(|c| c.1);
+    let contrast = if lightness(ground) < 60.0 {
+        named(vocab, "white")
+    } else {
+        named(vocab, "black")
+    };
+    let (d, l, o) = match np {
+        NamedPattern::Buffalo if words.is_empty() => {
+            (named(vocab, "red"), named(vocab, "black"), contrast)
+        }
+        NamedPattern::Glen { .. } if words.is_empty() => (
+            named(vocab, "black"),
+            named(vocab, "white"),
+            named(vocab, "blue"),
+        ),
+        NamedPattern::Glen { .. } => (
+            ground,
+            nth(1).unwrap_or(contrast),
+            nth(2).unwrap_or(named(vocab, "blue")),
+        ),
+        NamedPattern::ChalkStripe => (
+            ground,
+            nth(1).unwrap_or(mix(ground, named(vocab, "white"), 0.5)),
+            contrast,
+        ),
+        NamedPattern::Flecks => {
+            let l = nth(1).unwrap_or(named(vocab, "rust"));
+            let o = nth(2).unwrap_or(if nth(1).is_some() {
+                l
+            } else {
+                named(vocab, "moss")
+            });
+            (ground, l, o)
+        }
+        _ => (
+            ground,
+            nth(1).unwrap_or(contrast),
+            nth(2).unwrap_or(contrast),
+        ),
+    };
+    t.reasons.push(np.weave_into(draft, [d, l, o]));
+    if np == NamedPattern::Seersucker {
+        t.notes.push("seersucker: the puckered stripe is woven from a slack warp that takes up more length; the pucker is geometry (the cloth's mesh), which the flat generated cloth does not model: only the stripes' colour order is written".into());
+    }
+    // the face mix: the colour of the yarn on top, averaged over the cells
+    let n = (draft.width * draft.height).max(1) as f32;
+    let mut avg = [0.0f32; 3];
+    for p in 0..draft.height {
+        for e in 0..draft.width {
+            let c = draft.cell_color(e, p);
+            for k in 0..3 {
+                avg[k] += c[k] / n;
+            }
+        }
+    }
+    (ColorMode::Threads, vec![avg])
 }
 
 /// Step 9: the albedo: the photo made tileable, or the pattern drawn from

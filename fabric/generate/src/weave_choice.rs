@@ -115,6 +115,9 @@ const BIRDSEYE_WORDS: &[&str] = &["birdseye", "bird's-eye", "birds-eye", "diaper
 /// Words that make a crepe the crepe-yarn plain weave (section 8).
 const SILK_WORDS: &[&str] = &["silk", "chine", "chiffon", "georgette"];
 
+/// Patterns woven in plain weave whatever the fabric named (section 3).
+const PLAIN_PATTERN_WORDS: &[&str] = &["madras", "seersucker"];
+
 /// Check words woven in 2/2 twill (section 2).
 const CHECK_WORDS: &[&str] = &["tartan", "plaid", "glen", "prince"];
 
@@ -225,6 +228,12 @@ fn family_for(
     if let Some(f) = named {
         reasons.push(format!("`{}` named in the prompt", f.name()));
         return f;
+    }
+    if let Some(w) = PLAIN_PATTERN_WORDS.iter().find(|w| p.has(w)) {
+        reasons.push(format!(
+            "{w} is woven in plain weave (fabric-knowledge section 3)"
+        ));
+        return Family::Plain;
     }
     match (fabric_weave, &nums.runs) {
         (_, Some(r)) if r.len() >= 2 && r.len() % 2 == 0 && fabric.is_none() => {

@@ -552,7 +552,8 @@ fn checks() -> Vec<Check> {
                     .unwrap()
                     .draft()
                     .unwrap();
-                let structure = g.draft.reduce_to_repeat();
+                let (rw, rh) = fabric::rules::minimal_repeat(&g.draft);
+                let structure = g.draft.crop(rw, rh).unwrap();
                 let runs = g
                     .draft
                     .warp
@@ -703,6 +704,25 @@ fn checks() -> Vec<Check> {
         ),
         (
             "pattern",
+            "flecks named after the cloth keep the cloth's ground",
+            Box::new(|| {
+                let g = gen("brown tweed with flecks of green");
+                let w: Vec<[f32; 3]> = [g.draft.warp.colors.clone(), g.draft.weft.colors.clone()]
+                    .into_iter()
+                    .flatten()
+                    .flatten()
+                    .collect();
+                let green = w
+                    .iter()
+                    .filter(|c| delta_e_rgb(**c, named("green")) < 10.0)
+                    .count();
+                ok(green > 0 && 4 * green < w.len(), || {
+                    format!("{green} green threads of {}", w.len())
+                })
+            }),
+        ),
+        (
+            "pattern",
             "damask: a figured satin or an honest stand-in note",
             Box::new(|| {
                 let g = gen("ivory linen damask");
@@ -715,25 +735,12 @@ fn checks() -> Vec<Check> {
     ]
 }
 
-/// Items of the suite whose checks are not yet expected to hold (printed,
-/// not asserted).
-const PENDING: &[&str] = &["consistency", "pattern"];
-
 #[test]
 fn designer_prompts() {
     let mut failed = Vec::new();
-    let mut pending = 0;
     let all = checks();
     for (item, name, f) in &all {
         let r = f();
-        if PENDING.contains(item) {
-            pending += usize::from(r.is_err());
-            println!(
-                "{:<5} {item:<12} {name} (pending)",
-                if r.is_ok() { "ok" } else { "FAIL" }
-            );
-            continue;
-        }
         println!(
             "{:<5} {item:<12} {name}{}",
             if r.is_ok() { "ok" } else { "FAIL" },
@@ -746,10 +753,6 @@ fn designer_prompts() {
             failed.push(format!("{item}: {name}: {e}"));
         }
     }
-    println!(
-        "{} of {} checks hold",
-        all.len() - failed.len() - pending,
-        all.len()
-    );
+    println!("{} of {} checks hold", all.len() - failed.len(), all.len());
     assert!(failed.is_empty(), "{}", failed.join("\n"));
 }

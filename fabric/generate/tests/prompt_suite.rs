@@ -394,11 +394,13 @@ fn cases() -> Vec<Case> {
             5.0,
         ),
         (
+            // a pinstripe is one white end in 16 over the 2/2 twill (16 x 16
+            // colour repeat); it shows on half its cells: 1/32 of the face
             "navy pinstripe wool suiting",
             Twill,
-            (4, 4),
+            (16, 16),
             (2, 2),
-            N("navy"),
+            Mix("navy", "white", 31.0 / 32.0),
             5.0,
         ),
         (
