@@ -205,6 +205,7 @@ pub fn generate(text: &str, opts: &Options) -> Generated {
     let mut weaving = real_draft(&mut tally, weaving, &collection);
     let mut yarn = yarn(&mut tally, &weaving);
     let mut colours = colours(&mut tally, &vocab, textile);
+    undyed_colours(&mut tally, &vocab, &yarn, &mut colours);
     if let Some(cfg) = &opts.llm {
         llm_advice(
             &mut tally,

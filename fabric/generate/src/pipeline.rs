@@ -384,6 +384,45 @@ pub(crate) fn colours(t: &mut Tally, vocab: &Vocabulary, textile: TextileColours
     }
 }
 
+/// Words for undyed cloth, whose colour is the fibre's own.
+const UNDYED_WORDS: &[&str] = &["natural", "undyed", "unbleached", "greige", "raw"];
+
+/// Step 6, end: `natural`, `undyed` (alone, not a textile colour such as
+/// `natural linen`) are the undyed colour of the fibre chosen
+/// (fabric-knowledge section 7: flax for linen, oatmeal for wool, ivory
+/// for silk).
+pub(crate) fn undyed_colours(
+    t: &mut Tally,
+    vocab: &Vocabulary,
+    yarn: &YarnPriors,
+    colours: &mut Colours,
+) {
+    let fibre = yarn.fibre.value;
+    for (label, rgb) in &mut colours.words {
+        let Some(w) = label
+            .split(' ')
+            .next_back()
+            .filter(|w| UNDYED_WORDS.contains(w))
+        else {
+            continue;
+        };
+        let own = undyed(fibre);
+        if own == "ecru" {
+            continue;
+        }
+        let mut c = named(vocab, own);
+        for m in label.split(' ').filter_map(Modifier::from_word) {
+            c = m.apply(c);
+        }
+        *rgb = c;
+        t.reasons.push(format!(
+            "`{w}` {}: {own}, the undyed colour of {} (fabric-knowledge section 7)",
+            fibre.name(),
+            fibre.name()
+        ));
+    }
+}
+
 /// Step 7: the LLM's validated advice replaces draft, fibre (and the priors
 /// that follow from it), colours, pattern and roughness; a failure of the
 /// server or of validation keeps steps 1-6 and says why.

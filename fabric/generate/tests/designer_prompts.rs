@@ -393,6 +393,18 @@ fn checks() -> Vec<Check> {
         ),
         (
             "consistency",
+            "natural wool is oatmeal, not cotton's ecru",
+            Box::new(|| {
+                let g = gen("a throw in natural wool");
+                let c = g.colors.first().map(|c| c.1).unwrap_or([0.0; 3]);
+                let de = delta_e_rgb(c, named("oatmeal"));
+                ok(de < 5.0, || {
+                    format!("Delta E {de} from oatmeal, {:?}", g.colors)
+                })
+            }),
+        ),
+        (
+            "consistency",
             "plain satin is filament (silk) by the fabric table",
             Box::new(|| {
                 let g = gen("emerald satin");

@@ -107,7 +107,8 @@ fn cases() -> Vec<Case> {
             8.0,
         ),
         ("teal linen", Plain, (2, 2), (1, 1), N("teal"), 8.0),
-        ("undyed linen", Plain, (2, 2), (1, 1), N("ecru"), 8.0),
+        // undyed linen is flax (fabric-knowledge section 7: natural linen / flax #C9B99A)
+        ("undyed linen", Plain, (2, 2), (1, 1), N("flax"), 8.0),
         ("zxqv blorp", Plain, (2, 2), (1, 1), N("ecru"), 5.0),
         ("", Plain, (2, 2), (1, 1), N("ecru"), 5.0),
         (
