@@ -3,8 +3,10 @@
 //! PNG is seamless, the scene loads), determinism for a seed, `--image`,
 //! `--render` with `--view closeup|full|both` (the same images as `render
 //! --sensor 0|1` of the written scene), `--mesh` (the mesh is referenced and
-//! never written, also through `../`), and that the files written do not
-//! depend on the working directory or on a `shared/` folder beside it.
+//! never written, also through `../`), that the files written do not
+//! depend on the working directory or on a `shared/` folder beside it, and
+//! that a prompt's numbers give the draft `fabricgen draft` builds or a
+//! repair stated in `params.json` and on stderr.
 
 use std::path::{Path, PathBuf};
 use std::process::Command;
@@ -470,4 +472,59 @@ fn a_prompt_collection_runs_as_an_array_job() {
         !o.status.success(),
         "a prompt and --prompts exclude each other"
     );
+}
+
+#[test]
+fn written_numbers_agree_with_the_draft_command_and_repairs_reach_stderr() {
+    // within the limits: `generate` weaves the draft `fabricgen draft` builds
+    let out = dir("twill_5_5");
+    let o = run(&[
+        "generate",
+        "grey twill 5/5",
+        "-o",
+        out.to_str().unwrap(),
+        "--albedo-size",
+        "16",
+    ]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    assert!(!String::from_utf8_lossy(&o.stderr).contains("repaired"));
+    let wif = out.join("draft.wif");
+    let generated = fabric::wif::read_draft(&wif).expect("draft.wif reads");
+    let draft = run(&["draft", "twill 5/5 Z"]);
+    let by_draft = run(&["draft", wif.to_str().unwrap()]);
+    assert!(draft.status.success() && by_draft.status.success());
+    let picture = |o: &std::process::Output| {
+        let t = String::from_utf8_lossy(&o.stdout).to_string();
+        t.lines()
+            .filter(|l| !l.is_empty() && l.chars().all(|c| c == '#' || c == '.'))
+            .map(str::to_string)
+            .collect::<Vec<_>>()
+    };
+    assert_eq!((generated.width, generated.height), (10, 10));
+    assert_eq!(picture(&draft).len(), 10, "{:?}", picture(&draft));
+    assert_eq!(picture(&draft), picture(&by_draft));
+    // beyond them: the repair is in params.json and on stderr
+    let out = dir("twill_99_1");
+    let o = run(&[
+        "generate",
+        "twill 99/1",
+        "-o",
+        out.to_str().unwrap(),
+        "--albedo-size",
+        "16",
+    ]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert!(
+        err.contains("repaired: twill 99/1") && err.contains("8/1"),
+        "{err}"
+    );
+    let p: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(out.join("params.json")).unwrap()).unwrap();
+    assert!(p["notes"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .any(|n| n.as_str().unwrap().starts_with("repaired: twill 99/1")));
+    assert_eq!(p["weave"]["repeat"], serde_json::json!([9, 9]));
 }
