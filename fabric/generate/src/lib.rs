@@ -58,6 +58,7 @@ pub mod quilt;
 pub mod retrieval;
 pub mod scene_xml;
 pub mod spelling;
+pub mod variety;
 pub mod weave_choice;
 pub mod xml;
 
@@ -206,6 +207,7 @@ pub fn generate(text: &str, opts: &Options) -> Generated {
     let mut weaving = real_draft(&mut tally, weaving, &collection);
     let mut yarn = yarn(&mut tally, &weaving);
     let mut colours = colours(&mut tally, &vocab, textile);
+    undyed_colours(&mut tally, &vocab, &yarn, &mut colours);
     if let Some(cfg) = &opts.llm {
         llm_advice(
             &mut tally,
@@ -222,6 +224,7 @@ pub fn generate(text: &str, opts: &Options) -> Generated {
         &yarn,
         &colours,
         opts.image.is_some(),
+        opts.seed,
     );
     let albedo = albedo(&mut tally, &plan, opts);
     finish(tally, opts.seed, weaving, yarn, colours, plan, albedo)
