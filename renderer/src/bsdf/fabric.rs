@@ -28,6 +28,14 @@
 //! [`crate::bsdf::fabric::YarnDiffuse`]), with the face yarn's normal seen from
 //! above and the back yarn's from below; holes have no diffuse lobe.
 //!
+//! On a mesh the model's cells follow the surface ([`uv_frame`]): the
+//! fibre, flyaway and normal vectors are mapped through the UV-to-surface
+//! Jacobian, so cells that are not square on the surface (`repeat_u ≠
+//! repeat_v` on a square patch, stretched or sheared UVs) keep their yarns
+//! along the UV lines and their slopes true to the cell's size, and a
+//! mirrored UV island (the glTF tangent's `w = −1`) shows the mirror image
+//! of the weave, twist included, consistently with its mirrored pattern.
+//!
 //! Do not wrap `fabric` in `twosided`: the slab transmits, and its back side
 //! is the back layer of the weave; both sides are handled by SpongeCake.
 //!
@@ -40,8 +48,8 @@
 //! | `repeat_u`, `repeat_v` | integer ≥ 1 | 1 | draft repeats across UV [0, 1] (seamless tiling) |
 //! | `to_uv` | transform | identity | scale/translate applied to UV before the query (no rotation or shear) |
 //! | `albedo` | rgb, texture or `"yarn"` | 0.8 | single-scattering albedo `k_s` of the flakes; `"yarn"` takes the draft's per-thread colours (WIF `[COLOR TABLE]`) |
-//! | `albedo_exponent` | float ∈ (0, 1] | 1 | `k_s = albedo^p` (FabricGen's map fusion uses 0.5) |
-//! | `albedo_mode` | string | `single` | `single`: `albedo` is `k_s`; `reflectance`: `albedo` is the colour the cloth should reflect, mapped to `k_s` by the material's measured reflectance curve ([`reflectance`]; not with `albedo_exponent`) |
+//! | `albedo_exponent` | float ∈ (0, 1] | 1 | `k_s = albedo^p` (a user's tone curve; the FabricGen paper defers its map fusion to its supplementary material and states no exponent) |
+//! | `albedo_mode` | string | `single` | `single`: `albedo` is `k_s`; `reflectance`: `albedo` is the colour the cloth should reflect, mapped to `k_s` by the material's measured reflectance curve, hue kept, the optical thickness raised (with a warning) where the colour is brighter than the weave reflects ([`reflectance`]; not with `albedo_exponent`) |
 //! | `alpha` | float ∈ (0, 1] | 0.3 | SGGX fibre roughness α of the yarn flakes |
 //! | `thickness` | float ≥ 0 | 2 | optical thickness T of one yarn layer |
 //! | `width` | float | 0.9 | yarn width relative to `spacing` |
@@ -62,8 +70,8 @@
 //! | `flyaway_alpha` | float ∈ (0, 1] | 0.2 | roughness of the flyaway flakes |
 //! | `flyaway_thickness` | float ≥ 0 | 1 | optical thickness `T_f` at full coverage |
 //! | `flyaway_albedo` | rgb | the yarn's | flyaway albedo (default: the albedo of the yarn beneath) |
-//! | `diffuse_reflectance` | rgb ∈ [0, 1] | 0 | `k_dR` of the yarn diffuse lobe (0 with `diffuse_transmittance` 0: no lobe) |
-//! | `diffuse_transmittance` | rgb ∈ [0, 1] | 0 | `k_dT`, its transmission albedo |
+//! | `diffuse_reflectance` | rgb ∈ [0, 1] | 0 | `k_dR` of the yarn diffuse lobe, times the yarn's albedo `k_s` (0 with `diffuse_transmittance` 0: no lobe) |
+//! | `diffuse_transmittance` | rgb ∈ [0, 1] | 0 | `k_dT`, its transmission albedo, times `k_s` |
 //! | `normal_weight` | float ∈ [0, 1] | 0.5 | `w_n`: how much the yarn normal shapes the diffuse lobe |
 //! | `multiple` | string | `lobe` | multiple scattering: `lobe`, `asggx`, `walk`, `none` |
 //! | `walks` | integer ≥ 1 | 1 | random walks per eval (`multiple = walk`) |
@@ -72,12 +80,27 @@
 //! | `orthogonalize_ply` | boolean | false | project the helix tilt out of the ply normal |
 //!
 //! The Irawan presets are approximations of Irawan & Marschner's fabrics
-//! ([`fabric::woven::presets`]): the draft model makes every yarn one cell
-//! wide and takes the first warp and weft yarn's ψ, u_max and width, so
-//! `cotton-twill`, `wool-gabardine` and `silk-shantung`, whose yarns span more
-//! than one cell, become one-cell yarns, and `silk-charmeuse`'s back weft is
-//! straight rather than curved. `cotton-denim` and `polyester-lining` match
-//! Irawan's own lookup.
+//! ([`fabric::woven::presets`]), read into the draft model as follows:
+//!
+//! - **Yarn parameters.** Each system takes its first yarn's ψ, u_max and
+//!   width (`min(w, 1)` cells); within each of the six presets all yarns of a
+//!   system share these, so nothing else is lost. Irawan's spine curvature κ
+//!   (silk-charmeuse's warp 2, polyester-lining −0.7, silk-shantung −0.5 and
+//!   −0.3) is ignored.
+//! - **Wide yarns.** The tile is read cell by cell, one warp end per column
+//!   and one pick per row. Where Irawan's yarns are wider than one cell
+//!   (`cotton-twill`: weft 2 cells; `wool-gabardine`: warp 2, weft 3;
+//!   `silk-shantung`: warp 2, weft 4) each becomes that many one-cell yarns
+//!   side by side, not one wide yarn: the face pattern is right, the yarn
+//!   scale across is not. `cotton-denim`, `silk-charmeuse` and
+//!   `polyester-lining` have one-cell yarns, and their face agrees with
+//!   Irawan's own lookup (`irawan_lookup_matches_draft_floats`).
+//! - **The back.** Irawan models the face only; the back layer here is the
+//!   complement draft. The rows of the `cotton-denim` and `silk-charmeuse`
+//!   tiles are half-picks, so every other row holds no weft: those picks
+//!   never interlace and lie straight (`u ≡ 0`) across the back, where real
+//!   denim or charmeuse shows curved weft floats. Seen from below these two
+//!   presets are therefore not Irawan's cloth.
 //!
 //! Neighbouring yarns do not mask each other: the cover (gaps, holes) is the
 //! same from every direction, so at grazing angles gaps stay as open as at
@@ -104,7 +127,12 @@
 //! `f_d = (k_d/π)·[(1 − w_n) + w_n·sqrt(Q(ωi)·Q(ωo))]`,
 //! `Q(ω) = max(0, sgn(μ)·ω·n_vis(ω)) / max(1e-4, |μ|)`,
 //!
-//! with `k_d = k_dR` for reflection and `k_dT` for transmission, `w_n` the
+//! with `k_d = k_dR·k_s` for reflection and `k_dT·k_s` for transmission
+//! (`k_s` the flakes' albedo of the yarn seen from above, from the albedo map,
+//! yarn colours and `albedo_mode` as the flakes take it: the albedo map
+//! colours both lobes, as FabricGen's fusion rendering takes its colour from
+//! the generated albedo map, paper §3; `k_s ≤ 1`, so the lobe never exceeds
+//! `k_d`), `w_n` the
 //! normal weight and `n_vis(ω)` the normal of the yarn seen from ω's side (the
 //! face yarn from above, else the back yarn; the back yarn from below, else
 //! the face yarn). This is where the **yarn normal** enters the shading; the
@@ -147,8 +175,10 @@ mod load;
 #[cfg(test)]
 mod material_tests;
 pub mod reflectance;
+pub mod uv_frame;
 
 pub use reflectance::ReflectanceMap;
+pub use uv_frame::UvFrame;
 
 use super::spongecake::{Layer, Options, SpongeCake, SpongeCakeError, MAX_LAYERS};
 use super::{AnyBsdf, Bsdf, BsdfFlags, BsdfPlugin, BsdfSample, Diffuse};
@@ -252,22 +282,53 @@ impl FabricMaterial {
     }
 
     #[inline]
-    fn yarn_layer(&self, y: &LayerSample, uv: Vec2) -> Result<Layer, SpongeCakeError> {
+    fn yarn_layer(
+        &self,
+        y: &LayerSample,
+        uv: Vec2,
+        frame: &UvFrame,
+    ) -> Result<Layer, SpongeCakeError> {
         let o = match y.yarn.system {
             System::Warp => &self.optics[0],
             System::Weft => &self.optics[1],
         };
-        Layer::fiber(y.tangent, o.alpha, o.thickness, self.albedo(y, uv))
+        Layer::fiber(
+            frame.tangent(y.tangent),
+            o.alpha,
+            o.thickness,
+            self.albedo(y, uv),
+        )
     }
 
     /// The layers at `uv`, top first, in an array (no allocation), and their count.
     pub fn layers(&self, uv: Vec2) -> Result<([Layer; MAX_LAYERS], usize), SpongeCakeError> {
-        self.stack(uv).map(|(l, n, _)| (l, n))
+        self.stack(uv, &UvFrame::IDENTITY).map(|(l, n, _)| (l, n))
+    }
+
+    /// The model's frame at a surface point ([`uv_frame`]): the UV
+    /// derivatives in the shading frame, the cells per unit UV and the
+    /// surface's UV handedness.
+    pub fn uv_frame(&self, si: &SurfaceInteraction) -> UvFrame {
+        let (e, p) = self.model.repeat();
+        let (ru, rv) = self.model.repeats();
+        let cells = self.uv_scale * Vec2::new((ru * e) as f32, (rv * p) as f32);
+        UvFrame::new(
+            si.sh_frame.s,
+            si.sh_frame.t,
+            si.dp_du,
+            si.dp_dv,
+            cells,
+            si.uv_handedness(),
+        )
     }
 
     /// The layers, their count and the model's sample at `uv`.
     #[inline]
-    fn stack(&self, uv: Vec2) -> Result<([Layer; MAX_LAYERS], usize, YarnSample), SpongeCakeError> {
+    fn stack(
+        &self,
+        uv: Vec2,
+        frame: &UvFrame,
+    ) -> Result<([Layer; MAX_LAYERS], usize, YarnSample), SpongeCakeError> {
         let q = self.model.query(uv * self.uv_scale + self.uv_offset);
         let mut out = [*HOLE; MAX_LAYERS];
         let mut n = 0;
@@ -279,23 +340,29 @@ impl FabricMaterial {
             };
             let t = self.flyaway.thickness * f.mask;
             if t > 0.0 {
-                out[n] = Layer::fiber(f.tangent, self.flyaway.alpha, t, albedo)?;
+                out[n] = Layer::fiber(frame.tangent(f.tangent), self.flyaway.alpha, t, albedo)?;
                 n += 1;
             }
         }
         for y in [q.front, q.back].iter().flatten() {
-            out[n] = self.yarn_layer(y, uv)?;
+            out[n] = self.yarn_layer(y, uv, frame)?;
             n += 1;
         }
         // a hole: one empty layer, so the BSDF is the delta transmission alone
         Ok((out, n.max(1), q))
     }
 
-    /// The BSDF at `uv`, in the local shading frame (`x̂ = ∂P/∂U`, `z` = the
-    /// mesh shading normal): SpongeCake, plus the yarn diffuse lobe where a
-    /// yarn is present and the material has one.
+    /// The BSDF at `uv` on square right-handed cells, in the local shading
+    /// frame (`x̂ = ∂P/∂U`, `z` = the mesh shading normal): SpongeCake, plus
+    /// the yarn diffuse lobe where a yarn is present and the material has one.
     pub fn bsdf(&self, uv: Vec2) -> Result<FabricBsdf, SpongeCakeError> {
-        let (layers, n, q) = self.stack(uv)?;
+        self.bsdf_in(uv, &UvFrame::IDENTITY)
+    }
+
+    /// The BSDF at `uv` with the model's vectors mapped by `frame`
+    /// ([`uv_frame`]: stretched, sheared or mirrored cells).
+    pub fn bsdf_in(&self, uv: Vec2, frame: &UvFrame) -> Result<FabricBsdf, SpongeCakeError> {
+        let (layers, n, q) = self.stack(uv, frame)?;
         let mut options = self.options;
         if layers[0].thickness() == 0.0 && n == 1 {
             // a hole passes light whatever the option says
@@ -306,11 +373,13 @@ impl FabricMaterial {
             Some(d) => match (q.front, q.back) {
                 (None, None) => None,
                 (f, b) => {
-                    let top = f.or(b).map(|y| y.normal).unwrap_or(Vec3::Z);
-                    let bottom = b.or(f).map(|y| y.normal).unwrap_or(Vec3::Z);
+                    let top = f.or(b).map_or(Vec3::Z, |y| frame.normal(y.normal));
+                    let bottom = b.or(f).map_or(Vec3::Z, |y| frame.normal(y.normal));
+                    // coloured by the albedo of the yarn seen from above
+                    let colour = f.or(b).map_or(Rgb::ONE, |y| self.albedo(&y, uv));
                     Some(YarnDiffuse {
-                        reflectance: d.reflectance,
-                        transmittance: d.transmittance,
+                        reflectance: d.reflectance * colour,
+                        transmittance: d.transmittance * colour,
                         normal_weight: d.normal_weight,
                         n_top: top,
                         n_bottom: bottom,
@@ -326,7 +395,7 @@ impl FabricMaterial {
 impl BsdfPlugin for FabricMaterial {
     #[inline]
     fn at(&self, si: &SurfaceInteraction) -> AnyBsdf {
-        match self.bsdf(si.uv) {
+        match self.bsdf_in(si.uv, &self.uv_frame(si)) {
             Ok(b) => AnyBsdf::Fabric(b),
             // Parameters are validated at load time; unreachable in practice.
             Err(_) => AnyBsdf::Diffuse(Diffuse {

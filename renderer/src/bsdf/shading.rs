@@ -253,6 +253,7 @@ pub(crate) mod tests {
             uv: Vec2::new(0.3, 0.4),
             dp_du: Vec3::X,
             dp_dv: Vec3::Y,
+            tangent_sign: 0.0,
             shape: 0,
             prim: 0,
         }

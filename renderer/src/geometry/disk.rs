@@ -119,6 +119,7 @@ impl Disk {
             uv: Vec2::new(r, v),
             dp_du,
             dp_dv,
+            tangent_sign: 0.0,
             shape,
             prim: 0,
         }

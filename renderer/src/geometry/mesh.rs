@@ -23,8 +23,9 @@ pub struct TriangleMesh {
     pub uvs: Option<Vec<Vec2>>,
     /// Unit vertex tangents `(x, y, z, w)` (glTF `TANGENT`, `w` = ±1
     /// handedness). When present, the interpolated tangent sets the shading
-    /// frame's `s` axis instead of `dp_du`; `w` is kept but unused (our frame
-    /// is always `t = n × s`).
+    /// frame's `s` axis instead of `dp_du` (the frame stays `t = n × s`), and
+    /// the sign of `w` is the interaction's `tangent_sign` (the handedness of
+    /// the UV map, which the woven material follows).
     pub tangents: Option<Vec<glam::Vec4>>,
     /// Triangles as vertex index triples.
     pub indices: Vec<[u32; 3]>,
@@ -285,18 +286,24 @@ impl TriangleMesh {
             dp_du = f.s;
             dp_dv = f.t;
         }
-        // The shading tangent: the mesh's own tangents if it has them.
-        let s_axis = match &self.tangents {
+        // The shading tangent and its handedness: the mesh's own tangents
+        // if it has them.
+        let (s_axis, tangent_sign) = match &self.tangents {
             Some(tangents) => {
-                let [t0, t1, t2] = idx.map(|v| tangents[v as usize].truncate());
-                let s = t0 * b0 + t1 * b1 + t2 * b2;
+                let [t0, t1, t2] = idx.map(|v| tangents[v as usize]);
+                let t = t0 * b0 + t1 * b1 + t2 * b2;
+                let s = t.truncate();
+                let w = match (t.w < 0.0, self.flip_normals) {
+                    (false, false) | (true, true) => 1.0,
+                    _ => -1.0,
+                };
                 if s.length_squared() > 1e-12 {
-                    s
+                    (s, w)
                 } else {
-                    dp_du
+                    (dp_du, w)
                 }
             }
-            None => dp_du,
+            None => (dp_du, 0.0),
         };
         SurfaceInteraction {
             p,
@@ -306,6 +313,7 @@ impl TriangleMesh {
             uv,
             dp_du,
             dp_dv,
+            tangent_sign,
             shape,
             prim,
         }
@@ -454,6 +462,20 @@ mod tests {
             si.sh_frame.s
         );
         assert!((si.dp_du - rot.transform_vector3(Vec3::new(2.0, 0.0, 0.0))).length() < 1e-5);
+        // the tangent's w is the UV handedness, negated with flip_normals
+        assert_eq!((si.tangent_sign, si.uv_handedness()), (1.0, 1.0));
+        for (w, flip, want) in [(-1.0, false, -1.0), (1.0, true, -1.0), (-1.0, true, 1.0)] {
+            let mut q = quad();
+            q.tangents = Some(vec![glam::Vec4::new(1.0, 0.0, 0.0, w); 4]);
+            let q = q.finalize(Mat4::IDENTITY, false, flip).unwrap();
+            let r = Ray::new(Vec3::new(0.5, 0.25, if flip { -1.0 } else { 1.0 }), Vec3::Z * if flip { 1.0 } else { -1.0 });
+            let si = q.interaction(&r, 1.0, 0, Vec2::new(0.5, 0.125), 0);
+            assert_eq!(si.uv_handedness(), want, "w {w}, flip {flip}");
+        }
+        // without tangents: the sign of (dp_du × dp_dv)·n
+        let plain = quad().finalize(Mat4::IDENTITY, false, false).unwrap();
+        let si = plain.interaction(&ray, 1.0, 0, Vec2::new(0.5, 0.125), 0);
+        assert_eq!((si.tangent_sign, si.uv_handedness()), (0.0, 1.0));
         let mut bad = quad();
         bad.tangents = Some(vec![glam::Vec4::X; 3]);
         assert!(matches!(

@@ -172,6 +172,7 @@ impl Sphere {
             uv,
             dp_du,
             dp_dv,
+            tangent_sign: 0.0,
             shape,
             prim: 0,
         }

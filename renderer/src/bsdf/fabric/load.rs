@@ -2,7 +2,9 @@
 //! [`FabricMaterial`], one step per group: preset and draft, the yarn
 //! parameter set ([`param_set`]), the UV map, the optics.
 
+use super::reflectance::{self, Fit};
 use super::{DiffuseOptics, FabricMaterial, FlyawayOptics, ReflectanceMap, SystemOptics};
+use crate::error::Warning;
 use crate::bsdf::spongecake::props::param_error;
 use crate::bsdf::spongecake::{Layer, Options, SpongeCakeError};
 use crate::error::SceneError;
@@ -42,7 +44,14 @@ impl FabricMaterial {
             reflectance: None,
         };
         if reflectance {
-            material.reflectance = Some(ReflectanceMap::measure(&material));
+            let asked = match &material.yarn_colors {
+                Some(c) => c.iter().flatten().fold(0.0f32, |m, c| m.max(c.max_element())),
+                None => material.optics.iter().fold(0.0f32, |m, o| m.max(reflectance::brightest(&o.albedo))),
+            }
+            .min(1.0);
+            let fit = ReflectanceMap::fit(&mut material, asked);
+            reflectance_warnings(b, p, &fit, &material);
+            material.reflectance = Some(fit.map);
         }
         Ok(material)
     }
@@ -389,4 +398,30 @@ fn albedo_mode(p: &Props) -> Result<(f32, bool), SceneError> {
         }
     };
     Ok((albedo_exponent, reflectance))
+}
+
+/// The warnings of `albedo_mode="reflectance"`: the thickness was raised to
+/// reach the brightest colour asked, or even that does not reach it.
+fn reflectance_warnings(b: &mut Builder, p: &Props, fit: &Fit, m: &FabricMaterial) {
+    let loc = p.loc_of("albedo_mode");
+    let after = [m.optics[0].thickness, m.optics[1].thickness];
+    if after != fit.thickness_before {
+        b.warnings.push(Warning {
+            loc: loc.clone(),
+            message: format!(
+                "fabric: optical thickness raised from {:?} to {:?} (warp, weft) so that the cloth can reflect {:.3} (albedo_mode = \"reflectance\")",
+                fit.thickness_before, after, fit.brightest
+            ),
+        });
+    }
+    if !fit.reached() {
+        b.warnings.push(Warning {
+            loc,
+            message: format!(
+                "fabric: this weave reflects at most {:.3} (light passes through its gaps), below the {:.3} asked; brighter colours are scaled down to it, keeping their hue (wider yarns close the gaps)",
+                fit.top(),
+                fit.brightest
+            ),
+        });
+    }
 }

@@ -54,48 +54,75 @@ fn uv(rng: &mut Pcg32) -> Vec2 {
     Vec2::new(rng.next_f32(), rng.next_f32())
 }
 
-/// Every layer is a fibre layer along the model's tangent (never along the
-/// yarn normal), with its system's α, T and albedo, in the order flyaway, front, back.
+/// The fibre axis and roughness of a fibre-like layer, read back from its
+/// projected areas (`S = I + (α² − 1) t tᵀ`: `I − S` is along `t tᵀ`, and
+/// `σ(t) = α`).
+fn fibre_of(layer: &Layer) -> (Vec3, f32) {
+    let g = layer.sggx();
+    let e = [Vec3::X, Vec3::Y, Vec3::Z];
+    let s2 = |w: Vec3| g.sigma(w).powi(2);
+    let entry = |i: usize, j: usize| {
+        if i == j {
+            s2(e[i])
+        } else {
+            s2((e[i] + e[j]).normalize()) - 0.5 * (s2(e[i]) + s2(e[j]))
+        }
+    };
+    let col = |j: usize| Vec3::new(-entry(0, j), -entry(1, j), -entry(2, j)) + e[j];
+    let t = (0..3)
+        .map(col)
+        .max_by(|a, b| a.length_squared().total_cmp(&b.length_squared()))
+        .unwrap()
+        .normalize();
+    (t, g.sigma(t))
+}
+
+/// The layers follow the draft and the optics, not the model's own calls:
+/// near every cell centre of a 2/2 twill (single-ply cotton yarn, W = 0.9,
+/// no flyaways) the top layer is the system the draft text puts up there
+/// (`Draft::warp_up`), the second the other one (the back), each with that
+/// system's α, T and albedo as given to the material, its fibre running
+/// along its system's direction (a warp along ±y, a weft along ±x, within
+/// the 30° twist and the yarn's tilt).
 #[test]
-fn layers_follow_the_yarn_model() {
-    let m = twill();
+fn layers_follow_the_draft_and_the_optics() {
+    let mut yp = YarnParams::symmetric(presets::cotton_yarn());
+    yp.repeats_u = 3;
+    yp.repeats_v = 3;
+    let m = material("twill 2/2 Z", yp);
+    let d = Draft::parse_spec("twill 2/2 Z").unwrap();
+    let optics = |warp: bool| {
+        if warp {
+            (0.3, 2.0, Rgb::new(0.9, 0.3, 0.2))
+        } else {
+            (0.5, 1.0, Rgb::new(0.2, 0.4, 0.9))
+        }
+    };
+    let cells = Vec2::new(12.0, 12.0); // 3 repeats of 4 × 4
     let mut rng = Pcg32::new(7, 1);
-    let (mut fly, mut gaps, mut full) = (0, 0, 0);
-    for _ in 0..4000 {
-        let p = uv(&mut rng);
-        let q = m.model.query(p);
+    let mut checked = 0;
+    for _ in 0..3000 {
+        let (ci, cj) = ((rng.next_f32() * 12.0) as i64, (rng.next_f32() * 12.0) as i64);
+        let f = Vec2::new(0.4 + 0.2 * rng.next_f32(), 0.4 + 0.2 * rng.next_f32());
+        let p = (Vec2::new(ci as f32, cj as f32) + f) / cells;
         let (layers, n) = m.layers(p).unwrap();
-        let mut expect = Vec::new();
-        if let Some(f) = q.flyaway {
-            let a = q.visible().map_or(Rgb::splat(0.8), |y| m.albedo(y, p));
-            expect.push(Layer::fiber(f.tangent, 0.2, f.mask, a).unwrap());
-            fly += 1;
+        assert_eq!(n, 2, "face and back at a cell centre ({ci}, {cj})");
+        let up = d.warp_up(ci, cj);
+        for (layer, warp) in layers[..2].iter().zip([up, !up]) {
+            let (alpha, t, a) = optics(warp);
+            let (axis, got_alpha) = fibre_of(layer);
+            assert!((got_alpha - alpha).abs() < 1e-3, "α {got_alpha} for {alpha}");
+            assert_eq!(layer.thickness(), t);
+            assert!((layer.albedo() - a).abs().max_element() < 1e-6);
+            let (along, across) = if warp { (axis.y, axis.x) } else { (axis.x, axis.y) };
+            assert!(
+                along.abs() > across.abs() && along.abs() > axis.z.abs(),
+                "cell ({ci}, {cj}), warp {warp}: axis {axis}"
+            );
         }
-        for y in [q.front, q.back].iter().flatten() {
-            let (alpha, t, a) = match y.yarn.system {
-                System::Warp => (0.3, 2.0, Rgb::new(0.9, 0.3, 0.2)),
-                System::Weft => (0.5, 1.0, Rgb::new(0.2, 0.4, 0.9)),
-            };
-            expect.push(Layer::fiber(y.tangent, alpha, t, a).unwrap());
-        }
-        if q.front.is_none() {
-            gaps += 1;
-        }
-        if q.front.is_some() && q.back.is_some() {
-            full += 1;
-        }
-        if expect.is_empty() {
-            // a hole: one empty layer
-            assert!(n == 1 && layers[0].thickness() == 0.0);
-            continue;
-        }
-        assert_eq!(n, expect.len());
-        assert_eq!(&layers[..n], &expect[..]);
+        checked += 1;
     }
-    assert!(
-        fly > 100 && gaps > 100 && full > 1000,
-        "coverage of the cases: {fly} {gaps} {full}"
-    );
+    assert_eq!(checked, 3000);
 }
 
 /// A hole (W = 0.5: gaps in both layers) transmits everything, unscattered.
@@ -392,16 +419,25 @@ fn loader_reads_wif_colours_and_to_uv() {
 fn reflectance_map_inverts_a_known_curve() {
     // the shape of measured curves: linear at small k, steeper towards k = 1
     let r = |k: f32| 0.01 + 0.4 * k + 0.45 * k * k * k;
-    let curve = std::array::from_fn(|j| r(j as f32 / (reflectance::CURVE - 1) as f32));
+    let curve = std::array::from_fn(|j| r(reflectance::curve_k(j)));
     let map = ReflectanceMap::from_curve(curve);
     for i in 1..100 {
         let k = i as f32 / 100.0;
         let back = map.apply(Rgb::splat(r(k))).x;
-        // chords of R between 17 points: ≤ h²R''/8 in R, over R' ≥ 0.4 in k
+        // chords of R between the curve's points: ≤ h²R''/8 in R, over R' ≥ 0.4 in k
         assert!((back - k).abs() < 4e-3, "k {k}: {back}");
     }
     assert_eq!(map.apply(Rgb::splat(0.005)), Rgb::ZERO);
-    assert_eq!(map.apply(Rgb::splat(0.9)), Rgb::ONE);
+    // above R(1) = 0.86: the brightest the weave can be (to the table's step)
+    assert!(map.apply(Rgb::splat(0.9)).min_element() > 0.999);
+    // a colour brighter than R(1) = 0.86 keeps its hue: what it reflects is
+    // the colour scaled as a whole, never clipped per channel
+    let pink = Rgb::new(0.95, 0.66, 0.72);
+    let k = map.apply(pink);
+    let reflected = Rgb::new(r(k.x), r(k.y), r(k.z));
+    let ratio = reflected / pink;
+    assert!((ratio.x - 0.86 / 0.95).abs() < 5e-3, "{reflected}");
+    assert!((ratio.max_element() - ratio.min_element()) < 1e-2, "{reflected} for {pink}");
     let mut dip = curve;
     dip[5] = 0.0;
     let m2 = ReflectanceMap::from_curve(dip);
@@ -473,4 +509,37 @@ fn loader_reads_albedo_mode() {
         panic!("not a fabric")
     };
     assert!(f.reflectance.is_none());
+}
+
+/// The albedo map colours the diffuse lobe: with a checkerboard albedo of
+/// two colours, the lobe's `k_dR` and `k_dT` are `diffuse_reflectance` and
+/// `diffuse_transmittance` times one of the two colours at every covered
+/// point, both colours occur, and holes have no lobe.
+#[test]
+fn albedo_map_colours_the_diffuse_lobe() {
+    let s = load(
+        r#"<bsdf type="fabric" id="m"><integer name="repeat_u" value="8"/><integer name="repeat_v" value="8"/>
+            <texture name="albedo" type="checkerboard"><rgb name="color0" value="0.9, 0.2, 0.1"/><rgb name="color1" value="0.1, 0.3, 0.8"/></texture>
+            <rgb name="diffuse_reflectance" value="0.5"/><rgb name="diffuse_transmittance" value="0.25"/></bsdf>"#,
+    )
+    .unwrap();
+    let Material::Fabric(f) = &s.scene.materials[0] else {
+        panic!("not a fabric")
+    };
+    let colours = [Rgb::new(0.9, 0.2, 0.1), Rgb::new(0.1, 0.3, 0.8)];
+    let mut seen = [0, 0];
+    let mut rng = Pcg32::new(3, 4);
+    for _ in 0..500 {
+        let p = uv(&mut rng);
+        let Some(d) = f.bsdf(p).unwrap().diffuse else {
+            continue;
+        };
+        let k = colours
+            .iter()
+            .position(|&c| (d.reflectance - 0.5 * c).abs().max_element() < 1e-6)
+            .unwrap_or_else(|| panic!("k_dR {} at {p} is neither colour", d.reflectance));
+        assert!((d.transmittance - 0.25 * colours[k]).abs().max_element() < 1e-6);
+        seen[k] += 1;
+    }
+    assert!(seen[0] > 100 && seen[1] > 100, "{seen:?}");
 }
