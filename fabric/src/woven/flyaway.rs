@@ -148,7 +148,7 @@ mod tests {
     /// Spec check 11.10: with every level kept, the area with `m > 0` is the
     /// fibre width times the level-line length per area, which by the co-area
     /// formula is the mean `|∇q|` (one level per unit of q). With ρ_f < 1 the
-    /// fraction is a seeded regression value.
+    /// fraction is that of the points of the kept level lines.
     #[test]
     fn masked_fraction_matches_the_level_line_density() {
         let n = 500;
@@ -176,13 +176,40 @@ mod tests {
             (all - expected).abs() < 0.15 * expected,
             "fraction {all} vs w_f·E|∇q| = {expected}"
         );
-        // seeded regression value for ρ_f = 0.3 (seed 11, 64×64 tile)
-        let (part, _) = measure(&field(0.3));
-        assert!(part < all, "fraction {part} at rho 0.3 vs {all}");
-        assert!(
-            (part - 0.011756).abs() < 2e-4,
-            "fraction at rho 0.3: {part}"
-        );
+        // ρ_f < 1 keeps the level lines whose hash is below ρ_f (step 2): the
+        // fraction is that of the kept levels' points at ρ_f = 1, the levels
+        // found from the reference noise and hash, not from `eval`
+        let full = field(1.0);
+        let mut per_level = std::collections::HashMap::<i64, usize>::new();
+        for i in 0..n {
+            for j in 0..n {
+                let (x, y) = (
+                    (i as f64 + 0.5) * 64.0 / n as f64,
+                    (j as f64 + 0.5) * 64.0 / n as f64,
+                );
+                if full.eval(x, y).is_some() {
+                    let (v, _) =
+                        perlin2(x * full.f1.0, y * full.f1.1, full.p1, full.seed ^ N1_SALT);
+                    *per_level
+                        .entry((full.levels * v).round() as i64)
+                        .or_default() += 1;
+                }
+            }
+        }
+        for rho in [0.3f32, 0.6] {
+            let kept: usize = per_level
+                .iter()
+                .filter(|(&l, _)| unit(hash3(l as u32, full.seed, LEVEL_SALT)) < rho)
+                .map(|(_, &c)| c)
+                .sum();
+            let expected = kept as f64 / (n * n) as f64;
+            let (part, _) = measure(&field(rho));
+            assert!(part < all, "fraction {part} at rho {rho} vs {all}");
+            assert!(
+                (part - expected).abs() * ((n * n) as f64) <= 2.0,
+                "fraction at rho {rho}: {part}, kept levels give {expected}"
+            );
+        }
     }
 
     #[test]

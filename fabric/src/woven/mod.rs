@@ -600,6 +600,8 @@ struct Located {
 }
 
 #[cfg(test)]
+mod masking_tests;
+#[cfg(test)]
 mod tests;
 #[cfg(test)]
 mod underside_tests;

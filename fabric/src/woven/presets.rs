@@ -10,7 +10,16 @@
 //! charmeuse) it agrees with the draft lookup of [`floats`](super::floats),
 //! which is what lets the draft-based model be checked against published data.
 //! [`IrawanPreset::yarn_params`] gives the draft model the first warp and weft
-//! yarn's ψ, u_max and width; κ is ignored (spec section 3, \[I\]).
+//! yarn's ψ, u_max and width (all yarns of a system share them in the six
+//! presets); κ is ignored (spec section 3, \[I\]).
+//!
+//! What the draft model cannot express (the fabric material's docs list it
+//! for users): a yarn wider than one cell (`cotton-twill`, `wool-gabardine`,
+//! `silk-shantung`) becomes that many one-cell yarns side by side
+//! ([`IrawanPreset::draft`] reads the tile cell by cell); and in the tiles
+//! whose rows are half-picks (`cotton-denim`, `silk-charmeuse`) every other
+//! pick holds no weft cell, never interlaces, and lies straight across the
+//! back (the model's back layer; Irawan models the face only).
 //!
 //! Usage: `fabricgen maps denim --preset cotton-denim --size 128 -o out/`.
 
@@ -313,6 +322,28 @@ impl IrawanPreset {
 mod tests {
     use super::super::{FloatTable, Side, System, WovenModel};
     use super::*;
+
+    /// The documented limits hold: exactly the twill, gabardine and shantung
+    /// have yarns wider than a cell, and in the denim and charmeuse tiles
+    /// every other row holds no weft cell (a pick that never interlaces).
+    #[test]
+    fn documented_limits_of_the_presets() {
+        for p in ALL {
+            let wide = !p.one_cell_wide();
+            let expect_wide = matches!(p.name, "cotton-twill" | "wool-gabardine" | "silk-shantung");
+            assert_eq!(wide, expect_wide, "{}", p.name);
+            let d = p.draft().unwrap();
+            let weftless = (0..d.height)
+                .filter(|&r| d.row(r).iter().all(|&w| w))
+                .count();
+            let half_picks = matches!(p.name, "cotton-denim" | "silk-charmeuse");
+            if half_picks {
+                assert_eq!(2 * weftless, d.height, "{}", p.name);
+            } else {
+                assert_eq!(weftless, 0, "{}", p.name);
+            }
+        }
+    }
 
     /// Spec check 11.9: Irawan's lookup agrees with the draft lookup on the
     /// one-cell-wide presets (centres and lengths, face only).

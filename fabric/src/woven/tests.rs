@@ -157,6 +157,7 @@ fn geometry_repeats_with_the_draft_without_noise() {
     p.repeats_v = 3;
     let d = twill22();
     let m = WovenModel::new(&d, &p).unwrap();
+    let (mut same, mut edge) = (0, 0);
     for uv in uvs(2000) {
         let (x, y) = (f64::from(uv.x) * 16.0, f64::from(uv.y) * 12.0);
         let a = m.query_xy(x, y);
@@ -166,12 +167,22 @@ fn geometry_repeats_with_the_draft_without_noise() {
                 assert!((a.normal - b.normal).length() < 2e-3, "{x} {y}");
                 assert!((a.tangent - b.tangent).length() < 2e-3);
                 assert_eq!((a.yarn.system, a.yarn.index), (b.yarn.system, b.yarn.index));
+                same += 1;
             }
-            (None, None) => {}
-            // a ply boundary may fall between the two evaluations' rounding
-            (a, b) => assert!(a.is_some() != b.is_some()),
+            (None, None) => same += 1,
+            // only at a ply or yarn boundary may the rounding of the shifted
+            // coordinates fall on the other side: a point 1e-3 cells away
+            // must then be on the other side too
+            (fa, _) => {
+                let near = [(1e-3, 0.0), (-1e-3, 0.0), (0.0, 1e-3), (0.0, -1e-3)]
+                    .iter()
+                    .any(|&(dx, dy)| m.query_xy(x + dx, y + dy).front.is_some() != fa.is_some());
+                assert!(near, "a gap mismatch away from any boundary at ({x}, {y})");
+                edge += 1;
+            }
         }
     }
+    assert!(edge * 200 <= same, "{edge} boundary mismatches in {same}");
 }
 
 #[test]

@@ -103,8 +103,16 @@
 //!   presets are therefore not Irawan's cloth.
 //!
 //! Neighbouring yarns do not mask each other: the cover (gaps, holes) is the
-//! same from every direction, so at grazing angles gaps stay as open as at
-//! normal incidence, where real cloth closes.
+//! same from every direction, so a hole passes light (the delta
+//! transmission, shadow rays included) at every angle, where real cloth
+//! closes. Measured by marching slanted rays through the height-field volume
+//! of the model's own yarns (`fabric/src/woven/masking_tests.rs`), the open
+//! fraction of a plain-weave gauze of width 0.5 is 0.25 at normal incidence
+//! (the model's, at every angle), 0.24 at 30°, 0.20 at 45°, 0.035 at 60° and
+//! 0 at 75°; at width 0.8 it is 0.04, 0.038, 0.016, 0 and 0. So the model
+//! is right to about 45°, and beyond 60° it lets through light that the
+//! cloth would stop: the transmission and shadows of open weaves seen or lit
+//! at grazing angles are too bright, by up to the hole fraction.
 //!
 //! `warp_`/`weft_` prefixes apply to `albedo` (rgb or texture), `alpha`,
 //! `thickness`, `width`, `spacing`, `u_max`, `psi`, `plies`, `helix_angle`,
