@@ -273,8 +273,14 @@ fn axis_points() -> Vec<(Vec2, bool)> {
         for cj in 0..4 {
             for f in [0.2f32, 0.35, 0.65, 0.8] {
                 // along the yarn at fraction f, across at the axis (0.5)
-                out.push((Vec2::new((ci as f32 + f) / 40.0, (cj as f32 + 0.5) / 20.0), true));
-                out.push((Vec2::new((ci as f32 + 0.5) / 40.0, (cj as f32 + f) / 20.0), false));
+                out.push((
+                    Vec2::new((ci as f32 + f) / 40.0, (cj as f32 + 0.5) / 20.0),
+                    true,
+                ));
+                out.push((
+                    Vec2::new((ci as f32 + 0.5) / 40.0, (cj as f32 + f) / 20.0),
+                    false,
+                ));
             }
         }
     }

@@ -468,7 +468,10 @@ mod tests {
             let mut q = quad();
             q.tangents = Some(vec![glam::Vec4::new(1.0, 0.0, 0.0, w); 4]);
             let q = q.finalize(Mat4::IDENTITY, false, flip).unwrap();
-            let r = Ray::new(Vec3::new(0.5, 0.25, if flip { -1.0 } else { 1.0 }), Vec3::Z * if flip { 1.0 } else { -1.0 });
+            let r = Ray::new(
+                Vec3::new(0.5, 0.25, if flip { -1.0 } else { 1.0 }),
+                Vec3::Z * if flip { 1.0 } else { -1.0 },
+            );
             let si = q.interaction(&r, 1.0, 0, Vec2::new(0.5, 0.125), 0);
             assert_eq!(si.uv_handedness(), want, "w {w}, flip {flip}");
         }

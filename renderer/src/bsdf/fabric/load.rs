@@ -4,10 +4,10 @@
 
 use super::reflectance::{self, Fit};
 use super::{DiffuseOptics, FabricMaterial, FlyawayOptics, ReflectanceMap, SystemOptics};
-use crate::error::Warning;
 use crate::bsdf::spongecake::props::param_error;
 use crate::bsdf::spongecake::{Layer, Options, SpongeCakeError};
 use crate::error::SceneError;
+use crate::error::Warning;
 use crate::loader::{color_param, Builder};
 use crate::math::Rgb;
 use crate::texture::{bitmap::uv_transform, Texture};
@@ -45,8 +45,14 @@ impl FabricMaterial {
         };
         if reflectance {
             let asked = match &material.yarn_colors {
-                Some(c) => c.iter().flatten().fold(0.0f32, |m, c| m.max(c.max_element())),
-                None => material.optics.iter().fold(0.0f32, |m, o| m.max(reflectance::brightest(&o.albedo))),
+                Some(c) => c
+                    .iter()
+                    .flatten()
+                    .fold(0.0f32, |m, c| m.max(c.max_element())),
+                None => material
+                    .optics
+                    .iter()
+                    .fold(0.0f32, |m, o| m.max(reflectance::brightest(&o.albedo))),
             }
             .min(1.0);
             let fit = ReflectanceMap::fit(&mut material, asked);

@@ -102,7 +102,10 @@ fn layers_follow_the_draft_and_the_optics() {
     let mut rng = Pcg32::new(7, 1);
     let mut checked = 0;
     for _ in 0..3000 {
-        let (ci, cj) = ((rng.next_f32() * 12.0) as i64, (rng.next_f32() * 12.0) as i64);
+        let (ci, cj) = (
+            (rng.next_f32() * 12.0) as i64,
+            (rng.next_f32() * 12.0) as i64,
+        );
         let f = Vec2::new(0.4 + 0.2 * rng.next_f32(), 0.4 + 0.2 * rng.next_f32());
         let p = (Vec2::new(ci as f32, cj as f32) + f) / cells;
         let (layers, n) = m.layers(p).unwrap();
@@ -111,10 +114,17 @@ fn layers_follow_the_draft_and_the_optics() {
         for (layer, warp) in layers[..2].iter().zip([up, !up]) {
             let (alpha, t, a) = optics(warp);
             let (axis, got_alpha) = fibre_of(layer);
-            assert!((got_alpha - alpha).abs() < 1e-3, "α {got_alpha} for {alpha}");
+            assert!(
+                (got_alpha - alpha).abs() < 1e-3,
+                "α {got_alpha} for {alpha}"
+            );
             assert_eq!(layer.thickness(), t);
             assert!((layer.albedo() - a).abs().max_element() < 1e-6);
-            let (along, across) = if warp { (axis.y, axis.x) } else { (axis.x, axis.y) };
+            let (along, across) = if warp {
+                (axis.y, axis.x)
+            } else {
+                (axis.x, axis.y)
+            };
             assert!(
                 along.abs() > across.abs() && along.abs() > axis.z.abs(),
                 "cell ({ci}, {cj}), warp {warp}: axis {axis}"
@@ -437,7 +447,10 @@ fn reflectance_map_inverts_a_known_curve() {
     let reflected = Rgb::new(r(k.x), r(k.y), r(k.z));
     let ratio = reflected / pink;
     assert!((ratio.x - 0.86 / 0.95).abs() < 5e-3, "{reflected}");
-    assert!((ratio.max_element() - ratio.min_element()) < 1e-2, "{reflected} for {pink}");
+    assert!(
+        (ratio.max_element() - ratio.min_element()) < 1e-2,
+        "{reflected} for {pink}"
+    );
     let mut dip = curve;
     dip[5] = 0.0;
     let m2 = ReflectanceMap::from_curve(dip);

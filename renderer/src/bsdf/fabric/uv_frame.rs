@@ -70,7 +70,10 @@ impl UvFrame {
         if !a.is_finite() {
             return Self::IDENTITY;
         }
-        let identity = (a - Mat2::IDENTITY).to_cols_array().iter().all(|e| e.abs() < 1e-4);
+        let identity = (a - Mat2::IDENTITY)
+            .to_cols_array()
+            .iter()
+            .all(|e| e.abs() < 1e-4);
         if identity {
             return Self::IDENTITY;
         }
@@ -119,17 +122,30 @@ mod tests {
         let id = UvFrame::new(s, t, Vec3::X, Vec3::Y, cells, 1.0);
         assert!(id.identity);
         let m = UvFrame::new(s, t, Vec3::X, -Vec3::Y, cells, -1.0);
-        assert!((m.matrix() - Mat2::from_diagonal(Vec2::new(1.0, -1.0))).abs_diff_eq(Mat2::ZERO, 1e-6));
+        assert!(
+            (m.matrix() - Mat2::from_diagonal(Vec2::new(1.0, -1.0))).abs_diff_eq(Mat2::ZERO, 1e-6)
+        );
         // the tangent sign overrides the UV derivatives' handedness
         let w = UvFrame::new(s, t, Vec3::X, Vec3::Y, cells, -1.0);
         assert_eq!(w.matrix(), m.matrix());
         let st = UvFrame::new(s, t, 2.0 * Vec3::X, Vec3::Y, cells, 1.0);
         let r = 2f32.sqrt();
-        assert!((st.matrix() - Mat2::from_diagonal(Vec2::new(r, 1.0 / r))).abs_diff_eq(Mat2::ZERO, 1e-6));
-        let sheared = UvFrame::new(s, t, Vec3::new(1.0, 0.3, 0.0), Vec3::new(0.4, 1.2, 0.0), cells, 1.0);
+        assert!((st.matrix() - Mat2::from_diagonal(Vec2::new(r, 1.0 / r)))
+            .abs_diff_eq(Mat2::ZERO, 1e-6));
+        let sheared = UvFrame::new(
+            s,
+            t,
+            Vec3::new(1.0, 0.3, 0.0),
+            Vec3::new(0.4, 1.2, 0.0),
+            cells,
+            1.0,
+        );
         for (tv, nv) in [
             (Vec3::new(1.0, 0.0, 0.3), Vec3::new(-0.3, 0.0, 1.0)),
-            (Vec3::new(0.2, 0.7, -0.4), Vec3::new(0.5, 0.3, 0.7).normalize()),
+            (
+                Vec3::new(0.2, 0.7, -0.4),
+                Vec3::new(0.5, 0.3, 0.7).normalize(),
+            ),
         ] {
             let nv = (nv - tv * nv.dot(tv) / tv.length_squared()).normalize();
             assert!(tv.dot(nv).abs() < 1e-6);
