@@ -214,25 +214,17 @@ fn axis(layer: &renderer::bsdf::spongecake::Layer) -> Vec3 {
     let g = layer.sggx();
     let e = [Vec3::X, Vec3::Y, Vec3::Z];
     let s2 = |w: Vec3| g.sigma(w).powi(2);
-    let mut m = [[0f32; 3]; 3];
-    for i in 0..3 {
-        for j in 0..3 {
-            m[i][j] = if i == j {
-                s2(e[i])
-            } else {
-                s2((e[i] + e[j]).normalize()) - 0.5 * (s2(e[i]) + s2(e[j]))
-            };
+    let entry = |i: usize, j: usize| {
+        if i == j {
+            s2(e[i])
+        } else {
+            s2((e[i] + e[j]).normalize()) - 0.5 * (s2(e[i]) + s2(e[j]))
         }
-    }
+    };
     // I − S = (1 − α²) t tᵀ: its largest column is along t
-    let cols = (0..3).map(|j| {
-        Vec3::new(
-            f32::from(u8::from(j == 0)) - m[0][j],
-            f32::from(u8::from(j == 1)) - m[1][j],
-            f32::from(u8::from(j == 2)) - m[2][j],
-        )
-    });
-    cols.max_by(|a, b| a.length_squared().total_cmp(&b.length_squared()))
+    (0..3)
+        .map(|j| e[j] - Vec3::new(entry(0, j), entry(1, j), entry(2, j)))
+        .max_by(|a, b| a.length_squared().total_cmp(&b.length_squared()))
         .unwrap()
         .normalize()
 }
