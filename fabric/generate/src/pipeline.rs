@@ -756,7 +756,21 @@ fn named_threads(
             nth(2).unwrap_or(contrast),
         ),
     };
+    let weave = (draft.width, draft.height);
     t.reasons.push(np.weave_into(draft, [d, l, o]));
+    // the weave step's repeat is now tiled to the colour repeat
+    if weave != (draft.width, draft.height) {
+        let was = format!(", {} x {} repeat", weave.0, weave.1);
+        let now = format!(
+            ", {} x {} weave repeat, tiled to {} x {} for the colour order",
+            weave.0, weave.1, draft.width, draft.height
+        );
+        for r in &mut t.reasons[t.weave_reasons.clone()] {
+            if r.starts_with("draft `") && r.ends_with(&was) {
+                *r = r.replace(&was, &now);
+            }
+        }
+    }
     if np == NamedPattern::Seersucker {
         t.notes.push("seersucker: the puckered stripe is woven from a slack warp that takes up more length; the pucker is geometry (the cloth's mesh), which the flat generated cloth does not model: only the stripes' colour order is written".into());
     }

@@ -393,6 +393,28 @@ fn checks() -> Vec<Check> {
         ),
         (
             "consistency",
+            "a repeat stated in a reason is the draft's",
+            Box::new(|| {
+                let mut bad = Vec::new();
+                for p in [
+                    "navy pinstripe suiting",
+                    "black and white glen check",
+                    "buffalo check",
+                    "twill 5/5",
+                ] {
+                    let g = gen(p);
+                    let size = format!("{} x {}", g.draft.width, g.draft.height);
+                    for r in g.reasons.iter().filter(|r| r.contains(" repeat")) {
+                        if !r.contains(&size) {
+                            bad.push(format!("{p}: `{r}` but the draft is {size}"));
+                        }
+                    }
+                }
+                ok(bad.is_empty(), || format!("{bad:?}"))
+            }),
+        ),
+        (
+            "consistency",
             "natural wool is oatmeal, not cotton's ecru",
             Box::new(|| {
                 let g = gen("a throw in natural wool");
