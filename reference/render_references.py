@@ -89,6 +89,10 @@ SCENES = {
     "normalmap":        (32, 2048, {}, "normalmap, bumpmap, blendbsdf (bitmap weight), mask (bitmap opacity) over twosided"),
     "nested_wrappers":  (32, 2048, {}, "wrappers nested without limits: blendbsdf of blendbsdf, normalmap under blendbsdf, twosided of blendbsdf of normalmap with a bumpmap back side, mask of blendbsdf of mask over twosided"),
     "null_bsdf":        (32, 2048, {}, "null BSDF: an invisible sphere that blocks shadow rays, blendbsdf of null and diffuse, mask of blendbsdf of null and roughconductor"),
+    "rfilter_mitchell": (64, 8192, {}, "mitchell reconstruction filter, Mitsuba's defaults B = C = 1/3, radius 2 px (emitters only, sub-pixel detail)"),
+    "rfilter_lanczos":  (64, 8192, {}, "lanczos reconstruction filter, Mitsuba's default lobes = 3 (radius 3 px; emitters only, sub-pixel detail)"),
+    "legacy_v05":       (32, 2048, {}, "a Mitsuba 0.5 file upgraded as Mitsuba 3 does: camelCase names, diffuseReflectance of diffuse, uscale/vscale/uoffset/voffset to to_uv; includes at 0.6.0 and 3.0.0 keep their own version"),
+    "area_emitter_ref": (32, 2048, {}, "top-level area emitters with ids referenced from shapes (a ref before the declaration, a named ref), and one never referenced that lights nothing"),
 }
 
 # Scenes whose Mitsuba side is a different file in the scene's folder (ours uses

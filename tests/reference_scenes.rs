@@ -22,7 +22,8 @@
 //! skew. `ref.exr` is kept for people and for the failure images.
 //! On failure our renders, the reference and the significance map are
 //! written under `CARGO_TARGET_TMPDIR/reference/<name>/` for a person to
-//! look at.
+//! look at. `FABRICGEN_REFERENCE_SCENES=name,name` checks only the named
+//! scenes (while developing one; CI runs them all).
 
 use renderer::compare::{significance_map, test_consistency, Criterion, Side};
 use renderer::image::Image;
@@ -72,6 +73,15 @@ fn cases() -> Vec<Case> {
         });
     }
     out.sort_by(|a, b| a.name.cmp(&b.name));
+    if let Ok(only) = std::env::var("FABRICGEN_REFERENCE_SCENES") {
+        let names: Vec<&str> = only.split(',').map(str::trim).collect();
+        out.retain(|c| names.contains(&c.name.as_str()));
+        assert_eq!(
+            out.len(),
+            names.len(),
+            "FABRICGEN_REFERENCE_SCENES names a scene reference/ lacks: {only}"
+        );
+    }
     out
 }
 
@@ -161,7 +171,7 @@ fn check(case: &Case) -> Result<String, String> {
 fn reference_scenes_match_mitsuba() {
     let cases = cases();
     assert!(
-        cases.len() >= 10,
+        cases.len() >= 10 || std::env::var_os("FABRICGEN_REFERENCE_SCENES").is_some(),
         "expected the reference scenes, found {}",
         cases.len()
     );

@@ -7,8 +7,9 @@
 //! differ in its last bits. Here every term is an integer:
 //! - each channel of a sample's radiance is rounded once to a multiple of
 //!   2⁻⁴⁴: `L̂ = ⌊|L|·2⁴⁴⌋·sign(L)` ([`radiance`]);
-//! - each filter weight `w = w(dx)·w(dy)` (the `f32` product) is rounded to
-//!   a multiple of 2⁻²⁴: `ŵ = ⌊w·2²⁴ + ½⌋` ([`weight`]);
+//! - each filter weight `w = w(dx)·w(dy)` (the `f32` product, in [−1, 1]:
+//!   `mitchell` and `lanczos` have negative lobes) is rounded to a multiple
+//!   of 2⁻²⁴: `ŵ = ⌊w·2²⁴ + ½⌋` ([`weight`]);
 //! - the pixel sums `Σ ŵ·L̂` (units of 2⁻⁶⁸) and `Σ ŵ` (units of 2⁻²⁴) are
 //!   integer products and integer additions.
 //!
@@ -89,18 +90,18 @@ pub fn radiance(x: f32, r: &mut RadianceRounding) -> i128 {
     }
 }
 
-/// A filter weight `w ∈ [0, 1]` rounded to the nearest multiple of 2⁻²⁴,
+/// A filter weight `w ∈ [−1, 1]` rounded to the nearest multiple of 2⁻²⁴,
 /// in those units (the cast saturates outside, which no filter reaches).
 #[inline]
-pub fn weight(w: f32) -> u32 {
-    debug_assert!((0.0..=1.0).contains(&w), "filter weight {w}");
-    // w·2²⁴ is exact in f32; adding ½ rounds to nearest (ties up)
-    (w * (1u32 << WEIGHT_BITS) as f32 + 0.5) as u32
+pub fn weight(w: f32) -> i32 {
+    debug_assert!((-1.0..=1.0).contains(&w), "filter weight {w}");
+    // w·2²⁴ is exact in f32; adding ½ and flooring rounds to nearest (ties up)
+    (w * (1u32 << WEIGHT_BITS) as f32 + 0.5).floor() as i32
 }
 
 /// Adds one splat, the rounded radiance `l` with the rounded weight `w`.
 #[inline]
-pub fn splat(acc: &mut Sums, l: &[i128; 3], w: u32) {
+pub fn splat(acc: &mut Sums, l: &[i128; 3], w: i32) {
     let wi = w as i128;
     acc[0] = acc[0].wrapping_add(l[0].wrapping_mul(wi));
     acc[1] = acc[1].wrapping_add(l[1].wrapping_mul(wi));
@@ -130,10 +131,11 @@ fn to_f64(v: i128, bits: u32) -> f64 {
 }
 
 /// The developed pixel `(Σ ŵ·L̂) / Σ ŵ`, per channel; black where `Σ ŵ = 0`
-/// (no sample reached the pixel).
+/// (no sample reached the pixel). A negative `Σ ŵ` (possible with negative
+/// filter lobes) divides too, as Mitsuba's `hdrfilm` does.
 #[inline]
 pub fn ratio(s: &Sums) -> [f32; 3] {
-    if s[3] <= 0 {
+    if s[3] == 0 {
         return [0.0; 3];
     }
     let w = to_f64(s[3], WEIGHT_BITS);
@@ -211,6 +213,10 @@ mod tests {
         assert_eq!(weight(1.4 * 2f32.powi(-24)), 1);
         assert_eq!(weight(0.6 * 2f32.powi(-24)), 1);
         assert_eq!(weight(0.4 * 2f32.powi(-24)), 0);
+        assert_eq!(weight(-0.25), -(1 << 22));
+        assert_eq!(weight(-0.4 * 2f32.powi(-24)), 0);
+        assert_eq!(weight(-0.6 * 2f32.powi(-24)), -1);
+        assert_eq!(weight(-1.0), -(1 << 24));
         let mut rng = Pcg32::new(5, 5);
         for _ in 0..10_000 {
             let w = rng.next_f32();

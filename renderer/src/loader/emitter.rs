@@ -1,6 +1,8 @@
 //! `<emitter>`: the family table. Each emitter reads its own parameters
-//! (`from_props` in its file under [`crate::emitter`]); `area` only inside
-//! a `<shape>`, every other one only at the top level.
+//! (`from_props` in its file under [`crate::emitter`]); `area` inside a
+//! `<shape>`, or at the top level with an `id` for one shape to reference
+//! (`<ref id="..."/>` inside the `<shape>`, as Mitsuba 3 allows; the
+//! scene builder skips it there), every other one only at the top level.
 
 use super::Builder;
 use crate::emitter::{AreaLight, Constant, Directional, Emitter, Envmap, Point, Spot};
@@ -70,4 +72,79 @@ pub(crate) fn build(
     };
     p.finish(IGNORED, &mut b.warnings)?;
     Ok(e)
+}
+
+#[cfg(test)]
+mod tests {
+    use crate::emitter::Emitter;
+    use std::path::Path;
+
+    fn load(body: &str) -> Result<crate::loader::LoadedScene, crate::error::SceneError> {
+        let text = format!(
+            "<scene version=\"3.0.0\">\n<sensor type=\"perspective\"><film type=\"hdrfilm\"><integer name=\"width\" value=\"4\"/><integer name=\"height\" value=\"4\"/></film></sensor>\n{body}\n</scene>"
+        );
+        crate::loader::load_scene_str(&text, Path::new("test.xml"), &[])
+    }
+
+    /// A top-level area emitter lights the shape that references it (also
+    /// through a `<ref>` written before it and a named `<ref>`), and only it.
+    #[test]
+    fn top_level_area_emitters_attach_to_their_shape() {
+        let l = load(
+            r#"<shape type="sphere"><ref id="a"/></shape>
+<emitter type="area" id="a"><rgb name="radiance" value="2"/></emitter>
+<emitter type="area" id="b"><rgb name="radiance" value="3"/></emitter>
+<shape type="rectangle"/>
+<shape type="disk"><ref name="light" id="b"/></shape>"#,
+        )
+        .unwrap();
+        let s = &l.scene;
+        assert_eq!(s.emitters.len(), 2);
+        let shape_of = |i: u32| match &s.emitters[i as usize] {
+            Emitter::Area(a) => a.shape,
+            _ => panic!("an area light"),
+        };
+        assert_eq!(s.shape_info[0].emitter.map(shape_of), Some(0));
+        assert_eq!(s.shape_info[1].emitter, None);
+        assert_eq!(s.shape_info[2].emitter.map(shape_of), Some(2));
+        assert!(l.warnings.is_empty(), "{:?}", l.warnings);
+    }
+
+    #[test]
+    fn an_unreferenced_area_emitter_lights_nothing_and_warns() {
+        let l = load(
+            "<shape type=\"sphere\"/>\n<emitter type=\"area\" id=\"lonely\"><rgb name=\"radiance\" value=\"2\"/></emitter>",
+        )
+        .unwrap();
+        assert!(l.scene.emitters.is_empty());
+        assert_eq!(l.warnings.len(), 1);
+        let w = l.warnings[0].to_string();
+        assert!(
+            w.contains("test.xml:4:1") && w.contains("\"lonely\"") && w.contains("lights nothing"),
+            "{w}"
+        );
+        // It is still checked: a misspelt parameter is an error.
+        let e = load("<emitter type=\"area\" id=\"x\"><rgb name=\"radiance\" value=\"2\"/><float name=\"radiancee\" value=\"1\"/></emitter>")
+            .err()
+            .expect("an unknown parameter");
+        assert!(e.to_string().contains("radiancee"), "{e}");
+    }
+
+    /// Mitsuba 3.9.1 refuses the second shape ("An endpoint can be only be
+    /// attached to a single shape"); so do we, naming both shapes.
+    #[test]
+    fn an_area_emitter_lights_one_shape_only() {
+        let e = load(
+            "<emitter type=\"area\" id=\"a\"><rgb name=\"radiance\" value=\"2\"/></emitter>\n<shape type=\"sphere\"><ref id=\"a\"/></shape>\n<shape type=\"disk\"><ref id=\"a\"/></shape>",
+        )
+        .err()
+        .expect("two shapes, one emitter");
+        let m = e.to_string();
+        assert!(
+            m.starts_with("test.xml:5:1: ")
+                && m.contains("test.xml:4:1")
+                && m.contains("one shape only"),
+            "{m}"
+        );
+    }
 }

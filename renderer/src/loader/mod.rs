@@ -106,6 +106,10 @@ pub(crate) struct Builder {
     pub(crate) shape_info: Vec<ShapeInfo>,
     pub(crate) emitters: Vec<Emitter>,
     pub(crate) environment: Option<u32>,
+    /// Each `area` emitter node attached to a shape, with that shape's
+    /// location: an area emitter lights one shape only (Mitsuba 3.9.1:
+    /// "An endpoint can be only be attached to a single shape").
+    pub(crate) area_owners: HashMap<*const Node, crate::xml::Location>,
 }
 
 impl Builder {
@@ -212,6 +216,7 @@ fn build(xml: xml::LoadedXml, start: Instant, sensor: usize) -> Result<LoadedSce
         shape_info: Vec::new(),
         emitters: Vec::new(),
         environment: None,
+        area_owners: HashMap::new(),
     };
     let props = Props::new(root);
     let integrators = props.children_of("integrator");
@@ -251,6 +256,25 @@ fn build(xml: xml::LoadedXml, start: Instant, sensor: usize) -> Result<LoadedSce
         shape::build(&mut b, n)?;
     }
     for n in props.children_of("emitter") {
+        if n.plugin == "area" {
+            // A top-level area emitter is a definition for shapes to
+            // reference (Mitsuba 3.9.1's Scene adds surface emitters through
+            // their shapes only). One no shape references lights nothing: it
+            // is still checked, and a warning says so.
+            if !b.area_owners.contains_key(&(n as *const Node)) {
+                emitter::build(&mut b, n, Some(u32::MAX))?;
+                b.warnings.push(Warning {
+                    loc: n.loc.clone(),
+                    message: format!(
+                        "the area emitter{} is not referenced by any shape, so it lights nothing",
+                        n.id.as_ref()
+                            .map(|i| format!(" \"{i}\""))
+                            .unwrap_or_default()
+                    ),
+                });
+            }
+            continue;
+        }
         let e = emitter::build(&mut b, n, None)?;
         b.add_emitter(e, n)?;
     }

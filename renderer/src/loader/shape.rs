@@ -79,6 +79,22 @@ pub(crate) fn build(b: &mut Builder, node: &Node) -> Result<(), SceneError> {
     let index = b.shapes.len() as u32;
     let emitter = match emitters.first() {
         Some(n) => {
+            if n.plugin == "area" {
+                if let Some(first) = b.area_owners.get(&(*n as *const Node)) {
+                    return Err(SceneError::invalid(
+                        node.loc.clone(),
+                        format!(
+                            "the area emitter{} is already attached to the shape at {first}; \
+                             an area emitter lights one shape only (as in Mitsuba: give each \
+                             shape its own <emitter>)",
+                            n.id.as_ref()
+                                .map(|i| format!(" \"{i}\""))
+                                .unwrap_or_default()
+                        ),
+                    ));
+                }
+                b.area_owners.insert(*n as *const Node, node.loc.clone());
+            }
             let e = emitter::build(b, n, Some(index))?;
             Some(b.add_emitter(e, n)?)
         }

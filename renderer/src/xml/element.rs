@@ -59,9 +59,11 @@ impl Elem {
     }
 }
 
-/// The root's `version`: required, three numbers, major 2 or 3.
-pub(crate) fn check_version(elem: &Elem) -> Result<(), SceneError> {
-    let expected = "\"2.x.y\" or \"3.x.y\" (three numbers, e.g. version=\"3.0.0\")";
+/// The root's `version`: required, three numbers, major 0 to 3 (below 2.0.0
+/// the file is upgraded, see [`super::upgrade`]).
+pub(crate) fn check_version(elem: &Elem) -> Result<[u32; 3], SceneError> {
+    let expected = "\"0.x.y\" to \"3.x.y\" (three numbers, e.g. version=\"3.0.0\"; 0.x and \
+                    1.x files are upgraded as Mitsuba 3 does)";
     let bad = |v: &str| SceneError::UnsupportedVersion {
         loc: elem.loc.clone(),
         version: v.to_string(),
@@ -78,10 +80,14 @@ pub(crate) fn check_version(elem: &Elem) -> Result<(), SceneError> {
     if parts.len() != 3 || !parts.iter().all(|p| p.bytes().all(|b| b.is_ascii_digit())) {
         return Err(bad(v));
     }
-    match parts[0].parse::<u32>() {
-        Ok(2 | 3) => Ok(()),
-        _ => Err(bad(v)),
+    let mut n = [0u32; 3];
+    for (k, part) in parts.iter().enumerate() {
+        n[k] = part.parse().map_err(|_| bad(v))?;
     }
+    if n[0] > 3 {
+        return Err(bad(v));
+    }
+    Ok(n)
 }
 
 /// The (name, value) of a non-transform property element.

@@ -8,9 +8,12 @@
 //!
 //! # The format, as read here
 //! * Root: `<scene version="X.Y.Z">`. `version` is required and must be three
-//!   numbers (as Mitsuba); only 2.x and 3.x are accepted ([`SceneError::UnsupportedVersion`]
-//!   otherwise: Mitsuba upgrades 0.x/1.x files by renaming camelCase
-//!   parameters, which is not done here).
+//!   numbers (as Mitsuba), major 0 to 3 ([`SceneError::UnsupportedVersion`]
+//!   otherwise). Objects written in a file below 2.0.0 (Mitsuba 0.4–0.6) are
+//!   upgraded as Mitsuba 3 does: camelCase names to snake_case,
+//!   `diffuseReflectance` of `diffuse` to `reflectance`, `uoffset`/`voffset`/
+//!   `uscale`/`vscale` to `to_uv` (see [`upgrade`]); an included file carries
+//!   its own version.
 //! * Objects: `<TAG type="PLUGIN" id="..." name="...">` with TAG one of
 //!   `shape bsdf emitter sensor film sampler rfilter integrator texture medium
 //!   phase volume`; `<spectrum type="...">` is a `texture` object, as in Mitsuba.
@@ -91,6 +94,7 @@ mod node;
 mod parser;
 mod props;
 pub mod transform;
+pub mod upgrade;
 pub mod value;
 
 pub use crate::error::{SceneError, Warning};

@@ -81,6 +81,8 @@ struct RawNode {
     children: Vec<RawChild>,
     /// Names of `props` and named `children`, for the uniqueness check.
     names: HashSet<String>,
+    /// Written in a Mitsuba 0.x file: upgraded when built.
+    legacy: bool,
 }
 
 /// A substitution variable: a `-D` define or a `<default>`.
@@ -97,6 +99,9 @@ struct FileCtx {
     file: Arc<PathBuf>,
     /// The file's folder, where its relative names are looked for first.
     doc_dir: PathBuf,
+    /// The file's root `version` is below 2.0.0: its objects are upgraded
+    /// (see [`super::upgrade`]).
+    legacy: bool,
 }
 
 /// State of the second pass.
@@ -182,6 +187,7 @@ pub(crate) fn load(text: &str, path: &Path, opts: &LoadOptions) -> Result<Loaded
     let ctx = FileCtx {
         file: Arc::new(path.to_path_buf()),
         doc_dir: parent_dir(path),
+        legacy: false,
     };
     p.document(text, &ctx, None)?;
     let root_loc = p
@@ -275,7 +281,11 @@ impl Parser {
     ) -> Result<(), SceneError> {
         let root = doc.root_element();
         let elem = self.elem(doc, root, ctx)?;
-        check_version(&elem)?;
+        let version = check_version(&elem)?;
+        let ctx = &FileCtx {
+            legacy: super::upgrade::needs_upgrade(version),
+            ..ctx.clone()
+        };
         let is_scene = elem.tag == "scene";
         match include {
             None => {
@@ -295,6 +305,7 @@ impl Parser {
                     props: Vec::new(),
                     children: Vec::new(),
                     names: HashSet::new(),
+                    legacy: ctx.legacy,
                 }));
                 if let Some(id) = elem.attr("id") {
                     self.register_id(id, 0, &elem.loc)?;
@@ -604,6 +615,7 @@ impl Parser {
             props: Vec::new(),
             children: Vec::new(),
             names: HashSet::new(),
+            legacy: ctx.legacy,
         }));
         let child_loc = include_loc.unwrap_or_else(|| elem.loc.clone());
         self.push_child(
@@ -690,6 +702,7 @@ impl Parser {
         let inc_ctx = FileCtx {
             file: Arc::new(path.clone()),
             doc_dir: parent_dir(&path),
+            legacy: false,
         };
         self.include_stack.push(canon);
         if !self.files.contains(&path) {
@@ -856,12 +869,16 @@ impl Parser {
             });
         }
         ctx.stack.pop();
+        let mut props = raw.props;
+        if raw.legacy {
+            super::upgrade::upgrade_object(&raw.plugin, &mut props, &mut children)?;
+        }
         Ok(Node {
             tag: raw.tag,
             plugin: raw.plugin,
             id: raw.id,
             loc: raw.loc,
-            props: raw.props,
+            props,
             children,
             search_paths: ctx.search_paths.clone(),
         })

@@ -775,10 +775,10 @@ fn non_finite_numbers() {
 
 #[test]
 fn versions() {
-    for ok in ["3.0.0", "2.1.0", "3.5.2"] {
+    for ok in ["3.0.0", "2.1.0", "3.5.2", "1.0.0", "0.6.0", "0.4.4"] {
         load(&format!("<scene version=\"{ok}\"/>")).unwrap();
     }
-    for bad in ["1.0.0", "0.6.0", "4.0.0", "3.0", "abc", "3.0.0.1"] {
+    for bad in ["4.0.0", "3.0", "abc", "3.0.0.1", "0.6"] {
         let e = expect_err(
             &format!("<scene version=\"{bad}\"/>"),
             1,
@@ -792,6 +792,98 @@ fn versions() {
         1,
         1,
         &["<scene> is missing its required attribute \"version\""],
+    );
+}
+
+// ---------------------------------------------------------------- 0.x upgrade
+
+/// Names and the `to_uv` matrix expected from Mitsuba's `upgrade_from_v1`
+/// rules as written in its source, worked out by hand.
+#[test]
+fn version_0x_objects_are_upgraded() {
+    let xml = r#"<scene version="0.5.0">
+    <integrator type="path"><integer name="maxDepth" value="3"/><integer name="max_depth" value="1"/></integrator>
+    <bsdf type="diffuse" id="d"><texture type="bitmap" name="diffuseReflectance">
+        <float name="uoffset" value="0.5"/><float name="vscale" value="4"/>
+    </texture></bsdf>
+    <bsdf type="dielectric" id="g"><float name="intIOR" value="1.3"/><rgb name="diffuseReflectance" value="1"/></bsdf>
+    <shape type="sphere"><transform name="toWorld"><translate x="1"/></transform><ref id="d"/></shape>
+</scene>"#;
+    let l = load(xml).unwrap();
+    let names = |n: &Node| -> Vec<String> {
+        n.props
+            .iter()
+            .map(|p| p.name.clone())
+            .chain(n.children.iter().filter_map(|c| c.name.clone()))
+            .collect()
+    };
+    let c = &l.root.children;
+    // maxDepth cannot become max_depth (taken): it stays, as in Mitsuba.
+    assert_eq!(names(&c[0].node), ["maxDepth", "max_depth"]);
+    // A named child is renamed, then diffuse_reflectance → reflectance.
+    assert_eq!(names(&c[1].node), ["reflectance"]);
+    let tex = &c[1].node.children[0].node;
+    assert_eq!(names(tex), ["to_uv"]);
+    // scale(1, 4, 1) · translate(0.5, 0, 0): (u, v) → (u + 0.5, 4 v).
+    let Value::Transform(m) = tex.props[0].value else {
+        panic!("to_uv is a transform")
+    };
+    let p = m.transform_point3(Vec3::new(0.25, 0.5, 0.0));
+    assert!((p - Vec3::new(0.75, 2.0, 0.0)).length() < 1e-6, "{p}");
+    // Only `diffuse` renames diffuse_reflectance.
+    assert_eq!(names(&c[2].node), ["int_ior", "diffuse_reflectance"]);
+    assert_eq!(names(&c[3].node), ["to_world"]);
+}
+
+#[test]
+fn an_included_file_keeps_its_own_version() {
+    let d = temp_dir("upgrade_include");
+    std::fs::write(
+        d.join("old.xml"),
+        r#"<scene version="0.6.0"><sampler type="independent"><integer name="sampleCount" value="4"/></sampler></scene>"#,
+    )
+    .unwrap();
+    std::fs::write(
+        d.join("new.xml"),
+        r#"<scene version="3.0.0"><film type="hdrfilm"><integer name="cropWidth" value="4"/></film></scene>"#,
+    )
+    .unwrap();
+    std::fs::write(
+        d.join("main.xml"),
+        r#"<scene version="3.0.0"><include filename="old.xml"/><include filename="new.xml"/>
+        <integrator type="path"><integer name="maxDepth" value="2"/></integrator></scene>"#,
+    )
+    .unwrap();
+    let l = load_file(&d.join("main.xml"), &LoadOptions::default()).unwrap();
+    let c = &l.root.children;
+    assert_eq!(c[0].node.props[0].name, "sample_count");
+    assert_eq!(c[1].node.props[0].name, "cropWidth");
+    assert_eq!(c[2].node.props[0].name, "maxDepth");
+    // And the other way round: a 0.x file including a 3.x one.
+    std::fs::write(
+        d.join("main_old.xml"),
+        r#"<scene version="0.5.0"><include filename="new.xml"/><integrator type="path"><integer name="maxDepth" value="2"/></integrator></scene>"#,
+    )
+    .unwrap();
+    let l = load_file(&d.join("main_old.xml"), &LoadOptions::default()).unwrap();
+    assert_eq!(l.root.children[0].node.props[0].name, "cropWidth");
+    assert_eq!(l.root.children[1].node.props[0].name, "max_depth");
+}
+
+#[test]
+fn version_0x_uv_parameter_errors() {
+    let xml = "<scene version=\"0.5.0\">\n<texture type=\"checkerboard\">\n<string name=\"uscale\" value=\"x\"/></texture></scene>";
+    let e = load(xml).unwrap_err().to_string();
+    assert!(
+        e.starts_with("test.xml:3:1: ") && e.contains("\"uscale\"") && e.contains("float"),
+        "{e}"
+    );
+    let xml = "<scene version=\"0.5.0\">\n<texture type=\"checkerboard\">\n<float name=\"uscale\" value=\"2\"/><transform name=\"toUV\"><scale x=\"2\"/></transform></texture></scene>";
+    // toUV becomes to_uv by rule 1, then uscale collides with it.
+    let e = load(xml).unwrap_err().to_string();
+    assert!(
+        e.starts_with("test.xml:3:1: ") && e.contains("also given"),
+        "{e}"
     );
 }
 
