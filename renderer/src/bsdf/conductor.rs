@@ -70,7 +70,10 @@ pub(crate) fn conductor_ior(p: &Props) -> Result<(Rgb, Rgb), SceneError> {
                     "give either material or eta/k, not both",
                 ))
             }
-            (_, true) => (p.rgb("eta", Vec3::ZERO)?, p.rgb("k", Vec3::ONE)?),
+            (_, true) => (
+                p.unbounded_rgb("eta", Vec3::ZERO)?,
+                p.unbounded_rgb("k", Vec3::ONE)?,
+            ),
             (name, false) => {
                 let name = name.unwrap_or_else(|| "none".into());
                 conductor_preset(&name).ok_or_else(|| {

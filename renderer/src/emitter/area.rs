@@ -27,7 +27,7 @@
 use super::{DirectionSample, Light, Sample};
 use crate::error::SceneError;
 use crate::geometry::{Shape, SurfaceInteraction};
-use crate::loader::{color_param, Builder};
+use crate::loader::{emission_param, Builder};
 use crate::math::{warp, Frame, Rgb};
 use crate::texture::Texture;
 use crate::xml::Props;
@@ -57,7 +57,7 @@ impl AreaLight {
         }
         Ok(Self {
             shape,
-            radiance: color_param(b, p, "radiance", Vec3::ONE)?,
+            radiance: emission_param(b, p, "radiance", Vec3::ONE)?,
         })
     }
 }

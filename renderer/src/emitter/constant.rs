@@ -15,6 +15,7 @@
 use super::{DirectionSample, Light, Sample};
 use crate::error::SceneError;
 use crate::geometry::Shape;
+use crate::loader::{emission_rgb, Builder};
 use crate::math::{warp, Rgb};
 use crate::xml::Props;
 use glam::{Vec2, Vec3};
@@ -28,9 +29,9 @@ pub struct Constant {
 
 impl Constant {
     /// `<emitter type="constant">` (parameters in the table above).
-    pub(crate) fn from_props(p: &Props) -> Result<Self, SceneError> {
+    pub(crate) fn from_props(b: &mut Builder, p: &Props) -> Result<Self, SceneError> {
         Ok(Self {
-            radiance: p.rgb("radiance", Vec3::ONE)?,
+            radiance: emission_rgb(b, p, "radiance", Vec3::ONE)?,
         })
     }
 }

@@ -24,6 +24,7 @@
 use super::{DirectionSample, Light, Sample};
 use crate::error::SceneError;
 use crate::geometry::Shape;
+use crate::loader::{emission_rgb, Builder};
 use crate::math::Rgb;
 use crate::xml::Props;
 use glam::{Vec2, Vec3};
@@ -39,7 +40,7 @@ pub struct Directional {
 
 impl Directional {
     /// `<emitter type="directional">` (parameters in the table above).
-    pub(crate) fn from_props(p: &Props) -> Result<Self, SceneError> {
+    pub(crate) fn from_props(b: &mut Builder, p: &Props) -> Result<Self, SceneError> {
         let direction = match (p.has("direction"), p.transform_opt("to_world")?) {
             (true, Some(_)) => {
                 return Err(SceneError::invalid(
@@ -61,7 +62,7 @@ impl Directional {
         };
         Ok(Self {
             direction,
-            irradiance: p.rgb("irradiance", Vec3::ONE)?,
+            irradiance: emission_rgb(b, p, "irradiance", Vec3::ONE)?,
         })
     }
 }

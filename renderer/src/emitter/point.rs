@@ -20,6 +20,7 @@
 use super::{DirectionSample, Light, Sample};
 use crate::error::SceneError;
 use crate::geometry::Shape;
+use crate::loader::{emission_rgb, Builder};
 use crate::math::Rgb;
 use crate::xml::Props;
 use glam::{Vec2, Vec3};
@@ -35,7 +36,7 @@ pub struct Point {
 
 impl Point {
     /// `<emitter type="point">` (parameters in the table above).
-    pub(crate) fn from_props(p: &Props) -> Result<Self, SceneError> {
+    pub(crate) fn from_props(b: &mut Builder, p: &Props) -> Result<Self, SceneError> {
         let position = match (p.point_opt("position")?, p.transform_opt("to_world")?) {
             (Some(_), Some(_)) => {
                 return Err(SceneError::invalid(
@@ -49,7 +50,7 @@ impl Point {
         };
         Ok(Self {
             position,
-            intensity: p.rgb("intensity", Vec3::ONE)?,
+            intensity: emission_rgb(b, p, "intensity", Vec3::ONE)?,
         })
     }
 }

@@ -28,7 +28,7 @@
 use super::{DirectionSample, Light, Sample};
 use crate::error::SceneError;
 use crate::geometry::Shape;
-use crate::loader::{color_param, Builder};
+use crate::loader::{color_param, emission_rgb, Builder};
 use crate::math::Rgb;
 use crate::texture::Texture;
 use crate::xml::Props;
@@ -141,7 +141,7 @@ impl Spot {
         };
         Ok(Spot::new(
             to_world,
-            p.rgb("intensity", Vec3::ONE)?,
+            emission_rgb(b, p, "intensity", Vec3::ONE)?,
             texture,
             cutoff,
             beam,

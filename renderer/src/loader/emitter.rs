@@ -15,9 +15,9 @@ type Constructor = fn(&mut Builder, &Props) -> Result<Emitter, SceneError>;
 
 /// Name → constructor of the emitters outside shapes.
 const PLUGINS: &[(&str, Constructor)] = &[
-    ("point", |_, p| Ok(Emitter::Point(Point::from_props(p)?))),
-    ("constant", |_, p| {
-        Ok(Emitter::Constant(Constant::from_props(p)?))
+    ("point", |b, p| Ok(Emitter::Point(Point::from_props(b, p)?))),
+    ("constant", |b, p| {
+        Ok(Emitter::Constant(Constant::from_props(b, p)?))
     }),
     ("envmap", |b, p| {
         Ok(Emitter::Envmap(Arc::new(Envmap::from_props(b, p)?)))
@@ -25,8 +25,8 @@ const PLUGINS: &[(&str, Constructor)] = &[
     ("spot", |b, p| {
         Ok(Emitter::Spot(Box::new(Spot::from_props(b, p)?)))
     }),
-    ("directional", |_, p| {
-        Ok(Emitter::Directional(Directional::from_props(p)?))
+    ("directional", |b, p| {
+        Ok(Emitter::Directional(Directional::from_props(b, p)?))
     }),
 ];
 

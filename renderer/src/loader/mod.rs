@@ -17,7 +17,7 @@ mod shape;
 mod texture;
 
 pub(crate) use bsdf::nested_bsdfs;
-pub(crate) use texture::{color_param, float_param};
+pub(crate) use texture::{color_param, emission_param, emission_rgb, float_param};
 
 use crate::accel::Accel;
 use crate::bsdf::{BsdfFlags, Material};

@@ -22,6 +22,10 @@ const PLUGINS: &[(&str, Constructor)] = &[
             b, p,
         )?)))
     }),
+    ("d65", |_, p| {
+        Ok(Texture::Constant(crate::texture::d65::from_props(p)?))
+    }),
+    ("blackbody", |_, p| Err(crate::texture::d65::blackbody(p))),
 ];
 
 /// Parameters of Mitsuba's textures that are accepted and ignored (with a warning).
@@ -46,6 +50,42 @@ pub(crate) fn color_param(
         return build(b, child);
     }
     Ok(Texture::Constant(p.rgb(name, default)?))
+}
+
+/// An emitted colour parameter (radiance, intensity, irradiance): as
+/// [`color_param`], but an inline `<spectrum>` is converted as an emitter's
+/// (see [`crate::math::spectrum`]).
+pub(crate) fn emission_param(
+    b: &mut Builder,
+    p: &Props,
+    name: &str,
+    default: Rgb,
+) -> Result<Texture, SceneError> {
+    if p.named_child(name).is_some() {
+        return color_param(b, p, name, default);
+    }
+    Ok(Texture::Constant(p.emission_rgb(name, default)?))
+}
+
+/// An emitted colour that must be constant (point, spot, directional and
+/// constant emitters): an rgb/spectrum value, or a constant texture such as
+/// `<spectrum type="d65">`.
+pub(crate) fn emission_rgb(
+    b: &mut Builder,
+    p: &Props,
+    name: &str,
+    default: Rgb,
+) -> Result<Rgb, SceneError> {
+    let Some(child) = p.named_child(name) else {
+        return p.emission_rgb(name, default);
+    };
+    match emission_param(b, p, name, default)? {
+        Texture::Constant(c) => Ok(c),
+        _ => Err(SceneError::invalid(
+            child.loc.clone(),
+            format!("\"{name}\" of this emitter must be constant (an rgb, a spectrum, or a d65 spectrum)"),
+        )),
+    }
 }
 
 /// A float parameter that may be bound to a texture (evaluated as luminance).

@@ -2,6 +2,7 @@
 
 pub mod frame;
 pub mod pcg;
+pub mod spectrum;
 pub mod warp;
 
 pub use frame::Frame;

@@ -4,6 +4,7 @@
 //! |---|---|---|
 //! | `bitmap` | [`bitmap`] | an image lookup (PNG, JPEG, EXR, HDR), filtered and wrapped |
 //! | `checkerboard` | [`checkerboard`] | two textures alternating on a grid |
+//! | `d65` (`<spectrum type>`) | [`d65`] | the constant `color · scale` (RGB variants); `blackbody` is an error there |
 //!
 //! A colour or float parameter of any plugin (`reflectance`, `alpha`,
 //! `weight`, ...) is a [`Texture`]: a constant, or a nested
@@ -15,6 +16,7 @@
 
 pub mod bitmap;
 pub mod checkerboard;
+pub mod d65;
 
 pub use bitmap::{BitmapTexture, FilterType, WrapMode};
 pub use checkerboard::Checkerboard;

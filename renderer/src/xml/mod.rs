@@ -23,9 +23,11 @@
 //!   A name may appear once per object, properties and named children together
 //!   ([`SceneError::DuplicateProperty`]; Mitsuba: "was specified multiple times").
 //!   - `rgb`: 1 (grey) or 3 numbers separated by commas and/or spaces.
-//!   - `spectrum`: `value="v"` is grey rgb; a `wavelength:value` list is kept
-//!     as [`Value::Spectrum`] so the file loads, but reading it as a colour is
-//!     an error (RGB variants only); `filename` is an error.
+//!   - `spectrum`: `value="v"` (a uniform spectrum), a `wavelength:value`
+//!     list ([`Value::Spectrum`]), or `filename="x.spd"` (read at load, looked
+//!     for as an include is); converted to RGB when read, as Mitsuba's RGB
+//!     variants do: reflectances and emitters differently (see
+//!     [`crate::math::spectrum`]).
 //!   - `point`/`vector`: `x`, `y` and `z`, **all three required** (Mitsuba
 //!     gives no default for a missing component), or `value` with 3 numbers,
 //!     or 1 number used for all three (Mitsuba's `expand_value_to_xyz`).

@@ -463,6 +463,11 @@ impl Parser {
             }
             let (name, value) = if tag == "transform" {
                 self.transform(doc, xml, &elem, ctx)?
+            } else if tag == "spectrum"
+                && elem.attr("value").is_none()
+                && elem.attr("filename").is_some()
+            {
+                self.spectrum_file(&elem, ctx)?
             } else {
                 property_value(&elem)?
             };
@@ -662,6 +667,32 @@ impl Parser {
             });
         }
         Ok((name, Value::Transform(m)))
+    }
+
+    /// `<spectrum name filename="x.spd">`: the file's (wavelength, value)
+    /// pairs (format: [`crate::math::spectrum::parse_spd`]), looked for as
+    /// an include is.
+    fn spectrum_file(&mut self, elem: &Elem, ctx: &FileCtx) -> Result<(String, Value), SceneError> {
+        elem.check_attrs(&["name", "filename"], &["name", "filename"])?;
+        let name = elem.require("name")?.to_string();
+        let filename = Path::new(elem.require("filename")?);
+        let mut dirs = self.path_dirs.clone();
+        dirs.push(self.root_dir.clone());
+        let path = resolve(filename, &ctx.doc_dir, &dirs).ok_or_else(|| {
+            SceneError::missing_file(elem.loc.clone(), ctx.doc_dir.join(filename))
+        })?;
+        let text = crate::limits::read_regular_string(&path)
+            .map_err(|e| SceneError::input(Some(elem.loc.clone()), &path, e))?;
+        let pairs = crate::math::spectrum::parse_spd(&text).map_err(|(line, message)| {
+            SceneError::invalid(
+                Location::new(Arc::new(path.clone()), line as u32, 1),
+                format!(
+                    "spectrum file (read for \"{name}\" at {}): {message}",
+                    elem.loc
+                ),
+            )
+        })?;
+        Ok((name, Value::Spectrum(pairs)))
     }
 
     /// `<include filename>`: resolves, checks for cycles, reads and merges the file.

@@ -29,6 +29,7 @@ use super::node::{Node, Property};
 use super::parser::resolve;
 use super::{Location, Value};
 use crate::error::{SceneError, Warning};
+use crate::math::spectrum::{self, SpectrumUse};
 use glam::{Mat4, Vec3};
 use std::cell::Cell;
 use std::path::{Path, PathBuf};
@@ -171,8 +172,30 @@ impl<'a> Props<'a> {
         Ok(self.rgb_opt(name)?.unwrap_or(default))
     }
 
-    /// An rgb colour (a float or integer is grey), if present.
+    /// An rgb colour (a float or integer is grey; a `<spectrum>` is
+    /// converted as a reflectance, see [`crate::math::spectrum`]), if present.
     pub fn rgb_opt(&self, name: &str) -> Result<Option<Vec3>, SceneError> {
+        self.color_opt(name, SpectrumUse::Reflectance)
+    }
+
+    /// An emitted colour (radiance, intensity, irradiance): as
+    /// [`Props::rgb`], but a `<spectrum>` is converted as an emitter's
+    /// (no D65, unbounded; a single value is not grey, see [`crate::math::spectrum`]).
+    pub fn emission_rgb(&self, name: &str, default: Vec3) -> Result<Vec3, SceneError> {
+        Ok(self
+            .color_opt(name, SpectrumUse::Emission)?
+            .unwrap_or(default))
+    }
+
+    /// An unbounded unitless colour (a conductor's `eta`, `k`): as
+    /// [`Props::rgb`], but a `<spectrum>` is not clamped above 1.
+    pub fn unbounded_rgb(&self, name: &str, default: Vec3) -> Result<Vec3, SceneError> {
+        Ok(self
+            .color_opt(name, SpectrumUse::Unbounded)?
+            .unwrap_or(default))
+    }
+
+    fn color_opt(&self, name: &str, usage: SpectrumUse) -> Result<Option<Vec3>, SceneError> {
         let Some(p) = self.get(name, "an rgb colour")? else {
             return Ok(None);
         };
@@ -180,15 +203,8 @@ impl<'a> Props<'a> {
             Value::Rgb(v) => *v,
             Value::Float(f) => Vec3::splat(*f as f32),
             Value::Int(i) => Vec3::splat(*i as f32),
-            Value::Spectrum(_) => {
-                return Err(SceneError::bad_value(
-                    p.loc.clone(),
-                    &p.name,
-                    "wavelength:value list",
-                    "an <rgb> value or a single-valued <spectrum>: only RGB variants are \
-                     supported, wavelength lists are not converted",
-                ))
-            }
+            Value::UniformSpectrum(v) => Vec3::from(spectrum::uniform_to_rgb(*v, usage)),
+            Value::Spectrum(pairs) => Vec3::from(spectrum::list_to_rgb(pairs, usage).0),
             _ => return Err(self.wrong(p, "an rgb colour")),
         };
         if !v.is_finite() {

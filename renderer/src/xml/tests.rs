@@ -208,18 +208,59 @@ fn point_needs_all_three_components() {
 }
 
 #[test]
-fn wavelength_spectra_load_but_are_not_colours() {
+fn wavelength_spectra_are_converted_like_mitsuba() {
+    // Expected: Mitsuba 3.9.1's own conversion of the same lists, read back
+    // with mi.traverse (reference/spectra/mitsuba_conversion.py).
     let l = load(&scene(
-        r#"<bsdf type="diffuse"><spectrum name="reflectance" value="400:0.5, 700:0.5"/></bsdf>"#,
+        r#"<bsdf type="x"><spectrum name="r" value="400:0.2, 500:0.5, 600:0.8, 700:0.3"/>
+        <spectrum name="e" value="400:1, 500:8, 600:15.6, 700:18.4"/><spectrum name="u" value="10"/></bsdf>"#,
     ))
     .unwrap();
     let p = Props::new(first(&l));
-    let e = p.rgb("reflectance", Vec3::ZERO).unwrap_err();
-    assert!(matches!(e, SceneError::BadValue { .. }));
+    let close =
+        |a: Vec3, b: Vec3| (a - b).abs().max_element() < 2e-5 * b.abs().max_element().max(1.0);
+    let r = p.rgb("r", Vec3::ZERO).unwrap();
     assert!(
-        e.to_string().contains("only RGB variants are supported"),
+        close(r, Vec3::new(0.755029976, 0.641415298, 0.32323873)),
+        "{r}"
+    );
+    let e = p.emission_rgb("e", Vec3::ZERO).unwrap();
+    assert!(close(e, Vec3::new(20.741684, 10.8156376, 3.2593801)), "{e}");
+    assert_eq!(p.rgb("u", Vec3::ZERO).unwrap(), Vec3::splat(10.0));
+    let u = p.emission_rgb("u", Vec3::ZERO).unwrap();
+    assert!(
+        close(u, Vec3::new(12.0479393, 9.48291016, 9.08916092)),
+        "{u}"
+    );
+}
+
+#[test]
+fn spectrum_files() {
+    let d = temp_dir("spd");
+    std::fs::write(d.join("a.spd"), "# comment\n400 1\n700 1\n").unwrap();
+    std::fs::write(d.join("bad.spd"), "400 1\n\n350 2\n").unwrap();
+    let xml = |f: &str| {
+        format!("<scene version=\"3.0.0\">\n<bsdf type=\"x\"><spectrum name=\"r\" filename=\"{f}\"/></bsdf></scene>")
+    };
+    std::fs::write(d.join("s.xml"), xml("a.spd")).unwrap();
+    let l = load_file(&d.join("s.xml"), &LoadOptions::default()).unwrap();
+    assert_eq!(
+        l.root.children[0].node.props[0].value,
+        Value::Spectrum(vec![(400.0, 1.0), (700.0, 1.0)])
+    );
+    std::fs::write(d.join("s.xml"), xml("bad.spd")).unwrap();
+    let e = load_file(&d.join("s.xml"), &LoadOptions::default())
+        .unwrap_err()
+        .to_string();
+    assert!(
+        e.contains("bad.spd:3:1: ") && e.contains("does not increase") && e.contains("s.xml:2:"),
         "{e}"
     );
+    std::fs::write(d.join("s.xml"), xml("none.spd")).unwrap();
+    let e = load_file(&d.join("s.xml"), &LoadOptions::default())
+        .unwrap_err()
+        .to_string();
+    assert!(e.contains("s.xml:2:") && e.contains("none.spd"), "{e}");
 }
 
 // ---------------------------------------------------------------- substitution
@@ -620,10 +661,6 @@ fn bad_values() {
         (
             r#"<spectrum name="c" value="500:1, 400:2"/>"#,
             &["increasing \"wavelength:value\" pairs"],
-        ),
-        (
-            r#"<spectrum name="c" filename="a.spd"/>"#,
-            &["spectrum files are not supported"],
         ),
     ];
     for (body, parts) in cases {

@@ -34,10 +34,13 @@ pub enum Value {
     Vector(Vec3),
     /// `<transform>`: the product of its operations, last one leftmost.
     Transform(Mat4),
-    /// `<spectrum value="400:0.1, 500:0.2, ...">`: (wavelength nm, value)
-    /// pairs, kept so the file loads; reading it as a colour is an error,
-    /// since only RGB variants are supported.
+    /// `<spectrum value="400:0.1, 500:0.2, ...">` or `<spectrum filename=
+    /// "x.spd">`: (wavelength nm, value) pairs, converted to RGB when read
+    /// (see [`crate::math::spectrum`]: reflectances and emitters differ).
     Spectrum(Vec<(f64, f64)>),
+    /// `<spectrum value="v">`: a constant spectrum, grey `v` as a
+    /// reflectance but not as an emitter's radiance (see [`crate::math::spectrum`]).
+    UniformSpectrum(f64),
 }
 
 impl Value {
@@ -53,6 +56,7 @@ impl Value {
             Value::Vector(_) => "a vector",
             Value::Transform(_) => "a transform",
             Value::Spectrum(_) => "a wavelength:value spectrum",
+            Value::UniformSpectrum(_) => "a single-valued spectrum",
         }
     }
 }
@@ -144,13 +148,14 @@ pub(crate) fn vec3_checked(v: [f64; 3], name: &str, loc: &Location) -> Result<Ve
     Ok(out)
 }
 
-/// Parses a `<spectrum value>`: one number (grey) or increasing
-/// `wavelength:value` pairs, at least two.
+/// Parses a `<spectrum value>`: one number (a uniform spectrum) or
+/// increasing `wavelength:value` pairs, at least two.
 pub(crate) fn parse_spectrum(text: &str, name: &str, loc: &Location) -> Result<Value, SceneError> {
     let tokens = tokenize(text);
     if tokens.len() == 1 && !tokens[0].contains(':') {
         let v = parse_float(tokens[0], name, loc)?;
-        return Ok(Value::Rgb(vec3_checked([v; 3], name, loc)?));
+        vec3_checked([v; 3], name, loc)?;
+        return Ok(Value::UniformSpectrum(v));
     }
     let expected = "one number or increasing \"wavelength:value\" pairs (at least two)";
     let mut pairs = Vec::with_capacity(tokens.len());
@@ -234,7 +239,7 @@ mod tests {
     fn spectra() {
         assert_eq!(
             parse_spectrum("0.5", "s", &loc()).unwrap(),
-            Value::Rgb(Vec3::splat(0.5))
+            Value::UniformSpectrum(0.5)
         );
         assert_eq!(
             parse_spectrum("400:0.1, 500:0.2", "s", &loc()).unwrap(),
