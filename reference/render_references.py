@@ -94,6 +94,7 @@ SCENES = {
     "legacy_v05":       (32, 2048, {}, "a Mitsuba 0.5 file upgraded as Mitsuba 3 does: camelCase names, diffuseReflectance of diffuse, uscale/vscale/uoffset/voffset to to_uv; includes at 0.6.0 and 3.0.0 keep their own version"),
     "area_emitter_ref": (32, 2048, {}, "top-level area emitters with ids referenced from shapes (a ref before the declaration, a named ref), and one never referenced that lights nothing"),
     "spectra":          (32, 2048, {}, "spectra converted as Mitsuba's RGB variants do: wavelength:value reflectances (D65, clamped) and radiance/intensity (no D65), a .spd reflectance, single-valued spectra as radiance (not white) and reflectance (grey), a d65 environment with scale"),
+    "serialized":       (32, 2048, {}, "serialized meshes: three in one file (version 4 dictionary), shape_index, single and double precision, stored normals, computed normals, texture coordinates, face_normals"),
 }
 
 # Scenes whose Mitsuba side is a different file in the scene's folder (ours uses

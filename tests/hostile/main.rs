@@ -12,5 +12,6 @@ mod images;
 mod obj;
 mod options;
 mod ply;
+mod serialized;
 mod wif;
 mod xml;

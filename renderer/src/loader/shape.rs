@@ -1,5 +1,5 @@
 //! `<shape>`: the family table. Every shape reads its own parameters
-//! (`from_props` in its file: [`crate::meshio`] for `obj`, `ply` and `gltf`
+//! (`from_props` in its file: [`crate::meshio`] for `obj`, `ply`, `serialized` and `gltf`
 //! (ours; Mitsuba 3 has no glTF shape), [`crate::geometry`] for
 //! `rectangle`, `cube`, `disk` and `sphere`); the family reads what they
 //! share: `to_world`, `flip_normals`, an optional nested `<bsdf>`
@@ -23,6 +23,7 @@ type Constructor = fn(&Props, Mat4, bool) -> Result<Shape, SceneError>;
 const PLUGINS: &[(&str, Constructor)] = &[
     ("obj", meshio::obj::from_props),
     ("ply", meshio::ply::from_props),
+    ("serialized", meshio::serialized::from_props),
     ("gltf", meshio::gltf::from_props),
     ("rectangle", primitives::rectangle_from_props),
     ("cube", primitives::cube_from_props),

@@ -1,12 +1,14 @@
 //! Mesh file readers and the shape plugins that read them: `obj`
 //! (Wavefront OBJ, `tobj`), `ply` (`ply-rs-bw`, ASCII and binary of both
-//! endiannesses) and `gltf` (ours, glTF 2.0, `gltf`). A reader returns an
+//! endiannesses), `serialized` (Mitsuba's zlib-compressed meshes, several
+//! per file, `flate2`) and `gltf` (ours, glTF 2.0, `gltf`). A reader returns an
 //! untransformed [`TriangleMesh`]; its plugin's `from_props` applies
 //! `to_world` and validates it.
 
 pub mod gltf;
 pub mod obj;
 pub mod ply;
+pub mod serialized;
 
 use crate::error::SceneError;
 use crate::geometry::{Shape, TriangleMesh};
