@@ -40,7 +40,7 @@ pub const CIE_MIN: f64 = 360.0;
 pub const CIE_MAX: f64 = 830.0;
 const SAMPLES: usize = 95;
 /// Mitsuba's `MI_CIE_Y_NORMALIZATION`.
-const Y_NORMALIZATION: f64 = 1.0 / 106.750_259_399_414_062_5;
+const Y_NORMALIZATION: f64 = 1.0 / 106.750_259_399_414_06;
 /// Mitsuba's `MI_CIE_D65_NORMALIZATION`.
 const D65_NORMALIZATION: f64 = 1.0 / 98.997_417_518_762_55;
 
@@ -425,6 +425,8 @@ mod tests {
     /// `mi.traverse` for the same spectra, printed by
     /// `reference/spectra/mitsuba_conversion.py` (run once, pasted here).
     #[test]
+    // The expected values are pasted as the script printed them (9 digits).
+    #[allow(clippy::excessive_precision)]
     fn spectra_match_mitsuba() {
         let refl = |v: &[(f64, f64)]| list_to_rgb(v, SpectrumUse::Reflectance).0;
         let emit = |v: &[(f64, f64)]| list_to_rgb(v, SpectrumUse::Emission).0;

@@ -58,7 +58,9 @@
 //!   [`SceneError::CyclicInclude`] with the chain of files (Mitsuba only
 //!   stops at a maximum depth).
 //! * `<path value="dir"/>` (only directly in a file's root): adds a folder
-//!   where relative file names are looked for.
+//!   where relative file names are looked for; a relative `dir` is taken
+//!   from the declaring file's folder, else (Mitsuba's file resolver) from
+//!   the `<path>` folders so far and the top-level scene's folder.
 //! * File names (includes, and [`Props::path`]) are looked for in the folder
 //!   of the XML file that names them, then the `<path>` folders (last
 //!   declared first), then the top-level scene's folder.

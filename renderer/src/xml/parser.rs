@@ -542,7 +542,20 @@ impl Parser {
                 let dir = if value.is_absolute() {
                     value.to_path_buf()
                 } else {
-                    ctx.doc_dir.join(value)
+                    // The declaring file's folder first; then, as Mitsuba
+                    // 3.9.1's file resolver, the <path> folders and the
+                    // top-level scene's folder.
+                    let here = ctx.doc_dir.join(value);
+                    if here.is_dir() {
+                        here
+                    } else {
+                        self.path_dirs
+                            .iter()
+                            .chain(std::iter::once(&self.root_dir))
+                            .map(|d| d.join(value))
+                            .find(|d| d.is_dir())
+                            .unwrap_or(here)
+                    }
                 };
                 if !dir.is_dir() {
                     return Err(SceneError::Io {

@@ -208,6 +208,8 @@ fn point_needs_all_three_components() {
 }
 
 #[test]
+// The expected values are pasted as Mitsuba's script printed them (9 digits).
+#[allow(clippy::excessive_precision)]
 fn wavelength_spectra_are_converted_like_mitsuba() {
     // Expected: Mitsuba 3.9.1's own conversion of the same lists, read back
     // with mi.traverse (reference/spectra/mitsuba_conversion.py).
@@ -535,6 +537,34 @@ fn path_resolves_relative_to_the_declaring_file_then_search_paths() {
         d.join("inc/meshes/c.obj"),
         "a missing file is reported where it was looked for first"
     );
+}
+
+/// Mitsuba's docs scenes (mitsuba-data `docs/scenes/include/*.xml`) write
+/// `<path value="../../common"/>` in an included file, meant from the
+/// top-level scene's folder: Mitsuba 3.9.1 falls back to its file resolver.
+#[test]
+fn path_in_an_included_file_falls_back_to_the_scene_folder() {
+    let d = temp_dir("paths_fallback");
+    std::fs::create_dir_all(d.join("scenes/include")).unwrap();
+    std::fs::create_dir_all(d.join("common")).unwrap();
+    std::fs::write(d.join("common/a.obj"), "").unwrap();
+    std::fs::write(
+        d.join("scenes/include/part.xml"),
+        r#"<scene version="3.0.0"><path value="../common"/>
+        <shape type="obj"><string name="filename" value="a.obj"/></shape></scene>"#,
+    )
+    .unwrap();
+    std::fs::write(
+        d.join("scenes/main.xml"),
+        r#"<scene version="3.0.0"><include filename="include/part.xml"/></scene>"#,
+    )
+    .unwrap();
+    let l = load_file(&d.join("scenes/main.xml"), &LoadOptions::default()).unwrap();
+    let p = Props::new(&l.root.children[0].node)
+        .path("filename")
+        .unwrap()
+        .unwrap();
+    assert!(p.ends_with("common/a.obj") && p.exists(), "{}", p.display());
 }
 
 #[test]
