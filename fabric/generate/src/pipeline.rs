@@ -9,9 +9,11 @@ use crate::colors::{self, Modifier, Vocabulary};
 use crate::fabrics::NamedFabric;
 use crate::family::Family;
 use crate::llm::LlmConfig;
+use crate::named_pattern::NamedPattern;
 use crate::priors::{self, Fibre, YarnPriors};
 use crate::prompt::Prompt;
 use crate::retrieval::{self, Collection};
+use crate::variety;
 use crate::weave_choice;
 use crate::{ColorMode, DraftSource, Generated, Options};
 use fabric::rules::check_with;
@@ -23,6 +25,9 @@ pub(crate) struct Tally {
     prompt: Prompt,
     reasons: Vec<String>,
     notes: Vec<String>,
+    /// Where the weave step's reasons lie in `reasons` (replaced when
+    /// another draft replaces the weave step's).
+    weave_reasons: std::ops::Range<usize>,
 }
 
 impl Tally {
@@ -32,6 +37,7 @@ impl Tally {
             prompt: Prompt::new(text),
             reasons: Vec::new(),
             notes: Vec::new(),
+            weave_reasons: 0..0,
         }
     }
 }
@@ -66,6 +72,10 @@ pub(crate) struct Colours {
     words: Vec<(String, [f32; 3])>,
     pattern: Pattern,
     heather: bool,
+    /// A yarn-dyed pattern woven from coloured threads.
+    named: Option<NamedPattern>,
+    /// The token index of the first colour phrase.
+    first_at: Option<usize>,
 }
 
 /// Step 8: how the scene colours the yarns, and what the albedo is drawn
@@ -82,7 +92,7 @@ pub(crate) struct ColourPlan {
 }
 
 /// Words that ask for a real draft (step 4).
-const REAL_WORDS: &[&str] = &[
+pub(crate) const REAL_WORDS: &[&str] = &[
     "traditional",
     "handwoven",
     "hand-woven",
@@ -93,7 +103,7 @@ const REAL_WORDS: &[&str] = &[
 ];
 
 /// Words that ask for heathered yarn (step 6).
-const HEATHER_WORDS: &[&str] = &["heathered", "heather", "melange", "marled", "flecked"];
+pub(crate) const HEATHER_WORDS: &[&str] = &["heathered", "heather", "melange", "marled", "flecked"];
 
 /// Spectral similarity from which a real draft replaces the library one.
 const REAL_DRAFT_SIMILARITY: f64 = 0.8;
@@ -190,6 +200,13 @@ fn mix(a: [f32; 3], b: [f32; 3], t: f32) -> [f32; 3] {
     ]
 }
 
+/// Step 1, second half: misspelt weaving terms read as the term, each
+/// noted.
+pub(crate) fn respell(t: &mut Tally) {
+    let notes = crate::spelling::correct(&mut t.prompt);
+    t.notes.extend(notes);
+}
+
 /// Step 2: multi-word textile colours, before the fabric words are read.
 pub(crate) fn textile_colours(t: &mut Tally, vocab: &Vocabulary) -> TextileColours {
     let mut heather = false;
@@ -201,7 +218,9 @@ pub(crate) fn textile_colours(t: &mut Tally, vocab: &Vocabulary) -> TextileColou
 /// stand-in fabric's note goes to the notes.
 pub(crate) fn weave(t: &mut Tally, seed: u64) -> Weaving {
     let choice = weave_choice::choose(&mut t.prompt, seed);
+    let start = t.reasons.len();
     t.reasons.extend(choice.reasons);
+    t.weave_reasons = start..t.reasons.len();
     t.notes.extend(choice.repairs);
     if let Some(f) = choice.fabric.filter(|f| f.stand_in) {
         t.notes.push(f.note.to_string());
@@ -279,12 +298,31 @@ pub(crate) fn real_draft(t: &mut Tally, mut w: Weaving, collection: &Collection)
 /// Step 5: the yarn priors from the prompt's fibre and character words and
 /// the named fabric.
 pub(crate) fn yarn(t: &mut Tally, w: &Weaving) -> YarnPriors {
-    priors::priors(
+    let mut y = priors::priors(
         &mut t.prompt,
-        w.fabric.map(|f| f.fibre),
+        w.fabric.map(|f| f.fibre).or(weave_fibre(w.family)),
         w.fabric.map(|f| f.name()),
         w.family.satin_like(),
-    )
+    );
+    if w.fabric.is_none() {
+        let weave = format!(
+            "the typical fibre of {} (fabric-knowledge sections 2 and 3)",
+            w.family.name()
+        );
+        y.fibre.reason = y.fibre.reason.replace(priors::FABRIC_FIBRE_REASON, &weave);
+    }
+    y
+}
+
+/// The traditional fibre of a weave named without a fabric
+/// (fabric-knowledge sections 2 and 3: satin is filament, silk first;
+/// sateen spun cotton).
+fn weave_fibre(family: Family) -> Option<&'static str> {
+    match family {
+        Family::Satin => Some("silk"),
+        Family::Sateen => Some("cotton"),
+        _ => None,
+    }
 }
 
 /// Step 6: the pattern word, heather words and the remaining colour words;
@@ -304,8 +342,9 @@ pub(crate) fn colours(t: &mut Tally, vocab: &Vocabulary, textile: TextileColours
             ));
         }
     }
+    let named = NamedPattern::read(p);
     let first_pattern = (0..p.len())
-        .filter(|&i| !p.is_used(i) && !p.is_negated(i))
+        .filter(|&i| !p.is_used(i) && !p.is_negated(i) && named.is_none())
         .find_map(|i| Pattern::from_word(p.word(i)).map(|pt| (i, pt)));
     if let Some((i, pt)) = first_pattern {
         pattern = pt;
@@ -338,6 +377,7 @@ pub(crate) fn colours(t: &mut Tally, vocab: &Vocabulary, textile: TextileColours
             words[1].label, words[0].label, words[0].label
         ));
     }
+    let first_at = words.first().map(|c| c.at);
     let mut words: Vec<(String, [f32; 3])> = words.into_iter().map(|c| (c.label, c.rgb)).collect();
     // modifiers left alone apply to the first colour
     for i in 0..p.len() {
@@ -354,6 +394,47 @@ pub(crate) fn colours(t: &mut Tally, vocab: &Vocabulary, textile: TextileColours
         words,
         pattern,
         heather,
+        named,
+        first_at,
+    }
+}
+
+/// Words for undyed cloth, whose colour is the fibre's own.
+const UNDYED_WORDS: &[&str] = &["natural", "undyed", "unbleached", "greige", "raw"];
+
+/// Step 6, end: `natural`, `undyed` (alone, not a textile colour such as
+/// `natural linen`) are the undyed colour of the fibre chosen
+/// (fabric-knowledge section 7: flax for linen, oatmeal for wool, ivory
+/// for silk).
+pub(crate) fn undyed_colours(
+    t: &mut Tally,
+    vocab: &Vocabulary,
+    yarn: &YarnPriors,
+    colours: &mut Colours,
+) {
+    let fibre = yarn.fibre.value;
+    for (label, rgb) in &mut colours.words {
+        let Some(w) = label
+            .split(' ')
+            .next_back()
+            .filter(|w| UNDYED_WORDS.contains(w))
+        else {
+            continue;
+        };
+        let own = undyed(fibre);
+        if own == "ecru" {
+            continue;
+        }
+        let mut c = named(vocab, own);
+        for m in label.split(' ').filter_map(Modifier::from_word) {
+            c = m.apply(c);
+        }
+        *rgb = c;
+        t.reasons.push(format!(
+            "`{w}` {}: {own}, the undyed colour of {} (fabric-knowledge section 7)",
+            fibre.name(),
+            fibre.name()
+        ));
     }
 }
 
@@ -378,16 +459,36 @@ pub(crate) fn llm_advice(
             return;
         }
     };
-    // the priors follow the family the prompt gave, before the LLM's draft
-    let satin_like = w.family.satin_like();
+    let satin_before = w.family.satin_like();
     if let Some(d) = adv.draft {
         w.family = adv.family.or(retrieval::classify(&d)).unwrap_or(w.family);
+        // the knowledge-based draft's reasons no longer describe the draft
+        let gone = t.weave_reasons.clone();
+        t.reasons.drain(gone.clone());
+        t.reasons.insert(
+            gone.start,
+            format!(
+                "draft from the LLM `{}`: {} x {} repeat, family {} ({})",
+                cfg.model,
+                d.width,
+                d.height,
+                w.family.name(),
+                if adv.family.is_some() {
+                    "as the LLM named it"
+                } else {
+                    "classified from the draft"
+                }
+            ),
+        );
+        t.weave_reasons = gone.start..gone.start + 1;
         w.draft = d;
         w.source = DraftSource::Llm {
             model: cfg.model.clone(),
             url: cfg.url.clone(),
         };
     }
+    // the priors follow the draft written: satin floats lower the roughness
+    let satin_like = w.family.satin_like();
     if let Some(f) = adv.fibre {
         *yarn = priors::priors(
             &mut Prompt::new(f.name()),
@@ -396,6 +497,16 @@ pub(crate) fn llm_advice(
             satin_like,
         );
         yarn.fibre.reason = "the LLM's fibre".into();
+    } else if satin_like != satin_before {
+        let a = &mut yarn.alpha;
+        if satin_before {
+            a.value = (a.value / priors::SATIN_ROUGHNESS).clamp(0.05, 1.0);
+            a.reason = a.reason.replace(priors::SATIN_REASON, "");
+            a.reason += "; the LLM's draft has no satin floats";
+        } else {
+            a.value = (a.value * priors::SATIN_ROUGHNESS).clamp(0.05, 1.0);
+            a.reason += priors::SATIN_REASON;
+        }
     }
     if !adv.colors.is_empty() {
         colours.words = adv
@@ -421,6 +532,19 @@ pub(crate) fn llm_advice(
     ));
 }
 
+/// Words of flecks (nep yarn).
+const FLECK_WORDS: &[&str] = &["fleck", "flecks", "nep", "neps", "nepped"];
+
+/// Words for a cloth whose warp and weft differ in colour.
+const SHOT_WORDS: &[&str] = &["shot", "changeant", "iridescent"];
+
+/// The colour opposite `c` in CIELAB (same lightness, `a*` and `b*`
+/// negated).
+fn complement(c: [f32; 3]) -> [f32; 3] {
+    let [l, a, b] = colors::linear_to_lab(c);
+    colors::lab_to_linear([l, -a, -b])
+}
+
 /// The undyed colour of a fibre (fabric-knowledge section 7).
 fn undyed(fibre: Fibre) -> &'static str {
     match fibre {
@@ -442,6 +566,7 @@ pub(crate) fn colour_plan(
     yarn: &YarnPriors,
     colours: &Colours,
     has_photo: bool,
+    seed: u64,
 ) -> ColourPlan {
     let words = &colours.words;
     let fabric = w.fabric;
@@ -452,18 +577,48 @@ pub(crate) fn colour_plan(
         .or(fabric.map(|f| named(vocab, f.warp)))
         .unwrap_or_else(|| named(vocab, fibre_default));
     let second = words.get(1).map(|c| c.1);
+    let shot = t.prompt.take(SHOT_WORDS);
     let (mode, palette) = if w.family == Family::Houndstooth {
         houndstooth_threads(t, vocab, &mut w.draft, words)
+    } else if let Some(np) = colours.named.filter(|_| !has_photo) {
+        let unnamed_ground = fabric
+            .map(|f| named(vocab, f.warp))
+            .unwrap_or_else(|| named(vocab, fibre_default));
+        // `tweed with flecks of orange`: colours after the fleck word are
+        // the flecks', the ground is the cloth's own
+        let fleck_at = t
+            .prompt
+            .tokens
+            .iter()
+            .position(|k| FLECK_WORDS.contains(&k.text.as_str()));
+        let first_at = colours.first_at;
+        if np == NamedPattern::Flecks && fleck_at.zip(first_at).is_some_and(|(f, c)| c > f) {
+            let mut flecks = vec![(String::new(), unnamed_ground)];
+            flecks.extend(words.iter().cloned());
+            named_threads(t, vocab, &mut w.draft, np, unnamed_ground, &flecks)
+        } else {
+            named_threads(t, vocab, &mut w.draft, np, ground, words)
+        }
     } else if colours.pattern == Pattern::Solid
         && !has_photo
-        && (fabric.is_some_and(|f| f.weft.is_some()) || second.is_some())
+        && (fabric.is_some_and(|f| f.weft.is_some()) || second.is_some() || shot)
     {
         let warp = ground;
         let weft = second
             .or(fabric.and_then(|f| f.weft).map(|c| named(vocab, c)))
-            .unwrap_or(ground);
-        t.reasons
-            .push("two yarn colours: warp and weft dyed separately (yarn-dyed)".into());
+            .unwrap_or_else(|| if shot { complement(ground) } else { ground });
+        t.reasons.push(if shot {
+            format!(
+                "shot: warp and weft in different colours, so the face changes colour with the view (fabric-knowledge section 3, taffeta){}",
+                if second.is_none() {
+                    "; one colour named: the weft is its complement (opposite a*, b*)"
+                } else {
+                    ""
+                }
+            )
+        } else {
+            "two yarn colours: warp and weft dyed separately (yarn-dyed)".into()
+        });
         let wf = w.draft.warp_fraction() as f32;
         (ColorMode::Systems { warp, weft }, vec![mix(warp, weft, wf)])
     } else {
@@ -479,6 +634,13 @@ pub(crate) fn colour_plan(
                 .map(|c| c.1)
                 .unwrap_or(named(vocab, "bottle green")),
         );
+        // both accents unnamed: their order is free
+        if words.len() < 2 && variety::draw(seed, variety::key::ACCENTS, 2) == 1 {
+            pal.swap(1, 2);
+            t.reasons.push(format!(
+                "seed {seed}: the unnamed accent colours in the other order"
+            ));
+        }
         if let Some(c) = words.get(3) {
             pal.push(c.1);
         }
@@ -543,25 +705,106 @@ fn houndstooth_threads(
     (ColorMode::Threads, vec![mix(dark, light, 0.5)])
 }
 
+/// A named yarn-dyed pattern's colour order in warp and weft
+/// ([`NamedPattern::weave_into`]): ground, second and third colour as named,
+/// else the pattern's traditional ones; the palette is the face mix.
+fn named_threads(
+    t: &mut Tally,
+    vocab: &Vocabulary,
+    draft: &mut Draft,
+    np: NamedPattern,
+    ground: [f32; 3],
+    words: &[(String, [f32; 3])],
+) -> (ColorMode, Vec<[f32; 3]>) {
+    let nth = |i: usize| words.get(i).map(|c| c.1);
+    let contrast = if lightness(ground) < 60.0 {
+        named(vocab, "white")
+    } else {
+        named(vocab, "black")
+    };
+    let (d, l, o) = match np {
+        NamedPattern::Buffalo if words.is_empty() => {
+            (named(vocab, "red"), named(vocab, "black"), contrast)
+        }
+        NamedPattern::Glen { .. } if words.is_empty() => (
+            named(vocab, "black"),
+            named(vocab, "white"),
+            named(vocab, "blue"),
+        ),
+        NamedPattern::Glen { .. } => (
+            ground,
+            nth(1).unwrap_or(contrast),
+            nth(2).unwrap_or(named(vocab, "blue")),
+        ),
+        NamedPattern::ChalkStripe => (
+            ground,
+            nth(1).unwrap_or(mix(ground, named(vocab, "white"), 0.5)),
+            contrast,
+        ),
+        NamedPattern::Flecks => {
+            let l = nth(1).unwrap_or(named(vocab, "rust"));
+            let o = nth(2).unwrap_or(if nth(1).is_some() {
+                l
+            } else {
+                named(vocab, "moss")
+            });
+            (ground, l, o)
+        }
+        _ => (
+            ground,
+            nth(1).unwrap_or(contrast),
+            nth(2).unwrap_or(contrast),
+        ),
+    };
+    t.reasons.push(np.weave_into(draft, [d, l, o]));
+    if np == NamedPattern::Seersucker {
+        t.notes.push("seersucker: the puckered stripe is woven from a slack warp that takes up more length; the pucker is geometry (the cloth's mesh), which the flat generated cloth does not model: only the stripes' colour order is written".into());
+    }
+    // the face mix: the colour of the yarn on top, averaged over the cells
+    let n = (draft.width * draft.height).max(1) as f32;
+    let mut avg = [0.0f32; 3];
+    for p in 0..draft.height {
+        for e in 0..draft.width {
+            let c = draft.cell_color(e, p);
+            for k in 0..3 {
+                avg[k] += c[k] / n;
+            }
+        }
+    }
+    (ColorMode::Threads, vec![avg])
+}
+
 /// Step 9: the albedo: the photo made tileable, or the pattern drawn from
-/// the palette (8 repeats per tile).
+/// the palette (8 repeats per tile for seed 0, else drawn: [`variety`]).
 pub(crate) fn albedo(t: &mut Tally, plan: &ColourPlan, opts: &Options) -> Albedo {
     match &opts.image {
         Some(photo) => {
-            t.reasons.push("albedo from the photo: made tileable, shading divided out, weave-scale detail blurred".into());
+            t.reasons.push("albedo from the photo: shading (light gradient, wrinkles) divided out by an intrinsic-image decomposition, made tileable by image quilting along minimal-error cuts".into());
             albedo::from_photo(photo, opts.albedo_size)
         }
-        None => albedo::generate(
-            &AlbedoSpec {
-                pattern: plan.pattern,
-                palette: plan.palette.clone(),
-                repeats: 8,
-                heather: plan.heather,
-                mottle: plan.mottle,
-                seed: opts.seed as u32,
-            },
-            opts.albedo_size,
-        ),
+        None => {
+            // scale and placement where the prompt leaves them free
+            let seed = opts.seed;
+            let repeats = [8, 6, 10, 12][variety::draw(seed, variety::key::REPEATS, 4) as usize];
+            let a = albedo::generate(
+                &AlbedoSpec {
+                    pattern: plan.pattern,
+                    palette: plan.palette.clone(),
+                    repeats,
+                    heather: plan.heather,
+                    mottle: plan.mottle,
+                    seed: seed as u32,
+                },
+                opts.albedo_size,
+            );
+            if plan.pattern != Pattern::Solid && plan.mode == ColorMode::Texture && seed != 0 {
+                t.reasons.push(format!(
+                    "seed {seed}: the {} pattern {repeats} times per tile",
+                    plan.pattern.name()
+                ));
+            }
+            a
+        }
     }
 }
 

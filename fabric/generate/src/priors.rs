@@ -51,6 +51,36 @@ pub enum Fibre {
     Acrylic,
 }
 
+/// Every word [`Fibre::from_word`] reads.
+pub const FIBRE_WORDS: &[&str] = &[
+    "cotton",
+    "cottons",
+    "wool",
+    "woolen",
+    "woollen",
+    "shetland",
+    "cheviot",
+    "lambswool",
+    "tweedy",
+    "worsted",
+    "merino",
+    "silk",
+    "silken",
+    "silky",
+    "linen",
+    "flax",
+    "polyester",
+    "poly",
+    "nylon",
+    "viscose",
+    "rayon",
+    "modal",
+    "lyocell",
+    "tencel",
+    "acetate",
+    "acrylic",
+];
+
 impl Fibre {
     /// The fibre a word names.
     pub fn from_word(w: &str) -> Option<Self> {
@@ -223,6 +253,13 @@ pub fn fibre(p: &mut Prompt, fabric_default: Option<&str>) -> Choice<Fibre> {
             if ["wool"].contains(&p.word(i + 1)) {
                 p.mark(i + 1..i + 2);
             }
+            // suiting is woven from worsted (fabric-knowledge section 3)
+            if f == Fibre::Woolen && p.word(i) == "wool" && suiting(p) {
+                return c(
+                    Fibre::Worsted,
+                    "`wool` for suiting: worsted, the suiting yarn (fabric-knowledge section 3)",
+                );
+            }
             return c(f, format!("`{}` in the prompt", p.word(i)));
         }
     }
@@ -233,14 +270,16 @@ pub fn fibre(p: &mut Prompt, fabric_default: Option<&str>) -> Choice<Fibre> {
     } else {
         format!(" ({} excluded)", said.join(", "))
     };
+    let suit = suiting(p);
     match fabric_default
         .and_then(Fibre::from_word)
         .filter(|&f| !is_out(f))
     {
-        Some(f) => c(
-            f,
-            format!("the named fabric's typical fibre (fabric-knowledge section 3){said}"),
+        Some(Fibre::Woolen) if suit => c(
+            Fibre::Worsted,
+            format!("suiting: worsted, the suiting yarn (fabric-knowledge section 3){said}"),
         ),
+        Some(f) => c(f, format!("{FABRIC_FIBRE_REASON}{said}")),
         None if !is_out(Fibre::Cotton) => c(
             Fibre::Cotton,
             format!("no fibre named: cotton, the commonest weaving fibre{said}"),
@@ -250,6 +289,25 @@ pub fn fibre(p: &mut Prompt, fabric_default: Option<&str>) -> Choice<Fibre> {
             format!("no fibre named: polyester, the commonest fibre after cotton{said}"),
         ),
     }
+}
+
+/// The reason of a fibre taken from the named fabric.
+pub const FABRIC_FIBRE_REASON: &str =
+    "the named fabric's typical fibre (fabric-knowledge section 3)";
+
+/// Roughness factor of satin floats (their sheen).
+pub const SATIN_ROUGHNESS: f32 = 0.85;
+/// The reason [`SATIN_ROUGHNESS`] adds.
+pub const SATIN_REASON: &str = "; satin floats: lower roughness for sheen";
+
+/// Words that make a wool cloth a worsted suiting.
+const SUITING_WORDS: &[&str] = &["suiting", "suit", "suits", "worsteds"];
+
+/// Whether the cloth is a suiting; a suiting word no other rule used (the
+/// named fabric is another, `flannel suiting`) is marked here.
+fn suiting(p: &mut Prompt) -> bool {
+    p.take(SUITING_WORDS);
+    SUITING_WORDS.iter().any(|w| p.has(w))
 }
 
 /// Degree words before `worn`.
@@ -307,7 +365,7 @@ fn wear(p: &mut Prompt) -> Choice<f32> {
 }
 
 /// Sheen words (roughness x0.7).
-const SHINY_WORDS: &[&str] = &[
+pub(crate) const SHINY_WORDS: &[&str] = &[
     "shiny",
     "lustrous",
     "glossy",
@@ -319,17 +377,18 @@ const SHINY_WORDS: &[&str] = &[
     "luster",
 ];
 /// Matte words (roughness x1.3).
-const MATTE_WORDS: &[&str] = &["matte", "matt", "dull", "flat"];
+pub(crate) const MATTE_WORDS: &[&str] = &["matte", "matt", "dull", "flat"];
 /// Raised-surface words (flyaways 0.7).
-const BRUSHED_WORDS: &[&str] = &["brushed", "napped", "fuzzy", "hairy", "fluffy", "felted"];
+pub(crate) const BRUSHED_WORDS: &[&str] =
+    &["brushed", "napped", "fuzzy", "hairy", "fluffy", "felted"];
 /// Sheer words (thin optical layer, open cover).
-const SHEER_WORDS: &[&str] = &["sheer", "transparent", "see-through"];
+pub(crate) const SHEER_WORDS: &[&str] = &["sheer", "transparent", "see-through"];
 /// Open-sett words.
-const OPEN_WORDS: &[&str] = &["open", "loose", "airy", "gauzy"];
+pub(crate) const OPEN_WORDS: &[&str] = &["open", "loose", "airy", "gauzy"];
 /// Dense-sett words.
-const DENSE_WORDS: &[&str] = &["dense", "tight", "tightly", "compact", "heavy-duty"];
+pub(crate) const DENSE_WORDS: &[&str] = &["dense", "tight", "tightly", "compact", "heavy-duty"];
 /// Fineness words (half the count).
-const FINE_WORDS: &[&str] = &[
+pub(crate) const FINE_WORDS: &[&str] = &[
     "fine",
     "lightweight",
     "light-weight",
@@ -338,7 +397,7 @@ const FINE_WORDS: &[&str] = &[
     "superfine",
 ];
 /// Coarseness words (twice the count).
-const COARSE_WORDS: &[&str] = &[
+pub(crate) const COARSE_WORDS: &[&str] = &[
     "coarse",
     "heavy",
     "heavyweight",
@@ -405,8 +464,8 @@ pub fn priors(
         why = "mercerized cotton: roughness 0.38 (section 6)".into();
     }
     if satin_like {
-        alpha *= 0.85;
-        why += "; satin floats: lower roughness for sheen";
+        alpha *= SATIN_ROUGHNESS;
+        why += SATIN_REASON;
     }
     if shiny {
         alpha *= 0.7;
@@ -577,6 +636,13 @@ mod tests {
         assert!(pri("shiny cotton").alpha.value < pri("cotton").alpha.value);
         assert_eq!(pri("silk").flyaway_density.value, 0.0);
         assert!((pri("slightly worn wool").wear.value - 0.4).abs() < 1e-6);
+    }
+
+    #[test]
+    fn the_fibre_word_list_is_what_from_word_reads() {
+        for w in FIBRE_WORDS {
+            assert!(Fibre::from_word(w).is_some(), "{w}");
+        }
     }
 
     #[test]

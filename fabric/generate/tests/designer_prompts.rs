@@ -393,6 +393,18 @@ fn checks() -> Vec<Check> {
         ),
         (
             "consistency",
+            "natural wool is oatmeal, not cotton's ecru",
+            Box::new(|| {
+                let g = gen("a throw in natural wool");
+                let c = g.colors.first().map(|c| c.1).unwrap_or([0.0; 3]);
+                let de = delta_e_rgb(c, named("oatmeal"));
+                ok(de < 5.0, || {
+                    format!("Delta E {de} from oatmeal, {:?}", g.colors)
+                })
+            }),
+        ),
+        (
+            "consistency",
             "plain satin is filament (silk) by the fabric table",
             Box::new(|| {
                 let g = gen("emerald satin");
@@ -521,6 +533,27 @@ fn checks() -> Vec<Check> {
                 )
             }),
         ),
+        (
+            "seed",
+            "every seed's tile is seamless and obeys the rules",
+            Box::new(|| {
+                let bad: Vec<u64> = (1..8)
+                    .filter(|&s| {
+                        let g = generate(
+                            "brown and cream striped herringbone",
+                            &Options {
+                                albedo_size: 96,
+                                seed: s,
+                                ..Options::default()
+                            },
+                        );
+                        !fabric_generate::albedo::seam_energy(&g.albedo).seamless()
+                            || !g.rules.is_ok()
+                    })
+                    .collect();
+                ok(bad.is_empty(), || format!("seeds {bad:?}"))
+            }),
+        ),
         // 6. named patterns
         (
             "pattern",
@@ -531,7 +564,8 @@ fn checks() -> Vec<Check> {
                     .unwrap()
                     .draft()
                     .unwrap();
-                let structure = g.draft.reduce_to_repeat();
+                let (rw, rh) = fabric::rules::minimal_repeat(&g.draft);
+                let structure = g.draft.crop(rw, rh).unwrap();
                 let runs = g
                     .draft
                     .warp
@@ -682,6 +716,25 @@ fn checks() -> Vec<Check> {
         ),
         (
             "pattern",
+            "flecks named after the cloth keep the cloth's ground",
+            Box::new(|| {
+                let g = gen("brown tweed with flecks of green");
+                let w: Vec<[f32; 3]> = [g.draft.warp.colors.clone(), g.draft.weft.colors.clone()]
+                    .into_iter()
+                    .flatten()
+                    .flatten()
+                    .collect();
+                let green = w
+                    .iter()
+                    .filter(|c| delta_e_rgb(**c, named("green")) < 10.0)
+                    .count();
+                ok(green > 0 && 4 * green < w.len(), || {
+                    format!("{green} green threads of {}", w.len())
+                })
+            }),
+        ),
+        (
+            "pattern",
             "damask: a figured satin or an honest stand-in note",
             Box::new(|| {
                 let g = gen("ivory linen damask");
@@ -694,25 +747,12 @@ fn checks() -> Vec<Check> {
     ]
 }
 
-/// Items of the suite whose checks are not yet expected to hold (printed,
-/// not asserted).
-const PENDING: &[&str] = &["spelling", "consistency", "seed", "pattern"];
-
 #[test]
 fn designer_prompts() {
     let mut failed = Vec::new();
-    let mut pending = 0;
     let all = checks();
     for (item, name, f) in &all {
         let r = f();
-        if PENDING.contains(item) {
-            pending += usize::from(r.is_err());
-            println!(
-                "{:<5} {item:<12} {name} (pending)",
-                if r.is_ok() { "ok" } else { "FAIL" }
-            );
-            continue;
-        }
         println!(
             "{:<5} {item:<12} {name}{}",
             if r.is_ok() { "ok" } else { "FAIL" },
@@ -725,10 +765,6 @@ fn designer_prompts() {
             failed.push(format!("{item}: {name}: {e}"));
         }
     }
-    println!(
-        "{} of {} checks hold",
-        all.len() - failed.len() - pending,
-        all.len()
-    );
+    println!("{} of {} checks hold", all.len() - failed.len(), all.len());
     assert!(failed.is_empty(), "{}", failed.join("\n"));
 }
