@@ -161,7 +161,11 @@ impl NamedPattern {
             if overcheck && k == 5 {
                 return o;
             }
-            let dark = if k < 8 { k < 4 } else { ((k - 8) / 2).is_multiple_of(2) };
+            let dark = if k < 8 {
+                k < 4
+            } else {
+                ((k - 8) / 2).is_multiple_of(2)
+            };
             if dark {
                 d
             } else {
