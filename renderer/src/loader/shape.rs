@@ -1,5 +1,5 @@
 //! `<shape>`: the family table. Every shape reads its own parameters
-//! (`from_props` in its file: [`crate::meshio`] for `obj`, `ply` and `gltf`
+//! (`from_props` in its file: [`crate::meshio`] for `obj`, `ply`, `serialized` and `gltf`
 //! (ours; Mitsuba 3 has no glTF shape), [`crate::geometry`] for
 //! `rectangle`, `cube`, `disk` and `sphere`); the family reads what they
 //! share: `to_world`, `flip_normals`, an optional nested `<bsdf>`
@@ -23,6 +23,7 @@ type Constructor = fn(&Props, Mat4, bool) -> Result<Shape, SceneError>;
 const PLUGINS: &[(&str, Constructor)] = &[
     ("obj", meshio::obj::from_props),
     ("ply", meshio::ply::from_props),
+    ("serialized", meshio::serialized::from_props),
     ("gltf", meshio::gltf::from_props),
     ("rectangle", primitives::rectangle_from_props),
     ("cube", primitives::cube_from_props),
@@ -79,6 +80,22 @@ pub(crate) fn build(b: &mut Builder, node: &Node) -> Result<(), SceneError> {
     let index = b.shapes.len() as u32;
     let emitter = match emitters.first() {
         Some(n) => {
+            if n.plugin == "area" {
+                if let Some(first) = b.area_owners.get(&(*n as *const Node)) {
+                    return Err(SceneError::invalid(
+                        node.loc.clone(),
+                        format!(
+                            "the area emitter{} is already attached to the shape at {first}; \
+                             an area emitter lights one shape only (as in Mitsuba: give each \
+                             shape its own <emitter>)",
+                            n.id.as_ref()
+                                .map(|i| format!(" \"{i}\""))
+                                .unwrap_or_default()
+                        ),
+                    ));
+                }
+                b.area_owners.insert(*n as *const Node, node.loc.clone());
+            }
             let e = emitter::build(b, n, Some(index))?;
             Some(b.add_emitter(e, n)?)
         }

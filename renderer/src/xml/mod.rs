@@ -8,9 +8,12 @@
 //!
 //! # The format, as read here
 //! * Root: `<scene version="X.Y.Z">`. `version` is required and must be three
-//!   numbers (as Mitsuba); only 2.x and 3.x are accepted ([`SceneError::UnsupportedVersion`]
-//!   otherwise: Mitsuba upgrades 0.x/1.x files by renaming camelCase
-//!   parameters, which is not done here).
+//!   numbers (as Mitsuba), major 0 to 3 ([`SceneError::UnsupportedVersion`]
+//!   otherwise). Objects written in a file below 2.0.0 (Mitsuba 0.4–0.6) are
+//!   upgraded as Mitsuba 3 does: camelCase names to snake_case,
+//!   `diffuseReflectance` of `diffuse` to `reflectance`, `uoffset`/`voffset`/
+//!   `uscale`/`vscale` to `to_uv` (see [`upgrade`]); an included file carries
+//!   its own version.
 //! * Objects: `<TAG type="PLUGIN" id="..." name="...">` with TAG one of
 //!   `shape bsdf emitter sensor film sampler rfilter integrator texture medium
 //!   phase volume`; `<spectrum type="...">` is a `texture` object, as in Mitsuba.
@@ -20,9 +23,11 @@
 //!   A name may appear once per object, properties and named children together
 //!   ([`SceneError::DuplicateProperty`]; Mitsuba: "was specified multiple times").
 //!   - `rgb`: 1 (grey) or 3 numbers separated by commas and/or spaces.
-//!   - `spectrum`: `value="v"` is grey rgb; a `wavelength:value` list is kept
-//!     as [`Value::Spectrum`] so the file loads, but reading it as a colour is
-//!     an error (RGB variants only); `filename` is an error.
+//!   - `spectrum`: `value="v"` (a uniform spectrum), a `wavelength:value`
+//!     list ([`Value::Spectrum`]), or `filename="x.spd"` (read at load, looked
+//!     for as an include is); converted to RGB when read, as Mitsuba's RGB
+//!     variants do: reflectances and emitters differently (see
+//!     [`crate::math::spectrum`]).
 //!   - `point`/`vector`: `x`, `y` and `z`, **all three required** (Mitsuba
 //!     gives no default for a missing component), or `value` with 3 numbers,
 //!     or 1 number used for all three (Mitsuba's `expand_value_to_xyz`).
@@ -53,7 +58,9 @@
 //!   [`SceneError::CyclicInclude`] with the chain of files (Mitsuba only
 //!   stops at a maximum depth).
 //! * `<path value="dir"/>` (only directly in a file's root): adds a folder
-//!   where relative file names are looked for.
+//!   where relative file names are looked for; a relative `dir` is taken
+//!   from the declaring file's folder, else (Mitsuba's file resolver) from
+//!   the `<path>` folders so far and the top-level scene's folder.
 //! * File names (includes, and [`Props::path`]) are looked for in the folder
 //!   of the XML file that names them, then the `<path>` folders (last
 //!   declared first), then the top-level scene's folder.
@@ -91,6 +98,7 @@ mod node;
 mod parser;
 mod props;
 pub mod transform;
+pub mod upgrade;
 pub mod value;
 
 pub use crate::error::{SceneError, Warning};

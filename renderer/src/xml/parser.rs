@@ -81,6 +81,8 @@ struct RawNode {
     children: Vec<RawChild>,
     /// Names of `props` and named `children`, for the uniqueness check.
     names: HashSet<String>,
+    /// Written in a Mitsuba 0.x file: upgraded when built.
+    legacy: bool,
 }
 
 /// A substitution variable: a `-D` define or a `<default>`.
@@ -97,6 +99,9 @@ struct FileCtx {
     file: Arc<PathBuf>,
     /// The file's folder, where its relative names are looked for first.
     doc_dir: PathBuf,
+    /// The file's root `version` is below 2.0.0: its objects are upgraded
+    /// (see [`super::upgrade`]).
+    legacy: bool,
 }
 
 /// State of the second pass.
@@ -182,6 +187,7 @@ pub(crate) fn load(text: &str, path: &Path, opts: &LoadOptions) -> Result<Loaded
     let ctx = FileCtx {
         file: Arc::new(path.to_path_buf()),
         doc_dir: parent_dir(path),
+        legacy: false,
     };
     p.document(text, &ctx, None)?;
     let root_loc = p
@@ -275,7 +281,11 @@ impl Parser {
     ) -> Result<(), SceneError> {
         let root = doc.root_element();
         let elem = self.elem(doc, root, ctx)?;
-        check_version(&elem)?;
+        let version = check_version(&elem)?;
+        let ctx = &FileCtx {
+            legacy: super::upgrade::needs_upgrade(version),
+            ..ctx.clone()
+        };
         let is_scene = elem.tag == "scene";
         match include {
             None => {
@@ -295,6 +305,7 @@ impl Parser {
                     props: Vec::new(),
                     children: Vec::new(),
                     names: HashSet::new(),
+                    legacy: ctx.legacy,
                 }));
                 if let Some(id) = elem.attr("id") {
                     self.register_id(id, 0, &elem.loc)?;
@@ -452,6 +463,11 @@ impl Parser {
             }
             let (name, value) = if tag == "transform" {
                 self.transform(doc, xml, &elem, ctx)?
+            } else if tag == "spectrum"
+                && elem.attr("value").is_none()
+                && elem.attr("filename").is_some()
+            {
+                self.spectrum_file(&elem, ctx)?
             } else {
                 property_value(&elem)?
             };
@@ -526,7 +542,20 @@ impl Parser {
                 let dir = if value.is_absolute() {
                     value.to_path_buf()
                 } else {
-                    ctx.doc_dir.join(value)
+                    // The declaring file's folder first; then, as Mitsuba
+                    // 3.9.1's file resolver, the <path> folders and the
+                    // top-level scene's folder.
+                    let here = ctx.doc_dir.join(value);
+                    if here.is_dir() {
+                        here
+                    } else {
+                        self.path_dirs
+                            .iter()
+                            .chain(std::iter::once(&self.root_dir))
+                            .map(|d| d.join(value))
+                            .find(|d| d.is_dir())
+                            .unwrap_or(here)
+                    }
                 };
                 if !dir.is_dir() {
                     return Err(SceneError::Io {
@@ -604,6 +633,7 @@ impl Parser {
             props: Vec::new(),
             children: Vec::new(),
             names: HashSet::new(),
+            legacy: ctx.legacy,
         }));
         let child_loc = include_loc.unwrap_or_else(|| elem.loc.clone());
         self.push_child(
@@ -652,6 +682,32 @@ impl Parser {
         Ok((name, Value::Transform(m)))
     }
 
+    /// `<spectrum name filename="x.spd">`: the file's (wavelength, value)
+    /// pairs (format: [`crate::math::spectrum::parse_spd`]), looked for as
+    /// an include is.
+    fn spectrum_file(&mut self, elem: &Elem, ctx: &FileCtx) -> Result<(String, Value), SceneError> {
+        elem.check_attrs(&["name", "filename"], &["name", "filename"])?;
+        let name = elem.require("name")?.to_string();
+        let filename = Path::new(elem.require("filename")?);
+        let mut dirs = self.path_dirs.clone();
+        dirs.push(self.root_dir.clone());
+        let path = resolve(filename, &ctx.doc_dir, &dirs).ok_or_else(|| {
+            SceneError::missing_file(elem.loc.clone(), ctx.doc_dir.join(filename))
+        })?;
+        let text = crate::limits::read_regular_string(&path)
+            .map_err(|e| SceneError::input(Some(elem.loc.clone()), &path, e))?;
+        let pairs = crate::math::spectrum::parse_spd(&text).map_err(|(line, message)| {
+            SceneError::invalid(
+                Location::new(Arc::new(path.clone()), line as u32, 1),
+                format!(
+                    "spectrum file (read for \"{name}\" at {}): {message}",
+                    elem.loc
+                ),
+            )
+        })?;
+        Ok((name, Value::Spectrum(pairs)))
+    }
+
     /// `<include filename>`: resolves, checks for cycles, reads and merges the file.
     fn include(&mut self, elem: &Elem, parent: usize, ctx: &FileCtx) -> Result<(), SceneError> {
         let filename = Path::new(elem.require("filename")?);
@@ -690,6 +746,7 @@ impl Parser {
         let inc_ctx = FileCtx {
             file: Arc::new(path.clone()),
             doc_dir: parent_dir(&path),
+            legacy: false,
         };
         self.include_stack.push(canon);
         if !self.files.contains(&path) {
@@ -856,12 +913,16 @@ impl Parser {
             });
         }
         ctx.stack.pop();
+        let mut props = raw.props;
+        if raw.legacy {
+            super::upgrade::upgrade_object(&raw.plugin, &mut props, &mut children)?;
+        }
         Ok(Node {
             tag: raw.tag,
             plugin: raw.plugin,
             id: raw.id,
             loc: raw.loc,
-            props: raw.props,
+            props,
             children,
             search_paths: ctx.search_paths.clone(),
         })

@@ -208,18 +208,61 @@ fn point_needs_all_three_components() {
 }
 
 #[test]
-fn wavelength_spectra_load_but_are_not_colours() {
+// The expected values are pasted as Mitsuba's script printed them (9 digits).
+#[allow(clippy::excessive_precision)]
+fn wavelength_spectra_are_converted_like_mitsuba() {
+    // Expected: Mitsuba 3.9.1's own conversion of the same lists, read back
+    // with mi.traverse (reference/spectra/mitsuba_conversion.py).
     let l = load(&scene(
-        r#"<bsdf type="diffuse"><spectrum name="reflectance" value="400:0.5, 700:0.5"/></bsdf>"#,
+        r#"<bsdf type="x"><spectrum name="r" value="400:0.2, 500:0.5, 600:0.8, 700:0.3"/>
+        <spectrum name="e" value="400:1, 500:8, 600:15.6, 700:18.4"/><spectrum name="u" value="10"/></bsdf>"#,
     ))
     .unwrap();
     let p = Props::new(first(&l));
-    let e = p.rgb("reflectance", Vec3::ZERO).unwrap_err();
-    assert!(matches!(e, SceneError::BadValue { .. }));
+    let close =
+        |a: Vec3, b: Vec3| (a - b).abs().max_element() < 2e-5 * b.abs().max_element().max(1.0);
+    let r = p.rgb("r", Vec3::ZERO).unwrap();
     assert!(
-        e.to_string().contains("only RGB variants are supported"),
+        close(r, Vec3::new(0.755029976, 0.641415298, 0.32323873)),
+        "{r}"
+    );
+    let e = p.emission_rgb("e", Vec3::ZERO).unwrap();
+    assert!(close(e, Vec3::new(20.741684, 10.8156376, 3.2593801)), "{e}");
+    assert_eq!(p.rgb("u", Vec3::ZERO).unwrap(), Vec3::splat(10.0));
+    let u = p.emission_rgb("u", Vec3::ZERO).unwrap();
+    assert!(
+        close(u, Vec3::new(12.0479393, 9.48291016, 9.08916092)),
+        "{u}"
+    );
+}
+
+#[test]
+fn spectrum_files() {
+    let d = temp_dir("spd");
+    std::fs::write(d.join("a.spd"), "# comment\n400 1\n700 1\n").unwrap();
+    std::fs::write(d.join("bad.spd"), "400 1\n\n350 2\n").unwrap();
+    let xml = |f: &str| {
+        format!("<scene version=\"3.0.0\">\n<bsdf type=\"x\"><spectrum name=\"r\" filename=\"{f}\"/></bsdf></scene>")
+    };
+    std::fs::write(d.join("s.xml"), xml("a.spd")).unwrap();
+    let l = load_file(&d.join("s.xml"), &LoadOptions::default()).unwrap();
+    assert_eq!(
+        l.root.children[0].node.props[0].value,
+        Value::Spectrum(vec![(400.0, 1.0), (700.0, 1.0)])
+    );
+    std::fs::write(d.join("s.xml"), xml("bad.spd")).unwrap();
+    let e = load_file(&d.join("s.xml"), &LoadOptions::default())
+        .unwrap_err()
+        .to_string();
+    assert!(
+        e.contains("bad.spd:3:1: ") && e.contains("does not increase") && e.contains("s.xml:2:"),
         "{e}"
     );
+    std::fs::write(d.join("s.xml"), xml("none.spd")).unwrap();
+    let e = load_file(&d.join("s.xml"), &LoadOptions::default())
+        .unwrap_err()
+        .to_string();
+    assert!(e.contains("s.xml:2:") && e.contains("none.spd"), "{e}");
 }
 
 // ---------------------------------------------------------------- substitution
@@ -496,6 +539,34 @@ fn path_resolves_relative_to_the_declaring_file_then_search_paths() {
     );
 }
 
+/// Mitsuba's docs scenes (mitsuba-data `docs/scenes/include/*.xml`) write
+/// `<path value="../../common"/>` in an included file, meant from the
+/// top-level scene's folder: Mitsuba 3.9.1 falls back to its file resolver.
+#[test]
+fn path_in_an_included_file_falls_back_to_the_scene_folder() {
+    let d = temp_dir("paths_fallback");
+    std::fs::create_dir_all(d.join("scenes/include")).unwrap();
+    std::fs::create_dir_all(d.join("common")).unwrap();
+    std::fs::write(d.join("common/a.obj"), "").unwrap();
+    std::fs::write(
+        d.join("scenes/include/part.xml"),
+        r#"<scene version="3.0.0"><path value="../common"/>
+        <shape type="obj"><string name="filename" value="a.obj"/></shape></scene>"#,
+    )
+    .unwrap();
+    std::fs::write(
+        d.join("scenes/main.xml"),
+        r#"<scene version="3.0.0"><include filename="include/part.xml"/></scene>"#,
+    )
+    .unwrap();
+    let l = load_file(&d.join("scenes/main.xml"), &LoadOptions::default()).unwrap();
+    let p = Props::new(&l.root.children[0].node)
+        .path("filename")
+        .unwrap()
+        .unwrap();
+    assert!(p.ends_with("common/a.obj") && p.exists(), "{}", p.display());
+}
+
 #[test]
 fn path_element_errors() {
     expect_err(
@@ -620,10 +691,6 @@ fn bad_values() {
         (
             r#"<spectrum name="c" value="500:1, 400:2"/>"#,
             &["increasing \"wavelength:value\" pairs"],
-        ),
-        (
-            r#"<spectrum name="c" filename="a.spd"/>"#,
-            &["spectrum files are not supported"],
         ),
     ];
     for (body, parts) in cases {
@@ -775,10 +842,10 @@ fn non_finite_numbers() {
 
 #[test]
 fn versions() {
-    for ok in ["3.0.0", "2.1.0", "3.5.2"] {
+    for ok in ["3.0.0", "2.1.0", "3.5.2", "1.0.0", "0.6.0", "0.4.4"] {
         load(&format!("<scene version=\"{ok}\"/>")).unwrap();
     }
-    for bad in ["1.0.0", "0.6.0", "4.0.0", "3.0", "abc", "3.0.0.1"] {
+    for bad in ["4.0.0", "3.0", "abc", "3.0.0.1", "0.6"] {
         let e = expect_err(
             &format!("<scene version=\"{bad}\"/>"),
             1,
@@ -792,6 +859,98 @@ fn versions() {
         1,
         1,
         &["<scene> is missing its required attribute \"version\""],
+    );
+}
+
+// ---------------------------------------------------------------- 0.x upgrade
+
+/// Names and the `to_uv` matrix expected from Mitsuba's `upgrade_from_v1`
+/// rules as written in its source, worked out by hand.
+#[test]
+fn version_0x_objects_are_upgraded() {
+    let xml = r#"<scene version="0.5.0">
+    <integrator type="path"><integer name="maxDepth" value="3"/><integer name="max_depth" value="1"/></integrator>
+    <bsdf type="diffuse" id="d"><texture type="bitmap" name="diffuseReflectance">
+        <float name="uoffset" value="0.5"/><float name="vscale" value="4"/>
+    </texture></bsdf>
+    <bsdf type="dielectric" id="g"><float name="intIOR" value="1.3"/><rgb name="diffuseReflectance" value="1"/></bsdf>
+    <shape type="sphere"><transform name="toWorld"><translate x="1"/></transform><ref id="d"/></shape>
+</scene>"#;
+    let l = load(xml).unwrap();
+    let names = |n: &Node| -> Vec<String> {
+        n.props
+            .iter()
+            .map(|p| p.name.clone())
+            .chain(n.children.iter().filter_map(|c| c.name.clone()))
+            .collect()
+    };
+    let c = &l.root.children;
+    // maxDepth cannot become max_depth (taken): it stays, as in Mitsuba.
+    assert_eq!(names(&c[0].node), ["maxDepth", "max_depth"]);
+    // A named child is renamed, then diffuse_reflectance → reflectance.
+    assert_eq!(names(&c[1].node), ["reflectance"]);
+    let tex = &c[1].node.children[0].node;
+    assert_eq!(names(tex), ["to_uv"]);
+    // scale(1, 4, 1) · translate(0.5, 0, 0): (u, v) → (u + 0.5, 4 v).
+    let Value::Transform(m) = tex.props[0].value else {
+        panic!("to_uv is a transform")
+    };
+    let p = m.transform_point3(Vec3::new(0.25, 0.5, 0.0));
+    assert!((p - Vec3::new(0.75, 2.0, 0.0)).length() < 1e-6, "{p}");
+    // Only `diffuse` renames diffuse_reflectance.
+    assert_eq!(names(&c[2].node), ["int_ior", "diffuse_reflectance"]);
+    assert_eq!(names(&c[3].node), ["to_world"]);
+}
+
+#[test]
+fn an_included_file_keeps_its_own_version() {
+    let d = temp_dir("upgrade_include");
+    std::fs::write(
+        d.join("old.xml"),
+        r#"<scene version="0.6.0"><sampler type="independent"><integer name="sampleCount" value="4"/></sampler></scene>"#,
+    )
+    .unwrap();
+    std::fs::write(
+        d.join("new.xml"),
+        r#"<scene version="3.0.0"><film type="hdrfilm"><integer name="cropWidth" value="4"/></film></scene>"#,
+    )
+    .unwrap();
+    std::fs::write(
+        d.join("main.xml"),
+        r#"<scene version="3.0.0"><include filename="old.xml"/><include filename="new.xml"/>
+        <integrator type="path"><integer name="maxDepth" value="2"/></integrator></scene>"#,
+    )
+    .unwrap();
+    let l = load_file(&d.join("main.xml"), &LoadOptions::default()).unwrap();
+    let c = &l.root.children;
+    assert_eq!(c[0].node.props[0].name, "sample_count");
+    assert_eq!(c[1].node.props[0].name, "cropWidth");
+    assert_eq!(c[2].node.props[0].name, "maxDepth");
+    // And the other way round: a 0.x file including a 3.x one.
+    std::fs::write(
+        d.join("main_old.xml"),
+        r#"<scene version="0.5.0"><include filename="new.xml"/><integrator type="path"><integer name="maxDepth" value="2"/></integrator></scene>"#,
+    )
+    .unwrap();
+    let l = load_file(&d.join("main_old.xml"), &LoadOptions::default()).unwrap();
+    assert_eq!(l.root.children[0].node.props[0].name, "cropWidth");
+    assert_eq!(l.root.children[1].node.props[0].name, "max_depth");
+}
+
+#[test]
+fn version_0x_uv_parameter_errors() {
+    let xml = "<scene version=\"0.5.0\">\n<texture type=\"checkerboard\">\n<string name=\"uscale\" value=\"x\"/></texture></scene>";
+    let e = load(xml).unwrap_err().to_string();
+    assert!(
+        e.starts_with("test.xml:3:1: ") && e.contains("\"uscale\"") && e.contains("float"),
+        "{e}"
+    );
+    let xml = "<scene version=\"0.5.0\">\n<texture type=\"checkerboard\">\n<float name=\"uscale\" value=\"2\"/><transform name=\"toUV\"><scale x=\"2\"/></transform></texture></scene>";
+    // toUV becomes to_uv by rule 1, then uscale collides with it.
+    let e = load(xml).unwrap_err().to_string();
+    assert!(
+        e.starts_with("test.xml:3:1: ") && e.contains("also given"),
+        "{e}"
     );
 }
 
