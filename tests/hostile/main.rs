@@ -9,6 +9,7 @@ mod common;
 mod glb;
 mod gltf;
 mod images;
+mod instance;
 mod obj;
 mod options;
 mod ply;

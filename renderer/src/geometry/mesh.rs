@@ -198,6 +198,52 @@ impl TriangleMesh {
         Ok(self)
     }
 
+    /// A copy of this (finalized, world-space) mesh moved by `m`: positions
+    /// by `m`, vertex normals by its inverse transpose, tangents by `m`
+    /// (their handedness follows the sign of `m`'s determinant), the area
+    /// distribution rebuilt. What an `instance` makes of a shape group's
+    /// mesh; `None` if a moved position is not finite.
+    pub fn transformed(&self, m: Mat4) -> Option<Self> {
+        let mut out = self.clone();
+        for p in out.positions.iter_mut() {
+            *p = m.transform_point3(*p);
+            if !p.is_finite() {
+                return None;
+            }
+        }
+        if let Some(normals) = &mut out.normals {
+            let normal_matrix = m.inverse().transpose();
+            for n in normals.iter_mut() {
+                *n = normal_matrix.transform_vector3(*n).normalize_or_zero();
+            }
+        }
+        if let Some(t) = &mut out.tangents {
+            let sign = if glam::Mat3::from_mat4(m).determinant() < 0.0 {
+                -1.0
+            } else {
+                1.0
+            };
+            for t in t.iter_mut() {
+                *t = m
+                    .transform_vector3(t.truncate())
+                    .normalize_or_zero()
+                    .extend(t.w * sign);
+            }
+        }
+        let mut acc = 0.0f32;
+        out.area_cdf = out
+            .indices
+            .iter()
+            .map(|t| {
+                let [a, b, c] = t.map(|i| out.positions[i as usize]);
+                acc += 0.5 * (b - a).cross(c - a).length();
+                acc
+            })
+            .collect();
+        out.area_total = acc;
+        Some(out)
+    }
+
     /// Vertex normals as the sum of adjacent face normals weighted by the
     /// interior angle at that corner (Thürmer and Wüthrich 1998; Mitsuba
     /// `Mesh::recompute_vertex_normals`).

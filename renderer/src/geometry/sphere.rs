@@ -26,7 +26,7 @@ use std::f32::consts::PI;
 
 /// Whether `m` is a rotation, uniform scale and translation (what an
 /// analytic sphere can represent).
-fn is_similarity(m: Mat4) -> bool {
+pub(crate) fn is_similarity(m: Mat4) -> bool {
     let a = m.transform_vector3(Vec3::X);
     let b = m.transform_vector3(Vec3::Y);
     let c = m.transform_vector3(Vec3::Z);

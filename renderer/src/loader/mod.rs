@@ -11,9 +11,11 @@
 
 mod bsdf;
 mod emitter;
+mod instance;
 mod integrator;
 mod sensor;
 mod shape;
+mod shapegroup;
 mod texture;
 
 pub(crate) use bsdf::nested_bsdfs;
@@ -110,6 +112,8 @@ pub(crate) struct Builder {
     /// location: an area emitter lights one shape only (Mitsuba 3.9.1:
     /// "An endpoint can be only be attached to a single shape").
     pub(crate) area_owners: HashMap<*const Node, crate::xml::Location>,
+    /// Each `shapegroup` node, built once.
+    pub(crate) groups: HashMap<*const Node, Arc<shapegroup::ShapeGroup>>,
 }
 
 impl Builder {
@@ -217,6 +221,7 @@ fn build(xml: xml::LoadedXml, start: Instant, sensor: usize) -> Result<LoadedSce
         emitters: Vec::new(),
         environment: None,
         area_owners: HashMap::new(),
+        groups: HashMap::new(),
     };
     let props = Props::new(root);
     let integrators = props.children_of("integrator");
@@ -252,7 +257,9 @@ fn build(xml: xml::LoadedXml, start: Instant, sensor: usize) -> Result<LoadedSce
         built.push(sensor::build(&mut b, n)?);
     }
     let sensor = built.swap_remove(sensor);
-    for n in props.children_of("shape") {
+    let shapes = props.children_of("shape");
+    instance::check_total(&mut b, &shapes)?;
+    for n in shapes {
         shape::build(&mut b, n)?;
     }
     for n in props.children_of("emitter") {
@@ -285,7 +292,20 @@ fn build(xml: xml::LoadedXml, start: Instant, sensor: usize) -> Result<LoadedSce
     for n in props.children_of("texture") {
         texture::build(&mut b, n)?;
     }
-    for tag in ["film", "sampler", "rfilter"] {
+    // Mitsuba 3.9.1 builds a top-level <sampler> (an unknown plugin or
+    // parameter is an error) and then ignores it: each sensor keeps its
+    // own (measured: a top-level stratified sampler of 9 spp left the
+    // sensor's default independent sampler of 4 spp). So do we, with a warning.
+    for n in props.children_of("sampler") {
+        sensor::sampler(&mut b, n)?;
+        b.warnings.push(Warning {
+            loc: n.loc.clone(),
+            message: "a <sampler> outside the <sensor> is ignored (as Mitsuba does): \
+                      the sensor's own sampler is used (default: independent, 4 spp)"
+                .to_string(),
+        });
+    }
+    for tag in ["film", "rfilter"] {
         if let Some(n) = props.children_of(tag).first() {
             return Err(SceneError::invalid(
                 n.loc.clone(),

@@ -124,9 +124,45 @@ pub(crate) fn rfilter(b: &mut Builder, node: &Node) -> Result<Filter, SceneError
     Ok(f)
 }
 
-fn sampler(b: &mut Builder, node: &Node) -> Result<SamplerSettings, SceneError> {
+pub(crate) fn sampler(b: &mut Builder, node: &Node) -> Result<SamplerSettings, SceneError> {
     let p = Props::new(node);
     let s = SamplerSettings::from_props(&p, &mut b.warnings)?;
     p.finish(&[], &mut b.warnings)?;
     Ok(s)
+}
+
+#[cfg(test)]
+mod tests {
+    use std::path::Path;
+
+    fn load(body: &str) -> Result<crate::loader::LoadedScene, crate::error::SceneError> {
+        let text = format!(
+            "<scene version=\"3.0.0\">\n<sensor type=\"perspective\"><film type=\"hdrfilm\"><integer name=\"width\" value=\"4\"/><integer name=\"height\" value=\"4\"/></film></sensor>\n{body}\n</scene>"
+        );
+        crate::loader::load_scene_str(&text, Path::new("test.xml"), &[])
+    }
+
+    /// A top-level `<sampler>` is built (so its errors are reported) and
+    /// ignored, as Mitsuba 3.9.1 does (measured: a top-level stratified
+    /// sampler of 9 spp leaves the sensor's default independent 4 spp).
+    #[test]
+    fn a_top_level_sampler_is_checked_and_ignored() {
+        let l = load(
+            "<sampler type=\"stratified\"><integer name=\"sample_count\" value=\"9\"/></sampler>",
+        )
+        .unwrap();
+        assert_eq!(l.scene.sampler.spp, 4);
+        assert_eq!(
+            l.scene.sampler.kind,
+            crate::sampler::SamplerKind::Independent
+        );
+        assert_eq!(l.warnings.len(), 1);
+        let w = l.warnings[0].to_string();
+        assert!(w.contains("test.xml:3:1") && w.contains("ignored"), "{w}");
+        let e =
+            load("<sampler type=\"independent\"><integer name=\"bogus\" value=\"1\"/></sampler>")
+                .err()
+                .expect("an unknown parameter");
+        assert!(e.to_string().contains("bogus"), "{e}");
+    }
 }

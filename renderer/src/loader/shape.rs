@@ -4,7 +4,8 @@
 //! `rectangle`, `cube`, `disk` and `sphere`); the family reads what they
 //! share: `to_world`, `flip_normals`, an optional nested `<bsdf>`
 //! (default: diffuse 0.5, or black when the shape emits) and
-//! `<emitter type="area">`.
+//! `<emitter type="area">`. `shapegroup` and `instance` are dispatched to
+//! their own files ([`super::shapegroup`], [`super::instance`]).
 
 use super::{emitter, lookup, Builder};
 use crate::bsdf::{DiffuseMaterial, Material};
@@ -37,7 +38,7 @@ const PLUGINS: &[(&str, Constructor)] = &[
 
 /// Refuses a shape reaching farther than [`crate::accel::MAX_COORDINATE`]
 /// from the origin in world space.
-fn check_extent(shape: &Shape, node: &Node) -> Result<(), SceneError> {
+pub(crate) fn check_extent(shape: &Shape, node: &Node) -> Result<(), SceneError> {
     let max = crate::accel::MAX_COORDINATE;
     for prim in 0..shape.primitive_count() {
         let (lo, hi) = shape.primitive_bounds(prim);
@@ -55,12 +56,42 @@ fn check_extent(shape: &Shape, node: &Node) -> Result<(), SceneError> {
     Ok(())
 }
 
-/// Builds the `<shape>` `node` with its BSDF and area emitter.
+/// Builds the `<shape>` `node` with its BSDF and area emitter and adds it
+/// to the scene; a `shapegroup` is built (and checked) but adds nothing,
+/// an `instance` adds its group's shapes.
 pub(crate) fn build(b: &mut Builder, node: &Node) -> Result<(), SceneError> {
+    match node.plugin.as_str() {
+        "shapegroup" => super::shapegroup::build(b, node).map(|_| ()),
+        "instance" => super::instance::build(b, node),
+        _ => {
+            let (shape, info) = build_one(b, node)?;
+            b.shapes.push(shape);
+            b.shape_info.push(info);
+            Ok(())
+        }
+    }
+}
+
+/// Builds the ordinary (not `shapegroup` or `instance`) `<shape>` `node`
+/// with its BSDF and area emitter, without adding it to the scene; an area
+/// emitter is given the index the shape gets when it is pushed next.
+pub(crate) fn build_one(b: &mut Builder, node: &Node) -> Result<(Shape, ShapeInfo), SceneError> {
     let p = Props::new(node);
     let to_world = p.transform("to_world")?;
     let flip = p.bool("flip_normals", false)?;
-    let construct = lookup(PLUGINS, node, "shape")?;
+    let construct = lookup(PLUGINS, node, "shape").map_err(|e| match e {
+        SceneError::UnknownPlugin { .. } => SceneError::unknown_plugin(
+            node.loc.clone(),
+            "shape",
+            node.plugin.clone(),
+            &PLUGINS
+                .iter()
+                .map(|(n, _)| *n)
+                .chain(["shapegroup", "instance"])
+                .collect::<Vec<_>>(),
+        ),
+        e => e,
+    })?;
     let shape = construct(&p, to_world, flip)?;
     check_extent(&shape, node)?;
     let bsdfs = p.children_of("bsdf");
@@ -111,7 +142,5 @@ pub(crate) fn build(b: &mut Builder, node: &Node) -> Result<(), SceneError> {
         }
     };
     p.finish(&[], &mut b.warnings)?;
-    b.shapes.push(shape);
-    b.shape_info.push(ShapeInfo { material, emitter });
-    Ok(())
+    Ok((shape, ShapeInfo { material, emitter }))
 }

@@ -69,10 +69,14 @@ pub(crate) fn tokenize(text: &str) -> Vec<&str> {
         .collect()
 }
 
-/// Parses a float as Mitsuba does; `name` and `loc` are for the error.
+/// Parses a float as Mitsuba 3.9.1 does (measured with its parser): white
+/// space around the number is skipped, then one optional `+`, then what
+/// `from_chars` reads (so `+-1` is −1, as in Mitsuba, while `+ 1`, `++1`,
+/// `-+1` and a lone `+` are errors); `name` and `loc` are for the error.
 pub(crate) fn parse_float(text: &str, name: &str, loc: &Location) -> Result<f64, SceneError> {
     let bad = || SceneError::bad_value(loc.clone(), name, text, "a floating-point number");
-    let trimmed = text.trim_end_matches([' ', '\t']);
+    let trimmed = text.trim_matches([' ', '\t', '\n', '\r']);
+    let trimmed = trimmed.strip_prefix('+').unwrap_or(trimmed);
     let starts_ok = trimmed.starts_with(|c: char| c.is_ascii_digit() || c == '-' || c == '.')
         || trimmed.starts_with(['i', 'I', 'n', 'N']);
     if !starts_ok {
@@ -189,10 +193,22 @@ mod tests {
             ("5.", 5.0),
             ("2 ", 2.0),
             ("-.25", -0.25),
+            // Accepted by Mitsuba 3.9.1 (measured: a sphere radius written
+            // so loads with that radius, a `+` also in translate and rgb lists).
+            ("+0.3", 0.3),
+            (" +0.5 ", 0.5),
+            (" 1", 1.0),
+            ("\t1", 1.0),
+            ("+1e+1", 10.0),
+            ("+.5", 0.5),
+            ("+-1", -1.0),
         ] {
             assert_eq!(parse_float(s, "x", &loc()).unwrap(), v, "{s}");
         }
-        for s in ["abc", "", " 1", "+1", "1x", "1,5", "0x10"] {
+        // Refused by Mitsuba 3.9.1 too ("could not parse floating point value").
+        for s in [
+            "abc", "", "1x", "1,5", "0x10", "+ 1", "++1", "-+1", "+", "+.", "+0x10",
+        ] {
             let e = parse_float(s, "x", &loc()).unwrap_err();
             assert!(matches!(e, SceneError::BadValue { .. }), "{s}: {e}");
             assert!(
