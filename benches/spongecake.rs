@@ -2,7 +2,7 @@
 //! and `sample`, for one fibre layer, two layers and flyaway + two layers,
 //! with the default lobe, ASGGX, and the random walk (quality mode).
 //!
-//! Run with `cargo bench -p renderer --bench spongecake`. Each figure is the
+//! Run with `cargo bench --bench spongecake`. Each figure is the
 //! fastest of five rounds (the build machine is shared).
 
 use glam::{Vec2, Vec3};
