@@ -92,6 +92,10 @@ impl WrapperPlugin for BlendBsdf {
         }))
     }
 
+    fn stochastic(&self) -> bool {
+        self.first.stochastic() || self.second.stochastic()
+    }
+
     fn lobes(&self) -> BsdfFlags {
         self.first.lobes().union(self.second.lobes())
     }

@@ -96,6 +96,10 @@ impl WrapperPlugin for BumpMap {
         .add_to(tree, hit, &self.nested)
     }
 
+    fn stochastic(&self) -> bool {
+        self.nested.stochastic()
+    }
+
     fn lobes(&self) -> BsdfFlags {
         self.nested.lobes()
     }

@@ -62,10 +62,10 @@
 //! | `flyaway_alpha` | float ∈ (0, 1] | 0.2 | roughness of the flyaway flakes |
 //! | `flyaway_thickness` | float ≥ 0 | 1 | optical thickness `T_f` at full coverage |
 //! | `flyaway_albedo` | rgb | the yarn's | flyaway albedo (default: the albedo of the yarn beneath) |
-//! | `diffuse_reflectance` | rgb ∈ [0, 1] | 0 | `k_dR` of the yarn diffuse lobe (0 with `diffuse_transmittance` 0: no lobe) |
-//! | `diffuse_transmittance` | rgb ∈ [0, 1] | 0 | `k_dT`, its transmission albedo |
+//! | `diffuse_reflectance` | rgb ∈ [0, 1] | 0 | `k_dR` of the yarn diffuse lobe (0 with `diffuse_transmittance` 0: no lobe): the fraction of the energy the flakes absorb that it reflects |
+//! | `diffuse_transmittance` | rgb ∈ [0, 1], `k_dR + k_dT ≤ 1` | 0 | `k_dT`, the fraction it transmits |
 //! | `normal_weight` | float ∈ [0, 1] | 0.5 | `w_n`: how much the yarn normal shapes the diffuse lobe |
-//! | `multiple` | string | `lobe` | multiple scattering: `lobe`, `asggx`, `walk`, `none` |
+//! | `multiple` | string | `lobe` | multiple scattering: `lobe`, `walk`, `none` (`asggx` is refused: its per-layer `ms_*` parameters cannot be set on yarn layers) |
 //! | `walks` | integer ≥ 1 | 1 | random walks per eval (`multiple = walk`) |
 //! | `unscattered_transmission` | boolean | true | delta lobe of light passing unscattered |
 //! | `seed` | integer ≥ 0 | 0 | seed of the sliding and flyaway noise |
@@ -101,8 +101,8 @@
 //! the diffuse lobe of the fabric papers in its **reciprocal** form
 //! (`docs/spongecake.md` §6):
 //!
-//! `f_d = (k_d/π)·[(1 − w_n) + w_n·sqrt(Q(ωi)·Q(ωo))]`,
-//! `Q(ω) = max(0, sgn(μ)·ω·n_vis(ω)) / max(1e-4, |μ|)`,
+//! `f_d|μi| = (k_d/π)·(1 − A)·(1 − τ(ωo))(1 − τ(ωi))·[(1 − w_n) + w_n·h(ωo)·h(ωi)]·|μi|`,
+//! `h(ω) = min(1, sqrt(Q(ω)))`, `Q(ω) = max(0, sgn(μ)·ω·n_vis(ω)) / |μ|`,
 //!
 //! with `k_d = k_dR` for reflection and `k_dT` for transmission, `w_n` the
 //! normal weight and `n_vis(ω)` the normal of the yarn seen from ω's side (the
@@ -110,6 +110,19 @@
 //! the face yarn). This is where the **yarn normal** enters the shading; the
 //! slab itself stays along the mesh normal. Where there is no yarn (a hole)
 //! the lobe is absent.
+//!
+//! **Energy.** The lobe takes only the energy SpongeCake leaves: `τ(ω)` is the
+//! stack's unscattered transmittance and `A` (per channel) the largest flake
+//! albedo of its layers. Light that meets a flake at all (`1 − τ(ωo)`) keeps
+//! at most `A` of its energy at that first scattering, so SpongeCake's
+//! albedo is at most `τ(ωo) + A(1 − τ(ωo))` and at least `(1 − A)(1 − τ(ωo))`
+//! is absorbed; the diffuse lobe returns a fraction `k_d` of that share. As
+//! `(1 − τ)·h ≤ 1`, its albedo is at most `(k_dR + k_dT)(1 − A)(1 − τ(ωo))`
+//! (the loader asks `k_dR + k_dT ≤ 1`), so SpongeCake plus the lobe never
+//! exceeds 1 where SpongeCake alone does not, at every incidence down to
+//! grazing (`h` is bounded where the original `Q` grows as `1/|μ|`). The
+//! product form is reciprocal. With the yarn normal along `z`, `h = 1` and
+//! the lobe is Lambertian.
 //!
 //! Sampling: the diffuse lobe is chosen with probability
 //! `P_d = lum(k_dR + k_dT) / (lum(k_dR + k_dT) + 1)`, then the reflection side
@@ -326,8 +339,23 @@ impl FabricMaterial {
 impl BsdfPlugin for FabricMaterial {
     #[inline]
     fn at(&self, si: &SurfaceInteraction) -> AnyBsdf {
+        self.at_seeded(si, 0)
+    }
+
+    fn stochastic(&self) -> bool {
+        matches!(
+            self.options.multiple,
+            crate::bsdf::spongecake::MultipleScattering::RandomWalk { .. }
+        )
+    }
+
+    #[inline]
+    fn at_seeded(&self, si: &SurfaceInteraction, seed: u64) -> AnyBsdf {
         match self.bsdf(si.uv) {
-            Ok(b) => AnyBsdf::Fabric(b),
+            Ok(mut b) => {
+                b.cake = b.cake.with_seed(seed);
+                AnyBsdf::Fabric(b)
+            }
             // Parameters are validated at load time; unreachable in practice.
             Err(_) => AnyBsdf::Diffuse(Diffuse {
                 reflectance: Rgb::ZERO,
@@ -364,27 +392,36 @@ pub struct YarnDiffuse {
 }
 
 impl YarnDiffuse {
+    /// `h(ω) = min(1, sqrt(Q(ω)))`: 0 where the visible yarn faces away,
+    /// 1 where it faces `ω` at least as much as the mesh normal does.
     #[inline]
-    fn q(&self, w: Vec3) -> f32 {
+    fn h(&self, w: Vec3) -> f32 {
         let (n, s) = if w.z > 0.0 {
             (self.n_top, 1.0)
         } else {
             (self.n_bottom, -1.0)
         };
-        (s * w.dot(n)).max(0.0) / w.z.abs().max(1e-4)
+        let c = (s * w.dot(n)).max(0.0);
+        let mu = w.z.abs();
+        if c >= mu {
+            1.0
+        } else {
+            (c / mu).sqrt()
+        }
     }
 
-    /// `f_d·|μi|`.
+    /// `f_d·|μi|` given `left(ω) = sqrt(1 − A)·(1 − τ(ω))` for `ωo` and `ωi`
+    /// ([`FabricBsdf::left`]; the module docs derive the energy bound).
     #[inline]
-    pub fn eval(&self, wo: Vec3, wi: Vec3) -> Rgb {
+    pub fn eval(&self, wo: Vec3, wi: Vec3, left_o: Rgb, left_i: Rgb) -> Rgb {
         let k = if wo.z * wi.z > 0.0 {
             self.reflectance
         } else {
             self.transmittance
         };
         let w = self.normal_weight;
-        let shape = (1.0 - w) + w * (self.q(wo) * self.q(wi)).sqrt();
-        k * (FRAC_1_PI * shape * wi.z.abs())
+        let shape = (1.0 - w) + w * self.h(wo) * self.h(wi);
+        k * left_o * left_i * (FRAC_1_PI * shape * wi.z.abs())
     }
 
     /// Probability of sampling the reflection side.
@@ -435,6 +472,21 @@ pub struct FabricBsdf {
 }
 
 impl FabricBsdf {
+    /// `sqrt(1 − A)·(1 − τ(ω))` (`A` the largest flake albedo per channel, `τ`
+    /// the unscattered transmittance): the diffuse lobe is the product of
+    /// this factor for `ωo` and `ωi`, so its albedo is at most `k_d(1 − A)(1 −
+    /// τ(ωo))`, within what SpongeCake absorbs (module docs).
+    #[inline]
+    pub fn left(&self, w: Vec3) -> Rgb {
+        let a = self
+            .cake
+            .layers()
+            .iter()
+            .fold(Rgb::ZERO, |m, l| m.max(l.albedo));
+        let keep = Rgb::ONE - a.min(Rgb::ONE);
+        Rgb::new(keep.x.sqrt(), keep.y.sqrt(), keep.z.sqrt()) * (1.0 - self.cake.transmittance(w))
+    }
+
     #[inline]
     fn diffuse_prob(&self) -> f32 {
         self.diffuse.map_or(0.0, |d| {
@@ -458,7 +510,9 @@ impl Bsdf for FabricBsdf {
     fn eval(&self, wo: Vec3, wi: Vec3) -> Rgb {
         let f = self.cake.eval(wo, wi);
         match &self.diffuse {
-            Some(d) if wo.z.abs() >= 1e-7 && wi.z.abs() >= 1e-7 => f + d.eval(wo, wi),
+            Some(d) if wo.z.abs() >= 1e-7 && wi.z.abs() >= 1e-7 => {
+                f + d.eval(wo, wi, self.left(wo), self.left(wi))
+            }
             _ => f,
         }
     }
@@ -580,7 +634,7 @@ mod tests {
         assert_eq!(plain.pdf(wo, wi), b.cake.pdf(wo, wi));
         let d = b.diffuse.unwrap();
         assert!(
-            (b.eval(wo, wi) - b.cake.eval(wo, wi) - d.eval(wo, wi))
+            (b.eval(wo, wi) - b.cake.eval(wo, wi) - d.eval(wo, wi, b.left(wo), b.left(wi)))
                 .abs()
                 .max_element()
                 < 1e-6
@@ -590,7 +644,13 @@ mod tests {
             n_top: Vec3::Z,
             ..d
         };
-        assert!((turned.eval(wo, wi) - d.eval(wo, wi)).abs().max_element() > 1e-3);
+        let (lo, li) = (b.left(wo), b.left(wi));
+        assert!(
+            (turned.eval(wo, wi, lo, li) - d.eval(wo, wi, lo, li))
+                .abs()
+                .max_element()
+                > 1e-3
+        );
     }
 
     /// The chi-square test above can fail: the same sampler judged against a
@@ -610,5 +670,118 @@ mod tests {
         let wo = Vec3::new(0.3, 0.0, 0.9).normalize();
         let r = Chi2Test::new(300_000, 77).run(&wrong, wo);
         assert!(!r.passes(0.01, 1), "{r:?}");
+    }
+
+    /// `∫ f|μi| dωi` of `f` over the sphere by the midpoint rule on a grid
+    /// uniform in `cos θ` and `φ` (cells of equal solid angle).
+    fn grid_albedo(f: impl Fn(Vec3) -> Rgb) -> Rgb {
+        let (nc, np) = (400, 64);
+        let mut sum = Rgb::ZERO;
+        for i in 0..nc {
+            let c = -1.0 + 2.0 * (i as f32 + 0.5) / nc as f32;
+            let s = (1.0 - c * c).sqrt();
+            for j in 0..np {
+                let phi = std::f32::consts::TAU * (j as f32 + 0.5) / np as f32;
+                sum += f(Vec3::new(s * phi.cos(), s * phi.sin(), c));
+            }
+        }
+        sum * (4.0 * std::f32::consts::PI / (nc * np) as f32)
+    }
+
+    /// The diffuse lobe stays bounded down to `μo = 0.001` (the reciprocal
+    /// `sqrt(Q(ωo)Q(ωi))` form grew as `1/sqrt(μo)`) and takes only the
+    /// energy SpongeCake leaves: its albedo is at most
+    /// `(k_dR + k_dT)(1 − A)(1 − τ(ωo))`, with yarn normals tilted toward and
+    /// away from `ωo`.
+    #[test]
+    fn diffuse_lobe_is_bounded_at_grazing_and_takes_what_spongecake_leaves() {
+        let base = bsdf();
+        let a_max = Rgb::new(0.8, 0.6, 0.6);
+        for (n_top, n_bottom) in [
+            (Vec3::Z, -Vec3::Z),
+            (
+                Vec3::new(0.8, 0.1, 0.6).normalize(),
+                Vec3::new(-0.3, 0.5, 0.8).normalize(),
+            ),
+            (
+                Vec3::new(-0.95, 0.0, 0.3).normalize(),
+                Vec3::new(0.9, 0.2, 0.2).normalize(),
+            ),
+        ] {
+            let b = FabricBsdf {
+                diffuse: Some(YarnDiffuse {
+                    reflectance: Rgb::new(0.7, 0.5, 0.9),
+                    transmittance: Rgb::new(0.3, 0.5, 0.1),
+                    normal_weight: 1.0,
+                    n_top,
+                    n_bottom,
+                }),
+                ..base
+            };
+            let d = b.diffuse.unwrap();
+            for mu in [1.0f32, 0.5, 0.1, 0.01, 0.001] {
+                for (phi, side) in [(0.0f32, 1.0f32), (3.1, 1.0), (1.2, -1.0), (4.0, -1.0)] {
+                    let s = (1.0 - mu * mu).sqrt();
+                    let wo = Vec3::new(s * phi.cos(), s * phi.sin(), side * mu);
+                    let lo = b.left(wo);
+                    let a = grid_albedo(|wi| d.eval(wo, wi, lo, b.left(wi)));
+                    let bound = (Rgb::ONE - a_max) * (1.0 - b.cake.transmittance(wo));
+                    assert!(
+                        (a - bound).max_element() <= 1e-3,
+                        "normal {n_top}, wo {wo}: albedo {a} > bound {bound}"
+                    );
+                }
+            }
+        }
+        // With the yarn normal along z it is Lambertian: f_d|μi| = k_d·left_o·left_i·|μi|/π
+        let flat = YarnDiffuse {
+            n_top: Vec3::Z,
+            n_bottom: -Vec3::Z,
+            normal_weight: 1.0,
+            ..base.diffuse.unwrap()
+        };
+        let (wo, wi) = (
+            Vec3::new(0.999, 0.0, 0.001).normalize(),
+            Vec3::new(0.3, 0.4, 0.2).normalize(),
+        );
+        let got = flat.eval(wo, wi, Rgb::ONE, Rgb::ONE);
+        let want = flat.reflectance * (wi.z / std::f32::consts::PI);
+        assert!((got - want).abs().max_element() < 1e-6, "{got} vs {want}");
+    }
+
+    /// SpongeCake (walk, exact) plus the diffuse lobe with `k_dR + k_dT = 1`:
+    /// a furnace over the sphere of incidences never exceeds 1, down to grazing.
+    #[test]
+    fn fabric_bsdf_with_the_diffuse_lobe_never_exceeds_an_albedo_of_one() {
+        let cake = SpongeCake::new(
+            [
+                Layer::fiber(Vec3::new(0.9, 0.2, 0.3), 0.3, 1.5, Rgb::new(0.95, 0.6, 0.3)).unwrap(),
+                Layer::fiber(Vec3::new(-0.1, 1.0, -0.2), 0.4, 1.0, Rgb::splat(0.9)).unwrap(),
+            ],
+            Options {
+                multiple: crate::bsdf::spongecake::MultipleScattering::RandomWalk { walks: 1 },
+                unscattered_transmission: true,
+            },
+        )
+        .unwrap();
+        let b = FabricBsdf {
+            cake,
+            diffuse: Some(YarnDiffuse {
+                reflectance: Rgb::splat(0.7),
+                transmittance: Rgb::splat(0.3),
+                normal_weight: 0.8,
+                n_top: Vec3::new(0.6, 0.1, 0.8).normalize(),
+                n_bottom: Vec3::new(-0.2, 0.3, 0.9).normalize(),
+            }),
+        };
+        for (i, mu) in [1.0f32, 0.6, 0.2, 0.05, 0.01, 0.001, -0.3, -0.01]
+            .into_iter()
+            .enumerate()
+        {
+            let s = (1.0 - mu * mu).sqrt();
+            let phi = i as f32 * 1.3;
+            let wo = Vec3::new(s * phi.cos(), s * phi.sin(), mu);
+            checks::check_energy(&b, wo, 90 + i as u64, 100_000).unwrap();
+        }
     }
 }

@@ -55,6 +55,10 @@ impl WrapperPlugin for Mask {
         tree.wrapper(Wrapper::Mask(MaskNode { opacity, nested }))
     }
 
+    fn stochastic(&self) -> bool {
+        self.nested.stochastic()
+    }
+
     fn lobes(&self) -> BsdfFlags {
         self.nested.lobes().union(BsdfFlags::NULL)
     }

@@ -162,6 +162,18 @@ pub trait BsdfPlugin {
     /// The plain BSDF at hit `si` (textures evaluated at `si.uv`), in the
     /// local shading frame.
     fn at(&self, si: &SurfaceInteraction) -> AnyBsdf;
+    /// The plain BSDF at hit `si` for one sample: BSDFs whose `eval` is
+    /// stochastic ([`BsdfPlugin::stochastic`]) draw their random numbers
+    /// from `seed`; the others ignore it.
+    fn at_seeded(&self, si: &SurfaceInteraction, seed: u64) -> AnyBsdf {
+        let _ = seed;
+        self.at(si)
+    }
+    /// Whether `eval` is a stochastic estimate that needs a per-sample seed
+    /// (SpongeCake's random walk); false unless a plugin says so.
+    fn stochastic(&self) -> bool {
+        false
+    }
     /// The lobes [`BsdfPlugin::at`] can produce (for load-time checks, as
     /// Mitsuba's `flags()`).
     fn lobes(&self) -> BsdfFlags;
@@ -172,6 +184,8 @@ pub trait BsdfPlugin {
 pub trait WrapperPlugin {
     /// Adds this wrapper's subtree for `hit`; returns the subtree's root.
     fn add_to(&self, tree: &mut HitTree, hit: Hit) -> NodeRef;
+    /// Whether a nested material is [`Material::stochastic`].
+    fn stochastic(&self) -> bool;
     /// The union of the lobes of the subtree (Mitsuba's `flags()`).
     fn lobes(&self) -> BsdfFlags;
 }
@@ -235,8 +249,17 @@ macro_rules! bsdf_family {
             /// Adds this material's subtree for `hit` to `tree`.
             pub(crate) fn add_to(&self, tree: &mut HitTree, hit: Hit) -> NodeRef {
                 match self {
-                    $( Material::$Var(m) => tree.leaf(m.at(hit.si), hit.frame), )*
+                    $( Material::$Var(m) => tree.leaf(m.at_seeded(hit.si, hit.seed), hit.frame), )*
                     $( Material::$WVar(w) => w.add_to(tree, hit), )*
+                }
+            }
+
+            /// Whether this material's BSDF has a stochastic `eval` that
+            /// needs a per-sample seed ([`Material::bsdf_seeded`]).
+            pub fn stochastic(&self) -> bool {
+                match self {
+                    $( Material::$Var(m) => BsdfPlugin::stochastic(m), )*
+                    $( Material::$WVar(w) => WrapperPlugin::stochastic(w), )*
                 }
             }
 

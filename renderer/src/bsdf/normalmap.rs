@@ -94,6 +94,10 @@ impl WrapperPlugin for NormalMap {
         )
     }
 
+    fn stochastic(&self) -> bool {
+        self.nested.stochastic()
+    }
+
     fn lobes(&self) -> BsdfFlags {
         self.nested.lobes()
     }

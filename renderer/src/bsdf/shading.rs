@@ -44,6 +44,10 @@ pub struct Hit<'a> {
     pub wo: Vec3,
     /// The frame the subtree lives in.
     pub frame: HitFrame,
+    /// The per-sample seed of BSDFs whose `eval` is stochastic (the random
+    /// walk of SpongeCake): drawn from the sampler by the integrator
+    /// ([`crate::sampler::Sampler::next_seed`]), 0 when none was drawn.
+    pub seed: u64,
 }
 
 impl Hit<'_> {
@@ -217,13 +221,29 @@ impl ShadingBsdf {
 
 impl Material {
     /// Builds the BSDF at a hit; `wo` is the world direction toward the viewer.
+    /// A stochastic BSDF ([`Material::stochastic`]) gets seed 0: use
+    /// [`Material::bsdf_seeded`] where samples must be independent.
     pub fn bsdf(&self, si: &SurfaceInteraction, wo: Vec3) -> ShadingBsdf {
+        self.bsdf_seeded(si, wo, 0)
+    }
+
+    /// Builds the BSDF at a hit with the per-sample `seed` of the BSDFs whose
+    /// `eval` is stochastic (mixed with the directions they are evaluated at).
+    pub fn bsdf_seeded(&self, si: &SurfaceInteraction, wo: Vec3, seed: u64) -> ShadingBsdf {
         let mut tree = HitTree::default();
         let frame = HitFrame {
             frame: si.sh_frame,
             flipped: false,
         };
-        let root = self.add_to(&mut tree, Hit { si, wo, frame });
+        let root = self.add_to(
+            &mut tree,
+            Hit {
+                si,
+                wo,
+                frame,
+                seed,
+            },
+        );
         ShadingBsdf { tree, root }
     }
 }

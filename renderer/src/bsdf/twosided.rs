@@ -94,6 +94,10 @@ impl WrapperPlugin for TwoSided {
         }
     }
 
+    fn stochastic(&self) -> bool {
+        self.front.stochastic() || self.back.as_ref().is_some_and(|b| b.stochastic())
+    }
+
     fn lobes(&self) -> BsdfFlags {
         let f = self.front.lobes();
         self.back.as_ref().map_or(f, |b| f.union(b.lobes()))

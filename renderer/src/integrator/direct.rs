@@ -111,8 +111,13 @@ impl Direct {
                 result += em.eval_surface(&si, wo);
             }
         }
-        let bsdf =
-            scene.materials[scene.shape_info[si.shape as usize].material as usize].bsdf(&si, wo);
+        let material = &scene.materials[scene.shape_info[si.shape as usize].material as usize];
+        let seed = if material.stochastic() {
+            sampler.next_seed()
+        } else {
+            0
+        };
+        let bsdf = material.bsdf_seeded(&si, wo, seed);
         if bsdf.flags().has(BsdfFlags::SMOOTH) {
             for _ in 0..self.emitter_samples {
                 if let Some((ds, em_weight)) =

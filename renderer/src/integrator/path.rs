@@ -165,8 +165,13 @@ impl Path {
                 break;
             }
             let wo = -ray.d;
-            let bsdf = scene.materials[scene.shape_info[si.shape as usize].material as usize]
-                .bsdf(&si, wo);
+            let material = &scene.materials[scene.shape_info[si.shape as usize].material as usize];
+            let seed = if material.stochastic() {
+                sampler.next_seed()
+            } else {
+                0
+            };
+            let bsdf = material.bsdf_seeded(&si, wo, seed);
             // Emitter sampling, through at most as many surfaces as depth is left.
             let reach = self
                 .shadow_crossings

@@ -111,6 +111,16 @@ pub trait Sampler {
         let x = self.next_1d();
         Vec2::new(x, self.next_1d())
     }
+    /// A 64-bit seed for a BSDF whose `eval` is stochastic (SpongeCake's
+    /// random walk): the bits of the next 2-D sample, mixed. It belongs to
+    /// this sample and this bounce, so such a BSDF converges with the sample
+    /// count. Integrators draw it only for materials that need one
+    /// ([`crate::bsdf::Material::stochastic`]), so other scenes keep their
+    /// sample dimensions.
+    fn next_seed(&mut self) -> u64 {
+        let u = self.next_2d();
+        mix64(((u.x.to_bits() as u64) << 32) | u.y.to_bits() as u64)
+    }
 }
 
 /// Per-pixel seeds of the stratified samplers: a 32-bit sequence seed for

@@ -4,7 +4,7 @@
 
 use super::{DiffuseOptics, FabricMaterial, FlyawayOptics, ReflectanceMap, SystemOptics};
 use crate::bsdf::spongecake::props::param_error;
-use crate::bsdf::spongecake::{Layer, Options, SpongeCakeError};
+use crate::bsdf::spongecake::{Layer, MultipleScattering, Options, SpongeCakeError};
 use crate::error::SceneError;
 use crate::loader::{color_param, Builder};
 use crate::math::Rgb;
@@ -37,7 +37,7 @@ impl FabricMaterial {
             yarn_colors,
             albedo_exponent,
             flyaway: flyaway_optics(p)?,
-            options: Options::from_props(p)?,
+            options: fabric_options(p)?,
             diffuse: diffuse_optics(p)?,
             reflectance: None,
         };
@@ -321,8 +321,25 @@ fn flyaway_optics(p: &Props) -> Result<FlyawayOptics, SceneError> {
     Ok(flyaway)
 }
 
+/// `multiple`, `walks`, `unscattered_transmission` as for `spongecake`, except
+/// `multiple = "asggx"`: its lobe needs the per-layer `ms_alpha`,
+/// `ms_thickness` and `ms_weight` of a fitted stack, which the yarn layers the
+/// material builds per hit do not have, so the mode is refused here.
+fn fabric_options(p: &Props) -> Result<Options, SceneError> {
+    let options = Options::from_props(p)?;
+    if options.multiple == MultipleScattering::Asggx {
+        return Err(SceneError::bad_value(
+            p.loc_of("multiple"),
+            "multiple",
+            "asggx",
+            "lobe, walk or none (asggx needs the per-layer ms_alpha, ms_thickness and ms_weight of a fitted stack, which fabric's yarn layers cannot set; use <bsdf type=\"spongecake\"> with layerK_ms_* for it)",
+        ));
+    }
+    Ok(options)
+}
+
 /// The yarn diffuse lobe: `diffuse_reflectance`, `diffuse_transmittance`
-/// (rgb in [0, 1], 0: no lobe) and `normal_weight` (0.5, in [0, 1]).
+/// (rgb in [0, 1] with a sum ≤ 1, 0: no lobe) and `normal_weight` (0.5, in [0, 1]).
 fn diffuse_optics(p: &Props) -> Result<Option<DiffuseOptics>, SceneError> {
     let kd_r = p.rgb("diffuse_reflectance", Rgb::ZERO)?;
     let kd_t = p.rgb("diffuse_transmittance", Rgb::ZERO)?;
@@ -339,6 +356,14 @@ fn diffuse_optics(p: &Props) -> Result<Option<DiffuseOptics>, SceneError> {
                 "an rgb value in [0, 1]",
             ));
         }
+    }
+    if (kd_r + kd_t).max_element() > 1.0 {
+        return Err(SceneError::bad_value(
+            p.loc_of("diffuse_transmittance"),
+            "diffuse_transmittance",
+            format!("{kd_t}"),
+            format!("diffuse_reflectance + diffuse_transmittance ≤ 1 per channel (the lobe returns these fractions of the energy the flakes absorb; diffuse_reflectance is {kd_r})"),
+        ));
     }
     if !(0.0..=1.0).contains(&normal_weight) {
         return Err(SceneError::bad_value(

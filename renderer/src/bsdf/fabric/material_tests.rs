@@ -304,6 +304,14 @@ fn loader_rejects_bad_parameters_with_their_location() {
         ),
         (r#"<bsdf type="spongecake" id="m"></bsdf>"#, "layer1"),
         (
+            r#"<bsdf type="fabric" id="m"><rgb name="diffuse_reflectance" value="0.6"/><rgb name="diffuse_transmittance" value="0.5"/></bsdf>"#,
+            "diffuse_reflectance + diffuse_transmittance",
+        ),
+        (
+            r#"<bsdf type="fabric" id="m"><string name="multiple" value="asggx"/></bsdf>"#,
+            "ms_thickness",
+        ),
+        (
             r#"<bsdf type="fabric" id="m"><string name="albedo_mode" value="colour"/></bsdf>"#,
             "albedo_mode",
         ),

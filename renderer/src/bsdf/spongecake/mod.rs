@@ -17,7 +17,12 @@
 //!     layers like single scattering (a fitted appearance lobe, not energy-derived);
 //!   - `RandomWalk { walks }` (quality mode, unbiased): analytic single
 //!     scattering plus the exact 1-D random walk for orders ≥ 2, averaged over
-//!     `walks` walks seeded by `(wo, wi)` (so `eval` is a deterministic function);
+//!     `walks` walks whose random numbers come from the per-sample seed the
+//!     integrator gives the BSDF at a hit ([`SpongeCake::with_seed`], drawn
+//!     from the sampler) mixed with a hash of `(wo, wi)`: for one seed `eval`
+//!     is a deterministic function, and over samples the walks are independent,
+//!     so pixels converge with spp even where `(wo, wi)` repeat from sample to
+//!     sample (an orthographic camera and a directional light on a flat sheet);
 //!   - `None`: single scattering only;
 //! - **unscattered transmission** `τ(ωo) = Π_k exp(−T_k σ_k(ωo)/|μo|)` as a
 //!   delta-transmission lobe (`wi = −wo`), reached only by `sample`.
@@ -195,6 +200,8 @@ pub struct SpongeCake {
     stack: Stack,
     options: Options,
     ms: lobe::MsModel,
+    /// Per-sample seed of the random walk (0 unless [`SpongeCake::with_seed`]).
+    seed: u64,
 }
 
 /// Normalised lobe-selection probabilities for one `wo`.
@@ -205,7 +212,8 @@ struct Lobes {
     delta: f32,
 }
 
-/// A stable 64-bit hash of two directions (seeds the walks of `eval`).
+/// A stable 64-bit hash of two directions (mixed with the per-sample seed,
+/// it seeds the walks of `eval`).
 fn hash_dirs(a: Vec3, b: Vec3) -> u64 {
     let mut h: u64 = 0xcbf2_9ce4_8422_2325;
     for v in [a.x, a.y, a.z, b.x, b.y, b.z] {
@@ -239,7 +247,16 @@ impl SpongeCake {
             } else {
                 lobe::MsModel::zero()
             },
+            seed: 0,
         })
+    }
+
+    /// The same BSDF whose random walks (walk mode) draw from `seed`, the
+    /// per-sample seed an integrator draws from its sampler at a hit
+    /// ([`crate::sampler::Sampler::next_seed`]). Other modes ignore it.
+    pub fn with_seed(mut self, seed: u64) -> Self {
+        self.seed = seed;
+        self
     }
 
     /// The same BSDF with `walks` walks per `eval` if it is in walk mode.
@@ -322,7 +339,7 @@ impl SpongeCake {
             MultipleScattering::Lobe => f += self.ms.eval_cos(wo, wi, ao.total, ai.total),
             MultipleScattering::Asggx => f += self.stack.ms_lobe_cos(wo, wi, ao, &ai),
             MultipleScattering::RandomWalk { walks } => {
-                let mut rng = Pcg32::new(hash_dirs(wo, wi), 0x5b0c);
+                let mut rng = Pcg32::new(hash_dirs(wo, wi) ^ self.seed, 0x5b0c);
                 let mut ms = Rgb::ZERO;
                 for _ in 0..walks {
                     ms += walk::eval_walk(self.stack.layers(), wo, wi, true, &mut rng);

@@ -160,6 +160,18 @@ impl BsdfPlugin for SpongeCake {
         AnyBsdf::SpongeCake(*self)
     }
 
+    #[inline]
+    fn at_seeded(&self, _si: &SurfaceInteraction, seed: u64) -> AnyBsdf {
+        AnyBsdf::SpongeCake(self.with_seed(seed))
+    }
+
+    fn stochastic(&self) -> bool {
+        matches!(
+            self.options().multiple,
+            MultipleScattering::RandomWalk { .. }
+        )
+    }
+
     fn lobes(&self) -> BsdfFlags {
         Bsdf::flags(self)
     }

@@ -462,3 +462,74 @@ fn volumetric_cross_check_from(layers: &[Layer], wo: Vec3) {
         );
     }
 }
+
+/// Walk mode converges with spp where `(wo, wi)` repeat from sample to
+/// sample: an orthographic camera and a directional light on a flat sheet of
+/// isotropic flakes (so the pixel value depends on `μi` alone). Every pixel's
+/// expectation is `E·f(wo, wi)|μi|`, whose value is the mean of the walk over
+/// many seeds; the pixels' mean squared error must fall with spp as `1/spp`.
+#[test]
+fn walk_converges_with_spp_under_an_orthographic_camera_and_a_directional_light() {
+    let xml = r#"<scene version="3.0.0">
+    <integrator type="path"><integer name="max_depth" value="2"/></integrator>
+    <sensor type="orthographic">
+        <transform name="to_world"><lookat origin="0, 0, 5" target="0, 0, 0" up="0, 1, 0"/></transform>
+        <film type="hdrfilm"><integer name="width" value="16"/><integer name="height" value="16"/>
+            <rfilter type="box"/></film>
+    </sensor>
+    <shape type="rectangle">
+        <transform name="to_world"><scale value="10"/></transform>
+        <bsdf type="spongecake">
+            <string name="multiple" value="walk"/>
+            <string name="layer1_flakes" value="surface"/>
+            <float name="layer1_alpha" value="1"/>
+            <float name="layer1_thickness" value="1"/>
+            <rgb name="layer1_albedo" value="0.9"/>
+        </bsdf>
+    </shape>
+    <emitter type="directional"><vector name="direction" x="-0.3" y="0" z="-1"/></emitter>
+</scene>"#;
+    let scene = crate::loader::load_scene_str(xml, "ortho.xml".as_ref(), &[])
+        .unwrap()
+        .scene;
+    // The expectation, from the BSDF over independent seeds
+    let b = SpongeCake::new(
+        [Layer::surface(Vec3::Z, 1.0, 1.0, Rgb::splat(0.9)).unwrap()],
+        Options {
+            multiple: MultipleScattering::RandomWalk { walks: 1 },
+            unscattered_transmission: true,
+        },
+    )
+    .unwrap();
+    let (wo, wi) = (Vec3::Z, Vec3::new(0.3, 0.0, 1.0).normalize());
+    let n = 400_000u64;
+    let truth = (0..n)
+        .map(|s| {
+            b.with_seed(crate::sampler::independent::mix64(s))
+                .eval(wo, wi)
+                .x as f64
+        })
+        .sum::<f64>()
+        / n as f64;
+    let mse = |spp: u32| {
+        let img = crate::render::render_with(
+            &scene,
+            crate::sampler::SamplerKind::Independent,
+            spp,
+            3,
+            &|_| {},
+        );
+        img.pixels
+            .iter()
+            .map(|p| (p.x as f64 - truth).powi(2))
+            .sum::<f64>()
+            / img.pixels.len() as f64
+    };
+    let (coarse, fine) = (mse(4), mse(64));
+    assert!(coarse > 0.0, "no variance at 4 spp: {coarse}");
+    // 16× more samples: the error falls by about 16 (at least 6 here)
+    assert!(
+        fine < coarse / 6.0,
+        "mse {coarse:.3e} at 4 spp, {fine:.3e} at 64 spp (truth {truth})"
+    );
+}
