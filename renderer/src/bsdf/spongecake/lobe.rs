@@ -19,7 +19,10 @@
 //!   transmission (thick stacks reflect more);
 //! - `β(T) = 1 − 2 E₃(T)` normalises the product lobe (4-point Gauss), the
 //!   hemispherical mean of `1 − τ` for σ = 1. SGGX σ ≤ 1, so the true mean is
-//!   smaller and the lobe never exceeds its target energy.
+//!   smaller and the lobe's albedo stays below `E(A)(1 − τ(ωo))`. That bound
+//!   alone does not conserve energy: single scattering returns more than the
+//!   fitted `s₁` of the collided light at grazing incidence and from tilted
+//!   fibres, and white stacks then exceed an albedo of 1 (module docs).
 //!
 //! It is sampled by a cosine lobe on the reflection side with probability
 //! `w_R` (clamped to [0.05, 0.95]), else on the transmission side.
@@ -28,9 +31,10 @@
 //! ([`MultipleScattering::Asggx`](super::MultipleScattering::Asggx), Tang et al.
 //! 2024, spec §5.4, evaluated by [`Layer::ms_lobe_cos`](super::Layer::ms_lobe_cos)).
 //!
-//! Its measured error against the random walk is summarised in the
-//! [module docs of SpongeCake](super) ("Accuracy of the default lobe") and
-//! printed by `tests::ms_lobe_error_report` of this module.
+//! Its measured error against exact transport and its white-furnace excess
+//! are in the [module docs of SpongeCake](super) ("Accuracy of the default
+//! lobe"), asserted by `ms_lobe_error_against_the_walk_and_a_volumetric_estimator`
+//! in `spongecake/tests.rs`.
 
 use super::layer::{Flakes, Layer, GRAZING};
 use crate::math::Rgb;
@@ -137,113 +141,5 @@ impl MsModel {
             wi.z = -wi.z;
         }
         wi
-    }
-}
-
-#[cfg(test)]
-#[allow(clippy::excessive_precision)] // reference values kept as the spec prints them
-mod tests {
-    use super::super::*;
-    use crate::bsdf::testing::checks::random_direction;
-
-    /// `(R, T)` of the continuous lobes (channel x) by uniform sphere sampling of `eval`.
-    fn rt(b: &SpongeCake, wo: Vec3, n: usize, seed: u64) -> (f64, f64) {
-        let mut rng = Pcg32::new(seed, 2);
-        let (mut r, mut t) = (0.0, 0.0);
-        for _ in 0..n {
-            let wi = random_direction(&mut rng);
-            let v = b.eval(wo, wi).x as f64;
-            if wi.z * wo.z > 0.0 {
-                r += v;
-            } else {
-                t += v;
-            }
-        }
-        let s = 4.0 * std::f64::consts::PI / n as f64;
-        (r * s, t * s)
-    }
-
-    /// Relative cos-weighted L2 error of `f` (lobe vs walk) on a direction grid.
-    fn shape_error(lobe: &SpongeCake, walk: &SpongeCake, wo: Vec3) -> f64 {
-        let (mut num, mut den) = (0.0f64, 0.0f64);
-        let (nc, np) = (24, 48);
-        for i in 0..nc {
-            let c = -1.0 + 2.0 * (i as f64 + 0.5) / nc as f64;
-            for j in 0..np {
-                let phi = 2.0 * std::f64::consts::PI * (j as f64 + 0.5) / np as f64;
-                let s = (1.0 - c * c).sqrt();
-                let wi = Vec3::new((s * phi.cos()) as f32, (s * phi.sin()) as f32, c as f32);
-                let (a, b) = (lobe.eval(wo, wi).x as f64, walk.eval(wo, wi).x as f64);
-                num += (a - b).powi(2);
-                den += b * b;
-            }
-        }
-        (num / den).sqrt()
-    }
-
-    /// Measures the default lobe against the random walk and prints a table
-    /// (run with `cargo test -p renderer ms_lobe_error_report -- --ignored --nocapture`).
-    #[test]
-    #[ignore = "measurement, prints a table"]
-    fn ms_lobe_error_report() {
-        let fly = Layer::fiber(Vec3::new(0.4, 0.8, 0.45), 0.6, 0.3, Rgb::ONE).unwrap();
-        let wos = [
-            ("normal 0.95", Vec3::new(0.3, 0.0, 0.9).normalize()),
-            ("grazing 0.15", Vec3::new(0.9, 0.3, 0.15).normalize()),
-        ];
-        for a in [1.0f32, 0.8, 0.5] {
-            let l1 = Layer::fiber(Vec3::X, 0.3, 1.0, Rgb::splat(a)).unwrap();
-            let l2 = Layer::surface(Vec3::Z, 0.5, 2.0, Rgb::splat(a)).unwrap();
-            let fy = Layer {
-                albedo: Rgb::splat(a),
-                ..fly
-            };
-            let fy = fy.with_ms_lobe(0.6, 0.3, 1.0).unwrap();
-            let sharp = Layer::surface(Vec3::Z, 0.05, 3.0, Rgb::splat(a)).unwrap();
-            let cases: [(&str, Vec<Layer>); 5] = [
-                ("L1", vec![l1]),
-                ("surf 0.05", vec![sharp]),
-                ("L2", vec![l2]),
-                ("L1/L2", vec![l1, l2]),
-                ("fly/L1/L2", vec![fy, l1, l2]),
-            ];
-            for (name, layers) in cases {
-                let mk = |m| {
-                    SpongeCake::new(
-                        &layers,
-                        Options {
-                            multiple: m,
-                            unscattered_transmission: true,
-                        },
-                    )
-                    .unwrap()
-                };
-                let (lobe, asggx, walk, none) = (
-                    mk(MultipleScattering::Lobe),
-                    mk(MultipleScattering::Asggx),
-                    mk(MultipleScattering::RandomWalk { walks: 64 }),
-                    mk(MultipleScattering::None),
-                );
-                for (wn, wo) in wos {
-                    let (rl, tl) = rt(&lobe, wo, 400_000, 1);
-                    let (rw, tw) = rt(&walk.with_walks(4), wo, 400_000, 2);
-                    let (rs, ts) = rt(&none, wo, 400_000, 3);
-                    let e = shape_error(&lobe, &walk, wo);
-                    let (ra, ta) = rt(&asggx, wo, 400_000, 4);
-                    let ea = shape_error(&asggx, &walk, wo);
-                    let es = shape_error(&none, &walk, wo);
-                    println!(
-                        "A={a} {name:10} {wn:12} R lobe {rl:.4} walk {rw:.4} ss {rs:.4} | T lobe {tl:.4} walk {tw:.4} ss {ts:.4} | MS R err {:+.1}% T err {:+.1}% | shape L2 lobe {:.3} ss-only {:.3} | ASGGX MS R err {:+.0}% T err {:+.0}% shape {:.3}",
-                        100.0 * (rl - rw) / (rw - rs),
-                        100.0 * (tl - tw) / (tw - ts),
-                        e,
-                        es,
-                        100.0 * (ra - rw) / (rw - rs),
-                        100.0 * (ta - tw) / (tw - ts),
-                        ea
-                    );
-                }
-            }
-        }
     }
 }

@@ -67,22 +67,24 @@
 //!
 //! ## Accuracy of the default lobe
 //!
-//! Measured against the random walk (64 walks per eval) by
-//! `lobe::tests::ms_lobe_error_report` (`cargo test -p renderer
-//! ms_lobe_error_report -- --ignored --nocapture`), for the spec's layers L1
-//! (fibre α 0.3, T 1), L2 (surface α 0.5, T 2), L1/L2, flyaway/L1/L2 and a
-//! near-specular surface layer (α 0.05, T 3), A ∈ {1, 0.8, 0.5}, at
+//! Measured against exact transport from two independent estimators, the
+//! walk (`eval` integrated over the sphere) and an analog 3-D volumetric
+//! path tracer, by `tests::ms_lobe_error_against_the_walk_and_a_volumetric_estimator`
+//! (`cargo test --release -p renderer ms_lobe_error_against -- --nocapture`
+//! prints the table), for the spec's layers L1 (fibre α 0.3, T 1), L2
+//! (surface α 0.5, T 2), L1/L2 and flyaway/L1/L2, A ∈ {1, 0.8, 0.5}, at
 //! `μo = 0.95` and `μo = 0.15`:
 //!
-//! - whole-BSDF cos-weighted relative L2 error over the sphere: 0.06–0.30
-//!   (single scattering alone: 0.18–0.73) for the rough stacks;
-//! - hemispherical reflection: −2 % to −15 %; transmission: −29 % to +9 %
-//!   at `μo = 0.95`; at grazing `μo = 0.15` thick stacks over-transmit
-//!   (+48 % to +77 % of a small T, ≤ 0.026 absolute);
-//! - the multiple-scattered part alone: −8 % to −33 % (R) at normal incidence;
-//! - near-specular surface flakes are served poorly: their multiple scattering
-//!   is 73–97 % too low (the lobe is kept conservative so that white stacks
-//!   never exceed an albedo of 1); use the walk where that matters.
+//! - hemispherical reflection: −0.9 % to −15.2 % (the test asserts ≤ 16 %);
+//! - transmission: −29 % to +8 % at `μo = 0.95`; at grazing `μo = 0.15` the
+//!   thick stacks over-transmit by +47 % to +71 % of a small T (≤ 0.026
+//!   absolute; the test asserts `|ΔT| ≤ 0.3 T + 0.03`);
+//! - **energy**: white stacks exceed an albedo of 1 at grazing incidence,
+//!   up to 1.17 for fibres in the plane and 1.62 for fibres tilted 30° to 60°
+//!   out of it (α 0.1, T 5, `μo = 0.005`); below `μo ≈ 0.4` for fibres in
+//!   the plane, and at some incidences down from the normal for sharp tilted
+//!   fibres (α 0.1, 60°: 1.03 at `μo = 1`). Use `multiple = walk`
+//!   where energy matters; the furnace test of the walk asserts 1 within 1 %.
 //!
 //! The ASGGX lobe with its default parameters (`α_m = α`, `T_m = T`, `w_m = 1`)
 //! overshoots the multiple scattering by +28 % to +2300 % and exceeds an

@@ -533,3 +533,218 @@ fn walk_converges_with_spp_under_an_orthographic_camera_and_a_directional_light(
         "mse {coarse:.3e} at 4 spp, {fine:.3e} at 64 spp (truth {truth})"
     );
 }
+
+/// Incidences over the whole sphere: `μ` from 1 down to 0.005 on both sides,
+/// eight azimuths each.
+fn sphere_of_incidences() -> Vec<Vec3> {
+    let mut v = Vec::new();
+    for mu in [1.0f32, 0.7, 0.4, 0.2, 0.1, 0.05, 0.02, 0.005] {
+        for k in 0..8 {
+            let phi = 0.785 * k as f32 + 0.3;
+            let s = (1.0 - mu * mu).sqrt();
+            for side in [1.0f32, -1.0] {
+                v.push(Vec3::new(s * phi.cos(), s * phi.sin(), side * mu));
+            }
+        }
+    }
+    v
+}
+
+/// White stacks of fibre layers whose axes lie in the plane or tilt 30° and
+/// 60° out of it, α 0.1 to 0.6, T 0.5 to 3, one to three layers (flyaway,
+/// face yarn, back yarn), and a surface layer on top.
+fn white_stacks() -> Vec<(String, Vec<Layer>)> {
+    let mut out = Vec::new();
+    for tilt in [0.0f32, 30.0, 60.0] {
+        let (s, c) = tilt.to_radians().sin_cos();
+        for (alpha, t) in [(0.1f32, 2.0f32), (0.3, 0.5), (0.6, 3.0)] {
+            let face = Layer::fiber(Vec3::new(0.8 * c, 0.6 * c, s), alpha, t, Rgb::ONE).unwrap();
+            let back = Layer::fiber(Vec3::new(-0.6 * c, 0.8 * c, s), alpha, t, Rgb::ONE).unwrap();
+            let fly = Layer::fiber(Vec3::new(0.3 * c, -c, s), 0.2, 0.3, Rgb::ONE).unwrap();
+            out.push((format!("tilt {tilt} α {alpha} T {t}, 1 layer"), vec![face]));
+            out.push((
+                format!("tilt {tilt} α {alpha} T {t}, fly/face/back"),
+                vec![fly, face, back],
+            ));
+        }
+    }
+    out.push((
+        "surface α 0.2 T 1 over a fibre".into(),
+        vec![
+            Layer::surface(Vec3::Z, 0.2, 1.0, Rgb::ONE).unwrap(),
+            Layer::fiber(Vec3::X, 0.3, 2.0, Rgb::ONE).unwrap(),
+        ],
+    ));
+    out
+}
+
+/// White furnace over the whole sphere of incidences and fibre orientations:
+/// the exact walk returns 1 within 1 % (white flakes absorb nothing); single
+/// scattering alone never exceeds 1; with absorbing flakes (A = 0.8) the
+/// walk stays below 1.
+#[test]
+fn furnace_over_the_sphere_walk_exact_none_bounded() {
+    let walk = Options {
+        multiple: MultipleScattering::RandomWalk { walks: 1 },
+        unscattered_transmission: true,
+    };
+    let none = Options {
+        multiple: MultipleScattering::None,
+        unscattered_transmission: true,
+    };
+    let wos = sphere_of_incidences();
+    let mut worst = (0.0f32, String::new());
+    for (si, (name, layers)) in white_stacks().into_iter().enumerate() {
+        let bw = SpongeCake::new(&layers, walk).unwrap();
+        let bn = SpongeCake::new(&layers, none).unwrap();
+        let grey: Vec<Layer> = layers
+            .iter()
+            .map(|l| Layer {
+                albedo: Rgb::splat(0.8),
+                ..*l
+            })
+            .collect();
+        let bg = SpongeCake::new(&grey, walk).unwrap();
+        // every eighth incidence (a different subset per stack) keeps the test fast
+        for (k, &wo) in wos.iter().enumerate().filter(|(k, _)| (k + si) % 8 == 0) {
+            let seed = (si * 1000 + k) as u64;
+            let mut e = checks::albedo_by_sampling(&bw, wo, seed, 40_000);
+            if e.std_err.x > 0.005 {
+                e = checks::albedo_by_sampling(&bw, wo, seed + 7, 160_000);
+            }
+            let dev = (e.mean.x - 1.0).abs();
+            // the walk's next-event estimate is noisy toward sharp flakes:
+            // 1 % plus the noise, and the noise itself below 1 %
+            assert!(
+                dev <= 0.01 + 4.0 * e.std_err.x && e.std_err.x < 0.01,
+                "{name}, wo {wo}: walk albedo {} ± {}",
+                e.mean.x,
+                e.std_err.x
+            );
+            if dev > worst.0 {
+                worst = (dev, format!("{name}, wo {wo}, ± {}", e.std_err.x));
+            }
+            checks::check_energy(&bn, wo, seed + 1, 5_000)
+                .unwrap_or_else(|m| panic!("{name} none: {m}"));
+            checks::check_energy(&bg, wo, seed + 2, 5_000)
+                .unwrap_or_else(|m| panic!("{name} walk A 0.8: {m}"));
+        }
+    }
+    println!(
+        "largest walk furnace deviation {:.4} ({})",
+        worst.0, worst.1
+    );
+}
+
+/// `(R, T)` of the continuous lobes (channel x) by uniform sphere sampling of `eval`.
+fn eval_rt(b: &SpongeCake, wo: Vec3, n: usize, seed: u64) -> (f64, f64) {
+    let mut rng = Pcg32::new(seed, 2);
+    let (mut r, mut t) = (0.0, 0.0);
+    for _ in 0..n {
+        let wi = random_direction(&mut rng);
+        let v = b.eval(wo, wi).x as f64;
+        if wi.z * wo.z > 0.0 {
+            r += v;
+        } else {
+            t += v;
+        }
+    }
+    let s = 4.0 * std::f64::consts::PI / n as f64;
+    (r * s, t * s)
+}
+
+/// `(R, T)` of the scattered light (channel x, τ excluded) by the analog
+/// volumetric path tracer [`volumetric_path`], with standard errors.
+fn volumetric_rt(layers: &[Layer], wo: Vec3, n: usize, seed: u64) -> [(f64, f64); 2] {
+    let mut rng = Pcg32::new(seed, 5);
+    let mut acc = [[0.0f64; 2]; 2];
+    for _ in 0..n {
+        let Some((wi, beta, bounces)) = volumetric_path(layers, wo, &mut rng) else {
+            continue;
+        };
+        if bounces == 0 {
+            continue;
+        }
+        let a = &mut acc[usize::from(wi.z * wo.z < 0.0)];
+        a[0] += beta.x as f64;
+        a[1] += (beta.x as f64).powi(2);
+    }
+    acc.map(|a| {
+        let m = a[0] / n as f64;
+        (m, ((a[1] / n as f64 - m * m) / n as f64).sqrt())
+    })
+}
+
+/// The default lobe against exact transport from two independent
+/// estimators: the 1-D walk with next-event estimation (`multiple = walk`,
+/// its `eval` integrated over the sphere) and the analog 3-D volumetric path
+/// tracer of this file. First the two must agree (4 σ), then the lobe's
+/// hemispherical R and T must stay within the accuracy the module docs
+/// state, for the spec's layers L1, L2, L1/L2, flyaway/L1/L2 at A 1, 0.8, 0.5,
+/// at `μo` 0.95 and 0.15.
+#[test]
+fn ms_lobe_error_against_the_walk_and_a_volumetric_estimator() {
+    let fly = flyaway();
+    let wos = [
+        ("normal 0.95", Vec3::new(0.3, 0.0, 0.9).normalize()),
+        ("grazing 0.15", Vec3::new(0.9, 0.3, 0.15).normalize()),
+    ];
+    let (mut worst_r, mut worst_t) = (0.0f64, 0.0f64);
+    for (ai, a) in [1.0f32, 0.8, 0.5].into_iter().enumerate() {
+        let g = Rgb::splat(a);
+        let fy = Layer { albedo: g, ..fly };
+        let cases: [(&str, Vec<Layer>); 4] = [
+            ("L1", vec![l1(g)]),
+            ("L2", vec![l2(g)]),
+            ("L1/L2", vec![l1(g), l2(g)]),
+            ("fly/L1/L2", vec![fy, l1(g), l2(g)]),
+        ];
+        for (ci, (name, layers)) in cases.into_iter().enumerate() {
+            let mk = |m| {
+                SpongeCake::new(
+                    &layers,
+                    Options {
+                        multiple: m,
+                        unscattered_transmission: true,
+                    },
+                )
+                .unwrap()
+            };
+            let (lobe, walk) = (
+                mk(MultipleScattering::Lobe),
+                mk(MultipleScattering::RandomWalk { walks: 2 }),
+            );
+            for (wi_, (wn, wo)) in wos.into_iter().enumerate() {
+                let seed = (100 * ai + 10 * ci + wi_) as u64;
+                let [(rv, erv), (tv, etv)] = volumetric_rt(&layers, wo, 100_000, seed);
+                let (rw, tw) = eval_rt(&walk, wo, 100_000, seed + 1);
+                let (rl, tl) = eval_rt(&lobe, wo, 100_000, seed + 2);
+                // two independent estimators of exact transport agree
+                assert!(
+                    (rw - rv).abs() < 4.0 * erv + 0.02 * rv + 2e-3,
+                    "A={a} {name} {wn}: R walk {rw} vs volumetric {rv} ± {erv}"
+                );
+                assert!(
+                    (tw - tv).abs() < 4.0 * etv + 0.02 * tv + 2e-3,
+                    "A={a} {name} {wn}: T walk {tw} vs volumetric {tv} ± {etv}"
+                );
+                let er = (rl - rv) / rv;
+                let et = tl - tv;
+                println!(
+                    "A={a} {name:9} {wn:12} R lobe {rl:.4} walk {rw:.4} vol {rv:.4} ({:+.1}%) | T lobe {tl:.4} walk {tw:.4} vol {tv:.4} ({:+.1}%)",
+                    100.0 * er,
+                    100.0 * et / tv
+                );
+                worst_r = worst_r.max(er.abs());
+                worst_t = worst_t.max(et.abs() / (tv + 0.1));
+                // the accuracy the module docs state for the lobe
+                assert!(er.abs() <= 0.16, "A={a} {name} {wn}: R error {er:+.3}");
+                assert!(
+                    et.abs() <= 0.3 * tv + 0.03,
+                    "A={a} {name} {wn}: T lobe {tl} vs {tv}"
+                );
+            }
+        }
+    }
+    println!("worst |ΔR|/R {worst_r:.3}, worst |ΔT|/(T + 0.1) {worst_t:.3}");
+}
