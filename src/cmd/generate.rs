@@ -69,8 +69,8 @@ pub struct GenerateArgs {
     /// With --prompts, do only the K-th of N shares of the prompts (K/N, auto, auto/N).
     #[arg(long, value_name = "K/N", value_parser = task::parse_share, requires = "prompts")]
     pub task: Option<ShareArg>,
-    /// A photo of the fabric: made tileable, shading and weave detail removed,
-    /// and used as the albedo.
+    /// A photo of the fabric, used as the albedo: shading divided out
+    /// (intrinsic-image decomposition) and made tileable by image quilting.
     #[arg(long)]
     pub image: Option<PathBuf>,
     /// Seed of every random choice (deterministic for a seed).
@@ -487,7 +487,12 @@ fn generate_one(prompt: &str, dir: &Path, args: &GenerateArgs) -> Result<()> {
         g.yarn.sliding.value,
         g.pattern.name()
     );
+    // a number of the prompt that could not be woven as written goes to
+    // stderr too, so it is not lost in a batch's output
     for n in &g.notes {
+        if n.starts_with("repaired: ") {
+            eprintln!("warning: {n}");
+        }
         println!("note: {n}");
     }
     let mesh_note = match &args.mesh {

@@ -14,7 +14,7 @@
 //!
 //! | step | module | result |
 //! |---|---|---|
-//! | 1. words with byte spans | [`prompt`] | the tokenised prompt |
+//! | 1. words with byte spans, negations, misspelt weaving terms corrected (each noted) | [`prompt`], [`spelling`] | the tokenised prompt |
 //! | 2. multi-word textile colours (`oxford grey`, `bottle green`), first, so fabric words inside them are not misread | [`colors`] | colour words |
 //! | 3. fabric name, structure words and numbers to the family and the draft (16 x 16, weaving rules checked) | [`weave_choice`] | the weaving |
 //! | 4. with `traditional`/`handwoven`/`historical`/`real`, or a collection file's name in the prompt, the nearest real draft of the WIF collection replaces the library draft when it is similar enough (cosine of Fourier spectra >= 0.8); the nearest is reported always | [`retrieval`] | the weaving, with its nearest real draft |
@@ -22,7 +22,7 @@
 //! | 6. the pattern word and the colour words with their modifiers | [`colors`], [`albedo::Pattern`] | the colours |
 //! | 7. when configured, the LLM's validated advice overrides draft, fibre, colours, pattern and roughness; a failure keeps 1-6 and says why | [`llm`] | the same three, advised |
 //! | 8. how the yarns are coloured (albedo texture, warp and weft colours, or per-thread colours) and the palette | | the colour plan |
-//! | 9. the tileable albedo, or the photo made tileable | [`albedo`] | the albedo |
+//! | 9. the tileable albedo, or the photo with its shading divided out and quilted into a tile | [`albedo`], [`intrinsic`], [`quilt`] | the albedo |
 //! | 10. the rules report, and the words no step used, with their spans ([`Generated::not_understood`]) | | [`Generated`] |
 //!
 //! [`params_json`] and [`scene_xml`] write the outputs. A prompt with
@@ -46,14 +46,18 @@ pub mod albedo;
 pub mod colors;
 pub mod fabrics;
 pub mod family;
+pub mod intrinsic;
 pub mod llm;
+pub mod named_pattern;
 pub mod numbers;
 pub mod params_json;
 mod pipeline;
 pub mod priors;
 pub mod prompt;
+pub mod quilt;
 pub mod retrieval;
 pub mod scene_xml;
+pub mod spelling;
 pub mod weave_choice;
 pub mod xml;
 
@@ -196,6 +200,7 @@ pub fn generate(text: &str, opts: &Options) -> Generated {
         .clone()
         .unwrap_or_else(retrieval::Collection::embedded);
     let mut tally = Tally::new(text);
+    respell(&mut tally);
     let textile = textile_colours(&mut tally, &vocab);
     let weaving = weave(&mut tally, opts.seed);
     let mut weaving = real_draft(&mut tally, weaving, &collection);

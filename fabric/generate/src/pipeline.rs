@@ -82,7 +82,7 @@ pub(crate) struct ColourPlan {
 }
 
 /// Words that ask for a real draft (step 4).
-const REAL_WORDS: &[&str] = &[
+pub(crate) const REAL_WORDS: &[&str] = &[
     "traditional",
     "handwoven",
     "hand-woven",
@@ -93,7 +93,7 @@ const REAL_WORDS: &[&str] = &[
 ];
 
 /// Words that ask for heathered yarn (step 6).
-const HEATHER_WORDS: &[&str] = &["heathered", "heather", "melange", "marled", "flecked"];
+pub(crate) const HEATHER_WORDS: &[&str] = &["heathered", "heather", "melange", "marled", "flecked"];
 
 /// Spectral similarity from which a real draft replaces the library one.
 const REAL_DRAFT_SIMILARITY: f64 = 0.8;
@@ -154,7 +154,7 @@ fn with_modifiers(
 ) -> ColourWord {
     let mut mods = Vec::new();
     let mut j = i;
-    while j > 0 && !p.is_used(j - 1) {
+    while j > 0 && !p.is_used(j - 1) && !p.is_negated(j - 1) {
         let Some(m) = Modifier::from_word(p.word(j - 1)) else {
             break;
         };
@@ -190,6 +190,13 @@ fn mix(a: [f32; 3], b: [f32; 3], t: f32) -> [f32; 3] {
     ]
 }
 
+/// Step 1, second half: misspelt weaving terms read as the term, each
+/// noted.
+pub(crate) fn respell(t: &mut Tally) {
+    let notes = crate::spelling::correct(&mut t.prompt);
+    t.notes.extend(notes);
+}
+
 /// Step 2: multi-word textile colours, before the fabric words are read.
 pub(crate) fn textile_colours(t: &mut Tally, vocab: &Vocabulary) -> TextileColours {
     let mut heather = false;
@@ -202,6 +209,7 @@ pub(crate) fn textile_colours(t: &mut Tally, vocab: &Vocabulary) -> TextileColou
 pub(crate) fn weave(t: &mut Tally, seed: u64) -> Weaving {
     let choice = weave_choice::choose(&mut t.prompt, seed);
     t.reasons.extend(choice.reasons);
+    t.notes.extend(choice.repairs);
     if let Some(f) = choice.fabric.filter(|f| f.stand_in) {
         t.notes.push(f.note.to_string());
     }
@@ -221,7 +229,7 @@ pub(crate) fn real_draft(t: &mut Tally, mut w: Weaving, collection: &Collection)
     let p = &mut t.prompt;
     let wants_real = p.take(REAL_WORDS);
     let by_name = (0..p.len())
-        .filter(|&i| !p.is_used(i) && p.word(i).len() >= 4)
+        .filter(|&i| !p.is_used(i) && !p.is_negated(i) && p.word(i).len() >= 4)
         .find_map(|i| collection.by_name(p.word(i)).map(|r| (i, r)));
     if let Some((i, r)) = by_name {
         p.mark(i..i + 1);
@@ -240,11 +248,26 @@ pub(crate) fn real_draft(t: &mut Tally, mut w: Weaving, collection: &Collection)
             Some((r, s))
                 if s >= REAL_DRAFT_SIMILARITY && check_with(&r.draft, &w.family.limits()).is_ok() =>
             {
+                // the spectrum does not see the face: a real sateen for a
+                // satin is taken turned over, so the face asked for stays
+                let warp_faced = |d: &Draft| d.warp_fraction() > 0.5;
+                let turn = warp_faced(&r.draft) != warp_faced(&w.draft)
+                    && (r.draft.warp_fraction() - 0.5).abs() > 1e-9
+                    && (w.draft.warp_fraction() - 0.5).abs() > 1e-9;
                 t.reasons.push(format!(
-                    "a real draft asked for: `{}` from the WIF collection, spectral similarity {s:.3}",
-                    r.name
+                    "a real draft asked for: `{}` from the WIF collection, spectral similarity {s:.3}{}",
+                    r.name,
+                    if turn {
+                        ", turned over (its back is the face the prompt asks for)"
+                    } else {
+                        ""
+                    }
                 ));
-                w.draft = r.draft.clone();
+                w.draft = if turn {
+                    r.draft.complement()
+                } else {
+                    r.draft.clone()
+                };
                 w.source = DraftSource::Collection(r.name.clone());
             }
             Some((r, s)) => t.notes.push(format!(
@@ -278,8 +301,18 @@ pub(crate) fn colours(t: &mut Tally, vocab: &Vocabulary, textile: TextileColours
     let p = &mut t.prompt;
     let mut heather = textile.heather;
     let mut pattern = Pattern::Solid;
+    // `no stripes`, `without checks`: the pattern is left out
+    for i in 0..p.len() {
+        if !p.is_used(i) && p.is_negated(i) && Pattern::from_word(p.word(i)).is_some() {
+            p.mark(i..i + 1);
+            t.reasons.push(format!(
+                "`{}`: that pattern is left out",
+                p.negation_text(i)
+            ));
+        }
+    }
     let first_pattern = (0..p.len())
-        .filter(|&i| !p.is_used(i))
+        .filter(|&i| !p.is_used(i) && !p.is_negated(i))
         .find_map(|i| Pattern::from_word(p.word(i)).map(|pt| (i, pt)));
     if let Some((i, pt)) = first_pattern {
         pattern = pt;
@@ -292,6 +325,11 @@ pub(crate) fn colours(t: &mut Tally, vocab: &Vocabulary, textile: TextileColours
         if p.take(&[w]) {
             heather = true;
         }
+    }
+    if let Some(n) = p.take_negated(HEATHER_WORDS) {
+        heather = false;
+        t.reasons
+            .push(format!("`{n}`: solid-dyed yarn, no heather"));
     }
     let mut words = textile.words;
     words.extend(colour_words(p, vocab, false, &mut heather));
@@ -310,7 +348,7 @@ pub(crate) fn colours(t: &mut Tally, vocab: &Vocabulary, textile: TextileColours
     let mut words: Vec<(String, [f32; 3])> = words.into_iter().map(|c| (c.label, c.rgb)).collect();
     // modifiers left alone apply to the first colour
     for i in 0..p.len() {
-        if p.is_used(i) {
+        if p.is_used(i) || p.is_negated(i) {
             continue;
         }
         if let (Some(m), Some(first)) = (Modifier::from_word(p.word(i)), words.first_mut()) {
@@ -517,7 +555,7 @@ fn houndstooth_threads(
 pub(crate) fn albedo(t: &mut Tally, plan: &ColourPlan, opts: &Options) -> Albedo {
     match &opts.image {
         Some(photo) => {
-            t.reasons.push("albedo from the photo: made tileable, shading divided out, weave-scale detail blurred".into());
+            t.reasons.push("albedo from the photo: shading (light gradient, wrinkles) divided out by an intrinsic-image decomposition, made tileable by image quilting along minimal-error cuts".into());
             albedo::from_photo(photo, opts.albedo_size)
         }
         None => albedo::generate(
@@ -544,6 +582,16 @@ pub(crate) fn finish(
     plan: ColourPlan,
     albedo: Albedo,
 ) -> Generated {
+    // `not red`, `without white`: a colour left out
+    let vocab = Vocabulary::embedded();
+    let p = &mut t.prompt;
+    for i in 0..p.len() {
+        if !p.is_used(i) && p.is_negated(i) && vocab.lookup(p.word(i)).is_some() {
+            p.mark(i..i + 1);
+            t.reasons
+                .push(format!("`{}`: that colour is left out", p.negation_text(i)));
+        }
+    }
     let p = &t.prompt;
     let rules = check_with(&w.draft, &w.family.limits());
     let not_understood = p.unused();
