@@ -1,7 +1,8 @@
 <!-- Plain-weave cotton on the draped cloth (scenes/meshes/cloth_draped.obj, made by
      examples/drape.rs). Single-ply staple yarns (preset cotton: W 0.9, psi -30 deg),
-     warp and weft in two tones of one dyed cotton, light flyaways, and the yarn diffuse lobe (k_d about half the yarn colour, as
-     in the public fabric code) for the matte look of staple cotton.
+     warp and weft in two tones of one dyed cotton, light flyaways, and the yarn diffuse lobe (diffuse_reflectance and _transmittance:
+     the share of the energy the flakes absorb that the yarn returns diffusely, coloured by
+     the yarn's albedo) for the matte look of staple cotton.
      fabricgen render scenes/fabric_cotton_plain.xml -o docs/fabric_cotton_plain.png -->
 <scene version="3.0.0">
     <default name="spp" value="64"/>
