@@ -13,11 +13,12 @@ fn ply(faces: u32) -> Vec<u8> {
     for x in [0f32, 0., 0., 1., 0., 0., 0., 1., 0.] {
         out.extend(x.to_le_bytes());
     }
+    let mut face = vec![3u8];
+    for i in 0..3i32 {
+        face.extend(i.to_le_bytes());
+    }
     for _ in 0..faces {
-        out.push(3);
-        for i in 0..3i32 {
-            out.extend(i.to_le_bytes());
-        }
+        out.extend_from_slice(&face);
     }
     out
 }
