@@ -16,7 +16,7 @@
 //! | `file-bytes` | 2 GiB | size of any one input file read into memory | [`read_regular`] |
 //! | `texture-pixels` | 2²⁶ (8192²) | pixels of a texture or image read | `renderer::image` |
 //! | `film-pixels` | 2²⁶ (8192²) | pixels of a rendered image (`<film>`) | `renderer::loader` |
-//! | `mesh-elements` | 2²⁸ | vertices or faces a mesh file declares | `renderer::meshio` |
+//! | `mesh-elements` | 2²⁸ | vertices or faces a mesh file declares; and the vertices, and the triangles, that all `instance`s of a scene copy together | `renderer::meshio`, `renderer::loader` |
 //! | `draft-cells` | 2²⁴ (4096²) | ends × picks of a WIF draft | [`crate::wif`] |
 //! | `draft-pixels` | 2²⁶ (8192²) | pixels of `fabricgen draft --png` | `fabricgen draft` |
 //!
@@ -58,7 +58,8 @@ pub struct Limits {
     pub texture_pixels: u64,
     /// Pixels of a rendered image.
     pub film_pixels: u64,
-    /// Vertices or faces a mesh file declares.
+    /// Vertices or faces a mesh file declares; also the vertices (and,
+    /// separately, the triangles) all instances of a scene copy together.
     pub mesh_elements: u64,
     /// Ends × picks of a WIF draft.
     pub draft_cells: u64,
