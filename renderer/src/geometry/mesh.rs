@@ -169,24 +169,12 @@ impl TriangleMesh {
         if face_normals {
             self.normals = None;
         } else if let Some(normals) = &mut self.normals {
-            for n in normals.iter_mut() {
-                *n = normal_matrix.transform_vector3(*n).normalize_or_zero();
-            }
+            transform_normals(normals, normal_matrix);
         } else {
             self.normals = Some(self.angle_weighted_normals());
         }
         self.flip_normals = flip_normals;
-        let mut acc = 0.0f32;
-        self.area_cdf = self
-            .indices
-            .iter()
-            .map(|t| {
-                let [a, b, c] = t.map(|i| self.positions[i as usize]);
-                acc += 0.5 * (b - a).cross(c - a).length();
-                acc
-            })
-            .collect();
-        self.area_total = acc;
+        self.rebuild_area_distribution();
         if self.parallelogram {
             let p = &self.positions;
             let closes = p.len() == 4
@@ -212,10 +200,7 @@ impl TriangleMesh {
             }
         }
         if let Some(normals) = &mut out.normals {
-            let normal_matrix = m.inverse().transpose();
-            for n in normals.iter_mut() {
-                *n = normal_matrix.transform_vector3(*n).normalize_or_zero();
-            }
+            transform_normals(normals, m.inverse().transpose());
         }
         if let Some(t) = &mut out.tangents {
             let sign = if glam::Mat3::from_mat4(m).determinant() < 0.0 {
@@ -230,18 +215,24 @@ impl TriangleMesh {
                     .extend(t.w * sign);
             }
         }
+        out.rebuild_area_distribution();
+        Some(out)
+    }
+
+    /// The triangle-area CDF and total area of the current positions (area
+    /// sampling of emitters and `Shape::area`).
+    fn rebuild_area_distribution(&mut self) {
         let mut acc = 0.0f32;
-        out.area_cdf = out
+        self.area_cdf = self
             .indices
             .iter()
             .map(|t| {
-                let [a, b, c] = t.map(|i| out.positions[i as usize]);
+                let [a, b, c] = t.map(|i| self.positions[i as usize]);
                 acc += 0.5 * (b - a).cross(c - a).length();
                 acc
             })
             .collect();
-        out.area_total = acc;
-        Some(out)
+        self.area_total = acc;
     }
 
     /// Vertex normals as the sum of adjacent face normals weighted by the
@@ -450,6 +441,14 @@ impl TriangleMesh {
             },
             uv,
         )
+    }
+}
+
+/// Vertex normals moved by `normal_matrix` (the inverse transpose of the
+/// point transform), renormalised.
+fn transform_normals(normals: &mut [Vec3], normal_matrix: Mat4) {
+    for n in normals.iter_mut() {
+        *n = normal_matrix.transform_vector3(*n).normalize_or_zero();
     }
 }
 

@@ -77,14 +77,8 @@ pub(crate) fn build(
 #[cfg(test)]
 mod tests {
     use crate::emitter::Emitter;
-    use std::path::Path;
 
-    fn load(body: &str) -> Result<crate::loader::LoadedScene, crate::error::SceneError> {
-        let text = format!(
-            "<scene version=\"3.0.0\">\n<sensor type=\"perspective\"><film type=\"hdrfilm\"><integer name=\"width\" value=\"4\"/><integer name=\"height\" value=\"4\"/></film></sensor>\n{body}\n</scene>"
-        );
-        crate::loader::load_scene_str(&text, Path::new("test.xml"), &[])
-    }
+    use crate::loader::load_test_scene as load;
 
     /// A top-level area emitter lights the shape that references it (also
     /// through a `<ref>` written before it and a named `<ref>`), and only it.

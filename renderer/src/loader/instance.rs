@@ -164,17 +164,10 @@ pub(crate) fn build(b: &mut Builder, node: &Node) -> Result<(), SceneError> {
 
 #[cfg(test)]
 mod tests {
-    use crate::error::SceneError;
     use crate::geometry::Shape;
     use glam::Vec3;
-    use std::path::Path;
 
-    fn load(body: &str) -> Result<crate::loader::LoadedScene, SceneError> {
-        let text = format!(
-            "<scene version=\"3.0.0\">\n<sensor type=\"perspective\"><film type=\"hdrfilm\"><integer name=\"width\" value=\"4\"/><integer name=\"height\" value=\"4\"/></film></sensor>\n{body}\n</scene>"
-        );
-        crate::loader::load_scene_str(&text, Path::new("test.xml"), &[])
-    }
+    use crate::loader::load_test_scene as load;
 
     fn error(body: &str) -> String {
         load(body).err().expect("an error").to_string()

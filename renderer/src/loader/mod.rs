@@ -407,3 +407,13 @@ pub fn required_file(p: &Props, name: &str) -> Result<PathBuf, SceneError> {
         .map_err(|e| SceneError::input(Some(p.loc_of(name)), &path, e))?;
     Ok(path)
 }
+
+/// A scene around `body` (a 4×4 perspective sensor, then `body` at the top
+/// level), loaded from text: the scene the loader's unit tests read.
+#[cfg(test)]
+pub(crate) fn load_test_scene(body: &str) -> Result<LoadedScene, crate::error::SceneError> {
+    let text = format!(
+        "<scene version=\"3.0.0\">\n<sensor type=\"perspective\"><film type=\"hdrfilm\"><integer name=\"width\" value=\"4\"/><integer name=\"height\" value=\"4\"/></film></sensor>\n{body}\n</scene>"
+    );
+    load_scene_str(&text, std::path::Path::new("test.xml"), &[])
+}

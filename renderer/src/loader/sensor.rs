@@ -133,14 +133,8 @@ pub(crate) fn sampler(b: &mut Builder, node: &Node) -> Result<SamplerSettings, S
 
 #[cfg(test)]
 mod tests {
-    use std::path::Path;
 
-    fn load(body: &str) -> Result<crate::loader::LoadedScene, crate::error::SceneError> {
-        let text = format!(
-            "<scene version=\"3.0.0\">\n<sensor type=\"perspective\"><film type=\"hdrfilm\"><integer name=\"width\" value=\"4\"/><integer name=\"height\" value=\"4\"/></film></sensor>\n{body}\n</scene>"
-        );
-        crate::loader::load_scene_str(&text, Path::new("test.xml"), &[])
-    }
+    use crate::loader::load_test_scene as load;
 
     /// A top-level `<sampler>` is built (so its errors are reported) and
     /// ignored, as Mitsuba 3.9.1 does (measured: a top-level stratified

@@ -46,14 +46,11 @@ pub(crate) fn blackbody(p: &Props) -> SceneError {
 
 #[cfg(test)]
 mod tests {
-    use std::path::Path;
 
     fn constant_radiance(body: &str) -> Result<glam::Vec3, String> {
-        let text = format!(
-            "<scene version=\"3.0.0\">\n<sensor type=\"perspective\"><film type=\"hdrfilm\"><integer name=\"width\" value=\"4\"/><integer name=\"height\" value=\"4\"/></film></sensor>\n<emitter type=\"constant\">{body}</emitter>\n</scene>"
-        );
-        let l = crate::loader::load_scene_str(&text, Path::new("test.xml"), &[])
-            .map_err(|e| e.to_string())?;
+        let l =
+            crate::loader::load_test_scene(&format!("<emitter type=\"constant\">{body}</emitter>"))
+                .map_err(|e| e.to_string())?;
         match &l.scene.emitters[0] {
             crate::emitter::Emitter::Constant(c) => Ok(c.radiance),
             _ => Err("not a constant emitter".into()),
