@@ -27,6 +27,19 @@ pub struct Threads {
 }
 
 impl Threads {
+    /// Reverses the order of the threads (every known per-thread vector).
+    pub fn reverse(&mut self) {
+        if let Some(v) = self.colors.as_mut() {
+            v.reverse();
+        }
+        if let Some(v) = self.thickness_mm.as_mut() {
+            v.reverse();
+        }
+        if let Some(v) = self.spacing_mm.as_mut() {
+            v.reverse();
+        }
+    }
+
     /// Whether nothing is known about these threads.
     pub fn is_empty(&self) -> bool {
         self.colors.is_none() && self.thickness_mm.is_none() && self.spacing_mm.is_none()

@@ -48,8 +48,13 @@
 //! - LIFTPLAN wins over TREADLING + TIEUP when both exist; they are
 //!   cross-checked and a disagreement is warned.
 //! - Sinking shed: the listed shafts go down, `up = thr ∩ ({1..S} \ lift)`.
+//! - Layout: a file whose private section declares a picture layout that is
+//!   the mirror of ours (`End Numbering=ltr` with pick 1 at the top, or `rtl`
+//!   with the tie-up at the bottom) has its ends reversed, so Z stays Z
+//!   ([`layout`]).
 
 pub mod drawdown;
+pub mod layout;
 pub mod lexer;
 pub mod read;
 pub mod write;

@@ -7,6 +7,7 @@
 //! (a trailing comment); text values are not. Lists tolerate blanks, a
 //! trailing comma, an empty value and a lone `0` (all "none").
 
+use super::layout::Layout;
 use super::lexer::{self, Entry, Section};
 use super::WifWarning;
 use crate::color::srgb8_to_linear3;
@@ -40,7 +41,8 @@ pub struct SectionLines {
 }
 
 /// A parsed WIF file. Shaft and treadle numbers are 1-based as in the file;
-/// vectors are indexed 0-based (entry 0 = end, pick or treadle 1).
+/// vectors are indexed 0-based (entry 0 = end, pick or treadle 1, except
+/// the ends of a mirrored layout, see [`Wif::layout`]).
 #[derive(Clone, Debug)]
 pub struct Wif {
     /// `[WIF] Source Program`.
@@ -69,8 +71,14 @@ pub struct Wif {
     pub warp: Threads,
     /// Per-pick yarn data, where given.
     pub weft: Threads,
-    /// Names of `[PRIVATE ...]` sections (not interpreted).
+    /// Names of `[PRIVATE ...]` sections (only the layout keys of
+    /// [`Layout`] are read from them).
     pub private_sections: Vec<String>,
+    /// The picture layout the file declares. When it is a mirror of ours
+    /// ([`Layout::mirrored`]), `threading` and `warp` are stored in reverse
+    /// file order (entry 0 = the file's last end), so the drawdown shows the
+    /// face the writer drew.
+    pub layout: Layout,
     /// Recoverable problems found while reading.
     pub warnings: Vec<WifWarning>,
     /// Where the weaving sections are, for error messages.
@@ -759,8 +767,13 @@ pub fn read_str(text: &str) -> Result<Wif, WifError> {
     for v in [&mut treadling, &mut liftplan].into_iter().flatten() {
         v.resize(picks, Vec::new());
     }
-    let warp_threads = warp.threads(ends, pal.as_deref(), FALLBACK_WARP_SRGB8, &mut warnings);
+    let mut warp_threads = warp.threads(ends, pal.as_deref(), FALLBACK_WARP_SRGB8, &mut warnings);
     let weft_threads = weft.threads(picks, pal.as_deref(), FALLBACK_WEFT_SRGB8, &mut warnings);
+    let layout = Layout::read(&sections, &mut warnings);
+    if layout.mirrored() {
+        threading.reverse();
+        warp_threads.reverse();
+    }
 
     let mut wif = Wif {
         source_program: text_of("WIF", "source program"),
@@ -781,6 +794,7 @@ pub fn read_str(text: &str) -> Result<Wif, WifError> {
             .filter(|s| s.name.starts_with("PRIVATE"))
             .map(|s| s.name.clone())
             .collect(),
+        layout,
         warnings,
         lines,
     };
