@@ -47,6 +47,7 @@ pub mod colors;
 pub mod fabrics;
 pub mod family;
 pub mod intrinsic;
+pub mod irregularity;
 pub mod llm;
 pub mod named_pattern;
 pub mod numbers;
@@ -205,7 +206,7 @@ pub fn generate(text: &str, opts: &Options) -> Generated {
     let textile = textile_colours(&mut tally, &vocab);
     let weaving = weave(&mut tally, opts.seed);
     let mut weaving = real_draft(&mut tally, weaving, &collection);
-    let mut yarn = yarn(&mut tally, &weaving);
+    let mut yarn = yarn(&mut tally, &weaving, opts.seed);
     let mut colours = colours(&mut tally, &vocab, textile);
     undyed_colours(&mut tally, &vocab, &yarn, &mut colours);
     if let Some(cfg) = &opts.llm {

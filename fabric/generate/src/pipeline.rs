@@ -296,8 +296,9 @@ pub(crate) fn real_draft(t: &mut Tally, mut w: Weaving, collection: &Collection)
 }
 
 /// Step 5: the yarn priors from the prompt's fibre and character words and
-/// the named fabric.
-pub(crate) fn yarn(t: &mut Tally, w: &Weaving) -> YarnPriors {
+/// the named fabric, and the yarn irregularity ([`crate::irregularity`],
+/// added to the sliding of wear).
+pub(crate) fn yarn(t: &mut Tally, w: &Weaving, seed: u64) -> YarnPriors {
     let mut y = priors::priors(
         &mut t.prompt,
         w.fabric.map(|f| f.fibre).or(weave_fibre(w.family)),
@@ -311,6 +312,9 @@ pub(crate) fn yarn(t: &mut Tally, w: &Weaving) -> YarnPriors {
         );
         y.fibre.reason = y.fibre.reason.replace(priors::FABRIC_FIBRE_REASON, &weave);
     }
+    let irr = crate::irregularity::irregularity(&mut t.prompt, y.fibre.value, seed);
+    y.sliding.value += irr.value;
+    y.sliding.reason = format!("{}; {}", y.sliding.reason, irr.reason);
     y
 }
 
@@ -490,12 +494,15 @@ pub(crate) fn llm_advice(
     // the priors follow the draft written: satin floats lower the roughness
     let satin_like = w.family.satin_like();
     if let Some(f) = adv.fibre {
+        // wear and irregularity came from the prompt's words, not the fibre
+        let sliding = yarn.sliding.clone();
         *yarn = priors::priors(
             &mut Prompt::new(f.name()),
             None,
             w.fabric.map(|f| f.name()),
             satin_like,
         );
+        yarn.sliding = sliding;
         yarn.fibre.reason = "the LLM's fibre".into();
     } else if satin_like != satin_before {
         let a = &mut yarn.alpha;

@@ -6,11 +6,13 @@
 //! |---|---|---|
 //! | twill direction (none written, none from the fabric) | Z | Z or S |
 //! | twill runs (a bare `twill`) | 2/2 | 2/2, 2/1, 3/1 or 3/3 |
+//! | straight or broken (a bare `twill`: no runs, no direction, no `straight`, no check) | straight | broken 2/2 for one seed in five |
 //! | herringbone stripe (none written) | 8 ends | 4 to 8 ends |
 //! | pattern repeats per tile | 8 | 6, 8, 10 or 12 |
 //! | pattern placement | the flowers' jittered grid of seed 0 | that of the seed |
 //! | accent colour order (fewer than three colours named) | as listed | the two accents swapped or not |
-//! | yarn irregularity | the fabric model's noise, seeded by the scene's `seed` | the same |
+//! | yarn irregularity (no `even`/`slubby` word) | even yarn | 0 to the fibre's bound of added sliding ([`crate::irregularity`]) |
+//! | the yarn model's noise | seeded by the scene's `seed` (the generation seed) | the same |
 //!
 //! Seed 0 is the textbook choice of `docs/fabric-knowledge.md`; the draws
 //! are SplitMix64 (Steele, Lea and Flood, "Fast splittable pseudorandom
@@ -42,6 +44,10 @@ pub mod key {
     pub const REPEATS: u64 = 4;
     /// Accent order.
     pub const ACCENTS: u64 = 7;
+    /// Straight or broken twill.
+    pub const BROKEN: u64 = 8;
+    /// Yarn irregularity.
+    pub const IRREGULARITY: u64 = 9;
 }
 
 #[cfg(test)]

@@ -365,7 +365,7 @@ impl Refine<'_> {
             Family::Basket => Weave::Basket(self.basket_size()),
             Family::Oxford => Weave::Oxford,
             Family::Rib => self.rib(p),
-            Family::Twill => self.twill(),
+            Family::Twill => self.twill(p),
             Family::BrokenTwill => self.broken_twill(),
             Family::Herringbone => self.herringbone(),
             // (2n - 2) ends within 16: n <= 9
@@ -488,11 +488,40 @@ impl Refine<'_> {
         }
     }
 
-    /// `weft-faced` turns a warp-faced run pair around.
-    fn twill(&mut self) -> Weave {
+    /// `weft-faced` turns a warp-faced run pair around. What the prompt
+    /// leaves free is drawn from the seed ([`crate::variety`]): the runs
+    /// where none are written, none come from the fabric and no check word
+    /// fixes 2/2; and, where in addition no direction, no face and no
+    /// `straight` is written, a broken 2/2 twill for one seed in five.
+    fn twill(&mut self, p: &mut Prompt) -> Weave {
         const FREE_RUNS: [[usize; 2]; 4] = [[2, 2], [2, 1], [3, 1], [3, 3]];
-        let free = FREE_RUNS[variety::draw(self.seed, variety::key::RUNS, 4) as usize];
-        if self.nums.runs.is_none() && self.fabric_runs().is_none() && self.seed != 0 {
+        let check = CHECK_WORDS.iter().any(|w| p.has(w));
+        let straight = p.take(&["straight", "regular"]);
+        let free_runs = self.nums.runs.is_none() && self.fabric_runs().is_none() && !check;
+        let free = if check {
+            [2, 2]
+        } else {
+            FREE_RUNS[variety::draw(self.seed, variety::key::RUNS, 4) as usize]
+        };
+        let free_dir = self.nums.dir.is_none()
+            && !matches!(self.fabric_weave, Some(Weave::Twill { .. }))
+            && self.nums.warp_faced.is_none();
+        if free_runs
+            && free_dir
+            && !straight
+            && self.seed != 0
+            && variety::draw(self.seed, variety::key::BROKEN, 5) == 1
+        {
+            self.free.push(format!(
+                "no twill runs, direction or `straight` written: broken twill 2/2, drawn from seed {}",
+                self.seed
+            ));
+            return Weave::BrokenTwill { runs: vec![2, 2] };
+        }
+        if straight {
+            self.free.push("`straight` twill: not broken".into());
+        }
+        if free_runs && self.seed != 0 {
             self.free.push(format!(
                 "no twill runs written: {}, drawn from seed {}",
                 runs_text(&free),
@@ -767,5 +796,66 @@ mod tests {
         let c = pick("velvet");
         assert!(c.fabric.is_some_and(|f| f.stand_in));
         assert_eq!(pick("zxqv").source, DraftSource::Library(Weave::Plain));
+    }
+
+    #[test]
+    fn seeds_vary_only_the_twill_the_prompt_leaves_free() {
+        let weave = |s: &str, seed: u64| match choose(&mut Prompt::new(s), seed).source {
+            DraftSource::Library(w) => w,
+            other => panic!("{s}: {other}"),
+        };
+        let bare: Vec<Weave> = (0..40).map(|seed| weave("wool twill", seed)).collect();
+        assert_eq!(
+            bare[0],
+            Weave::Twill {
+                runs: vec![2, 2],
+                dir: Direction::Z
+            }
+        );
+        let broken = bare
+            .iter()
+            .filter(|w| matches!(w, Weave::BrokenTwill { .. }))
+            .count();
+        // one seed in five is broken (binomial, 40 draws: 8 expected, sd 2.5)
+        assert!((2..=16).contains(&broken), "{broken} broken of 40");
+        for runs in [[2, 2], [2, 1], [3, 1], [3, 3]] {
+            assert!(
+                bare.iter()
+                    .any(|w| matches!(w, Weave::Twill { runs: r, .. } if r[..] == runs)),
+                "{runs:?} never drawn"
+            );
+        }
+        for seed in 0..40 {
+            // written runs, direction, `straight`, a fabric or a check fix what they name
+            assert!(
+                matches!(weave("wool 3/1 twill", seed), Weave::Twill { runs, .. } if runs == [3, 1])
+            );
+            assert!(matches!(
+                weave("wool twill, left-hand", seed),
+                Weave::Twill {
+                    dir: Direction::S,
+                    ..
+                }
+            ));
+            assert!(matches!(weave("straight twill", seed), Weave::Twill { .. }));
+            assert!(matches!(
+                weave("warp-faced twill", seed),
+                Weave::Twill { .. }
+            ));
+            assert_eq!(
+                weave("denim", seed),
+                Weave::Twill {
+                    runs: vec![3, 1],
+                    dir: Direction::Z
+                }
+            );
+            assert!(matches!(weave("tartan", seed), Weave::Twill { runs, .. } if runs == [2, 2]));
+            // same seed, same draft
+            assert_eq!(weave("wool twill", seed), bare[seed as usize]);
+        }
+        // `straight` is used, not listed as not understood
+        let mut p = Prompt::new("straight twill");
+        choose(&mut p, 3);
+        assert!(p.unused().is_empty(), "{:?}", p.unused());
     }
 }
