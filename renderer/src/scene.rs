@@ -102,9 +102,7 @@ impl Scene {
             if !self.passes[m] {
                 return Rgb::ZERO;
             }
-            t *= self.materials[m]
-                .bsdf(&si, -ray.d)
-                .null_transmission(-ray.d);
+            t *= self.materials[m].null_transmission(&si, -ray.d);
             if !(t.max_element() > 0.0) {
                 return Rgb::ZERO;
             }

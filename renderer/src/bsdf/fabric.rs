@@ -302,25 +302,6 @@ impl FabricMaterial {
         }
     }
 
-    #[inline]
-    fn yarn_layer(
-        &self,
-        y: &LayerSample,
-        uv: Vec2,
-        frame: &UvFrame,
-    ) -> Result<Layer, SpongeCakeError> {
-        let o = match y.yarn.system {
-            System::Warp => &self.optics[0],
-            System::Weft => &self.optics[1],
-        };
-        Layer::fiber(
-            frame.tangent(y.tangent),
-            o.alpha,
-            o.thickness,
-            self.albedo(y, uv),
-        )
-    }
-
     /// The layers at `uv`, top first, in an array (no allocation), and their count.
     pub fn layers(&self, uv: Vec2) -> Result<([Layer; MAX_LAYERS], usize), SpongeCakeError> {
         self.stack(uv, &UvFrame::IDENTITY).map(|(l, n, _)| (l, n))
@@ -350,27 +331,63 @@ impl FabricMaterial {
         uv: Vec2,
         frame: &UvFrame,
     ) -> Result<([Layer; MAX_LAYERS], usize, YarnSample), SpongeCakeError> {
+        self.stack_with(uv, frame, |y| self.albedo(y, uv))
+    }
+
+    /// [`Self::stack`] with the flakes' albedo taken from `albedo` (the
+    /// yarn's, or zero where only the extinction matters).
+    #[inline(always)]
+    fn stack_with(
+        &self,
+        uv: Vec2,
+        frame: &UvFrame,
+        albedo: impl Fn(&LayerSample) -> Rgb,
+    ) -> Result<([Layer; MAX_LAYERS], usize, YarnSample), SpongeCakeError> {
         let q = self.model.query(uv * self.uv_scale + self.uv_offset);
         let mut out = [*HOLE; MAX_LAYERS];
         let mut n = 0;
         if let Some(f) = q.flyaway {
-            let albedo = match (self.flyaway.albedo, q.visible()) {
+            let a = match (self.flyaway.albedo, q.visible()) {
                 (Some(a), _) => a,
-                (None, Some(y)) => self.albedo(y, uv),
+                (None, Some(y)) => albedo(y),
                 (None, None) => Rgb::splat(0.8),
             };
             let t = self.flyaway.thickness * f.mask;
             if t > 0.0 {
-                out[n] = Layer::fiber(frame.tangent(f.tangent), self.flyaway.alpha, t, albedo)?;
+                out[n] = Layer::fiber(frame.tangent(f.tangent), self.flyaway.alpha, t, a)?;
                 n += 1;
             }
         }
         for y in [q.front, q.back].iter().flatten() {
-            out[n] = self.yarn_layer(y, uv, frame)?;
+            let o = match y.yarn.system {
+                System::Warp => &self.optics[0],
+                System::Weft => &self.optics[1],
+            };
+            out[n] = Layer::fiber(frame.tangent(y.tangent), o.alpha, o.thickness, albedo(y))?;
             n += 1;
         }
         // a hole: one empty layer, so the BSDF is the delta transmission alone
         Ok((out, n.max(1), q))
+    }
+
+    /// The null transmission `T(ωo)` of the BSDF at `si`
+    /// ([`crate::bsdf::null_transmission`]) for a world `wo`, without
+    /// building the BSDF: the product of the layers' unscattered
+    /// transmittances `exp(−T_k σ_k(ωo)/|μo|)` where the delta lobe is on
+    /// (always in a hole), 0 at grazing incidence. Equal, bit for bit, to
+    /// `at(si).null_transmission(wo_local)` (the albedo does not enter).
+    pub fn null_transmission(&self, si: &SurfaceInteraction, wo: Vec3) -> Rgb {
+        let wo = si.sh_frame.to_local(wo);
+        let Ok((layers, n, _)) = self.stack_with(si.uv, &self.uv_frame(si), |_| Rgb::ZERO) else {
+            return Rgb::ZERO;
+        };
+        let hole = layers[0].thickness() == 0.0 && n == 1;
+        if !(self.options.unscattered_transmission || hole)
+            || wo.z.abs() < super::spongecake::layer::GRAZING
+        {
+            return Rgb::ZERO;
+        }
+        Rgb::splat(layers[..n].iter().map(|l| l.transmittance(wo)).product())
     }
 
     /// The BSDF at `uv` on square right-handed cells, in the local shading

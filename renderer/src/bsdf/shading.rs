@@ -246,6 +246,19 @@ impl Material {
         );
         ShadingBsdf { tree, root }
     }
+
+    /// The null transmission at a hit for the world direction `wo` (toward
+    /// the viewer; [`super::null_transmission`]): what a shadow ray along
+    /// `−wo` keeps. `fabric` computes it from its layers' extinction alone
+    /// ([`super::FabricMaterial::null_transmission`]); the others build
+    /// their BSDF and ask it.
+    #[inline]
+    pub fn null_transmission(&self, si: &SurfaceInteraction, wo: Vec3) -> Rgb {
+        match self {
+            Material::Fabric(f) => f.null_transmission(si, wo),
+            _ => self.bsdf(si, wo).null_transmission(wo),
+        }
+    }
 }
 
 #[cfg(test)]

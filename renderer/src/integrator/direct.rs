@@ -182,9 +182,7 @@ impl Direct {
                 if crossings == self.shadow_crossings || !scene.passes[m] {
                     break;
                 }
-                weight *= scene.materials[m]
-                    .bsdf(&hit, -ray2.d)
-                    .null_transmission(-ray2.d);
+                weight *= scene.materials[m].null_transmission(&hit, -ray2.d);
                 if !(weight.max_element() > 0.0) {
                     break;
                 }

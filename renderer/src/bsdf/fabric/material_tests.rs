@@ -564,3 +564,66 @@ fn albedo_map_colours_the_diffuse_lobe() {
     }
     assert!(seen[0] > 100 && seen[1] > 100, "{seen:?}");
 }
+
+/// The shadow rays' shortcut (`FabricMaterial::null_transmission`, no BSDF
+/// built) gives, bit for bit, what the BSDF built at the same hit reports
+/// (`AnyBsdf::null_transmission`), on sheared and mirrored frames, with and
+/// without the delta lobe, holes and flyaways included.
+#[test]
+fn null_transmission_shortcut_matches_the_built_bsdf() {
+    use crate::geometry::SurfaceInteraction;
+    use crate::math::Frame;
+    let open = YarnParams::symmetric(SystemParams {
+        width: 0.6,
+        ..SystemParams::default()
+    });
+    let mut no_delta = twill();
+    no_delta.options.unscattered_transmission = false;
+    let mut rng = Pcg32::new(11, 5);
+    let (mut holes, mut nonzero, mut zero) = (0, 0, 0);
+    for m in [twill(), material("plain", open), no_delta] {
+        let mat = Material::Fabric(m.clone());
+        for i in 0..4000 {
+            let n = sphere_dir(&mut rng);
+            let frame = Frame::from_normal(n);
+            // a sheared, sometimes mirrored UV parameterisation
+            let mirror = if i % 3 == 0 { -1.0 } else { 1.0 };
+            let si = SurfaceInteraction {
+                p: Vec3::ZERO,
+                t: 1.0,
+                n,
+                sh_frame: frame,
+                uv: uv(&mut rng),
+                dp_du: frame.s * 1.7 + frame.t * 0.4,
+                dp_dv: frame.t * 0.8 * mirror,
+                tangent_sign: 0.0,
+                shape: 0,
+                prim: 0,
+            };
+            let wo = sphere_dir(&mut rng);
+            let want = match m.at(&si) {
+                b @ crate::bsdf::AnyBsdf::Fabric(_) => b.null_transmission(frame.to_local(wo)),
+                _ => panic!("fabric builds a fabric BSDF"),
+            };
+            let got = m.null_transmission(&si, wo);
+            assert_eq!(got, want, "uv {} wo {wo}", si.uv);
+            assert_eq!(mat.null_transmission(&si, wo), want);
+            if m.model.query(si.uv).is_hole() {
+                holes += 1;
+            }
+            if want == Rgb::ZERO {
+                zero += 1;
+            } else {
+                nonzero += 1;
+            }
+        }
+    }
+    assert!(holes > 50 && nonzero > 1000 && zero > 4000, "{holes} {nonzero} {zero}");
+}
+
+fn sphere_dir(rng: &mut Pcg32) -> Vec3 {
+    let z = 2.0 * rng.next_f32() - 1.0;
+    let phi = std::f32::consts::TAU * rng.next_f32();
+    let r = (1.0 - z * z).max(0.0).sqrt();
+    Vec3::new(r * phi.cos(), r * phi.sin(), z)
+}
