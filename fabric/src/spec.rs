@@ -21,6 +21,7 @@
 //! | `diamond` (`diamond twill`) | runs | `2/2` | `diamond 2/2` |
 //! | `birdseye` (`birds eye`), `goose-eye` | none | | `goose-eye` |
 //! | `satin`, `sateen` | `n/m` or `n` (smallest valid move) | `8/3`, `5/2` | `satin 8/3` |
+//! | `damask` | `n/m` or `n`: the satin of figure and ground | `8/3` | `damask 5/2` |
 //! | `waffle` (`honeycomb`) | shafts h | 4 | `waffle 5` |
 //! | `huck` (`huckaback`) | none | | `huck` |
 //! | `houndstooth` | colour block k (`puppytooth` = 2) | 4 | `houndstooth 4` |
@@ -90,6 +91,7 @@ const NAMES: &[(&[&str], &str)] = &[
     (&["gooseeye"], "goose-eye"),
     (&["satin"], "satin"),
     (&["sateen"], "sateen"),
+    (&["damask"], "damask"),
     (&["waffle"], "waffle"),
     (&["honeycomb"], "waffle"),
     (&["huck"], "huck"),
@@ -255,8 +257,8 @@ fn parse(text: &str) -> Result<(Weave, Range<usize>), DraftError> {
             }
             Weave::Herringbone { runs, period }
         }
-        "satin" | "sateen" => {
-            let warp_faced = kind == "satin";
+        "satin" | "sateen" | "damask" => {
+            let warp_faced = kind != "sateen";
             let default: &[usize] = if warp_faced { &[8, 3] } else { &[5, 2] };
             let (nm, span) = p.opt_runs(default)?;
             let (n, m) = match nm.as_slice() {
@@ -278,7 +280,11 @@ fn parse(text: &str) -> Result<(Weave, Range<usize>), DraftError> {
                     ))
                 }
             };
-            Weave::Satin { n, m, warp_faced }
+            if kind == "damask" {
+                Weave::Damask { n, m }
+            } else {
+                Weave::Satin { n, m, warp_faced }
+            }
         }
         "overshot" => match p.next() {
             None => Weave::Overshot([4; 4]),
@@ -397,6 +403,8 @@ mod tests {
             "sateen 5/2",
             "sateen 7",
             "satin",
+            "damask 8/3",
+            "damask 5",
             "waffle 4",
             "honeycomb 5",
             "huck",

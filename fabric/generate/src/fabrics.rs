@@ -269,12 +269,21 @@ pub const FABRICS: &[NamedFabric] = &[
         stand_in: true,
     },
     NamedFabric {
-        words: &["damask", "jacquard", "brocade"],
+        words: &["damask"],
+        weave: "damask 8/3",
+        fibre: "silk",
+        warp: "champagne",
+        weft: None,
+        note: "damask: a block damask, warp-faced satin figure on its weft-faced sateen ground (16 x 16); a drawn figure (flowers, scrolls) needs a jacquard, so the figure woven is the check of two blocks",
+        stand_in: false,
+    },
+    NamedFabric {
+        words: &["jacquard", "brocade"],
         weave: "satin 8/3",
         fibre: "silk",
         warp: "champagne",
         weft: None,
-        note: "damask needs more than 16 shafts; stand-in: its satin ground",
+        note: "jacquard figures need a jacquard head (far more than 16 shafts); stand-in: its satin ground",
         stand_in: true,
     },
     NamedFabric {
@@ -320,6 +329,9 @@ mod tests {
             .filter(|f| f.stand_in)
             .map(|f| f.name())
             .collect();
-        assert_eq!(stand_ins, ["velvet", "corduroy", "terry", "leno", "damask"]);
+        assert_eq!(
+            stand_ins,
+            ["velvet", "corduroy", "terry", "leno", "jacquard"]
+        );
     }
 }

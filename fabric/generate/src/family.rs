@@ -23,6 +23,7 @@
 //! | `crepe` | the crepe search ([`fabric::weaves::crepe`]) | 3 |
 //! | `overshot` | overshot | 15 |
 //! | `monks belt` | monk's belt | 15 |
+//! | `damask` | block damask (satin figure on sateen ground) | 15 |
 //!
 //! The float limits are `docs/fabric-knowledge.md` section 4, rule 5: long
 //! floats belong to satins and the float-patterned weaves; everything else
@@ -82,6 +83,8 @@ pub enum Family {
     /// Monk's belt.
     #[strum(serialize = "monks belt")]
     MonksBelt,
+    /// Block damask: warp-faced satin figure on the weft-faced sateen ground.
+    Damask,
 }
 
 impl Family {
@@ -95,9 +98,9 @@ impl Family {
         name.parse().ok()
     }
 
-    /// Satin or sateen: long floats that shine.
+    /// Satin, sateen or damask: long floats that shine.
     pub fn satin_like(self) -> bool {
-        matches!(self, Family::Satin | Family::Sateen)
+        matches!(self, Family::Satin | Family::Sateen | Family::Damask)
     }
 
     /// The weaving-rule limits of the family: the 16 x 16 target with the
@@ -108,6 +111,7 @@ impl Family {
             | Family::Sateen
             | Family::Overshot
             | Family::MonksBelt
+            | Family::Damask
             | Family::Waffle
             | Family::Huck => 15,
             Family::Crepe => fabric::weaves::crepe::limits().max_float,
@@ -140,6 +144,7 @@ impl Family {
             Weave::Houndstooth(_) => Family::Houndstooth,
             Weave::MonksBelt(_) => Family::MonksBelt,
             Weave::Overshot(_) => Family::Overshot,
+            Weave::Damask { .. } => Family::Damask,
         }
     }
 }
@@ -156,7 +161,7 @@ mod tests {
         assert_eq!(
             names.join(", "),
             "plain, basket, oxford, rib, twill, broken twill, herringbone, point twill, \
-             diamond, satin, sateen, waffle, huck, houndstooth, crepe, overshot, monks belt"
+             diamond, satin, sateen, waffle, huck, houndstooth, crepe, overshot, monks belt, damask"
         );
         for &f in Family::VARIANTS {
             assert_eq!(Family::from_name(f.name()), Some(f));

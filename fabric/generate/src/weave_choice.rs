@@ -90,6 +90,7 @@ pub const STRUCTURE_WORDS: &[(&[&str], Family)] = &[
         Family::PointTwill,
     ),
     (&["broken"], Family::BrokenTwill),
+    (&["damask"], Family::Damask),
     (&["sateen"], Family::Sateen),
     (&["satin"], Family::Satin),
     (&["waffle", "honeycomb"], Family::Waffle),
@@ -378,6 +379,7 @@ impl Refine<'_> {
                 runs: self.twill_runs(&[2, 2], 9, "diamond"),
             },
             Family::Satin | Family::Sateen => self.satin(family),
+            Family::Damask => self.damask(),
             Family::Waffle => self.waffle(),
             Family::Huck => Weave::Huck,
             Family::Houndstooth => {
@@ -618,6 +620,24 @@ impl Refine<'_> {
             None => default_m,
         };
         Weave::Satin { n, m, warp_faced }
+    }
+
+    /// The satin of a block damask: as [`Refine::satin`] (default 8/3), at
+    /// most 8 ends so the two blocks fit 16.
+    fn damask(&mut self) -> Weave {
+        let Weave::Satin { mut n, mut m, .. } = self.satin(Family::Satin) else {
+            unreachable!()
+        };
+        if n > 8 {
+            let fit = [8, 7, 5].into_iter().find(|&k| k <= n).unwrap_or(8);
+            self.repairs.push(format!(
+                "repaired: a damask of {n}-end satin is {} ends, more than the 16 x 16 target: {fit}-end",
+                2 * n
+            ));
+            n = fit;
+            m = satin::default_move(n).unwrap_or(3);
+        }
+        Weave::Damask { n, m }
     }
 
     /// 3..=9 shafts fit 16 x 16 ((2h - 2)^2); default 4.

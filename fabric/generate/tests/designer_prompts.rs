@@ -757,13 +757,43 @@ fn checks() -> Vec<Check> {
         ),
         (
             "pattern",
-            "damask: a figured satin or an honest stand-in note",
+            "damask: a figured satin, warp-faced figure blocks on a weft-faced ground",
             Box::new(|| {
                 let g = gen("ivory linen damask");
-                ok(
-                    notes(&g).contains("stand-in") || notes(&g).contains("figured"),
-                    || format!("{:?}", g.notes),
-                )
+                let d = &g.draft;
+                let n = d.width / 2;
+                // four n x n blocks; each a satin (one interlacing per end and
+                // per pick, on the warp side in the figure and the weft side
+                // in the ground), figure and ground alternating
+                let block = |bx: usize, by: usize| -> Option<bool> {
+                    let up = |e: usize, p: usize| d.cell(bx * n + e, by * n + p);
+                    let warp_faced = (0..n)
+                        .map(|e| (0..n).filter(|&p| up(e, p)).count())
+                        .sum::<usize>()
+                        > n * n / 2;
+                    let once = (0..n).all(|i| {
+                        (0..n).filter(|&j| up(i, j) != warp_faced).count() == 1
+                            && (0..n).filter(|&j| up(j, i) != warp_faced).count() == 1
+                    });
+                    once.then_some(warp_faced)
+                };
+                let blocks = [block(0, 0), block(1, 0), block(0, 1), block(1, 1)];
+                let figured = d.width == d.height
+                    && n >= 5
+                    && blocks.iter().all(Option::is_some)
+                    && blocks[0] == blocks[3]
+                    && blocks[1] == blocks[2]
+                    && blocks[0] != blocks[1];
+                let honest = g.reasons.iter().any(|r| r.contains("jacquard"));
+                ok(g.family == Family::Damask && figured && honest, || {
+                    format!(
+                        "{:?} {}x{} {blocks:?}\n{}",
+                        g.family,
+                        d.width,
+                        d.height,
+                        d.to_text()
+                    )
+                })
             }),
         ),
     ]

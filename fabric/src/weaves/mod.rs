@@ -10,6 +10,7 @@
 //! | [`basic`] | plain, basket, hopsack, oxford, warp rib, weft rib |
 //! | [`twill`] | twill, broken twill, herringbone, point twill, diamond, birdseye, goose-eye |
 //! | [`satin`] | satin, sateen |
+//! | [`damask`] | block damask: satin figure on sateen ground |
 //! | [`texture`] | waffle, huck |
 //! | [`houndstooth`] | houndstooth (weave plus colour order) |
 //! | [`overshot`] | overshot, monk's belt |
@@ -18,6 +19,7 @@
 
 pub mod basic;
 pub mod crepe;
+pub mod damask;
 pub mod houndstooth;
 pub mod loom;
 pub mod overshot;
@@ -97,6 +99,14 @@ pub enum Weave {
         /// Warp-faced (satin) rather than weft-faced (sateen).
         warp_faced: bool,
     },
+    /// `damask n/m`: block damask, warp-faced satin figure on the weft-faced
+    /// sateen ground, 2n x 2n.
+    Damask {
+        /// Ends per satin repeat (harness).
+        n: usize,
+        /// Move number.
+        m: usize,
+    },
     /// `waffle h`: honeycomb on h shafts.
     Waffle(usize),
     /// `huck`: 4-shaft huckaback, 10 x 10.
@@ -137,6 +147,7 @@ impl Weave {
             Weave::Birdseye => twill::birdseye(),
             Weave::GooseEye => twill::goose_eye(),
             Weave::Satin { n, m, warp_faced } => Some(satin::satin(*n, *m, *warp_faced)?),
+            Weave::Damask { n, m } => Some(damask::damask(*n, *m)?),
             Weave::Waffle(h) => {
                 if *h < 3 {
                     return Err(format!("waffle needs at least 3 shafts, got {h}"));
@@ -178,6 +189,7 @@ impl Weave {
                 ((*period).max(sum(runs)).saturating_mul(2), "herringbone")
             }
             Weave::Satin { n, .. } => (*n, "satin"),
+            Weave::Damask { n, .. } => (n.saturating_mul(2), "damask"),
             Weave::Waffle(h) => (h.saturating_mul(2), "waffle"),
             Weave::Houndstooth(k) | Weave::MonksBelt(k) => (k.saturating_mul(4), "block"),
             Weave::Overshot(l) => (sum(l), "overshot"),
@@ -245,6 +257,7 @@ impl fmt::Display for Weave {
                 m,
                 warp_faced: false,
             } => write!(f, "sateen {n}/{m}"),
+            Weave::Damask { n, m } => write!(f, "damask {n}/{m}"),
             Weave::Waffle(h) => write!(f, "waffle {h}"),
             Weave::Huck => write!(f, "huck"),
             Weave::Houndstooth(k) => write!(f, "houndstooth {k}"),
