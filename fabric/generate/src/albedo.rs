@@ -13,7 +13,8 @@
 //! structure, so the albedo only carries print, yarn-dyed pattern and colour
 //! (paper section "Albedo generation", which used a diffusion model).
 //!
-//! With a photo ([`from_photo`]): resample its central square to the tile,
+//! With a photo ([`from_photo`]; the generator first cuts away a background
+//! that is not cloth, [`crate::photo_region`]): resample its central square to the tile,
 //! divide out the shading by an intrinsic-image decomposition (colour
 //! Retinex with a Poisson solve, [`crate::intrinsic`]: the light gradient,
 //! wrinkles and low-contrast relief go, print edges stay sharp), and make it
@@ -781,6 +782,43 @@ mod tests {
             let near = a.pixels.iter().filter(|&&p| close(p, c, 6.0)).count();
             assert!(near > n * n / 50, "{c:?}: {near} pixels");
         }
+    }
+
+    #[test]
+    fn photo_on_a_table_gives_the_cloth_albedo() {
+        // a printed cloth off-centre on a table (photo_region's synthetic
+        // photo): cut to the cloth square, the albedo is the cloth's
+        let (photo, truth) = crate::photo_region::tests::cloth_on_table(320, 240, (130, 30, 170));
+        let r = crate::photo_region::cloth_square(&photo).expect("a background");
+        let n = 96;
+        let cut = crate::photo_region::crop(&photo, &r);
+        let truth_photo = Photo {
+            width: photo.width,
+            height: photo.height,
+            pixels: truth.iter().map(|t| t.unwrap_or([0.0; 3])).collect(),
+        };
+        let truth_cut = resample(&crate::photo_region::crop(&truth_photo, &r), n);
+        let base = resample(&cut, n);
+        let (est, _) = crate::intrinsic::decompose(&base, n, &base, n);
+        // the photo fixes the albedo up to the exposure: best scale first
+        let scaled = |img: &[[f32; 3]]| -> Vec<[f32; 3]> {
+            let (mut num, mut den) = (0.0f64, 0.0f64);
+            for (a, b) in img.iter().zip(&truth_cut) {
+                for k in 0..3 {
+                    num += (a[k] * b[k]) as f64;
+                    den += (a[k] * a[k]) as f64;
+                }
+            }
+            img.iter().map(|&c| scale3(c, (num / den) as f32)).collect()
+        };
+        let err = rel_rms(&scaled(&est), &truth_cut);
+        // without the cut, the central square holds table
+        let central = resample(&truth_photo, n);
+        let table = central.iter().filter(|c| c[0] == 0.0).count() as f32 / (n * n) as f32;
+        eprintln!("cloth square {r:?}: albedo relative RMS error {err:.4}; the uncut central square is {:.0} % table", 100.0 * table);
+        assert!(truth_cut.iter().all(|c| c[0] > 0.0), "no table in the cut");
+        assert!(table > 0.3, "{table}");
+        assert!(err < 0.06, "albedo error {err}");
     }
 
     #[test]

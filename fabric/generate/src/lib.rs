@@ -52,6 +52,7 @@ pub mod llm;
 pub mod named_pattern;
 pub mod numbers;
 pub mod params_json;
+pub mod photo_region;
 mod pipeline;
 pub mod priors;
 pub mod prompt;

@@ -801,7 +801,19 @@ pub(crate) fn albedo(t: &mut Tally, plan: &ColourPlan, opts: &Options) -> Albedo
     match &opts.image {
         Some(photo) => {
             t.reasons.push("albedo from the photo: shading (light gradient, wrinkles) divided out by an intrinsic-image decomposition, made tileable by image quilting along minimal-error cuts".into());
-            albedo::from_photo(photo, opts.albedo_size)
+            match crate::photo_region::cloth_square(photo) {
+                Some(r) => {
+                    t.notes.push(format!(
+                        "photo: a background of another colour around the cloth ({:.0} % of the photo) is left out; the albedo is made from the cloth square of {} px at ({}, {})",
+                        100.0 * r.background,
+                        r.side,
+                        r.x,
+                        r.y
+                    ));
+                    albedo::from_photo(&crate::photo_region::crop(photo, &r), opts.albedo_size)
+                }
+                None => albedo::from_photo(photo, opts.albedo_size),
+            }
         }
         None => {
             // scale and placement where the prompt leaves them free

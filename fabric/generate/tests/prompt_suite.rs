@@ -337,11 +337,15 @@ fn cases() -> Vec<Case> {
             N("powder blue"),
             6.0,
         ),
+        // block damask on the 8-end satin: two blocks a way; the satin's
+        // 7-pick warp float gains one pick where the figure meets the
+        // ground's single up cell (end 0: down on pick 0 only, up on pick 8
+        // of the sateen block), so 8 both ways
         (
             "damask tablecloth",
-            Satin,
+            Damask,
+            (16, 16),
             (8, 8),
-            (7, 1),
             N("champagne"),
             5.0,
         ),
