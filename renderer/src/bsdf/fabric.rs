@@ -343,7 +343,23 @@ impl FabricMaterial {
         frame: &UvFrame,
         albedo: impl Fn(&LayerSample) -> Rgb,
     ) -> Result<([Layer; MAX_LAYERS], usize, YarnSample), SpongeCakeError> {
-        let q = self.model.query(uv * self.uv_scale + self.uv_offset);
+        self.stack_of(self.query(uv), frame, albedo)
+    }
+
+    /// The woven model's sample at the surface's `uv` (after `to_uv`).
+    #[inline]
+    pub fn query(&self, uv: Vec2) -> YarnSample {
+        self.model.query(uv * self.uv_scale + self.uv_offset)
+    }
+
+    /// The layers and their count for the model's sample `q`.
+    #[inline(always)]
+    fn stack_of(
+        &self,
+        q: YarnSample,
+        frame: &UvFrame,
+        albedo: impl Fn(&LayerSample) -> Rgb,
+    ) -> Result<([Layer; MAX_LAYERS], usize, YarnSample), SpongeCakeError> {
         let mut out = [*HOLE; MAX_LAYERS];
         let mut n = 0;
         if let Some(f) = q.flyaway {
@@ -400,7 +416,19 @@ impl FabricMaterial {
     /// The BSDF at `uv` with the model's vectors mapped by `frame`
     /// ([`uv_frame`]: stretched, sheared or mirrored cells).
     pub fn bsdf_in(&self, uv: Vec2, frame: &UvFrame) -> Result<FabricBsdf, SpongeCakeError> {
-        let (layers, n, q) = self.stack(uv, frame)?;
+        self.bsdf_of(self.query(uv), uv, frame)
+    }
+
+    /// The BSDF for the model's sample `q` ([`Self::query`] at `uv`): what
+    /// [`Self::bsdf_in`] builds, for callers that reuse one query with
+    /// several optics on the same model.
+    pub fn bsdf_of(
+        &self,
+        q: YarnSample,
+        uv: Vec2,
+        frame: &UvFrame,
+    ) -> Result<FabricBsdf, SpongeCakeError> {
+        let (layers, n, q) = self.stack_of(q, frame, |y| self.albedo(y, uv))?;
         let mut options = self.options;
         if layers[0].thickness() == 0.0 && n == 1 {
             // a hole passes light whatever the option says
@@ -591,8 +619,15 @@ impl FabricBsdf {
 }
 
 impl Bsdf for FabricBsdf {
+    /// SpongeCake's lobes and the diffuse lobe's; where every layer has zero
+    /// thickness (a hole) nothing scatters and only the delta transmission
+    /// is left, so integrators skip the emitter sample there (its `eval`
+    /// would be zero).
     fn flags(&self) -> BsdfFlags {
         let f = self.cake.flags();
+        if self.diffuse.is_none() && self.cake.layers().iter().all(|l| l.thickness() == 0.0) {
+            return BsdfFlags(f.0 & BsdfFlags::DELTA.0);
+        }
         if self.diffuse.is_some() {
             f.union(BsdfFlags::DIFFUSE_REFLECTION)
                 .union(BsdfFlags::DIFFUSE_TRANSMISSION)

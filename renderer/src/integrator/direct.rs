@@ -22,7 +22,10 @@
 //! <integrator type="direct"><integer name="emitter_samples" value="4"/></integrator>
 //! ```
 
-use super::{hit_direction_sample, mis_weight, shadow_crossings, skip_area_emitters};
+use super::{
+    environment_direction_sample, hit_direction_sample, mis_weight, shadow_crossings,
+    skip_area_emitters,
+};
 use crate::bsdf::BsdfFlags;
 use crate::emitter::Light;
 use crate::error::SceneError;
@@ -152,14 +155,7 @@ impl Direct {
                     if let Some(env) = scene.environment {
                         let em = &scene.emitters[env as usize];
                         let le = em.eval_environment(ray2.d);
-                        let ds = crate::emitter::DirectionSample {
-                            p: si.p + ray2.d,
-                            n: -ray2.d,
-                            d: ray2.d,
-                            dist: f32::INFINITY,
-                            pdf: 0.0,
-                            delta: false,
-                        };
+                        let ds = environment_direction_sample(si.p, ray2.d);
                         let em_pdf = if delta {
                             0.0
                         } else {

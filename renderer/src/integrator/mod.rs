@@ -59,6 +59,22 @@ pub fn hit_direction_sample(from: glam::Vec3, hit: &SurfaceInteraction) -> Direc
     }
 }
 
+/// The direction record of a BSDF-sampled ray from `from` along the unit
+/// `d` that escapes to the environment: the far point `from + d`, seen head
+/// on, at infinite distance (what `pdf_emitter_direction` of an infinite
+/// emitter reads; its own samples carry the same fields).
+#[inline]
+pub fn environment_direction_sample(from: glam::Vec3, d: glam::Vec3) -> DirectionSample {
+    DirectionSample {
+        p: from + d,
+        n: -d,
+        d,
+        dist: f32::INFINITY,
+        pdf: 0.0,
+        delta: false,
+    }
+}
+
 /// The default `shadow_crossings` of `path` and `direct`.
 pub const DEFAULT_SHADOW_CROSSINGS: u32 = 16;
 

@@ -36,7 +36,10 @@
 //! <integrator type="path"><integer name="max_depth" value="8"/></integrator>
 //! ```
 
-use super::{hit_direction_sample, mis_weight, shadow_crossings, skip_area_emitters};
+use super::{
+    environment_direction_sample, hit_direction_sample, mis_weight, shadow_crossings,
+    skip_area_emitters,
+};
 use crate::bsdf::null_transmission::is_straight_through;
 use crate::bsdf::BsdfFlags;
 use crate::emitter::Light;
@@ -143,14 +146,7 @@ impl Path {
                         let le = em.eval_environment(ray.d);
                         let w = match (&prev, prev_delta) {
                             (Some(p), false) if crossings <= prev_reach => {
-                                let ds = crate::emitter::DirectionSample {
-                                    p: p.p + ray.d,
-                                    n: -ray.d,
-                                    d: ray.d,
-                                    dist: f32::INFINITY,
-                                    pdf: 0.0,
-                                    delta: false,
-                                };
+                                let ds = environment_direction_sample(p.p, ray.d);
                                 mis_weight(prev_pdf, scene.pdf_emitter_direction(em, p.p, &ds))
                             }
                             _ => 1.0,

@@ -157,6 +157,11 @@ fn holes_are_delta_transmission_of_weight_one() {
         with_diffuse.bsdf(p).unwrap().diffuse.is_none(),
         "no diffuse lobe in a hole"
     );
+    // only the delta transmission: no smooth lobe for an emitter sample
+    assert_eq!(
+        m.bsdf(p).unwrap().flags(),
+        BsdfFlagsAlias::DELTA_TRANSMISSION
+    );
     let b = m.bsdf(p).unwrap().cake;
     let wo = Vec3::new(0.3, 0.2, 0.9).normalize();
     assert_eq!(b.transmittance(wo), 1.0);
@@ -618,7 +623,10 @@ fn null_transmission_shortcut_matches_the_built_bsdf() {
             }
         }
     }
-    assert!(holes > 50 && nonzero > 1000 && zero > 4000, "{holes} {nonzero} {zero}");
+    assert!(
+        holes > 50 && nonzero > 1000 && zero > 4000,
+        "{holes} {nonzero} {zero}"
+    );
 }
 
 fn sphere_dir(rng: &mut Pcg32) -> Vec3 {

@@ -21,7 +21,9 @@
 //! `k = 0.05`, 1 % at 0.25 and 0.8 % at 0.8 (measured with the earlier
 //! 17-point grid; the estimator per point is unchanged). A fit costs
 //! up to 9 single-point measurements and one curve, a fraction of a second
-//! at load. Only reflection counts: light transmitted through the cloth or its
+//! at load: the curve's points share each draw's woven query and run in
+//! parallel chunks, each point summed in draw order (the same bits on any
+//! number of threads). Only reflection counts: light transmitted through the cloth or its
 //! holes is lost, so `R(1) < 1` where the weave has gaps. `R` is made
 //! non-decreasing (running maximum) before it is inverted.
 //!
@@ -51,6 +53,7 @@ use crate::math::warp::square_to_cosine_hemisphere;
 use crate::math::{Pcg32, Rgb};
 use crate::texture::Texture;
 use glam::Vec2;
+use rayon::prelude::*;
 
 /// Points of the measured curve, at [`curve_k`]`(j)`.
 pub const CURVE: usize = 25;
@@ -113,12 +116,16 @@ impl ReflectanceMap {
     /// Measures the reflectance curve of `m` (its geometry, optics and lobes,
     /// with the yarn albedo replaced by grey `k`) and builds the inverse.
     pub fn measure(m: &FabricMaterial) -> Self {
-        let mut grey = grey(m);
-        let curve = std::array::from_fn(|j| {
-            // the same seed for every k: common random numbers
-            grey_reflectance(&mut grey, curve_k(j))
-        });
-        Self::from_curve(curve)
+        // the same seed for every k: common random numbers, so one woven
+        // query per draw serves every point of a chunk; the chunks run in
+        // parallel, each point's sum in draw order whatever the threads.
+        let greys: Vec<FabricMaterial> = (0..CURVE).map(|j| grey_at(m, curve_k(j))).collect();
+        let per_chunk = CURVE.div_ceil(rayon::current_num_threads().clamp(1, CURVE));
+        let r: Vec<f32> = greys
+            .par_chunks(per_chunk)
+            .flat_map_iter(|c| reflectances(c, SEED, SAMPLES).into_iter().map(|r| r.x))
+            .collect();
+        Self::from_curve(std::array::from_fn(|j| r[j]))
     }
 
     /// Raises the optical thickness of `m`'s yarns until the cloth can
@@ -206,6 +213,15 @@ fn grey(m: &FabricMaterial) -> FabricMaterial {
     grey
 }
 
+/// The grey material `g` with its albedo set to `k`.
+fn grey_at(g: &FabricMaterial, k: f32) -> FabricMaterial {
+    let mut g = g.clone();
+    for o in &mut g.optics {
+        o.albedo = Texture::Constant(Rgb::splat(k));
+    }
+    g
+}
+
 /// `R(k)` of the grey material `g` (its albedo set to `k`), on the curve's seed.
 fn grey_reflectance(g: &mut FabricMaterial, k: f32) -> f32 {
     for o in &mut g.optics {
@@ -237,9 +253,16 @@ pub fn brightest(t: &Texture) -> f32 {
 /// the module docs), per channel, from `samples` draws of `(uv, ωo, ωi)`
 /// seeded by `seed`: the estimator of [`ReflectanceMap::measure`].
 pub fn reflectance(m: &FabricMaterial, seed: u64, samples: usize) -> Rgb {
+    reflectances(std::slice::from_ref(m), seed, samples)[0]
+}
+
+/// [`reflectance`] of each of `ms`, materials that differ only in their
+/// optics (the same woven model and UV mapping: one query per draw serves
+/// them all), each exactly as [`reflectance`] alone computes it.
+fn reflectances(ms: &[FabricMaterial], seed: u64, samples: usize) -> Vec<Rgb> {
     let mut rng = Pcg32::new(seed, 0x0f1e);
     let mut next2 = || Vec2::new(rng.next_f32(), rng.next_f32());
-    let mut sum = glam::DVec3::ZERO;
+    let mut sums = vec![glam::DVec3::ZERO; ms.len()];
     for _ in 0..samples {
         let uv = next2();
         let wo = square_to_cosine_hemisphere(next2());
@@ -247,12 +270,17 @@ pub fn reflectance(m: &FabricMaterial, seed: u64, samples: usize) -> Rgb {
         if wo.z <= 0.0 || wi.z <= 0.0 {
             continue;
         }
-        if let Ok(b) = m.bsdf(uv) {
-            let f = b.eval(wo, wi) / wi.z;
-            if f.is_finite() {
-                sum += (f * std::f32::consts::PI).as_dvec3();
+        let q = ms[0].query(uv);
+        for (m, sum) in ms.iter().zip(&mut sums) {
+            if let Ok(b) = m.bsdf_of(q, uv, &super::UvFrame::IDENTITY) {
+                let f = b.eval(wo, wi) / wi.z;
+                if f.is_finite() {
+                    *sum += (f * std::f32::consts::PI).as_dvec3();
+                }
             }
         }
     }
-    (sum / samples as f64).as_vec3()
+    sums.iter()
+        .map(|s| (*s / samples as f64).as_vec3())
+        .collect()
 }
