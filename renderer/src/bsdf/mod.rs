@@ -11,6 +11,7 @@
 //! | `plastic` | [`plastic`] | smooth coated diffuse |
 //! | `roughplastic` | [`rough_plastic`] | rough coated diffuse |
 //! | `null` | [`null`] | pass-through (no interaction) |
+//! | `principled` | [`principled`] | Disney principled BSDF (Mitsuba's definition) |
 //! | `spongecake` (ours) | [`spongecake`] | layered SGGX microflakes |
 //! | `fabric` (ours) | [`fabric`] | the woven model shaded with SpongeCake |
 //! | `twosided` | [`twosided`] | wrapper: a BSDF per side |
@@ -291,6 +292,7 @@ bsdf_family! {
         "plastic" => Plastic(PlasticMaterial, Plastic),
         "roughplastic" => RoughPlastic(RoughPlasticMaterial, RoughPlastic),
         mod null: "null" => Null(null::Null, null::Null),
+        mod principled: "principled" => Principled(principled::PrincipledMaterial, principled::Principled),
         "spongecake" => SpongeCake(SpongeCake, SpongeCake),
         "fabric" => Fabric(FabricMaterial, FabricBsdf),
     ],
