@@ -14,12 +14,24 @@
 //! any shape) are put in once, the first in scene order: a ray meets them
 //! all at the same distance, and PLOC, whose merge costs then tie, would
 //! merge one pair per pass (quadratic: 30 000 copies took 36 s).
+//! Nested boxes (concentric spheres, a stack of large overlapping
+//! primitives) tie PLOC the same way: every box's cheapest partner is any
+//! box inside it, few pairs agree, and each pass merges a handful (20 000
+//! concentric spheres took 34 s). Where the boxes' summed half-areas exceed
+//! [`OVERLAP_BUILD`] times the count times the scene box's (the average box
+//! is that large a part of the scene; ordinary scenes have tiny boxes and
+//! stay far below), the binary tree is built top down instead, splitting
+//! at the median centroid along the widest centroid axis (ties by box
+//! size, then input order: deterministic), in `O(n log n)`, and converted to the
+//! same CWBVH; such boxes overlap whatever the tree, so little is lost.
 //! The loader keeps world coordinates within ±[`MAX_COORDINATE`], so box
 //! areas and the builder's summed costs stay finite in `f32` (about 1e19
 //! overflows them and `obvhs` fails).
 
 use crate::geometry::{Ray, Shape};
 use glam::{Vec2, Vec3};
+use obvhs::bvh2::{node::Bvh2Node, Bvh2};
+use obvhs::cwbvh::bvh2_to_cwbvh::bvh2_to_cwbvh;
 use obvhs::{aabb::Aabb, cwbvh::CwBvh, ray::Ray as BvhRay, Boundable, BvhBuildParams};
 use std::collections::HashMap;
 use std::time::{Duration, Instant};
@@ -48,6 +60,76 @@ fn same_corners(shapes: &[Shape], rec: &Record, key: &[[u32; 3]; 3]) -> bool {
             sorted_corners(a, b, c) == *key
         }
         _ => false,
+    }
+}
+
+/// The average share of the scene box's half-area above which the boxes
+/// are built top down at the median (module docs).
+pub const OVERLAP_BUILD: f32 = 0.05;
+
+/// Fewer primitives than this are always built with PLOC.
+const MEDIAN_BUILD_MIN: usize = 256;
+
+/// Whether the boxes overlap so much that PLOC would crawl (module docs).
+fn heavily_overlapping(bounds: &[Bounds]) -> bool {
+    if bounds.len() < MEDIAN_BUILD_MIN {
+        return false;
+    }
+    let root = bounds.iter().fold(Aabb::empty(), |a, b| a.union(&b.0));
+    let sum: f64 = bounds.iter().map(|b| b.0.half_area() as f64).sum();
+    sum > OVERLAP_BUILD as f64 * bounds.len() as f64 * root.half_area() as f64
+}
+
+/// A binary BVH built top down at the median centroid of the widest
+/// centroid axis, one primitive per leaf (the CWBVH conversion packs them).
+fn median_bvh2(bounds: &[Bounds]) -> Bvh2 {
+    let n = bounds.len();
+    let mut order: Vec<u32> = (0..n as u32).collect();
+    let mut nodes = vec![Bvh2Node::default(); 2 * n - 1];
+    // (node slot, range of `order`)
+    let mut todo = vec![(0usize, 0usize, n)];
+    let mut next = 1usize;
+    while let Some((slot, lo, hi)) = todo.pop() {
+        let ids = &mut order[lo..hi];
+        let aabb = ids
+            .iter()
+            .fold(Aabb::empty(), |a, &i| a.union(&bounds[i as usize].0));
+        if hi - lo == 1 {
+            nodes[slot] = Bvh2Node::new(aabb, 1, lo as u32);
+            continue;
+        }
+        let cb = ids.iter().fold(Aabb::empty(), |mut a, &i| {
+            a.extend(bounds[i as usize].0.center());
+            a
+        });
+        let d = cb.diagonal();
+        let axis = if d.x >= d.y && d.x >= d.z {
+            0
+        } else if d.y >= d.z {
+            1
+        } else {
+            2
+        };
+        let key = |i: &u32| {
+            let b = &bounds[*i as usize].0;
+            (b.center_axis(axis), b.half_area(), *i)
+        };
+        let mid = ids.len() / 2;
+        ids.select_nth_unstable_by(mid, |a, b| {
+            let (ka, kb) = (key(a), key(b));
+            ka.0.total_cmp(&kb.0)
+                .then(ka.1.total_cmp(&kb.1))
+                .then(ka.2.cmp(&kb.2))
+        });
+        nodes[slot] = Bvh2Node::new(aabb, 0, next as u32);
+        todo.push((next, lo, lo + mid));
+        todo.push((next + 1, lo + mid, hi));
+        next += 2;
+    }
+    Bvh2 {
+        nodes,
+        primitive_indices: order,
+        ..Bvh2::default()
     }
 }
 
@@ -178,6 +260,9 @@ impl Accel {
         }
         let bvh = if bounds.is_empty() {
             CwBvh::default()
+        } else if heavily_overlapping(&bounds) {
+            // as `build_cwbvh` converts its tree (at most 3 primitives a leaf)
+            bvh2_to_cwbvh(&median_bvh2(&bounds), 3, true, false)
         } else {
             let mut core = Duration::default();
             obvhs::cwbvh::builder::build_cwbvh(&bounds, BvhBuildParams::medium_build(), &mut core)
@@ -308,6 +393,72 @@ mod tests {
         // Axis-aligned rays with negative zeros (-Vec3::Z is (-0, -0, -1)) still hit.
         let up = Ray::new(Vec3::new(0.1, 0.2, -5.0), Vec3::new(-0.0, -0.0, 1.0));
         assert_eq!(accel.intersect(&shapes, &up).unwrap().shape, 0);
+    }
+
+    /// Concentric spheres take the median build; every closest hit and
+    /// occlusion agrees with testing each sphere in turn.
+    #[test]
+    fn nested_boxes_build_at_the_median_and_still_hit_right() {
+        use crate::math::Pcg32;
+        let shapes: Vec<Shape> = (0..600)
+            .map(|i| {
+                // radii 1..=600 in a shuffled order, centres a little apart
+                let r = 1.0 + ((i * 7919) % 600) as f32;
+                let c = Vec3::new(0.01 * (i % 5) as f32, 0.0, -0.02 * (i % 3) as f32);
+                Shape::Sphere(Sphere::new(c, r, Mat4::IDENTITY, false).unwrap())
+            })
+            .collect();
+        let bounds: Vec<Bounds> = shapes
+            .iter()
+            .map(|s| {
+                let (lo, hi) = s.primitive_bounds(0);
+                Bounds(Aabb::new(lo.into(), hi.into()))
+            })
+            .collect();
+        assert!(heavily_overlapping(&bounds));
+        let accel = Accel::build(&shapes);
+        let mut rng = Pcg32::new(5, 1);
+        let mut u = || 2.0 * rng.next_f32() - 1.0;
+        for _ in 0..300 {
+            let o = Vec3::new(u(), u(), u()) * 800.0;
+            let d = Vec3::new(u(), u(), u()).normalize();
+            let ray = Ray::new(o, d);
+            let brute = shapes
+                .iter()
+                .enumerate()
+                .filter_map(|(i, s)| match s {
+                    Shape::Sphere(sp) => sp.intersect(&ray).map(|t| (t, i as u32)),
+                    _ => None,
+                })
+                .min_by(|a, b| a.0.total_cmp(&b.0));
+            let hit = accel.intersect(&shapes, &ray).map(|h| (h.t, h.shape));
+            assert_eq!(hit, brute, "ray {o} {d}");
+            assert_eq!(accel.occluded(&shapes, &ray), brute.is_some());
+        }
+    }
+
+    /// Small boxes spread over the scene (a fine grid of triangles) keep PLOC.
+    #[test]
+    fn ordinary_meshes_keep_ploc() {
+        let mesh = crate::geometry::TriangleMesh {
+            positions: (0..64 * 64)
+                .map(|i| Vec3::new((i % 64) as f32, (i / 64) as f32, 0.0))
+                .collect(),
+            indices: (0..63 * 63)
+                .flat_map(|c| {
+                    let v = (c / 63) * 64 + c % 63;
+                    [[v, v + 1, v + 64], [v + 1, v + 65, v + 64]]
+                })
+                .collect(),
+            ..Default::default()
+        };
+        let bounds: Vec<Bounds> = (0..mesh.indices.len())
+            .map(|t| {
+                let [a, b, c] = mesh.triangle(t);
+                Bounds(Aabb::new(a.min(b).min(c).into(), a.max(b).max(c).into()))
+            })
+            .collect();
+        assert!(!heavily_overlapping(&bounds));
     }
 
     #[test]
