@@ -96,6 +96,8 @@ SCENES = {
     "spectra":          (32, 2048, {}, "spectra converted as Mitsuba's RGB variants do: wavelength:value reflectances (D65, clamped) and radiance/intensity (no D65), a .spd reflectance, single-valued spectra as radiance (not white) and reflectance (grey), a d65 environment with scale"),
     "serialized":       (32, 2048, {}, "serialized meshes: three in one file (version 4 dictionary), shape_index, single and double precision, stored normals, computed normals, texture coordinates, face_normals"),
     "instancing":       (32, 4096, {}, "shapegroup + instance: a group of an obj mesh, sphere, disk and textured rectangle instanced three times (a forward reference, rotate/uniform scale/translate, translate), a group of a cube and a face_normals obj under a non-uniform scale, a group never instanced (renders nothing)"),
+    # plugins (issue 16)
+    "principled":       (32, 2048, {}, "principled BSDF: defaults, metallic, spec_trans glass-like (eta), clearcoat, sheen + sheen_tint + flatness, anisotropic + spec_tint half-metal, one transmissive principled (specular) inside a blendbsdf, a twosided principled floor with a bitmap base_color"),
 }
 
 # Scenes whose Mitsuba side is a different file in the scene's folder (ours uses
