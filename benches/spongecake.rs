@@ -1,6 +1,7 @@
 //! Shading cost of the SpongeCake BSDF: ns per construction, `eval`, `pdf`
 //! and `sample`, for one fibre layer, two layers and flyaway + two layers,
-//! with the default lobe, ASGGX, and the random walk (quality mode).
+//! with the default lobe, the tabulated model, ASGGX, single scattering
+//! only, and the random walk (quality mode).
 //!
 //! Run with `cargo bench --bench spongecake`. Each figure is the
 //! fastest of five rounds (the build machine is shared).
@@ -75,6 +76,7 @@ fn main() {
         let ls = layers(n);
         for (mname, ms) in [
             ("lobe (default)", MultipleScattering::Lobe),
+            ("table", MultipleScattering::Table),
             ("asggx", MultipleScattering::Asggx),
             ("none", MultipleScattering::None),
             ("walk x1", MultipleScattering::RandomWalk { walks: 1 }),

@@ -12,6 +12,10 @@
 //!   - `Lobe` (default, deterministic, fast): a reciprocal energy-compensation
 //!     lobe `∝ (1 − τ(ωo))(1 − τ(ωi))` whose albedo follows a geometric series
 //!     of escape probabilities fitted to the walk ([`lobe`]); see "Accuracy";
+//!   - `Table` (deterministic, tabulated): per-order albedos of white flakes
+//!     tabulated ahead of time from the walk over an equivalent layer,
+//!     coloured exactly as `Σ Āⁿ Eₙ`, with a reciprocal product lobe that
+//!     returns exactly the tabulated albedo ([`tabulated`]); see "Accuracy";
 //!   - `Asggx`: the ASGGX lobe of Tang et al. 2024 per layer,
 //!     `A_m D_fiber(m*; α_m) G_{T_m}(x, y) / (2|μi μo|)`, attenuated by the other
 //!     layers like single scattering (a fitted appearance lobe, not energy-derived);
@@ -46,7 +50,7 @@
 //! | name | type | default | meaning |
 //! |---|---|---|---|
 //! | `layers` | 1–3 [`Layer`]s | – | the stack, top (`+z`) to bottom; e.g. flyaway, front yarn, back yarn |
-//! | `multiple` | [`MultipleScattering`] | `Lobe` | multiple-scattering model: `lobe`, `asggx`, `walk` (with `walks`, ≥ 1), `none` |
+//! | `multiple` | [`MultipleScattering`] | `Lobe` | multiple-scattering model: `lobe`, `table`, `asggx`, `walk` (with `walks`, ≥ 1), `none` |
 //! | `unscattered_transmission` | bool | true | include the delta lobe `τ(ωo)` |
 //!
 //! Invalid values are errors ([`SpongeCakeError`]), never silent defaults.
@@ -55,14 +59,16 @@
 //!
 //! A lobe is picked with probabilities proportional to (spec §4.3):
 //! layer `k`: `lum(A_k)(1 − τ_k(ωo)) Π_{j above k on ωo's side} τ_j(ωo)`;
-//! multiple scattering: `lum(E(Ā))(1 − τ(ωo))` (lobe mode, see [`lobe`]), or
+//! multiple scattering: `lum(E(Ā))(1 − τ(ωo))` (lobe mode, see [`lobe`]),
+//! `lum(g_R(μo) + g_T(μo))` (table mode, see [`tabulated`]), or
 //! half the layer weight with `A_m` (ASGGX) or `A` (walk mode);
 //! delta: `τ(ωo)`. RGB albedo enters the probabilities through its luminance
 //! only; the RGB ratio stays in the weight `f·|μi|/pdf`, which is computed for
 //! the full continuous BSDF against the full mixture pdf (one-sample MIS). A
 //! layer lobe samples `ωi` by SGGX visible normals around `ωo` (either side of
 //! the sheet); the multiple-scattering lobe by a cosine hemisphere on the
-//! reflection side with probability `w_R` of [`lobe`], else the other side. `pdf` is this mixture's exact density, so MIS
+//! reflection side with probability `w_R` of [`lobe`] (or the tabulated
+//! reflection share of [`tabulated`]), else the other side. `pdf` is this mixture's exact density, so MIS
 //! works in every mode. The delta sample has weight `τ(ωo)/P(delta)`.
 //!
 //! ## Accuracy of the default lobe
@@ -107,7 +113,7 @@
 //! (fibre, vector, default x) or `layerK_normal` (surface, default z),
 //! `layerK_alpha` (0.3), `layerK_thickness` (1), `layerK_albedo` (0.8) and
 //! optionally `layerK_ms_alpha`, `layerK_ms_thickness`, `layerK_ms_weight`;
-//! the whole BSDF takes `multiple` (`lobe`, `asggx`, `walk`, `none`), `walks`
+//! the whole BSDF takes `multiple` (`lobe`, `table`, `asggx`, `walk`, `none`), `walks`
 //! (1) and `unscattered_transmission` (true). Directions are in the local
 //! shading frame (x along ∂P/∂u, z the shading normal).
 //!
@@ -131,6 +137,7 @@ pub mod layer;
 pub mod lobe;
 pub(crate) mod props;
 pub mod stack;
+pub mod tabulated;
 pub mod walk;
 
 pub use layer::{Flakes, Layer, MsLobe};
@@ -166,6 +173,9 @@ pub enum MultipleScattering {
     /// The deterministic energy-compensation lobe of [`lobe`] (default).
     #[default]
     Lobe,
+    /// Per-order albedos tabulated from the walk, with a reciprocal
+    /// product lobe ([`tabulated`]).
+    Table,
     /// The ASGGX lobe of Tang et al. 2024 per layer, with the per-layer
     /// `ms_alpha`, `ms_thickness`, `ms_weight` (a fitted appearance lobe; not
     /// energy-checked, see [`lobe`] for its error with default parameters).
@@ -202,6 +212,7 @@ pub struct SpongeCake {
     stack: Stack,
     options: Options,
     ms: lobe::MsModel,
+    table: tabulated::TabulatedMs,
     /// Per-sample seed of the random walk (0 unless [`SpongeCake::with_seed`]).
     seed: u64,
 }
@@ -211,6 +222,8 @@ pub struct SpongeCake {
 struct Lobes {
     ss: [f32; MAX_LAYERS],
     ms: f32,
+    /// Reflection-side share of the multiple-scattering cosine proxy.
+    ms_reflect: f32,
     delta: f32,
 }
 
@@ -248,6 +261,11 @@ impl SpongeCake {
                 lobe::MsModel::new(layers)
             } else {
                 lobe::MsModel::zero()
+            },
+            table: if options.multiple == MultipleScattering::Table {
+                tabulated::TabulatedMs::new(layers)
+            } else {
+                tabulated::TabulatedMs::zero()
             },
             seed: 0,
         })
@@ -291,10 +309,11 @@ impl SpongeCake {
         self.stack.attenuation(wo).total
     }
 
-    fn lobes(&self, ao: &Attenuation) -> Option<Lobes> {
+    fn lobes(&self, wo: Vec3, ao: &Attenuation) -> Option<Lobes> {
         let mut l = Lobes {
             ss: [0.0; MAX_LAYERS],
             ms: 0.0,
+            ms_reflect: self.ms.reflect.clamp(0.05, 0.95),
             delta: 0.0,
         };
         let mut total = 0.0;
@@ -305,7 +324,7 @@ impl SpongeCake {
                 * base
                 * match self.options.multiple {
                     MultipleScattering::None => 0.0,
-                    MultipleScattering::Lobe => 0.0,
+                    MultipleScattering::Lobe | MultipleScattering::Table => 0.0,
                     MultipleScattering::Asggx if layer.ms.thickness > 0.0 => {
                         luminance(layer.ms.albedo)
                     }
@@ -316,6 +335,9 @@ impl SpongeCake {
         }
         if self.options.multiple == MultipleScattering::Lobe {
             l.ms = luminance(self.ms.albedo) * (1.0 - ao.total);
+        }
+        if self.options.multiple == MultipleScattering::Table {
+            (l.ms, l.ms_reflect) = self.table.weight_and_reflect(wo);
         }
         total += l.ms;
         if self.options.unscattered_transmission {
@@ -339,6 +361,7 @@ impl SpongeCake {
         match self.options.multiple {
             MultipleScattering::None => {}
             MultipleScattering::Lobe => f += self.ms.eval_cos(wo, wi, ao.total, ai.total),
+            MultipleScattering::Table => f += self.table.eval_cos(wo, wi),
             MultipleScattering::Asggx => f += self.stack.ms_lobe_cos(wo, wi, ao, &ai),
             MultipleScattering::RandomWalk { walks } => {
                 let mut rng = Pcg32::new(hash_dirs(wo, wi) ^ self.seed, 0x5b0c);
@@ -360,7 +383,7 @@ impl SpongeCake {
             }
         }
         if lobes.ms > 0.0 {
-            p += lobes.ms * self.ms.cosine_pdf(wo, wi);
+            p += lobes.ms * tabulated::TabulatedMs::cosine_pdf(lobes.ms_reflect, wo, wi);
         }
         p
     }
@@ -389,7 +412,7 @@ impl Bsdf for SpongeCake {
             return 0.0;
         }
         let ao = self.stack.attenuation(wo);
-        self.lobes(&ao).map_or(0.0, |l| self.pdf_inner(wo, wi, &l))
+        self.lobes(wo, &ao).map_or(0.0, |l| self.pdf_inner(wo, wi, &l))
     }
 
     fn sample(&self, wo: Vec3, u_lobe: f32, u: Vec2) -> Option<BsdfSample> {
@@ -397,7 +420,7 @@ impl Bsdf for SpongeCake {
             return None;
         }
         let ao = self.stack.attenuation(wo);
-        let lobes = self.lobes(&ao)?;
+        let lobes = self.lobes(wo, &ao)?;
         // Pick a lobe
         let mut acc = 0.0;
         let mut chosen = None;
@@ -414,7 +437,7 @@ impl Bsdf for SpongeCake {
                 if lobes.ms <= 0.0 {
                     return None;
                 }
-                self.ms.sample_cosine(wo, u)
+                tabulated::TabulatedMs::sample_cosine(lobes.ms_reflect, wo, u)
             }
             None => {
                 return Some(BsdfSample {

@@ -33,6 +33,7 @@ impl Options {
         }
         let multiple = match p.string("multiple", "lobe")?.as_str() {
             "lobe" => MultipleScattering::Lobe,
+            "table" => MultipleScattering::Table,
             "asggx" => MultipleScattering::Asggx,
             "walk" => MultipleScattering::RandomWalk {
                 walks: walks as u32,
@@ -43,7 +44,7 @@ impl Options {
                     p.loc_of("multiple"),
                     "multiple",
                     other,
-                    "lobe, asggx, walk or none",
+                    "lobe, table, asggx, walk or none",
                 ))
             }
         };

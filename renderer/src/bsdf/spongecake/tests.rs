@@ -69,13 +69,24 @@ fn configs(ms: MultipleScattering) -> Vec<(&'static str, SpongeCake)> {
 }
 
 /// Chi-square tests in this file (Šidák correction).
-const CHI2_TESTS: usize = 6 * 3 + 3 * 3 + 3 + 3;
+const CHI2_TESTS: usize = 6 * 3 + 6 * 3 + 3 * 3 + 3 + 3;
 
 #[test]
 fn chi2_lobe_mode() {
     for (name, b) in configs(MultipleScattering::Lobe) {
         for (i, wo) in incident().into_iter().enumerate() {
             let r = Chi2Test::new(400_000, 1000 + i as u64).run(&b, wo);
+            assert!(r.passes(0.01, CHI2_TESTS), "{name}, wo {wo}: {r:?}");
+            assert_eq!(r.pdf_mismatches, 0, "{name}");
+        }
+    }
+}
+
+#[test]
+fn chi2_table_mode() {
+    for (name, b) in configs(MultipleScattering::Table) {
+        for (i, wo) in incident().into_iter().enumerate() {
+            let r = Chi2Test::new(400_000, 4000 + i as u64).run(&b, wo);
             assert!(r.passes(0.01, CHI2_TESTS), "{name}, wo {wo}: {r:?}");
             assert_eq!(r.pdf_mismatches, 0, "{name}");
         }
@@ -110,6 +121,7 @@ fn chi2_walk_and_single_scattering_modes() {
 fn consistency_reciprocity_energy() {
     let modes = [
         MultipleScattering::Lobe,
+        MultipleScattering::Table,
         MultipleScattering::None,
         MultipleScattering::RandomWalk { walks: 2 },
         MultipleScattering::Asggx,
@@ -208,6 +220,7 @@ fn nan_sweep() {
         for t in [0.0, 1e-4, 50.0] {
             for ms in [
                 MultipleScattering::Lobe,
+                MultipleScattering::Table,
                 MultipleScattering::RandomWalk { walks: 1 },
             ] {
                 let o = Options {
@@ -748,3 +761,229 @@ fn ms_lobe_error_against_the_walk_and_a_volumetric_estimator() {
     }
     println!("worst |ΔR|/R {worst_r:.3}, worst |ΔT|/(T + 0.1) {worst_t:.3}");
 }
+
+/// Mean and standard error of `eval` (channel x) at one pair over `walks`
+/// independent seeds (walk mode: an unbiased estimate of the exact BSDF).
+fn walk_eval(b: &SpongeCake, wo: Vec3, wi: Vec3, walks: u64, seed: u64) -> (f64, f64) {
+    let (mut s, mut s2) = (0.0f64, 0.0f64);
+    for k in 0..walks {
+        let v = b
+            .with_seed(crate::sampler::independent::mix64(seed * 1_000_003 + k))
+            .eval(wo, wi)
+            .x as f64;
+        s += v;
+        s2 += v * v;
+    }
+    let m = s / walks as f64;
+    (m, ((s2 / walks as f64 - m * m) / walks as f64).sqrt())
+}
+
+fn with_mode(layers: &[Layer], m: MultipleScattering) -> SpongeCake {
+    SpongeCake::new(
+        layers,
+        Options {
+            multiple: m,
+            unscattered_transmission: true,
+        },
+    )
+    .unwrap()
+}
+
+/// The tabulated model per direction against the walk in slabs of
+/// isotropic flakes (S = I, the 120 cases: T 0.1 to 5, A 0.5 and
+/// 1, μi 0.3 to 1, μo 0.5 and 0.9, both sides): reflection rms, and
+/// transmission median and worst case over the pairs whose f is above 1 %
+/// of the largest of its slab, within the module docs' figures; the old
+/// lobe's are printed beside them.
+#[test]
+fn table_isotropic_slabs_per_direction() {
+    let mut errs: Vec<(bool, f64, f64)> = Vec::new();
+    for (ti, t) in [0.1f32, 0.5, 1.0, 2.0, 5.0].into_iter().enumerate() {
+        for a in [0.5f32, 1.0] {
+            let l = Layer::surface(Vec3::Z, 1.0, t, Rgb::splat(a)).unwrap();
+            let tb = with_mode(&[l], MultipleScattering::Table);
+            let lb = with_mode(&[l], MultipleScattering::Lobe);
+            let wb = with_mode(&[l], MultipleScattering::RandomWalk { walks: 1 });
+            let mut slab = Vec::new();
+            for mi in [0.3f32, 0.6, 1.0] {
+                for mo in [0.5f32, 0.9] {
+                    for side in [1.0f32, -1.0] {
+                        let wo = Vec3::new((1.0 - mo * mo).sqrt(), 0.0, mo);
+                        let si = (1.0 - mi * mi).sqrt();
+                        let wi = Vec3::new(-0.6 * si, 0.8 * si, side * mi);
+                        let (w, _) = walk_eval(&wb, wo, wi, 20_000, ti as u64);
+                        let tv = tb.eval(wo, wi).x as f64;
+                        let lv = lb.eval(wo, wi).x as f64;
+                        slab.push((side > 0.0, w, tv, lv));
+                    }
+                }
+            }
+            let peak = slab.iter().map(|c| c.1).fold(0.0, f64::max);
+            for (r, w, tv, lv) in slab {
+                if w > 0.01 * peak {
+                    errs.push((r, (tv - w) / w, (lv - w) / w));
+                }
+            }
+        }
+    }
+    let stats = |side: bool, k: usize| {
+        let mut v: Vec<f64> = errs
+            .iter()
+            .filter(|e| e.0 == side)
+            .map(|e| if k == 0 { e.1.abs() } else { e.2.abs() })
+            .collect();
+        v.sort_by(f64::total_cmp);
+        let rms = (v.iter().map(|x| x * x).sum::<f64>() / v.len() as f64).sqrt();
+        (rms, v[v.len() / 2], v[v.len() - 1])
+    };
+    let (rt, rl) = (stats(true, 0), stats(true, 1));
+    let (tt, tl) = (stats(false, 0), stats(false, 1));
+    println!("isotropic R (rms, median, worst): table {rt:.3?} lobe {rl:.3?}");
+    println!("isotropic T (rms, median, worst): table {tt:.3?} lobe {tl:.3?}");
+    assert!(rt.0 <= ISO_R_RMS, "R rms {rt:?}");
+    assert!(tt.1 <= ISO_T_MEDIAN && tt.2 <= ISO_T_WORST, "T {tt:?}");
+    assert!(rt.0 < rl.0 && tt.1 < tl.1 && tt.2 < tl.2);
+}
+
+/// Accuracy of the tabulated model on isotropic slabs (per direction).
+const ISO_R_RMS: f64 = 0.03;
+const ISO_T_MEDIAN: f64 = 0.05;
+const ISO_T_WORST: f64 = 0.40;
+
+/// White furnace of the tabulated model over the whole sphere of
+/// incidences (μ down to 0.005, both sides, eight azimuths) and the white
+/// stacks of [`white_stacks`] (fibres in the plane and tilted 30° and 60°,
+/// one to three layers, a surface layer on top): the albedo stays within
+/// the bounds the module docs state, tight for fibres in the cloth plane,
+/// wide for tilted ones (the table averages the azimuth out).
+#[test]
+fn furnace_over_the_sphere_table() {
+    let o = Options {
+        multiple: MultipleScattering::Table,
+        unscattered_transmission: true,
+    };
+    // [in plane, tilted]: (highest − 3σ, lowest + 3σ, where)
+    let mut ext: [(f32, f32, String, String); 2] =
+        std::array::from_fn(|_| (0.0, 2.0, String::new(), String::new()));
+    for (si, (name, layers)) in white_stacks().into_iter().enumerate() {
+        let tilted = usize::from(!(name.starts_with("tilt 0 ") || name.starts_with("surface")));
+        let b = SpongeCake::new(&layers, o).unwrap();
+        for (k, &wo) in sphere_of_incidences().iter().enumerate() {
+            let e = checks::albedo_by_sampling(&b, wo, (si * 1000 + k) as u64, 4_000);
+            let (a, se) = (e.mean.x, e.std_err.x);
+            let x = &mut ext[tilted];
+            if a - 3.0 * se > x.0 {
+                (x.0, x.2) = (a - 3.0 * se, format!("{name}, wo {wo}: {a} ± {se}"));
+            }
+            if a + 3.0 * se < x.1 {
+                (x.1, x.3) = (a + 3.0 * se, format!("{name}, wo {wo}: {a} ± {se}"));
+            }
+        }
+    }
+    for (x, label) in ext.iter().zip(["in plane", "tilted"]) {
+        println!("table furnace {label}: highest {} ({}), lowest {} ({})", x.0, x.2, x.1, x.3);
+    }
+    assert!(ext[0].0 <= FURNACE_TABLE_PLANE.1, "in plane: {}", ext[0].2);
+    assert!(ext[0].1 >= FURNACE_TABLE_PLANE.0, "in plane: {}", ext[0].3);
+    assert!(ext[1].0 <= FURNACE_TABLE_TILTED.1, "tilted: {}", ext[1].2);
+    assert!(ext[1].1 >= FURNACE_TABLE_TILTED.0, "tilted: {}", ext[1].3);
+}
+
+/// White-furnace albedo range (beyond 3 σ) of the tabulated model, fibres in the plane.
+const FURNACE_TABLE_PLANE: (f32, f32) = (0.88, 1.12);
+/// The same for fibres tilted 30° and 60° out of the plane.
+const FURNACE_TABLE_TILTED: (f32, f32) = (0.5, 1.5);
+
+/// `[(R, σ_R), (T, σ_T)]` of the continuous lobes (channel x, delta left
+/// out) by the BSDF's own sampling, with standard errors.
+fn rt_by_sampling(b: &SpongeCake, wo: Vec3, n: usize, seed: u64) -> [(f64, f64); 2] {
+    let mut rng = Pcg32::new(seed, 17);
+    let mut acc = [[0.0f64; 2]; 2];
+    for _ in 0..n {
+        let ul = rng.next_f32();
+        let u = Vec2::new(rng.next_f32(), rng.next_f32());
+        let Some(s) = b.sample(wo, ul, u) else {
+            continue;
+        };
+        if s.pdf == 0.0 {
+            continue;
+        }
+        let a = &mut acc[usize::from(s.wi.z * wo.z < 0.0)];
+        let v = s.weight.x as f64;
+        a[0] += v;
+        a[1] += v * v;
+    }
+    acc.map(|a| {
+        let m = a[0] / n as f64;
+        (m, ((a[1] / n as f64 - m * m).max(0.0) / n as f64).sqrt())
+    })
+}
+
+/// The tabulated model against the walk on the stacks with fibres in the
+/// cloth plane (one to three layers, α 0.1 to 0.6, a surface layer on
+/// top), A 1 and 0.8, μo 1 to 0.05: hemispherical R and T (importance
+/// sampled, standard errors in the bound) within the accuracy the module
+/// docs state, and never further from the walk than the old lobe by more
+/// than the noise on average.
+#[test]
+fn table_hemispherical_error_in_plane_stacks() {
+    let (mut worst_r, mut worst_t) = (0.0f64, 0.0f64);
+    let (mut sum_table, mut sum_lobe, mut cases) = (0.0f64, 0.0f64, 0);
+    for (si, (name, layers)) in white_stacks()
+        .into_iter()
+        .filter(|(n, _)| n.starts_with("tilt 0 ") || n.starts_with("surface"))
+        .enumerate()
+    {
+        for a in [1.0f32, 0.8] {
+            let ls: Vec<Layer> = layers
+                .iter()
+                .map(|l| Layer {
+                    albedo: Rgb::splat(a),
+                    ..*l
+                })
+                .collect();
+            let tb = with_mode(&ls, MultipleScattering::Table);
+            let lb = with_mode(&ls, MultipleScattering::Lobe);
+            let wb = with_mode(&ls, MultipleScattering::RandomWalk { walks: 1 });
+            for mu in [1.0f32, 0.5, 0.2, 0.05] {
+                let s = (1.0 - mu * mu).sqrt();
+                let wo = Vec3::new(s * 0.8, s * 0.6, mu);
+                let seed = (si * 100) as u64 + (mu * 50.0) as u64;
+                let [(rw, erw), (tw, etw)] = rt_by_sampling(&wb, wo, 40_000, seed);
+                let [(rt, ert), (tt, ett)] = rt_by_sampling(&tb, wo, 40_000, seed + 1);
+                let [(rl, _), (tl, _)] = rt_by_sampling(&lb, wo, 40_000, seed + 2);
+                let (er, et) = ((rt - rw) / rw, (tt - tw) / tw);
+                println!(
+                    "{name:34} A {a} μ {mu:4}: R walk {rw:.4} ± {erw:.4} table {:+.1}% lobe {:+.1}% | T walk {tw:.4} ± {etw:.4} table {:+.1}% lobe {:+.1}%",
+                    100.0 * er,
+                    100.0 * (rl - rw) / rw,
+                    100.0 * et,
+                    100.0 * (tl - tw) / tw
+                );
+                worst_r = worst_r.max(er.abs());
+                worst_t = worst_t.max(et.abs());
+                sum_table += er.abs() + et.abs();
+                sum_lobe += ((rl - rw) / rw).abs() + ((tl - tw) / tw).abs();
+                cases += 1;
+                let nr = 4.0 * (erw * erw + ert * ert).sqrt();
+                let nt = 4.0 * (etw * etw + ett * ett).sqrt();
+                assert!(
+                    (rt - rw).abs() <= TABLE_HEMI_R * rw + 0.01 + nr,
+                    "{name} A {a} μ {mu}: R {er:+.3}"
+                );
+                assert!(
+                    (tt - tw).abs() <= TABLE_HEMI_T * tw + 0.01 + nt,
+                    "{name} A {a} μ {mu}: T {et:+.3}"
+                );
+            }
+        }
+    }
+    let (mt, ml) = (sum_table / (2 * cases) as f64, sum_lobe / (2 * cases) as f64);
+    println!("worst |ΔR|/R {worst_r:.3}, |ΔT|/T {worst_t:.3}; mean |Δ| table {mt:.3} lobe {ml:.3}");
+    assert!(mt < ml, "table mean error {mt} vs lobe {ml}");
+}
+
+/// Hemispherical accuracy of the tabulated model on in-plane stacks
+/// (relative, plus 0.01 absolute and 4 σ).
+const TABLE_HEMI_R: f64 = 0.10;
+const TABLE_HEMI_T: f64 = 0.15;

@@ -1,0 +1,530 @@
+//! Tabulated multiple scattering (`multiple = "table"`): per-order albedos of
+//! white flakes, tabulated ahead of time from the exact random walk
+//! ([`super::walk`]), given a reciprocal Kulla–Conty-style product lobe.
+//!
+//! ## The table
+//!
+//! One homogeneous "equivalent layer" of white flakes, lit from its top face
+//! at `μo = |cos θo|` and averaged over the azimuth of `ωo` about the flake
+//! axis, is walked [`TABLE_WALKS`] times per grid cell. Each walk that leaves
+//! the slab after `n` scatterings adds to
+//!
+//! - `E₁` (single scattering, kept for the energy checks),
+//! - `R_n`, `T_n` for `n = 2..=7` by the side it leaves through,
+//! - `R_tail`, `T_tail` for `n ≥ 8`; walks stopped by the walk's bounce
+//!   cap ([`walk::MAX_BOUNCES`], up to 2 % of them for `T = 16`) join the
+//!   tails in their proportion, since white flakes absorb nothing.
+//!
+//! The grid: flake kind (fibre, surface); α ∈ [`ALPHA`]; tilt ∈ [`TILT`]
+//! (`|t_z|` of a fibre axis, `sin θ` of a surface normal: 0 is a fibre in the
+//! cloth plane, or flakes facing `+z`); optical thickness `T` ∈ [`THICKNESS`];
+//! `μo` ∈ [`MU`]. That is 5040 cells of 15 `f32` (302 KB,
+//! `spongecake_ms_table.bin` beside this file, little-endian after a 16-byte
+//! header). `cargo run --release -p renderer --example spongecake_ms_table`
+//! rebuilds it deterministically (one seed per cell) in about
+//! [`BUILD_MINUTES`] minutes of one core; the test
+//! `table_matches_its_builder` rebuilds cells and compares them bit for bit.
+//!
+//! ## The model (per BSDF)
+//!
+//! A stack maps to one equivalent layer: `T = Σ T_k`, and α, tilt and the
+//! albedo `Ā = Σ T_k A_k / T` (per channel) thickness-weighted; fibre and
+//! surface tables are blended by the thickness share of each kind. α and
+//! tilt interpolate linearly, `T` linearly in `ln T` (below the first node
+//! the albedos scale as `T²`, the leading order of double scattering; above
+//! the last they are held). Colour then enters exactly per order:
+//!
+//! `g_R(μ) = Σ_{n=2}^{7} Āⁿ R_n(μ) + R_tail Ā⁸ (1 − r)/(1 − Ā r)`,
+//! `r = R_tail / (R_7 + R_tail)` (a geometric tail), and `g_T` likewise,
+//!
+//! collapsed at construction onto the [`MU`] nodes (interpolated linearly in
+//! `μ`, held below 0.005). For white flakes `g_R + g_T = 1 − τ − E₁` of the
+//! equivalent layer, the energy single scattering leaves.
+//!
+//! The lobe is a reciprocal product, per side:
+//!
+//! `f_ms(ωo, ωi) = g_R(μo) g_R(μi) / N_R` (same side),
+//! `f_ms(ωo, ωi) = g_T(μo) g_T(μi) / N_T` (opposite sides),
+//! `N = ∫_{hemisphere} g(μ) μ dω = 2π ∫₀¹ g(μ) μ dμ`
+//!
+//! (exact for the piecewise-linear `g`), so `∫ f_ms μi dωi = g(μo)`: the
+//! lobe returns exactly the tabulated albedo of every incidence. It is
+//! sampled by a cosine lobe on the reflection side with probability
+//! `lum g_R / lum(g_R + g_T)` (clamped to [0.05, 0.95]), else on the other.
+//!
+//! ## Limits
+//!
+//! The equivalent layer is symmetric: a stack's top and bottom get the same
+//! multiple scattering, and the azimuth of `ωo` about a tilted fibre is
+//! averaged out. The measured errors are in the module docs of
+//! [SpongeCake](super) ("Accuracy").
+
+use super::layer::{Flakes, Layer, GRAZING};
+use super::walk;
+use crate::math::{luminance, Pcg32, Rgb};
+use glam::{Vec2, Vec3};
+use std::f32::consts::{FRAC_1_PI, PI};
+
+/// `μo` nodes of the table.
+pub const MU: [f32; 9] = [0.005, 0.05, 0.1, 0.2, 0.35, 0.5, 0.7, 0.85, 1.0];
+/// Optical thickness nodes.
+pub const THICKNESS: [f32; 8] = [0.1, 0.25, 0.5, 1.0, 2.0, 4.0, 8.0, 16.0];
+/// SGGX roughness nodes.
+pub const ALPHA: [f32; 7] = [0.05, 0.1, 0.2, 0.35, 0.5, 0.75, 1.0];
+/// Tilt nodes: `|t_z|` (fibre) or `sin θ` of the normal (surface).
+pub const TILT: [f32; 5] = [0.0, 0.35, 0.6, 0.85, 1.0];
+/// Explicit scattering orders per side: `2..=ORDERS+1`.
+pub const ORDERS: usize = 6;
+/// Values per cell: `E₁`, `R_2..R_7`, `R_tail`, `T_2..T_7`, `T_tail`.
+pub const VALUES: usize = 1 + 2 * (ORDERS + 1);
+/// Walks per `(cell, μo)`.
+pub const TABLE_WALKS: usize = 65_536;
+/// Build time of the committed table, one core (minutes, rounded up).
+pub const BUILD_MINUTES: u32 = 5;
+const KINDS: usize = 2;
+const CELLS: usize = KINDS * ALPHA.len() * TILT.len() * THICKNESS.len() * MU.len();
+/// Number of `f32` in the table.
+pub const LEN: usize = CELLS * VALUES;
+const HEADER: usize = 16;
+/// Magic bytes of the table file.
+pub const MAGIC: &[u8; 8] = b"SCMSTAB1";
+
+static BYTES: &[u8] = include_bytes!("spongecake_ms_table.bin");
+const _: () = assert!(BYTES.len() == HEADER + 4 * LEN, "table size");
+
+#[inline]
+fn value(i: usize) -> f32 {
+    let o = HEADER + 4 * i;
+    f32::from_le_bytes([BYTES[o], BYTES[o + 1], BYTES[o + 2], BYTES[o + 3]])
+}
+
+#[inline]
+fn index(kind: usize, a: usize, c: usize, t: usize, m: usize) -> usize {
+    ((((kind * ALPHA.len() + a) * TILT.len() + c) * THICKNESS.len() + t) * MU.len() + m) * VALUES
+}
+
+/// Segment and weight of `x` on increasing `nodes` (clamped to the ends).
+#[inline]
+fn locate(nodes: &[f32], x: f32) -> (usize, f32) {
+    let n = nodes.len();
+    if x <= nodes[0] {
+        return (0, 0.0);
+    }
+    if x >= nodes[n - 1] {
+        return (n - 2, 1.0);
+    }
+    let mut k = 0;
+    while k + 2 < n && x >= nodes[k + 1] {
+        k += 1;
+    }
+    (k, (x - nodes[k]) / (nodes[k + 1] - nodes[k]))
+}
+
+/// The equivalent layer of one flake kind: walked white flakes.
+fn equivalent_layer(kind: usize, alpha: f32, tilt: f32, t: f32) -> Layer {
+    let c = (1.0 - tilt * tilt).max(0.0).sqrt();
+    let layer = if kind == 0 {
+        Layer::fiber(Vec3::new(c, 0.0, tilt), alpha, t, Rgb::ONE)
+    } else {
+        Layer::surface(Vec3::new(tilt, 0.0, c), alpha, t, Rgb::ONE)
+    };
+    layer.expect("table nodes are valid layer parameters")
+}
+
+/// One cell of the table: `walks` walks from `μo` (azimuths stratified), the
+/// mean escaped energy per order and side (see the module docs).
+pub fn build_cell(
+    kind: usize,
+    alpha: f32,
+    tilt: f32,
+    t: f32,
+    mu: f32,
+    walks: usize,
+    seed: u64,
+) -> [f32; VALUES] {
+    let layers = [equivalent_layer(kind, alpha, tilt, t)];
+    let mut rng = Pcg32::new(seed, 0x7ab1e);
+    let mut acc = [0.0f64; VALUES];
+    let s = (1.0 - mu * mu).max(0.0).sqrt();
+    let mut lost = 0.0f64;
+    for i in 0..walks {
+        let phi = 2.0 * PI * (i as f32 + rng.next_f32()) / walks as f32;
+        let wo = Vec3::new(s * phi.cos(), s * phi.sin(), mu);
+        let Some(e) = walk::sample_walk(&layers, wo, &mut rng) else {
+            lost += 1.0;
+            continue;
+        };
+        let w = e.weight.x as f64;
+        let n = e.bounces as usize;
+        if n == 0 {
+            continue;
+        }
+        if n == 1 {
+            acc[0] += w;
+            continue;
+        }
+        let side = if e.wi.z > 0.0 { 0 } else { ORDERS + 1 };
+        acc[1 + side + (n - 2).min(ORDERS)] += w;
+    }
+    // White flakes absorb nothing: walks stopped by the bounce cap (or a
+    // grazing direction) still leave the slab, after many scatterings; they
+    // join the tails in the tails' proportion (half and half if both are 0)
+    let (rt, tt) = (acc[1 + ORDERS], acc[2 + 2 * ORDERS]);
+    let share = if rt + tt > 0.0 { rt / (rt + tt) } else { 0.5 };
+    acc[1 + ORDERS] += lost * share;
+    acc[2 + 2 * ORDERS] += lost * (1.0 - share);
+    acc.map(|v| (v / walks as f64) as f32)
+}
+
+/// The whole table in file order (kind, α, tilt, T, μo, value), each cell
+/// seeded by its index: deterministic for `walks`. `progress` is called
+/// with the number of finished `(kind, α, tilt, T)` groups.
+pub fn build_table(walks: usize, progress: impl Fn(usize) + Sync) -> Vec<f32> {
+    use rayon::prelude::*;
+    use std::sync::atomic::{AtomicUsize, Ordering};
+    let groups = KINDS * ALPHA.len() * TILT.len() * THICKNESS.len();
+    let done = AtomicUsize::new(0);
+    let parts: Vec<Vec<f32>> = (0..groups)
+        .into_par_iter()
+        .map(|g| {
+            let t = g % THICKNESS.len();
+            let c = (g / THICKNESS.len()) % TILT.len();
+            let a = (g / (THICKNESS.len() * TILT.len())) % ALPHA.len();
+            let kind = g / (THICKNESS.len() * TILT.len() * ALPHA.len());
+            let mut out = Vec::with_capacity(MU.len() * VALUES);
+            for (m, &mu) in MU.iter().enumerate() {
+                let seed = (index(kind, a, c, t, m) / VALUES) as u64;
+                out.extend(build_cell(
+                    kind, ALPHA[a], TILT[c], THICKNESS[t], mu, walks, seed,
+                ));
+            }
+            progress(done.fetch_add(1, Ordering::Relaxed) + 1);
+            out
+        })
+        .collect();
+    parts.concat()
+}
+
+/// The table file's bytes: header (magic, `LEN` as u32, walks as u32) and
+/// the values, little-endian.
+pub fn table_bytes(values: &[f32], walks: usize) -> Vec<u8> {
+    let mut out = Vec::with_capacity(HEADER + 4 * values.len());
+    out.extend_from_slice(MAGIC);
+    out.extend_from_slice(&(values.len() as u32).to_le_bytes());
+    out.extend_from_slice(&(walks as u32).to_le_bytes());
+    for v in values {
+        out.extend_from_slice(&v.to_le_bytes());
+    }
+    out
+}
+
+/// The committed table's header: `(magic ok, LEN, walks)`.
+pub fn committed_header() -> (bool, u32, u32) {
+    let u = |o: usize| u32::from_le_bytes([BYTES[o], BYTES[o + 1], BYTES[o + 2], BYTES[o + 3]]);
+    (&BYTES[..8] == MAGIC, u(8), u(12))
+}
+
+/// The committed value `v` of cell `(kind, α, tilt, T, μ)` by node indices.
+pub fn committed(kind: usize, a: usize, c: usize, t: usize, m: usize, v: usize) -> f32 {
+    value(index(kind, a, c, t, m) + v)
+}
+
+/// The tabulated multiple scattering of one stack (computed once per BSDF).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct TabulatedMs {
+    /// `g_R` per channel at the [`MU`] nodes.
+    r: [Rgb; MU.len()],
+    /// `g_T` per channel at the [`MU`] nodes.
+    t: [Rgb; MU.len()],
+    /// `1 / N_R`, `1 / N_T` per channel (0 where `N` is 0).
+    inv_nr: Rgb,
+    inv_nt: Rgb,
+}
+
+/// `2π ∫₀¹ g(μ) μ dμ` of the piecewise-linear `g` on [`MU`] (held below `MU[0]`).
+fn hemisphere_integral(g: &[Rgb; MU.len()]) -> Rgb {
+    let mut s = g[0] * (0.5 * MU[0] * MU[0]);
+    for k in 0..MU.len() - 1 {
+        let (a, b) = (MU[k], MU[k + 1]);
+        s += (g[k] * (2.0 * a + b) + g[k + 1] * (a + 2.0 * b)) * ((b - a) / 6.0);
+    }
+    s * (2.0 * PI)
+}
+
+fn inverse(n: Rgb) -> Rgb {
+    Rgb::new(
+        if n.x > 0.0 { 1.0 / n.x } else { 0.0 },
+        if n.y > 0.0 { 1.0 / n.y } else { 0.0 },
+        if n.z > 0.0 { 1.0 / n.z } else { 0.0 },
+    )
+}
+
+/// Σ Āⁿ E_n over orders 2..=7 plus the geometric tail, per channel.
+#[inline]
+fn collapse(e: &[f32], a: Rgb) -> Rgb {
+    let mut sum = Rgb::ZERO;
+    let mut an = a * a;
+    for &en in &e[..ORDERS] {
+        sum += an * en;
+        an *= a;
+    }
+    let tail = e[ORDERS];
+    if tail > 0.0 {
+        let r = (tail / (e[ORDERS - 1] + tail)).min(0.999);
+        let f = |a: f32, an: f32| tail * an * (1.0 - r) / (1.0 - a * r);
+        sum += Rgb::new(f(a.x, an.x), f(a.y, an.y), f(a.z, an.z));
+    }
+    sum
+}
+
+impl TabulatedMs {
+    /// No multiple scattering.
+    pub fn zero() -> Self {
+        Self {
+            r: [Rgb::ZERO; MU.len()],
+            t: [Rgb::ZERO; MU.len()],
+            inv_nr: Rgb::ZERO,
+            inv_nt: Rgb::ZERO,
+        }
+    }
+
+    /// The tabulated lobe of a stack (see the module docs for the mapping).
+    pub fn new(layers: &[Layer]) -> Self {
+        let total: f32 = layers.iter().map(|l| l.thickness).sum();
+        if total.is_nan() || total <= 0.0 {
+            return Self::zero();
+        }
+        let mut albedo = Rgb::ZERO;
+        let mut share = [0.0f32; KINDS];
+        let mut alpha = [0.0f32; KINDS];
+        let mut tilt = [0.0f32; KINDS];
+        for l in layers {
+            let w = l.thickness / total;
+            albedo += l.albedo * w;
+            let (k, a, c) = match l.flakes {
+                Flakes::Fiber { axis, alpha } => (0, alpha, axis.z.abs()),
+                Flakes::Surface { normal, alpha } => {
+                    (1, alpha, (1.0 - normal.z * normal.z).max(0.0).sqrt())
+                }
+            };
+            share[k] += w;
+            alpha[k] += w * a;
+            tilt[k] += w * c;
+        }
+        // Per-order white albedos at the μ nodes, blended over the corners
+        let mut e = [[0.0f32; VALUES]; MU.len()];
+        let (it, wt, scale) = if total < THICKNESS[0] {
+            (0, 0.0, (total / THICKNESS[0]).powi(2))
+        } else {
+            let (k, w) = locate(&THICKNESS.map(f32::ln), total.ln());
+            (k, w, 1.0)
+        };
+        for kind in 0..KINDS {
+            if share[kind] <= 0.0 {
+                continue;
+            }
+            let (ia, wa) = locate(&ALPHA, alpha[kind] / share[kind]);
+            let (ic, wc) = locate(&TILT, tilt[kind] / share[kind]);
+            for (da, fa) in [(0, 1.0 - wa), (1, wa)] {
+                for (dc, fc) in [(0, 1.0 - wc), (1, wc)] {
+                    for (dt, ft) in [(0, 1.0 - wt), (1, wt)] {
+                        let w = share[kind] * scale * fa * fc * ft;
+                        if w <= 0.0 {
+                            continue;
+                        }
+                        let base = index(kind, ia + da, ic + dc, it + dt, 0);
+                        for (m, em) in e.iter_mut().enumerate() {
+                            for (v, x) in em.iter_mut().enumerate() {
+                                *x += w * value(base + m * VALUES + v);
+                            }
+                        }
+                    }
+                }
+            }
+        }
+        let mut r = [Rgb::ZERO; MU.len()];
+        let mut t = [Rgb::ZERO; MU.len()];
+        for m in 0..MU.len() {
+            r[m] = collapse(&e[m][1..2 + ORDERS], albedo);
+            t[m] = collapse(&e[m][2 + ORDERS..], albedo);
+        }
+        Self {
+            inv_nr: inverse(hemisphere_integral(&r)),
+            inv_nt: inverse(hemisphere_integral(&t)),
+            r,
+            t,
+        }
+    }
+
+    /// `(g_R(μ), g_T(μ))` per channel.
+    #[inline]
+    pub fn albedos(&self, mu: f32) -> (Rgb, Rgb) {
+        let (k, w) = locate(&MU, mu.abs());
+        (
+            self.r[k].lerp(self.r[k + 1], w),
+            self.t[k].lerp(self.t[k + 1], w),
+        )
+    }
+
+    /// `f_ms |μi|`.
+    #[inline]
+    pub fn eval_cos(&self, wo: Vec3, wi: Vec3) -> Rgb {
+        if wo.z.abs() < GRAZING || wi.z.abs() < GRAZING {
+            return Rgb::ZERO;
+        }
+        let (ro, to) = self.albedos(wo.z);
+        let (ri, ti) = self.albedos(wi.z);
+        let f = if wo.z * wi.z > 0.0 {
+            ro * ri * self.inv_nr
+        } else {
+            to * ti * self.inv_nt
+        };
+        f * wi.z.abs()
+    }
+
+    /// Luminance of the lobe's albedo at `wo` and its reflection-side share
+    /// (clamped to [0.05, 0.95]) for lobe selection and sampling.
+    #[inline]
+    pub fn weight_and_reflect(&self, wo: Vec3) -> (f32, f32) {
+        let (r, t) = self.albedos(wo.z);
+        let (lr, lt) = (luminance(r), luminance(t));
+        let total = lr + lt;
+        let p = if total > 0.0 { lr / total } else { 0.5 };
+        (total, p.clamp(0.05, 0.95))
+    }
+
+    /// Density of [`TabulatedMs::sample_cosine`] with reflection share `p`.
+    #[inline]
+    pub fn cosine_pdf(p: f32, wo: Vec3, wi: Vec3) -> f32 {
+        let side = if wo.z * wi.z > 0.0 { p } else { 1.0 - p };
+        side * wi.z.abs() * FRAC_1_PI
+    }
+
+    /// Cosine lobe on the reflection side with probability `p`, else transmission.
+    #[inline]
+    pub fn sample_cosine(p: f32, wo: Vec3, u: Vec2) -> Vec3 {
+        let reflect = u.x < p;
+        let ux = if reflect {
+            u.x / p
+        } else {
+            (u.x - p) / (1.0 - p)
+        };
+        let mut wi =
+            crate::math::warp::square_to_cosine_hemisphere(Vec2::new(ux.min(0.999_999_9), u.y));
+        if (wo.z > 0.0) != reflect {
+            wi.z = -wi.z;
+        }
+        wi
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The committed file is the builder's output: header, and a few cells
+    /// rebuilt bit for bit from their seeds.
+    #[test]
+    fn table_matches_its_builder() {
+        let (magic, len, walks) = committed_header();
+        assert!(magic, "table magic");
+        assert_eq!(len as usize, LEN);
+        assert_eq!(walks as usize, TABLE_WALKS);
+        for (kind, a, c, t, m) in [(0, 2, 1, 2, 3), (1, 4, 0, 1, 8), (0, 6, 4, 0, 0)] {
+            let seed = (index(kind, a, c, t, m) / VALUES) as u64;
+            let cell = build_cell(
+                kind,
+                ALPHA[a],
+                TILT[c],
+                THICKNESS[t],
+                MU[m],
+                TABLE_WALKS,
+                seed,
+            );
+            for (v, x) in cell.iter().enumerate() {
+                assert_eq!(x.to_bits(), committed(kind, a, c, t, m, v).to_bits());
+            }
+        }
+    }
+
+    /// White cells conserve energy: `τ + E₁ + Σ R + Σ T = 1` up to the walks
+    /// lost to the bounce cap, with `τ` of the equivalent layer averaged over
+    /// the azimuth, computed here independently of the walk.
+    #[test]
+    fn white_cells_sum_to_one() {
+        let mut worst = 0.0f32;
+        for kind in 0..KINDS {
+            for (a, &alpha) in ALPHA.iter().enumerate() {
+                for (c, &tilt) in TILT.iter().enumerate() {
+                    for (t, &th) in THICKNESS.iter().enumerate() {
+                        let l = equivalent_layer(kind, alpha, tilt, th);
+                        for (m, &mu) in MU.iter().enumerate() {
+                            let s = (1.0 - mu * mu).sqrt();
+                            let tau = (0..256)
+                                .map(|j| {
+                                    let phi = 2.0 * PI * (j as f32 + 0.5) / 256.0;
+                                    l.transmittance(Vec3::new(s * phi.cos(), s * phi.sin(), mu))
+                                })
+                                .sum::<f32>()
+                                / 256.0;
+                            let sum: f32 = (0..VALUES).map(|v| committed(kind, a, c, t, m, v)).sum();
+                            let dev = tau + sum - 1.0;
+                            worst = worst.max(dev.abs());
+                            // binomial noise of τ over the walks: σ ≤ 0.004
+                            assert!(
+                                dev.abs() < 0.02,
+                                "kind {kind} α {alpha} tilt {tilt} T {th} μ {mu}: {}",
+                                tau + sum
+                            );
+                        }
+                    }
+                }
+            }
+        }
+        println!("worst |τ + E − 1| over the table: {worst:.4}");
+    }
+
+    /// The product lobe returns exactly `g(μo)` (by quadrature over `μi`),
+    /// is reciprocal, and at `A = 1` equals the white per-order sums.
+    #[test]
+    fn product_lobe_albedo_and_colour() {
+        let layers = [
+            Layer::fiber(Vec3::X, 0.3, 1.0, Rgb::ONE).unwrap(),
+            Layer::fiber(Vec3::Y, 0.3, 2.0, Rgb::ONE).unwrap(),
+        ];
+        let ms = TabulatedMs::new(&layers);
+        for &mo in &[0.005f32, 0.13, 0.5, 0.97] {
+            let wo = Vec3::new((1.0 - mo * mo).sqrt(), 0.0, mo);
+            let (gr, gt) = ms.albedos(mo);
+            // midpoint rule over μi ∈ (0, 1) on each side, 2π in azimuth
+            let n = 200_000;
+            let (mut r, mut t) = (Rgb::ZERO, Rgb::ZERO);
+            for k in 0..n {
+                let mi = (k as f32 + 0.5) / n as f32;
+                let s = (1.0 - mi * mi).sqrt();
+                r += ms.eval_cos(wo, Vec3::new(s, 0.0, mi));
+                t += ms.eval_cos(wo, Vec3::new(s, 0.0, -mi));
+            }
+            let (r, t) = (r * (2.0 * PI / n as f32), t * (2.0 * PI / n as f32));
+            assert!((r - gr).abs().max_element() < 1e-4 * gr.max_element() + 1e-7);
+            assert!((t - gt).abs().max_element() < 1e-4 * gt.max_element() + 1e-7);
+            let wi = Vec3::new(0.6, 0.0, -0.8);
+            let (x, y) = (ms.eval_cos(wo, wi) / 0.8, ms.eval_cos(wi, wo) / mo);
+            assert!((x - y).abs().max_element() <= 1e-5 * x.max_element());
+        }
+        // Colour: a grey stack's albedo is Σ Aⁿ E_n of the white per-order values
+        let grey: Vec<Layer> = layers
+            .iter()
+            .map(|l| Layer {
+                albedo: Rgb::new(1.0, 0.8, 0.5),
+                ..*l
+            })
+            .collect();
+        let g = TabulatedMs::new(&grey);
+        let w = TabulatedMs::new(&layers);
+        let (gr, _) = g.albedos(0.7);
+        let (wr, _) = w.albedos(0.7);
+        assert!((gr.x - wr.x).abs() <= 1e-6);
+        assert!(gr.y < wr.x * 0.8 * 0.8 && gr.z < wr.x * 0.25, "{gr} {wr}");
+    }
+}
