@@ -95,13 +95,15 @@ impl Scene {
         let mut ray = *ray;
         let mut t = Rgb::ONE;
         for _ in 0..max_crossings {
-            let Some(si) = self.intersect(&ray) else {
+            let Some(h) = self.accel.intersect(&self.shapes, &ray) else {
                 return t;
             };
-            let m = self.shape_info[si.shape as usize].material as usize;
+            let m = self.shape_info[h.shape as usize].material as usize;
             if !self.passes[m] {
                 return Rgb::ZERO;
             }
+            // the hit's record only for a surface the ray may cross
+            let si = self.shapes[h.shape as usize].interaction(&ray, h.t, h.prim, h.bary, h.shape);
             t *= self.materials[m].null_transmission(&si, -ray.d);
             if !(t.max_element() > 0.0) {
                 return Rgb::ZERO;
