@@ -12,6 +12,9 @@
 //! | `roughplastic` | [`rough_plastic`] | rough coated diffuse |
 //! | `null` | [`null`] | pass-through (no interaction) |
 //! | `principled` | [`principled`] | Disney principled BSDF (Mitsuba's definition) |
+//! | `polarizer` | [`polarizer`] | RGB: pass-through absorbing half the light |
+//! | `retarder` | [`retarder`] | RGB: pass-through scaled by its transmittance |
+//! | `circular` | [`circular`] | RGB: pass-through absorbing half the light |
 //! | `spongecake` (ours) | [`spongecake`] | layered SGGX microflakes |
 //! | `fabric` (ours) | [`fabric`] | the woven model shaded with SpongeCake |
 //! | `twosided` | [`twosided`] | wrapper: a BSDF per side |
@@ -293,6 +296,9 @@ bsdf_family! {
         "roughplastic" => RoughPlastic(RoughPlasticMaterial, RoughPlastic),
         mod null: "null" => Null(null::Null, null::Null),
         mod principled: "principled" => Principled(principled::PrincipledMaterial, principled::Principled),
+        mod polarizer: "polarizer" => Polarizer(polarizer::PolarizerMaterial, polarizer::Attenuator),
+        mod retarder: "retarder" => Retarder(retarder::RetarderMaterial, polarizer::Attenuator),
+        mod circular: "circular" => Circular(circular::CircularMaterial, polarizer::Attenuator),
         "spongecake" => SpongeCake(SpongeCake, SpongeCake),
         "fabric" => Fabric(FabricMaterial, FabricBsdf),
     ],

@@ -15,6 +15,8 @@
 //! | BSDF | `T(ωo)` |
 //! |---|---|
 //! | `null` | 1 |
+//! | `polarizer`, `circular` (RGB) | `0.5·transmittance` |
+//! | `retarder` (RGB) | `transmittance` |
 //! | `thindielectric` | `specular_transmittance·(1 − R')`, `R' = 2R/(1+R)` |
 //! | `dielectric` with `int_ior = ext_ior` | `specular_transmittance` |
 //! | `spongecake` | `τ(ωo) = Π_k exp(−T_k σ_k(ωo)/|μo|)` with `unscattered_transmission`, else 0 |
@@ -58,6 +60,7 @@ impl AnyBsdf {
     pub fn null_transmission(&self, wo: Vec3) -> Rgb {
         match self {
             AnyBsdf::Null(_) => Rgb::ONE,
+            AnyBsdf::Polarizer(a) | AnyBsdf::Retarder(a) | AnyBsdf::Circular(a) => a.factor,
             AnyBsdf::ThinDielectric(t) => t.specular_transmittance * (1.0 - t.reflectance(wo.z)),
             AnyBsdf::Dielectric(d) if d.eta == 1.0 => d.specular_transmittance,
             AnyBsdf::SpongeCake(c) => spongecake(c, wo),
