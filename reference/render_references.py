@@ -96,6 +96,12 @@ SCENES = {
     "spectra":          (32, 2048, {}, "spectra converted as Mitsuba's RGB variants do: wavelength:value reflectances (D65, clamped) and radiance/intensity (no D65), a .spd reflectance, single-valued spectra as radiance (not white) and reflectance (grey), a d65 environment with scale"),
     "serialized":       (32, 2048, {}, "serialized meshes: three in one file (version 4 dictionary), shape_index, single and double precision, stored normals, computed normals, texture coordinates, face_normals"),
     "instancing":       (32, 4096, {}, "shapegroup + instance: a group of an obj mesh, sphere, disk and textured rectangle instanced three times (a forward reference, rotate/uniform scale/translate, translate), a group of a cube and a face_normals obj under a non-uniform scale, a group never instanced (renders nothing)"),
+    # volpath (issue 16)
+    "volpath_glass_hg":       (32, 2048, {}, "volpath: smooth dielectric sphere holding a homogeneous medium, hg g 0.7, rgb albedo, sample_emitters false; max_depth 24"),
+    "volpath_fog_null":       (32, 2048, {}, "volpath: top-level fog medium referenced as a null cube's interior, a diffuse sphere inside the fog, area light outside: NEE through null boundaries and media"),
+    "volpath_rough_boundary": (32, 2048, {}, "volpath: roughdielectric ggx sphere and beckmann cube holding media (isotropic default phase; hg g -0.4, absorbing); max_depth 16"),
+    "volpath_camera_fog":     (32, 2048, {}, "volpath: sensor medium (camera inside a fog filling a null sphere), point light and area light in the fog, environment seen through it"),
+    "volpath_spectral":       (32, 2048, {}, "volpath: coloured sigma_t with scale (spectral free flights), and grey sigma_t with coloured albedo and has_spectral_extinction false; max_depth 32"),
 }
 
 # Scenes whose Mitsuba side is a different file in the scene's folder (ours uses

@@ -18,6 +18,10 @@ pub struct ShapeInfo {
     pub material: u32,
     /// Index into [`Scene::emitters`] for area lights.
     pub emitter: Option<u32>,
+    /// Index into [`Scene::media`] of the medium inside the shape (against its normal).
+    pub interior: Option<u32>,
+    /// Index into [`Scene::media`] of the medium outside the shape (on its normal's side).
+    pub exterior: Option<u32>,
 }
 
 /// Render settings taken from the sensor's sampler.
@@ -59,6 +63,10 @@ pub struct Scene {
     pub sampler: SamplerSettings,
     /// The integrator.
     pub integrator: Integrator,
+    /// Participating media ([`crate::medium`]), seen by `volpath` only.
+    pub media: Vec<crate::medium::Medium>,
+    /// The medium the camera is in (`None`: vacuum).
+    pub camera_medium: Option<u32>,
 }
 
 impl Scene {
@@ -137,19 +145,7 @@ impl Scene {
         u: Vec2,
         max_crossings: u32,
     ) -> Option<(DirectionSample, Rgb)> {
-        let n = self.emitters.len();
-        if n == 0 {
-            return None;
-        }
-        let scaled = u.x * n as f32;
-        let idx = (scaled as usize).min(n - 1);
-        let u = Vec2::new((scaled - idx as f32).min(1.0 - f32::EPSILON), u.y);
-        let (mut ds, mut weight) = self.emitters[idx].sample_direction(&self.shapes, si.p, u)?;
-        if !(ds.pdf > 0.0) {
-            return None;
-        }
-        ds.pdf /= n as f32;
-        weight *= n as f32;
+        let (ds, weight) = self.sample_emitter(si.p, u)?;
         let shadow = if ds.dist.is_finite() {
             si.spawn_ray_to(ds.p)
         } else {
@@ -160,6 +156,47 @@ impl Scene {
             return None;
         }
         Some((ds, weight * t))
+    }
+
+    /// Samples an emitter uniformly, then a direction on it seen from
+    /// `ref_p`, without a shadow ray: the density includes the selection
+    /// probability, the weight is `L / pdf`. `None` when nothing is sampled.
+    pub fn sample_emitter(&self, ref_p: glam::Vec3, u: Vec2) -> Option<(DirectionSample, Rgb)> {
+        let n = self.emitters.len();
+        if n == 0 {
+            return None;
+        }
+        let scaled = u.x * n as f32;
+        let idx = (scaled as usize).min(n - 1);
+        let u = Vec2::new((scaled - idx as f32).min(1.0 - f32::EPSILON), u.y);
+        let (mut ds, mut weight) = self.emitters[idx].sample_direction(&self.shapes, ref_p, u)?;
+        if !(ds.pdf > 0.0) {
+            return None;
+        }
+        ds.pdf /= n as f32;
+        weight *= n as f32;
+        Some((ds, weight))
+    }
+
+    /// The medium a ray leaving the hit `si` in direction `d` travels in,
+    /// coming from `current` ([`crate::medium`]): the shape's exterior when
+    /// `d` is on its geometric normal's side, else its interior, when the
+    /// shape bounds a medium; `current` when it bounds none.
+    #[inline]
+    pub fn target_medium(
+        &self,
+        si: &SurfaceInteraction,
+        d: glam::Vec3,
+        current: Option<u32>,
+    ) -> Option<u32> {
+        let info = &self.shape_info[si.shape as usize];
+        if info.interior.is_none() && info.exterior.is_none() {
+            current
+        } else if d.dot(si.n) > 0.0 {
+            info.exterior
+        } else {
+            info.interior
+        }
     }
 
     /// The density of [`Scene::sample_emitter_direction`] for a point found by

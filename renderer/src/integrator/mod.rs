@@ -2,9 +2,11 @@
 
 pub mod direct;
 pub mod path;
+pub mod volpath;
 
 pub use direct::Direct;
 pub use path::Path;
+pub use volpath::VolPath;
 
 use crate::emitter::DirectionSample;
 use crate::geometry::{Ray, SurfaceInteraction};
@@ -19,6 +21,8 @@ pub enum Integrator {
     Path(Path),
     /// Direct illumination with MIS.
     Direct(Direct),
+    /// Volumetric path tracing (participating media).
+    VolPath(VolPath),
 }
 
 impl Integrator {
@@ -28,6 +32,7 @@ impl Integrator {
         match self {
             Integrator::Path(p) => p.li(scene, ray, sampler),
             Integrator::Direct(d) => d.li(scene, ray, sampler),
+            Integrator::VolPath(v) => v.li(scene, ray, sampler),
         }
     }
 }
@@ -57,6 +62,36 @@ pub fn hit_direction_sample(from: glam::Vec3, hit: &SurfaceInteraction) -> Direc
         pdf: 0.0,
         delta: false,
     }
+}
+
+/// `max_depth` (−1 = unbounded, stored as `u32::MAX`; default −1) and
+/// `rr_depth` (> 0, default 5) of `path` and `volpath`.
+pub(crate) fn depths(p: &crate::xml::Props) -> Result<(u32, u32), crate::error::SceneError> {
+    use crate::error::SceneError;
+    let max_depth = p.int("max_depth", -1)?;
+    if max_depth < -1 {
+        return Err(SceneError::bad_value(
+            p.loc_of("max_depth"),
+            "max_depth",
+            max_depth.to_string(),
+            "-1 (unbounded) or a depth ≥ 0",
+        ));
+    }
+    let rr = p.int("rr_depth", 5)?;
+    if rr <= 0 {
+        return Err(SceneError::bad_value(
+            p.loc_of("rr_depth"),
+            "rr_depth",
+            rr.to_string(),
+            "a depth > 0",
+        ));
+    }
+    let max_depth = if max_depth < 0 {
+        u32::MAX
+    } else {
+        max_depth.min(u32::MAX as i64 - 1) as u32
+    };
+    Ok((max_depth, rr.min(u32::MAX as i64) as u32))
 }
 
 /// The default `shadow_crossings` of `path` and `direct`.

@@ -36,7 +36,7 @@
 //! <integrator type="path"><integer name="max_depth" value="8"/></integrator>
 //! ```
 
-use super::{hit_direction_sample, mis_weight, shadow_crossings, skip_area_emitters};
+use super::{depths, hit_direction_sample, mis_weight, shadow_crossings, skip_area_emitters};
 use crate::bsdf::null_transmission::is_straight_through;
 use crate::bsdf::BsdfFlags;
 use crate::emitter::Light;
@@ -63,31 +63,10 @@ pub struct Path {
 impl Path {
     /// `<integrator type="path">` (parameters in the table above).
     pub(crate) fn from_props(p: &Props) -> Result<Self, SceneError> {
-        let max_depth = p.int("max_depth", -1)?;
-        if max_depth < -1 {
-            return Err(SceneError::bad_value(
-                p.loc_of("max_depth"),
-                "max_depth",
-                max_depth.to_string(),
-                "-1 (unbounded) or a depth ≥ 0",
-            ));
-        }
-        let rr = p.int("rr_depth", 5)?;
-        if rr <= 0 {
-            return Err(SceneError::bad_value(
-                p.loc_of("rr_depth"),
-                "rr_depth",
-                rr.to_string(),
-                "a depth > 0",
-            ));
-        }
+        let (max_depth, rr_depth) = depths(p)?;
         Ok(Path {
-            max_depth: if max_depth < 0 {
-                u32::MAX
-            } else {
-                max_depth as u32
-            },
-            rr_depth: rr as u32,
+            max_depth,
+            rr_depth,
             hide_emitters: p.bool("hide_emitters", false)?,
             shadow_crossings: shadow_crossings(p)?,
         })

@@ -157,6 +157,8 @@ pub(crate) fn build(b: &mut Builder, node: &Node) -> Result<(), SceneError> {
         b.shape_info.push(ShapeInfo {
             material: info.material,
             emitter: None,
+            interior: info.interior,
+            exterior: info.exterior,
         });
     }
     Ok(())

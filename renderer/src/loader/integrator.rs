@@ -3,7 +3,7 @@
 
 use super::{lookup, Builder};
 use crate::error::SceneError;
-use crate::integrator::{Direct, Integrator, Path};
+use crate::integrator::{Direct, Integrator, Path, VolPath};
 use crate::xml::{Node, Props};
 
 /// An integrator's constructor.
@@ -13,6 +13,13 @@ type Constructor = fn(&Props) -> Result<Integrator, SceneError>;
 const PLUGINS: &[(&str, Constructor)] = &[
     ("path", |p| Ok(Integrator::Path(Path::from_props(p)?))),
     ("direct", |p| Ok(Integrator::Direct(Direct::from_props(p)?))),
+    ("volpath", |p| {
+        Ok(Integrator::VolPath(VolPath::from_props(p)?))
+    }),
+    // volpathmis converges to the same image (both are unbiased): crate::integrator::volpath.
+    ("volpathmis", |p| {
+        Ok(Integrator::VolPath(VolPath::from_props(p)?))
+    }),
 ];
 
 /// Parameters of Mitsuba's integrators that are accepted and ignored (with a warning).

@@ -13,6 +13,7 @@ mod bsdf;
 mod emitter;
 mod instance;
 mod integrator;
+mod medium;
 mod sensor;
 mod shape;
 mod shapegroup;
@@ -114,6 +115,10 @@ pub(crate) struct Builder {
     pub(crate) area_owners: HashMap<*const Node, crate::xml::Location>,
     /// Each `shapegroup` node, built once.
     pub(crate) groups: HashMap<*const Node, Arc<shapegroup::ShapeGroup>>,
+    /// The participating media ([`crate::medium`]).
+    pub(crate) media: Vec<crate::medium::Medium>,
+    /// Each `<medium>` node's index in `media`, built once (refs share it).
+    medium_ids: HashMap<*const Node, u32>,
 }
 
 impl Builder {
@@ -222,6 +227,8 @@ fn build(xml: xml::LoadedXml, start: Instant, sensor: usize) -> Result<LoadedSce
         environment: None,
         area_owners: HashMap::new(),
         groups: HashMap::new(),
+        media: Vec::new(),
+        medium_ids: HashMap::new(),
     };
     let props = Props::new(root);
     let integrators = props.children_of("integrator");
@@ -313,7 +320,15 @@ fn build(xml: xml::LoadedXml, start: Instant, sensor: usize) -> Result<LoadedSce
             ));
         }
     }
-    for tag in ["medium", "phase", "volume"] {
+    // Top-level media and phase functions are definitions for references;
+    // they are built (and checked) even when nothing refers to them.
+    for n in props.children_of("medium") {
+        medium::medium_index(&mut b, n)?;
+    }
+    for n in props.children_of("phase") {
+        medium::phase(&mut b, n)?;
+    }
+    for tag in ["volume"] {
         if let Some(n) = props.children_of(tag).first() {
             return Err(SceneError::unknown_plugin(
                 n.loc.clone(),
@@ -363,6 +378,8 @@ fn build(xml: xml::LoadedXml, start: Instant, sensor: usize) -> Result<LoadedSce
         film: sensor.film,
         sampler: sensor.sampler,
         integrator,
+        media: b.media,
+        camera_medium: sensor.medium,
     };
     Ok(LoadedScene {
         scene,

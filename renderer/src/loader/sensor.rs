@@ -14,6 +14,8 @@ pub(crate) struct Sensor {
     pub camera: Camera,
     pub film: Film,
     pub sampler: SamplerSettings,
+    /// The medium the camera is in (a nested `<medium>` or `<ref>`, any name).
+    pub medium: Option<u32>,
 }
 
 /// A camera's constructor, given the film.
@@ -71,6 +73,10 @@ pub(crate) fn build(b: &mut Builder, node: &Node) -> Result<Sensor, SceneError> 
             seed: 0,
         },
     };
+    let medium = match single(&p, "medium")? {
+        Some(n) => Some(super::medium::medium_index(b, n)?),
+        None => None,
+    };
     let construct = lookup(PLUGINS, node, "sensor")?;
     let camera = construct(b, &p, &film)?;
     p.finish(
@@ -81,6 +87,7 @@ pub(crate) fn build(b: &mut Builder, node: &Node) -> Result<Sensor, SceneError> 
         camera,
         film,
         sampler,
+        medium,
     })
 }
 

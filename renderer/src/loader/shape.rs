@@ -4,7 +4,8 @@
 //! `rectangle`, `cube`, `disk` and `sphere`); the family reads what they
 //! share: `to_world`, `flip_normals`, an optional nested `<bsdf>`
 //! (default: diffuse 0.5, or black when the shape emits) and
-//! `<emitter type="area">`. `shapegroup` and `instance` are dispatched to
+//! `<emitter type="area">`, and the `interior` and `exterior`
+//! `<medium>` ([`crate::medium`]). `shapegroup` and `instance` are dispatched to
 //! their own files ([`super::shapegroup`], [`super::instance`]).
 
 use super::{emitter, lookup, Builder};
@@ -141,6 +142,16 @@ pub(crate) fn build_one(b: &mut Builder, node: &Node) -> Result<(Shape, ShapeInf
             }))
         }
     };
+    let interior = super::medium::named(b, &p, "interior")?;
+    let exterior = super::medium::named(b, &p, "exterior")?;
     p.finish(&[], &mut b.warnings)?;
-    Ok((shape, ShapeInfo { material, emitter }))
+    Ok((
+        shape,
+        ShapeInfo {
+            material,
+            emitter,
+            interior,
+            exterior,
+        },
+    ))
 }
