@@ -64,6 +64,20 @@ pub fn hit_direction_sample(from: glam::Vec3, hit: &SurfaceInteraction) -> Direc
     }
 }
 
+/// The direction record of a BSDF- or phase-sampled ray from `from` that
+/// escapes in direction `d` (toward the environment).
+#[inline]
+pub fn environment_direction_sample(from: glam::Vec3, d: glam::Vec3) -> DirectionSample {
+    DirectionSample {
+        p: from + d,
+        n: -d,
+        d,
+        dist: f32::INFINITY,
+        pdf: 0.0,
+        delta: false,
+    }
+}
+
 /// `max_depth` (−1 = unbounded, stored as `u32::MAX`; default −1) and
 /// `rr_depth` (> 0, default 5) of `path` and `volpath`.
 pub(crate) fn depths(p: &crate::xml::Props) -> Result<(u32, u32), crate::error::SceneError> {

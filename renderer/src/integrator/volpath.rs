@@ -61,7 +61,7 @@
 //! <integrator type="volpath"><integer name="max_depth" value="32"/></integrator>
 //! ```
 
-use super::{depths, hit_direction_sample, mis_weight};
+use super::{depths, environment_direction_sample, hit_direction_sample, mis_weight};
 use crate::bsdf::null_transmission::is_straight_through;
 use crate::bsdf::BsdfFlags;
 use crate::emitter::{DirectionSample, Light};
@@ -194,14 +194,7 @@ impl VolPath {
                         let w = if last.count_direct {
                             1.0
                         } else {
-                            let ds = DirectionSample {
-                                p: last.p + ray.d,
-                                n: -ray.d,
-                                d: ray.d,
-                                dist: f32::INFINITY,
-                                pdf: 0.0,
-                                delta: false,
-                            };
+                            let ds = environment_direction_sample(last.p, ray.d);
                             mis_weight(last.pdf, scene.pdf_emitter_direction(em, last.p, &ds))
                         };
                         result += throughput * le * w;
