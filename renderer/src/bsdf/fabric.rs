@@ -302,25 +302,6 @@ impl FabricMaterial {
         }
     }
 
-    #[inline]
-    fn yarn_layer(
-        &self,
-        y: &LayerSample,
-        uv: Vec2,
-        frame: &UvFrame,
-    ) -> Result<Layer, SpongeCakeError> {
-        let o = match y.yarn.system {
-            System::Warp => &self.optics[0],
-            System::Weft => &self.optics[1],
-        };
-        Layer::fiber(
-            frame.tangent(y.tangent),
-            o.alpha,
-            o.thickness,
-            self.albedo(y, uv),
-        )
-    }
-
     /// The layers at `uv`, top first, in an array (no allocation), and their count.
     pub fn layers(&self, uv: Vec2) -> Result<([Layer; MAX_LAYERS], usize), SpongeCakeError> {
         self.stack(uv, &UvFrame::IDENTITY).map(|(l, n, _)| (l, n))
@@ -350,27 +331,79 @@ impl FabricMaterial {
         uv: Vec2,
         frame: &UvFrame,
     ) -> Result<([Layer; MAX_LAYERS], usize, YarnSample), SpongeCakeError> {
-        let q = self.model.query(uv * self.uv_scale + self.uv_offset);
+        self.stack_with(uv, frame, |y| self.albedo(y, uv))
+    }
+
+    /// [`Self::stack`] with the flakes' albedo taken from `albedo` (the
+    /// yarn's, or zero where only the extinction matters).
+    #[inline(always)]
+    fn stack_with(
+        &self,
+        uv: Vec2,
+        frame: &UvFrame,
+        albedo: impl Fn(&LayerSample) -> Rgb,
+    ) -> Result<([Layer; MAX_LAYERS], usize, YarnSample), SpongeCakeError> {
+        self.stack_of(self.query(uv), frame, albedo)
+    }
+
+    /// The woven model's sample at the surface's `uv` (after `to_uv`).
+    #[inline]
+    pub fn query(&self, uv: Vec2) -> YarnSample {
+        self.model.query(uv * self.uv_scale + self.uv_offset)
+    }
+
+    /// The layers and their count for the model's sample `q`.
+    #[inline(always)]
+    fn stack_of(
+        &self,
+        q: YarnSample,
+        frame: &UvFrame,
+        albedo: impl Fn(&LayerSample) -> Rgb,
+    ) -> Result<([Layer; MAX_LAYERS], usize, YarnSample), SpongeCakeError> {
         let mut out = [*HOLE; MAX_LAYERS];
         let mut n = 0;
         if let Some(f) = q.flyaway {
-            let albedo = match (self.flyaway.albedo, q.visible()) {
+            let a = match (self.flyaway.albedo, q.visible()) {
                 (Some(a), _) => a,
-                (None, Some(y)) => self.albedo(y, uv),
+                (None, Some(y)) => albedo(y),
                 (None, None) => Rgb::splat(0.8),
             };
             let t = self.flyaway.thickness * f.mask;
             if t > 0.0 {
-                out[n] = Layer::fiber(frame.tangent(f.tangent), self.flyaway.alpha, t, albedo)?;
+                out[n] = Layer::fiber(frame.tangent(f.tangent), self.flyaway.alpha, t, a)?;
                 n += 1;
             }
         }
         for y in [q.front, q.back].iter().flatten() {
-            out[n] = self.yarn_layer(y, uv, frame)?;
+            let o = match y.yarn.system {
+                System::Warp => &self.optics[0],
+                System::Weft => &self.optics[1],
+            };
+            out[n] = Layer::fiber(frame.tangent(y.tangent), o.alpha, o.thickness, albedo(y))?;
             n += 1;
         }
         // a hole: one empty layer, so the BSDF is the delta transmission alone
         Ok((out, n.max(1), q))
+    }
+
+    /// The null transmission `T(ωo)` of the BSDF at `si`
+    /// ([`crate::bsdf::null_transmission`]) for a world `wo`, without
+    /// building the BSDF: the product of the layers' unscattered
+    /// transmittances `exp(−T_k σ_k(ωo)/|μo|)` where the delta lobe is on
+    /// (always in a hole), 0 at grazing incidence. Equal, bit for bit, to
+    /// `at(si).null_transmission(wo_local)` (the albedo does not enter).
+    pub fn null_transmission(&self, si: &SurfaceInteraction, wo: Vec3) -> Rgb {
+        let wo = si.sh_frame.to_local(wo);
+        let Ok((layers, n, _)) = self.stack_with(si.uv, &self.uv_frame(si), |_| Rgb::ZERO) else {
+            return Rgb::ZERO;
+        };
+        let hole = layers[0].thickness() == 0.0 && n == 1;
+        if !(self.options.unscattered_transmission || hole)
+            || wo.z.abs() < super::spongecake::layer::GRAZING
+        {
+            return Rgb::ZERO;
+        }
+        Rgb::splat(layers[..n].iter().map(|l| l.transmittance(wo)).product())
     }
 
     /// The BSDF at `uv` on square right-handed cells, in the local shading
@@ -383,7 +416,19 @@ impl FabricMaterial {
     /// The BSDF at `uv` with the model's vectors mapped by `frame`
     /// ([`uv_frame`]: stretched, sheared or mirrored cells).
     pub fn bsdf_in(&self, uv: Vec2, frame: &UvFrame) -> Result<FabricBsdf, SpongeCakeError> {
-        let (layers, n, q) = self.stack(uv, frame)?;
+        self.bsdf_of(self.query(uv), uv, frame)
+    }
+
+    /// The BSDF for the model's sample `q` ([`Self::query`] at `uv`): what
+    /// [`Self::bsdf_in`] builds, for callers that reuse one query with
+    /// several optics on the same model.
+    pub fn bsdf_of(
+        &self,
+        q: YarnSample,
+        uv: Vec2,
+        frame: &UvFrame,
+    ) -> Result<FabricBsdf, SpongeCakeError> {
+        let (layers, n, q) = self.stack_of(q, frame, |y| self.albedo(y, uv))?;
         let mut options = self.options;
         if layers[0].thickness() == 0.0 && n == 1 {
             // a hole passes light whatever the option says
@@ -574,8 +619,15 @@ impl FabricBsdf {
 }
 
 impl Bsdf for FabricBsdf {
+    /// SpongeCake's lobes and the diffuse lobe's; where every layer has zero
+    /// thickness (a hole) nothing scatters and only the delta transmission
+    /// is left, so integrators skip the emitter sample there (its `eval`
+    /// would be zero).
     fn flags(&self) -> BsdfFlags {
         let f = self.cake.flags();
+        if self.diffuse.is_none() && self.cake.layers().iter().all(|l| l.thickness() == 0.0) {
+            return BsdfFlags(f.0 & BsdfFlags::DELTA.0);
+        }
         if self.diffuse.is_some() {
             f.union(BsdfFlags::DIFFUSE_REFLECTION)
                 .union(BsdfFlags::DIFFUSE_TRANSMISSION)

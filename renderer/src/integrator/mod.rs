@@ -64,8 +64,10 @@ pub fn hit_direction_sample(from: glam::Vec3, hit: &SurfaceInteraction) -> Direc
     }
 }
 
-/// The direction record of a BSDF- or phase-sampled ray from `from` that
-/// escapes in direction `d` (toward the environment).
+/// The direction record of a BSDF-sampled ray from `from` along the unit
+/// `d` that escapes to the environment: the far point `from + d`, seen head
+/// on, at infinite distance (what `pdf_emitter_direction` of an infinite
+/// emitter reads; its own samples carry the same fields).
 #[inline]
 pub fn environment_direction_sample(from: glam::Vec3, d: glam::Vec3) -> DirectionSample {
     DirectionSample {
