@@ -129,63 +129,76 @@ impl VolPath {
             pdf: 1.0,
             count_direct: true,
         };
-        let mut hit = scene.intersect(&ray);
         loop {
-            // Free flight through the current medium up to the surface.
-            if let Some(m) = medium {
-                let med = &scene.media[m as usize];
-                let flight =
-                    med.sample_free_flight(hit.map_or(f32::INFINITY, |h| h.t), sampler.next_1d());
-                throughput *= flight.weight;
-                if !(throughput.max_element() > 0.0) {
+            // The next surface; in a medium, a free-flight distance is
+            // sampled first and the surface looked for only up to it (a
+            // short query in a dense medium), as Mitsuba does for
+            // homogeneous media.
+            let mut flight = None;
+            let hit = match medium {
+                Some(m) => {
+                    let med = &scene.media[m as usize];
+                    let t = med.sample_distance(sampler.next_1d());
+                    let mut short = ray;
+                    short.tmax = t.min(ray.tmax);
+                    let hit = scene.accel.intersect(&scene.shapes, &short);
+                    let scattered = hit.is_none() && t < ray.tmax;
+                    let end = hit.map_or(if scattered { t } else { ray.tmax }, |h| h.t);
+                    throughput *= med.free_flight_weight(end, scattered);
+                    if !(throughput.max_element() > 0.0) {
+                        break;
+                    }
+                    if scattered {
+                        flight = Some((med, t));
+                    }
+                    hit
+                }
+                None => scene.accel.intersect(&scene.shapes, &ray),
+            };
+            if let Some((med, t)) = flight {
+                depth += 1;
+                if depth >= self.max_depth {
                     break;
                 }
-                if flight.scattered {
-                    depth += 1;
-                    if depth >= self.max_depth {
-                        break;
-                    }
-                    let p = ray.at(flight.t);
-                    let wo = -ray.d;
-                    let phase = med.phase();
-                    if med.sample_emitters() {
-                        if let Some((ds, weight)) = scene.sample_emitter(p, sampler.next_2d()) {
-                            let shadow = Ray {
-                                o: p,
-                                d: ds.d,
-                                tmax: ds.dist * (1.0 - SHADOW_EPSILON),
+                let p = ray.at(t);
+                let wo = -ray.d;
+                let phase = med.phase();
+                if med.sample_emitters() {
+                    if let Some((ds, weight)) = scene.sample_emitter(p, sampler.next_2d()) {
+                        let shadow = Ray {
+                            o: p,
+                            d: ds.d,
+                            tmax: ds.dist * (1.0 - SHADOW_EPSILON),
+                        };
+                        let tr = transmittance(scene, shadow, medium);
+                        if tr.max_element() > 0.0 {
+                            let ph = phase.eval(wo, ds.d);
+                            let w = if ds.delta {
+                                1.0
+                            } else {
+                                mis_weight(ds.pdf, ph)
                             };
-                            let tr = transmittance(scene, shadow, medium);
-                            if tr.max_element() > 0.0 {
-                                let ph = phase.eval(wo, ds.d);
-                                let w = if ds.delta {
-                                    1.0
-                                } else {
-                                    mis_weight(ds.pdf, ph)
-                                };
-                                result += throughput * weight * tr * (ph * w);
-                            }
+                            result += throughput * weight * tr * (ph * w);
                         }
                     }
-                    let ps = phase.sample(wo, sampler.next_2d());
-                    if !(ps.pdf > 0.0) {
-                        break;
-                    }
-                    last = LastEvent {
-                        p,
-                        pdf: ps.pdf,
-                        count_direct: !med.sample_emitters(),
-                    };
-                    crossings = 0;
-                    ray = Ray::new(p, ps.wi);
-                    if !self.roulette(&mut throughput, eta, depth, sampler) {
-                        break;
-                    }
-                    hit = scene.intersect(&ray);
-                    continue;
                 }
+                let ps = phase.sample(wo, sampler.next_2d());
+                if !(ps.pdf > 0.0) {
+                    break;
+                }
+                last = LastEvent {
+                    p,
+                    pdf: ps.pdf,
+                    count_direct: !med.sample_emitters(),
+                };
+                crossings = 0;
+                ray = Ray::new(p, ps.wi);
+                if !self.roulette(&mut throughput, eta, depth, sampler) {
+                    break;
+                }
+                continue;
             }
-            let Some(si) = hit else {
+            let Some(h) = hit else {
                 // Escaped: the environment.
                 if let Some(env) = scene.environment {
                     let em = &scene.emitters[env as usize];
@@ -202,6 +215,9 @@ impl VolPath {
                 }
                 break;
             };
+            // The surface is reached: its full interaction (a flight that
+            // scatters before it needs only the distance).
+            let si = scene.shapes[h.shape as usize].interaction(&ray, h.t, h.prim, h.bary, h.shape);
             let emitter = scene.emitter_of(&si);
             if self.hide_emitters && depth == 0 && emitter.is_some() {
                 // Camera rays pass through area lights (Mitsuba's skip_area_emitters).
@@ -211,7 +227,6 @@ impl VolPath {
                 }
                 medium = scene.target_medium(&si, ray.d, medium);
                 ray = si.spawn_ray(ray.d);
-                hit = scene.intersect(&ray);
                 continue;
             }
             // Emission found by the previous sample.
@@ -280,7 +295,6 @@ impl VolPath {
             if !self.roulette(&mut throughput, eta, depth, sampler) {
                 break;
             }
-            hit = scene.intersect(&ray);
         }
         if result.is_finite() {
             result

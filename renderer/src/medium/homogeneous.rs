@@ -150,44 +150,58 @@ impl Homogeneous {
         (-optical_depth(self.sigma_t, t)).exp()
     }
 
-    /// Free-flight sampling over `[0, t_max)` (module docs): `u` picks the
-    /// channel (its first third is red) and, rescaled, the distance.
-    pub fn sample_free_flight(&self, t_max: f32, u: f32) -> FreeFlight {
+    /// Samples a free-flight distance (module docs): `u` picks the channel
+    /// (its first third is red) and, rescaled, the distance
+    /// `−ln(1 − u′)/σ_t,c` (infinite where `σ_t,c = 0`).
+    #[inline]
+    pub fn sample_distance(&self, u: f32) -> f32 {
         let scaled = (u * 3.0).min(3.0 - 3.0 * f32::EPSILON);
         let c = scaled as usize;
         let u = scaled - c as f32;
-        let sigma = self.sigma_t;
-        let sigma_c = sigma[c];
-        let t = if sigma_c > 0.0 {
+        let sigma_c = self.sigma_t[c];
+        if sigma_c > 0.0 {
             -(1.0 - u).ln() / sigma_c
         } else {
             f32::INFINITY
-        };
+        }
+    }
+
+    /// The throughput factor of a flight sampled by
+    /// [`Homogeneous::sample_distance`] that ends at `t`: `T(t) σ_s / p(t)`
+    /// when it scatters there, `T(t) / P(no event before t)` when it reaches
+    /// a surface (or infinity) at `t`. 0 where the density is 0 or not finite.
+    pub fn free_flight_weight(&self, t: f32, scattered: bool) -> Rgb {
+        let sigma = self.sigma_t;
         // exp(−σ t) relative to the channel of least extinction, which
         // cancels in the ratios and keeps the denominator from underflowing.
-        let rel = |t: f32| (-optical_depth(sigma - Rgb::splat(sigma.min_element()), t)).exp();
-        if t < t_max {
-            let e = rel(t);
+        let e = (-optical_depth(sigma - Rgb::splat(sigma.min_element()), t)).exp();
+        if scattered {
             let pdf = (sigma * e).dot(Rgb::ONE) / 3.0;
-            let weight = if pdf > 0.0 && pdf.is_finite() {
+            if pdf > 0.0 && pdf.is_finite() {
                 sigma * self.albedo * e / pdf
             } else {
                 Rgb::ZERO
-            };
-            FreeFlight {
-                t,
-                scattered: true,
-                weight,
             }
         } else {
-            let e = rel(t_max);
             let p = e.dot(Rgb::ONE) / 3.0;
-            let weight = if p > 0.0 { e / p } else { Rgb::ZERO };
-            FreeFlight {
-                t: t_max,
-                scattered: false,
-                weight,
+            if p > 0.0 {
+                e / p
+            } else {
+                Rgb::ZERO
             }
+        }
+    }
+
+    /// Free-flight sampling over a segment `[0, t_max)`: the distance of
+    /// [`Homogeneous::sample_distance`], clipped to `t_max`, with its weight.
+    pub fn sample_free_flight(&self, t_max: f32, u: f32) -> FreeFlight {
+        let t = self.sample_distance(u);
+        let scattered = t < t_max;
+        let end = if scattered { t } else { t_max };
+        FreeFlight {
+            t: end,
+            scattered,
+            weight: self.free_flight_weight(end, scattered),
         }
     }
 }

@@ -64,6 +64,24 @@ impl Medium {
         }
     }
 
+    /// Samples a free-flight distance (infinite when the sampled channel
+    /// has no extinction); [`Medium::free_flight_weight`] weighs it.
+    #[inline]
+    pub fn sample_distance(&self, u: f32) -> f32 {
+        match self {
+            Medium::Homogeneous(m) => m.sample_distance(u),
+        }
+    }
+
+    /// The throughput factor of a flight that ends at `t`, scattering there
+    /// (`scattered`) or reaching a surface or infinity.
+    #[inline]
+    pub fn free_flight_weight(&self, t: f32, scattered: bool) -> Rgb {
+        match self {
+            Medium::Homogeneous(m) => m.free_flight_weight(t, scattered),
+        }
+    }
+
     /// Transmittance over a segment of length `t` (infinite allowed).
     #[inline]
     pub fn transmittance(&self, t: f32) -> Rgb {
