@@ -44,6 +44,7 @@
 
 pub mod albedo;
 pub mod colors;
+pub mod cover;
 pub mod fabrics;
 pub mod family;
 pub mod intrinsic;

@@ -13,7 +13,7 @@
 //! |---|---|---|
 //! | `alpha` | fibre, `shiny`/`matte`, `mercerized` | section 6 mid-range, x0.7 for sheen words, x1.3 for matte |
 //! | `thickness` | filament or spun, sheer | 1.5 filament, 2.5 spun, 0.8 sheer |
-//! | `width` | cover: sheer, open, dense | 0.85 typical, 0.5 open/sheer, 0.95 dense/satin |
+//! | `width` | cover: sheer, open, dense | 0.85 typical (then by weave, [`crate::cover`]), 0.5 open/sheer, 0.95 dense/satin |
 //! | `psi` | singles twist angle | section 5, negative for Z singles |
 //! | `plies`, `helix_angle` | fibre (worsted and organzine 2-ply) | S ply over Z singles, 25 degrees |
 //! | `sliding` | wear | `0.15 w`, w in 0..1 |
@@ -501,7 +501,7 @@ pub fn priors(
     {
         c(0.95, "dense sett: cover about 0.95 (section 5)")
     } else {
-        c(0.85, "typical cover 0.85 (section 5)")
+        c(crate::cover::PLAIN_COVER, crate::cover::TYPICAL_REASON)
     };
     let crepe = ["crepe", "crêpe", "georgette", "chiffon"]
         .iter()

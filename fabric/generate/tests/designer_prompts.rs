@@ -128,6 +128,71 @@ type Check = (
     Box<dyn Fn() -> Result<(), String>>,
 );
 
+/// Whether `d` is a straight twill: square, each pick the one before moved
+/// by one end, always the same way.
+fn is_straight_twill(d: &Draft) -> bool {
+    let n = d.width;
+    d.height == n
+        && n >= 3
+        && [1, n - 1].iter().any(|&s| {
+            (0..n).all(|p| (0..n).all(|e| d.cell(e, p) == d.cell((e + s) % n, (p + 1) % n)))
+        })
+}
+
+/// Whether `d` is a block damask: 2n x 2n, four n x n satin blocks (one
+/// interlacing per end and per pick in each), warp-faced and weft-faced
+/// alternating as on a chessboard.
+fn is_block_damask(d: &Draft) -> bool {
+    let n = d.width / 2;
+    if d.width != d.height || !d.width.is_multiple_of(2) || n < 5 {
+        return false;
+    }
+    let block = |bx: usize, by: usize| -> Option<bool> {
+        let up = |e: usize, p: usize| d.cell(bx * n + e, by * n + p);
+        let warp_faced = (0..n)
+            .map(|e| (0..n).filter(|&p| up(e, p)).count())
+            .sum::<usize>()
+            > n * n / 2;
+        let once = (0..n).all(|i| {
+            (0..n).filter(|&j| up(i, j) != warp_faced).count() == 1
+                && (0..n).filter(|&j| up(j, i) != warp_faced).count() == 1
+        });
+        once.then_some(warp_faced)
+    };
+    let b = [block(0, 0), block(1, 0), block(0, 1), block(1, 1)];
+    b.iter().all(Option::is_some) && b[0] == b[3] && b[1] == b[2] && b[0] != b[1]
+}
+
+/// A printed cotton photographed off-centre on a grey-green table (linear
+/// RGB, 320 x 240; the cloth 170 px square at (130, 30)): ecru ground, navy
+/// stripes, under a light gradient.
+fn cloth_on_table() -> fabric_generate::albedo::Photo {
+    let (w, h) = (320, 240);
+    let mut pixels = Vec::with_capacity(w * h);
+    for y in 0..h {
+        for x in 0..w {
+            let light = 0.7 + 0.5 * x as f32 / w as f32;
+            let cloth = (130..300).contains(&x) && (30..200).contains(&y);
+            let c = if !cloth {
+                TABLE
+            } else if ((x - 130) as f32 / 170.0 * 6.0).fract() < 0.3 {
+                [0.05, 0.07, 0.20]
+            } else {
+                [0.70, 0.60, 0.45]
+            };
+            pixels.push(c.map(|v| v * light));
+        }
+    }
+    fabric_generate::albedo::Photo {
+        width: w,
+        height: h,
+        pixels,
+    }
+}
+
+/// The table of [`cloth_on_table`].
+const TABLE: [f32; 3] = [0.16, 0.22, 0.18];
+
 fn ok(cond: bool, why: impl FnOnce() -> String) -> Result<(), String> {
     if cond {
         Ok(())
@@ -760,40 +825,122 @@ fn checks() -> Vec<Check> {
             "damask: a figured satin, warp-faced figure blocks on a weft-faced ground",
             Box::new(|| {
                 let g = gen("ivory linen damask");
-                let d = &g.draft;
-                let n = d.width / 2;
-                // four n x n blocks; each a satin (one interlacing per end and
-                // per pick, on the warp side in the figure and the weft side
-                // in the ground), figure and ground alternating
-                let block = |bx: usize, by: usize| -> Option<bool> {
-                    let up = |e: usize, p: usize| d.cell(bx * n + e, by * n + p);
-                    let warp_faced = (0..n)
-                        .map(|e| (0..n).filter(|&p| up(e, p)).count())
-                        .sum::<usize>()
-                        > n * n / 2;
-                    let once = (0..n).all(|i| {
-                        (0..n).filter(|&j| up(i, j) != warp_faced).count() == 1
-                            && (0..n).filter(|&j| up(j, i) != warp_faced).count() == 1
-                    });
-                    once.then_some(warp_faced)
-                };
-                let blocks = [block(0, 0), block(1, 0), block(0, 1), block(1, 1)];
-                let figured = d.width == d.height
-                    && n >= 5
-                    && blocks.iter().all(Option::is_some)
-                    && blocks[0] == blocks[3]
-                    && blocks[1] == blocks[2]
-                    && blocks[0] != blocks[1];
                 let honest = g.reasons.iter().any(|r| r.contains("jacquard"));
-                ok(g.family == Family::Damask && figured && honest, || {
-                    format!(
-                        "{:?} {}x{} {blocks:?}\n{}",
-                        g.family,
-                        d.width,
-                        d.height,
-                        d.to_text()
-                    )
+                ok(
+                    g.family.name() == "damask" && is_block_damask(&g.draft) && honest,
+                    || format!("{:?}\n{}", g.family, g.draft.to_text()),
+                )
+            }),
+        ),
+        // second wave (gen3): prompts of their own for each point
+        (
+            "pattern",
+            "a 5-end damask napkin is the 10 x 10 block damask",
+            Box::new(|| {
+                let g = gen("cream cotton 5-end damask napkin");
+                ok(g.draft.width == 10 && is_block_damask(&g.draft), || {
+                    format!("{:?}\n{}", g.family, g.draft.to_text())
                 })
+            }),
+        ),
+        (
+            "seed",
+            "seeds give a bare twill straight and broken forms",
+            Box::new(|| {
+                let d: Vec<Draft> = (0..20)
+                    .map(|s| gen_seed("oatmeal wool twill", s).draft)
+                    .collect();
+                let broken = d
+                    .iter()
+                    .filter(|d| d.width == 4 && d.height == 4 && !is_straight_twill(d))
+                    .count();
+                let straight = d.iter().filter(|d| is_straight_twill(d)).count();
+                ok(broken > 0 && straight > 0, || {
+                    format!("{broken} broken, {straight} straight of 20")
+                })
+            }),
+        ),
+        (
+            "seed",
+            "`straight 2/2 twill` stays a straight 2/2 twill for every seed",
+            Box::new(|| {
+                let bad: Vec<u64> = (0..20)
+                    .filter(|&s| {
+                        let d = gen_seed("straight 2/2 twill in oatmeal wool", s).draft;
+                        !(is_straight_twill(&d) && d.width == 4 && face_floats(&d) == (2, 2))
+                    })
+                    .collect();
+                ok(bad.is_empty(), || format!("seeds {bad:?}"))
+            }),
+        ),
+        (
+            "seed",
+            "a tartan keeps its 2/2 twill for every seed",
+            Box::new(|| {
+                let bad: Vec<u64> = (0..20)
+                    .filter(|&s| {
+                        let d = gen_seed("green and navy tartan rug", s).draft;
+                        !(is_straight_twill(&d) && d.width == 4 && face_floats(&d) == (2, 2))
+                    })
+                    .collect();
+                ok(bad.is_empty(), || format!("seeds {bad:?}"))
+            }),
+        ),
+        (
+            "seed",
+            "seeds vary the yarn irregularity; `even` and `slubby` fix it",
+            Box::new(|| {
+                let sl = |p: &str, s: u64| gen_seed(p, s).yarn.sliding.value;
+                let free: Vec<f32> = (0..10).map(|s| sl("linen tea towel", s)).collect();
+                let varies = free.iter().any(|&v| v != free[0]);
+                let even_fixed =
+                    (0..10).all(|s| sl("even linen tea towel", s) == sl("even linen tea towel", 0));
+                let slub_more = (0..10)
+                    .all(|s| sl("slubby linen tea towel", s) > sl("even linen tea towel", s));
+                ok(varies && even_fixed && slub_more, || {
+                    format!("free {free:?}, even fixed {even_fixed}, slubby above even {slub_more}")
+                })
+            }),
+        ),
+        (
+            "image",
+            "a photo on a table: the table is left out of the albedo",
+            Box::new(|| {
+                let g = generate(
+                    "printed cotton",
+                    &Options {
+                        albedo_size: 64,
+                        image: Some(cloth_on_table()),
+                        ..Options::default()
+                    },
+                );
+                // chromaticity is shading-free: the table's green-grey
+                // (g share 0.393) against the ecru (0.343) and navy (0.219)
+                let g_share = |c: [f32; 3]| c[1] / (c[0] + c[1] + c[2]).max(1e-6);
+                let t = g_share(TABLE);
+                let table_px = g
+                    .albedo
+                    .pixels
+                    .iter()
+                    .filter(|&&c| (g_share(c) - t).abs() < 0.02)
+                    .count() as f32
+                    / g.albedo.pixels.len() as f32;
+                let said = notes(&g).contains("background");
+                ok(table_px < 0.01 && said, || {
+                    format!("{:.1} % table-coloured, noted {said}", 100.0 * table_px)
+                })
+            }),
+        ),
+        (
+            "look",
+            "a herringbone is sett closer than a plain weave of the same yarn",
+            Box::new(|| {
+                let w = |p: &str| gen(p).yarn.width.value;
+                let (h, p) = (
+                    w("charcoal wool herringbone"),
+                    w("charcoal wool plain weave"),
+                );
+                ok(h > p, || format!("cover herringbone {h}, plain {p}"))
             }),
         ),
     ]
