@@ -36,14 +36,14 @@
 
     <bsdf type="fabric" id="fabric_cloth">
         <string name="draft" value="draft.wif"/>
-        <integer name="repeat_u" value="198"/>
-        <integer name="repeat_v" value="198"/>
+        <integer name="repeat_u" value="210"/>
+        <integer name="repeat_v" value="210"/>
         <rgb name="warp_albedo" value="0.01938, 0.04231, 0.14703"/>
         <rgb name="weft_albedo" value="0.80695, 0.71569, 0.52712"/>
         <string name="albedo_mode" value="reflectance"/>
         <float name="alpha" value="0.5500"/>
         <float name="thickness" value="2.5000"/>
-        <float name="width" value="0.8500"/>
+        <float name="width" value="0.9000"/>
         <float name="psi" value="-24.00"/>
         <integer name="plies" value="1"/>
         <float name="helix_angle" value="0.00"/>
@@ -53,14 +53,14 @@
     </bsdf>
     <bsdf type="fabric" id="fabric_swatch">
         <string name="draft" value="draft.wif"/>
-        <integer name="repeat_u" value="53"/>
-        <integer name="repeat_v" value="53"/>
+        <integer name="repeat_u" value="56"/>
+        <integer name="repeat_v" value="56"/>
         <rgb name="warp_albedo" value="0.01938, 0.04231, 0.14703"/>
         <rgb name="weft_albedo" value="0.80695, 0.71569, 0.52712"/>
         <string name="albedo_mode" value="reflectance"/>
         <float name="alpha" value="0.5500"/>
         <float name="thickness" value="2.5000"/>
-        <float name="width" value="0.8500"/>
+        <float name="width" value="0.9000"/>
         <float name="psi" value="-24.00"/>
         <integer name="plies" value="1"/>
         <float name="helix_angle" value="0.00"/>

@@ -36,8 +36,8 @@
 
     <bsdf type="fabric" id="fabric_cloth">
         <string name="draft" value="draft.wif"/>
-        <integer name="repeat_u" value="35"/>
-        <integer name="repeat_v" value="142"/>
+        <integer name="repeat_u" value="37"/>
+        <integer name="repeat_v" value="150"/>
         <texture type="bitmap" name="albedo">
             <string name="filename" value="albedo.png"/>
             <transform name="to_uv"><scale x="6.0000" y="6.0000"/></transform>
@@ -45,7 +45,7 @@
         <string name="albedo_mode" value="reflectance"/>
         <float name="alpha" value="0.7200"/>
         <float name="thickness" value="2.5000"/>
-        <float name="width" value="0.8500"/>
+        <float name="width" value="0.8985"/>
         <float name="psi" value="-15.00"/>
         <integer name="plies" value="1"/>
         <float name="helix_angle" value="0.00"/>
@@ -55,8 +55,8 @@
     </bsdf>
     <bsdf type="fabric" id="fabric_swatch">
         <string name="draft" value="draft.wif"/>
-        <integer name="repeat_u" value="9"/>
-        <integer name="repeat_v" value="38"/>
+        <integer name="repeat_u" value="10"/>
+        <integer name="repeat_v" value="40"/>
         <texture type="bitmap" name="albedo">
             <string name="filename" value="albedo.png"/>
             <transform name="to_uv"><scale x="1.6000" y="1.6000"/></transform>
@@ -64,7 +64,7 @@
         <string name="albedo_mode" value="reflectance"/>
         <float name="alpha" value="0.7200"/>
         <float name="thickness" value="2.5000"/>
-        <float name="width" value="0.8500"/>
+        <float name="width" value="0.8985"/>
         <float name="psi" value="-15.00"/>
         <integer name="plies" value="1"/>
         <float name="helix_angle" value="0.00"/>

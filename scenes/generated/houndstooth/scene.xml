@@ -36,13 +36,13 @@
 
     <bsdf type="fabric" id="fabric_cloth">
         <string name="draft" value="draft.wif"/>
-        <integer name="repeat_u" value="192"/>
-        <integer name="repeat_v" value="192"/>
+        <integer name="repeat_u" value="203"/>
+        <integer name="repeat_v" value="203"/>
         <string name="albedo" value="yarn"/>
         <string name="albedo_mode" value="reflectance"/>
         <float name="alpha" value="0.5500"/>
         <float name="thickness" value="2.5000"/>
-        <float name="width" value="0.8500"/>
+        <float name="width" value="0.9000"/>
         <float name="psi" value="-24.00"/>
         <integer name="plies" value="1"/>
         <float name="helix_angle" value="0.00"/>
@@ -52,13 +52,13 @@
     </bsdf>
     <bsdf type="fabric" id="fabric_swatch">
         <string name="draft" value="draft.wif"/>
-        <integer name="repeat_u" value="51"/>
-        <integer name="repeat_v" value="51"/>
+        <integer name="repeat_u" value="54"/>
+        <integer name="repeat_v" value="54"/>
         <string name="albedo" value="yarn"/>
         <string name="albedo_mode" value="reflectance"/>
         <float name="alpha" value="0.5500"/>
         <float name="thickness" value="2.5000"/>
-        <float name="width" value="0.8500"/>
+        <float name="width" value="0.9000"/>
         <float name="psi" value="-24.00"/>
         <integer name="plies" value="1"/>
         <float name="helix_angle" value="0.00"/>
