@@ -338,3 +338,42 @@ fn bad_emitter_sensor_and_texture_parameters() {
         &["s.xml:2:", "singular"],
     );
 }
+
+#[test]
+fn bad_media() {
+    for (name, body, expect) in [
+        (
+            "negative_sigma_t",
+            r#"<shape type="sphere"><bsdf type="null"/><medium type="homogeneous" name="interior"><float name="sigma_t" value="-1"/></medium></shape>"#,
+            &["s.xml:4:", "sigma_t", "≥ 0"][..],
+        ),
+        (
+            "hg_g_out_of_range",
+            r#"<shape type="sphere"><bsdf type="null"/><medium type="homogeneous" name="interior"><phase type="hg"><float name="g" value="1"/></phase></medium></shape>"#,
+            &["s.xml:4:", "\"g\"", "(-1, 1)"][..],
+        ),
+        (
+            "unknown_medium",
+            r#"<medium type="heterogeneous" id="m"/>"#,
+            &["s.xml:4:", "heterogeneous", "homogeneous"][..],
+        ),
+        (
+            "unknown_phase",
+            r#"<medium type="homogeneous" id="m"><phase type="rayleigh"/></medium>"#,
+            &["s.xml:4:", "rayleigh", "hg"][..],
+        ),
+        (
+            "medium_not_interior_or_exterior",
+            r#"<shape type="sphere"><medium type="homogeneous" name="inside"/></shape>"#,
+            &["s.xml:4:", "inside"][..],
+        ),
+        (
+            "volume_albedo",
+            r#"<medium type="homogeneous" id="m"><volume type="gridvolume" name="albedo"><string name="filename" value="a.vol"/></volume></medium>"#,
+            &["s.xml:4:", "albedo", "gridvolume"][..],
+        ),
+    ] {
+        let s = scene(body);
+        fails(name, &[("s.xml", s.as_bytes())], expect);
+    }
+}

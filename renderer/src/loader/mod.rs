@@ -328,15 +328,14 @@ fn build(xml: xml::LoadedXml, start: Instant, sensor: usize) -> Result<LoadedSce
     for n in props.children_of("phase") {
         medium::phase(&mut b, n)?;
     }
-    for tag in ["volume"] {
-        if let Some(n) = props.children_of(tag).first() {
-            return Err(SceneError::unknown_plugin(
-                n.loc.clone(),
-                tag,
-                n.plugin.clone(),
-                &[],
-            ));
-        }
+    // Volumes (grids for heterogeneous media) are not supported.
+    if let Some(n) = props.children_of("volume").first() {
+        return Err(SceneError::unknown_plugin(
+            n.loc.clone(),
+            "volume",
+            n.plugin.clone(),
+            &[],
+        ));
     }
     props.finish(&[], &mut b.warnings)?;
     let load_time = start.elapsed();
