@@ -104,6 +104,8 @@ SCENES = {
     "volpath_rough_boundary": (32, 2048, {}, "volpath: roughdielectric ggx sphere and beckmann cube holding media (isotropic default phase; hg g -0.4, absorbing); max_depth 16"),
     "volpath_camera_fog":     (32, 2048, {}, "volpath: sensor medium (camera inside a fog filling a null sphere), point light and area light in the fog, environment seen through it"),
     "volpath_spectral":       (32, 2048, {}, "volpath: coloured sigma_t with scale (spectral free flights), and grey sigma_t with coloured albedo and has_spectral_extinction false; max_depth 32"),
+    # curves (issue 16)
+    "cylinder":         (32, 2048, {}, "cylinder: open tube by p0/p1/radius and by to_world (rotate, uniform scale), checkerboard uv (to_uv), twosided inner wall, flip_normals one-sided, a thin cylinder area emitter"),
 }
 
 # Scenes whose Mitsuba side is a different file in the scene's folder (ours uses

@@ -3,7 +3,7 @@
 //! every shape. This is the only module that knows `obvhs`.
 //!
 //! Triangles are stored inline in BVH order as `(p0, e1, e2)` for
-//! Möller–Trumbore; spheres and disks call their analytic intersectors.
+//! Möller–Trumbore; spheres, disks and cylinders call their analytic intersectors.
 //! The ids `obvhs` hands back are slots in its `primitive_indices`; the
 //! records are reordered at build time so a slot indexes them directly.
 //!
@@ -287,6 +287,7 @@ impl Accel {
             Geom::Analytic => match &shapes[rec.shape as usize] {
                 Shape::Sphere(s) => s.intersect(ray).unwrap_or(f32::INFINITY),
                 Shape::Disk(d) => d.intersect(ray).unwrap_or(f32::INFINITY),
+                Shape::Cylinder(c) => c.intersect(ray).unwrap_or(f32::INFINITY),
                 Shape::Mesh(_) => f32::INFINITY,
             },
         }

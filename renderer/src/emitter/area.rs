@@ -16,12 +16,12 @@
 //!
 //! ## Direction sampling (Mitsuba `Shape::sample_direction`)
 //!
-//! Meshes and disks sample a position uniformly by area and convert the
+//! Meshes, disks and cylinders sample a position uniformly by area and convert the
 //! density to solid angle, `pdf_A · dist² / |n·d|`. Spheres seen from
 //! outside sample the cone of directions they subtend uniformly,
 //! `pdf = 1 / (2π(1 − cos θ_max))`, as Mitsuba's `sphere` does. The UV of
-//! the sampled point (mesh texcoords or barycentrics, disk and sphere
-//! parameterisations) is returned so textured `radiance` is evaluated where
+//! the sampled point (mesh texcoords or barycentrics, disk, sphere and
+//! cylinder parameterisations) is returned so textured `radiance` is evaluated where
 //! the hit interaction would evaluate it.
 
 use super::{DirectionSample, Light, Sample};
@@ -158,6 +158,7 @@ pub fn sample_direction(shape: &Shape, ref_p: Vec3, u: Vec2) -> Option<(Directio
             let ps = d.sample_position(u);
             (ps, disk_uv(d, ps.p))
         }
+        Shape::Cylinder(c) => c.sample_position_uv(u),
     };
     let ds = from_position(ref_p, ps.p, ps.n, ps.pdf)?;
     Some((ds, uv))

@@ -1,9 +1,10 @@
 //! Rays, surface interactions and the shapes the scene is made of.
 //!
 //! All shapes are stored in world space. Meshes are triangle lists with
-//! optional per-vertex normals and UVs; spheres and disks are analytic, as in
+//! optional per-vertex normals and UVs; spheres, disks and cylinders are analytic, as in
 //! Mitsuba 3 (`docs/mitsuba-scene-format.md` section 6).
 
+pub mod cylinder;
 pub mod disk;
 pub mod interaction;
 pub mod mesh;

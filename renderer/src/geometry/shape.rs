@@ -2,7 +2,7 @@
 //! uniform-by-area position sampling (what area emitters need).
 
 use super::{
-    disk::Disk, interaction::SurfaceInteraction, mesh::TriangleMesh, ray::Ray, sphere::Sphere,
+    cylinder::Cylinder, disk::Disk, interaction::SurfaceInteraction, mesh::TriangleMesh, ray::Ray, sphere::Sphere,
 };
 use glam::{Vec2, Vec3};
 
@@ -15,6 +15,8 @@ pub enum Shape {
     Sphere(Sphere),
     /// An analytic disk.
     Disk(Disk),
+    /// An analytic open cylinder.
+    Cylinder(Cylinder),
 }
 
 /// A point sampled on a shape's surface.
@@ -43,6 +45,7 @@ impl Shape {
             Shape::Mesh(m) => m.triangle_bounds(prim),
             Shape::Sphere(s) => s.bounds(),
             Shape::Disk(d) => d.bounds(),
+            Shape::Cylinder(c) => c.bounds(),
         }
     }
 
@@ -52,6 +55,7 @@ impl Shape {
             Shape::Mesh(m) => m.area_total,
             Shape::Sphere(s) => s.surface_area(),
             Shape::Disk(d) => d.surface_area(),
+            Shape::Cylinder(c) => c.surface_area(),
         }
     }
 
@@ -68,6 +72,7 @@ impl Shape {
             Shape::Mesh(m) => m.interaction(ray, t, prim, bary, shape),
             Shape::Sphere(s) => s.interaction(ray, t, shape),
             Shape::Disk(d) => d.interaction(ray, t, shape),
+            Shape::Cylinder(c) => c.interaction(ray, t, shape),
         }
     }
 
@@ -77,6 +82,7 @@ impl Shape {
             Shape::Mesh(m) => m.sample_position(u),
             Shape::Sphere(s) => s.sample_position(u),
             Shape::Disk(d) => d.sample_position(u),
+            Shape::Cylinder(c) => c.sample_position(u),
         }
     }
 }

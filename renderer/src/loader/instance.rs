@@ -15,7 +15,7 @@
 //! load: every shape of the group is added to the scene, moved by
 //! `to_world` (mesh positions by the matrix, vertex normals by its inverse
 //! transpose, as Mitsuba's `Instance` moves the intersection it finds in
-//! group space; spheres and disks by composing their own transform). The
+//! group space; spheres, disks and cylinders by composing their own transform). The
 //! image is the same as Mitsuba's two-level BVH; the memory is not shared:
 //! a copy of a mesh costs what the mesh costs (about 12 bytes per vertex
 //! per attribute and 16 bytes per triangle, plus the BVH's share, some 60
@@ -42,7 +42,7 @@
 
 use super::{shape, shapegroup, Builder};
 use crate::error::SceneError;
-use crate::geometry::{disk::Disk, sphere, sphere::Sphere, Shape};
+use crate::geometry::{cylinder::Cylinder, disk::Disk, sphere, sphere::Sphere, Shape};
 use crate::scene::ShapeInfo;
 use crate::xml::{Node, Props};
 use glam::{Mat3, Vec3};
@@ -145,6 +145,18 @@ pub(crate) fn build(b: &mut Builder, node: &Node) -> Result<(), SceneError> {
                     .map(Shape::Sphere)
             }
             Shape::Disk(d) => Disk::new(to_world * d.to_world, false).map(Shape::Disk),
+            Shape::Cylinder(c) => {
+                if !sphere::is_similarity(to_world) || Mat3::from_mat4(to_world).determinant() <= 0.0
+                {
+                    return Err(SceneError::invalid(
+                        to_world_loc.clone(),
+                        "the instanced group holds a cylinder, and this to_world is not a \
+                         rotation, uniform scale and translation without mirroring: not \
+                         supported (an analytic cylinder stays a cylinder)",
+                    ));
+                }
+                Cylinder::from_matrix(to_world * c.to_world, c.flip_normals).map(Shape::Cylinder)
+            }
         };
         let moved = moved.ok_or_else(|| {
             SceneError::invalid(

@@ -1,7 +1,7 @@
 //! `<shape>`: the family table. Every shape reads its own parameters
 //! (`from_props` in its file: [`crate::meshio`] for `obj`, `ply`, `serialized` and `gltf`
 //! (ours; Mitsuba 3 has no glTF shape), [`crate::geometry`] for
-//! `rectangle`, `cube`, `disk` and `sphere`); the family reads what they
+//! `rectangle`, `cube`, `disk`, `sphere` and `cylinder`); the family reads what they
 //! share: `to_world`, `flip_normals`, an optional nested `<bsdf>`
 //! (default: diffuse 0.5, or black when the shape emits) and
 //! `<emitter type="area">`, and the `interior` and `exterior`
@@ -11,7 +11,7 @@
 use super::{emitter, lookup, Builder};
 use crate::bsdf::{DiffuseMaterial, Material};
 use crate::error::SceneError;
-use crate::geometry::{disk::Disk, primitives, sphere::Sphere, Shape};
+use crate::geometry::{cylinder::Cylinder, disk::Disk, primitives, sphere::Sphere, Shape};
 use crate::meshio;
 use crate::scene::ShapeInfo;
 use crate::texture::Texture;
@@ -34,6 +34,9 @@ const PLUGINS: &[(&str, Constructor)] = &[
     }),
     ("sphere", |p, m, f| {
         Ok(Shape::Sphere(Sphere::from_props(p, m, f)?))
+    }),
+    ("cylinder", |p, m, f| {
+        Ok(Shape::Cylinder(Cylinder::from_props(p, m, f)?))
     }),
 ];
 
