@@ -106,6 +106,7 @@ SCENES = {
     "volpath_spectral":       (32, 2048, {}, "volpath: coloured sigma_t with scale (spectral free flights), and grey sigma_t with coloured albedo and has_spectral_extinction false; max_depth 32"),
     # curves (issue 16)
     "cylinder":         (32, 2048, {}, "cylinder: open tube by p0/p1/radius and by to_world (rotate, uniform scale), checkerboard uv (to_uv), twosided inner wall, flip_normals one-sided, a thin cylinder area emitter"),
+    "linearcurve":      (32, 2048, {}, "linearcurve: a curve file of tapered helices, a zigzag with sharp joints, a tapered two-point cone; to_world scales positions, not radii; checkerboard uv over all segments"),
 }
 
 # Scenes whose Mitsuba side is a different file in the scene's folder (ours uses

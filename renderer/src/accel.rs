@@ -3,7 +3,7 @@
 //! every shape. This is the only module that knows `obvhs`.
 //!
 //! Triangles are stored inline in BVH order as `(p0, e1, e2)` for
-//! Möller–Trumbore; spheres, disks and cylinders call their analytic intersectors.
+//! Möller–Trumbore; spheres, disks, cylinders and curve segments call their analytic intersectors.
 //! The ids `obvhs` hands back are slots in its `primitive_indices`; the
 //! records are reordered at build time so a slot indexes them directly.
 //!
@@ -288,6 +288,7 @@ impl Accel {
                 Shape::Sphere(s) => s.intersect(ray).unwrap_or(f32::INFINITY),
                 Shape::Disk(d) => d.intersect(ray).unwrap_or(f32::INFINITY),
                 Shape::Cylinder(c) => c.intersect(ray).unwrap_or(f32::INFINITY),
+                Shape::LinearCurve(c) => c.intersect(rec.prim as usize, ray).unwrap_or(f32::INFINITY),
                 Shape::Mesh(_) => f32::INFINITY,
             },
         }

@@ -159,6 +159,7 @@ pub fn sample_direction(shape: &Shape, ref_p: Vec3, u: Vec2) -> Option<(Directio
             (ps, disk_uv(d, ps.p))
         }
         Shape::Cylinder(c) => c.sample_position_uv(u),
+        Shape::LinearCurve(c) => (c.sample_position(u), Vec2::ZERO),
     };
     let ds = from_position(ref_p, ps.p, ps.n, ps.pdf)?;
     Some((ds, uv))

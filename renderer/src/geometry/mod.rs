@@ -7,6 +7,7 @@
 pub mod cylinder;
 pub mod disk;
 pub mod interaction;
+pub mod linearcurve;
 pub mod mesh;
 pub mod primitives;
 pub mod ray;

@@ -2,7 +2,7 @@
 //! uniform-by-area position sampling (what area emitters need).
 
 use super::{
-    cylinder::Cylinder, disk::Disk, interaction::SurfaceInteraction, mesh::TriangleMesh, ray::Ray, sphere::Sphere,
+    cylinder::Cylinder, disk::Disk, linearcurve::LinearCurve, interaction::SurfaceInteraction, mesh::TriangleMesh, ray::Ray, sphere::Sphere,
 };
 use glam::{Vec2, Vec3};
 
@@ -17,6 +17,8 @@ pub enum Shape {
     Disk(Disk),
     /// An analytic open cylinder.
     Cylinder(Cylinder),
+    /// Round linear curves (one BVH primitive per segment).
+    LinearCurve(LinearCurve),
 }
 
 /// A point sampled on a shape's surface.
@@ -31,10 +33,12 @@ pub struct PositionSample {
 }
 
 impl Shape {
-    /// Number of BVH primitives (triangles for a mesh, 1 otherwise).
+    /// Number of BVH primitives (triangles for a mesh, segments for
+    /// curves, 1 otherwise).
     pub fn primitive_count(&self) -> usize {
         match self {
             Shape::Mesh(m) => m.indices.len(),
+            Shape::LinearCurve(c) => c.segment_count(),
             _ => 1,
         }
     }
@@ -46,6 +50,7 @@ impl Shape {
             Shape::Sphere(s) => s.bounds(),
             Shape::Disk(d) => d.bounds(),
             Shape::Cylinder(c) => c.bounds(),
+            Shape::LinearCurve(c) => c.bounds(prim),
         }
     }
 
@@ -56,6 +61,7 @@ impl Shape {
             Shape::Sphere(s) => s.surface_area(),
             Shape::Disk(d) => d.surface_area(),
             Shape::Cylinder(c) => c.surface_area(),
+            Shape::LinearCurve(c) => c.surface_area(),
         }
     }
 
@@ -73,6 +79,7 @@ impl Shape {
             Shape::Sphere(s) => s.interaction(ray, t, shape),
             Shape::Disk(d) => d.interaction(ray, t, shape),
             Shape::Cylinder(c) => c.interaction(ray, t, shape),
+            Shape::LinearCurve(c) => c.interaction(ray, t, prim, shape),
         }
     }
 
@@ -83,6 +90,7 @@ impl Shape {
             Shape::Sphere(s) => s.sample_position(u),
             Shape::Disk(d) => d.sample_position(u),
             Shape::Cylinder(c) => c.sample_position(u),
+            Shape::LinearCurve(c) => c.sample_position(u),
         }
     }
 }

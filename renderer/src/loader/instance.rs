@@ -15,7 +15,7 @@
 //! load: every shape of the group is added to the scene, moved by
 //! `to_world` (mesh positions by the matrix, vertex normals by its inverse
 //! transpose, as Mitsuba's `Instance` moves the intersection it finds in
-//! group space; spheres, disks and cylinders by composing their own transform). The
+//! group space; spheres, disks and cylinders by composing their own transform, curves by moving their control points and scaling their radii). The
 //! image is the same as Mitsuba's two-level BVH; the memory is not shared:
 //! a copy of a mesh costs what the mesh costs (about 12 bytes per vertex
 //! per attribute and 16 bytes per triangle, plus the BVH's share, some 60
@@ -156,6 +156,17 @@ pub(crate) fn build(b: &mut Builder, node: &Node) -> Result<(), SceneError> {
                     ));
                 }
                 Cylinder::from_matrix(to_world * c.to_world, c.flip_normals).map(Shape::Cylinder)
+            }
+            Shape::LinearCurve(c) => {
+                if !sphere::is_similarity(to_world) {
+                    return Err(SceneError::invalid(
+                        to_world_loc.clone(),
+                        "the instanced group holds curves, and this to_world is not a \
+                         rotation, uniform scale and translation: not supported (an \
+                         instance scales the curves' radii with the whole geometry)",
+                    ));
+                }
+                c.transformed(to_world).map(Shape::LinearCurve)
             }
         };
         let moved = moved.ok_or_else(|| {

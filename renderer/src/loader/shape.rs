@@ -1,7 +1,7 @@
 //! `<shape>`: the family table. Every shape reads its own parameters
 //! (`from_props` in its file: [`crate::meshio`] for `obj`, `ply`, `serialized` and `gltf`
 //! (ours; Mitsuba 3 has no glTF shape), [`crate::geometry`] for
-//! `rectangle`, `cube`, `disk`, `sphere` and `cylinder`); the family reads what they
+//! `rectangle`, `cube`, `disk`, `sphere`, `cylinder` and `linearcurve`); the family reads what they
 //! share: `to_world`, `flip_normals`, an optional nested `<bsdf>`
 //! (default: diffuse 0.5, or black when the shape emits) and
 //! `<emitter type="area">`, and the `interior` and `exterior`
@@ -11,7 +11,7 @@
 use super::{emitter, lookup, Builder};
 use crate::bsdf::{DiffuseMaterial, Material};
 use crate::error::SceneError;
-use crate::geometry::{cylinder::Cylinder, disk::Disk, primitives, sphere::Sphere, Shape};
+use crate::geometry::{cylinder::Cylinder, disk::Disk, linearcurve, primitives, sphere::Sphere, Shape};
 use crate::meshio;
 use crate::scene::ShapeInfo;
 use crate::texture::Texture;
@@ -37,6 +37,9 @@ const PLUGINS: &[(&str, Constructor)] = &[
     }),
     ("cylinder", |p, m, f| {
         Ok(Shape::Cylinder(Cylinder::from_props(p, m, f)?))
+    }),
+    ("linearcurve", |p, m, f| {
+        Ok(Shape::LinearCurve(linearcurve::from_props(p, m, f)?))
     }),
 ];
 
@@ -110,6 +113,15 @@ pub(crate) fn build_one(b: &mut Builder, node: &Node) -> Result<(Shape, ShapeInf
         return Err(SceneError::invalid(
             extra.loc.clone(),
             "a shape has at most one <emitter>",
+        ));
+    }
+    if let (Shape::LinearCurve(_), Some(e)) = (&shape, emitters.first()) {
+        return Err(SceneError::invalid(
+            e.loc.clone(),
+            format!(
+                "{} cannot carry an emitter (Mitsuba has no position sampling for curves)",
+                node.describe()
+            ),
         ));
     }
     let index = b.shapes.len() as u32;
