@@ -92,6 +92,33 @@
 //!   fibres (α 0.1, 60°: 1.03 at `μo = 1`). Use `multiple = walk`
 //!   where energy matters; the furnace test of the walk asserts 1 within 1 %.
 //!
+//! ## Accuracy of the tabulated model (`multiple = table`)
+//!
+//! Measured against the walk by the tests in `spongecake/tests.rs` (each
+//! asserts the bound in brackets; `-- --nocapture` prints the figures):
+//!
+//! - isotropic slabs (S = I, the 120 cases of issue 12: T 0.1 to 5, A 0.5
+//!   and 1, μi 0.3 to 1, μo 0.5 and 0.9, both sides), per direction
+//!   (`table_isotropic_slabs_per_direction`): reflection 1.1 % rms, 2.8 %
+//!   worst (≤ 3 % rms); transmission median 0.7 % (≤ 5 %), worst 34 % where
+//!   f is above 1 % of its slab's peak (≤ 40 %). The old lobe: 7.5 % rms;
+//!   8.9 % median, 156 % worst;
+//! - fibre stacks in the cloth plane (one layer, flyaway/face/back, α 0.1 to
+//!   0.6, T 0.5 to 3, a surface layer over a fibre), A 1 and 0.8, μo 1 to
+//!   0.05, hemispherical (`table_hemispherical_error_in_plane_stacks`): R
+//!   within 14 % (≤ 10 % + 0.01 + 4σ), T within 77 % of a small T (≤ 15 %
+//!   + 0.01 + 4σ); mean |error| 6.7 % against the old lobe's 32 %;
+//! - white furnace over the whole sphere of incidences (μ to 0.005)
+//!   (`furnace_over_the_sphere_table`): 0.92 to 1.10 for fibres in the plane
+//!   and the surface-over-fibre stack (bounds 0.88, 1.12); **0.57 to 1.44
+//!   for fibres tilted 30° to 60°** (bounds 0.5, 1.5), because the table
+//!   averages out the azimuth of `ωo` about the fibre and the stack's
+//!   single scattering differs from the equivalent layer's. It creates
+//!   energy there, as the old lobe does (0.60 to 1.55 on the same stacks),
+//!   so it is not the default.
+//! - cost: `eval` and `sample` within 1.1× of the old lobe's; construction
+//!   interpolates eight table corners (see `benches/spongecake.rs`).
+//!
 //! The ASGGX lobe with its default parameters (`α_m = α`, `T_m = T`, `w_m = 1`)
 //! overshoots the multiple scattering by +28 % to +2300 % and exceeds an
 //! albedo of 1 for white layers; it is kept for matching published fits.

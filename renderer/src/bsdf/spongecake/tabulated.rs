@@ -69,6 +69,10 @@ use std::f32::consts::{FRAC_1_PI, PI};
 pub const MU: [f32; 9] = [0.005, 0.05, 0.1, 0.2, 0.35, 0.5, 0.7, 0.85, 1.0];
 /// Optical thickness nodes.
 pub const THICKNESS: [f32; 8] = [0.1, 0.25, 0.5, 1.0, 2.0, 4.0, 8.0, 16.0];
+/// `ln` of the [`THICKNESS`] nodes (interpolation is linear in `ln T`).
+const LN_THICKNESS: [f32; 8] = [
+    -2.302_585, -1.386_294_4, -0.693_147_2, 0.0, 0.693_147_2, 1.386_294_4, 2.079_441_5, 2.772_588_7,
+];
 /// SGGX roughness nodes.
 pub const ALPHA: [f32; 7] = [0.05, 0.1, 0.2, 0.35, 0.5, 0.75, 1.0];
 /// Tilt nodes: `|t_z|` (fibre) or `sin θ` of the normal (surface).
@@ -316,7 +320,7 @@ impl TabulatedMs {
         let (it, wt, scale) = if total < THICKNESS[0] {
             (0, 0.0, (total / THICKNESS[0]).powi(2))
         } else {
-            let (k, w) = locate(&THICKNESS.map(f32::ln), total.ln());
+            let (k, w) = locate(&LN_THICKNESS, total.ln());
             (k, w, 1.0)
         };
         for kind in 0..KINDS {
@@ -332,11 +336,11 @@ impl TabulatedMs {
                         if w <= 0.0 {
                             continue;
                         }
-                        let base = index(kind, ia + da, ic + dc, it + dt, 0);
-                        for (m, em) in e.iter_mut().enumerate() {
-                            for (v, x) in em.iter_mut().enumerate() {
-                                *x += w * value(base + m * VALUES + v);
-                            }
+                        // the corner's μ × value block is contiguous in the file
+                        let base = HEADER + 4 * index(kind, ia + da, ic + dc, it + dt, 0);
+                        let block = &BYTES[base..base + 4 * MU.len() * VALUES];
+                        for (x, b) in e.as_flattened_mut().iter_mut().zip(block.chunks_exact(4)) {
+                            *x += w * f32::from_le_bytes([b[0], b[1], b[2], b[3]]);
                         }
                     }
                 }
@@ -444,6 +448,13 @@ mod tests {
             for (v, x) in cell.iter().enumerate() {
                 assert_eq!(x.to_bits(), committed(kind, a, c, t, m, v).to_bits());
             }
+        }
+    }
+
+    #[test]
+    fn log_thickness_nodes() {
+        for (l, t) in LN_THICKNESS.iter().zip(THICKNESS) {
+            assert!((l - t.ln()).abs() < 1e-6);
         }
     }
 
