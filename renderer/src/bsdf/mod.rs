@@ -11,6 +11,10 @@
 //! | `plastic` | [`plastic`] | smooth coated diffuse |
 //! | `roughplastic` | [`rough_plastic`] | rough coated diffuse |
 //! | `null` | [`null`] | pass-through (no interaction) |
+//! | `principled` | [`principled`] | Disney principled BSDF (Mitsuba's definition) |
+//! | `polarizer` | [`polarizer`] | RGB: pass-through absorbing half the light |
+//! | `retarder` | [`retarder`] | RGB: pass-through scaled by its transmittance |
+//! | `circular` | [`circular`] | RGB: pass-through absorbing half the light |
 //! | `spongecake` (ours) | [`spongecake`] | layered SGGX microflakes |
 //! | `fabric` (ours) | [`fabric`] | the woven model shaded with SpongeCake |
 //! | `twosided` | [`twosided`] | wrapper: a BSDF per side |
@@ -291,6 +295,10 @@ bsdf_family! {
         "plastic" => Plastic(PlasticMaterial, Plastic),
         "roughplastic" => RoughPlastic(RoughPlasticMaterial, RoughPlastic),
         mod null: "null" => Null(null::Null, null::Null),
+        mod principled: "principled" => Principled(principled::PrincipledMaterial, principled::Principled),
+        mod polarizer: "polarizer" => Polarizer(polarizer::PolarizerMaterial, polarizer::Attenuator),
+        mod retarder: "retarder" => Retarder(retarder::RetarderMaterial, polarizer::Attenuator),
+        mod circular: "circular" => Circular(circular::CircularMaterial, polarizer::Attenuator),
         "spongecake" => SpongeCake(SpongeCake, SpongeCake),
         "fabric" => Fabric(FabricMaterial, FabricBsdf),
     ],

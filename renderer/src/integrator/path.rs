@@ -36,7 +36,10 @@
 //! <integrator type="path"><integer name="max_depth" value="8"/></integrator>
 //! ```
 
-use super::{hit_direction_sample, mis_weight, shadow_crossings, skip_area_emitters};
+use super::{
+    depths, environment_direction_sample, hit_direction_sample, mis_weight, shadow_crossings,
+    skip_area_emitters,
+};
 use crate::bsdf::null_transmission::is_straight_through;
 use crate::bsdf::BsdfFlags;
 use crate::emitter::Light;
@@ -63,31 +66,10 @@ pub struct Path {
 impl Path {
     /// `<integrator type="path">` (parameters in the table above).
     pub(crate) fn from_props(p: &Props) -> Result<Self, SceneError> {
-        let max_depth = p.int("max_depth", -1)?;
-        if max_depth < -1 {
-            return Err(SceneError::bad_value(
-                p.loc_of("max_depth"),
-                "max_depth",
-                max_depth.to_string(),
-                "-1 (unbounded) or a depth ≥ 0",
-            ));
-        }
-        let rr = p.int("rr_depth", 5)?;
-        if rr <= 0 {
-            return Err(SceneError::bad_value(
-                p.loc_of("rr_depth"),
-                "rr_depth",
-                rr.to_string(),
-                "a depth > 0",
-            ));
-        }
+        let (max_depth, rr_depth) = depths(p)?;
         Ok(Path {
-            max_depth: if max_depth < 0 {
-                u32::MAX
-            } else {
-                max_depth as u32
-            },
-            rr_depth: rr as u32,
+            max_depth,
+            rr_depth,
             hide_emitters: p.bool("hide_emitters", false)?,
             shadow_crossings: shadow_crossings(p)?,
         })
@@ -143,14 +125,7 @@ impl Path {
                         let le = em.eval_environment(ray.d);
                         let w = match (&prev, prev_delta) {
                             (Some(p), false) if crossings <= prev_reach => {
-                                let ds = crate::emitter::DirectionSample {
-                                    p: p.p + ray.d,
-                                    n: -ray.d,
-                                    d: ray.d,
-                                    dist: f32::INFINITY,
-                                    pdf: 0.0,
-                                    delta: false,
-                                };
+                                let ds = environment_direction_sample(p.p, ray.d);
                                 mis_weight(prev_pdf, scene.pdf_emitter_direction(em, p.p, &ds))
                             }
                             _ => 1.0,
