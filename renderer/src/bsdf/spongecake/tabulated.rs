@@ -71,7 +71,14 @@ pub const MU: [f32; 9] = [0.005, 0.05, 0.1, 0.2, 0.35, 0.5, 0.7, 0.85, 1.0];
 pub const THICKNESS: [f32; 8] = [0.1, 0.25, 0.5, 1.0, 2.0, 4.0, 8.0, 16.0];
 /// `ln` of the [`THICKNESS`] nodes (interpolation is linear in `ln T`).
 const LN_THICKNESS: [f32; 8] = [
-    -2.302_585, -1.386_294_4, -0.693_147_2, 0.0, 0.693_147_2, 1.386_294_4, 2.079_441_5, 2.772_588_7,
+    -2.302_585,
+    -1.386_294_4,
+    -0.693_147_2,
+    0.0,
+    0.693_147_2,
+    1.386_294_4,
+    2.079_441_5,
+    2.772_588_7,
 ];
 /// SGGX roughness nodes.
 pub const ALPHA: [f32; 7] = [0.05, 0.1, 0.2, 0.35, 0.5, 0.75, 1.0];
@@ -199,7 +206,13 @@ pub fn build_table(walks: usize, progress: impl Fn(usize) + Sync) -> Vec<f32> {
             for (m, &mu) in MU.iter().enumerate() {
                 let seed = (index(kind, a, c, t, m) / VALUES) as u64;
                 out.extend(build_cell(
-                    kind, ALPHA[a], TILT[c], THICKNESS[t], mu, walks, seed,
+                    kind,
+                    ALPHA[a],
+                    TILT[c],
+                    THICKNESS[t],
+                    mu,
+                    walks,
+                    seed,
                 ));
             }
             progress(done.fetch_add(1, Ordering::Relaxed) + 1);
@@ -478,7 +491,8 @@ mod tests {
                                 })
                                 .sum::<f32>()
                                 / 256.0;
-                            let sum: f32 = (0..VALUES).map(|v| committed(kind, a, c, t, m, v)).sum();
+                            let sum: f32 =
+                                (0..VALUES).map(|v| committed(kind, a, c, t, m, v)).sum();
                             let dev = tau + sum - 1.0;
                             worst = worst.max(dev.abs());
                             // binomial noise of τ over the walks: σ ≤ 0.004
