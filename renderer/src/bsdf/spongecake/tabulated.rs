@@ -63,7 +63,7 @@ use super::layer::{Flakes, Layer, GRAZING};
 use super::walk;
 use crate::math::{luminance, Pcg32, Rgb};
 use glam::{Vec2, Vec3};
-use std::f32::consts::{FRAC_1_PI, PI};
+use std::f32::consts::{FRAC_1_PI, LN_10, LN_2, PI};
 
 /// `μo` nodes of the table.
 pub const MU: [f32; 9] = [0.005, 0.05, 0.1, 0.2, 0.35, 0.5, 0.7, 0.85, 1.0];
@@ -71,14 +71,14 @@ pub const MU: [f32; 9] = [0.005, 0.05, 0.1, 0.2, 0.35, 0.5, 0.7, 0.85, 1.0];
 pub const THICKNESS: [f32; 8] = [0.1, 0.25, 0.5, 1.0, 2.0, 4.0, 8.0, 16.0];
 /// `ln` of the [`THICKNESS`] nodes (interpolation is linear in `ln T`).
 const LN_THICKNESS: [f32; 8] = [
-    -2.302_585,
-    -1.386_294_4,
-    -0.693_147_2,
+    -LN_10,
+    -2.0 * LN_2,
+    -LN_2,
     0.0,
-    0.693_147_2,
-    1.386_294_4,
-    2.079_441_5,
-    2.772_588_7,
+    LN_2,
+    2.0 * LN_2,
+    3.0 * LN_2,
+    4.0 * LN_2,
 ];
 /// SGGX roughness nodes.
 pub const ALPHA: [f32; 7] = [0.05, 0.1, 0.2, 0.35, 0.5, 0.75, 1.0];
