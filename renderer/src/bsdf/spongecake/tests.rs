@@ -993,3 +993,23 @@ fn table_hemispherical_error_in_plane_stacks() {
 /// (relative, plus 0.01 absolute and 4 σ).
 const TABLE_HEMI_R: f64 = 0.10;
 const TABLE_HEMI_T: f64 = 0.15;
+
+/// `multiple = "table"` is read from XML, and an unknown mode's error lists it.
+#[test]
+fn xml_reads_the_table_mode() {
+    let scene = |mode: &str| {
+        format!(
+            r#"<scene version="3.0.0">
+    <sensor type="perspective"><film type="hdrfilm"><integer name="width" value="4"/><integer name="height" value="4"/></film></sensor>
+    <shape type="rectangle"><bsdf type="spongecake"><string name="multiple" value="{mode}"/>
+        <float name="layer1_thickness" value="1"/></bsdf></shape>
+</scene>"#
+        )
+    };
+    crate::loader::load_scene_str(&scene("table"), "t.xml".as_ref(), &[]).unwrap();
+    let err = crate::loader::load_scene_str(&scene("tabel"), "t.xml".as_ref(), &[])
+        .err()
+        .expect("an unknown mode is an error")
+        .to_string();
+    assert!(err.contains("tabel") && err.contains("table"), "{err}");
+}
