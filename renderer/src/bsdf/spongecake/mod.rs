@@ -116,8 +116,10 @@
 //!   single scattering differs from the equivalent layer's. It creates
 //!   energy there, as the old lobe does (0.60 to 1.55 on the same stacks),
 //!   so it is not the default.
-//! - cost: `eval` and `sample` within 1.1× of the old lobe's; construction
-//!   interpolates eight table corners (see `benches/spongecake.rs`).
+//! - cost (`cargo bench --bench spongecake`, table against lobe in the same
+//!   run, two runs on a shared machine): `eval` 0.85× to 1.39×, `sample`
+//!   0.97× to 1.06×; construction blends up to eight table corners and costs
+//!   0.84 to 1.26 µs against the lobe's 0.12 to 0.32 µs.
 //!
 //! The ASGGX lobe with its default parameters (`α_m = α`, `T_m = T`, `w_m = 1`)
 //! overshoots the multiple scattering by +28 % to +2300 % and exceeds an
