@@ -98,6 +98,9 @@ SCENES = {
     "instancing":       (32, 4096, {}, "shapegroup + instance: a group of an obj mesh, sphere, disk and textured rectangle instanced three times (a forward reference, rotate/uniform scale/translate, translate), a group of a cube and a face_normals obj under a non-uniform scale, a group never instanced (renders nothing)"),
     # plugins (issue 16)
     "principled":       (32, 2048, {}, "principled BSDF: defaults, metallic, spec_trans glass-like (eta), clearcoat, sheen + sheen_tint + flatness, anisotropic + spec_tint half-metal, one transmissive principled (specular) inside a blendbsdf, a twosided principled floor with a bitmap base_color"),
+    "direct_projective": (32, 2048, {}, "direct_projective in a forward render: one emitter and one BSDF sample with MIS, as direct (diffuse, roughconductor and roughplastic under an area light and a constant environment)"),
+    "moment":           (32, 2048, {}, "moment integrator over path (max_depth 5) and direct: the RGB layer Mitsuba writes is the first nested integrator's image"),
+    "aov":              (32, 2048, {}, "aov integrator (depth, sh_normal, albedo AOVs) over path (max_depth 5): the RGB layer Mitsuba writes is the nested integrator's image"),
 }
 
 # Scenes whose Mitsuba side is a different file in the scene's folder (ours uses
@@ -209,6 +212,10 @@ def load(mi, path, defines):
 def render(mi, dr, np, scene, spp, seed):
     img = mi.render(scene, spp=spp, seed=seed)
     a = np.array(img, dtype=np.float32)
+    # Integrators with AOVs (moment, aov) give R, G, B first, then their AOV
+    # channels: the reference is that first RGB layer.
+    if a.shape[2] > 3 and len(scene.integrator().aov_names()) > 0:
+        a = np.ascontiguousarray(a[:, :, :3])
     if a.shape[2] != 3:
         raise RuntimeError(f"film gives {a.shape[2]} channels, expected RGB")
     return a

@@ -1,6 +1,9 @@
 //! Integrators: estimate the radiance arriving along a camera ray.
 
+pub mod aov;
 pub mod direct;
+pub mod direct_projective;
+pub mod moment;
 pub mod path;
 
 pub use direct::Direct;

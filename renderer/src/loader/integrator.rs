@@ -6,13 +6,22 @@ use crate::error::SceneError;
 use crate::integrator::{Direct, Integrator, Path};
 use crate::xml::{Node, Props};
 
-/// An integrator's constructor.
-type Constructor = fn(&Props) -> Result<Integrator, SceneError>;
+/// An integrator's constructor (wrappers build their nested integrators).
+type Constructor = fn(&mut Builder, &Props) -> Result<Integrator, SceneError>;
 
 /// Name → constructor.
 const PLUGINS: &[(&str, Constructor)] = &[
-    ("path", |p| Ok(Integrator::Path(Path::from_props(p)?))),
-    ("direct", |p| Ok(Integrator::Direct(Direct::from_props(p)?))),
+    ("path", |_, p| Ok(Integrator::Path(Path::from_props(p)?))),
+    ("direct", |_, p| {
+        Ok(Integrator::Direct(Direct::from_props(p)?))
+    }),
+    ("direct_projective", |_, p| {
+        Ok(Integrator::Direct(
+            crate::integrator::direct_projective::from_props(p)?,
+        ))
+    }),
+    ("moment", crate::integrator::moment::from_props),
+    ("aov", crate::integrator::aov::from_props),
 ];
 
 /// Parameters of Mitsuba's integrators that are accepted and ignored (with a warning).
@@ -32,7 +41,7 @@ pub(crate) fn default_integrator() -> Integrator {
 pub(crate) fn build(b: &mut Builder, node: &Node) -> Result<Integrator, SceneError> {
     let p = Props::new(node);
     let construct = lookup(PLUGINS, node, "integrator")?;
-    let integrator = construct(&p)?;
+    let integrator = construct(b, &p)?;
     p.finish(IGNORED, &mut b.warnings)?;
     Ok(integrator)
 }

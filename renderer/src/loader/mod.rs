@@ -371,6 +371,14 @@ fn build(xml: xml::LoadedXml, start: Instant, sensor: usize) -> Result<LoadedSce
     })
 }
 
+/// Builds an `<integrator>` node (for integrators that nest others).
+pub(crate) fn build_integrator(
+    b: &mut Builder,
+    node: &Node,
+) -> Result<crate::integrator::Integrator, SceneError> {
+    integrator::build(b, node)
+}
+
 /// The constructor of `node`'s plugin in a family table (name →
 /// constructor), or the error that lists the family's plugins.
 pub(crate) fn lookup<C: Copy>(
