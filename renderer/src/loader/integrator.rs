@@ -45,3 +45,36 @@ pub(crate) fn build(b: &mut Builder, node: &Node) -> Result<Integrator, SceneErr
     p.finish(IGNORED, &mut b.warnings)?;
     Ok(integrator)
 }
+
+#[cfg(test)]
+mod tests {
+    use crate::loader::load_test_scene;
+
+    /// A plugin Mitsuba 3.9.1 has only in polarized or spectral variants is
+    /// an error that names the variant; an unknown one lists the known ones.
+    #[test]
+    fn variant_only_plugins_name_their_variant() {
+        for (xml, expect) in [
+            (
+                r#"<integrator type="stokes"><integrator type="path"/></integrator>"#,
+                "polarized variant",
+            ),
+            (
+                r#"<shape type="sphere"><bsdf type="measured_polarized"/></shape>"#,
+                "spectral variant",
+            ),
+            (
+                r#"<sensor type="perspective"><film type="specfilm"/></sensor>"#,
+                "spectral variant",
+            ),
+        ] {
+            let e = load_test_scene(xml).err().expect("an error").to_string();
+            assert!(e.contains(expect) && e.contains("test.xml:"), "{xml}: {e}");
+        }
+        let e = load_test_scene(r#"<integrator type="pathh"/>"#)
+            .err()
+            .expect("an error")
+            .to_string();
+        assert!(e.contains("pathh") && e.contains("moment"), "{e}");
+    }
+}

@@ -292,25 +292,39 @@ fn build(xml: xml::LoadedXml, start: Instant, sensor: usize) -> Result<LoadedSce
     for n in props.children_of("texture") {
         texture::build(&mut b, n)?;
     }
-    // Mitsuba 3.9.1 builds a top-level <sampler> (an unknown plugin or
-    // parameter is an error) and then ignores it: each sensor keeps its
-    // own (measured: a top-level stratified sampler of 9 spp left the
-    // sensor's default independent sampler of 4 spp). So do we, with a warning.
-    for n in props.children_of("sampler") {
-        sensor::sampler(&mut b, n)?;
-        b.warnings.push(Warning {
-            loc: n.loc.clone(),
-            message: "a <sampler> outside the <sensor> is ignored (as Mitsuba does): \
-                      the sensor's own sampler is used (default: independent, 4 spp)"
-                .to_string(),
-        });
-    }
-    for tag in ["film", "rfilter"] {
-        if let Some(n) = props.children_of(tag).first() {
-            return Err(SceneError::invalid(
-                n.loc.clone(),
-                format!("a <{tag}> belongs inside the <sensor>"),
-            ));
+    // Mitsuba 3.9.1 builds a top-level <sampler>, <film> or <rfilter> (an
+    // unknown plugin or parameter is an error) and then ignores it: each
+    // sensor keeps its own (measured: a top-level stratified sampler of 9
+    // spp left the sensor's default independent sampler of 4 spp; a
+    // top-level 13×9 hdrfilm and box rfilter left the default 768×576
+    // film and gaussian filter). A sensor may reference one by id. So do we,
+    // with a warning.
+    for tag in ["sampler", "film", "rfilter"] {
+        for n in props.children_of(tag) {
+            match tag {
+                "sampler" => drop(sensor::sampler(&mut b, n)?),
+                "film" => drop(sensor::film(&mut b, n)?),
+                _ => drop(sensor::rfilter(&mut b, n)?),
+            }
+            let default = match tag {
+                "sampler" => "independent, 4 spp",
+                "film" => "hdrfilm 768×576",
+                _ => "gaussian",
+            };
+            let message = match &n.id {
+                Some(id) => format!(
+                    "a <{tag}> outside the <sensor> is used only by a sensor that references it \
+                     (<ref id=\"{id}\"/>); elsewhere the sensor's own is used (default: {default}), as in Mitsuba"
+                ),
+                None => format!(
+                    "a <{tag}> outside the <sensor> is ignored (as Mitsuba does): \
+                     the sensor's own is used (default: {default})"
+                ),
+            };
+            b.warnings.push(Warning {
+                loc: n.loc.clone(),
+                message,
+            });
         }
     }
     for tag in ["medium", "phase", "volume"] {
@@ -379,6 +393,22 @@ pub(crate) fn build_integrator(
     integrator::build(b, node)
 }
 
+/// The variant a plugin needs, for the plugins that Mitsuba 3.9.1's RGB
+/// variants refuse (measured with `scalar_rgb`: "This integrator should
+/// only be used in polarized mode!", "In non-spectral modes, the measured
+/// polarized plugin can only render...", "This film can only be used in
+/// Mitsuba variants that perform a spectral simulation").
+fn variant_only(tag: &str, plugin: &str) -> Option<&'static str> {
+    match (tag, plugin) {
+        ("integrator", "stokes") => Some("a polarized variant (e.g. scalar_spectral_polarized)"),
+        ("bsdf", "measured_polarized") => {
+            Some("a spectral variant (e.g. scalar_spectral_polarized)")
+        }
+        ("film", "specfilm") => Some("a spectral variant (e.g. scalar_spectral)"),
+        _ => None,
+    }
+}
+
 /// The constructor of `node`'s plugin in a family table (name →
 /// constructor), or the error that lists the family's plugins.
 pub(crate) fn lookup<C: Copy>(
@@ -388,6 +418,14 @@ pub(crate) fn lookup<C: Copy>(
 ) -> Result<C, SceneError> {
     match table.iter().find(|(n, _)| *n == node.plugin) {
         Some((_, c)) => Ok(*c),
+        None if variant_only(tag, &node.plugin).is_some() => Err(SceneError::invalid(
+            node.loc.clone(),
+            format!(
+                "<{tag} type=\"{}\"> needs {} of Mitsuba; its RGB variants, which this renderer follows, refuse it",
+                node.plugin,
+                variant_only(tag, &node.plugin).unwrap_or_default()
+            ),
+        )),
         None => {
             let names: Vec<&str> = table.iter().map(|(n, _)| *n).collect();
             Err(SceneError::unknown_plugin(

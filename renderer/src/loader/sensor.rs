@@ -102,14 +102,9 @@ fn check_film_pixels(f: &Film, node: &Node) -> Result<(), SceneError> {
     Ok(())
 }
 
-fn film(b: &mut Builder, node: &Node) -> Result<Film, SceneError> {
+pub(crate) fn film(b: &mut Builder, node: &Node) -> Result<Film, SceneError> {
     if node.plugin != "hdrfilm" {
-        return Err(SceneError::unknown_plugin(
-            node.loc.clone(),
-            "film",
-            node.plugin.clone(),
-            &["hdrfilm"],
-        ));
+        super::lookup(&[("hdrfilm", ())], node, "film")?;
     }
     let p = Props::new(node);
     let f = Film::from_props(b, &p)?;
@@ -158,5 +153,39 @@ mod tests {
                 .err()
                 .expect("an unknown parameter");
         assert!(e.to_string().contains("bogus"), "{e}");
+    }
+
+    /// A top-level `<film>` and `<rfilter>` are built (so their errors are
+    /// reported) and ignored, as Mitsuba 3.9.1 does (measured with its
+    /// `scalar_rgb`: a top-level 13×9 `hdrfilm` and a `box` rfilter left
+    /// the sensor's default 768×576 film and gaussian filter).
+    #[test]
+    fn a_top_level_film_and_rfilter_are_checked_and_ignored() {
+        let l = load(
+            "<film type=\"hdrfilm\"><integer name=\"width\" value=\"13\"/><integer name=\"height\" value=\"9\"/></film><rfilter type=\"box\" id=\"bx\"/>",
+        )
+        .unwrap();
+        assert_eq!((l.scene.film.width, l.scene.film.height), (4, 4));
+        assert!(!matches!(
+            l.scene.film.filter,
+            crate::film::Filter::Box { .. }
+        ));
+        assert_eq!(l.warnings.len(), 2, "{:?}", l.warnings);
+        assert!(
+            l.warnings[0].message.contains("ignored"),
+            "{}",
+            l.warnings[0]
+        );
+        assert!(l.warnings[1].message.contains("bx"), "{}", l.warnings[1]);
+        for bad in [
+            "<film type=\"hdrfilm\"><integer name=\"widht\" value=\"13\"/></film>",
+            "<rfilter type=\"boxx\"/>",
+        ] {
+            let e = load(bad).err().expect("an error").to_string();
+            assert!(
+                e.contains("test.xml:3:") && (e.contains("widht") || e.contains("boxx")),
+                "{e}"
+            );
+        }
     }
 }
