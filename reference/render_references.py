@@ -104,6 +104,9 @@ SCENES = {
     "volpath_rough_boundary": (32, 2048, {}, "volpath: roughdielectric ggx sphere and beckmann cube holding media (isotropic default phase; hg g -0.4, absorbing); max_depth 16"),
     "volpath_camera_fog":     (32, 2048, {}, "volpath: sensor medium (camera inside a fog filling a null sphere), point light and area light in the fog, environment seen through it"),
     "volpath_spectral":       (32, 2048, {}, "volpath: coloured sigma_t with scale (spectral free flights), and grey sigma_t with coloured albedo and has_spectral_extinction false; max_depth 32"),
+    "direct_projective": (32, 2048, {}, "direct_projective in a forward render: one emitter and one BSDF sample with MIS, as direct (diffuse, roughconductor and roughplastic under an area light and a constant environment)"),
+    "moment":           (32, 2048, {}, "moment integrator over path (max_depth 5) and direct: the RGB layer Mitsuba writes is the first nested integrator's image"),
+    "aov":              (32, 2048, {}, "aov integrator (depth, sh_normal, albedo AOVs) over path (max_depth 5): the RGB layer Mitsuba writes is the nested integrator's image"),
 }
 
 # Scenes whose Mitsuba side is a different file in the scene's folder (ours uses
@@ -215,6 +218,10 @@ def load(mi, path, defines):
 def render(mi, dr, np, scene, spp, seed):
     img = mi.render(scene, spp=spp, seed=seed)
     a = np.array(img, dtype=np.float32)
+    # Integrators with AOVs (moment, aov) give R, G, B first, then their AOV
+    # channels: the reference is that first RGB layer.
+    if a.shape[2] > 3 and len(scene.integrator().aov_names()) > 0:
+        a = np.ascontiguousarray(a[:, :, :3])
     if a.shape[2] != 3:
         raise RuntimeError(f"film gives {a.shape[2]} channels, expected RGB")
     return a
