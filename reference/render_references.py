@@ -101,6 +101,7 @@ SCENES = {
     "direct_projective": (32, 2048, {}, "direct_projective in a forward render: one emitter and one BSDF sample with MIS, as direct (diffuse, roughconductor and roughplastic under an area light and a constant environment)"),
     "moment":           (32, 2048, {}, "moment integrator over path (max_depth 5) and direct: the RGB layer Mitsuba writes is the first nested integrator's image"),
     "aov":              (32, 2048, {}, "aov integrator (depth, sh_normal, albedo AOVs) over path (max_depth 5): the RGB layer Mitsuba writes is the nested integrator's image"),
+    "polarizer":        (32, 2048, {}, "polarizer (theta, transmittance), retarder (delta, coloured transmittance) and circular in an RGB variant: pass-throughs of weight 0.5 T, T, 0.5 T in front of diffuse spheres, area light and constant environment"),
 }
 
 # Scenes whose Mitsuba side is a different file in the scene's folder (ours uses
