@@ -107,6 +107,10 @@ def main():
         channels = img.shape[2]
         if channels < 3:
             fail(f"the film gives {channels} channels; compare needs RGB")
+        if channels > 3 and len(scene.integrator().aov_names()) > 0:
+            # moment / aov: R, G, B come first, then the AOV channels; the
+            # image compared is that first RGB layer.
+            img = img[:, :, 0:3]
         bmp = mi.Bitmap(img)
         bmp = bmp.convert(mi.Bitmap.PixelFormat.RGB, mi.Struct.Type.Float32, srgb_gamma=False)
         dr.set_thread_count(max(2, pool))
