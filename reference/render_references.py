@@ -98,6 +98,12 @@ SCENES = {
     "instancing":       (32, 4096, {}, "shapegroup + instance: a group of an obj mesh, sphere, disk and textured rectangle instanced three times (a forward reference, rotate/uniform scale/translate, translate), a group of a cube and a face_normals obj under a non-uniform scale, a group never instanced (renders nothing)"),
     # plugins (issue 16)
     "principled":       (32, 2048, {}, "principled BSDF: defaults, metallic, spec_trans glass-like (eta), clearcoat, sheen + sheen_tint + flatness, anisotropic + spec_tint half-metal, one transmissive principled (specular) inside a blendbsdf, a twosided principled floor with a bitmap base_color"),
+    # volpath (issue 16)
+    "volpath_glass_hg":       (32, 2048, {}, "volpath: smooth dielectric sphere holding a homogeneous medium, hg g 0.7, rgb albedo, sample_emitters false; max_depth 24"),
+    "volpath_fog_null":       (32, 2048, {}, "volpath: top-level fog medium referenced as a null cube's interior, a diffuse sphere inside the fog, area light outside: NEE through null boundaries and media"),
+    "volpath_rough_boundary": (32, 2048, {}, "volpath: roughdielectric ggx sphere and beckmann cube holding media (isotropic default phase; hg g -0.4, absorbing); max_depth 16"),
+    "volpath_camera_fog":     (32, 2048, {}, "volpath: sensor medium (camera inside a fog filling a null sphere), point light and area light in the fog, environment seen through it"),
+    "volpath_spectral":       (32, 2048, {}, "volpath: coloured sigma_t with scale (spectral free flights), and grey sigma_t with coloured albedo and has_spectral_extinction false; max_depth 32"),
     "direct_projective": (32, 2048, {}, "direct_projective in a forward render: one emitter and one BSDF sample with MIS, as direct (diffuse, roughconductor and roughplastic under an area light and a constant environment)"),
     "moment":           (32, 2048, {}, "moment integrator over path (max_depth 5) and direct: the RGB layer Mitsuba writes is the first nested integrator's image"),
     "aov":              (32, 2048, {}, "aov integrator (depth, sh_normal, albedo AOVs) over path (max_depth 5): the RGB layer Mitsuba writes is the nested integrator's image"),

@@ -296,8 +296,9 @@ pub(crate) fn real_draft(t: &mut Tally, mut w: Weaving, collection: &Collection)
 }
 
 /// Step 5: the yarn priors from the prompt's fibre and character words and
-/// the named fabric.
-pub(crate) fn yarn(t: &mut Tally, w: &Weaving) -> YarnPriors {
+/// the named fabric, and the yarn irregularity ([`crate::irregularity`],
+/// added to the sliding of wear).
+pub(crate) fn yarn(t: &mut Tally, w: &Weaving, seed: u64) -> YarnPriors {
     let mut y = priors::priors(
         &mut t.prompt,
         w.fabric.map(|f| f.fibre).or(weave_fibre(w.family)),
@@ -311,6 +312,10 @@ pub(crate) fn yarn(t: &mut Tally, w: &Weaving) -> YarnPriors {
         );
         y.fibre.reason = y.fibre.reason.replace(priors::FABRIC_FIBRE_REASON, &weave);
     }
+    crate::cover::apply(&mut y, &w.draft);
+    let irr = crate::irregularity::irregularity(&mut t.prompt, y.fibre.value, seed);
+    y.sliding.value += irr.value;
+    y.sliding.reason = format!("{}; {}", y.sliding.reason, irr.reason);
     y
 }
 
@@ -490,13 +495,17 @@ pub(crate) fn llm_advice(
     // the priors follow the draft written: satin floats lower the roughness
     let satin_like = w.family.satin_like();
     if let Some(f) = adv.fibre {
+        // wear and irregularity came from the prompt's words, not the fibre
+        let sliding = yarn.sliding.clone();
         *yarn = priors::priors(
             &mut Prompt::new(f.name()),
             None,
             w.fabric.map(|f| f.name()),
             satin_like,
         );
+        yarn.sliding = sliding;
         yarn.fibre.reason = "the LLM's fibre".into();
+        crate::cover::apply(yarn, &w.draft);
     } else if satin_like != satin_before {
         let a = &mut yarn.alpha;
         if satin_before {
@@ -794,7 +803,19 @@ pub(crate) fn albedo(t: &mut Tally, plan: &ColourPlan, opts: &Options) -> Albedo
     match &opts.image {
         Some(photo) => {
             t.reasons.push("albedo from the photo: shading (light gradient, wrinkles) divided out by an intrinsic-image decomposition, made tileable by image quilting along minimal-error cuts".into());
-            albedo::from_photo(photo, opts.albedo_size)
+            match crate::photo_region::cloth_square(photo) {
+                Some(r) => {
+                    t.notes.push(format!(
+                        "photo: a background of another colour around the cloth ({:.0} % of the photo) is left out; the albedo is made from the cloth square of {} px at ({}, {})",
+                        100.0 * r.background,
+                        r.side,
+                        r.x,
+                        r.y
+                    ));
+                    albedo::from_photo(&crate::photo_region::crop(photo, &r), opts.albedo_size)
+                }
+                None => albedo::from_photo(photo, opts.albedo_size),
+            }
         }
         None => {
             // scale and placement where the prompt leaves them free

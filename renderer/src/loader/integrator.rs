@@ -3,7 +3,7 @@
 
 use super::{lookup, Builder};
 use crate::error::SceneError;
-use crate::integrator::{Direct, Integrator, Path};
+use crate::integrator::{Direct, Integrator, Path, VolPath};
 use crate::xml::{Node, Props};
 
 /// An integrator's constructor (wrappers build their nested integrators).
@@ -22,6 +22,9 @@ const PLUGINS: &[(&str, Constructor)] = &[
     }),
     ("moment", crate::integrator::moment::from_props),
     ("aov", crate::integrator::aov::from_props),
+    ("volpath", |_, p| Ok(Integrator::VolPath(VolPath::from_props(p)?))),
+    // volpathmis converges to the same image (both are unbiased): crate::integrator::volpath.
+    ("volpathmis", |_, p| Ok(Integrator::VolPath(VolPath::from_props(p)?))),
 ];
 
 /// Parameters of Mitsuba's integrators that are accepted and ignored (with a warning).

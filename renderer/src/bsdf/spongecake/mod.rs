@@ -12,6 +12,10 @@
 //!   - `Lobe` (default, deterministic, fast): a reciprocal energy-compensation
 //!     lobe `∝ (1 − τ(ωo))(1 − τ(ωi))` whose albedo follows a geometric series
 //!     of escape probabilities fitted to the walk ([`lobe`]); see "Accuracy";
+//!   - `Table` (deterministic, tabulated): per-order albedos of white flakes
+//!     tabulated ahead of time from the walk over an equivalent layer,
+//!     coloured exactly as `Σ Āⁿ Eₙ`, with a reciprocal product lobe that
+//!     returns exactly the tabulated albedo ([`tabulated`]); see "Accuracy";
 //!   - `Asggx`: the ASGGX lobe of Tang et al. 2024 per layer,
 //!     `A_m D_fiber(m*; α_m) G_{T_m}(x, y) / (2|μi μo|)`, attenuated by the other
 //!     layers like single scattering (a fitted appearance lobe, not energy-derived);
@@ -46,7 +50,7 @@
 //! | name | type | default | meaning |
 //! |---|---|---|---|
 //! | `layers` | 1–3 [`Layer`]s | – | the stack, top (`+z`) to bottom; e.g. flyaway, front yarn, back yarn |
-//! | `multiple` | [`MultipleScattering`] | `Lobe` | multiple-scattering model: `lobe`, `asggx`, `walk` (with `walks`, ≥ 1), `none` |
+//! | `multiple` | [`MultipleScattering`] | `Lobe` | multiple-scattering model: `lobe`, `table`, `asggx`, `walk` (with `walks`, ≥ 1), `none` |
 //! | `unscattered_transmission` | bool | true | include the delta lobe `τ(ωo)` |
 //!
 //! Invalid values are errors ([`SpongeCakeError`]), never silent defaults.
@@ -55,14 +59,16 @@
 //!
 //! A lobe is picked with probabilities proportional to (spec §4.3):
 //! layer `k`: `lum(A_k)(1 − τ_k(ωo)) Π_{j above k on ωo's side} τ_j(ωo)`;
-//! multiple scattering: `lum(E(Ā))(1 − τ(ωo))` (lobe mode, see [`lobe`]), or
+//! multiple scattering: `lum(E(Ā))(1 − τ(ωo))` (lobe mode, see [`lobe`]),
+//! `lum(g_R(μo) + g_T(μo))` (table mode, see [`tabulated`]), or
 //! half the layer weight with `A_m` (ASGGX) or `A` (walk mode);
 //! delta: `τ(ωo)`. RGB albedo enters the probabilities through its luminance
 //! only; the RGB ratio stays in the weight `f·|μi|/pdf`, which is computed for
 //! the full continuous BSDF against the full mixture pdf (one-sample MIS). A
 //! layer lobe samples `ωi` by SGGX visible normals around `ωo` (either side of
 //! the sheet); the multiple-scattering lobe by a cosine hemisphere on the
-//! reflection side with probability `w_R` of [`lobe`], else the other side. `pdf` is this mixture's exact density, so MIS
+//! reflection side with probability `w_R` of [`lobe`] (or the tabulated
+//! reflection share of [`tabulated`]), else the other side. `pdf` is this mixture's exact density, so MIS
 //! works in every mode. The delta sample has weight `τ(ωo)/P(delta)`.
 //!
 //! ## Accuracy of the default lobe
@@ -86,6 +92,33 @@
 //!   fibres (α 0.1, 60°: 1.03 at `μo = 1`). Use `multiple = walk`
 //!   where energy matters; the furnace test of the walk asserts 1 within 1 %.
 //!
+//! ## Accuracy of the tabulated model (`multiple = table`)
+//!
+//! Measured against the walk by the tests in `spongecake/tests.rs` (each
+//! asserts the bound in brackets; `-- --nocapture` prints the figures):
+//!
+//! - isotropic slabs (S = I, the 120 cases of issue 12: T 0.1 to 5, A 0.5
+//!   and 1, μi 0.3 to 1, μo 0.5 and 0.9, both sides), per direction
+//!   (`table_isotropic_slabs_per_direction`): reflection 1.1 % rms, 2.8 %
+//!   worst (≤ 3 % rms); transmission median 0.7 % (≤ 5 %), worst 34 % where
+//!   f is above 1 % of its slab's peak (≤ 40 %). The old lobe: 7.5 % rms;
+//!   8.9 % median, 156 % worst;
+//! - fibre stacks in the cloth plane (one layer, flyaway/face/back, α 0.1 to
+//!   0.6, T 0.5 to 3, a surface layer over a fibre), A 1 and 0.8, μo 1 to
+//!   0.05, hemispherical (`table_hemispherical_error_in_plane_stacks`): R
+//!   within 14 % (≤ 10 % + 0.01 + 4σ), T within 77 % of a small T (≤ 15 %
+//!   + 0.01 + 4σ); mean |error| 6.7 % against the old lobe's 32 %;
+//! - white furnace over the whole sphere of incidences (μ to 0.005)
+//!   (`furnace_over_the_sphere_table`): 0.92 to 1.10 for fibres in the plane
+//!   and the surface-over-fibre stack (bounds 0.88, 1.12); **0.57 to 1.44
+//!   for fibres tilted 30° to 60°** (bounds 0.5, 1.5), because the table
+//!   averages out the azimuth of `ωo` about the fibre and the stack's
+//!   single scattering differs from the equivalent layer's. It creates
+//!   energy there, as the old lobe does (0.60 to 1.55 on the same stacks),
+//!   so it is not the default.
+//! - cost: `eval` and `sample` within 1.1× of the old lobe's; construction
+//!   interpolates eight table corners (see `benches/spongecake.rs`).
+//!
 //! The ASGGX lobe with its default parameters (`α_m = α`, `T_m = T`, `w_m = 1`)
 //! overshoots the multiple scattering by +28 % to +2300 % and exceeds an
 //! albedo of 1 for white layers; it is kept for matching published fits.
@@ -107,7 +140,7 @@
 //! (fibre, vector, default x) or `layerK_normal` (surface, default z),
 //! `layerK_alpha` (0.3), `layerK_thickness` (1), `layerK_albedo` (0.8) and
 //! optionally `layerK_ms_alpha`, `layerK_ms_thickness`, `layerK_ms_weight`;
-//! the whole BSDF takes `multiple` (`lobe`, `asggx`, `walk`, `none`), `walks`
+//! the whole BSDF takes `multiple` (`lobe`, `table`, `asggx`, `walk`, `none`), `walks`
 //! (1) and `unscattered_transmission` (true). Directions are in the local
 //! shading frame (x along ∂P/∂u, z the shading normal).
 //!
@@ -131,6 +164,7 @@ pub mod layer;
 pub mod lobe;
 pub(crate) mod props;
 pub mod stack;
+pub mod tabulated;
 pub mod walk;
 
 pub use layer::{Flakes, Layer, MsLobe};
@@ -166,6 +200,9 @@ pub enum MultipleScattering {
     /// The deterministic energy-compensation lobe of [`lobe`] (default).
     #[default]
     Lobe,
+    /// Per-order albedos tabulated from the walk, with a reciprocal
+    /// product lobe ([`tabulated`]).
+    Table,
     /// The ASGGX lobe of Tang et al. 2024 per layer, with the per-layer
     /// `ms_alpha`, `ms_thickness`, `ms_weight` (a fitted appearance lobe; not
     /// energy-checked, see [`lobe`] for its error with default parameters).
@@ -202,6 +239,7 @@ pub struct SpongeCake {
     stack: Stack,
     options: Options,
     ms: lobe::MsModel,
+    table: tabulated::TabulatedMs,
     /// Per-sample seed of the random walk (0 unless [`SpongeCake::with_seed`]).
     seed: u64,
 }
@@ -211,6 +249,8 @@ pub struct SpongeCake {
 struct Lobes {
     ss: [f32; MAX_LAYERS],
     ms: f32,
+    /// Reflection-side share of the multiple-scattering cosine proxy.
+    ms_reflect: f32,
     delta: f32,
 }
 
@@ -248,6 +288,11 @@ impl SpongeCake {
                 lobe::MsModel::new(layers)
             } else {
                 lobe::MsModel::zero()
+            },
+            table: if options.multiple == MultipleScattering::Table {
+                tabulated::TabulatedMs::new(layers)
+            } else {
+                tabulated::TabulatedMs::zero()
             },
             seed: 0,
         })
@@ -291,10 +336,11 @@ impl SpongeCake {
         self.stack.attenuation(wo).total
     }
 
-    fn lobes(&self, ao: &Attenuation) -> Option<Lobes> {
+    fn lobes(&self, wo: Vec3, ao: &Attenuation) -> Option<Lobes> {
         let mut l = Lobes {
             ss: [0.0; MAX_LAYERS],
             ms: 0.0,
+            ms_reflect: self.ms.reflect.clamp(0.05, 0.95),
             delta: 0.0,
         };
         let mut total = 0.0;
@@ -305,7 +351,7 @@ impl SpongeCake {
                 * base
                 * match self.options.multiple {
                     MultipleScattering::None => 0.0,
-                    MultipleScattering::Lobe => 0.0,
+                    MultipleScattering::Lobe | MultipleScattering::Table => 0.0,
                     MultipleScattering::Asggx if layer.ms.thickness > 0.0 => {
                         luminance(layer.ms.albedo)
                     }
@@ -316,6 +362,9 @@ impl SpongeCake {
         }
         if self.options.multiple == MultipleScattering::Lobe {
             l.ms = luminance(self.ms.albedo) * (1.0 - ao.total);
+        }
+        if self.options.multiple == MultipleScattering::Table {
+            (l.ms, l.ms_reflect) = self.table.weight_and_reflect(wo);
         }
         total += l.ms;
         if self.options.unscattered_transmission {
@@ -339,6 +388,7 @@ impl SpongeCake {
         match self.options.multiple {
             MultipleScattering::None => {}
             MultipleScattering::Lobe => f += self.ms.eval_cos(wo, wi, ao.total, ai.total),
+            MultipleScattering::Table => f += self.table.eval_cos(wo, wi),
             MultipleScattering::Asggx => f += self.stack.ms_lobe_cos(wo, wi, ao, &ai),
             MultipleScattering::RandomWalk { walks } => {
                 let mut rng = Pcg32::new(hash_dirs(wo, wi) ^ self.seed, 0x5b0c);
@@ -360,7 +410,7 @@ impl SpongeCake {
             }
         }
         if lobes.ms > 0.0 {
-            p += lobes.ms * self.ms.cosine_pdf(wo, wi);
+            p += lobes.ms * tabulated::TabulatedMs::cosine_pdf(lobes.ms_reflect, wo, wi);
         }
         p
     }
@@ -389,7 +439,8 @@ impl Bsdf for SpongeCake {
             return 0.0;
         }
         let ao = self.stack.attenuation(wo);
-        self.lobes(&ao).map_or(0.0, |l| self.pdf_inner(wo, wi, &l))
+        self.lobes(wo, &ao)
+            .map_or(0.0, |l| self.pdf_inner(wo, wi, &l))
     }
 
     fn sample(&self, wo: Vec3, u_lobe: f32, u: Vec2) -> Option<BsdfSample> {
@@ -397,7 +448,7 @@ impl Bsdf for SpongeCake {
             return None;
         }
         let ao = self.stack.attenuation(wo);
-        let lobes = self.lobes(&ao)?;
+        let lobes = self.lobes(wo, &ao)?;
         // Pick a lobe
         let mut acc = 0.0;
         let mut chosen = None;
@@ -414,7 +465,7 @@ impl Bsdf for SpongeCake {
                 if lobes.ms <= 0.0 {
                     return None;
                 }
-                self.ms.sample_cosine(wo, u)
+                tabulated::TabulatedMs::sample_cosine(lobes.ms_reflect, wo, u)
             }
             None => {
                 return Some(BsdfSample {
