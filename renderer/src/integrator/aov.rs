@@ -61,7 +61,7 @@ pub(crate) fn from_props(b: &mut Builder, p: &Props) -> Result<Integrator, Scene
                 p.loc_of("aovs"),
                 "aovs",
                 item,
-                &format!("name:type with type one of {}", TYPES.join(", ")),
+                format!("name:type with type one of {}", TYPES.join(", ")),
             ));
         }
     }

@@ -53,7 +53,7 @@ pub(crate) fn from_props(p: &Props) -> Result<Direct, SceneError> {
                 p.loc_of(name),
                 name,
                 v,
-                &format!("one of {}", allowed.join(", ")),
+                format!("one of {}", allowed.join(", ")),
             ));
         }
     }

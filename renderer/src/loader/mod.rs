@@ -309,9 +309,15 @@ fn build(xml: xml::LoadedXml, start: Instant, sensor: usize) -> Result<LoadedSce
     for tag in ["sampler", "film", "rfilter"] {
         for n in props.children_of(tag) {
             match tag {
-                "sampler" => drop(sensor::sampler(&mut b, n)?),
-                "film" => drop(sensor::film(&mut b, n)?),
-                _ => drop(sensor::rfilter(&mut b, n)?),
+                "sampler" => {
+                    sensor::sampler(&mut b, n)?;
+                }
+                "film" => {
+                    sensor::film(&mut b, n)?;
+                }
+                _ => {
+                    b.rfilter(n)?;
+                }
             }
             let default = match tag {
                 "sampler" => "independent, 4 spp",
