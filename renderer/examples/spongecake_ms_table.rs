@@ -27,10 +27,17 @@ fn main() -> std::io::Result<()> {
     let start = Instant::now();
     let values = tabulated::build_table(walks, |done| {
         if done % 20 == 0 {
-            eprint!("\r{done}/560 groups, {:.0} s", start.elapsed().as_secs_f64());
+            eprint!(
+                "\r{done}/560 groups, {:.0} s",
+                start.elapsed().as_secs_f64()
+            );
         }
     });
-    eprintln!("\nbuilt {} values in {:.1} s", values.len(), start.elapsed().as_secs_f64());
+    eprintln!(
+        "\nbuilt {} values in {:.1} s",
+        values.len(),
+        start.elapsed().as_secs_f64()
+    );
     // write beside, then rename: no half-written table
     let tmp = format!("{out}.tmp");
     std::fs::File::create(&tmp)?.write_all(&tabulated::table_bytes(&values, walks))?;

@@ -70,6 +70,29 @@ pub(crate) fn build(
             }
         },
     };
+    // Mitsuba's endpoints take one medium (the one they sit in); its
+    // `volpath` follows the medium along the path instead and never reads
+    // it, so it is built (checked) and ignored, with a warning.
+    let media = p.children_of("medium");
+    if let Some(extra) = media.get(1) {
+        return Err(SceneError::invalid(
+            extra.loc.clone(),
+            "an emitter takes at most one <medium> (as in Mitsuba)",
+        ));
+    }
+    if let Some(m) = media.first() {
+        super::medium::medium_index(b, m)?;
+        let w = crate::error::Warning {
+            loc: m.loc.clone(),
+            message:
+                "an emitter's <medium> is not used (Mitsuba's volpath does not use it either: \
+                      the medium a light sits in is found along each path)"
+                    .to_string(),
+        };
+        if !b.warnings.contains(&w) {
+            b.warnings.push(w);
+        }
+    }
     p.finish(IGNORED, &mut b.warnings)?;
     Ok(e)
 }
@@ -79,6 +102,26 @@ mod tests {
     use crate::emitter::Emitter;
 
     use crate::loader::load_test_scene as load;
+
+    /// An emitter's medium (Mitsuba's endpoint medium) is checked, then
+    /// ignored with a warning; two are an error.
+    #[test]
+    fn an_emitters_medium_is_checked_and_ignored() {
+        let l = load(
+            r#"<medium type="homogeneous" id="fog"/>
+<emitter type="point"><ref id="fog"/></emitter>"#,
+        )
+        .unwrap();
+        assert!(l.warnings.iter().any(|w| w.message.contains("not used")));
+        let bad = load(
+            r#"<emitter type="point"><medium type="homogeneous"><float name="sigma_t" value="-1"/></medium></emitter>"#,
+        );
+        assert!(bad.err().expect("checked").to_string().contains("sigma_t"));
+        let two = load(
+            r#"<emitter type="point"><medium type="homogeneous"/><medium type="homogeneous"/></emitter>"#,
+        );
+        assert!(two.err().expect("two").to_string().contains("at most one"));
+    }
 
     /// A top-level area emitter lights the shape that references it (also
     /// through a `<ref>` written before it and a named `<ref>`), and only it.

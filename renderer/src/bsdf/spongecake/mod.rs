@@ -412,7 +412,8 @@ impl Bsdf for SpongeCake {
             return 0.0;
         }
         let ao = self.stack.attenuation(wo);
-        self.lobes(wo, &ao).map_or(0.0, |l| self.pdf_inner(wo, wi, &l))
+        self.lobes(wo, &ao)
+            .map_or(0.0, |l| self.pdf_inner(wo, wi, &l))
     }
 
     fn sample(&self, wo: Vec3, u_lobe: f32, u: Vec2) -> Option<BsdfSample> {

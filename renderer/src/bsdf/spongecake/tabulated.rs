@@ -195,7 +195,13 @@ pub fn build_table(walks: usize, progress: impl Fn(usize) + Sync) -> Vec<f32> {
             for (m, &mu) in MU.iter().enumerate() {
                 let seed = (index(kind, a, c, t, m) / VALUES) as u64;
                 out.extend(build_cell(
-                    kind, ALPHA[a], TILT[c], THICKNESS[t], mu, walks, seed,
+                    kind,
+                    ALPHA[a],
+                    TILT[c],
+                    THICKNESS[t],
+                    mu,
+                    walks,
+                    seed,
                 ));
             }
             progress(done.fetch_add(1, Ordering::Relaxed) + 1);
@@ -467,7 +473,8 @@ mod tests {
                                 })
                                 .sum::<f32>()
                                 / 256.0;
-                            let sum: f32 = (0..VALUES).map(|v| committed(kind, a, c, t, m, v)).sum();
+                            let sum: f32 =
+                                (0..VALUES).map(|v| committed(kind, a, c, t, m, v)).sum();
                             let dev = tau + sum - 1.0;
                             worst = worst.max(dev.abs());
                             // binomial noise of τ over the walks: σ ≤ 0.004

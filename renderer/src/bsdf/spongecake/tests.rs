@@ -881,7 +881,10 @@ fn furnace_over_the_sphere_table() {
         }
     }
     for (x, label) in ext.iter().zip(["in plane", "tilted"]) {
-        println!("table furnace {label}: highest {} ({}), lowest {} ({})", x.0, x.2, x.1, x.3);
+        println!(
+            "table furnace {label}: highest {} ({}), lowest {} ({})",
+            x.0, x.2, x.1, x.3
+        );
     }
     assert!(ext[0].0 <= FURNACE_TABLE_PLANE.1, "in plane: {}", ext[0].2);
     assert!(ext[0].1 >= FURNACE_TABLE_PLANE.0, "in plane: {}", ext[0].3);
@@ -978,7 +981,10 @@ fn table_hemispherical_error_in_plane_stacks() {
             }
         }
     }
-    let (mt, ml) = (sum_table / (2 * cases) as f64, sum_lobe / (2 * cases) as f64);
+    let (mt, ml) = (
+        sum_table / (2 * cases) as f64,
+        sum_lobe / (2 * cases) as f64,
+    );
     println!("worst |ΔR|/R {worst_r:.3}, |ΔT|/T {worst_t:.3}; mean |Δ| table {mt:.3} lobe {ml:.3}");
     assert!(mt < ml, "table mean error {mt} vs lobe {ml}");
 }
