@@ -108,6 +108,8 @@ SCENES = {
     "moment":           (32, 2048, {}, "moment integrator over path (max_depth 5) and direct: the RGB layer Mitsuba writes is the first nested integrator's image"),
     "aov":              (32, 2048, {}, "aov integrator (depth, sh_normal, albedo AOVs) over path (max_depth 5): the RGB layer Mitsuba writes is the nested integrator's image"),
     "polarizer":        (32, 2048, {}, "polarizer (theta, transmittance), retarder (delta, coloured transmittance) and circular in an RGB variant: pass-throughs of weight 0.5 T, T, 0.5 T in front of diffuse spheres, area light and constant environment"),
+    # curves (issue 16)
+    "cylinder":         (32, 2048, {}, "cylinder: open tube by p0/p1/radius and by to_world (rotate, uniform scale), checkerboard uv (to_uv), twosided inner wall, flip_normals one-sided, a thin cylinder area emitter"),
 }
 
 # Scenes whose Mitsuba side is a different file in the scene's folder (ours uses
