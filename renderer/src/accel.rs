@@ -288,7 +288,9 @@ impl Accel {
                 Shape::Sphere(s) => s.intersect(ray).unwrap_or(f32::INFINITY),
                 Shape::Disk(d) => d.intersect(ray).unwrap_or(f32::INFINITY),
                 Shape::Cylinder(c) => c.intersect(ray).unwrap_or(f32::INFINITY),
-                Shape::LinearCurve(c) => c.intersect(rec.prim as usize, ray).unwrap_or(f32::INFINITY),
+                Shape::LinearCurve(c) => {
+                    c.intersect(rec.prim as usize, ray).unwrap_or(f32::INFINITY)
+                }
                 Shape::Mesh(_) => f32::INFINITY,
             },
         }

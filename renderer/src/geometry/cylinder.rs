@@ -105,7 +105,13 @@ impl Cylinder {
     /// A cylinder from Mitsuba's parameters; `to_world` must be a
     /// similarity without mirroring (checked by the caller). `None` if it
     /// is degenerate or not finite.
-    pub fn new(p0: Vec3, p1: Vec3, radius: f32, to_world: Mat4, flip_normals: bool) -> Option<Self> {
+    pub fn new(
+        p0: Vec3,
+        p1: Vec3,
+        radius: f32,
+        to_world: Mat4,
+        flip_normals: bool,
+    ) -> Option<Self> {
         let d = p1 - p0;
         let length = d.length();
         let f = Frame::from_normal(d / length);
@@ -273,8 +279,14 @@ mod tests {
     #[test]
     fn analytic_hit_distance_uv_and_normal() {
         let r = 0.5;
-        let c = Cylinder::new(Vec3::ZERO, Vec3::new(0.0, 2.0, 0.0), r, Mat4::IDENTITY, false)
-            .unwrap();
+        let c = Cylinder::new(
+            Vec3::ZERO,
+            Vec3::new(0.0, 2.0, 0.0),
+            r,
+            Mat4::IDENTITY,
+            false,
+        )
+        .unwrap();
         assert!((c.surface_area() - 2.0 * PI * 0.5 * 2.0).abs() < 1e-5);
         for (b, h) in [(0.0, 1.0), (0.3, 0.2), (-0.45, 1.9)] {
             let ray = Ray::new(Vec3::new(b, h, 4.0), -Vec3::Z);
@@ -288,26 +300,48 @@ mod tests {
             assert!(si.dp_dv.dot(Vec3::Y) > 1.99);
         }
         // Beyond the ends and beside the tube: no hit.
-        assert!(c.intersect(&Ray::new(Vec3::new(0.0, 2.1, 4.0), -Vec3::Z)).is_none());
-        assert!(c.intersect(&Ray::new(Vec3::new(0.0, -0.1, 4.0), -Vec3::Z)).is_none());
-        assert!(c.intersect(&Ray::new(Vec3::new(0.51, 1.0, 4.0), -Vec3::Z)).is_none());
+        assert!(c
+            .intersect(&Ray::new(Vec3::new(0.0, 2.1, 4.0), -Vec3::Z))
+            .is_none());
+        assert!(c
+            .intersect(&Ray::new(Vec3::new(0.0, -0.1, 4.0), -Vec3::Z))
+            .is_none());
+        assert!(c
+            .intersect(&Ray::new(Vec3::new(0.51, 1.0, 4.0), -Vec3::Z))
+            .is_none());
         // Along the axis, inside: no caps, no hit.
-        assert!(c.intersect(&Ray::new(Vec3::new(0.1, -1.0, 0.0), Vec3::Y)).is_none());
+        assert!(c
+            .intersect(&Ray::new(Vec3::new(0.1, -1.0, 0.0), Vec3::Y))
+            .is_none());
         // From inside, the wall at distance r; the normal still points out.
         let inside = Ray::new(Vec3::new(0.0, 1.0, 0.0), Vec3::X);
         let t = c.intersect(&inside).unwrap();
         assert!((t - r).abs() < 1e-6);
         assert!((c.interaction(&inside, t, 0).n - Vec3::X).length() < 1e-5);
         // tmax short of the wall.
-        assert!(c.intersect(&Ray { tmax: 0.49, ..inside }).is_none());
+        assert!(c
+            .intersect(&Ray {
+                tmax: 0.49,
+                ..inside
+            })
+            .is_none());
         // Ray passing the near wall above the top end hits the far wall inside.
-        let slant = Ray::new(Vec3::new(0.0, 2.6, 1.5), Vec3::new(0.0, -1.0, -2.0).normalize());
+        let slant = Ray::new(
+            Vec3::new(0.0, 2.6, 1.5),
+            Vec3::new(0.0, -1.0, -2.0).normalize(),
+        );
         let t = c.intersect(&slant).unwrap();
         let p = slant.at(t);
-        assert!((p.z + 0.5).abs() < 1e-4 && p.y > 0.0 && p.y < 2.0, "far wall at {p}");
+        assert!(
+            (p.z + 0.5).abs() < 1e-4 && p.y > 0.0 && p.y < 2.0,
+            "far wall at {p}"
+        );
         let f = Cylinder::new(Vec3::ZERO, Vec3::Y, r, Mat4::IDENTITY, true).unwrap();
         let si = f.interaction(&inside, r, 0);
-        assert!((si.n + Vec3::X).length() < 1e-5, "flip_normals points inward");
+        assert!(
+            (si.n + Vec3::X).length() < 1e-5,
+            "flip_normals points inward"
+        );
     }
 
     /// u = 0 lies along the frame's s of Mitsuba's coordinate system
@@ -318,7 +352,10 @@ mod tests {
         let ray = Ray::new(Vec3::new(0.0, 3.0, 0.25), -Vec3::Y);
         let si = c.interaction(&ray, c.intersect(&ray).unwrap(), 0);
         assert!((si.uv - Vec2::new(0.25, 0.25)).length() < 1e-5);
-        assert!((si.sh_frame.s + Vec3::X).length() < 1e-5, "s runs around +z");
+        assert!(
+            (si.sh_frame.s + Vec3::X).length() < 1e-5,
+            "s runs around +z"
+        );
         assert!((si.dp_du.length() - 2.0 * PI).abs() < 1e-4);
     }
 
@@ -336,7 +373,10 @@ mod tests {
         let (rw, axis) = (r * 1.5, (b - a).normalize());
         let dist = |p: Vec3| {
             let q = p - a;
-            ((q - axis * q.dot(axis)).length(), q.dot(axis) / (b - a).length())
+            (
+                (q - axis * q.dot(axis)).length(),
+                q.dot(axis) / (b - a).length(),
+            )
         };
         let (lo, hi) = c.bounds();
         let mut rng = Pcg32::new(3, 7);
@@ -354,7 +394,9 @@ mod tests {
                 let t = k as f32 * 10.0 / steps as f32;
                 let cur = dist(ray.at(t));
                 let inside_ends = |v: f32| (0.0..=1.0).contains(&v);
-                if (prev.0 - rw) * (cur.0 - rw) <= 0.0 && (inside_ends(prev.1) || inside_ends(cur.1)) {
+                if (prev.0 - rw) * (cur.0 - rw) <= 0.0
+                    && (inside_ends(prev.1) || inside_ends(cur.1))
+                {
                     first = Some((prev_t + t) / 2.0);
                     break;
                 }
@@ -378,7 +420,10 @@ mod tests {
                 // grazing rays may differ between marching and the quadratic
                 (g, f) => {
                     let t = g.or(f).unwrap();
-                    assert!((dist(ray.at(t)).0 - rw).abs() < 2e-3, "grazing only: {g:?} {f:?}");
+                    assert!(
+                        (dist(ray.at(t)).0 - rw).abs() < 2e-3,
+                        "grazing only: {g:?} {f:?}"
+                    );
                 }
             }
         }
@@ -424,8 +469,14 @@ mod tests {
     /// gives back the point, and their mean is the axis midpoint.
     #[test]
     fn sample_position_on_the_surface() {
-        let c = Cylinder::new(Vec3::new(1.0, 0.0, 0.0), Vec3::new(1.0, 0.0, 3.0), 0.5, Mat4::IDENTITY, false)
-            .unwrap();
+        let c = Cylinder::new(
+            Vec3::new(1.0, 0.0, 0.0),
+            Vec3::new(1.0, 0.0, 3.0),
+            0.5,
+            Mat4::IDENTITY,
+            false,
+        )
+        .unwrap();
         let mut rng = Pcg32::new(1, 1);
         let mut mean = Vec3::ZERO;
         let n = 20000;

@@ -177,10 +177,7 @@ impl CurveFile {
             if raw.split_whitespace().count() < 4 {
                 return Err(CurveFileError {
                     line,
-                    message: format!(
-                        "\"{}\": expected four numbers \"x y z radius\"",
-                        raw.trim()
-                    ),
+                    message: format!("\"{}\": expected four numbers \"x y z radius\"", raw.trim()),
                 });
             }
             if !v[..3].iter().all(|x| x.is_finite()) {
@@ -192,10 +189,7 @@ impl CurveFile {
             if !(v[3] >= 0.0) || !v[3].is_finite() {
                 return Err(CurveFileError {
                     line,
-                    message: format!(
-                        "radius {}: expected a finite radius of 0 or more",
-                        v[3]
-                    ),
+                    message: format!("radius {}: expected a finite radius of 0 or more", v[3]),
                 });
             }
             if current.is_none() {
@@ -239,14 +233,19 @@ impl LinearCurve {
         }
         let mut segments = Vec::new();
         for (i, &start) in file.curve_starts.iter().enumerate() {
-            let end = file.curve_starts.get(i + 1).copied().unwrap_or(points.len());
+            let end = file
+                .curve_starts
+                .get(i + 1)
+                .copied()
+                .unwrap_or(points.len());
             segments.extend((start..end - 1).map(|k| k as u32));
         }
         let area = segments
             .iter()
             .map(|&k| {
                 let (a, b) = (points[k as usize], points[k as usize + 1]);
-                let slant = ((b.truncate() - a.truncate()).length_squared() + (b.w - a.w).powi(2)).sqrt();
+                let slant =
+                    ((b.truncate() - a.truncate()).length_squared() + (b.w - a.w).powi(2)).sqrt();
                 PI * (a.w + b.w) * slant
             })
             .sum();
@@ -287,10 +286,7 @@ impl LinearCurve {
     pub fn bounds(&self, prim: usize) -> (Vec3, Vec3) {
         let (a, b) = self.segment(prim);
         let (pa, pb) = (a.truncate(), b.truncate());
-        (
-            (pa - a.w).min(pb - b.w),
-            (pa + a.w).max(pb + b.w),
-        )
+        ((pa - a.w).min(pb - b.w), (pa + a.w).max(pb + b.w))
     }
 
     /// Lateral area of the cone bands `π(r₀ + r₁)·slant` summed (the
@@ -340,7 +336,9 @@ impl LinearCurve {
         let c = pa.lerp(pb, s);
         let ba = pb - pa;
         let axis = ba.normalize_or(Vec3::Z);
-        let n = (p - c).try_normalize().unwrap_or_else(|| Frame::from_normal(axis).s);
+        let n = (p - c)
+            .try_normalize()
+            .unwrap_or_else(|| Frame::from_normal(axis).s);
         let guide = Vec3::Z;
         let v_rot = if axis.dot(guide).abs() == 1.0 {
             Vec3::Y
@@ -396,7 +394,14 @@ fn sphere_roots(o: DVec3, d: DVec3, c: DVec3, r: f64) -> Option<(f64, f64)> {
 /// First crossing of the ray `o + t d` (`|d| = 1`) with the convex hull of
 /// the spheres `(pa, ra)` and `(pb, rb)` at `t > 0`, if the ray enters
 /// there (module docs for the band's quadratic).
-pub(crate) fn round_cone_hit(o: DVec3, d: DVec3, pa: DVec3, ra: f64, pb: DVec3, rb: f64) -> Option<f64> {
+pub(crate) fn round_cone_hit(
+    o: DVec3,
+    d: DVec3,
+    pa: DVec3,
+    ra: f64,
+    pb: DVec3,
+    rb: f64,
+) -> Option<f64> {
     let ba = pb - pa;
     let delta = ra - rb;
     let d2 = ba.length_squared() - delta * delta;
@@ -494,7 +499,13 @@ mod tests {
     #[test]
     fn constant_radius_is_cylinder_plus_spheres() {
         let (pa, pb, r) = (Vec3::new(-0.5, 0.2, 0.1), Vec3::new(0.7, -0.3, 0.4), 0.25);
-        let c = curve(&format!("{} {} {} {r}\n{} {} {} {r}\n", pa.x, pa.y, pa.z, pb.x, pb.y, pb.z), Mat4::IDENTITY);
+        let c = curve(
+            &format!(
+                "{} {} {} {r}\n{} {} {} {r}\n",
+                pa.x, pa.y, pa.z, pb.x, pb.y, pb.z
+            ),
+            Mat4::IDENTITY,
+        );
         let cyl = Cylinder::new(pa, pb, r, Mat4::IDENTITY, false).unwrap();
         let sa = Sphere::new(pa, r, Mat4::IDENTITY, false).unwrap();
         let sb = Sphere::new(pb, r, Mat4::IDENTITY, false).unwrap();
@@ -590,7 +601,11 @@ mod tests {
         assert_eq!(f.curve_starts, vec![0, 2]);
         let c = LinearCurve::new(&f, Mat4::from_scale(Vec3::splat(2.0))).unwrap();
         assert_eq!(c.segments, vec![0, 2, 3]);
-        assert_eq!(c.points[1], Vec4::new(2.0, 0.0, 0.0, 0.1), "radius not scaled");
+        assert_eq!(
+            c.points[1],
+            Vec4::new(2.0, 0.0, 0.0, 0.1),
+            "radius not scaled"
+        );
         // Hit the first segment (along +x, frame: v_rot = +z, v_rad = z × x = +y)
         // from +z at x = 1: n = +z, u = atan2(1, 0) = 1/4, v = (0.5 + 0)/3.
         let ray = Ray::new(Vec3::new(1.0, 0.0, 5.0), -Vec3::Z);
@@ -598,7 +613,11 @@ mod tests {
         assert_eq!(prim, 0);
         assert!((t - 4.9).abs() < 1e-5);
         let si = c.interaction(&ray, t, prim, 0);
-        assert!((si.uv - Vec2::new(0.25, 0.5 / 3.0)).length() < 1e-5, "{}", si.uv);
+        assert!(
+            (si.uv - Vec2::new(0.25, 0.5 / 3.0)).length() < 1e-5,
+            "{}",
+            si.uv
+        );
         assert!((si.dp_dv - 3.0 * Vec3::new(2.0, 0.0, 0.0)).length() < 1e-4);
         // The third segment (along +z: v_rot = +y), hit from +x at z = 3.
         let ray = Ray::new(Vec3::new(5.0, 4.0, 3.0), -Vec3::X);
@@ -607,7 +626,11 @@ mod tests {
         assert!((t - 4.8).abs() < 1e-5);
         let si = c.interaction(&ray, t, prim, 0);
         // v_rad = y × z = x: u = atan2(0, 1) = 0; v = (0.5 + 2)/3
-        assert!((si.uv - Vec2::new(0.0, 2.5 / 3.0)).length() < 1e-5, "{}", si.uv);
+        assert!(
+            (si.uv - Vec2::new(0.0, 2.5 / 3.0)).length() < 1e-5,
+            "{}",
+            si.uv
+        );
     }
 
     /// Through the loader: the shape is built, and a bad file, an emitter
@@ -616,7 +639,8 @@ mod tests {
     fn loader_errors_name_scene_file_and_line() {
         use crate::geometry::Shape;
         use crate::loader::load_test_scene as load;
-        let dir = std::env::temp_dir().join(format!("fabricgen-linearcurve-{}", std::process::id()));
+        let dir =
+            std::env::temp_dir().join(format!("fabricgen-linearcurve-{}", std::process::id()));
         std::fs::create_dir_all(&dir).unwrap();
         let good = dir.join("good.txt");
         std::fs::write(&good, "0 0 0 0.1\n1 0 0 0.2\n2 1 0 0.1\n").unwrap();
@@ -634,18 +658,30 @@ mod tests {
         };
         assert_eq!(c.segment_count(), 2);
         let e = load(&shape(&bad, "")).err().unwrap().to_string();
-        assert!(e.contains("test.xml:3") && e.contains("bad.txt") && e.contains("line 2"), "{e}");
-        let e = load(&shape(&good, "<emitter type=\"area\"><rgb name=\"radiance\" value=\"1\"/></emitter>"))
-            .err()
-            .unwrap()
-            .to_string();
+        assert!(
+            e.contains("test.xml:3") && e.contains("bad.txt") && e.contains("line 2"),
+            "{e}"
+        );
+        let e = load(&shape(
+            &good,
+            "<emitter type=\"area\"><rgb name=\"radiance\" value=\"1\"/></emitter>",
+        ))
+        .err()
+        .unwrap()
+        .to_string();
         assert!(e.contains("cannot carry an emitter"), "{e}");
-        let e = load(&shape(&good, "<boolean name=\"flip_normals\" value=\"true\"/>"))
+        let e = load(&shape(
+            &good,
+            "<boolean name=\"flip_normals\" value=\"true\"/>",
+        ))
+        .err()
+        .unwrap()
+        .to_string();
+        assert!(e.contains("flip_normals"), "{e}");
+        let e = load(&shape(&dir.join("missing.txt"), ""))
             .err()
             .unwrap()
             .to_string();
-        assert!(e.contains("flip_normals"), "{e}");
-        let e = load(&shape(&dir.join("missing.txt"), "")).err().unwrap().to_string();
         assert!(e.contains("missing.txt"), "{e}");
         std::fs::remove_dir_all(&dir).ok();
     }

@@ -2,7 +2,8 @@
 //! uniform-by-area position sampling (what area emitters need).
 
 use super::{
-    cylinder::Cylinder, disk::Disk, linearcurve::LinearCurve, interaction::SurfaceInteraction, mesh::TriangleMesh, ray::Ray, sphere::Sphere,
+    cylinder::Cylinder, disk::Disk, interaction::SurfaceInteraction, linearcurve::LinearCurve,
+    mesh::TriangleMesh, ray::Ray, sphere::Sphere,
 };
 use glam::{Vec2, Vec3};
 

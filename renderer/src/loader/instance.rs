@@ -146,7 +146,8 @@ pub(crate) fn build(b: &mut Builder, node: &Node) -> Result<(), SceneError> {
             }
             Shape::Disk(d) => Disk::new(to_world * d.to_world, false).map(Shape::Disk),
             Shape::Cylinder(c) => {
-                if !sphere::is_similarity(to_world) || Mat3::from_mat4(to_world).determinant() <= 0.0
+                if !sphere::is_similarity(to_world)
+                    || Mat3::from_mat4(to_world).determinant() <= 0.0
                 {
                     return Err(SceneError::invalid(
                         to_world_loc.clone(),

@@ -11,7 +11,9 @@
 use super::{emitter, lookup, Builder};
 use crate::bsdf::{DiffuseMaterial, Material};
 use crate::error::SceneError;
-use crate::geometry::{cylinder::Cylinder, disk::Disk, linearcurve, primitives, sphere::Sphere, Shape};
+use crate::geometry::{
+    cylinder::Cylinder, disk::Disk, linearcurve, primitives, sphere::Sphere, Shape,
+};
 use crate::meshio;
 use crate::scene::ShapeInfo;
 use crate::texture::Texture;

@@ -63,12 +63,23 @@ use super::layer::{Flakes, Layer, GRAZING};
 use super::walk;
 use crate::math::{luminance, Pcg32, Rgb};
 use glam::{Vec2, Vec3};
-use std::f32::consts::{FRAC_1_PI, PI};
+use std::f32::consts::{FRAC_1_PI, LN_10, LN_2, PI};
 
 /// `μo` nodes of the table.
 pub const MU: [f32; 9] = [0.005, 0.05, 0.1, 0.2, 0.35, 0.5, 0.7, 0.85, 1.0];
 /// Optical thickness nodes.
 pub const THICKNESS: [f32; 8] = [0.1, 0.25, 0.5, 1.0, 2.0, 4.0, 8.0, 16.0];
+/// `ln` of the [`THICKNESS`] nodes (interpolation is linear in `ln T`).
+const LN_THICKNESS: [f32; 8] = [
+    -LN_10,
+    -2.0 * LN_2,
+    -LN_2,
+    0.0,
+    LN_2,
+    2.0 * LN_2,
+    3.0 * LN_2,
+    4.0 * LN_2,
+];
 /// SGGX roughness nodes.
 pub const ALPHA: [f32; 7] = [0.05, 0.1, 0.2, 0.35, 0.5, 0.75, 1.0];
 /// Tilt nodes: `|t_z|` (fibre) or `sin θ` of the normal (surface).
@@ -195,7 +206,13 @@ pub fn build_table(walks: usize, progress: impl Fn(usize) + Sync) -> Vec<f32> {
             for (m, &mu) in MU.iter().enumerate() {
                 let seed = (index(kind, a, c, t, m) / VALUES) as u64;
                 out.extend(build_cell(
-                    kind, ALPHA[a], TILT[c], THICKNESS[t], mu, walks, seed,
+                    kind,
+                    ALPHA[a],
+                    TILT[c],
+                    THICKNESS[t],
+                    mu,
+                    walks,
+                    seed,
                 ));
             }
             progress(done.fetch_add(1, Ordering::Relaxed) + 1);
@@ -316,7 +333,7 @@ impl TabulatedMs {
         let (it, wt, scale) = if total < THICKNESS[0] {
             (0, 0.0, (total / THICKNESS[0]).powi(2))
         } else {
-            let (k, w) = locate(&THICKNESS.map(f32::ln), total.ln());
+            let (k, w) = locate(&LN_THICKNESS, total.ln());
             (k, w, 1.0)
         };
         for kind in 0..KINDS {
@@ -332,11 +349,11 @@ impl TabulatedMs {
                         if w <= 0.0 {
                             continue;
                         }
-                        let base = index(kind, ia + da, ic + dc, it + dt, 0);
-                        for (m, em) in e.iter_mut().enumerate() {
-                            for (v, x) in em.iter_mut().enumerate() {
-                                *x += w * value(base + m * VALUES + v);
-                            }
+                        // the corner's μ × value block is contiguous in the file
+                        let base = HEADER + 4 * index(kind, ia + da, ic + dc, it + dt, 0);
+                        let block = &BYTES[base..base + 4 * MU.len() * VALUES];
+                        for (x, b) in e.as_flattened_mut().iter_mut().zip(block.chunks_exact(4)) {
+                            *x += w * f32::from_le_bytes([b[0], b[1], b[2], b[3]]);
                         }
                     }
                 }
@@ -447,6 +464,13 @@ mod tests {
         }
     }
 
+    #[test]
+    fn log_thickness_nodes() {
+        for (l, t) in LN_THICKNESS.iter().zip(THICKNESS) {
+            assert!((l - t.ln()).abs() < 1e-6);
+        }
+    }
+
     /// White cells conserve energy: `τ + E₁ + Σ R + Σ T = 1` up to the walks
     /// lost to the bounce cap, with `τ` of the equivalent layer averaged over
     /// the azimuth, computed here independently of the walk.
@@ -467,7 +491,8 @@ mod tests {
                                 })
                                 .sum::<f32>()
                                 / 256.0;
-                            let sum: f32 = (0..VALUES).map(|v| committed(kind, a, c, t, m, v)).sum();
+                            let sum: f32 =
+                                (0..VALUES).map(|v| committed(kind, a, c, t, m, v)).sum();
                             let dev = tau + sum - 1.0;
                             worst = worst.max(dev.abs());
                             // binomial noise of τ over the walks: σ ≤ 0.004
