@@ -120,26 +120,38 @@ impl MsModel {
     /// Density of [`MsModel::sample_cosine`].
     #[inline]
     pub fn cosine_pdf(&self, wo: Vec3, wi: Vec3) -> f32 {
-        let p = self.reflect_prob();
-        let side = if wo.z * wi.z > 0.0 { p } else { 1.0 - p };
-        side * wi.z.abs() * FRAC_1_PI
+        two_sided_cosine_pdf(self.reflect_prob(), wo, wi)
     }
 
     /// Cosine lobe on the reflection side with probability `w_R`, else transmission.
     #[inline]
     pub fn sample_cosine(&self, wo: Vec3, u: Vec2) -> Vec3 {
-        let p = self.reflect_prob();
-        let reflect = u.x < p;
-        let ux = if reflect {
-            u.x / p
-        } else {
-            (u.x - p) / (1.0 - p)
-        };
-        let mut wi =
-            crate::math::warp::square_to_cosine_hemisphere(Vec2::new(ux.min(0.999_999_9), u.y));
-        if (wo.z > 0.0) != reflect {
-            wi.z = -wi.z;
-        }
-        wi
+        sample_two_sided_cosine(self.reflect_prob(), wo, u)
     }
+}
+
+/// Density of [`sample_two_sided_cosine`]: `p |μi| / π` on the side of `wo`
+/// (reflection), `(1 − p) |μi| / π` on the other (transmission).
+#[inline]
+pub fn two_sided_cosine_pdf(p: f32, wo: Vec3, wi: Vec3) -> f32 {
+    let side = if wo.z * wi.z > 0.0 { p } else { 1.0 - p };
+    side * wi.z.abs() * FRAC_1_PI
+}
+
+/// A cosine lobe on the reflection side (the side of `wo`) with probability
+/// `p`, else on the transmission side; `u.x` picks the side and is reused.
+#[inline]
+pub fn sample_two_sided_cosine(p: f32, wo: Vec3, u: Vec2) -> Vec3 {
+    let reflect = u.x < p;
+    let ux = if reflect {
+        u.x / p
+    } else {
+        (u.x - p) / (1.0 - p)
+    };
+    let mut wi =
+        crate::math::warp::square_to_cosine_hemisphere(Vec2::new(ux.min(0.999_999_9), u.y));
+    if (wo.z > 0.0) != reflect {
+        wi.z = -wi.z;
+    }
+    wi
 }

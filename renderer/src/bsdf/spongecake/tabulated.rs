@@ -63,7 +63,7 @@ use super::layer::{Flakes, Layer, GRAZING};
 use super::walk;
 use crate::math::{luminance, Pcg32, Rgb};
 use glam::{Vec2, Vec3};
-use std::f32::consts::{FRAC_1_PI, LN_10, LN_2, PI};
+use std::f32::consts::{LN_10, LN_2, PI};
 
 /// `μo` nodes of the table.
 pub const MU: [f32; 9] = [0.005, 0.05, 0.1, 0.2, 0.35, 0.5, 0.7, 0.85, 1.0];
@@ -413,25 +413,13 @@ impl TabulatedMs {
     /// Density of [`TabulatedMs::sample_cosine`] with reflection share `p`.
     #[inline]
     pub fn cosine_pdf(p: f32, wo: Vec3, wi: Vec3) -> f32 {
-        let side = if wo.z * wi.z > 0.0 { p } else { 1.0 - p };
-        side * wi.z.abs() * FRAC_1_PI
+        super::lobe::two_sided_cosine_pdf(p, wo, wi)
     }
 
     /// Cosine lobe on the reflection side with probability `p`, else transmission.
     #[inline]
     pub fn sample_cosine(p: f32, wo: Vec3, u: Vec2) -> Vec3 {
-        let reflect = u.x < p;
-        let ux = if reflect {
-            u.x / p
-        } else {
-            (u.x - p) / (1.0 - p)
-        };
-        let mut wi =
-            crate::math::warp::square_to_cosine_hemisphere(Vec2::new(ux.min(0.999_999_9), u.y));
-        if (wo.z > 0.0) != reflect {
-            wi.z = -wi.z;
-        }
-        wi
+        super::lobe::sample_two_sided_cosine(p, wo, u)
     }
 }
 
