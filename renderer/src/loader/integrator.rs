@@ -22,9 +22,13 @@ const PLUGINS: &[(&str, Constructor)] = &[
     }),
     ("moment", crate::integrator::moment::from_props),
     ("aov", crate::integrator::aov::from_props),
-    ("volpath", |_, p| Ok(Integrator::VolPath(VolPath::from_props(p)?))),
+    ("volpath", |_, p| {
+        Ok(Integrator::VolPath(VolPath::from_props(p)?))
+    }),
     // volpathmis converges to the same image (both are unbiased): crate::integrator::volpath.
-    ("volpathmis", |_, p| Ok(Integrator::VolPath(VolPath::from_props(p)?))),
+    ("volpathmis", |_, p| {
+        Ok(Integrator::VolPath(VolPath::from_props(p)?))
+    }),
 ];
 
 /// Parameters of Mitsuba's integrators that are accepted and ignored (with a warning).
