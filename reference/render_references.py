@@ -110,6 +110,7 @@ SCENES = {
     "polarizer":        (32, 2048, {}, "polarizer (theta, transmittance), retarder (delta, coloured transmittance) and circular in an RGB variant: pass-throughs of weight 0.5 T, T, 0.5 T in front of diffuse spheres, area light and constant environment"),
     # curves (issue 16)
     "cylinder":         (32, 2048, {}, "cylinder: open tube by p0/p1/radius and by to_world (rotate, uniform scale), checkerboard uv (to_uv), twosided inner wall, flip_normals one-sided, a thin cylinder area emitter"),
+    "linearcurve":      (32, 2048, {}, "linearcurve: a curve file of tapered helices, a zigzag with sharp joints, a tapered two-point cone; to_world scales positions, not radii; checkerboard uv over all segments"),
 }
 
 # Scenes whose Mitsuba side is a different file in the scene's folder (ours uses
