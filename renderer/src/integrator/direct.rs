@@ -24,7 +24,7 @@
 
 use super::{
     environment_direction_sample, hit_direction_sample, mis_weight, shadow_crossings,
-    skip_area_emitters,
+    skip_area_emitters, surface_bsdf,
 };
 use crate::bsdf::BsdfFlags;
 use crate::emitter::Light;
@@ -114,13 +114,7 @@ impl Direct {
                 result += em.eval_surface(&si, wo);
             }
         }
-        let material = &scene.materials[scene.shape_info[si.shape as usize].material as usize];
-        let seed = if material.stochastic() {
-            sampler.next_seed()
-        } else {
-            0
-        };
-        let bsdf = material.bsdf_seeded(&si, wo, seed);
+        let bsdf = surface_bsdf(scene, &si, wo, sampler);
         if bsdf.flags().has(BsdfFlags::SMOOTH) {
             for _ in 0..self.emitter_samples {
                 if let Some((ds, em_weight)) =

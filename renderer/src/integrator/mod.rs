@@ -40,6 +40,25 @@ impl Integrator {
     }
 }
 
+/// The BSDF at a surface hit, seen from `wo`: the hit shape's material built
+/// there, drawing a per-sample seed from `sampler` only for materials whose
+/// `eval` is stochastic (the `walk` of SpongeCake), so the sample streams of
+/// other scenes stay as they are.
+pub fn surface_bsdf(
+    scene: &Scene,
+    si: &SurfaceInteraction,
+    wo: glam::Vec3,
+    sampler: &mut impl Sampler,
+) -> crate::bsdf::ShadingBsdf {
+    let material = &scene.materials[scene.shape_info[si.shape as usize].material as usize];
+    let seed = if material.stochastic() {
+        sampler.next_seed()
+    } else {
+        0
+    };
+    material.bsdf_seeded(si, wo, seed)
+}
+
 /// Power heuristic with β = 2 (Veach 1997, eq. 9.13), 0 when not finite.
 #[inline]
 pub fn mis_weight(pdf_a: f32, pdf_b: f32) -> f32 {

@@ -38,7 +38,7 @@
 
 use super::{
     depths, environment_direction_sample, hit_direction_sample, mis_weight, shadow_crossings,
-    skip_area_emitters,
+    skip_area_emitters, surface_bsdf,
 };
 use crate::bsdf::null_transmission::is_straight_through;
 use crate::bsdf::BsdfFlags;
@@ -140,13 +140,7 @@ impl Path {
                 break;
             }
             let wo = -ray.d;
-            let material = &scene.materials[scene.shape_info[si.shape as usize].material as usize];
-            let seed = if material.stochastic() {
-                sampler.next_seed()
-            } else {
-                0
-            };
-            let bsdf = material.bsdf_seeded(&si, wo, seed);
+            let bsdf = surface_bsdf(scene, &si, wo, sampler);
             // Emitter sampling, through at most as many surfaces as depth is left.
             let reach = self
                 .shadow_crossings

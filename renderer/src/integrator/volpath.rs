@@ -61,7 +61,7 @@
 //! <integrator type="volpath"><integer name="max_depth" value="32"/></integrator>
 //! ```
 
-use super::{depths, environment_direction_sample, hit_direction_sample, mis_weight};
+use super::{depths, environment_direction_sample, hit_direction_sample, mis_weight, surface_bsdf};
 use crate::bsdf::null_transmission::is_straight_through;
 use crate::bsdf::BsdfFlags;
 use crate::emitter::{DirectionSample, Light};
@@ -243,13 +243,7 @@ impl VolPath {
                 }
             }
             let wo = -ray.d;
-            let material = &scene.materials[scene.shape_info[si.shape as usize].material as usize];
-            let seed = if material.stochastic() {
-                sampler.next_seed()
-            } else {
-                0
-            };
-            let bsdf = material.bsdf_seeded(&si, wo, seed);
+            let bsdf = surface_bsdf(scene, &si, wo, sampler);
             // Emitter sampling.
             if depth + 1 < self.max_depth && bsdf.flags().has(BsdfFlags::SMOOTH) {
                 if let Some((ds, weight)) = scene.sample_emitter(si.p, sampler.next_2d()) {
