@@ -111,6 +111,7 @@ SCENES = {
     # curves (issue 16)
     "cylinder":         (32, 2048, {}, "cylinder: open tube by p0/p1/radius and by to_world (rotate, uniform scale), checkerboard uv (to_uv), twosided inner wall, flip_normals one-sided, a thin cylinder area emitter"),
     "linearcurve":      (32, 2048, {}, "linearcurve: a curve file of tapered helices, a zigzag with sharp joints, a tapered two-point cone; to_world scales positions, not radii; checkerboard uv over all segments"),
+    "bsplinecurve":     (32, 2048, {}, "bsplinecurve: a curve file of tapered helical strands, a four-point curve of bulging radius, a straight tube from collinear points, an arch of radius 0 at its ends (no caps); to_world scales positions, not radii; checkerboard uv over all segments"),
 }
 
 # Scenes whose Mitsuba side is a different file in the scene's folder (ours uses

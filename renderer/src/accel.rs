@@ -291,6 +291,9 @@ impl Accel {
                 Shape::LinearCurve(c) => {
                     c.intersect(rec.prim as usize, ray).unwrap_or(f32::INFINITY)
                 }
+                Shape::BSplineCurve(c) => {
+                    c.intersect(rec.prim as usize, ray).unwrap_or(f32::INFINITY)
+                }
                 Shape::Mesh(_) => f32::INFINITY,
             },
         }

@@ -160,6 +160,7 @@ pub fn sample_direction(shape: &Shape, ref_p: Vec3, u: Vec2) -> Option<(Directio
         }
         Shape::Cylinder(c) => c.sample_position_uv(u),
         Shape::LinearCurve(c) => (c.sample_position(u), Vec2::ZERO),
+        Shape::BSplineCurve(c) => (c.sample_position(u), Vec2::ZERO),
     };
     let ds = from_position(ref_p, ps.p, ps.n, ps.pdf)?;
     Some((ds, uv))

@@ -4,6 +4,7 @@
 //! optional per-vertex normals and UVs; spheres, disks and cylinders are analytic, as in
 //! Mitsuba 3 (`docs/mitsuba-scene-format.md` section 6).
 
+pub mod bsplinecurve;
 pub mod cylinder;
 pub mod disk;
 pub mod interaction;

@@ -2,8 +2,8 @@
 //! uniform-by-area position sampling (what area emitters need).
 
 use super::{
-    cylinder::Cylinder, disk::Disk, interaction::SurfaceInteraction, linearcurve::LinearCurve,
-    mesh::TriangleMesh, ray::Ray, sphere::Sphere,
+    bsplinecurve::BSplineCurve, cylinder::Cylinder, disk::Disk, interaction::SurfaceInteraction,
+    linearcurve::LinearCurve, mesh::TriangleMesh, ray::Ray, sphere::Sphere,
 };
 use glam::{Vec2, Vec3};
 
@@ -20,6 +20,8 @@ pub enum Shape {
     Cylinder(Cylinder),
     /// Round linear curves (one BVH primitive per segment).
     LinearCurve(LinearCurve),
+    /// Round B-spline curves (one BVH primitive per tessellated piece).
+    BSplineCurve(BSplineCurve),
 }
 
 /// A point sampled on a shape's surface.
@@ -40,6 +42,7 @@ impl Shape {
         match self {
             Shape::Mesh(m) => m.indices.len(),
             Shape::LinearCurve(c) => c.segment_count(),
+            Shape::BSplineCurve(c) => c.piece_count_total(),
             _ => 1,
         }
     }
@@ -52,6 +55,7 @@ impl Shape {
             Shape::Disk(d) => d.bounds(),
             Shape::Cylinder(c) => c.bounds(),
             Shape::LinearCurve(c) => c.bounds(prim),
+            Shape::BSplineCurve(c) => c.bounds(prim),
         }
     }
 
@@ -63,6 +67,7 @@ impl Shape {
             Shape::Disk(d) => d.surface_area(),
             Shape::Cylinder(c) => c.surface_area(),
             Shape::LinearCurve(c) => c.surface_area(),
+            Shape::BSplineCurve(c) => c.surface_area(),
         }
     }
 
@@ -81,6 +86,7 @@ impl Shape {
             Shape::Disk(d) => d.interaction(ray, t, shape),
             Shape::Cylinder(c) => c.interaction(ray, t, shape),
             Shape::LinearCurve(c) => c.interaction(ray, t, prim, shape),
+            Shape::BSplineCurve(c) => c.interaction(ray, t, prim, shape),
         }
     }
 
@@ -92,6 +98,7 @@ impl Shape {
             Shape::Disk(d) => d.sample_position(u),
             Shape::Cylinder(c) => c.sample_position(u),
             Shape::LinearCurve(c) => c.sample_position(u),
+            Shape::BSplineCurve(c) => c.sample_position(u),
         }
     }
 }

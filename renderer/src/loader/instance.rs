@@ -169,6 +169,17 @@ pub(crate) fn build(b: &mut Builder, node: &Node) -> Result<(), SceneError> {
                 }
                 c.transformed(to_world).map(Shape::LinearCurve)
             }
+            Shape::BSplineCurve(c) => {
+                if !sphere::is_similarity(to_world) {
+                    return Err(SceneError::invalid(
+                        to_world_loc.clone(),
+                        "the instanced group holds curves, and this to_world is not a \
+                         rotation, uniform scale and translation: not supported (an \
+                         instance scales the curves' radii with the whole geometry)",
+                    ));
+                }
+                c.transformed(to_world).map(Shape::BSplineCurve)
+            }
         };
         let moved = moved.ok_or_else(|| {
             SceneError::invalid(

@@ -1,7 +1,7 @@
 //! `<shape>`: the family table. Every shape reads its own parameters
 //! (`from_props` in its file: [`crate::meshio`] for `obj`, `ply`, `serialized` and `gltf`
 //! (ours; Mitsuba 3 has no glTF shape), [`crate::geometry`] for
-//! `rectangle`, `cube`, `disk`, `sphere`, `cylinder` and `linearcurve`); the family reads what they
+//! `rectangle`, `cube`, `disk`, `sphere`, `cylinder`, `linearcurve` and `bsplinecurve`); the family reads what they
 //! share: `to_world`, `flip_normals`, an optional nested `<bsdf>`
 //! (default: diffuse 0.5, or black when the shape emits) and
 //! `<emitter type="area">`, and the `interior` and `exterior`
@@ -12,7 +12,7 @@ use super::{emitter, lookup, Builder};
 use crate::bsdf::{DiffuseMaterial, Material};
 use crate::error::SceneError;
 use crate::geometry::{
-    cylinder::Cylinder, disk::Disk, linearcurve, primitives, sphere::Sphere, Shape,
+    bsplinecurve, cylinder::Cylinder, disk::Disk, linearcurve, primitives, sphere::Sphere, Shape,
 };
 use crate::meshio;
 use crate::scene::ShapeInfo;
@@ -42,6 +42,9 @@ const PLUGINS: &[(&str, Constructor)] = &[
     }),
     ("linearcurve", |p, m, f| {
         Ok(Shape::LinearCurve(linearcurve::from_props(p, m, f)?))
+    }),
+    ("bsplinecurve", |p, m, f| {
+        Ok(Shape::BSplineCurve(bsplinecurve::from_props(p, m, f)?))
     }),
 ];
 
@@ -117,7 +120,7 @@ pub(crate) fn build_one(b: &mut Builder, node: &Node) -> Result<(Shape, ShapeInf
             "a shape has at most one <emitter>",
         ));
     }
-    if let (Shape::LinearCurve(_), Some(e)) = (&shape, emitters.first()) {
+    if let (Shape::LinearCurve(_) | Shape::BSplineCurve(_), Some(e)) = (&shape, emitters.first()) {
         return Err(SceneError::invalid(
             e.loc.clone(),
             format!(
