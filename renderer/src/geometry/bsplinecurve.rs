@@ -636,6 +636,22 @@ mod tests {
         );
     }
 
+    /// An instance's similarity scales the radii with the geometry: the
+    /// straight tube x = 1..3, r = 0.1 scaled by 2 and moved by +y is
+    /// x = 2..6, y = 1, r = 0.2 (hit from +z at x = 4: t = 5 − 0.2).
+    #[test]
+    fn instance_transform_scales_radii() {
+        let c = curve("0 0 0 0.1\n1 0 0 0.1\n2 0 0 0.1\n3 0 0 0.1\n4 0 0 0.1\n");
+        let m = Mat4::from_translation(Vec3::Y) * Mat4::from_scale(Vec3::splat(2.0));
+        let moved = c.transformed(m).unwrap();
+        let ray = Ray::new(Vec3::new(4.0, 1.0, 5.0), -Vec3::Z);
+        let (t, prim) = closest(&moved, &ray).unwrap();
+        assert!((t - 4.8).abs() < 1e-4, "{t}");
+        let si = moved.interaction(&ray, t, prim, 0);
+        assert!((si.uv.y - 0.5).abs() < 1e-4, "{}", si.uv);
+        assert!(closest(&moved, &Ray::new(Vec3::new(7.0, 1.0, 5.0), -Vec3::Z)).is_none());
+    }
+
     #[test]
     fn loader_and_hostile_files() {
         use crate::geometry::Shape;
