@@ -16,7 +16,7 @@
 //! <bsdf type="circular"><boolean name="left_handed" value="true"/></bsdf>
 //! ```
 
-use super::polarizer::Attenuator;
+use super::null::Attenuator;
 use super::{AnyBsdf, BsdfFlags, BsdfPlugin};
 use crate::error::SceneError;
 use crate::geometry::SurfaceInteraction;

@@ -63,10 +63,40 @@ impl Bsdf for Null {
     }
 
     #[inline]
+    fn sample(&self, wo: Vec3, u_lobe: f32, u: Vec2) -> Option<BsdfSample> {
+        Attenuator { factor: Rgb::ONE }.sample(wo, u_lobe, u)
+    }
+}
+
+/// A pass-through that scales the light by `factor` (a [`BsdfFlags::NULL`]
+/// lobe): [`Null`] with `factor = 1`, and the unpolarized `polarizer`,
+/// `retarder` and `circular`.
+#[derive(Clone, Copy, Debug)]
+pub struct Attenuator {
+    /// The weight of the straight-through sample (and the null transmission).
+    pub factor: Rgb,
+}
+
+impl Bsdf for Attenuator {
+    fn flags(&self) -> BsdfFlags {
+        BsdfFlags::NULL
+    }
+
+    #[inline]
+    fn eval(&self, _wo: Vec3, _wi: Vec3) -> Rgb {
+        Rgb::ZERO
+    }
+
+    #[inline]
+    fn pdf(&self, _wo: Vec3, _wi: Vec3) -> f32 {
+        0.0
+    }
+
+    #[inline]
     fn sample(&self, wo: Vec3, _u_lobe: f32, _u: Vec2) -> Option<BsdfSample> {
         Some(BsdfSample {
             wi: -wo,
-            weight: Rgb::ONE,
+            weight: self.factor,
             pdf: 1.0,
             lobe: BsdfFlags::NULL,
             eta: 1.0,

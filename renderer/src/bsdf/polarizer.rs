@@ -25,14 +25,14 @@
 //! </shape>
 //! ```
 
-use super::{AnyBsdf, Bsdf, BsdfFlags, BsdfPlugin, BsdfSample};
+use super::null::Attenuator;
+use super::{AnyBsdf, BsdfFlags, BsdfPlugin};
 use crate::error::SceneError;
 use crate::geometry::SurfaceInteraction;
 use crate::loader::{color_param, float_param, Builder};
 use crate::math::Rgb;
 use crate::texture::Texture;
 use crate::xml::Props;
-use glam::{Vec2, Vec3};
 
 /// The scene-lifetime `polarizer`.
 #[derive(Clone, Debug)]
@@ -62,40 +62,6 @@ impl BsdfPlugin for PolarizerMaterial {
 
     fn lobes(&self) -> BsdfFlags {
         BsdfFlags::NULL
-    }
-}
-
-/// A pass-through that scales the light by `factor` (a [`BsdfFlags::NULL`] lobe).
-#[derive(Clone, Copy, Debug)]
-pub struct Attenuator {
-    /// The weight of the straight-through sample (and the null transmission).
-    pub factor: Rgb,
-}
-
-impl Bsdf for Attenuator {
-    fn flags(&self) -> BsdfFlags {
-        BsdfFlags::NULL
-    }
-
-    #[inline]
-    fn eval(&self, _wo: Vec3, _wi: Vec3) -> Rgb {
-        Rgb::ZERO
-    }
-
-    #[inline]
-    fn pdf(&self, _wo: Vec3, _wi: Vec3) -> f32 {
-        0.0
-    }
-
-    #[inline]
-    fn sample(&self, wo: Vec3, _u_lobe: f32, _u: Vec2) -> Option<BsdfSample> {
-        Some(BsdfSample {
-            wi: -wo,
-            weight: self.factor,
-            pdf: 1.0,
-            lobe: BsdfFlags::NULL,
-            eta: 1.0,
-        })
     }
 }
 

@@ -16,7 +16,7 @@
 //! <bsdf type="retarder"><float name="delta" value="90"/></bsdf>
 //! ```
 
-use super::polarizer::Attenuator;
+use super::null::Attenuator;
 use super::{AnyBsdf, BsdfFlags, BsdfPlugin};
 use crate::error::SceneError;
 use crate::geometry::SurfaceInteraction;

@@ -60,7 +60,9 @@
 //! </shape>
 //! ```
 
-use super::linearcurve::{non_finite, read_curve_file, round_cone_hit, CurveFile};
+use super::linearcurve::{
+    curve_azimuth, curve_frame, non_finite, read_curve_file, round_cone_hit, CurveFile,
+};
 use super::{interaction::SurfaceInteraction, ray::Ray, shape::PositionSample};
 use crate::error::SceneError;
 use crate::math::Frame;
@@ -344,12 +346,8 @@ impl BSplineCurve {
             .try_normalize()
             .or_else(|| rad_vec.try_normalize())
             .unwrap_or_else(|| Frame::from_normal(tangent).s);
-        let (v_rot, v_rad) = local_frame(tangent);
-        let rho = rad_vec.normalize_or(n);
-        let mut u = v_rot.dot(rho).atan2(v_rad.dot(rho));
-        if u < 0.0 {
-            u += 2.0 * PI;
-        }
+        let (v_rot, v_rad) = curve_frame(tangent);
+        let u = curve_azimuth(v_rot, v_rad, rad_vec.normalize_or(n));
         let count = self.spans.len() as f32;
         let uv = Vec2::new(u / (2.0 * PI), (v + span as f32) / count);
         let rad = u.cos() * v_rad + u.sin() * v_rot;
@@ -406,17 +404,6 @@ impl BSplineCurve {
             pdf: 0.0,
         }
     }
-}
-
-/// Mitsuba's consistent frame around the unit tangent `t`: `(v_rot, v_rad)`.
-fn local_frame(t: Vec3) -> (Vec3, Vec3) {
-    let guide = Vec3::Z;
-    let v_rot = if t.dot(guide).abs() == 1.0 {
-        Vec3::Y
-    } else {
-        (guide - t * t.dot(guide)).normalize()
-    };
-    (v_rot, v_rot.cross(t))
 }
 
 #[cfg(test)]

@@ -339,17 +339,8 @@ impl LinearCurve {
         let n = (p - c)
             .try_normalize()
             .unwrap_or_else(|| Frame::from_normal(axis).s);
-        let guide = Vec3::Z;
-        let v_rot = if axis.dot(guide).abs() == 1.0 {
-            Vec3::Y
-        } else {
-            (guide - axis * axis.dot(guide)).normalize()
-        };
-        let v_rad = v_rot.cross(axis);
-        let mut u = v_rot.dot(n).atan2(v_rad.dot(n));
-        if u < 0.0 {
-            u += 2.0 * PI;
-        }
+        let (v_rot, v_rad) = curve_frame(axis);
+        let u = curve_azimuth(v_rot, v_rad, n);
         let count = self.segments.len() as f32;
         let uv = Vec2::new(u / (2.0 * PI), (s + prim as f32) / count);
         let dp_du = 2.0 * PI * axis.cross(p - c);
@@ -377,6 +368,30 @@ impl LinearCurve {
             n: Vec3::Z,
             pdf: 0.0,
         }
+    }
+}
+
+/// Mitsuba's frame around a curve's unit tangent `t` (linear and B-spline
+/// curves alike): `v_rot` = `+z` made orthogonal to `t` (`+y` when `t = ±z`),
+/// `v_rad = v_rot × t`.
+pub(crate) fn curve_frame(t: Vec3) -> (Vec3, Vec3) {
+    let guide = Vec3::Z;
+    let v_rot = if t.dot(guide).abs() == 1.0 {
+        Vec3::Y
+    } else {
+        (guide - t * t.dot(guide)).normalize()
+    };
+    (v_rot, v_rot.cross(t))
+}
+
+/// The azimuth `u = atan2(v_rot·ρ, v_rad·ρ) ∈ [0, 2π)` of the radial
+/// direction `ρ` in the frame of [`curve_frame`].
+pub(crate) fn curve_azimuth(v_rot: Vec3, v_rad: Vec3, rho: Vec3) -> f32 {
+    let u = v_rot.dot(rho).atan2(v_rad.dot(rho));
+    if u < 0.0 {
+        u + 2.0 * PI
+    } else {
+        u
     }
 }
 
