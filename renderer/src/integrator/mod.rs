@@ -40,6 +40,31 @@ impl Integrator {
     }
 }
 
+/// Russian roulette (Mitsuba's `path` and `volpath`): a path whose
+/// throughput is zero or not a number ends; where `active`, it survives with
+/// probability `q = min(max(throughput) · η², 0.95)` and is divided by `q`.
+/// Returns whether the path goes on.
+#[inline]
+pub fn russian_roulette(
+    throughput: &mut Rgb,
+    eta: f32,
+    active: bool,
+    sampler: &mut impl Sampler,
+) -> bool {
+    let tmax = throughput.max_element();
+    if !(tmax > 0.0) {
+        return false;
+    }
+    if active {
+        let q = (tmax * eta * eta).min(0.95);
+        if sampler.next_1d() >= q {
+            return false;
+        }
+        *throughput /= q;
+    }
+    true
+}
+
 /// The BSDF at a surface hit, seen from `wo`: the hit shape's material built
 /// there, drawing a per-sample seed from `sampler` only for materials whose
 /// `eval` is stochastic (the `walk` of SpongeCake), so the sample streams of

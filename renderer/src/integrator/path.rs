@@ -37,8 +37,8 @@
 //! ```
 
 use super::{
-    depths, environment_direction_sample, hit_direction_sample, mis_weight, shadow_crossings,
-    skip_area_emitters, surface_bsdf,
+    depths, environment_direction_sample, hit_direction_sample, mis_weight, russian_roulette,
+    shadow_crossings, skip_area_emitters, surface_bsdf,
 };
 use crate::bsdf::null_transmission::is_straight_through;
 use crate::bsdf::BsdfFlags;
@@ -177,17 +177,8 @@ impl Path {
             }
             ray = si.spawn_ray(bs.wi);
             depth += 1;
-            // Russian roulette.
-            let tmax = throughput.max_element();
-            if !(tmax > 0.0) {
+            if !russian_roulette(&mut throughput, eta, depth >= self.rr_depth, sampler) {
                 break;
-            }
-            if depth >= self.rr_depth {
-                let q = (tmax * eta * eta).min(0.95);
-                if sampler.next_1d() >= q {
-                    break;
-                }
-                throughput /= q;
             }
             hit = scene.intersect(&ray);
         }

@@ -61,7 +61,10 @@
 //! <integrator type="volpath"><integer name="max_depth" value="32"/></integrator>
 //! ```
 
-use super::{depths, environment_direction_sample, hit_direction_sample, mis_weight, surface_bsdf};
+use super::{
+    depths, environment_direction_sample, hit_direction_sample, mis_weight, russian_roulette,
+    surface_bsdf,
+};
 use crate::bsdf::null_transmission::is_straight_through;
 use crate::bsdf::BsdfFlags;
 use crate::emitter::{DirectionSample, Light};
@@ -193,7 +196,7 @@ impl VolPath {
                 };
                 crossings = 0;
                 ray = Ray::new(p, ps.wi);
-                if !self.roulette(&mut throughput, eta, depth, sampler) {
+                if !russian_roulette(&mut throughput, eta, depth > self.rr_depth, sampler) {
                     break;
                 }
                 continue;
@@ -286,7 +289,7 @@ impl VolPath {
             }
             medium = scene.target_medium(&si, bs.wi, medium);
             ray = si.spawn_ray(bs.wi);
-            if !self.roulette(&mut throughput, eta, depth, sampler) {
+            if !russian_roulette(&mut throughput, eta, depth > self.rr_depth, sampler) {
                 break;
             }
         }
@@ -295,31 +298,6 @@ impl VolPath {
         } else {
             Rgb::ZERO
         }
-    }
-
-    /// Russian roulette after more than `rr_depth` events (Mitsuba's
-    /// `volpath`: survival `min(max(throughput)·η², 0.95)`); false when the
-    /// path ends.
-    #[inline]
-    fn roulette(
-        &self,
-        throughput: &mut Rgb,
-        eta: f32,
-        depth: u32,
-        sampler: &mut impl Sampler,
-    ) -> bool {
-        let tmax = throughput.max_element();
-        if !(tmax > 0.0) {
-            return false;
-        }
-        if depth > self.rr_depth {
-            let q = (tmax * eta * eta).min(0.95);
-            if sampler.next_1d() >= q {
-                return false;
-            }
-            *throughput /= q;
-        }
-        true
     }
 }
 
