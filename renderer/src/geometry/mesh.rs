@@ -147,17 +147,7 @@ impl TriangleMesh {
             if let Some(v) = t.iter().position(|t| !t.is_finite()) {
                 return Err(MeshProblem::NonFinite { vertex: v });
             }
-            let sign = if glam::Mat3::from_mat4(to_world).determinant() < 0.0 {
-                -1.0
-            } else {
-                1.0
-            };
-            for t in t.iter_mut() {
-                *t = to_world
-                    .transform_vector3(t.truncate())
-                    .normalize_or_zero()
-                    .extend(t.w * sign);
-            }
+            transform_tangents(t, to_world);
         }
         let normal_matrix = to_world.inverse().transpose();
         for (i, p) in self.positions.iter_mut().enumerate() {
@@ -203,17 +193,7 @@ impl TriangleMesh {
             transform_normals(normals, m.inverse().transpose());
         }
         if let Some(t) = &mut out.tangents {
-            let sign = if glam::Mat3::from_mat4(m).determinant() < 0.0 {
-                -1.0
-            } else {
-                1.0
-            };
-            for t in t.iter_mut() {
-                *t = m
-                    .transform_vector3(t.truncate())
-                    .normalize_or_zero()
-                    .extend(t.w * sign);
-            }
+            transform_tangents(t, m);
         }
         out.rebuild_area_distribution();
         Some(out)
@@ -446,6 +426,22 @@ impl TriangleMesh {
 
 /// Vertex normals moved by `normal_matrix` (the inverse transpose of the
 /// point transform), renormalised.
+/// Tangents `(t, w)` under `m`: `t` transformed and normalised, the
+/// handedness `w` flipped where `m` mirrors (negative determinant).
+fn transform_tangents(tangents: &mut [glam::Vec4], m: Mat4) {
+    let sign = if glam::Mat3::from_mat4(m).determinant() < 0.0 {
+        -1.0
+    } else {
+        1.0
+    };
+    for t in tangents.iter_mut() {
+        *t = m
+            .transform_vector3(t.truncate())
+            .normalize_or_zero()
+            .extend(t.w * sign);
+    }
+}
+
 fn transform_normals(normals: &mut [Vec3], normal_matrix: Mat4) {
     for n in normals.iter_mut() {
         *n = normal_matrix.transform_vector3(*n).normalize_or_zero();

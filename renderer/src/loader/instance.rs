@@ -44,7 +44,7 @@ use super::{shape, shapegroup, Builder};
 use crate::error::SceneError;
 use crate::geometry::{cylinder::Cylinder, disk::Disk, sphere, sphere::Sphere, Shape};
 use crate::scene::ShapeInfo;
-use crate::xml::{Node, Props};
+use crate::xml::{Location, Node, Props};
 use glam::{Mat3, Vec3};
 
 /// Checks, before any copy is made, that the copies all the instances
@@ -159,25 +159,11 @@ pub(crate) fn build(b: &mut Builder, node: &Node) -> Result<(), SceneError> {
                 Cylinder::from_matrix(to_world * c.to_world, c.flip_normals).map(Shape::Cylinder)
             }
             Shape::LinearCurve(c) => {
-                if !sphere::is_similarity(to_world) {
-                    return Err(SceneError::invalid(
-                        to_world_loc.clone(),
-                        "the instanced group holds curves, and this to_world is not a \
-                         rotation, uniform scale and translation: not supported (an \
-                         instance scales the curves' radii with the whole geometry)",
-                    ));
-                }
+                curve_similarity(to_world, &to_world_loc)?;
                 c.transformed(to_world).map(Shape::LinearCurve)
             }
             Shape::BSplineCurve(c) => {
-                if !sphere::is_similarity(to_world) {
-                    return Err(SceneError::invalid(
-                        to_world_loc.clone(),
-                        "the instanced group holds curves, and this to_world is not a \
-                         rotation, uniform scale and translation: not supported (an \
-                         instance scales the curves' radii with the whole geometry)",
-                    ));
-                }
+                curve_similarity(to_world, &to_world_loc)?;
                 c.transformed(to_world).map(Shape::BSplineCurve)
             }
         };
@@ -197,6 +183,21 @@ pub(crate) fn build(b: &mut Builder, node: &Node) -> Result<(), SceneError> {
         });
     }
     Ok(())
+}
+
+/// Curves copied by an instance keep round cross-sections only under a
+/// similarity (their radii scale with it): anything else is an error at the
+/// instance's `to_world`.
+fn curve_similarity(to_world: glam::Mat4, loc: &Location) -> Result<(), SceneError> {
+    if sphere::is_similarity(to_world) {
+        return Ok(());
+    }
+    Err(SceneError::invalid(
+        loc.clone(),
+        "the instanced group holds curves, and this to_world is not a \
+         rotation, uniform scale and translation: not supported (an \
+         instance scales the curves' radii with the whole geometry)",
+    ))
 }
 
 #[cfg(test)]
