@@ -176,7 +176,7 @@ fn main() {
     let mut fly = YarnParams {
         warp: sliding,
         weft: sliding,
-        ..base
+        ..base.clone()
     };
     fly.flyaway.density = 0.3;
     let variants = [
@@ -185,7 +185,7 @@ fn main() {
             YarnParams {
                 warp: cyl,
                 weft: cyl,
-                ..base
+                ..base.clone()
             },
         ),
         (
@@ -199,7 +199,7 @@ fn main() {
                     sliding: 0.5,
                     ..cyl
                 },
-                ..base
+                ..base.clone()
             },
         ),
         (
@@ -207,7 +207,7 @@ fn main() {
             YarnParams {
                 warp: helix,
                 weft: helix,
-                ..base
+                ..base.clone()
             },
         ),
         (
@@ -215,7 +215,7 @@ fn main() {
             YarnParams {
                 warp: sliding,
                 weft: sliding,
-                ..base
+                ..base.clone()
             },
         ),
         ("helix 3-ply + sliding + flyaway", fly),

@@ -43,4 +43,15 @@ pub enum WovenError {
         /// `"face"` or `"back"`.
         side: &'static str,
     },
+    /// A per-yarn list ([`YarnParams::yarn_u_max`](super::YarnParams::yarn_u_max))
+    /// does not repeat evenly across the draft repeat.
+    #[error("the per-yarn u_max list of the {system}s has {len} entries, which does not divide the draft's {yarns} {system}s (the list repeats across the repeat)")]
+    YarnListLength {
+        /// Warp or weft.
+        system: System,
+        /// Entries given.
+        len: usize,
+        /// Ends (warp) or picks (weft) of the draft repeat.
+        yarns: usize,
+    },
 }

@@ -291,6 +291,18 @@ impl WovenModel {
         } else {
             FloatTable::build
         };
+        for (system, list, yarns) in [
+            (System::Warp, &params.yarn_u_max[0], draft.width),
+            (System::Weft, &params.yarn_u_max[1], draft.height),
+        ] {
+            if !list.is_empty() && yarns % list.len() != 0 {
+                return Err(WovenError::YarnListLength {
+                    system,
+                    len: list.len(),
+                    yarns,
+                });
+            }
+        }
         let face_floats = build(draft, Side::Face)?;
         let back_floats = build(draft, Side::Back)?;
         let (e, p) = (draft.width as u32, draft.height as u32);
@@ -327,13 +339,15 @@ impl WovenModel {
                 System::Weft => &params.weft,
             };
             let len = fc.len as f32;
+            // the yarn's own spine inclination (per-yarn take-up)
+            let u_max = params.u_max_of(fc.system, fc.yarn);
             let arc = if fc.endless {
                 None
             } else {
-                cylinder::spine_radius(len, sp.u_max, sp.relative_width())
+                cylinder::spine_radius(len, u_max, sp.relative_width())
             };
             let (u_scale, r_spine, spine_end) = match arc {
-                Some(r) => (sp.u_max / (0.5 * len), r, r * sp.u_max.cos()),
+                Some(r) => (u_max / (0.5 * len), r, r * u_max.cos()),
                 None => (0.0, 0.0, 0.0),
             };
             CellLayer {
@@ -601,6 +615,8 @@ struct Located {
 
 #[cfg(test)]
 mod masking_tests;
+#[cfg(test)]
+mod take_up_tests;
 #[cfg(test)]
 mod tests;
 #[cfg(test)]

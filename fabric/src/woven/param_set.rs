@@ -34,6 +34,13 @@
 //! | `flyaway_width` | float | no | — | flyaway fibre width, cells |
 //! | `flyaway_theta_max` | degrees | no | — | maximum elevation of a flyaway fibre |
 //! | `orthogonalize_ply` | boolean | no | — | project the helix tilt out of the ply normal |
+//! | `warp_u_max_list`, `weft_u_max_list` | list of degrees | one per system | each in [0, 90) | `u_max` of each warp end (weft pick) of the repeat, in order, repeating ([`YARN_LISTS`]) |
+//!
+//! A list is written as numbers separated by spaces or commas
+//! (`"22 22 22 22 40 40 40 40"`); entry `i mod n` belongs to end (pick) `i`
+//! of the draft repeat, so `n` must divide the repeat's ends (picks), which
+//! the model checks ([`YarnParams::yarn_u_max`], with the take-up it sets).
+//! A listed yarn takes its entry instead of `u_max` / `warp_u_max`.
 //!
 //! The ranges not checked here are the model's ([`YarnParams::validate`]);
 //! its error names the parameter by its model path ([`Spec::model`], e.g.
@@ -348,6 +355,88 @@ pub const GLOBAL: &[Spec<GlobalKey>] = &[
     ),
 ];
 
+/// A per-yarn list of the set: one value per warp end or weft pick.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ListSpec {
+    /// The system whose yarns it lists (0 warp, 1 weft: the index into
+    /// [`YarnParams::yarn_u_max`]).
+    pub system: usize,
+    /// Its name in files.
+    pub name: &'static str,
+    /// The range of each entry, checked when it is read.
+    pub range: Range,
+    /// What it means.
+    pub meaning: &'static str,
+}
+
+const LIST_U_MAX: Range = Range {
+    min: 0.0,
+    max: 90.0,
+    open: false,
+    expected: "degrees in [0, 90)",
+};
+
+/// The per-yarn lists (the take-up of a run of ends or picks).
+pub const YARN_LISTS: &[ListSpec] = &[
+    ListSpec {
+        system: 0,
+        name: "warp_u_max_list",
+        range: LIST_U_MAX,
+        meaning: "u_max of each warp end of the repeat in order, degrees, repeating",
+    },
+    ListSpec {
+        system: 1,
+        name: "weft_u_max_list",
+        range: LIST_U_MAX,
+        meaning: "u_max of each weft pick of the repeat in order, degrees, repeating",
+    },
+];
+
+/// Why a list's text was refused: the 0-based entry (`None`: the list as a
+/// whole) and what was expected.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ListError {
+    /// The offending entry, counted from 0; `None` for an empty list.
+    pub entry: Option<usize>,
+    /// The entry's text.
+    pub text: String,
+    /// What was expected.
+    pub expected: String,
+}
+
+impl ListSpec {
+    /// Parses a list as written (numbers separated by spaces or commas),
+    /// each entry checked against [`Self::range`] (`[0, 90)` degrees: the
+    /// upper end is excluded, as the model's `u_max < π/2`).
+    pub fn parse(&self, text: &str) -> Result<Vec<f64>, ListError> {
+        let mut out = Vec::new();
+        for (i, t) in text
+            .split(|c: char| c == ',' || c.is_whitespace())
+            .filter(|t| !t.is_empty())
+            .enumerate()
+        {
+            let bad = |expected: &str| ListError {
+                entry: Some(i),
+                text: t.to_string(),
+                expected: expected.to_string(),
+            };
+            let v: f64 = t.parse().map_err(|_| bad("a number"))?;
+            if !(v.is_finite() && self.range.contains(v) && v < self.range.max) {
+                return Err(bad(self.range.expected));
+            }
+            out.push(v);
+        }
+        if out.is_empty() {
+            return Err(ListError {
+                entry: None,
+                text: text.to_string(),
+                expected: "at least one number (separated by spaces or commas)".into(),
+            });
+        }
+        Ok(out)
+    }
+}
+
 /// Which systems a value was given for.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Target {
@@ -378,6 +467,8 @@ impl Target {
 pub struct YarnSettings {
     system: Vec<(SystemKey, Target, f64)>,
     global: Vec<(GlobalKey, f64)>,
+    /// Per-yarn `u_max` lists in degrees (warp, weft), empty if not given.
+    lists: [Vec<f64>; 2],
 }
 
 impl YarnSettings {
@@ -391,6 +482,29 @@ impl YarnSettings {
     pub fn set_global(&mut self, key: GlobalKey, value: f64) {
         self.global.retain(|&(k, _)| k != key);
         self.global.push((key, value));
+    }
+
+    /// Sets the list of [`YARN_LISTS`] entry `list` (degrees as written).
+    pub fn set_list(&mut self, list: &ListSpec, values: Vec<f64>) {
+        self.lists[list.system] = values;
+    }
+
+    /// The list given for [`YARN_LISTS`] entry `list`, empty if none.
+    pub fn list(&self, list: &ListSpec) -> &[f64] {
+        &self.lists[list.system]
+    }
+
+    /// Every list given, as `(written name, text)` (for writers of scene files).
+    pub fn list_props(&self) -> Vec<(&'static str, String)> {
+        YARN_LISTS
+            .iter()
+            .filter(|l| !self.lists[l.system].is_empty())
+            .map(|l| {
+                let text: Vec<String> =
+                    self.lists[l.system].iter().map(|v| v.to_string()).collect();
+                (l.name, text.join(" "))
+            })
+            .collect()
     }
 
     /// The value given for `key` and `target` exactly.
@@ -433,7 +547,7 @@ impl YarnSettings {
     /// The model parameters: the given values laid over `base`. Ranges are
     /// checked by the reader ([`Spec::range`]) and by the model.
     pub fn apply(&self, base: &YarnParams) -> YarnParams {
-        let mut yp = *base;
+        let mut yp = base.clone();
         for (target, sys) in [(Target::Warp, &mut yp.warp), (Target::Weft, &mut yp.weft)] {
             *sys = self.apply_system(sys, target);
         }
@@ -454,6 +568,11 @@ impl YarnSettings {
         f.theta_max = degrees(g(GlobalKey::FlyawayThetaMax), f.theta_max);
         if let Some(v) = g(GlobalKey::OrthogonalizePly) {
             yp.orthogonalize_ply = v != 0.0;
+        }
+        for (out, list) in yp.yarn_u_max.iter_mut().zip(&self.lists) {
+            if !list.is_empty() {
+                *out = list.iter().map(|&d| (d as f32).to_radians()).collect();
+            }
         }
         yp
     }
@@ -544,6 +663,26 @@ mod tests {
             s.props().iter().map(|p| p.0.as_str()).collect::<Vec<_>>(),
             ["warp_width", "u_max", "weft_u_max", "repeat_u"]
         );
+    }
+
+    /// Lists: spaces or commas, each entry in [0, 90) degrees, laid over
+    /// the base in radians, written back as they were given.
+    #[test]
+    fn lists_parse_apply_and_write() {
+        let warp = &YARN_LISTS[0];
+        assert_eq!(warp.parse("22, 22 40,40").unwrap(), [22.0, 22.0, 40.0, 40.0]);
+        let e = warp.parse("22 4o").unwrap_err();
+        assert_eq!((e.entry, e.text.as_str(), e.expected.as_str()), (Some(1), "4o", "a number"));
+        for bad in ["90", "-1", "NaN", "inf"] {
+            assert_eq!(warp.parse(bad).unwrap_err().entry, Some(0), "{bad}");
+        }
+        assert_eq!(warp.parse(" ,, ").unwrap_err().entry, None);
+        let mut s = YarnSettings::default();
+        s.set_list(warp, vec![22.0, 40.0]);
+        let yp = s.apply(&YarnParams::new());
+        assert_eq!(yp.yarn_u_max[0], [22f32.to_radians(), 40f32.to_radians()]);
+        assert!(yp.yarn_u_max[1].is_empty());
+        assert_eq!(s.list_props(), [("warp_u_max_list", "22 40".to_string())]);
     }
 
     #[test]

@@ -27,6 +27,22 @@
 //! | `seed` | u32 | 0 | seed of every noise |
 //! | `orthogonalize_ply` | bool | false | make the ply normal ⟂ the ply direction (spec section 4.1) |
 //! | `allow_endless_floats` | bool | false | a yarn that never interlaces is straight instead of an error |
+//! | `yarn_u_max` | `[Vec<f32>; 2]` | empty | per-yarn `u_max` of the warp ends and weft picks (below) |
+//!
+//! ## Per-yarn take-up
+//! `yarn_u_max[0]` lists the `u_max` of the warp ends of the draft repeat in
+//! order, `yarn_u_max[1]` that of the weft picks; entry `i mod n` belongs to
+//! yarn `i`, so the list repeats across the repeat and its length `n` must
+//! divide the number of ends (picks). Empty: every yarn takes its system's
+//! `u_max`. The spine inclination is what sets a yarn's **take-up** (crimp):
+//! with `u = u_max·a/(L/2)` the spine's length over a float of `L` cells is
+//! `∫ da / cos u = L·gd⁻¹(u_max)/u_max` (`gd⁻¹(x) = ln(sec x + tan x)`),
+//! so the yarn length per cell of cloth is `gd⁻¹(u_max)/u_max` whatever the
+//! float lengths: 1.026 at 22°, 1.093 at 40°. A run of ends with a larger
+//! `u_max` is a stripe woven with more take-up (seersucker's slack stripe);
+//! its heights follow (the spine radius `R` and the float-end height
+//! `R cos u_max` are the yarn's own). The pucker such a stripe makes in a
+//! real cloth is geometry of the cloth, not of the yarn model.
 
 use super::WovenError;
 
@@ -209,7 +225,7 @@ impl Default for FlyawayParams {
 }
 
 /// Everything the woven model needs besides the draft.
-#[derive(Clone, Copy, Debug, PartialEq, Default)]
+#[derive(Clone, Debug, PartialEq, Default)]
 pub struct YarnParams {
     /// Warp (ends, running along +Y).
     pub warp: SystemParams,
@@ -228,6 +244,10 @@ pub struct YarnParams {
     /// Render a yarn that never interlaces as a straight yarn instead of
     /// rejecting the draft (default off; the Irawan presets need it).
     pub allow_endless_floats: bool,
+    /// Per-yarn `u_max` (radians) of the warp ends (`[0]`) and the weft
+    /// picks (`[1]`) of the repeat, repeating (module docs, "Per-yarn
+    /// take-up"); empty: the system's `u_max`.
+    pub yarn_u_max: [Vec<f32>; 2],
 }
 
 const WARP_NAMES: [&str; 11] = [
@@ -264,6 +284,20 @@ impl YarnParams {
             repeats_u: 1,
             repeats_v: 1,
             ..Self::default()
+        }
+    }
+
+    /// The `u_max` of warp end (`System::Warp`) or weft pick `index` of the
+    /// repeat: its entry in [`Self::yarn_u_max`], else the system's.
+    pub fn u_max_of(&self, system: super::System, index: u32) -> f32 {
+        let (list, sys) = match system {
+            super::System::Warp => (&self.yarn_u_max[0], &self.warp),
+            super::System::Weft => (&self.yarn_u_max[1], &self.weft),
+        };
+        if list.is_empty() {
+            sys.u_max
+        } else {
+            list[index as usize % list.len()]
         }
     }
 
@@ -305,6 +339,17 @@ impl YarnParams {
                 f.theta_max,
                 "must lie in [0, pi/2)",
             ));
+        }
+        for (name, list) in [
+            ("warp.yarn_u_max", &self.yarn_u_max[0]),
+            ("weft.yarn_u_max", &self.yarn_u_max[1]),
+        ] {
+            if let Some(&u) = list
+                .iter()
+                .find(|u| !(0.0..std::f32::consts::FRAC_PI_2).contains(*u))
+            {
+                return Err(bad(name, u, "every entry must lie in [0, pi/2) radians"));
+            }
         }
         for (name, r) in [("repeats_u", self.repeats_u), ("repeats_v", self.repeats_v)] {
             if r == 0 || r > 1 << 16 {

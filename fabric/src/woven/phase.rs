@@ -30,14 +30,16 @@ pub(super) fn accumulate(
             System::Warp => (&params.warp, w, h, params.repeats_v),
             System::Weft => (&params.weft, h, w, params.repeats_u),
         };
-        let nu_of = |len: u32| {
-            let l = len as f32;
-            match cylinder::spine_radius(l, sp.u_max, sp.relative_width()) {
-                Some(r) => sp.helix_speed * r * sp.u_max / (0.5 * l),
-                None => sp.helix_speed,
-            }
-        };
         for yarn in 0..yarns {
+            // the yarn's own spine inclination (per-yarn take-up)
+            let u_max = params.u_max_of(system, yarn as u32);
+            let nu_of = |len: u32| {
+                let l = len as f32;
+                match cylinder::spine_radius(l, u_max, sp.relative_width()) {
+                    Some(r) => sp.helix_speed * r * u_max / (0.5 * l),
+                    None => sp.helix_speed,
+                }
+            };
             // cell index and side of along-position q of this yarn
             let at = |q: usize| {
                 let q = q % n;

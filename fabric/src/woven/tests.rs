@@ -50,14 +50,14 @@ fn variants() -> Vec<(&'static str, YarnParams)> {
         ..SystemParams::default()
     });
     let helix = YarnParams::symmetric(three_ply());
-    let mut slide = helix;
+    let mut slide = helix.clone();
     slide.warp.sliding = 0.6;
     slide.weft.sliding = 0.4;
     slide.repeats_u = 3;
     slide.repeats_v = 2;
-    let mut fly = slide;
+    let mut fly = slide.clone();
     fly.flyaway.density = 0.5;
-    let mut scaled = cyl;
+    let mut scaled = cyl.clone();
     scaled.warp.height_scale = 0.5;
     scaled.weft.height_scale = 1.7;
     vec![

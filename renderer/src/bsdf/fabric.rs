@@ -63,6 +63,8 @@
 //! | `height_scale` | float > 0 | 1 | height-field scaling `s_h` |
 //! | `sliding` | float ∈ [0, 1) | 0 | yarn sliding strength `k_sliding` |
 //! | `sliding_wavelength` | float > 0 | 8 | sliding noise wavelength, cells |
+//! | `warp_u_max_list` | string: degrees in [0, 90) | none | `u_max` of each warp end of the draft repeat in order, repeating (its length must divide the ends); a listed end takes its entry instead of `u_max`: a stripe of ends with more take-up (crimp), as seersucker's slack stripe ([`fabric::woven::params`], "Per-yarn take-up") |
+//! | `weft_u_max_list` | string: degrees in [0, 90) | none | the same for the weft picks |
 //! | `flyaway_density` | float ∈ [0, 1] | 0 | kept fraction of flyaway level lines (0 = none) |
 //! | `flyaway_length` | float > 0 | 4 | flyaway length scale, cells |
 //! | `flyaway_width` | float > 0 | 0.03 | flyaway fibre width, cells |
@@ -189,6 +191,16 @@
 //!     <float name="alpha" value="0.3"/>
 //!     <float name="thickness" value="2"/>
 //!     <float name="flyaway_density" value="0.2"/>
+//! </bsdf>
+//! ```
+//!
+//! A seersucker stripe: ends 8 to 15 of a 16-end plain-weave repeat (the
+//! draft `fabricgen generate "seersucker"` writes) woven with more take-up;
+//! the list repeats over the draft's ends, so its length must divide 16:
+//! ```xml
+//! <bsdf type="fabric">
+//!     <string name="draft" value="draft.wif"/>
+//!     <string name="warp_u_max_list" value="22 22 22 22 22 22 22 22 40 40 40 40 40 40 40 40"/>
 //! </bsdf>
 //! ```
 

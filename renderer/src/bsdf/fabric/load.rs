@@ -178,6 +178,23 @@ fn yarn_settings(p: &Props) -> Result<YarnSettings, SceneError> {
             s.set_global(spec.key, v);
         }
     }
+    for list in param_set::YARN_LISTS {
+        if let Some(text) = p.string_opt(list.name)? {
+            let values = list.parse(&text).map_err(|e| {
+                let expected = match e.entry {
+                    Some(i) => format!(
+                        "{} at entry {} of the list (`{}`); the list is numbers separated by spaces or commas",
+                        e.expected,
+                        i + 1,
+                        e.text
+                    ),
+                    None => e.expected,
+                };
+                SceneError::bad_value(p.loc_of(list.name), list.name, text.clone(), expected)
+            })?;
+            s.set_list(list, values);
+        }
+    }
     Ok(s)
 }
 
@@ -188,6 +205,13 @@ fn woven_error(p: &Props, error: WovenError) -> SceneError {
             .into_iter()
             .find(|n| p.has(n))
             .map(|n| p.loc_of(&n)),
+        WovenError::YarnListLength { system, .. } => {
+            let i = usize::from(*system == fabric::woven::System::Weft);
+            param_set::YARN_LISTS
+                .iter()
+                .find(|l| l.system == i && p.has(l.name))
+                .map(|l| p.loc_of(l.name))
+        }
         _ => None,
     };
     SceneError::Woven {

@@ -373,6 +373,55 @@ fn loader_rejects_bad_parameters_with_their_location() {
     }
 }
 
+/// `warp_u_max_list` / `weft_u_max_list` reach the model (a listed end's
+/// fibres tilt by its own u_max at the float end) and bad lists are errors
+/// naming the parameter, the entry and what was expected, at their line.
+#[test]
+fn loader_reads_per_yarn_u_max_lists() {
+    let s = load(
+        r#"<bsdf type="fabric" id="m"><string name="draft" value="basket 2"/>
+            <float name="psi" value="0"/>
+            <string name="warp_u_max_list" value="10, 10 40 40"/></bsdf>"#,
+    )
+    .unwrap();
+    let Material::Fabric(f) = &s.scene.materials[0] else {
+        panic!("not a fabric")
+    };
+    // basket 2: warp floats of 2 picks; at the float end (a = ±1) the
+    // spine's inclination is the end's u_max, |t_z| = sin u_max on the axis
+    for (end, deg) in [(0u32, 10f32), (1, 10.0), (2, 40.0), (3, 40.0)] {
+        let tilt = (0..4)
+            .filter_map(|p| {
+                let q = f.model.query_xy(f64::from(end) + 0.5, f64::from(p) + 1e-4);
+                [q.front, q.back]
+                    .into_iter()
+                    .flatten()
+                    .find(|l| l.yarn.system == fabric::woven::System::Warp && l.yarn.index == end)
+            })
+            .map(|l| l.tangent.z.abs())
+            .fold(0.0f32, f32::max);
+        assert!((tilt - deg.to_radians().sin()).abs() < 2e-3, "end {end}: {tilt}");
+    }
+    for (list, needle) in [
+        ("10 40 40", "does not divide the draft's 4 warp ends"),
+        ("10 x", "a number at entry 2"),
+        ("10 90", "degrees in [0, 90) at entry 2"),
+        (" , ", "at least one number"),
+    ] {
+        let body = format!(
+            r#"<bsdf type="fabric" id="m"><string name="draft" value="basket 2"/>
+            <string name="warp_u_max_list" value="{list}"/></bsdf>"#
+        );
+        let e = match load(&body) {
+            Ok(_) => panic!("{list} loaded"),
+            Err(e) => e,
+        };
+        let msg = format!("{e}");
+        assert!(msg.contains(needle), "{list}: {msg}");
+        assert_eq!(e.location().expect("a location").line, 2, "{list}: {msg}");
+    }
+}
+
 /// `draft` names a WIF file beside the scene and `albedo = "yarn"` takes its
 /// colour table; `to_uv` scales the pattern (a rotation is rejected).
 #[test]
