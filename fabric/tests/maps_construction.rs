@@ -44,7 +44,12 @@ fn cases() -> Vec<(&'static str, Draft, YarnParams, Option<f32>)> {
         r + w / 2.0 - r * u.cos()
     };
     vec![
-        ("plain", draft(&["10", "01"]), cotton.clone(), Some(crest(1.0))),
+        (
+            "plain",
+            draft(&["10", "01"]),
+            cotton.clone(),
+            Some(crest(1.0)),
+        ),
         (
             "twill22",
             draft(&["1001", "0011", "0110", "1100"]),

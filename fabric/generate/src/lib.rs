@@ -229,6 +229,13 @@ pub fn generate(text: &str, opts: &Options) -> Generated {
         opts.image.is_some(),
         opts.seed,
     );
+    take_up(
+        &mut tally,
+        &weaving,
+        &colours,
+        opts.image.is_some(),
+        &mut yarn,
+    );
     let albedo = albedo(&mut tally, &plan, opts);
     finish(tally, opts.seed, weaving, yarn, colours, plan, albedo)
 }

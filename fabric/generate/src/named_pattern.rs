@@ -16,14 +16,20 @@
 //! | buffalo check | as chosen | 8 `D`, 8 `L` | the same |
 //! | pinstripe | as chosen | one stripe end `L` in 16 | all ground |
 //! | chalk stripe | as chosen | two ends of chalk (`L`, else the ground lightened half way to white) in 16 | all ground |
-//! | seersucker | plain | 8 `D`, 8 `L` (the puckered stripe is woven slack) | all ground |
+//! | seersucker | plain | 8 `D`, 8 `L`; the `L` stripe woven slack, with more take-up ([`NamedPattern::warp_take_up`]) | all ground |
 //! | flecks, nep, donegal | as chosen | ground | two fleck picks (`L`, else rust and moss) in 16 |
 //!
 //! The glen check's true colour repeat exceeds 16 threads (the section 2
 //! table); the 16-thread order is its smallest faithful miniature, one
-//! 4-and-4 block and one 2-and-2 block. Seersucker's pucker comes from the
-//! slack warp stripe taking up more length; the cloth here is flat, so the
-//! note says that the pucker is geometry this generator does not model.
+//! 4-and-4 block and one 2-and-2 block. Seersucker is woven from two warp
+//! beams, the stripe ends of the second let off slack (about 30 % faster,
+//! `docs/fabric-knowledge.md` section 3), so they take up more length: here
+//! the slack stripe's ends get a steeper spine, `u_max` 40° against the
+//! ground's 22° (yarn length per cell 1.093 against 1.026, the crimp formula
+//! of `fabric::woven::params`), written as the scene's `warp_u_max_list`.
+//! The rest of the extra length puckers the stripe out of the plane in a
+//! real cloth; that is geometry of the cloth's mesh, which the flat
+//! generated cloth does not have, and the note says so.
 //! Madras (plain weave, irregular yarn-dyed checks) keeps the albedo's sett
 //! and is only forced to plain weave ([`crate::weave_choice`]).
 //!
@@ -60,6 +66,12 @@ pub const NAMED_PATTERN_WORDS: &[&str] = &[
     "nepped",
     "overcheck",
 ];
+
+/// The spine inclination of seersucker's slack stripe, degrees: yarn length
+/// per cell `gd⁻¹(u)/u` = 1.093, 6.6 % more than the ground's 1.026 at 22°
+/// (module docs). \[I\]: real slack stripes take up more, most of it in
+/// the pucker, which is the cloth's geometry.
+pub const SLACK_U_MAX_DEG: f32 = 40.0;
 
 /// A named yarn-dyed pattern.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -146,6 +158,30 @@ impl NamedPattern {
             Self::Seersucker => "seersucker",
             Self::Flecks => "flecked (donegal)",
         }
+    }
+
+    /// The `u_max` (degrees) of each warp end of a draft of `ends` ends
+    /// (the colour repeat [`Self::weave_into`] tiled), for a pattern woven
+    /// with ends of two take-ups: seersucker's slack `L` stripe (the second
+    /// half of the 16-thread order) at [`SLACK_U_MAX_DEG`], its ground at
+    /// the model's default `u_max`. `None` for the other patterns.
+    pub fn warp_take_up(self, ends: usize) -> Option<Vec<f32>> {
+        if self != Self::Seersucker || ends == 0 {
+            return None;
+        }
+        let ground = fabric::woven::SystemParams::default().u_max.to_degrees();
+        let ground = (ground * 1e4).round() / 1e4;
+        Some(
+            (0..ends)
+                .map(|i| {
+                    if i * 16 / ends < 8 {
+                        ground
+                    } else {
+                        SLACK_U_MAX_DEG
+                    }
+                })
+                .collect(),
+        )
     }
 
     /// Writes the colour orders into `draft`, tiled to the colour repeat;

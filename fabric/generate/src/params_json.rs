@@ -8,7 +8,8 @@
 //!            "shafts": .., "treadles": .., "longest_warp_float": .., "longest_weft_float": ..,
 //!            "warp_fraction": .., "balance": .., "rules_ok": .., "nearest_real_draft": {"name", "similarity"} | null},
 //!  "yarn": {"fibre": .., "tex": .., "diameter_mm": .., "spacing_mm": .., "plies": .., "helix_angle_deg": ..,
-//!           "psi_deg": .., "width": .., "sliding": .., "flyaway_density": .., "wear": ..},
+//!           "psi_deg": .., "width": .., "sliding": .., "flyaway_density": .., "wear": ..,
+//!           "warp_u_max_deg": [one per end] (only where ends differ in take-up: seersucker)},
 //!  "optics": {"alpha": .., "thickness": ..},
 //!  "color": {"mode": .., "colors": [{"name", "srgb", "linear"}], "pattern": .., "heather": .., "albedo_size": ..},
 //!  "reasons": [..], "not_understood": [{"text": .., "span": [a, b]}], "notes": [..]}
@@ -105,6 +106,9 @@ struct Yarn<'a> {
     sliding: Entry<'a, f64>,
     flyaway_density: Entry<'a, f64>,
     wear: Entry<'a, f64>,
+    /// Per-end u_max (degrees), only where ends differ in take-up.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    warp_u_max_deg: Option<Entry<'a, Vec<f64>>>,
 }
 
 #[derive(Serialize)]
@@ -219,6 +223,10 @@ pub fn params_json(g: &Generated) -> Value {
             sliding: real(&y.sliding),
             flyaway_density: real(&y.flyaway_density),
             wear: real(&y.wear),
+            warp_u_max_deg: y
+                .warp_u_max
+                .as_ref()
+                .map(|c| Entry::new(c.value.iter().map(|&u| round(u)).collect(), &c.reason)),
         },
         optics: Optics {
             alpha: real(&y.alpha),

@@ -780,9 +780,6 @@ fn named_threads(
             }
         }
     }
-    if np == NamedPattern::Seersucker {
-        t.notes.push("seersucker: the puckered stripe is woven from a slack warp that takes up more length; the pucker is geometry (the cloth's mesh), which the flat generated cloth does not model: only the stripes' colour order is written".into());
-    }
     // the face mix: the colour of the yarn on top, averaged over the cells
     let n = (draft.width * draft.height).max(1) as f32;
     let mut avg = [0.0f32; 3];
@@ -795,6 +792,47 @@ fn named_threads(
         }
     }
     (ColorMode::Threads, vec![avg])
+}
+
+/// Step 8b: ends of different take-up ([`NamedPattern::warp_take_up`]):
+/// seersucker's slack stripe, once the draft has its colour repeat.
+pub(crate) fn take_up(
+    t: &mut Tally,
+    w: &Weaving,
+    colours: &Colours,
+    has_photo: bool,
+    yarn: &mut YarnPriors,
+) {
+    // the colour orders were written only for these (see colour_plan)
+    let Some(np) = colours
+        .named
+        .filter(|_| !has_photo && w.family != Family::Houndstooth)
+    else {
+        return;
+    };
+    let Some(list) = np.warp_take_up(w.draft.width) else {
+        return;
+    };
+    let slack = list
+        .iter()
+        .filter(|&&u| u == crate::named_pattern::SLACK_U_MAX_DEG)
+        .count();
+    let per_cell = |deg: f32| {
+        let u = f64::from(deg).to_radians();
+        (1.0 / u.cos() + u.tan()).ln() / u
+    };
+    let (g, s) = (list[0], crate::named_pattern::SLACK_U_MAX_DEG);
+    let reason = format!(
+        "seersucker: the {slack} ends of the second stripe are the slack warp, woven with more take-up: spine inclination u_max {s}° against the ground's {g}° (yarn length per cell {:.3} against {:.3})",
+        per_cell(s),
+        per_cell(g)
+    );
+    t.reasons.push(reason.clone());
+    t.notes.push("seersucker: the slack stripe's extra length is written as take-up (warp_u_max_list); in real cloth most of it buckles the stripe out of the plane, the pucker, which is geometry (the cloth's mesh) that the flat generated cloth does not model".into());
+    yarn.warp_u_max = Some(priors::Choice {
+        value: list,
+        reason,
+    });
 }
 
 /// Step 9: the albedo: the photo made tileable, or the pattern drawn from

@@ -227,6 +227,10 @@ pub struct YarnPriors {
     pub spacing_mm: Choice<f32>,
     /// Wear in 0..1.
     pub wear: Choice<f32>,
+    /// Per-end spine inclination `u_max`, degrees, one per end of the
+    /// draft repeat (a stripe of different take-up: seersucker); `None`:
+    /// every end takes the model's default.
+    pub warp_u_max: Option<Choice<Vec<f32>>>,
 }
 
 /// Reads the fibre words of the prompt, or takes the fabric's default.
@@ -592,6 +596,7 @@ pub fn priors(
         diameter_mm: diameter,
         spacing_mm: spacing,
         wear,
+        warp_u_max: None,
     }
 }
 

@@ -8,7 +8,8 @@
 //! or `"yarn"`), `warp_albedo`, `weft_albedo`, `albedo_mode` (always
 //! `reflectance`: the generated colours are the cloth's reflectance, not
 //! the flakes' single-scattering albedo), `alpha`, `thickness`, `width`,
-//! `psi`, `plies`, `helix_angle`, `sliding`, `flyaway_density`, `seed`.
+//! `psi`, `plies`, `helix_angle`, `sliding`, `flyaway_density`, `seed`, and
+//! `warp_u_max_list` where ends differ in take-up (seersucker).
 //!
 //! The file is written by the escaping writer of [`crate::xml`]: the prompt
 //! (in the header comment), the file names and the mesh path cannot break
@@ -65,7 +66,7 @@ impl Default for SceneFiles {
 /// the renderer's loader and `fabricgen maps` read); the others belong to
 /// the renderer's material (`renderer/src/bsdf/fabric.rs`).
 pub mod param {
-    use fabric::woven::param_set::{GlobalKey, Kind, Spec, SystemKey, GLOBAL, SYSTEM};
+    use fabric::woven::param_set::{GlobalKey, Kind, Spec, SystemKey, GLOBAL, SYSTEM, YARN_LISTS};
 
     /// A parameter: its name in the scene and its tag.
     #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -152,6 +153,8 @@ pub mod param {
     pub const FLYAWAY_DENSITY: Param = global(GlobalKey::FlyawayDensity);
     /// Seed of the model's noise.
     pub const SEED: Param = global(GlobalKey::Seed);
+    /// Per-end spine inclination of the warp (a stripe of different take-up).
+    pub const WARP_U_MAX_LIST: Param = p(YARN_LISTS[0].name, "string");
 
     /// Every parameter, in the order the writer writes them.
     pub const ALL: &[Param] = &[
@@ -171,6 +174,7 @@ pub mod param {
         SLIDING,
         FLYAWAY_DENSITY,
         SEED,
+        WARP_U_MAX_LIST,
     ];
 }
 
@@ -262,7 +266,8 @@ pub fn fabric_bsdf(g: &Generated, files: &SceneFiles, id: &str, size_mm: f32) ->
     }
     // the colours are what the cloth should reflect; the renderer maps them
     // to the flakes' single-scattering albedo by its measured curve
-    b.child(fabric_prop(ALBEDO_MODE, "reflectance"))
+    let mut b = b
+        .child(fabric_prop(ALBEDO_MODE, "reflectance"))
         .child(fabric_prop(ALPHA, format!("{:.4}", y.alpha.value)))
         .child(fabric_prop(THICKNESS, format!("{:.4}", y.thickness.value)))
         .child(fabric_prop(WIDTH, format!("{:.4}", y.width.value.min(1.0))))
@@ -280,7 +285,12 @@ pub fn fabric_bsdf(g: &Generated, files: &SceneFiles, id: &str, size_mm: f32) ->
             FLYAWAY_DENSITY,
             format!("{:.4}", y.flyaway_density.value.clamp(0.0, 1.0)),
         ))
-        .child(fabric_prop(SEED, g.seed % (u32::MAX as u64 + 1)))
+        .child(fabric_prop(SEED, g.seed % (u32::MAX as u64 + 1)));
+    if let Some(list) = &y.warp_u_max {
+        let text: Vec<String> = list.value.iter().map(|u| format!("{u}")).collect();
+        b.push(fabric_prop(WARP_U_MAX_LIST, text.join(" ")));
+    }
+    b
 }
 
 /// A `<transform name="to_world">` of the given steps.
@@ -518,6 +528,10 @@ mod tests {
                 &[param::WARP_ALBEDO, param::WEFT_ALBEDO][..],
             ),
             ("black and white houndstooth", &[param::ALBEDO][..]),
+            (
+                "blue and white seersucker",
+                &[param::ALBEDO, param::WARP_U_MAX_LIST][..],
+            ),
         ] {
             let g = gen(prompt);
             let text = scene_xml(&g, &SceneFiles::default());
@@ -534,7 +548,13 @@ mod tests {
             let want: Vec<(&str, &str)> = param::ALL
                 .iter()
                 .filter(|p| {
-                    ![param::ALBEDO, param::WARP_ALBEDO, param::WEFT_ALBEDO].contains(p)
+                    ![
+                        param::ALBEDO,
+                        param::WARP_ALBEDO,
+                        param::WEFT_ALBEDO,
+                        param::WARP_U_MAX_LIST,
+                    ]
+                    .contains(p)
                         || colours.contains(p)
                 })
                 .map(|p| {

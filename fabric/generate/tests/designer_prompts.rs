@@ -743,12 +743,22 @@ fn checks() -> Vec<Check> {
         ),
         (
             "pattern",
-            "seersucker: plain weave, the pucker noted as geometry",
+            "seersucker: plain weave, the second colour's stripe of ends woven with more take-up, the pucker noted as geometry",
             Box::new(|| {
                 let g = gen("blue and white seersucker");
+                // the slack ends are exactly those of the second colour
+                let colours = g.draft.warp.colors.clone().unwrap_or_default();
+                let take_up = g.yarn.warp_u_max.as_ref().map(|c| c.value.clone());
+                let stripe_ok = take_up.as_ref().is_some_and(|u| {
+                    u.len() == colours.len()
+                        && u.iter()
+                            .zip(&colours)
+                            .all(|(u, c)| (*u > 30.0) == (*c != colours[0]))
+                        && u.iter().filter(|&&u| u > 30.0).count() == colours.len() / 2
+                });
                 ok(
-                    g.family == Family::Plain && notes(&g).contains("pucker"),
-                    || format!("{:?} {:?}", g.family, g.notes),
+                    g.family == Family::Plain && notes(&g).contains("pucker") && stripe_ok,
+                    || format!("{:?} {:?} {take_up:?} {colours:?}", g.family, g.notes),
                 )
             }),
         ),

@@ -670,9 +670,15 @@ mod tests {
     #[test]
     fn lists_parse_apply_and_write() {
         let warp = &YARN_LISTS[0];
-        assert_eq!(warp.parse("22, 22 40,40").unwrap(), [22.0, 22.0, 40.0, 40.0]);
+        assert_eq!(
+            warp.parse("22, 22 40,40").unwrap(),
+            [22.0, 22.0, 40.0, 40.0]
+        );
         let e = warp.parse("22 4o").unwrap_err();
-        assert_eq!((e.entry, e.text.as_str(), e.expected.as_str()), (Some(1), "4o", "a number"));
+        assert_eq!(
+            (e.entry, e.text.as_str(), e.expected.as_str()),
+            (Some(1), "4o", "a number")
+        );
         for bad in ["90", "-1", "NaN", "inf"] {
             assert_eq!(warp.parse(bad).unwrap_err().entry, Some(0), "{bad}");
         }

@@ -62,7 +62,11 @@ fn listed_ends_take_up_the_length_of_the_crimp_formula() {
     for (name, draft, stripe) in [
         ("plain", plain(), vec![ground, slack]),
         ("twill", twill22(), vec![ground, ground, slack, slack]),
-        ("sateen", sateen5(), vec![slack, ground, ground, ground, ground]),
+        (
+            "sateen",
+            sateen5(),
+            vec![slack, ground, ground, ground, ground],
+        ),
     ] {
         let mut yp = straight_fibres();
         yp.yarn_u_max[0] = stripe.clone();
@@ -74,7 +78,10 @@ fn listed_ends_take_up_the_length_of_the_crimp_formula() {
         }
         // the picks keep the system's u_max
         let got = measured_length(&m, System::Weft, 0);
-        assert!((got - length_per_cell(ground)).abs() < 2e-4, "{name} pick: {got}");
+        assert!(
+            (got - length_per_cell(ground)).abs() < 2e-4,
+            "{name} pick: {got}"
+        );
     }
     // the slack stripe takes up 1.0928 − 1.0256 = 6.6 % more yarn per cell
     let extra = length_per_cell(slack) - length_per_cell(ground);
@@ -89,7 +96,10 @@ fn listed_picks_and_heights_follow_their_own_spine() {
     for (pick, deg) in [(0u32, 35f32), (1, 10.0)] {
         let u = deg.to_radians();
         let got = measured_length(&m, System::Weft, pick);
-        assert!((got - length_per_cell(u)).abs() < 2e-4, "pick {pick}: {got}");
+        assert!(
+            (got - length_per_cell(u)).abs() < 2e-4,
+            "pick {pick}: {got}"
+        );
         // the crest of a one-cell float above the mid-plane, by hand:
         // R = 1/(2 sin u) − R_y, crest (R + R_y) − R cos u
         let ry = 0.45f32;
@@ -97,10 +107,25 @@ fn listed_picks_and_heights_follow_their_own_spine() {
         let crest = r + ry - r * u.cos();
         // the pick's face cell: where the warp is down
         let e = (0..2u32)
-            .find(|&e| m.floats(Side::Face).get(i64::from(e), i64::from(pick)).system == System::Weft)
+            .find(|&e| {
+                m.floats(Side::Face)
+                    .get(i64::from(e), i64::from(pick))
+                    .system
+                    == System::Weft
+            })
             .unwrap();
-        let top = layer_of(&m, f64::from(e) + 0.5, f64::from(pick) + 0.5, System::Weft, pick);
-        assert!((top.height - crest).abs() < 1e-4, "pick {pick}: {} vs {crest}", top.height);
+        let top = layer_of(
+            &m,
+            f64::from(e) + 0.5,
+            f64::from(pick) + 0.5,
+            System::Weft,
+            pick,
+        );
+        assert!(
+            (top.height - crest).abs() < 1e-4,
+            "pick {pick}: {} vs {crest}",
+            top.height
+        );
     }
 }
 
@@ -114,7 +139,10 @@ fn a_list_of_the_system_value_changes_nothing() {
         WovenModel::new(&twill22(), &listed).unwrap(),
     );
     for i in 0..997 {
-        let uv = Vec2::new((i as f32 * 0.618_034).fract(), (i as f32 * 0.414_213_6).fract());
+        let uv = Vec2::new(
+            (i as f32 * 0.618_034).fract(),
+            (i as f32 * 0.414_213_6).fract(),
+        );
         assert_eq!(a.query(uv), b.query(uv));
     }
 }
@@ -132,7 +160,11 @@ fn bad_lists_are_refused_naming_what_was_expected() {
             yarns: 4
         }
     );
-    assert!(e.to_string().contains("does not divide the draft's 4 warp ends"), "{e}");
+    assert!(
+        e.to_string()
+            .contains("does not divide the draft's 4 warp ends"),
+        "{e}"
+    );
     for bad in [f32::NAN, -0.1, std::f32::consts::FRAC_PI_2] {
         let mut yp = straight_fibres();
         yp.yarn_u_max[1] = vec![0.3, bad];

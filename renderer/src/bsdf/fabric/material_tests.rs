@@ -400,7 +400,10 @@ fn loader_reads_per_yarn_u_max_lists() {
             })
             .map(|l| l.tangent.z.abs())
             .fold(0.0f32, f32::max);
-        assert!((tilt - deg.to_radians().sin()).abs() < 2e-3, "end {end}: {tilt}");
+        assert!(
+            (tilt - deg.to_radians().sin()).abs() < 2e-3,
+            "end {end}: {tilt}"
+        );
     }
     for (list, needle) in [
         ("10 40 40", "does not divide the draft's 4 warp ends"),
