@@ -47,6 +47,7 @@ pub mod colors;
 pub mod cover;
 pub mod fabrics;
 pub mod family;
+pub mod float_straightness;
 pub mod intrinsic;
 pub mod irregularity;
 pub mod llm;

@@ -9,6 +9,7 @@
 //!            "warp_fraction": .., "balance": .., "rules_ok": .., "nearest_real_draft": {"name", "similarity"} | null},
 //!  "yarn": {"fibre": .., "tex": .., "diameter_mm": .., "spacing_mm": .., "plies": .., "helix_angle_deg": ..,
 //!           "psi_deg": .., "width": .., "sliding": .., "flyaway_density": .., "wear": ..,
+//!           "u_max_deg": .. (only for a satin's straight floats),
 //!           "warp_u_max_deg": [one per end] (only where ends differ in take-up: seersucker)},
 //!  "optics": {"alpha": .., "thickness": ..},
 //!  "color": {"mode": .., "colors": [{"name", "srgb", "linear"}], "pattern": .., "heather": .., "albedo_size": ..},
@@ -106,6 +107,9 @@ struct Yarn<'a> {
     sliding: Entry<'a, f64>,
     flyaway_density: Entry<'a, f64>,
     wear: Entry<'a, f64>,
+    /// u_max (degrees) of both systems, only where it is not the model's default.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    u_max_deg: Option<Entry<'a, f64>>,
     /// Per-end u_max (degrees), only where ends differ in take-up.
     #[serde(skip_serializing_if = "Option::is_none")]
     warp_u_max_deg: Option<Entry<'a, Vec<f64>>>,
@@ -223,6 +227,7 @@ pub fn params_json(g: &Generated) -> Value {
             sliding: real(&y.sliding),
             flyaway_density: real(&y.flyaway_density),
             wear: real(&y.wear),
+            u_max_deg: y.u_max.as_ref().map(real),
             warp_u_max_deg: y
                 .warp_u_max
                 .as_ref()

@@ -313,6 +313,7 @@ pub(crate) fn yarn(t: &mut Tally, w: &Weaving, seed: u64) -> YarnPriors {
         y.fibre.reason = y.fibre.reason.replace(priors::FABRIC_FIBRE_REASON, &weave);
     }
     crate::cover::apply(&mut y, &w.draft);
+    crate::float_straightness::apply(&mut y, w.family, &w.draft);
     let irr = crate::irregularity::irregularity(&mut t.prompt, y.fibre.value, seed);
     y.sliding.value += irr.value;
     y.sliding.reason = format!("{}; {}", y.sliding.reason, irr.reason);
@@ -506,6 +507,7 @@ pub(crate) fn llm_advice(
         yarn.sliding = sliding;
         yarn.fibre.reason = "the LLM's fibre".into();
         crate::cover::apply(yarn, &w.draft);
+        crate::float_straightness::apply(yarn, w.family, &w.draft);
     } else if satin_like != satin_before {
         let a = &mut yarn.alpha;
         if satin_before {

@@ -15,7 +15,7 @@
 //! | `thickness` | filament or spun, sheer | 1.5 filament, 2.5 spun, 0.8 sheer |
 //! | `width` | cover: sheer, open, dense | 0.85 typical (then by weave, [`crate::cover`]), 0.5 open/sheer, 0.95 dense/satin |
 //! | `psi` | singles twist angle | section 5, negative for Z singles |
-//! | `plies`, `helix_angle` | fibre (worsted and organzine 2-ply) | S ply over Z singles, 25 degrees |
+//! | `plies`, `helix_angle` | fibre (worsted and organzine 2-ply) | S ply over Z singles, 25 degrees; silk organzine from its ply twist, `tan θ = π d_ply T`, T = 400 turns/m (about 5 degrees) |
 //! | `sliding` | wear | `0.15 w`, w in 0..1 |
 //! | `flyaway_density` | fibre fuzz, `brushed`, wear | section 6 ranking, + `0.35 w` |
 //! | `tex`, `diameter_mm`, `spacing_mm` | fibre, fabric, fineness | section 5 counts, x0.5 fine, x2 coarse |
@@ -227,6 +227,10 @@ pub struct YarnPriors {
     pub spacing_mm: Choice<f32>,
     /// Wear in 0..1.
     pub wear: Choice<f32>,
+    /// Spine inclination `u_max` of both systems, degrees
+    /// ([`crate::float_straightness`]: a satin's long floats); `None`: the
+    /// model's default.
+    pub u_max: Option<Choice<f32>>,
     /// Per-end spine inclination `u_max`, degrees, one per end of the
     /// draft repeat (a stripe of different take-up: seersucker); `None`:
     /// every end takes the model's default.
@@ -301,6 +305,10 @@ pub const FABRIC_FIBRE_REASON: &str =
 
 /// Roughness factor of satin floats (their sheen).
 pub const SATIN_ROUGHNESS: f32 = 0.85;
+/// Ply twist of silk organzine, turns per mm: the middle of section 5's
+/// 300-500 turns/m.
+pub const ORGANZINE_PLY_TURNS_PER_MM: f32 = 0.4;
+
 /// The reason [`SATIN_ROUGHNESS`] adds.
 pub const SATIN_REASON: &str = "; satin floats: lower roughness for sheen";
 
@@ -582,6 +590,24 @@ pub fn priors(
         ),
     );
     let spacing = c(d / width.value, "spacing = diameter / cover");
+    // filament organzine is plied with few turns on a fine yarn: its helix
+    // angle follows from the twist, tan θ = π d_ply T (section 5), d_ply =
+    // d/√2 for two plies (d_plied ≈ √n d_single)
+    let helix = if plied && f == Fibre::Silk {
+        let d_ply = d / std::f32::consts::SQRT_2;
+        let theta = (std::f32::consts::PI * d_ply * ORGANZINE_PLY_TURNS_PER_MM)
+            .atan()
+            .to_degrees();
+        c(
+            (theta * 100.0).round() / 100.0,
+            format!(
+                "silk organzine: plied {:.0} turns/m (section 5), tan θ = π d_ply T with d_ply {d_ply:.4} mm: {theta:.1} degrees",
+                ORGANZINE_PLY_TURNS_PER_MM * 1000.0
+            ),
+        )
+    } else {
+        helix
+    };
     YarnPriors {
         fibre,
         alpha,
@@ -596,6 +622,7 @@ pub fn priors(
         diameter_mm: diameter,
         spacing_mm: spacing,
         wear,
+        u_max: None,
         warp_u_max: None,
     }
 }

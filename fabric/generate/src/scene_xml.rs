@@ -8,8 +8,9 @@
 //! or `"yarn"`), `warp_albedo`, `weft_albedo`, `albedo_mode` (always
 //! `reflectance`: the generated colours are the cloth's reflectance, not
 //! the flakes' single-scattering albedo), `alpha`, `thickness`, `width`,
-//! `psi`, `plies`, `helix_angle`, `sliding`, `flyaway_density`, `seed`, and
-//! `warp_u_max_list` where ends differ in take-up (seersucker).
+//! `psi`, `plies`, `helix_angle`, `sliding`, `flyaway_density`, `seed`,
+//! `u_max` for a satin's straight floats and `warp_u_max_list` where ends
+//! differ in take-up (seersucker).
 //!
 //! The file is written by the escaping writer of [`crate::xml`]: the prompt
 //! (in the header comment), the file names and the mesh path cannot break
@@ -22,11 +23,85 @@
 //! origin; an 8 cm flat swatch at x = 24. Cameras, numbered in file order as
 //! Mitsuba numbers them: the **close-up** of the swatch is sensor 0 (what
 //! `fabricgen render` and Mitsuba render by default), the **full view**
-//! sensor 1 (`fabricgen render --sensor 1`, `mitsuba -s 1`). Light: one 30 cm
-//! area light above and a dim constant environment.
+//! sensor 1 (`fabricgen render --sensor 1`, `mitsuba -s 1`). Light: one
+//! 30 cm area light and a dim constant environment. The area light is placed as a photographer lights the
+//! fabric to show what it is known for ([`KeyLight::for_fabric`]): above
+//! and to the camera's side for most; for a satin (satin, sateen, damask)
+//! on the far side of the swatch, so the floats' sheen reaches the camera;
+//! for a waffle a raking light from the side, which brings out its cells.
 
+use crate::family::Family;
 use crate::xml::{Document, Element};
 use crate::{ColorMode, Generated};
+
+/// The area light of the scene: its centre (cm), whether it faces straight
+/// down or the swatch, its radiance, and why it is there.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct KeyLight {
+    /// Centre of the 30 cm square, cm.
+    pub position: [f32; 3],
+    /// `true`: facing the swatch centre; `false`: facing straight down.
+    pub faces_swatch: bool,
+    /// Radiance (grey).
+    pub radiance: f32,
+    /// What the placement shows.
+    pub why: &'static str,
+}
+
+impl KeyLight {
+    /// The light for `family` (module docs). The close-up camera looks at
+    /// the swatch from +z, 35° from its normal, along the warp.
+    ///
+    /// - Default: 70 cm up, 28.7 cm from the swatch toward the camera's
+    ///   side (x − 14, z + 25), facing down, radiance 16.
+    /// - Satin-like: the same height and distance on the far side of the
+    ///   swatch along the warp (z − 28.7): the light the warp floats
+    ///   mirror toward the camera. On the 8-end satin close-up the mean
+    ///   brightness over light azimuths about the normal ranges 1.39 : 1,
+    ///   its peak here (1.04 : 1 for 2-ply yarns at a 25° helix on floats
+    ///   bent to 22°; [`crate::float_straightness`] and the organzine helix
+    ///   of [`crate::priors`] make the difference).
+    /// - Waffle: a raking light 25° above the swatch's horizon on its +x
+    ///   side at 72 cm, facing it, its radiance raised so the swatch gets
+    ///   the irradiance of the default light (29.4 for 16): it doubles the
+    ///   cell contrast of the top view (5.4 % to 11.1 %, (max − min)/mean
+    ///   of the 36 cells' brightness).
+    pub fn for_fabric(family: Family) -> Self {
+        let default = Self {
+            position: [10.0, 70.0, 25.0],
+            faces_swatch: false,
+            radiance: 16.0,
+            why: "above, on the camera's side",
+        };
+        if family.satin_like() {
+            let r = (14f32 * 14.0 + 25.0 * 25.0).sqrt();
+            return Self {
+                position: [SWATCH_X, 70.0, -r],
+                why: "satin: on the far side along the warp floats, whose sheen it sends to the close-up camera",
+                ..default
+            };
+        }
+        if family == Family::Waffle {
+            let (el, d) = (25f32.to_radians(), 72.0f32);
+            // the default light on the swatch: facing down from d0 at an
+            // angle whose cosine c0 enters at both ends; here facing the
+            // swatch from d at elevation el (one cosine, sin el)
+            let d0 = (14f32 * 14.0 + 70.0 * 70.0 + 25.0 * 25.0).sqrt();
+            let c0 = 70.0 / d0;
+            let radiance = 16.0 * c0 * c0 / (d0 * d0) * d * d / el.sin();
+            return Self {
+                position: [SWATCH_X + d * el.cos(), d * el.sin(), 0.0],
+                faces_swatch: true,
+                radiance: (radiance * 10.0).round() / 10.0,
+                why: "waffle: a raking light from the side, which brings out the cells",
+            };
+        }
+        default
+    }
+}
+
+/// x of the flat swatch's centre, cm.
+const SWATCH_X: f32 = 24.0;
 
 /// Size of the draped cloth, mm.
 pub const CLOTH_MM: f32 = 300.0;
@@ -153,6 +228,8 @@ pub mod param {
     pub const FLYAWAY_DENSITY: Param = global(GlobalKey::FlyawayDensity);
     /// Seed of the model's noise.
     pub const SEED: Param = global(GlobalKey::Seed);
+    /// Spine inclination of both systems (a satin's straight floats).
+    pub const U_MAX: Param = system(SystemKey::UMax);
     /// Per-end spine inclination of the warp (a stripe of different take-up).
     pub const WARP_U_MAX_LIST: Param = p(YARN_LISTS[0].name, "string");
 
@@ -174,6 +251,7 @@ pub mod param {
         SLIDING,
         FLYAWAY_DENSITY,
         SEED,
+        U_MAX,
         WARP_U_MAX_LIST,
     ];
 }
@@ -286,6 +364,9 @@ pub fn fabric_bsdf(g: &Generated, files: &SceneFiles, id: &str, size_mm: f32) ->
             format!("{:.4}", y.flyaway_density.value.clamp(0.0, 1.0)),
         ))
         .child(fabric_prop(SEED, g.seed % (u32::MAX as u64 + 1)));
+    if let Some(u) = &y.u_max {
+        b.push(fabric_prop(U_MAX, format!("{:.4}", u.value)));
+    }
     if let Some(list) = &y.warp_u_max {
         let text: Vec<String> = list.value.iter().map(|u| format!("{u}")).collect();
         b.push(fabric_prop(WARP_U_MAX_LIST, text.join(" ")));
@@ -321,8 +402,32 @@ fn rgb_prop(name: &'static str, v: &str) -> Element {
     prop("rgb", name, v)
 }
 
+/// The transform of the key light's 30 cm square.
+fn light_steps(l: &KeyLight) -> Vec<Element> {
+    let [x, y, z] = l.position;
+    if l.faces_swatch {
+        vec![
+            scale("15"),
+            Element::new("lookat")
+                .attr("origin", format!("{x:.3}, {y:.3}, {z:.3}"))
+                .attr("target", format!("{SWATCH_X}, 0, 0"))
+                .attr("up", "0, 1, 0"),
+        ]
+    } else {
+        vec![
+            rotate_x("90"),
+            scale("15"),
+            Element::new("translate")
+                .attr("x", format!("{x}"))
+                .attr("y", format!("{y}"))
+                .attr("z", format!("{z}")),
+        ]
+    }
+}
+
 /// The whole scene.
 pub fn scene_xml(g: &Generated, files: &SceneFiles) -> String {
+    let light = KeyLight::for_fabric(g.family);
     let scene = Element::new("scene")
         .attr("version", "3.0.0")
         .child(
@@ -366,7 +471,7 @@ pub fn scene_xml(g: &Generated, files: &SceneFiles) -> String {
                     rotate_x("-90"),
                     scale("4"),
                     Element::new("translate")
-                        .attr("x", "24")
+                        .attr("x", format!("{SWATCH_X}"))
                         .attr("y", "0.02")
                         .attr("z", "0"),
                 ]))
@@ -382,19 +487,11 @@ pub fn scene_xml(g: &Generated, files: &SceneFiles) -> String {
         .child(
             Element::new("shape")
                 .attr("type", "rectangle")
-                .child(to_world(vec![
-                    rotate_x("90"),
-                    scale("15"),
-                    Element::new("translate")
-                        .attr("x", "10")
-                        .attr("y", "70")
-                        .attr("z", "25"),
-                ]))
-                .child(
-                    Element::new("emitter")
-                        .attr("type", "area")
-                        .child(rgb_prop("radiance", "16, 16, 16")),
-                ),
+                .child(to_world(light_steps(&light)))
+                .child(Element::new("emitter").attr("type", "area").child(rgb_prop(
+                    "radiance",
+                    &format!("{r}, {r}, {r}", r = light.radiance),
+                ))),
         )
         .child(
             Element::new("emitter")
@@ -403,8 +500,8 @@ pub fn scene_xml(g: &Generated, files: &SceneFiles) -> String {
         );
     Document::new(scene)
         .comment(format!(
-            "Generated by `fabricgen generate` from the prompt: {}\n     seed {}; parameters and their reasons in params.json.\n     Sensor 0: close-up of the flat swatch; sensor 1: full view. 1 unit = 1 cm.",
-            g.prompt, g.seed
+            "Generated by `fabricgen generate` from the prompt: {}\n     seed {}; parameters and their reasons in params.json.\n     Sensor 0: close-up of the flat swatch; sensor 1: full view. 1 unit = 1 cm.\n     Light: {}.",
+            g.prompt, g.seed, light.why
         ))
         .to_string()
 }
@@ -532,6 +629,7 @@ mod tests {
                 "blue and white seersucker",
                 &[param::ALBEDO, param::WARP_U_MAX_LIST][..],
             ),
+            ("black silk satin", &[param::ALBEDO, param::U_MAX][..]),
         ] {
             let g = gen(prompt);
             let text = scene_xml(&g, &SceneFiles::default());
@@ -552,6 +650,7 @@ mod tests {
                         param::ALBEDO,
                         param::WARP_ALBEDO,
                         param::WEFT_ALBEDO,
+                        param::U_MAX,
                         param::WARP_U_MAX_LIST,
                     ]
                     .contains(p)

@@ -943,6 +943,52 @@ fn checks() -> Vec<Check> {
         ),
         (
             "look",
+            "a charmeuse satin's floats lie straight: u_max = 22 degrees / its longest float, counted on the draft; filament organzine plied at a few degrees",
+            Box::new(|| {
+                let g = gen("champagne silk charmeuse satin");
+                // the longest cyclic run of equal cells along any end or pick
+                let d = &g.draft;
+                let runs = (0..d.width)
+                    .map(|e| (0..d.height).map(|p| d.cell(e, p)).collect::<Vec<_>>())
+                    .chain((0..d.height).map(|p| (0..d.width).map(|e| d.cell(e, p)).collect()))
+                    .flat_map(|c| [cyclic_run(&c, true), cyclic_run(&c, false)])
+                    .max()
+                    .unwrap_or(1);
+                let u = g.yarn.u_max.as_ref().map(|c| c.value);
+                let helix = g.yarn.helix_angle.value;
+                ok(
+                    u.is_some_and(|u| (u - 22.0 / runs as f32).abs() < 1e-3)
+                        && helix > 0.0
+                        && helix < 10.0,
+                    || format!("u_max {u:?}, longest float {runs}, helix {helix}"),
+                )
+            }),
+        ),
+        (
+            "look",
+            "the close-up's light shows the fabric: a satin lit from the far side of the warp floats, a waffle by a raking light, a twill as before",
+            Box::new(|| {
+                use fabric_generate::scene_xml::{scene_xml, SceneFiles};
+                let light = |p: &str| {
+                    let text = scene_xml(&gen(p), &SceneFiles::default());
+                    let at = text.find("<emitter type=\"area\">").unwrap_or(0);
+                    text[..at].rsplit("<shape").next().unwrap_or("").to_string()
+                };
+                let (satin, waffle, twill) = (
+                    light("black duchess satin"),
+                    light("natural linen waffle weave"),
+                    light("grey wool twill"),
+                );
+                ok(
+                    satin.contains("z=\"-28.")
+                        && waffle.contains("lookat origin=\"89.")
+                        && twill.contains("<translate x=\"10\" y=\"70\" z=\"25\"/>"),
+                    || format!("{satin}\n{waffle}\n{twill}"),
+                )
+            }),
+        ),
+        (
+            "look",
             "a herringbone is sett closer than a plain weave of the same yarn",
             Box::new(|| {
                 let w = |p: &str| gen(p).yarn.width.value;
