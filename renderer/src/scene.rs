@@ -146,6 +146,34 @@ impl Scene {
         max_crossings: u32,
     ) -> Option<(DirectionSample, Rgb)> {
         let (ds, weight) = self.sample_emitter(si.p, u)?;
+        self.shadowed(si, ds, weight, max_crossings)
+    }
+
+    /// [`Scene::sample_emitter_direction`] on the emitter `index` alone: the
+    /// density and weight are that emitter's, without a selection probability.
+    pub fn sample_emitter_direction_of(
+        &self,
+        si: &SurfaceInteraction,
+        index: usize,
+        u: Vec2,
+        max_crossings: u32,
+    ) -> Option<(DirectionSample, Rgb)> {
+        let (ds, weight) = self.emitters[index].sample_direction(&self.shapes, si.p, u)?;
+        if !(ds.pdf > 0.0) {
+            return None;
+        }
+        self.shadowed(si, ds, weight, max_crossings)
+    }
+
+    /// The emitter sample `ds` of weight `weight` seen from `si` through its
+    /// shadow ray's [`Scene::transmittance`]; `None` when nothing arrives.
+    fn shadowed(
+        &self,
+        si: &SurfaceInteraction,
+        ds: DirectionSample,
+        weight: Rgb,
+        max_crossings: u32,
+    ) -> Option<(DirectionSample, Rgb)> {
         let shadow = if ds.dist.is_finite() {
             si.spawn_ray_to(ds.p)
         } else {

@@ -8,6 +8,22 @@
 //! | `rr_depth` | integer | 5 | depth from which Russian roulette starts |
 //! | `hide_emitters` | boolean | false | camera rays pass through area lights and see black background |
 //! | `shadow_crossings` | integer | 16 | surfaces a shadow ray may pass through (0: every surface occludes, as Mitsuba's `path`) |
+//! | `emitter_sampling` | string | `one` | emitter samples per vertex: `one` (one emitter chosen uniformly, as Mitsuba's `path`) or `all` (one sample of every emitter) |
+//!
+//! ## Emitter sampling
+//!
+//! With `one`, each scattering vertex draws one emitter uniformly and one
+//! point on it; its density includes the selection probability `1/n`, and
+//! a BSDF-sampled hit on an emitter is weighted against that density.
+//! With `all`, each vertex draws one point on every emitter (one shadow
+//! ray each) and each emitter's sample is combined by MIS with the BSDF
+//! sample against that emitter's own density, without a selection
+//! probability: the same expectation, without the variance of choosing the
+//! emitter, for `n − 1` more shadow rays per vertex. It pays where a few
+//! emitters of similar weight light the scene together, such as cloth
+//! under a key light and a sky (`scenes/fabric_basket_3ply_closeup.xml`:
+//! measured with `benches/cloth_time_to_error.rs`); with many emitters,
+//! keep `one`.
 //!
 //! ## Shadow rays through cloth, masks and null surfaces
 //!
@@ -34,6 +50,10 @@
 //!
 //! ```xml
 //! <integrator type="path"><integer name="max_depth" value="8"/></integrator>
+//! <integrator type="path">
+//!     <integer name="max_depth" value="8"/>
+//!     <string name="emitter_sampling" value="all"/>
+//! </integrator>
 //! ```
 
 use super::{
@@ -42,9 +62,9 @@ use super::{
 };
 use crate::bsdf::null_transmission::is_straight_through;
 use crate::bsdf::BsdfFlags;
-use crate::emitter::Light;
+use crate::emitter::{DirectionSample, Emitter, Light};
 use crate::error::SceneError;
-use crate::geometry::Ray;
+use crate::geometry::{Ray, SurfaceInteraction};
 use crate::math::Rgb;
 use crate::sampler::Sampler;
 use crate::scene::Scene;
@@ -61,6 +81,18 @@ pub struct Path {
     pub hide_emitters: bool,
     /// Most surfaces a shadow ray passes through (0: all occlude).
     pub shadow_crossings: u32,
+    /// How emitters are sampled at a vertex.
+    pub emitter_sampling: EmitterSampling,
+}
+
+/// `emitter_sampling` of `path` (module docs).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
+pub enum EmitterSampling {
+    /// One emitter chosen uniformly per vertex (Mitsuba's `path`).
+    #[default]
+    One,
+    /// One sample of every emitter per vertex.
+    All,
 }
 
 impl Path {
@@ -72,7 +104,65 @@ impl Path {
             rr_depth,
             hide_emitters: p.bool("hide_emitters", false)?,
             shadow_crossings: shadow_crossings(p)?,
+            emitter_sampling: match p.string("emitter_sampling", "one")?.as_str() {
+                "one" => EmitterSampling::One,
+                "all" => EmitterSampling::All,
+                other => {
+                    return Err(SceneError::bad_value(
+                        p.loc_of("emitter_sampling"),
+                        "emitter_sampling",
+                        other.to_string(),
+                        "one or all",
+                    ))
+                }
+            },
         })
+    }
+
+    /// The density with which this integrator's emitter sampling at `from`
+    /// produces the emitter point of `ds` on `em` (selection included).
+    #[inline]
+    fn emitter_pdf(
+        &self,
+        scene: &Scene,
+        em: &Emitter,
+        from: glam::Vec3,
+        ds: &DirectionSample,
+    ) -> f32 {
+        match self.emitter_sampling {
+            EmitterSampling::One => scene.pdf_emitter_direction(em, from, ds),
+            EmitterSampling::All => em.pdf_direction(&scene.shapes, from, ds),
+        }
+    }
+
+    /// The emitter samples at `si`, with their weights `L·T/pdf` and
+    /// densities, passed to `add` (one per vertex, or one per emitter).
+    #[inline]
+    fn emitter_samples(
+        &self,
+        scene: &Scene,
+        si: &SurfaceInteraction,
+        reach: u32,
+        sampler: &mut impl Sampler,
+        mut add: impl FnMut(DirectionSample, Rgb),
+    ) {
+        match self.emitter_sampling {
+            EmitterSampling::One => {
+                if let Some((ds, w)) = scene.sample_emitter_direction(si, sampler.next_2d(), reach)
+                {
+                    add(ds, w);
+                }
+            }
+            EmitterSampling::All => {
+                for e in 0..scene.emitters.len() {
+                    if let Some((ds, w)) =
+                        scene.sample_emitter_direction_of(si, e, sampler.next_2d(), reach)
+                    {
+                        add(ds, w);
+                    }
+                }
+            }
+        }
     }
 
     /// Radiance along `ray`.
@@ -111,7 +201,7 @@ impl Path {
                             let w = match (&prev, prev_delta) {
                                 (Some(p), false) if crossings <= prev_reach => {
                                     let ds = hit_direction_sample(p.p, si);
-                                    mis_weight(prev_pdf, scene.pdf_emitter_direction(em, p.p, &ds))
+                                    mis_weight(prev_pdf, self.emitter_pdf(scene, em, p.p, &ds))
                                 }
                                 _ => 1.0,
                             };
@@ -126,7 +216,7 @@ impl Path {
                         let w = match (&prev, prev_delta) {
                             (Some(p), false) if crossings <= prev_reach => {
                                 let ds = environment_direction_sample(p.p, ray.d);
-                                mis_weight(prev_pdf, scene.pdf_emitter_direction(em, p.p, &ds))
+                                mis_weight(prev_pdf, self.emitter_pdf(scene, em, p.p, &ds))
                             }
                             _ => 1.0,
                         };
@@ -146,9 +236,7 @@ impl Path {
                 .shadow_crossings
                 .min(self.max_depth.saturating_sub(depth + 2));
             if bsdf.flags().has(BsdfFlags::SMOOTH) {
-                if let Some((ds, em_weight)) =
-                    scene.sample_emitter_direction(&si, sampler.next_2d(), reach)
-                {
+                self.emitter_samples(scene, &si, reach, sampler, |ds, em_weight| {
                     let (f, pdf) = bsdf.eval_pdf(wo, ds.d);
                     let w = if ds.delta {
                         1.0
@@ -156,7 +244,7 @@ impl Path {
                         mis_weight(ds.pdf, pdf)
                     };
                     result += throughput * f * em_weight * w;
-                }
+                });
             }
             // BSDF sampling.
             let u1 = sampler.next_1d();
@@ -187,5 +275,84 @@ impl Path {
         } else {
             Rgb::ZERO
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::loader::load_scene_str;
+    use crate::sampler::Independent;
+    use glam::Vec3;
+
+    fn scene(emitter_sampling: &str) -> Result<Scene, SceneError> {
+        let xml = format!(
+            r#"<scene version="3.0.0">
+<integrator type="path"><integer name="max_depth" value="2"/>{emitter_sampling}</integrator>
+<sensor type="perspective"><transform name="to_world"><lookat origin="0, 0, 0" target="0, 0, 1" up="0, 1, 0"/></transform>
+<film type="hdrfilm"><integer name="width" value="4"/><integer name="height" value="4"/></film></sensor>
+<emitter type="constant"><rgb name="radiance" value="1"/></emitter>
+<shape type="rectangle"><transform name="to_world"><scale value="100"/><rotate x="1" angle="180"/><translate z="3"/></transform>
+<bsdf type="diffuse"><rgb name="reflectance" value="0.5"/></bsdf></shape>
+<shape type="sphere"><point name="center" x="0" y="1" z="2"/><float name="radius" value="0.2"/>
+<emitter type="area"><rgb name="radiance" value="50"/></emitter></shape>
+</scene>"#
+        );
+        load_scene_str(&xml, std::path::Path::new("path_test.xml"), &[]).map(|l| l.scene)
+    }
+
+    /// The mean and standard error of `li` along `ray` over `n` samples.
+    fn estimate(s: &Scene, ray: Ray, n: u32) -> (f32, f32) {
+        let mut sampler = Independent::new(23);
+        let (mut sum, mut sum2) = (0.0f64, 0.0f64);
+        for i in 0..n {
+            sampler.start(0, i);
+            let v = s.integrator.li(s, ray, &mut sampler).x as f64;
+            sum += v;
+            sum2 += v * v;
+        }
+        let mean = sum / n as f64;
+        let var = (sum2 / n as f64 - mean * mean).max(0.0);
+        (mean as f32, (var / n as f64).sqrt() as f32)
+    }
+
+    /// Direct light on a diffuse plane (ρ = 0.5, at z = 3, facing the
+    /// camera) from a constant sky (L = 1) and a sphere light (radius
+    /// r = 0.2, L_s = 50, centre 1 above the plane and 1 to the side of the
+    /// camera ray's foot point P): a sphere wholly above the horizon subtends
+    /// the projected solid angle `π k`, `k = (r/D)² cos θ` (D = √2 the
+    /// distance to its centre, cos θ = 1/√2), which it takes from the sky, so
+    /// `L(P) = ρ (L (1 − k) + L_s k)`. Both emitter samplings converge to it,
+    /// and sampling every emitter removes the choice between them: its
+    /// standard error is less than half that of `one`.
+    #[test]
+    fn emitter_sampling_one_and_all_converge_to_the_closed_form() {
+        let k = 0.2f32 * 0.2 / 2.0 * std::f32::consts::FRAC_1_SQRT_2;
+        let want = 0.5 * ((1.0 - k) + 50.0 * k);
+        let ray = Ray::new(Vec3::ZERO, Vec3::Z);
+        let mut errors = Vec::new();
+        for mode in ["", r#"<string name="emitter_sampling" value="all"/>"#] {
+            let s = scene(mode).unwrap();
+            let (mean, se) = estimate(&s, ray, 40_000);
+            assert!(
+                (mean - want).abs() < 4.0 * se + 1e-4,
+                "{mode:?}: {mean} ± {se}, want {want}"
+            );
+            errors.push(se);
+        }
+        assert!(errors[1] < 0.5 * errors[0], "standard errors {errors:?}");
+    }
+
+    /// A misspelt value names the parameter and what is expected.
+    #[test]
+    fn emitter_sampling_rejects_unknown_values() {
+        let e = scene(r#"<string name="emitter_sampling" value="each"/>"#)
+            .err()
+            .expect("rejected")
+            .to_string();
+        assert!(
+            e.contains("emitter_sampling") && e.contains("one or all"),
+            "{e}"
+        );
     }
 }

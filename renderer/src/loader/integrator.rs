@@ -41,6 +41,7 @@ pub(crate) fn default_integrator() -> Integrator {
         rr_depth: 5,
         hide_emitters: false,
         shadow_crossings: crate::integrator::DEFAULT_SHADOW_CROSSINGS,
+        emitter_sampling: crate::integrator::path::EmitterSampling::One,
     })
 }
 
