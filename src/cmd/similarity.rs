@@ -2,19 +2,29 @@
 //!
 //! The paper's draft measure: the cosine similarity of the Fourier magnitude
 //! spectra of a generated draft and real drafts of the same family
-//! (`fabric_generate::retrieval::similarity`). For each family prompt below,
-//! the generated draft is compared with every real draft of the WIF
-//! collection that [`classify`](fabric_generate::retrieval::classify) puts
-//! in the same structure (best and mean; satin and sateen are one structure,
-//! [`Collection::of_structure`]), and, as the baseline, with the real
-//! drafts of the other families (mean). Families with no real draft in the
-//! collection are listed as such.
+//! (`fabric_generate::retrieval::similarity`). The bench prints three
+//! tables:
+//!
+//! 1. the collection: each real draft with its size, its structure class
+//!    ([`classify`](fabric_generate::retrieval::classify)) and, for a
+//!    reduced draft, how it was reduced
+//!    ([`RealDraft::reduction`](fabric_generate::retrieval::RealDraft));
+//! 2. the number of real drafts per family, for every family the generator
+//!    names;
+//! 3. for one prompt per family: the generated weave, its family, the
+//!    number of real drafts of that structure (satin and sateen are one,
+//!    [`Collection::of_structure`]), the best (with its name) and the mean
+//!    similarity to them, the mean to the real drafts of the other
+//!    families (the baseline), and what retrieval does for the same prompt
+//!    with the word `traditional` in front (the real draft that replaces the
+//!    generated one, or `-`). A family with no real draft prints `-`.
 
 use anyhow::{Context, Result};
 use clap::Args;
 use fabric_generate::{
     self as generate,
     retrieval::{similarity, Collection},
+    DraftSource, Family,
 };
 use std::path::PathBuf;
 
@@ -27,20 +37,32 @@ pub struct SimilarityArgs {
     pub wif_dir: Option<PathBuf>,
 }
 
-/// One prompt per family the collection can hold.
+/// One prompt per family, in [`Family::all`] order (two for twill).
 const PROMPTS: &[&str] = &[
     "white cotton poplin",
-    "khaki cotton drill",
-    "navy wool 2/2 twill",
-    "indigo denim",
-    "ivory silk satin",
-    "white cotton sateen",
     "grey wool hopsack",
+    "blue cotton oxford",
+    "cotton warp rib",
+    "navy wool 2/2 twill",
+    "khaki cotton drill",
+    "cotton broken twill",
     "charcoal wool herringbone",
     "cotton point twill",
     "linen birdseye",
+    "ivory silk satin",
+    "white cotton sateen",
+    "cotton waffle",
+    "linen huck",
+    "black and white houndstooth",
+    "wool crepe",
     "wool overshot coverlet",
+    "red and white monks belt",
+    "linen damask",
 ];
+
+fn mean(v: &[f64]) -> f64 {
+    v.iter().sum::<f64>() / v.len() as f64
+}
 
 /// Runs the bench.
 pub fn run(args: &SimilarityArgs) -> Result<()> {
@@ -51,34 +73,43 @@ pub fn run(args: &SimilarityArgs) -> Result<()> {
     }
     c.drafts.sort_by(|a, b| a.name.cmp(&b.name));
     println!(
-        "WIF collection: {} drafts within 16 x 16 obeying the rules, {} files skipped",
+        "WIF collection: {} drafts within 16 x 16 obeying the rules ({} of them reduced), {} files skipped",
         c.drafts.len(),
+        c.drafts.iter().filter(|r| r.reduction.is_some()).count(),
         c.skipped.len()
     );
     for r in &c.drafts {
         println!(
-            "  {:<44} {:>2} x {:<2} {}",
+            "  {:<44} {:>2} x {:<2} {:<12} {}",
             r.name,
             r.draft.width,
             r.draft.height,
-            r.family.map_or("(no class)", |f| f.name())
+            r.family.map_or("(no class)", |f| f.name()),
+            r.reduction.as_deref().unwrap_or("")
         );
     }
+    println!("real drafts per family:");
+    for &f in Family::all() {
+        println!("  {:<12} {:>3}", f.name(), c.of_family(f).count());
+    }
+    let opts = generate::Options {
+        albedo_size: 8,
+        collection: Some(c.clone()),
+        ..Default::default()
+    };
     println!(
-        "{:<28} {:<12} {:>5} {:>8} {:>8} {:>9}",
-        "prompt", "family", "refs", "best", "mean", "other-fam"
+        "{:<28} {:<24} {:<12} {:>4} {:>6} {:<22} {:>6} {:>9}  retrieved (`traditional ...`)",
+        "prompt", "generated", "family", "refs", "best", "(name)", "mean", "other-fam"
     );
     for p in PROMPTS {
-        let g = generate::generate(
-            p,
-            &generate::Options {
-                albedo_size: 8,
-                ..Default::default()
-            },
-        );
-        let same: Vec<f64> = c
+        let g = generate::generate(p, &opts);
+        let weave = match &g.draft_source {
+            DraftSource::Library(w) => w.to_string(),
+            s => s.to_string(),
+        };
+        let same: Vec<(&str, f64)> = c
             .of_structure(g.family)
-            .map(|r| similarity(&g.draft, &r.draft))
+            .map(|r| (r.name.as_str(), similarity(&g.draft, &r.draft)))
             .collect();
         let other: Vec<f64> = c
             .drafts
@@ -86,35 +117,38 @@ pub fn run(args: &SimilarityArgs) -> Result<()> {
             .filter(|r| !c.of_structure(g.family).any(|s| s.name == r.name))
             .map(|r| similarity(&g.draft, &r.draft))
             .collect();
-        let mean = |v: &[f64]| {
-            if v.is_empty() {
-                f64::NAN
-            } else {
-                v.iter().sum::<f64>() / v.len() as f64
-            }
+        let t = generate::generate(&format!("traditional {p}"), &opts);
+        let retrieved = match &t.draft_source {
+            DraftSource::Collection(name) => format!(
+                "{name} ({})",
+                t.nearest_real
+                    .as_ref()
+                    .map_or(String::new(), |(_, s)| format!("{s:.3}"))
+            ),
+            _ => "-".into(),
         };
-        if same.is_empty() {
-            println!(
-                "{:<28} {:<12} {:>5} {:>8} {:>8} {:>9.3}",
-                p,
-                g.family.name(),
-                0,
-                "-",
-                "-",
-                mean(&other)
-            );
-        } else {
-            let best = same.iter().cloned().fold(f64::MIN, f64::max);
-            println!(
-                "{:<28} {:<12} {:>5} {:>8.3} {:>8.3} {:>9.3}",
-                p,
-                g.family.name(),
-                same.len(),
-                best,
-                mean(&same),
-                mean(&other)
-            );
-        }
+        let (best, name, avg) = match same
+            .iter()
+            .max_by(|a, b| a.1.total_cmp(&b.1).then_with(|| b.0.cmp(a.0)))
+        {
+            Some(&(n, b)) => (
+                format!("{b:.3}"),
+                n.to_string(),
+                format!("{:.3}", mean(&same.iter().map(|s| s.1).collect::<Vec<_>>())),
+            ),
+            None => ("-".into(), String::new(), "-".into()),
+        };
+        println!(
+            "{:<28} {:<24} {:<12} {:>4} {:>6} {:<22} {:>6} {:>9.3}  {retrieved}",
+            p,
+            weave,
+            g.family.name(),
+            same.len(),
+            best,
+            name,
+            avg,
+            mean(&other)
+        );
     }
     Ok(())
 }

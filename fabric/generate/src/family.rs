@@ -88,6 +88,11 @@ pub enum Family {
 }
 
 impl Family {
+    /// Every family, in the order of the table above ([`Family::VARIANTS`]).
+    pub fn all() -> &'static [Family] {
+        <Self as strum::VariantArray>::VARIANTS
+    }
+
     /// Lower-case name (`broken twill`).
     pub fn name(self) -> &'static str {
         self.into()

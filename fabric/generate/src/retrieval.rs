@@ -11,7 +11,10 @@
 //! [`Collection::add_dir`] adds a folder the caller names. A file enters
 //! the collection when it reads, draws down, reduces to a repeat within
 //! 16 x 16 and obeys the weaving rules; the rest are skipped (their reason
-//! kept).
+//! kept). The one exception is a profile draft (the form of the historical
+//! overshot coverlet drafts, whose repeats run to hundreds of units): it
+//! enters as the 16 x 16 overshot of a window of its profile, woven as
+//! drawn in ([`profile`]; [`RealDraft::reduction`] says so).
 //!
 //! Similarity (paper, evaluation of the draft generator): both drafts are
 //! tiled periodically onto a 64 x 64 grid as +1 (warp up) / -1, the 2-D DFT
@@ -36,10 +39,13 @@
 //! generated sateen (or the reverse) are the same structure seen from the
 //! two faces ([`Collection::of_structure`]).
 
+pub mod profile;
+
 use crate::family::Family;
 use fabric::rules::{check_with, minimal_repeat, Limits};
 use fabric::weaves::loom::gcd;
 use fabric::weaves::satin;
+use fabric::wif::Wif;
 use fabric::Draft;
 use std::path::{Path, PathBuf};
 
@@ -57,6 +63,9 @@ pub struct RealDraft {
     pub family: Option<Family>,
     /// Its [`spectrum`], computed once.
     pub spectrum: Vec<f64>,
+    /// How a file whose repeat exceeds 16 x 16 was reduced to `draft`
+    /// ([`profile::reduce`]); `None` for a file taken whole.
+    pub reduction: Option<String>,
 }
 
 /// The collection.
@@ -76,10 +85,7 @@ impl Collection {
             .get_or_init(|| {
                 let mut c = Self::default();
                 for (name, bytes) in EMBEDDED {
-                    c.add(
-                        name,
-                        fabric::wif::read_bytes(bytes).and_then(|w| w.drawdown()),
-                    );
+                    c.add(name, fabric::wif::read_bytes(bytes));
                 }
                 c
             })
@@ -115,27 +121,35 @@ impl Collection {
                 ));
                 continue;
             }
-            self.add(&name, fabric::wif::read_draft(&p));
+            self.add(&name, fabric::wif::read_file(&p));
         }
         Ok(())
     }
 
-    fn add(&mut self, name: &str, d: Result<Draft, fabric::WifError>) {
-        let d = match d {
-            Ok(d) => d,
+    /// Adds one file: its repeat when within 16 x 16, else the
+    /// [`profile::reduce`] of a profile draft; either must obey the weaving
+    /// rules (floats up to 15). Anything else is skipped with its reason.
+    fn add(&mut self, name: &str, wif: Result<Wif, fabric::WifError>) {
+        let d = match wif.and_then(|w| Ok((w.drawdown()?, w))) {
+            Ok((d, w)) => (d.reduce_to_repeat(), w),
             Err(e) => {
                 self.skipped.push((name.into(), e.to_string()));
                 return;
             }
         };
-        let d = d.reduce_to_repeat();
-        if d.width > 16 || d.height > 16 {
-            self.skipped.push((
-                name.into(),
-                format!("repeat {} x {} exceeds 16 x 16", d.width, d.height),
-            ));
-            return;
-        }
+        let (d, reduction) = match d {
+            (d, _) if d.width <= 16 && d.height <= 16 => (d, None),
+            (d, w) => match profile::reduce(&w) {
+                Ok((r, how)) => (r, Some(how)),
+                Err(why) => {
+                    self.skipped.push((
+                        name.into(),
+                        format!("repeat {} x {} exceeds 16 x 16 ({why})", d.width, d.height),
+                    ));
+                    return;
+                }
+            },
+        };
         let report = check_with(
             &d,
             &Limits {
@@ -156,6 +170,7 @@ impl Collection {
             spectrum: spectrum(&d),
             draft: d,
             family,
+            reduction,
         });
     }
 
@@ -441,6 +456,9 @@ mod tests {
     use super::*;
     use fabric::Weave;
 
+    /// The pipeline's threshold for taking a real draft (`pipeline.rs`).
+    const REAL_SIMILARITY_FOR_TEST: f64 = 0.8;
+
     fn d(spec: &str) -> Draft {
         fabric::spec::parse_weave(spec).unwrap().draft().unwrap()
     }
@@ -535,6 +553,78 @@ mod tests {
         );
     }
 
+    /// `a` is `b` shifted cyclically, or `b` mirrored left to right and
+    /// shifted (a file whose ends are numbered from the other side).
+    fn same_weave(a: &Draft, b: &Draft) -> bool {
+        let mirrored =
+            Draft::from_fn(b.width, b.height, |e, p| b.cell(b.width - 1 - e, p)).unwrap();
+        (a.width, a.height) == (b.width, b.height)
+            && [b, &mirrored].iter().any(|m| {
+                (0..a.width).any(|de| {
+                    (0..a.height).any(|dp| {
+                        (0..a.height).all(|p| {
+                            (0..a.width).all(|e| {
+                                a.cell(e, p) == m.warp_up((e + de) as i64, (p + dp) as i64)
+                            })
+                        })
+                    })
+                })
+            })
+    }
+
+    #[test]
+    fn added_drafts_are_what_their_threading_tieup_and_treadling_weave() {
+        use fabric::weaves::loom::drawdown;
+        let c = Collection::embedded();
+        let real = |name: &str| {
+            c.drafts
+                .iter()
+                .find(|r| r.name == name)
+                .unwrap_or_else(|| panic!("{name} is not in the collection"))
+        };
+        // Dolivo-Dobrovolsky No. 24 (a), as its file writes it (0-based):
+        // threading 1234 1234 2143 2143, tie-up 14 34 23 12, straight
+        // treadling: a 2/2 twill reversed with a cut every 8 ends
+        let threading = [0, 1, 2, 3, 0, 1, 2, 3, 1, 0, 3, 2, 1, 0, 3, 2];
+        let tieup = vec![vec![0, 3], vec![2, 3], vec![1, 2], vec![0, 1]];
+        let hb = drawdown(&threading, &tieup, &[0, 1, 2, 3]).unwrap();
+        let r = real("hw-74248");
+        assert!(same_weave(&r.draft, &hb), "{:?}", r.draft);
+        assert_eq!(r.family, Some(Family::Herringbone));
+        assert_eq!(r.reduction, None);
+        // profile drafts: the window the reduction takes, read by hand from
+        // each file's [THREADING], and the class its blocks make: 3 or more
+        // kinds of pattern pick an overshot, 2 a monk's belt (float_weave)
+        for (name, window, blocks, family) in [
+            ("hw-80315", "3-6 of 36", [0, 1, 2, 1], Family::Overshot),
+            ("hw-80219", "24-27 of 56", [2, 0, 1, 3], Family::Overshot),
+            ("hw-80489", "16-19 of 52", [2, 3, 2, 3], Family::MonksBelt),
+            ("hw-80497", "7-10 of 68", [1, 1, 0, 1], Family::MonksBelt),
+            ("hw-80215", "4-7 of 44", [0, 0, 1, 0], Family::MonksBelt),
+        ] {
+            let r = real(name);
+            let how = r.reduction.as_deref().unwrap_or("");
+            assert!(how.contains(&format!("ends {window} ")), "{name}: {how}");
+            // each block as 4 ends on its pair (A 1212, B 3232, C 3434,
+            // D 1414), 2 pattern picks lifting the other two shafts, tabby
+            let pairs = [[0, 1], [2, 1], [2, 3], [0, 3]];
+            let th: Vec<usize> = blocks
+                .iter()
+                .flat_map(|&b| [pairs[b], pairs[b]].concat())
+                .collect();
+            let lift = |b: usize| (0..4).filter(|s| !pairs[b].contains(s)).collect::<Vec<_>>();
+            let mut tie = vec![vec![0, 2], vec![1, 3]];
+            let mut tr = Vec::new();
+            for &b in &blocks {
+                tie.push(lift(b));
+                tr.extend([tie.len() - 1, 0, tie.len() - 1, 1]);
+            }
+            let want = drawdown(&th, &tie, &tr).unwrap();
+            assert_eq!(r.draft, want, "{name}");
+            assert_eq!(r.family, Some(family), "{name}");
+        }
+    }
+
     #[test]
     fn retrieval_triggers_for_each_family() {
         let opts = crate::Options {
@@ -548,6 +638,7 @@ mod tests {
             ("traditional ivory silk satin", Family::Satin),
             ("traditional grey wool hopsack", Family::Basket),
             ("traditional charcoal wool herringbone", Family::Herringbone),
+            ("traditional red and white monks belt", Family::MonksBelt),
         ] {
             let g = crate::generate(prompt, &opts);
             assert_eq!(g.family, family, "{prompt}");
@@ -569,13 +660,28 @@ mod tests {
             }
             assert!(g.rules.is_ok(), "{prompt}");
         }
+        // overshot: the real drafts are reduced profile windows, none within
+        // the similarity the rule asks of the generated overshot 4,2,4,2, so
+        // the library draft stays and the note names the nearest
+        let g = crate::generate("traditional wool overshot coverlet", &opts);
+        assert_eq!(g.family, Family::Overshot);
+        assert!(matches!(g.draft_source, crate::DraftSource::Library(_)));
+        let (nearest, s) = g.nearest_real.clone().unwrap();
+        assert!(s < REAL_SIMILARITY_FOR_TEST, "{nearest} {s}");
+        assert!(
+            g.notes
+                .iter()
+                .any(|n| n.contains("a real draft asked for, but the nearest")),
+            "{:?}",
+            g.notes
+        );
     }
 
     #[test]
     fn embedded_collection_loads() {
         // fabric/data/wif: 43 files, 6 of them `bad-*` (left out);
-        // fabric/data/wif-collection: 84 + 3 (the two SOURCES.md files)
-        assert_eq!(EMBEDDED.len(), 43 - 6 + 87);
+        // fabric/data/wif-collection: 89 + 3 (the two SOURCES.md files)
+        assert_eq!(EMBEDDED.len(), 43 - 6 + 92);
         let c = Collection::embedded();
         assert_eq!(c.drafts.len() + c.skipped.len(), EMBEDDED.len());
         for (name, why) in &c.skipped {
