@@ -163,8 +163,21 @@
 //! Sampling: the diffuse lobe is chosen with probability
 //! `P_d = lum(k_dR + k_dT) / (lum(k_dR + k_dT) + 1)`, then the reflection side
 //! with probability `lum(k_dR)/lum(k_dR + k_dT)` and a cosine direction on it;
-//! otherwise SpongeCake samples. `pdf` is the exact mixture density, and the
-//! weight of a continuous sample is the whole `(f_s + f_d)|μi| / pdf`.
+//! otherwise, with probability `q(ωo) = ½·(1 − τ(ωo))`, a cosine direction
+//! on `ωo`'s side, and else SpongeCake samples. `pdf` is the exact mixture
+//! density, and the weight of a continuous sample is the whole
+//! `(f_s + f_d)|μi| / pdf` (one-sample MIS of the three strategies).
+//!
+//! The cosine share is there because SpongeCake's layer lobes sample the
+//! flakes' phase function, which sends fibre flakes' light to both sides
+//! alike, while a yarn stack sends little to the far side: light scattered
+//! toward it must still cross the layers below. On the 3-ply close-up's
+//! yarns (optical thickness 3 per layer) SpongeCake's sampling puts 41 % of
+//! the samples on the far side, which carry 13 % of the scattered energy;
+//! with the cosine share 20 % go there, and the close-up's relMSE per
+//! sample falls by a third (`benches/cloth_time_to_error.rs`). The share
+//! goes to 0 with the stack's unscattered transmittance `τ(ωo)` (1 in a
+//! hole, where nothing scatters).
 //!
 //! Reference: Jin et al., "Woven Fabric Capture from a Single Photo",
 //! SIGGRAPH Asia 2022, and Tang et al. 2024 (their public code; the
@@ -616,6 +629,40 @@ impl FabricBsdf {
             w / (w + 1.0)
         })
     }
+
+    /// `q(ωo) = ½·(1 − τ(ωo))`: the probability, once the diffuse lobe is
+    /// not chosen, of a cosine direction on `ωo`'s side (module docs).
+    #[inline]
+    fn cosine_prob(&self, wo: Vec3) -> f32 {
+        COSINE_SHARE * (1.0 - self.cake.transmittance(wo))
+    }
+}
+
+/// The largest share of SpongeCake's samples given to a cosine lobe on the
+/// viewer's side ([`FabricBsdf::cosine_prob`]).
+const COSINE_SHARE: f32 = 0.5;
+
+/// Density of a cosine direction on `wo`'s side of the sheet.
+#[inline]
+fn cosine_same_side_pdf(wo: Vec3, wi: Vec3) -> f32 {
+    if wo.z * wi.z > 0.0 {
+        wi.z.abs() * FRAC_1_PI
+    } else {
+        0.0
+    }
+}
+
+/// A cosine direction on `wo`'s side of the sheet.
+#[inline]
+fn cosine_same_side(wo: Vec3, u: Vec2) -> Vec3 {
+    let r = u.x.sqrt();
+    let phi = std::f32::consts::TAU * u.y;
+    let z = (1.0 - u.x).max(0.0).sqrt();
+    Vec3::new(
+        r * phi.cos(),
+        r * phi.sin(),
+        if wo.z > 0.0 { z } else { -z },
+    )
 }
 
 impl Bsdf for FabricBsdf {
@@ -647,8 +694,12 @@ impl Bsdf for FabricBsdf {
     }
 
     fn pdf(&self, wo: Vec3, wi: Vec3) -> f32 {
+        if wo.z.abs() < 1e-7 || wi.z.abs() < 1e-7 {
+            return 0.0;
+        }
         let pd = self.diffuse_prob();
-        let p = (1.0 - pd) * self.cake.pdf(wo, wi);
+        let q = self.cosine_prob(wo);
+        let p = (1.0 - pd) * ((1.0 - q) * self.cake.pdf(wo, wi) + q * cosine_same_side_pdf(wo, wi));
         match &self.diffuse {
             Some(d) if wo.z.abs() >= 1e-7 && wi.z.abs() >= 1e-7 => p + pd * d.pdf(wo, wi),
             _ => p,
@@ -656,41 +707,53 @@ impl Bsdf for FabricBsdf {
     }
 
     fn sample(&self, wo: Vec3, u_lobe: f32, u: Vec2) -> Option<BsdfSample> {
-        let Some(d) = self.diffuse else {
-            return self.cake.sample(wo, u_lobe, u);
-        };
         if wo.z.abs() < 1e-7 {
             return None;
         }
         let pd = self.diffuse_prob();
-        let wi = if u_lobe < pd {
-            d.sample_dir(wo, u_lobe / pd, u)
+        let q = self.cosine_prob(wo);
+        // the direction, whether the diffuse lobe gave it, and SpongeCake's
+        // f|μi| and pdf there when its own sample did (else evaluated below)
+        let (wi, diffuse_lobe, cake) = if u_lobe < pd {
+            let d = self.diffuse?;
+            (d.sample_dir(wo, u_lobe / pd, u), true, None)
         } else {
-            let s =
-                self.cake
-                    .sample(wo, ((u_lobe - pd) / (1.0 - pd)).min(1.0 - f32::EPSILON), u)?;
-            if s.lobe.has(BsdfFlags::DELTA) {
-                return Some(BsdfSample {
-                    weight: s.weight / (1.0 - pd),
-                    ..s
-                });
+            let v = ((u_lobe - pd) / (1.0 - pd)).min(1.0 - f32::EPSILON);
+            if v < q {
+                (cosine_same_side(wo, u), false, None)
+            } else {
+                let s = self
+                    .cake
+                    .sample(wo, ((v - q) / (1.0 - q)).min(1.0 - f32::EPSILON), u)?;
+                if s.lobe.has(BsdfFlags::DELTA) {
+                    return Some(BsdfSample {
+                        weight: s.weight / ((1.0 - pd) * (1.0 - q)),
+                        ..s
+                    });
+                }
+                (s.wi, false, Some((s.weight * s.pdf, s.pdf)))
             }
-            s.wi
         };
         if wi.z.abs() < 1e-7 || !wi.is_finite() {
             return None;
         }
-        let pdf = self.pdf(wo, wi);
+        let (f_cake, p_cake) =
+            cake.unwrap_or_else(|| (self.cake.eval(wo, wi), self.cake.pdf(wo, wi)));
+        let mut f = f_cake;
+        let mut pdf = (1.0 - pd) * ((1.0 - q) * p_cake + q * cosine_same_side_pdf(wo, wi));
+        if let Some(d) = &self.diffuse {
+            f += d.eval(wo, wi, self.left(wo), self.left(wi));
+            pdf += pd * d.pdf(wo, wi);
+        }
         if !(pdf > 0.0) {
             return None;
         }
-        let f = self.eval(wo, wi);
         let reflect = wi.z * wo.z > 0.0;
         Some(BsdfSample {
             wi,
             weight: f / pdf,
             pdf,
-            lobe: match (u_lobe < pd, reflect) {
+            lobe: match (diffuse_lobe, reflect) {
                 (true, true) => BsdfFlags::DIFFUSE_REFLECTION,
                 (true, false) => BsdfFlags::DIFFUSE_TRANSMISSION,
                 (false, true) => BsdfFlags::GLOSSY_REFLECTION,
@@ -750,17 +813,34 @@ mod tests {
         checks::check_finite(&b).unwrap();
     }
 
-    /// Without a diffuse lobe it is SpongeCake exactly; with one, eval adds `f_d`.
+    /// Without a diffuse lobe it is SpongeCake exactly, sampled by
+    /// SpongeCake mixed with the cosine lobe on `ωo`'s side (probability
+    /// `½(1 − τ(ωo))`); with one, eval adds `f_d`.
     #[test]
     fn diffuse_adds_to_spongecake() {
         let b = bsdf();
         let plain = FabricBsdf { diffuse: None, ..b };
-        let (wo, wi) = (
+        let (wo, wi, wt) = (
             Vec3::new(0.3, 0.1, 0.9).normalize(),
             Vec3::new(-0.4, 0.2, 0.8).normalize(),
+            Vec3::new(-0.4, 0.2, -0.8).normalize(),
         );
         assert_eq!(plain.eval(wo, wi), b.cake.eval(wo, wi));
-        assert_eq!(plain.pdf(wo, wi), b.cake.pdf(wo, wi));
+        let q = 0.5 * (1.0 - b.cake.transmittance(wo));
+        assert!(q > 0.1, "{q}");
+        let want = (1.0 - q) * b.cake.pdf(wo, wi) + q * wi.z / std::f32::consts::PI;
+        assert!(
+            (plain.pdf(wo, wi) - want).abs() <= 1e-6 * want,
+            "{} {want}",
+            plain.pdf(wo, wi)
+        );
+        // no cosine share on the far side
+        let want = (1.0 - q) * b.cake.pdf(wo, wt);
+        assert!(
+            (plain.pdf(wo, wt) - want).abs() <= 1e-6 * want,
+            "{} {want}",
+            plain.pdf(wo, wt)
+        );
         let d = b.diffuse.unwrap();
         assert!(
             (b.eval(wo, wi) - b.cake.eval(wo, wi) - d.eval(wo, wi, b.left(wo), b.left(wi)))

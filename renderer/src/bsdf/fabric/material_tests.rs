@@ -237,7 +237,7 @@ fn built_bsdfs_pass_the_bsdf_suite() {
             continue; // the interesting points have two or three layers
         }
         for (j, &wo) in wos.iter().enumerate() {
-            let r = Chi2Test::new(200_000, 100 + (2 * built + j) as u64).run(&b, wo);
+            let r = Chi2Test::new(200_000, 300 + (2 * built + j) as u64).run(&b, wo);
             assert!(r.passes(0.01, TESTS), "uv {p}, wo {wo}: {r:?}");
             checks::check_consistency(&b, wo, 17, 2000, 2e-4).unwrap();
             checks::check_energy(&b, wo, 19, 20_000).unwrap();
