@@ -17,7 +17,10 @@
 //!    similarity to them, the mean to the real drafts of the other
 //!    families (the baseline), and what retrieval does for the same prompt
 //!    with the word `traditional` in front (the real draft that replaces the
-//!    generated one, or `-`). A family with no real draft prints `-`.
+//!    generated one, its similarity, and whether it was taken mirrored,
+//!    [`Collection::mirrors`]; or `-`). The best and mean are the paper's
+//!    measure against the drafts as filed. A family with no real draft
+//!    prints `-`.
 
 use anyhow::{Context, Result};
 use clap::Args;
@@ -120,10 +123,15 @@ pub fn run(args: &SimilarityArgs) -> Result<()> {
         let t = generate::generate(&format!("traditional {p}"), &opts);
         let retrieved = match &t.draft_source {
             DraftSource::Collection(name) => format!(
-                "{name} ({})",
+                "{name} ({}{})",
                 t.nearest_real
                     .as_ref()
-                    .map_or(String::new(), |(_, s)| format!("{s:.3}"))
+                    .map_or(String::new(), |(_, s)| format!("{s:.3}")),
+                if t.reasons.iter().any(|r| r.contains(", mirrored")) {
+                    ", mirrored"
+                } else {
+                    ""
+                }
             ),
             _ => "-".into(),
         };

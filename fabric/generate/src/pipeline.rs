@@ -267,8 +267,13 @@ pub(crate) fn real_draft(t: &mut Tally, mut w: Weaving, collection: &Collection)
                     && (r.draft.warp_fraction() - 0.5).abs() > 1e-9
                     && (w.draft.warp_fraction() - 0.5).abs() > 1e-9;
                 t.reasons.push(format!(
-                    "a real draft asked for: `{}` from the WIF collection, spectral similarity {s:.3}{}",
+                    "a real draft asked for: `{}` from the WIF collection, spectral similarity {s:.3}{}{}",
                     r.name,
+                    if r.mirrored {
+                        ", mirrored (its ends read from the other side)"
+                    } else {
+                        ""
+                    },
                     if turn {
                         ", turned over (its back is the face the prompt asks for)"
                     } else {

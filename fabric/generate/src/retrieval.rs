@@ -20,7 +20,16 @@
 //! tiled periodically onto a 64 x 64 grid as +1 (warp up) / -1, the 2-D DFT
 //! magnitude is taken with the mean removed, and the two magnitude spectra
 //! are compared by cosine similarity. The magnitude spectrum does not change
-//! under cyclic shifts, so a draft and any phase of it score 1.
+//! under cyclic shifts, so a draft and any phase of it score 1 (exactly when
+//! the repeat divides 64; otherwise the phase moves the seam of the tiling
+//! and the score stays near 1: 0.999 for a 5-end satin).
+//!
+//! Retrieval ([`Collection::nearest`]) scores each real draft as filed and
+//! mirrored left to right ([`Collection::mirrors`]): the direction of a
+//! twill or a satin's move in a file follows its end-numbering convention,
+//! not the cloth, so a generated 5/2 sateen finds the real 5/3 ones (0.157
+//! as filed, 1.000 mirrored). The similarity bench keeps the paper's
+//! measure against the drafts as filed.
 //!
 //! Structure classes ([`classify`]) are decided from the matrix alone, in
 //! this order:
@@ -66,6 +75,9 @@ pub struct RealDraft {
     /// How a file whose repeat exceeds 16 x 16 was reduced to `draft`
     /// ([`profile::reduce`]); `None` for a file taken whole.
     pub reduction: Option<String>,
+    /// Whether this is the file's draft mirrored left to right (an entry of
+    /// [`Collection::mirrors`]).
+    pub mirrored: bool,
 }
 
 /// The collection.
@@ -75,6 +87,13 @@ pub struct Collection {
     pub drafts: Vec<RealDraft>,
     /// Files skipped, with the reason.
     pub skipped: Vec<(String, String)>,
+    /// Each draft of `drafts` mirrored left to right, where that is a
+    /// different weave: its ends read from the other side, so a Z twill
+    /// reads as S and a satin of move `m` as one of move `n - m`. Which of
+    /// the two a file holds depends on its end-numbering convention, not on
+    /// the cloth, so [`Collection::nearest`] looks at both; the similarity
+    /// bench and the families list only `drafts`.
+    pub mirrors: Vec<RealDraft>,
 }
 
 impl Collection {
@@ -165,22 +184,41 @@ impl Collection {
             return;
         }
         let family = classify(&d);
+        let m = mirror(&d);
+        if !same_up_to_shift(&m, &d) {
+            self.mirrors.push(RealDraft {
+                name: name.into(),
+                spectrum: spectrum(&m),
+                draft: m,
+                family,
+                reduction: reduction.clone(),
+                mirrored: true,
+            });
+        }
         self.drafts.push(RealDraft {
             name: name.into(),
             spectrum: spectrum(&d),
             draft: d,
             family,
             reduction,
+            mirrored: false,
         });
     }
 
-    /// The most similar real draft to `d`, with its similarity.
+    /// The most similar real draft to `d`, as filed or mirrored
+    /// ([`Collection::mirrors`]), with its similarity; on a tie the first
+    /// name, and the draft as filed before its mirror.
     pub fn nearest(&self, d: &Draft) -> Option<(&RealDraft, f64)> {
         let s = spectrum(d);
         self.drafts
             .iter()
+            .chain(&self.mirrors)
             .map(|r| (r, cosine(&s, &r.spectrum)))
-            .max_by(|a, b| a.1.total_cmp(&b.1).then_with(|| b.0.name.cmp(&a.0.name)))
+            .max_by(|a, b| {
+                a.1.total_cmp(&b.1)
+                    .then_with(|| b.0.name.cmp(&a.0.name))
+                    .then_with(|| b.0.mirrored.cmp(&a.0.mirrored))
+            })
     }
 
     /// Real drafts of a family.
@@ -214,6 +252,30 @@ impl Collection {
             w == stem || w == short || number == Some(w.as_str())
         })
     }
+}
+
+/// `d` mirrored left to right: end `e` becomes end `width - 1 - e`, with
+/// its warp thread data.
+pub fn mirror(d: &Draft) -> Draft {
+    let mut m = Draft::from_fn(d.width, d.height, |e, p| d.cell(d.width - 1 - e, p))
+        .unwrap_or_else(|| d.clone());
+    m.warp = d.warp.clone();
+    m.warp.reverse();
+    m.weft = d.weft.clone();
+    m
+}
+
+/// Whether `a` is `b` shifted cyclically along the ends and picks.
+pub fn same_up_to_shift(a: &Draft, b: &Draft) -> bool {
+    (a.width, a.height) == (b.width, b.height)
+        && (0..a.width).any(|de| {
+            (0..a.height).any(|dp| {
+                (0..a.height).all(|p| {
+                    (0..a.width)
+                        .all(|e| a.cell(e, p) == b.warp_up((e + de) as i64, (p + dp) as i64))
+                })
+            })
+        })
 }
 
 /// Grid size of the spectra.
@@ -477,6 +539,41 @@ mod tests {
     }
 
     #[test]
+    fn mirrors_are_the_other_direction() {
+        // a Z twill read from the other side is the S twill, a sateen of
+        // move 2 one of move 3; a plain weave is its own mirror
+        assert!(same_up_to_shift(
+            &mirror(&d("twill 3/1 Z")),
+            &d("twill 3/1 S")
+        ));
+        assert!(!same_up_to_shift(&d("twill 3/1 Z"), &d("twill 3/1 S")));
+        assert!(same_up_to_shift(
+            &mirror(&d("sateen 5/2")),
+            &d("sateen 5/3")
+        ));
+        assert!(same_up_to_shift(&mirror(&d("plain")), &d("plain")));
+        // the paper's measure tells the directions apart; nearest does not
+        assert!(similarity(&d("sateen 5/2"), &d("sateen 5/3")) < 0.5);
+        let mut c = Collection::default();
+        let wif = |spec: &str| fabric::wif::read_str(&fabric::wif::write(&d(spec)));
+        c.add("s53", wif("sateen 5/3"));
+        c.add("t22", wif("twill 2/2 Z"));
+        assert_eq!(c.mirrors.len(), 2);
+        let (r, s) = c.nearest(&d("sateen 5/2")).unwrap();
+        // (a 5-end repeat does not divide the 64 grid, so its phase moves
+        // the tiling's seam: near 1, not exactly)
+        assert!(
+            r.mirrored && r.name == "s53" && s > 0.999,
+            "{} {} {s}",
+            r.name,
+            r.mirrored
+        );
+        // on a tie the draft as filed wins over its mirror
+        let (r, _) = c.nearest(&d("twill 2/2 Z")).unwrap();
+        assert!(!r.mirrored && r.name == "t22");
+    }
+
+    #[test]
     fn classify_the_library() {
         assert_eq!(classify(&d("plain")), Some(Family::Plain));
         assert_eq!(classify(&d("twill 3/1 Z")), Some(Family::Twill));
@@ -556,20 +653,7 @@ mod tests {
     /// `a` is `b` shifted cyclically, or `b` mirrored left to right and
     /// shifted (a file whose ends are numbered from the other side).
     fn same_weave(a: &Draft, b: &Draft) -> bool {
-        let mirrored =
-            Draft::from_fn(b.width, b.height, |e, p| b.cell(b.width - 1 - e, p)).unwrap();
-        (a.width, a.height) == (b.width, b.height)
-            && [b, &mirrored].iter().any(|m| {
-                (0..a.width).any(|de| {
-                    (0..a.height).any(|dp| {
-                        (0..a.height).all(|p| {
-                            (0..a.width).all(|e| {
-                                a.cell(e, p) == m.warp_up((e + de) as i64, (p + dp) as i64)
-                            })
-                        })
-                    })
-                })
-            })
+        same_up_to_shift(a, b) || same_up_to_shift(a, &mirror(b))
     }
 
     #[test]
@@ -592,6 +676,14 @@ mod tests {
         assert!(same_weave(&r.draft, &hb), "{:?}", r.draft);
         assert_eq!(r.family, Some(Family::Herringbone));
         assert_eq!(r.reduction, None);
+        // Posselt Plate 16, Figure 1: threading 123214 (up 1,2,3, down
+        // 2,1,4: diagonals of 3 meeting in points), tie-up 23 12 14 34,
+        // straight treadling: a 2/2 point twill reversed in the threading
+        let tieup = vec![vec![1, 2], vec![0, 1], vec![0, 3], vec![2, 3]];
+        let pt = drawdown(&[0, 1, 2, 1, 0, 3], &tieup, &[0, 1, 2, 3]).unwrap();
+        let r = real("hw-9348");
+        assert!(same_weave(&r.draft, &pt), "{:?}", r.draft);
+        assert_eq!(r.family, Some(Family::PointTwill));
         // profile drafts: the window the reduction takes, read by hand from
         // each file's [THREADING], and the class its blocks make: 3 or more
         // kinds of pattern pick an overshot, 2 a monk's belt (float_weave)
@@ -639,6 +731,8 @@ mod tests {
             ("traditional grey wool hopsack", Family::Basket),
             ("traditional charcoal wool herringbone", Family::Herringbone),
             ("traditional red and white monks belt", Family::MonksBelt),
+            ("traditional white cotton sateen", Family::Sateen),
+            ("traditional cotton point twill", Family::PointTwill),
         ] {
             let g = crate::generate(prompt, &opts);
             assert_eq!(g.family, family, "{prompt}");
@@ -658,8 +752,26 @@ mod tests {
             if family == Family::Satin {
                 assert!(g.draft.warp_fraction() > 0.5, "{prompt}");
             }
+            if family == Family::Sateen {
+                assert!(g.draft.warp_fraction() < 0.5, "{prompt}");
+                // the real 5-end satins run the other way: taken mirrored
+                assert!(
+                    g.reasons.iter().any(|r| r.contains(", mirrored")),
+                    "{prompt}: {:?}",
+                    g.reasons
+                );
+            }
             assert!(g.rules.is_ok(), "{prompt}");
         }
+        // overshot 4,4,4,4 (blocks ABCD) is nearest to the profile window
+        // CABD of hw-80219, within the rule's similarity
+        let o = d("overshot 4,4,4,4");
+        let (r, s) = c.nearest(&o).unwrap();
+        assert_eq!(
+            (r.name.as_str(), r.family),
+            ("hw-80219", Some(Family::Overshot))
+        );
+        assert!(s >= REAL_SIMILARITY_FOR_TEST, "{s}");
         // overshot: the real drafts are reduced profile windows, none within
         // the similarity the rule asks of the generated overshot 4,2,4,2, so
         // the library draft stays and the note names the nearest
@@ -680,8 +792,8 @@ mod tests {
     #[test]
     fn embedded_collection_loads() {
         // fabric/data/wif: 43 files, 6 of them `bad-*` (left out);
-        // fabric/data/wif-collection: 89 + 3 (the two SOURCES.md files)
-        assert_eq!(EMBEDDED.len(), 43 - 6 + 92);
+        // fabric/data/wif-collection: 90 + 3 (the two SOURCES.md files)
+        assert_eq!(EMBEDDED.len(), 43 - 6 + 93);
         let c = Collection::embedded();
         assert_eq!(c.drafts.len() + c.skipped.len(), EMBEDDED.len());
         for (name, why) in &c.skipped {
