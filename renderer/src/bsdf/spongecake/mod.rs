@@ -162,6 +162,7 @@
 //! </bsdf>
 //! ```
 
+pub mod albedo;
 pub mod layer;
 pub mod lobe;
 pub(crate) mod props;
@@ -366,7 +367,7 @@ impl SpongeCake {
             l.ms = luminance(self.ms.albedo) * (1.0 - ao.total);
         }
         if self.options.multiple == MultipleScattering::Table {
-            (l.ms, l.ms_reflect) = self.table.weight_and_reflect(wo);
+            (l.ms, l.ms_reflect) = self.table.weight_and_reflect(wo, ao);
         }
         total += l.ms;
         if self.options.unscattered_transmission {
@@ -390,7 +391,7 @@ impl SpongeCake {
         match self.options.multiple {
             MultipleScattering::None => {}
             MultipleScattering::Lobe => f += self.ms.eval_cos(wo, wi, ao.total, ai.total),
-            MultipleScattering::Table => f += self.table.eval_cos(wo, wi),
+            MultipleScattering::Table => f += self.table.eval_cos(wo, wi, ao, &ai),
             MultipleScattering::Asggx => f += self.stack.ms_lobe_cos(wo, wi, ao, &ai),
             MultipleScattering::RandomWalk { walks } => {
                 let mut rng = Pcg32::new(hash_dirs(wo, wi) ^ self.seed, 0x5b0c);

@@ -27,39 +27,62 @@
 //!
 //! ## The model (per BSDF)
 //!
-//! A stack maps to one equivalent layer: `T = Σ T_k`, and α, tilt and the
-//! albedo `Ā = Σ T_k A_k / T` (per channel) thickness-weighted; fibre and
-//! surface tables are blended by the thickness share of each kind. α and
-//! tilt interpolate linearly, `T` linearly in `ln T` (below the first node
-//! the albedos scale as `T²`, the leading order of double scattering; above
-//! the last they are held). Colour then enters exactly per order:
+//! **How much** light scatters more than once is not read from the table:
+//! for white flakes it is, per direction and exactly by energy
+//! conservation, what neither the unscattered nor the singly scattered
+//! light takes,
 //!
-//! `g_R(μ) = Σ_{n=2}^{7} Āⁿ R_n(μ) + R_tail Ā⁸ (1 − r)/(1 − Ā r)`,
-//! `r = R_tail / (R_7 + R_tail)` (a geometric tail), and `g_T` likewise,
+//! `m(ω) = 1 − τ(ω) − E_ss(ω)` (clamped at 0),
 //!
-//! collapsed at construction onto the [`MU`] nodes (interpolated linearly in
-//! `μ`, held below 0.005). For white flakes `g_R + g_T = 1 − τ − E₁` of the
-//! equivalent layer, the energy single scattering leaves.
+//! with `τ` the stack's exact transmittance and `E_ss` its single-scattering
+//! albedo, composed from the layers' tabulated per-direction albedos
+//! ([`super::albedo`], azimuth about each axis included):
+//! `E_ss(ω) = Σ_k P_k(ω) (E₁R_k(ω) ρ_k,R + E₁T_k(ω) ρ_k,T)`, `P_k` the
+//! transmittance of the layers between `k` and `ω`'s face and `ρ` the
+//! diffuse transmittance `(1/π) ∫ τ_sub |μ| dω` of the layers the singly
+//! scattered light leaves through (the one approximation; exact for one
+//! layer).
 //!
-//! The lobe is a reciprocal product, per side:
+//! **How it splits** between reflection and transmission, and its colour,
+//! come from the table: one homogeneous "equivalent layer" with `T = Σ T_k`,
+//! α, tilt and the albedo `Ā = Σ T_k A_k / T` (per channel)
+//! thickness-weighted (fibre and surface tables blended by the thickness
+//! share of each kind; α and tilt linear, `T` linear in `ln T`, held beyond
+//! the nodes). Its per-order values over their white sum give the shares,
+//! colour entering exactly per order:
 //!
-//! `f_ms(ωo, ωi) = g_R(μo) g_R(μi) / N_R` (same side),
-//! `f_ms(ωo, ωi) = g_T(μo) g_T(μi) / N_T` (opposite sides),
-//! `N = ∫_{hemisphere} g(μ) μ dω = 2π ∫₀¹ g(μ) μ dμ`
+//! `q_R(μ) = [Σ_{n=2}^{7} Āⁿ R_n(μ) + R_tail Ā⁸ (1 − r)/(1 − Ā r)] / Σ_n (R_n + T_n)`,
+//! `r = R_tail / (R_7 + R_tail)` (a geometric tail), `q_T` likewise
+//! (`q_R + q_T = 1` at `Ā = 1`), on the [`MU`] nodes (linear in `μ`).
 //!
-//! (exact for the piecewise-linear `g`), so `∫ f_ms μi dωi = g(μo)`: the
-//! lobe returns exactly the tabulated albedo of every incidence. It is
-//! sampled by a cosine lobe on the reflection side with probability
-//! `lum g_R / lum(g_R + g_T)` (clamped to [0.05, 0.95]), else on the other.
+//! The lobes are reciprocal products:
+//!
+//! - transmission `f_T(ωo, ωi) = m(ωo) q_T(μo) m(ωi) q_T(μi) / N_T`,
+//!   `N_T = max(M↑, M↓)`, `M = ∫_{hemisphere} m q_T |μ| dω` for each side,
+//!   so that its albedo `k q_T m` (`k = M_other / N_T ≤ 1`) never exceeds
+//!   `q_T m` from either side;
+//! - reflection `f_R(ωo, ωi) = h(ωo) h(ωi) / N_R`, `h = m (q_R + (1 − k) q_T)`
+//!   and `N_R = ∫ h |μ| dω` of `ωo`'s hemisphere, which returns exactly
+//!   `h(ωo)`.
+//!
+//! So `∫ f_ms |μi| dωi = m(ωo)` for white flakes at every incidence, and
+//! the white furnace `τ + E_ss + m = 1` holds up to the error of the
+//! composed `E_ss`. The hemispherical integrals use 6 Gauss–Legendre
+//! nodes in `μ` × [`QUAD_AZIMUTHS`] azimuths at construction (error
+//! 0.2 %, `product_lobe_albedo_and_colour`). It is sampled by a cosine lobe
+//! on the reflection side with probability `lum g_R / lum(g_R + g_T)`
+//! (clamped to [0.05, 0.95]), else on the other.
 //!
 //! ## Limits
 //!
-//! The equivalent layer is symmetric: a stack's top and bottom get the same
-//! multiple scattering, and the azimuth of `ωo` about a tilted fibre is
-//! averaged out. The measured errors are in the module docs of
-//! [SpongeCake](super) ("Accuracy").
+//! The R/T split comes from a symmetric equivalent layer averaged over the
+//! azimuth; the composed `E_ss` approximates the exit attenuation of
+//! singly scattered light by a diffuse transmittance. The measured errors
+//! are in the module docs of [SpongeCake](super) ("Accuracy").
 
+use super::albedo::LayerAlbedo;
 use super::layer::{Flakes, Layer, GRAZING};
+use super::stack::{Attenuation, Stack, MAX_LAYERS};
 use super::walk;
 use crate::math::{luminance, Pcg32, Rgb};
 use glam::{Vec2, Vec3};
@@ -116,7 +139,7 @@ fn index(kind: usize, a: usize, c: usize, t: usize, m: usize) -> usize {
 
 /// Segment and weight of `x` on increasing `nodes` (clamped to the ends).
 #[inline]
-fn locate(nodes: &[f32], x: f32) -> (usize, f32) {
+pub(crate) fn locate(nodes: &[f32], x: f32) -> (usize, f32) {
     let n = nodes.len();
     if x <= nodes[0] {
         return (0, 0.0);
@@ -249,24 +272,48 @@ pub fn committed(kind: usize, a: usize, c: usize, t: usize, m: usize, v: usize) 
 /// The tabulated multiple scattering of one stack (computed once per BSDF).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct TabulatedMs {
-    /// `g_R` per channel at the [`MU`] nodes.
+    /// `q_R`: the reflected share of the white multiply scattered energy,
+    /// coloured per order, per channel at the [`MU`] nodes.
     r: [Rgb; MU.len()],
-    /// `g_T` per channel at the [`MU`] nodes.
+    /// `q_T` likewise for transmission (`q_R + q_T = 1` for white flakes).
     t: [Rgb; MU.len()],
-    /// `1 / N_R`, `1 / N_T` per channel (0 where `N` is 0).
-    inv_nr: Rgb,
+    /// Single-scattering albedos of each layer (white).
+    ss: [LayerAlbedo; MAX_LAYERS],
+    /// Number of layers.
+    n: usize,
+    /// Diffuse transmittance of the layers above and below each layer.
+    rho_above: [f32; MAX_LAYERS],
+    rho_below: [f32; MAX_LAYERS],
+    /// `1 / N_R` for `ωo` above and below, and `1 / N_T`, per channel.
+    inv_nr: [Rgb; 2],
     inv_nt: Rgb,
+    /// `k = M_T(other side) / N_T ≤ 1` for `ωo` above and below: the share
+    /// of `q_T` the transmission lobe returns; reflection takes the rest.
+    k_t: [Rgb; 2],
 }
 
-/// `2π ∫₀¹ g(μ) μ dμ` of the piecewise-linear `g` on [`MU`] (held below `MU[0]`).
-fn hemisphere_integral(g: &[Rgb; MU.len()]) -> Rgb {
-    let mut s = g[0] * (0.5 * MU[0] * MU[0]);
-    for k in 0..MU.len() - 1 {
-        let (a, b) = (MU[k], MU[k + 1]);
-        s += (g[k] * (2.0 * a + b) + g[k + 1] * (a + 2.0 * b)) * ((b - a) / 6.0);
-    }
-    s * (2.0 * PI)
-}
+/// Gauss–Legendre nodes on `μ ∈ (0, 1)` for the hemispherical integrals of
+/// the normalisation (6 points).
+const GL_MU: [f32; 6] = [
+    0.033_765_243,
+    0.169_395_31,
+    0.380_690_4,
+    0.619_309_6,
+    0.830_604_7,
+    0.966_234_74,
+];
+/// Weights of [`GL_MU`] (summing to 1).
+const GL_W: [f32; 6] = [
+    0.085_662_246,
+    0.180_380_79,
+    0.233_956_97,
+    0.233_956_97,
+    0.180_380_79,
+    0.085_662_246,
+];
+/// Azimuths of the hemispherical integrals (trapezoid rule, periodic).
+pub const QUAD_AZIMUTHS: usize = 8;
+const QUAD: usize = GL_MU.len() * QUAD_AZIMUTHS;
 
 fn inverse(n: Rgb) -> Rgb {
     Rgb::new(
@@ -300,15 +347,20 @@ impl TabulatedMs {
         Self {
             r: [Rgb::ZERO; MU.len()],
             t: [Rgb::ZERO; MU.len()],
-            inv_nr: Rgb::ZERO,
+            ss: [LayerAlbedo::zero(); MAX_LAYERS],
+            n: 0,
+            rho_above: [0.0; MAX_LAYERS],
+            rho_below: [0.0; MAX_LAYERS],
+            inv_nr: [Rgb::ZERO; 2],
             inv_nt: Rgb::ZERO,
+            k_t: [Rgb::ZERO; 2],
         }
     }
 
     /// The tabulated lobe of a stack (see the module docs for the mapping).
     pub fn new(layers: &[Layer]) -> Self {
         let total: f32 = layers.iter().map(|l| l.thickness).sum();
-        if total.is_nan() || total <= 0.0 {
+        if total.is_nan() || total <= 0.0 || layers.len() > MAX_LAYERS {
             return Self::zero();
         }
         let mut albedo = Rgb::ZERO;
@@ -330,11 +382,10 @@ impl TabulatedMs {
         }
         // Per-order white albedos at the μ nodes, blended over the corners
         let mut e = [[0.0f32; VALUES]; MU.len()];
-        let (it, wt, scale) = if total < THICKNESS[0] {
-            (0, 0.0, (total / THICKNESS[0]).powi(2))
+        let (it, wt) = if total < THICKNESS[0] {
+            (0, 0.0)
         } else {
-            let (k, w) = locate(&LN_THICKNESS, total.ln());
-            (k, w, 1.0)
+            locate(&LN_THICKNESS, total.ln())
         };
         for kind in 0..KINDS {
             if share[kind] <= 0.0 {
@@ -345,7 +396,7 @@ impl TabulatedMs {
             for (da, fa) in [(0, 1.0 - wa), (1, wa)] {
                 for (dc, fc) in [(0, 1.0 - wc), (1, wc)] {
                     for (dt, ft) in [(0, 1.0 - wt), (1, wt)] {
-                        let w = share[kind] * scale * fa * fc * ft;
+                        let w = share[kind] * fa * fc * ft;
                         if w <= 0.0 {
                             continue;
                         }
@@ -359,23 +410,103 @@ impl TabulatedMs {
                 }
             }
         }
+        // Shares of the white multiply scattered energy, coloured per order
         let mut r = [Rgb::ZERO; MU.len()];
         let mut t = [Rgb::ZERO; MU.len()];
         for m in 0..MU.len() {
+            let ms: f32 = e[m][1..].iter().sum();
+            if ms <= 0.0 {
+                // no table energy (thin limit): split evenly
+                r[m] = Rgb::splat(0.5);
+                t[m] = Rgb::splat(0.5);
+                continue;
+            }
+            e[m][1..].iter_mut().for_each(|v| *v /= ms);
             r[m] = collapse(&e[m][1..2 + ORDERS], albedo);
             t[m] = collapse(&e[m][2 + ORDERS..], albedo);
         }
-        Self {
-            inv_nr: inverse(hemisphere_integral(&r)),
-            inv_nt: inverse(hemisphere_integral(&t)),
+        let mut ss = [LayerAlbedo::zero(); MAX_LAYERS];
+        for (s, l) in ss.iter_mut().zip(layers) {
+            *s = LayerAlbedo::new(l);
+        }
+        let mut out = Self {
             r,
             t,
+            ss,
+            n: layers.len(),
+            rho_above: [0.0; MAX_LAYERS],
+            rho_below: [0.0; MAX_LAYERS],
+            inv_nr: [Rgb::ZERO; 2],
+            inv_nt: Rgb::ZERO,
+            k_t: [Rgb::ZERO; 2],
+        };
+        // Quadrature directions over the upper hemisphere (Gauss–Legendre in
+        // μ, trapezoid in φ) and their attenuations, which serve −ω too
+        // (τ(−ω) = τ(ω); the layers toward the face swap)
+        let stack = Stack::new(layers);
+        let mut dirs = [(Vec3::ZERO, 0.0f32); QUAD];
+        let none = Attenuation {
+            tau: [1.0; MAX_LAYERS],
+            outside: [1.0; MAX_LAYERS],
+            total: 1.0,
+        };
+        let mut up = [none; QUAD];
+        let mut down = [none; QUAD];
+        for (i, (&mu, &w)) in GL_MU.iter().zip(&GL_W).enumerate() {
+            let s = (1.0 - mu * mu).sqrt();
+            for j in 0..QUAD_AZIMUTHS {
+                let phi = 2.0 * PI * (j as f32 + 0.5) / QUAD_AZIMUTHS as f32;
+                let d = Vec3::new(s * phi.cos(), s * phi.sin(), mu);
+                let q = i * QUAD_AZIMUTHS + j;
+                // ∫ F dω ≈ Σ (2π w / K) F: a weight per direction
+                dirs[q] = (d, 2.0 * PI * w / QUAD_AZIMUTHS as f32);
+                up[q] = stack.attenuation(d);
+                down[q] = up[q];
+                let n = layers.len();
+                down[q].outside = [1.0; MAX_LAYERS];
+                for k in (0..n.saturating_sub(1)).rev() {
+                    down[q].outside[k] = down[q].outside[k + 1] * up[q].tau[k + 1];
+                }
+            }
         }
+        // Diffuse transmittances (1/π) ∫ τ_sub |μ| dω of the layers above
+        // and below each layer
+        for q in 0..QUAD {
+            let (d, w) = dirs[q];
+            for k in 0..layers.len() {
+                out.rho_above[k] += up[q].outside[k] * d.z * w / PI;
+                out.rho_below[k] += down[q].outside[k] * d.z * w / PI;
+            }
+        }
+        // Normalisations: M = ∫ m(ω) q(μ) |μ| dω over each hemisphere
+        let (mut mr, mut mt) = ([Rgb::ZERO; 2], [Rgb::ZERO; 2]);
+        for q in 0..QUAD {
+            let (d, w) = dirs[q];
+            let (qr, qt) = out.collided_shares(d.z);
+            for (side, (dir, a)) in [(d, &up[q]), (-d, &down[q])].into_iter().enumerate() {
+                let m = out.missing(dir, a) * d.z * w;
+                mr[side] += qr * m;
+                mt[side] += qt * m;
+            }
+        }
+        // Transmission: f_T = m(ωo) q_T(μo) m(ωi) q_T(μi) / N_T is
+        // reciprocal; N_T = max(M_T↑, M_T↓) keeps its albedo k q_T m ≤ q_T m
+        // from both sides, and reflection takes the rest, m (q_R + (1 − k) q_T)
+        let nt = mt[0].max(mt[1]);
+        let inv_nt = inverse(nt);
+        out.k_t = [mt[1] * inv_nt, mt[0] * inv_nt];
+        out.inv_nr = [
+            inverse(mr[0] + (Rgb::ONE - out.k_t[0]) * mt[0]),
+            inverse(mr[1] + (Rgb::ONE - out.k_t[1]) * mt[1]),
+        ];
+        out.inv_nt = inv_nt;
+        out
     }
 
-    /// `(g_R(μ), g_T(μ))` per channel.
+    /// `(q_R(μ), q_T(μ))` per channel: the shares of the multiply scattered
+    /// energy.
     #[inline]
-    pub fn albedos(&self, mu: f32) -> (Rgb, Rgb) {
+    pub fn collided_shares(&self, mu: f32) -> (Rgb, Rgb) {
         let (k, w) = locate(&MU, mu.abs());
         (
             self.r[k].lerp(self.r[k + 1], w),
@@ -383,27 +514,64 @@ impl TabulatedMs {
         )
     }
 
-    /// `f_ms |μi|`.
+    /// The white energy single scattering leaves along `w`: `1 − τ(ω) −
+    /// E_ss(ω)` (0 if negative), with `E_ss` composed from the layers'
+    /// tabulated albedos, each attenuated toward `w`'s face by `outside`
+    /// and leaving through the layers past it with their diffuse
+    /// transmittance.
     #[inline]
-    pub fn eval_cos(&self, wo: Vec3, wi: Vec3) -> Rgb {
-        if wo.z.abs() < GRAZING || wi.z.abs() < GRAZING {
+    pub fn missing(&self, w: Vec3, a: &Attenuation) -> f32 {
+        let (tau, outside, tau_k) = (a.total, &a.outside, &a.tau);
+        let mut ess = 0.0;
+        for k in 0..self.n {
+            let (r, t) = self.ss[k].eval(w, tau_k[k]);
+            let (pr, pt) = if w.z > 0.0 {
+                (self.rho_above[k], self.rho_below[k])
+            } else {
+                (self.rho_below[k], self.rho_above[k])
+            };
+            ess += outside[k] * (r * pr + t * pt);
+        }
+        (1.0 - tau - ess).max(0.0)
+    }
+
+    /// `(g_R(ω), g_T(ω))`, the lobe's albedos along `w` per channel, given
+    /// the stack's attenuation along `w`.
+    #[inline]
+    pub fn albedos(&self, w: Vec3, a: &Attenuation) -> (Rgb, Rgb) {
+        let (r, t) = self.collided_shares(w.z);
+        let k = self.k_t[usize::from(w.z < 0.0)];
+        let m = self.missing(w, a);
+        ((r + (Rgb::ONE - k) * t) * m, k * t * m)
+    }
+
+    /// `f_ms |μi|`, given the stack's attenuations along `wo` and `wi`.
+    #[inline]
+    pub fn eval_cos(&self, wo: Vec3, wi: Vec3, ao: &Attenuation, ai: &Attenuation) -> Rgb {
+        if wo.z.abs() < GRAZING || wi.z.abs() < GRAZING || self.n == 0 {
             return Rgb::ZERO;
         }
-        let (ro, to) = self.albedos(wo.z);
-        let (ri, ti) = self.albedos(wi.z);
+        let (ro, to) = self.collided_shares(wo.z);
+        let (ri, ti) = self.collided_shares(wi.z);
         let f = if wo.z * wi.z > 0.0 {
-            ro * ri * self.inv_nr
+            let side = usize::from(wo.z < 0.0);
+            let k = Rgb::ONE - self.k_t[side];
+            (ro + k * to) * (ri + k * ti) * self.inv_nr[side]
         } else {
             to * ti * self.inv_nt
         };
-        f * wi.z.abs()
+        let m = self.missing(wo, ao) * self.missing(wi, ai);
+        f * (m * wi.z.abs())
     }
 
     /// Luminance of the lobe's albedo at `wo` and its reflection-side share
     /// (clamped to [0.05, 0.95]) for lobe selection and sampling.
     #[inline]
-    pub fn weight_and_reflect(&self, wo: Vec3) -> (f32, f32) {
-        let (r, t) = self.albedos(wo.z);
+    pub fn weight_and_reflect(&self, wo: Vec3, a: &Attenuation) -> (f32, f32) {
+        if self.n == 0 {
+            return (0.0, 0.5);
+        }
+        let (r, t) = self.albedos(wo, a);
         let (lr, lt) = (luminance(r), luminance(t));
         let total = lr + lt;
         let p = if total > 0.0 { lr / total } else { 0.5 };
@@ -497,35 +665,71 @@ mod tests {
         println!("worst |τ + E − 1| over the table: {worst:.4}");
     }
 
-    /// The product lobe returns exactly `g(μo)` (by quadrature over `μi`),
-    /// is reciprocal, and at `A = 1` equals the white per-order sums.
+    /// The product lobes return their albedos `g_R(ωo)`, `g_T(ωo)` from
+    /// above and below (by a fine quadrature over `ωi`, azimuth included:
+    /// this measures the error of the normalisations' quadrature), are
+    /// reciprocal, and
+    /// colours exactly per order. Stacks: crossed fibres in the plane, sharp
+    /// fibres tilted 60°, a thin flyaway over a surface layer.
     #[test]
     fn product_lobe_albedo_and_colour() {
-        let layers = [
-            Layer::fiber(Vec3::X, 0.3, 1.0, Rgb::ONE).unwrap(),
-            Layer::fiber(Vec3::Y, 0.3, 2.0, Rgb::ONE).unwrap(),
+        let (c, s) = (0.5f32, 0.75f32.sqrt());
+        let stacks = [
+            vec![
+                Layer::fiber(Vec3::X, 0.3, 1.0, Rgb::ONE).unwrap(),
+                Layer::fiber(Vec3::Y, 0.3, 2.0, Rgb::ONE).unwrap(),
+            ],
+            vec![Layer::fiber(Vec3::new(0.8 * c, 0.6 * c, s), 0.1, 2.0, Rgb::ONE).unwrap()],
+            vec![
+                Layer::fiber(Vec3::new(0.3, -0.9, 0.3), 0.05, 0.3, Rgb::ONE).unwrap(),
+                Layer::surface(Vec3::Z, 0.2, 0.5, Rgb::ONE).unwrap(),
+            ],
         ];
-        let ms = TabulatedMs::new(&layers);
-        for &mo in &[0.005f32, 0.13, 0.5, 0.97] {
-            let wo = Vec3::new((1.0 - mo * mo).sqrt(), 0.0, mo);
-            let (gr, gt) = ms.albedos(mo);
-            // midpoint rule over μi ∈ (0, 1) on each side, 2π in azimuth
-            let n = 200_000;
-            let (mut r, mut t) = (Rgb::ZERO, Rgb::ZERO);
-            for k in 0..n {
-                let mi = (k as f32 + 0.5) / n as f32;
-                let s = (1.0 - mi * mi).sqrt();
-                r += ms.eval_cos(wo, Vec3::new(s, 0.0, mi));
-                t += ms.eval_cos(wo, Vec3::new(s, 0.0, -mi));
+        let mut worst = 0.0f32;
+        for layers in &stacks {
+            let ms = TabulatedMs::new(layers);
+            for &mo in &[0.005f32, 0.13, 0.5, 0.97, -0.3, -0.9] {
+                for phi in [0.0f32, 2.0] {
+                    let so = (1.0 - mo * mo).sqrt();
+                    let wo = Vec3::new(so * phi.cos(), so * phi.sin(), mo);
+                    let stack = Stack::new(layers);
+                    let ao = stack.attenuation(wo);
+                    let (gr, gt) = ms.albedos(wo, &ao);
+                    // midpoint rule over μi ∈ (0, 1) and φi on each side
+                    let (nm, np) = (1000, 360);
+                    let (mut r, mut t) = (Rgb::ZERO, Rgb::ZERO);
+                    for k in 0..nm {
+                        let mi = (k as f32 + 0.5) / nm as f32;
+                        let si = (1.0 - mi * mi).sqrt();
+                        for j in 0..np {
+                            let p = 2.0 * PI * (j as f32 + 0.5) / np as f32;
+                            for (side, acc) in [(mo.signum(), &mut r), (-mo.signum(), &mut t)] {
+                                let wi = Vec3::new(si * p.cos(), si * p.sin(), side * mi);
+                                *acc += ms.eval_cos(wo, wi, &ao, &stack.attenuation(wi));
+                            }
+                        }
+                    }
+                    let dw = 2.0 * PI / (nm * np) as f32;
+                    let (r, t) = (r * dw, t * dw);
+                    let (er, et) = ((r.x - gr.x) / gr.x, (t.x - gt.x) / gt.x.max(1e-3));
+                    worst = worst.max(er.abs()).max(et.abs());
+                    assert!(
+                        er.abs() < 0.01 && et.abs() < 0.01,
+                        "μo {mo}: R {r} vs {gr}, T {t} vs {gt}"
+                    );
+                    let wi = Vec3::new(0.6, 0.0, -0.8);
+                    let ai = stack.attenuation(wi);
+                    let (x, y) = (
+                        ms.eval_cos(wo, wi, &ao, &ai) / 0.8,
+                        ms.eval_cos(wi, wo, &ai, &ao) / mo.abs(),
+                    );
+                    assert!((x - y).abs().max_element() <= 1e-5 * x.max_element());
+                }
             }
-            let (r, t) = (r * (2.0 * PI / n as f32), t * (2.0 * PI / n as f32));
-            assert!((r - gr).abs().max_element() < 1e-4 * gr.max_element() + 1e-7);
-            assert!((t - gt).abs().max_element() < 1e-4 * gt.max_element() + 1e-7);
-            let wi = Vec3::new(0.6, 0.0, -0.8);
-            let (x, y) = (ms.eval_cos(wo, wi) / 0.8, ms.eval_cos(wi, wo) / mo);
-            assert!((x - y).abs().max_element() <= 1e-5 * x.max_element());
         }
-        // Colour: a grey stack's albedo is Σ Aⁿ E_n of the white per-order values
+        println!("worst relative error of the lobe's albedo: {worst:.4}");
+        // Colour: a coloured stack's shares are Σ Aⁿ E_n of the white per-order values
+        let layers = &stacks[0];
         let grey: Vec<Layer> = layers
             .iter()
             .map(|l| Layer {
@@ -534,9 +738,9 @@ mod tests {
             })
             .collect();
         let g = TabulatedMs::new(&grey);
-        let w = TabulatedMs::new(&layers);
-        let (gr, _) = g.albedos(0.7);
-        let (wr, _) = w.albedos(0.7);
+        let w = TabulatedMs::new(layers);
+        let (gr, _) = g.collided_shares(0.7);
+        let (wr, _) = w.collided_shares(0.7);
         assert!((gr.x - wr.x).abs() <= 1e-6);
         assert!(gr.y < wr.x * 0.8 * 0.8 && gr.z < wr.x * 0.25, "{gr} {wr}");
     }

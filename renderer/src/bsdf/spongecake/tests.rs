@@ -868,8 +868,16 @@ fn furnace_over_the_sphere_table() {
     for (si, (name, layers)) in white_stacks().into_iter().enumerate() {
         let tilted = usize::from(!(name.starts_with("tilt 0 ") || name.starts_with("surface")));
         let b = SpongeCake::new(&layers, o).unwrap();
-        for (k, &wo) in sphere_of_incidences().iter().enumerate() {
-            let e = checks::albedo_by_sampling(&b, wo, (si * 1000 + k) as u64, 4_000);
+        let mut wos = sphere_of_incidences();
+        // and μ = 0.001 on both sides
+        for k in 0..8 {
+            let phi = 0.785 * k as f32 + 0.1;
+            let s = (1.0f32 - 1e-6).sqrt();
+            wos.push(Vec3::new(s * phi.cos(), s * phi.sin(), 0.001));
+            wos.push(Vec3::new(s * phi.cos(), s * phi.sin(), -0.001));
+        }
+        for (k, &wo) in wos.iter().enumerate() {
+            let e = checks::albedo_by_sampling(&b, wo, (si * 1000 + k) as u64, 8_000);
             let (a, se) = (e.mean.x, e.std_err.x);
             let x = &mut ext[tilted];
             if a - 3.0 * se > x.0 {
@@ -893,9 +901,9 @@ fn furnace_over_the_sphere_table() {
 }
 
 /// White-furnace albedo range (beyond 3 σ) of the tabulated model, fibres in the plane.
-const FURNACE_TABLE_PLANE: (f32, f32) = (0.88, 1.12);
+const FURNACE_TABLE_PLANE: (f32, f32) = (0.95, 1.06);
 /// The same for fibres tilted 30° and 60° out of the plane.
-const FURNACE_TABLE_TILTED: (f32, f32) = (0.5, 1.5);
+const FURNACE_TABLE_TILTED: (f32, f32) = (0.95, 1.08);
 
 /// `[(R, σ_R), (T, σ_T)]` of the continuous lobes (channel x, delta left
 /// out) by the BSDF's own sampling, with standard errors.
