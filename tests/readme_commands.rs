@@ -322,7 +322,7 @@ fn gallery() -> Vec<(String, String)> {
 #[test]
 fn gallery_scenes_are_what_generate_writes() {
     let g = gallery();
-    assert_eq!(g.len(), 8, "{g:?}");
+    assert_eq!(g.len(), 9, "{g:?}");
     let scratch = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join("readme_gallery");
     let _ = std::fs::remove_dir_all(&scratch);
     let generated = scratch.join("scenes/generated");
