@@ -40,7 +40,9 @@
 //! (`"22 22 22 22 40 40 40 40"`); entry `i mod n` belongs to end (pick) `i`
 //! of the draft repeat, so `n` must divide the repeat's ends (picks), which
 //! the model checks ([`YarnParams::yarn_u_max`], with the take-up it sets).
-//! A listed yarn takes its entry instead of `u_max` / `warp_u_max`.
+//! A listed yarn takes its entry instead of `u_max` / `warp_u_max`. The
+//! lists are read by `<bsdf type="fabric">` only; `fabricgen maps` has no
+//! flag for them.
 //!
 //! The ranges not checked here are the model's ([`YarnParams::validate`]);
 //! its error names the parameter by its model path ([`Spec::model`], e.g.
