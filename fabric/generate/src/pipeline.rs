@@ -246,9 +246,11 @@ pub(crate) fn real_draft(t: &mut Tally, mut w: Weaving, collection: &Collection)
     if let Some((i, r)) = by_name {
         p.mark(i..i + 1);
         t.reasons.push(format!(
-            "`{}` names the collection draft {}",
+            "`{}` names the collection draft {}, which replaces the library draft: {} x {} repeat",
             p.word(i),
-            r.name
+            r.name,
+            r.draft.width,
+            r.draft.height
         ));
         w.draft = r.draft.clone();
         w.family = r.family.unwrap_or(w.family);
@@ -267,7 +269,7 @@ pub(crate) fn real_draft(t: &mut Tally, mut w: Weaving, collection: &Collection)
                     && (r.draft.warp_fraction() - 0.5).abs() > 1e-9
                     && (w.draft.warp_fraction() - 0.5).abs() > 1e-9;
                 t.reasons.push(format!(
-                    "a real draft asked for: `{}` from the WIF collection, spectral similarity {s:.3}{}{}",
+                    "a real draft asked for: `{}` from the WIF collection, spectral similarity {s:.3}{}{}; it replaces the library draft: {} x {} repeat",
                     r.name,
                     if r.mirrored {
                         ", mirrored (its ends read from the other side)"
@@ -278,7 +280,9 @@ pub(crate) fn real_draft(t: &mut Tally, mut w: Weaving, collection: &Collection)
                         ", turned over (its back is the face the prompt asks for)"
                     } else {
                         ""
-                    }
+                    },
+                    r.draft.width,
+                    r.draft.height
                 ));
                 w.draft = if turn {
                     r.draft.complement()
@@ -297,6 +301,9 @@ pub(crate) fn real_draft(t: &mut Tally, mut w: Weaving, collection: &Collection)
         }
     }
     w.nearest = nearest.map(|(r, s)| (r.name.clone(), s));
+    // these reasons describe the draft too: a draft that replaces it later
+    // (the LLM's) drops them with the weave step's
+    t.weave_reasons = t.weave_reasons.start..t.reasons.len();
     w
 }
 

@@ -275,3 +275,31 @@ fn a_stalled_server_times_out() {
     assert!(fell_back(&g, "request to"), "{:?}", g.notes);
     assert_eq!(g.family, Family::Twill);
 }
+
+#[test]
+fn an_llm_draft_drops_the_retrieval_reasons_of_the_draft_it_replaces() {
+    // `traditional` retrieves a real twill for the knowledge-based draft;
+    // the LLM's 5-end sateen then replaces it, and the reasons describe the
+    // sateen only
+    let (url, _rx) = serve(Reply::Content(
+        "{\"family\": \"sateen\", \"rows\": [\"#....\", \"..#..\", \"....#\", \".#...\", \"...#.\"]}".into(),
+    ));
+    let g = run("traditional navy wool twill", &url, T);
+    assert!(
+        matches!(g.draft_source, DraftSource::Llm { .. }),
+        "{:?}",
+        g.draft_source
+    );
+    assert_eq!((g.draft.width, g.draft.height), (5, 5));
+    assert!(
+        g.reasons
+            .iter()
+            .all(|r| !r.contains("real draft") && !r.contains("twill")),
+        "{:?}",
+        g.reasons
+    );
+    assert!(g
+        .reasons
+        .iter()
+        .any(|r| r.contains("draft from the LLM") && r.contains("5 x 5")));
+}
