@@ -146,44 +146,40 @@ impl Scene {
         max_crossings: u32,
     ) -> Option<(DirectionSample, Rgb)> {
         let (ds, weight) = self.sample_emitter(si.p, u)?;
-        self.shadowed(si, ds, weight, max_crossings)
-    }
-
-    /// [`Scene::sample_emitter_direction`] on the emitter `index` alone: the
-    /// density and weight are that emitter's, without a selection probability.
-    pub fn sample_emitter_direction_of(
-        &self,
-        si: &SurfaceInteraction,
-        index: usize,
-        u: Vec2,
-        max_crossings: u32,
-    ) -> Option<(DirectionSample, Rgb)> {
-        let (ds, weight) = self.emitters[index].sample_direction(&self.shapes, si.p, u)?;
-        if !(ds.pdf > 0.0) {
+        let t = self.shadow_transmittance(si, &ds, max_crossings);
+        if !(t.max_element() > 0.0) {
             return None;
         }
-        self.shadowed(si, ds, weight, max_crossings)
+        Some((ds, weight * t))
     }
 
-    /// The emitter sample `ds` of weight `weight` seen from `si` through its
-    /// shadow ray's [`Scene::transmittance`]; `None` when nothing arrives.
-    fn shadowed(
+    /// A direction on the emitter `index` alone seen from `ref_p`, without a
+    /// shadow ray: the density and weight `L / pdf` are that emitter's,
+    /// without a selection probability. `None` when nothing is sampled.
+    pub fn sample_emitter_of(
+        &self,
+        index: usize,
+        ref_p: glam::Vec3,
+        u: Vec2,
+    ) -> Option<(DirectionSample, Rgb)> {
+        let (ds, weight) = self.emitters[index].sample_direction(&self.shapes, ref_p, u)?;
+        (ds.pdf > 0.0).then_some((ds, weight))
+    }
+
+    /// The [`Scene::transmittance`] of the shadow ray from `si` to the
+    /// emitter sample `ds` (toward its direction when it is at infinity).
+    pub fn shadow_transmittance(
         &self,
         si: &SurfaceInteraction,
-        ds: DirectionSample,
-        weight: Rgb,
+        ds: &DirectionSample,
         max_crossings: u32,
-    ) -> Option<(DirectionSample, Rgb)> {
+    ) -> Rgb {
         let shadow = if ds.dist.is_finite() {
             si.spawn_ray_to(ds.p)
         } else {
             si.spawn_ray(ds.d)
         };
-        let t = self.transmittance(&shadow, max_crossings);
-        if !(t.max_element() > 0.0) {
-            return None;
-        }
-        Some((ds, weight * t))
+        self.transmittance(&shadow, max_crossings)
     }
 
     /// Samples an emitter uniformly, then a direction on it seen from

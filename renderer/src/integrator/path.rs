@@ -135,8 +135,11 @@ impl Path {
         }
     }
 
-    /// The emitter samples at `si`, with their weights `L·T/pdf` and
-    /// densities, passed to `add` (one per vertex, or one per emitter).
+    /// The emitter samples at `si` (one per vertex, or one per emitter),
+    /// each passed to `contribution` with its weight `L/pdf` before any
+    /// shadow ray; where the contribution it returns is not zero, it is
+    /// multiplied by the shadow ray's transmittance and added to `result`.
+    /// A direction the BSDF gives nothing to traces no shadow ray.
     #[inline]
     fn emitter_samples(
         &self,
@@ -144,21 +147,28 @@ impl Path {
         si: &SurfaceInteraction,
         reach: u32,
         sampler: &mut impl Sampler,
-        mut add: impl FnMut(DirectionSample, Rgb),
+        result: &mut Rgb,
+        contribution: impl Fn(&DirectionSample, Rgb) -> Rgb,
     ) {
+        let mut add = |(ds, w): (DirectionSample, Rgb)| {
+            let c = contribution(&ds, w);
+            if c.max_element() > 0.0 {
+                let t = scene.shadow_transmittance(si, &ds, reach);
+                if t.max_element() > 0.0 {
+                    *result += c * t;
+                }
+            }
+        };
         match self.emitter_sampling {
             EmitterSampling::One => {
-                if let Some((ds, w)) = scene.sample_emitter_direction(si, sampler.next_2d(), reach)
-                {
-                    add(ds, w);
+                if let Some(s) = scene.sample_emitter(si.p, sampler.next_2d()) {
+                    add(s);
                 }
             }
             EmitterSampling::All => {
                 for e in 0..scene.emitters.len() {
-                    if let Some((ds, w)) =
-                        scene.sample_emitter_direction_of(si, e, sampler.next_2d(), reach)
-                    {
-                        add(ds, w);
+                    if let Some(s) = scene.sample_emitter_of(e, si.p, sampler.next_2d()) {
+                        add(s);
                     }
                 }
             }
@@ -236,14 +246,14 @@ impl Path {
                 .shadow_crossings
                 .min(self.max_depth.saturating_sub(depth + 2));
             if bsdf.flags().has(BsdfFlags::SMOOTH) {
-                self.emitter_samples(scene, &si, reach, sampler, |ds, em_weight| {
+                self.emitter_samples(scene, &si, reach, sampler, &mut result, |ds, em_weight| {
                     let (f, pdf) = bsdf.eval_pdf(wo, ds.d);
                     let w = if ds.delta {
                         1.0
                     } else {
                         mis_weight(ds.pdf, pdf)
                     };
-                    result += throughput * f * em_weight * w;
+                    throughput * f * em_weight * w
                 });
             }
             // BSDF sampling.
