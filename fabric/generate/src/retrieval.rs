@@ -693,6 +693,8 @@ mod tests {
             ("hw-80489", "16-19 of 52", [2, 3, 2, 3], Family::MonksBelt),
             ("hw-80497", "7-10 of 68", [1, 1, 0, 1], Family::MonksBelt),
             ("hw-80215", "4-7 of 44", [0, 0, 1, 0], Family::MonksBelt),
+            ("hw-80230", "4-7 of 60", [0, 1, 2, 3], Family::Overshot),
+            ("hw-80496", "1-4 of 96", [0, 1, 2, 3], Family::Overshot),
         ] {
             let r = real(name);
             let how = r.reduction.as_deref().unwrap_or("");
@@ -763,15 +765,18 @@ mod tests {
             }
             assert!(g.rules.is_ok(), "{prompt}");
         }
-        // overshot 4,4,4,4 (blocks ABCD) is nearest to the profile window
-        // CABD of hw-80219, within the rule's similarity
+        // overshot 4,4,4,4 (blocks ABCD) is the profile window ABCD of
+        // hw-80230 and hw-80496 (the first name wins the tie); the window
+        // CABD of hw-80219 is within the rule's similarity too
         let o = d("overshot 4,4,4,4");
         let (r, s) = c.nearest(&o).unwrap();
         assert_eq!(
             (r.name.as_str(), r.family),
-            ("hw-80219", Some(Family::Overshot))
+            ("hw-80230", Some(Family::Overshot))
         );
-        assert!(s >= REAL_SIMILARITY_FOR_TEST, "{s}");
+        assert!((s - 1.0).abs() < 1e-9, "{s}");
+        let cabd = c.drafts.iter().find(|r| r.name == "hw-80219").unwrap();
+        assert!(similarity(&o, &cabd.draft) >= REAL_SIMILARITY_FOR_TEST);
         // overshot: the real drafts are reduced profile windows, none within
         // the similarity the rule asks of the generated overshot 4,2,4,2, so
         // the library draft stays and the note names the nearest
@@ -792,8 +797,8 @@ mod tests {
     #[test]
     fn embedded_collection_loads() {
         // fabric/data/wif: 43 files, 6 of them `bad-*` (left out);
-        // fabric/data/wif-collection: 90 + 3 (the two SOURCES.md files)
-        assert_eq!(EMBEDDED.len(), 43 - 6 + 93);
+        // fabric/data/wif-collection: 92 + 3 (the two SOURCES.md files)
+        assert_eq!(EMBEDDED.len(), 43 - 6 + 95);
         let c = Collection::embedded();
         assert_eq!(c.drafts.len() + c.skipped.len(), EMBEDDED.len());
         for (name, why) in &c.skipped {
