@@ -16,13 +16,14 @@
 //! a few 0.1 %). The grid: flake kind (fibre, surface); α, tilt and `T` on
 //! the nodes of the multiple-scattering table ([`super::tabulated::ALPHA`],
 //! [`super::tabulated::TILT`], [`super::tabulated::THICKNESS`]); `μo` on
-//! [`super::tabulated::MU`]; and the azimuth of `ωo` about the flake axis,
-//! as `cos φ` on [`COS_PHI`] (uniform in `φ ∈ [0, π]`: the layer is
+//! [`MU`] (down to 0.001); and the azimuth of `ωo` about the flake axis,
+//! as `cos φ` on [`COS_PHI`] (13 nodes uniform in `φ ∈ [0, π]`: the layer is
 //! symmetric under the mirror through its axis and `z`, and lighting from
 //! below at `φ` is lighting from above at `φ + π`, the point reflection of
-//! the centrally symmetric SGGX flakes). That is 35 280 cells of two `f32`
-//! (282 KB), built on first use in a few seconds of one core (in
-//! parallel) and kept for the process; deterministic. Each cell stores the
+//! the centrally symmetric SGGX flakes). That is 80 080 cells of two `f32`
+//! (641 KB), built on first use in about 10 s of one core (in
+//! parallel; the first table-mode BSDF of a process waits for it) and kept
+//! for the process; deterministic. Each cell stores the
 //! escape fractions `E₁ / (1 − τ)` of the collided light, smoother in
 //! direction than `E₁` itself (the transmittance of sharp fibres changes
 //! fast near their axis); the exact `1 − τ(ω)` multiplies them back.
@@ -36,13 +37,32 @@
 //! multiplies by the layer's exact `1 − τ(ω)`.
 
 use super::layer::{Flakes, Layer};
-use super::tabulated::{locate, ALPHA, MU, THICKNESS, TILT};
+use super::tabulated::{locate, ALPHA, THICKNESS, TILT};
 use crate::math::Rgb;
 use glam::{Vec2, Vec3};
 use std::sync::OnceLock;
 
-/// `cos φ` nodes of the azimuth of `ωo` about the flake axis (`φ = kπ/6`).
-pub const COS_PHI: [f32; 7] = [-1.0, -0.866_025_4, -0.5, 0.0, 0.5, 0.866_025_4, 1.0];
+/// `μo` nodes (denser toward grazing than the walk table's: single
+/// scattering changes fastest there); held below the first.
+pub const MU: [f32; 11] = [
+    0.001, 0.005, 0.02, 0.05, 0.1, 0.2, 0.35, 0.5, 0.7, 0.85, 1.0,
+];
+/// `cos φ` nodes of the azimuth of `ωo` about the flake axis (`φ = kπ/12`).
+pub const COS_PHI: [f32; 13] = [
+    -1.0,
+    -0.965_925_8,
+    -0.866_025_4,
+    -0.707_106_8,
+    -0.5,
+    -0.258_819,
+    0.0,
+    0.258_819,
+    0.5,
+    0.707_106_8,
+    0.866_025_4,
+    0.965_925_8,
+    1.0,
+];
 /// Stratified samples per axis of one cell's quadrature.
 pub const SAMPLES: usize = 32;
 const KINDS: usize = 2;

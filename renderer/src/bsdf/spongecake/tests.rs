@@ -901,9 +901,9 @@ fn furnace_over_the_sphere_table() {
 }
 
 /// White-furnace albedo range (beyond 3 σ) of the tabulated model, fibres in the plane.
-const FURNACE_TABLE_PLANE: (f32, f32) = (0.95, 1.06);
+const FURNACE_TABLE_PLANE: (f32, f32) = (0.95, 1.02);
 /// The same for fibres tilted 30° and 60° out of the plane.
-const FURNACE_TABLE_TILTED: (f32, f32) = (0.95, 1.08);
+const FURNACE_TABLE_TILTED: (f32, f32) = (0.93, 1.07);
 
 /// `[(R, σ_R), (T, σ_T)]` of the continuous lobes (channel x, delta left
 /// out) by the BSDF's own sampling, with standard errors.
