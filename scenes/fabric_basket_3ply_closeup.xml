@@ -5,11 +5,15 @@
 <scene version="3.0.0">
     <default name="spp" value="64"/>
     <default name="res" value="384"/>
-    <integrator type="path"><integer name="max_depth" value="8"/></integrator>
+    <integrator type="path">
+        <integer name="max_depth" value="8"/>
+        <!-- a key light and a sky: sampling both at every vertex beats choosing one -->
+        <string name="emitter_sampling" value="all"/>
+    </integrator>
     <sensor type="perspective">
         <float name="fov" value="28"/>
         <transform name="to_world"><lookat origin="0.18, 0.78, 0.22" target="0.05, 0.5, 0.0" up="0, 1, 0"/></transform>
-        <sampler type="independent"><integer name="sample_count" value="$spp"/></sampler>
+        <sampler type="multijitter"><integer name="sample_count" value="$spp"/></sampler>
         <film type="hdrfilm">
             <integer name="width" value="$res"/><integer name="height" value="288"/>
         </film>

@@ -23,6 +23,13 @@
 //! `fabricgen render` and Mitsuba render by default), the **full view**
 //! sensor 1 (`fabricgen render --sensor 1`, `mitsuba -s 1`). Light: one 30 cm
 //! area light above and a dim constant environment.
+//!
+//! Render settings: `path` with `max_depth` 8 and `emitter_sampling = all`
+//! (both lights sampled at every vertex, not one chosen at random), and the
+//! `multijitter` sampler (Mitsuba's; stratified pixel, light and BSDF
+//! samples). On the 3-ply basket scenes these reach a relMSE of 0.01 in a
+//! fraction of the time of `independent` with one emitter per vertex
+//! (`benches/cloth_time_to_error.rs`); both converge to the same image.
 
 use crate::xml::{Document, Element};
 use crate::{ColorMode, Generated};
@@ -212,7 +219,7 @@ fn sensor(fov: u32, origin: &str, target: &str) -> Element {
         )
         .child(
             Element::new("sampler")
-                .attr("type", "independent")
+                .attr("type", "multijitter")
                 .inline()
                 .child(prop("integer", "sample_count", "$spp")),
         )
@@ -325,11 +332,12 @@ pub fn scene_xml(g: &Generated, files: &SceneFiles) -> String {
                 .attr("name", "res")
                 .attr("value", 256),
         )
-        .child(Element::new("integrator").attr("type", "path").child(prop(
-            "integer",
-            "max_depth",
-            8,
-        )))
+        .child(
+            Element::new("integrator")
+                .attr("type", "path")
+                .child(prop("integer", "max_depth", 8))
+                .child(prop("string", "emitter_sampling", "all")),
+        )
         .blank()
         .child(sensor(11, "24, 4.5, 3.2", "24, 0.02, 0"))
         .child(sensor(40, "10, 42, 62", "8, 3, 0"))
