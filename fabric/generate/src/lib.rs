@@ -47,6 +47,7 @@ pub mod colors;
 pub mod cover;
 pub mod fabrics;
 pub mod family;
+pub mod float_straightness;
 pub mod intrinsic;
 pub mod irregularity;
 pub mod llm;
@@ -228,6 +229,13 @@ pub fn generate(text: &str, opts: &Options) -> Generated {
         &colours,
         opts.image.is_some(),
         opts.seed,
+    );
+    take_up(
+        &mut tally,
+        &weaving,
+        &colours,
+        opts.image.is_some(),
+        &mut yarn,
     );
     let albedo = albedo(&mut tally, &plan, opts);
     finish(tally, opts.seed, weaving, yarn, colours, plan, albedo)
