@@ -18,15 +18,16 @@
 //!    families (the baseline), and what retrieval does for the same prompt
 //!    with the word `traditional` in front (the real draft that replaces the
 //!    generated one, its similarity, and whether it was taken mirrored,
-//!    [`Collection::mirrors`]; or `-`). The best and mean are the paper's
-//!    measure against the drafts as filed. A family with no real draft
-//!    prints `-`.
+//!    [`Collection::mirrors`]; or `-`). Each real draft scores the paper's
+//!    measure as filed or mirrored left to right, whichever is higher, as
+//!    retrieval does (a 5/2 sateen against a real 5/3 one: 0.157 as filed,
+//!    1.000 mirrored). A family with no real draft prints `-`.
 
 use anyhow::{Context, Result};
 use clap::Args;
 use fabric_generate::{
     self as generate,
-    retrieval::{similarity, Collection},
+    retrieval::{mirror, similarity, Collection},
     DraftSource, Family,
 };
 use std::path::PathBuf;
@@ -62,6 +63,14 @@ const PROMPTS: &[&str] = &[
     "red and white monks belt",
     "linen damask",
 ];
+
+/// The similarity of a generated draft to a real one, as filed or mirrored
+/// left to right, whichever is higher (the file's end numbering, not the
+/// cloth, decides which way a twill or a satin runs; retrieval does the
+/// same, `Collection::mirrors`).
+fn score(g: &fabric::Draft, r: &fabric::Draft) -> f64 {
+    similarity(g, r).max(similarity(g, &mirror(r)))
+}
 
 fn mean(v: &[f64]) -> f64 {
     v.iter().sum::<f64>() / v.len() as f64
@@ -112,13 +121,13 @@ pub fn run(args: &SimilarityArgs) -> Result<()> {
         };
         let same: Vec<(&str, f64)> = c
             .of_structure(g.family)
-            .map(|r| (r.name.as_str(), similarity(&g.draft, &r.draft)))
+            .map(|r| (r.name.as_str(), score(&g.draft, &r.draft)))
             .collect();
         let other: Vec<f64> = c
             .drafts
             .iter()
             .filter(|r| !c.of_structure(g.family).any(|s| s.name == r.name))
-            .map(|r| similarity(&g.draft, &r.draft))
+            .map(|r| score(&g.draft, &r.draft))
             .collect();
         let t = generate::generate(&format!("traditional {p}"), &opts);
         let retrieved = match &t.draft_source {
