@@ -154,8 +154,10 @@ fn table() -> &'static [[f32; 2]] {
 /// One layer's single-scattering albedos on its own (`μ`, `cos φ`) grid.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct LayerAlbedo {
-    /// Escape fractions `(E₁R, E₁T) / (1 − τ)` at `(μ, cos φ)` nodes, `μ` major.
-    grid: [[f32; 2]; CELL],
+    /// Escape fractions `(E₁R, E₁T) / (1 − τ)` at `(μ, cos φ)` nodes, `μ`
+    /// major, in units of 1/255 (a byte each keeps the BSDF, a plain value
+    /// built per hit, small; the rounding is at most 0.002).
+    grid: [[u8; 2]; CELL],
     /// Unit horizontal direction of the axis (tilted toward `+z`).
     axis_xy: Vec2,
 }
@@ -164,7 +166,7 @@ impl LayerAlbedo {
     /// No single scattering.
     pub fn zero() -> Self {
         Self {
-            grid: [[0.0; 2]; CELL],
+            grid: [[0; 2]; CELL],
             axis_xy: Vec2::X,
         }
     }
@@ -219,7 +221,11 @@ impl LayerAlbedo {
                 }
             }
         }
-        Self { grid, axis_xy }
+        let q = |v: f32| (v.clamp(0.0, 1.0) * 255.0).round() as u8;
+        Self {
+            grid: grid.map(|[r, t]| [q(r), q(t)]),
+            axis_xy,
+        }
     }
 
     /// `(E₁R, E₁T)` of the white layer lit along `w` (either side; `R` is
@@ -239,13 +245,16 @@ impl LayerAlbedo {
         };
         let (im, wm) = locate(&MU, up.z);
         let (ip, wp) = locate(&COS_PHI, cp);
-        let at = |m: usize, p: usize| self.grid[m * COS_PHI.len() + p];
+        let at = |m: usize, p: usize| {
+            let [r, t] = self.grid[m * COS_PHI.len() + p];
+            [f32::from(r), f32::from(t)]
+        };
         let lerp =
             |a: [f32; 2], b: [f32; 2], t: f32| [a[0] + (b[0] - a[0]) * t, a[1] + (b[1] - a[1]) * t];
         let lo = lerp(at(im, ip), at(im, ip + 1), wp);
         let hi = lerp(at(im + 1, ip), at(im + 1, ip + 1), wp);
         let v = lerp(lo, hi, wm);
-        let c = 1.0 - tau;
+        let c = (1.0 - tau) * (1.0 / 255.0);
         (v[0] * c, v[1] * c)
     }
 }

@@ -12,10 +12,12 @@
 //!   - `Lobe` (default, deterministic, fast): a reciprocal energy-compensation
 //!     lobe `∝ (1 − τ(ωo))(1 − τ(ωi))` whose albedo follows a geometric series
 //!     of escape probabilities fitted to the walk ([`lobe`]); see "Accuracy";
-//!   - `Table` (deterministic, tabulated): per-order albedos of white flakes
-//!     tabulated ahead of time from the walk over an equivalent layer,
-//!     coloured exactly as `Σ Āⁿ Eₙ`, with a reciprocal product lobe that
-//!     returns exactly the tabulated albedo ([`tabulated`]); see "Accuracy";
+//!   - `Table` (deterministic, tabulated): white multiple scattering
+//!     `1 − τ(ω) − E_ss(ω)` per direction, with `E_ss` composed from
+//!     per-layer single-scattering albedo tables ([`albedo`]), split into
+//!     reflection and transmission and coloured exactly as `Σ Āⁿ Eₙ` by
+//!     per-order albedos tabulated from the walk over an equivalent layer,
+//!     with reciprocal product lobes ([`tabulated`]); see "Accuracy";
 //!   - `Asggx`: the ASGGX lobe of Tang et al. 2024 per layer,
 //!     `A_m D_fiber(m*; α_m) G_{T_m}(x, y) / (2|μi μo|)`, attenuated by the other
 //!     layers like single scattering (a fitted appearance lobe, not energy-derived);
@@ -60,7 +62,7 @@
 //! A lobe is picked with probabilities proportional to (spec §4.3):
 //! layer `k`: `lum(A_k)(1 − τ_k(ωo)) Π_{j above k on ωo's side} τ_j(ωo)`;
 //! multiple scattering: `lum(E(Ā))(1 − τ(ωo))` (lobe mode, see [`lobe`]),
-//! `lum(g_R(μo) + g_T(μo))` (table mode, see [`tabulated`]), or
+//! `lum(g_R(ωo) + g_T(ωo))` (table mode, see [`tabulated`]), or
 //! half the layer weight with `A_m` (ASGGX) or `A` (walk mode);
 //! delta: `τ(ωo)`. RGB albedo enters the probabilities through its luminance
 //! only; the RGB ratio stays in the weight `f·|μi|/pdf`, which is computed for
@@ -94,32 +96,46 @@
 //!
 //! ## Accuracy of the tabulated model (`multiple = table`)
 //!
-//! Measured against the walk by the tests in `spongecake/tests.rs` (each
-//! asserts the bound in brackets; `-- --nocapture` prints the figures):
+//! Its multiply scattered energy is, per direction, what the exact
+//! unscattered and the (tabulated, composed) singly scattered light leave
+//! of white flakes, `1 − τ(ω) − E_ss(ω)`; the walk table gives only its
+//! split between reflection and transmission and its colour per order
+//! ([`tabulated`], [`albedo`]). Measured against the walk by the tests in
+//! `spongecake/tests.rs` (each asserts the bound in brackets;
+//! `-- --nocapture` prints the figures):
 //!
+//! - white furnace over the whole sphere of incidences (μ 1 to 0.001, both
+//!   sides, eight azimuths) and the white stacks of fibres in the plane
+//!   and tilted 30° and 60° (α 0.1 to 0.6, T 0.5 to 3, one to three
+//!   layers, a surface layer over a fibre) (`furnace_over_the_sphere_table`,
+//!   extremes beyond 3 σ of 8000 samples): **0.975 to 1.005 for fibres in
+//!   the plane** (bounds 0.95, 1.02); **0.966 to 1.055 for tilted fibres**
+//!   (bounds 0.93, 1.07), the excess in the three-layer stacks of sharp
+//!   (α 0.1) fibres tilted 60° at grazing incidence, where the diffuse
+//!   exit transmittance `ρ` of the composed single scattering is least
+//!   exact. The old lobe: 0.60 to 1.55 on the same stacks;
 //! - isotropic slabs (S = I, the 120 cases of issue 12: T 0.1 to 5, A 0.5
 //!   and 1, μi 0.3 to 1, μo 0.5 and 0.9, both sides), per direction
-//!   (`table_isotropic_slabs_per_direction`): reflection 1.1 % rms, 2.8 %
-//!   worst (≤ 3 % rms); transmission median 0.7 % (≤ 5 %), worst 34 % where
+//!   (`table_isotropic_slabs_per_direction`): reflection 1.1 % rms, 2.9 %
+//!   worst (≤ 3 % rms); transmission median 1.0 % (≤ 5 %), worst 34 % where
 //!   f is above 1 % of its slab's peak (≤ 40 %). The old lobe: 7.5 % rms;
 //!   8.9 % median, 156 % worst;
 //! - fibre stacks in the cloth plane (one layer, flyaway/face/back, α 0.1 to
 //!   0.6, T 0.5 to 3, a surface layer over a fibre), A 1 and 0.8, μo 1 to
 //!   0.05, hemispherical (`table_hemispherical_error_in_plane_stacks`): R
-//!   within 14 % (≤ 10 % + 0.01 + 4σ), T within 77 % of a small T (≤ 15 %
-//!   + 0.01 + 4σ); mean |error| 6.7 % against the old lobe's 32 %;
-//! - white furnace over the whole sphere of incidences (μ to 0.005)
-//!   (`furnace_over_the_sphere_table`): 0.92 to 1.10 for fibres in the plane
-//!   and the surface-over-fibre stack (bounds 0.88, 1.12); **0.57 to 1.44
-//!   for fibres tilted 30° to 60°** (bounds 0.5, 1.5), because the table
-//!   averages out the azimuth of `ωo` about the fibre and the stack's
-//!   single scattering differs from the equivalent layer's. It creates
-//!   energy there, as the old lobe does (0.60 to 1.55 on the same stacks),
-//!   so it is not the default.
-//! - cost (`cargo bench --bench spongecake`, table against lobe in the same
-//!   run, two runs on a shared machine): `eval` 0.85× to 1.39×, `sample`
-//!   0.97× to 1.06×; construction blends up to eight table corners and costs
-//!   0.84 to 1.26 µs against the lobe's 0.12 to 0.32 µs.
+//!   within 9.4 % (≤ 10 % + 0.01 + 4σ), T within 71 % of a small T (≤ 15 %
+//!   + 0.01 + 4σ); mean |error| 6.0 % against the old lobe's 32 %. The
+//!   split between R and T, from a symmetric equivalent layer, is the
+//!   larger error now; the issue's 2 % is not reached;
+//! - cost (`cargo bench --bench spongecake`, one fibre layer, table against
+//!   lobe in the same run on a heavily shared machine): `eval` 1.55×,
+//!   `sample` 1.2×; construction about 15× (the per-layer albedo grids
+//!   and the normalisation quadrature of 48 directions), the first
+//!   table-mode BSDF of a process also waits for the albedo table.
+//!
+//! It is not the default: tilted stacks still exceed an albedo of 1 by up
+//! to 5.5 %, the hemispherical split misses 2 %, `eval` costs more than
+//! 1.2 × the old lobe and construction far more.
 //!
 //! The ASGGX lobe with its default parameters (`α_m = α`, `T_m = T`, `w_m = 1`)
 //! overshoots the multiple scattering by +28 % to +2300 % and exceeds an
