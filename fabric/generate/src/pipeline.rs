@@ -246,9 +246,11 @@ pub(crate) fn real_draft(t: &mut Tally, mut w: Weaving, collection: &Collection)
     if let Some((i, r)) = by_name {
         p.mark(i..i + 1);
         t.reasons.push(format!(
-            "`{}` names the collection draft {}",
+            "`{}` names the collection draft {}, which replaces the library draft: {} x {} repeat",
             p.word(i),
-            r.name
+            r.name,
+            r.draft.width,
+            r.draft.height
         ));
         w.draft = r.draft.clone();
         w.family = r.family.unwrap_or(w.family);
@@ -267,13 +269,20 @@ pub(crate) fn real_draft(t: &mut Tally, mut w: Weaving, collection: &Collection)
                     && (r.draft.warp_fraction() - 0.5).abs() > 1e-9
                     && (w.draft.warp_fraction() - 0.5).abs() > 1e-9;
                 t.reasons.push(format!(
-                    "a real draft asked for: `{}` from the WIF collection, spectral similarity {s:.3}{}",
+                    "a real draft asked for: `{}` from the WIF collection, spectral similarity {s:.3}{}{}; it replaces the library draft: {} x {} repeat",
                     r.name,
+                    if r.mirrored {
+                        ", mirrored (its ends read from the other side)"
+                    } else {
+                        ""
+                    },
                     if turn {
                         ", turned over (its back is the face the prompt asks for)"
                     } else {
                         ""
-                    }
+                    },
+                    r.draft.width,
+                    r.draft.height
                 ));
                 w.draft = if turn {
                     r.draft.complement()
@@ -292,6 +301,9 @@ pub(crate) fn real_draft(t: &mut Tally, mut w: Weaving, collection: &Collection)
         }
     }
     w.nearest = nearest.map(|(r, s)| (r.name.clone(), s));
+    // these reasons describe the draft too: a draft that replaces it later
+    // (the LLM's) drops them with the weave step's
+    t.weave_reasons = t.weave_reasons.start..t.reasons.len();
     w
 }
 
@@ -313,6 +325,7 @@ pub(crate) fn yarn(t: &mut Tally, w: &Weaving, seed: u64) -> YarnPriors {
         y.fibre.reason = y.fibre.reason.replace(priors::FABRIC_FIBRE_REASON, &weave);
     }
     crate::cover::apply(&mut y, &w.draft);
+    crate::float_straightness::apply(&mut y, w.family, &w.draft);
     let irr = crate::irregularity::irregularity(&mut t.prompt, y.fibre.value, seed);
     y.sliding.value += irr.value;
     y.sliding.reason = format!("{}; {}", y.sliding.reason, irr.reason);
@@ -506,6 +519,7 @@ pub(crate) fn llm_advice(
         yarn.sliding = sliding;
         yarn.fibre.reason = "the LLM's fibre".into();
         crate::cover::apply(yarn, &w.draft);
+        crate::float_straightness::apply(yarn, w.family, &w.draft);
     } else if satin_like != satin_before {
         let a = &mut yarn.alpha;
         if satin_before {
@@ -780,9 +794,6 @@ fn named_threads(
             }
         }
     }
-    if np == NamedPattern::Seersucker {
-        t.notes.push("seersucker: the puckered stripe is woven from a slack warp that takes up more length; the pucker is geometry (the cloth's mesh), which the flat generated cloth does not model: only the stripes' colour order is written".into());
-    }
     // the face mix: the colour of the yarn on top, averaged over the cells
     let n = (draft.width * draft.height).max(1) as f32;
     let mut avg = [0.0f32; 3];
@@ -795,6 +806,47 @@ fn named_threads(
         }
     }
     (ColorMode::Threads, vec![avg])
+}
+
+/// Step 8b: ends of different take-up ([`NamedPattern::warp_take_up`]):
+/// seersucker's slack stripe, once the draft has its colour repeat.
+pub(crate) fn take_up(
+    t: &mut Tally,
+    w: &Weaving,
+    colours: &Colours,
+    has_photo: bool,
+    yarn: &mut YarnPriors,
+) {
+    // the colour orders were written only for these (see colour_plan)
+    let Some(np) = colours
+        .named
+        .filter(|_| !has_photo && w.family != Family::Houndstooth)
+    else {
+        return;
+    };
+    let Some(list) = np.warp_take_up(w.draft.width) else {
+        return;
+    };
+    let slack = list
+        .iter()
+        .filter(|&&u| u == crate::named_pattern::SLACK_U_MAX_DEG)
+        .count();
+    let per_cell = |deg: f32| {
+        let u = f64::from(deg).to_radians();
+        (1.0 / u.cos() + u.tan()).ln() / u
+    };
+    let (g, s) = (list[0], crate::named_pattern::SLACK_U_MAX_DEG);
+    let reason = format!(
+        "seersucker: the {slack} ends of the second stripe are the slack warp, woven with more take-up: spine inclination u_max {s}° against the ground's {g}° (yarn length per cell {:.3} against {:.3})",
+        per_cell(s),
+        per_cell(g)
+    );
+    t.reasons.push(reason.clone());
+    t.notes.push("seersucker: the slack stripe's extra length is written as take-up (warp_u_max_list); in real cloth most of it buckles the stripe out of the plane, the pucker, which is geometry (the cloth's mesh) that the flat generated cloth does not model".into());
+    yarn.warp_u_max = Some(priors::Choice {
+        value: list,
+        reason,
+    });
 }
 
 /// Step 9: the albedo: the photo made tileable, or the pattern drawn from
