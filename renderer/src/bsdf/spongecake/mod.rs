@@ -124,7 +124,7 @@
 //!   0.6, T 0.5 to 3, a surface layer over a fibre), A 1 and 0.8, μo 1 to
 //!   0.05, hemispherical (`table_hemispherical_error_in_plane_stacks`): R
 //!   within 9.4 % (≤ 10 % + 0.01 + 4σ), T within 71 % of a small T (≤ 15 %
-//!   + 0.01 + 4σ); mean |error| 6.0 % against the old lobe's 32 %. The
+//!   \+ 0.01 + 4σ); mean |error| 6.0 % against the old lobe's 32 %. The
 //!   split between R and T, from a symmetric equivalent layer, is the
 //!   larger error now; the 2 % is not reached;
 //! - cost (`cargo bench --bench spongecake`, one fibre layer, table against

@@ -295,7 +295,7 @@ pub struct TabulatedMs {
 /// Gauss–Legendre nodes on `μ ∈ (0, 1)` for the hemispherical integrals of
 /// the normalisation (6 points).
 const GL_MU: [f32; 6] = [
-    0.033_765_243,
+    0.033_765_24,
     0.169_395_31,
     0.380_690_4,
     0.619_309_6,
