@@ -1,11 +1,14 @@
-//! The ray-scene accelerator: one compressed wide BVH (CWBVH, Ylitie et al.
-//! 2017, built with PLOC and reinsertion by `obvhs`) over every primitive of
-//! every shape. This is the only module that knows `obvhs`.
+//! The ray-scene accelerator: one BVH over every primitive of every shape,
+//! built as a binary tree by `obvhs` (PLOC with reinsertion and leaf
+//! collapse, Meister and Bittner 2018) and walked as the four-wide tree of
+//! [`bvh4`] (children's boxes tested four at a time, closest hit in near
+//! to far order, any hit for shadow rays). This is the only module that
+//! knows `obvhs`.
 //!
 //! Triangles are stored inline in BVH order as `(p0, e1, e2)` for
 //! Möller–Trumbore; spheres, disks, cylinders and curve segments call their analytic intersectors.
-//! The ids `obvhs` hands back are slots in its `primitive_indices`; the
-//! records are reordered at build time so a slot indexes them directly.
+//! The leaves of the `obvhs` tree name slots in its `primitive_indices`;
+//! the records are reordered at build time so a slot indexes them directly.
 //!
 //! Degenerate triangles (zero area, or a non-finite edge product) can never
 //! be hit by Möller–Trumbore (their determinant is zero), so they are not
@@ -22,19 +25,23 @@
 //! is that large a part of the scene; ordinary scenes have tiny boxes and
 //! stay far below), the binary tree is built top down instead, splitting
 //! at the median centroid along the widest centroid axis (ties by box
-//! size, then input order: deterministic), in `O(n log n)`, and converted to the
-//! same CWBVH; such boxes overlap whatever the tree, so little is lost.
+//! size, then input order: deterministic), in `O(n log n)`, and collapsed
+//! the same way; such boxes overlap whatever the tree, so little is lost.
 //! The loader keeps world coordinates within ±[`MAX_COORDINATE`], so box
 //! areas and the builder's summed costs stay finite in `f32` (about 1e19
 //! overflows them and `obvhs` fails).
 
+mod bvh4;
+mod tri4;
+
 use crate::geometry::{Ray, Shape};
+use bvh4::{BinaryNode, Bvh4, SlabRay};
 use glam::{Vec2, Vec3};
 use obvhs::bvh2::{node::Bvh2Node, Bvh2};
-use obvhs::cwbvh::bvh2_to_cwbvh::bvh2_to_cwbvh;
-use obvhs::{aabb::Aabb, cwbvh::CwBvh, ray::Ray as BvhRay, Boundable, BvhBuildParams};
+use obvhs::{aabb::Aabb, Boundable, BvhBuildParams};
 use std::collections::HashMap;
 use std::time::{Duration, Instant};
+use tri4::Tri4;
 
 /// A triangle's corners as bit patterns, sorted (so any order of the same
 /// corners gives the same key).
@@ -174,8 +181,13 @@ pub struct Hit {
 
 /// The accelerator over a fixed list of shapes.
 pub struct Accel {
-    bvh: CwBvh,
+    bvh: Bvh4,
     records: Vec<Record>,
+    /// The leaves of triangles only, four lanes each ([`tri4`]).
+    packs: Vec<Tri4>,
+    /// Per slot that starts a leaf of triangles only: its pack in `packs`;
+    /// [`NO_PACK`] otherwise.
+    leaf_pack: Vec<u32>,
     /// Time spent building the BVH.
     pub build_time: Duration,
 }
@@ -210,12 +222,24 @@ fn intersect_triangle(
     (t > 0.0 && t < tmax).then_some((t, u, v))
 }
 
-/// The `obvhs` ray. Negative zeros in the direction are made positive:
-/// `obvhs` takes the slab order from `d < 0` but the inverse from
-/// `signum(d)`, which disagree for `-0.0` and make axis-aligned rays miss.
-#[inline(always)]
-fn bvh_ray(ray: &Ray) -> BvhRay {
-    BvhRay::new(ray.o.into(), (ray.d + Vec3::ZERO).into(), 0.0, ray.tmax)
+/// Most primitives in a leaf of the binary tree (before collapse to four
+/// wide): a leaf of triangles fills one [`Tri4`].
+const MAX_LEAF: u32 = 4;
+
+/// [`Accel::leaf_pack`] of a slot without a pack.
+const NO_PACK: u32 = u32::MAX;
+
+/// The binary tree's nodes as [`bvh4`] reads them.
+fn binary_nodes(bvh: &Bvh2) -> Vec<BinaryNode> {
+    bvh.nodes
+        .iter()
+        .map(|n| BinaryNode {
+            lo: n.aabb().min.into(),
+            hi: n.aabb().max.into(),
+            first: n.first_index,
+            count: n.prim_count,
+        })
+        .collect()
 }
 
 impl Accel {
@@ -258,23 +282,44 @@ impl Accel {
                 });
             }
         }
-        let bvh = if bounds.is_empty() {
-            CwBvh::default()
+        let bvh2 = if bounds.is_empty() {
+            Bvh2::default()
         } else if heavily_overlapping(&bounds) {
-            // as `build_cwbvh` converts its tree (at most 3 primitives a leaf)
-            bvh2_to_cwbvh(&median_bvh2(&bounds), 3, true, false)
+            median_bvh2(&bounds)
         } else {
             let mut core = Duration::default();
-            obvhs::cwbvh::builder::build_cwbvh(&bounds, BvhBuildParams::medium_build(), &mut core)
+            let params = BvhBuildParams {
+                max_prims_per_leaf: MAX_LEAF,
+                ..BvhBuildParams::medium_build()
+            };
+            obvhs::bvh2::builder::build_bvh2(&bounds, params, &mut core)
         };
-        let records = bvh
+        let records: Vec<Record> = bvh2
             .primitive_indices
             .iter()
             .map(|&i| records[i as usize])
             .collect();
+        let bvh = Bvh4::from_binary(&binary_nodes(&bvh2));
+        let mut packs = Vec::new();
+        let mut leaf_pack = vec![NO_PACK; records.len()];
+        for (first, count) in bvh.leaves() {
+            let tris: Vec<(Vec3, Vec3, Vec3)> = records[first..first + count]
+                .iter()
+                .filter_map(|r| match r.geom {
+                    Geom::Triangle { p0, e1, e2 } => Some((p0, e1, e2)),
+                    Geom::Analytic => None,
+                })
+                .collect();
+            if tris.len() == count && count <= 4 {
+                leaf_pack[first] = packs.len() as u32;
+                packs.push(Tri4::new(&tris));
+            }
+        }
         Self {
             bvh,
             records,
+            packs,
+            leaf_pack,
             build_time: start.elapsed(),
         }
     }
@@ -301,45 +346,50 @@ impl Accel {
 
     /// The closest hit along `ray` within `ray.tmax`.
     pub fn intersect(&self, shapes: &[Shape], ray: &Ray) -> Option<Hit> {
-        if self.records.is_empty() {
-            return None;
-        }
-        let mut hit = obvhs::ray::RayHit::none();
+        // Barycentrics of the closest triangle so far are kept, so the
+        // winner needs no second intersection test.
         let mut bary = Vec2::ZERO;
-        let found = self.bvh.ray_traverse(bvh_ray(ray), &mut hit, |br, id| {
-            let rec = &self.records[id];
-            match rec.geom {
-                // Barycentrics of the closest triangle so far are kept, so
-                // the winner needs no second intersection test.
-                Geom::Triangle { p0, e1, e2 } => {
-                    match intersect_triangle(ray.o, ray.d, br.tmax, p0, e1, e2) {
-                        Some((t, u, v)) => {
-                            bary = Vec2::new(u, v);
-                            t
+        let leaf = |first: usize, count: usize, tmax: f32| {
+            let pack = self.leaf_pack[first];
+            if pack != NO_PACK {
+                let (lane, t, b) = self.packs[pack as usize].closest(ray.o, ray.d, tmax)?;
+                bary = b;
+                return Some((first + lane, t));
+            }
+            let mut best = None;
+            let mut tmax = tmax;
+            for slot in first..first + count {
+                let rec = &self.records[slot];
+                let t = match rec.geom {
+                    Geom::Triangle { p0, e1, e2 } => {
+                        match intersect_triangle(ray.o, ray.d, tmax, p0, e1, e2) {
+                            Some((t, u, v)) => {
+                                bary = Vec2::new(u, v);
+                                t
+                            }
+                            None => f32::INFINITY,
                         }
-                        None => f32::INFINITY,
                     }
-                }
-                Geom::Analytic => {
-                    let r = Ray {
-                        tmax: br.tmax,
-                        ..*ray
-                    };
-                    self.test(shapes, rec, &r)
+                    Geom::Analytic => self.test(shapes, rec, &Ray { tmax, ..*ray }),
+                };
+                if t < tmax {
+                    tmax = t;
+                    best = Some((slot, t));
                 }
             }
-        });
-        if !found {
-            return None;
-        }
-        let rec = self.records[hit.primitive_id as usize];
+            best
+        };
+        let (slot, t) = self
+            .bvh
+            .closest(&SlabRay::new(ray.o, ray.d), ray.tmax, leaf)?;
+        let rec = self.records[slot];
         let bary = if matches!(rec.geom, Geom::Triangle { .. }) {
             bary
         } else {
             Vec2::ZERO
         };
         Some(Hit {
-            t: hit.t,
+            t,
             shape: rec.shape,
             prim: rec.prim,
             bary,
@@ -348,13 +398,15 @@ impl Accel {
 
     /// Whether anything blocks `ray` before `ray.tmax`.
     pub fn occluded(&self, shapes: &[Shape], ray: &Ray) -> bool {
-        if self.records.is_empty() {
-            return false;
-        }
-        let bray = bvh_ray(ray);
-        !self
-            .bvh
-            .ray_traverse_miss(bray, |_, id| self.test(shapes, &self.records[id], ray))
+        let leaf = |first: usize, count: usize| {
+            let pack = self.leaf_pack[first];
+            if pack != NO_PACK {
+                return self.packs[pack as usize].any(ray.o, ray.d, ray.tmax);
+            }
+            (first..first + count)
+                .any(|slot| self.test(shapes, &self.records[slot], ray) < ray.tmax)
+        };
+        self.bvh.any(&SlabRay::new(ray.o, ray.d), ray.tmax, leaf)
     }
 }
 
@@ -442,6 +494,109 @@ mod tests {
             assert_eq!(hit, brute, "ray {o} {d}");
             assert_eq!(accel.occluded(&shapes, &ray), brute.is_some());
         }
+    }
+
+    /// A heightfield grid (triangles sharing edges and vertices) and
+    /// spheres: every closest hit and occlusion equals testing every
+    /// primitive in turn, for random rays, and for axis-aligned rays with
+    /// signed zeros aimed exactly at grid vertices and edge midpoints.
+    #[test]
+    fn hits_equal_testing_every_primitive() {
+        use crate::geometry::TriangleMesh;
+        use crate::math::Pcg32;
+        let n = 24u32;
+        let height = |x: f32, y: f32| 0.3 * (0.7 * x).sin() * (0.5 * y).cos();
+        let mesh = TriangleMesh {
+            positions: (0..n * n)
+                .map(|i| {
+                    let (x, y) = ((i % n) as f32, (i / n) as f32);
+                    Vec3::new(x, y, height(x, y))
+                })
+                .collect(),
+            indices: (0..(n - 1) * (n - 1))
+                .flat_map(|c| {
+                    let v = (c / (n - 1)) * n + c % (n - 1);
+                    [[v, v + 1, v + n], [v + 1, v + n + 1, v + n]]
+                })
+                .collect(),
+            ..Default::default()
+        }
+        .finalize(Mat4::IDENTITY, false, false)
+        .unwrap();
+        let mut shapes = vec![Shape::Mesh(mesh)];
+        for i in 0..6 {
+            let c = Vec3::new(3.0 + 3.0 * i as f32, 4.0 + 2.0 * i as f32, 0.5);
+            shapes.push(Shape::Sphere(
+                Sphere::new(c, 0.4 + 0.2 * i as f32, Mat4::IDENTITY, false).unwrap(),
+            ));
+        }
+        let accel = Accel::build(&shapes);
+        let brute = |ray: &Ray| {
+            let mut best: Option<(f32, u32, u32)> = None;
+            for (si, s) in shapes.iter().enumerate() {
+                for prim in 0..s.primitive_count() {
+                    let t = match s {
+                        Shape::Mesh(m) => {
+                            let [a, b, c] = m.triangle(prim);
+                            intersect_triangle(ray.o, ray.d, ray.tmax, a, b - a, c - a).map(|h| h.0)
+                        }
+                        Shape::Sphere(sp) => sp.intersect(ray),
+                        _ => None,
+                    };
+                    if let Some(t) = t {
+                        if best.is_none_or(|b| t < b.0) {
+                            best = Some((t, si as u32, prim as u32));
+                        }
+                    }
+                }
+            }
+            best
+        };
+        let mut rng = Pcg32::new(7, 2);
+        let mut u = || rng.next_f32();
+        let mut rays = Vec::new();
+        for _ in 0..3000 {
+            let o = Vec3::new(u() * 30.0 - 3.0, u() * 30.0 - 3.0, u() * 6.0 - 3.0);
+            let d = (Vec3::new(u(), u(), u()) * 2.0 - 1.0).normalize();
+            rays.push(Ray::new(o, d));
+        }
+        for k in 0..400u32 {
+            // a vertex, or the midpoint of a grid edge, straight from above or below
+            let (x, y) = ((k * 7 % n) as f32, (k * 11 % n) as f32);
+            let (x, y) = if k % 3 == 1 { (x + 0.5, y) } else { (x, y) };
+            let z: f32 = if k % 2 == 0 { 5.0 } else { -5.0 };
+            let d = Vec3::new(-0.0, if k % 4 < 2 { 0.0 } else { -0.0 }, -z.signum());
+            rays.push(Ray::new(Vec3::new(x, y, z), d));
+        }
+        let mut hits = 0;
+        for ray in rays {
+            for tmax in [f32::INFINITY, 4.0] {
+                let ray = Ray { tmax, ..ray };
+                let b = brute(&ray);
+                let h = accel.intersect(&shapes, &ray);
+                assert_eq!(
+                    h.map(|h| h.t),
+                    b.map(|b| b.0),
+                    "ray {} {} tmax {tmax}",
+                    ray.o,
+                    ray.d
+                );
+                if let (Some(h), Some(b)) = (h, b) {
+                    // on a shared edge another triangle may win at the same t
+                    if (h.shape, h.prim) != (b.1, b.2) {
+                        let [p, q, r] = match &shapes[h.shape as usize] {
+                            Shape::Mesh(m) => m.triangle(h.prim as usize),
+                            _ => panic!("a sphere tied at {}", h.t),
+                        };
+                        let t = intersect_triangle(ray.o, ray.d, tmax, p, q - p, r - p);
+                        assert_eq!(t.map(|t| t.0), Some(h.t));
+                    }
+                }
+                assert_eq!(accel.occluded(&shapes, &ray), b.is_some());
+                hits += b.is_some() as u32;
+            }
+        }
+        assert!(hits > 1500 && hits < 5500, "{hits}");
     }
 
     /// Small boxes spread over the scene (a fine grid of triangles) keep PLOC.
