@@ -3,6 +3,14 @@
 //! `reference/bench_mitsuba.py` when `.venv` has Mitsuba) and prints the time
 //! ratios, plus the equal-error ratio for scenes with a reference.
 //!
+//! Our time is the whole `fabricgen render` process (start, scene load, BVH
+//! build, render, EXR write), the median of `BENCH_RUNS` runs with seeds
+//! `0..BENCH_RUNS`; the in-process render alone is printed beside it.
+//! Mitsuba's times are its `mi.render` call: warm (the second render of a
+//! loaded scene, JIT kernels compiled), cold (the first, JIT included) and
+//! `scalar_rgb`; its load time is not counted. The ratios use our whole
+//! process against Mitsuba's warm render.
+//!
 //! Without `BENCH_SCENE` it runs the Cornell box and one reference scene per
 //! feature group of the Mitsuba material, light and camera set ([`GROUPS`]).
 //!
@@ -57,6 +65,12 @@ fn main() {
     }
 }
 
+/// The median of `v` (sorted in place).
+fn median(v: &mut [f64]) -> f64 {
+    v.sort_by(f64::total_cmp);
+    v[v.len() / 2]
+}
+
 /// Times one scene in both renderers and prints the ratios.
 fn bench_scene(root: &Path, scene_path: PathBuf) {
     let spp: u32 = env_or("BENCH_SPP", 64);
@@ -85,22 +99,51 @@ fn bench_scene(root: &Path, scene_path: PathBuf) {
         scene_path.display(),
         loaded.stats.bvh_build_time.as_secs_f64() * 1e3
     );
+    let samples = cw as f64 * ch as f64 * spp as f64;
+    // The render alone, in this process (after one warm-up render).
     let _ = pool.install(|| renderer::render::render(&loaded.scene, spp, 100, &|_| {}));
-    let mut times = Vec::new();
-    let mut image = None;
+    let mut render_times = Vec::new();
     for i in 0..runs {
         let t = Instant::now();
-        let img = pool.install(|| renderer::render::render(&loaded.scene, spp, i as u64, &|_| {}));
-        times.push(t.elapsed().as_secs_f64());
-        image = Some(img);
+        let _ = pool.install(|| renderer::render::render(&loaded.scene, spp, i as u64, &|_| {}));
+        render_times.push(t.elapsed().as_secs_f64());
     }
-    times.sort_by(f64::total_cmp);
-    let ours = times[times.len() / 2];
-    let samples = cw as f64 * ch as f64 * spp as f64;
+    let render_only = median(&mut render_times);
+    // The whole process: `fabricgen render` writing an EXR.
+    let out_dir = Path::new(env!("CARGO_TARGET_TMPDIR")).join("render_vs_mitsuba");
+    std::fs::create_dir_all(&out_dir).expect("bench output folder");
+    let out_exr = out_dir.join("ours.exr");
+    let mut times = Vec::new();
+    for i in 0..runs {
+        let mut cmd = Command::new(env!("CARGO_BIN_EXE_fabricgen"));
+        cmd.arg("render")
+            .arg(&scene_path)
+            .args(["--spp", &spp.to_string()])
+            .args(["--threads", &threads.to_string()])
+            .args(["--seed", &i.to_string()])
+            .arg("--quiet")
+            .arg("-o")
+            .arg(&out_exr);
+        for (k, v) in &defines {
+            cmd.arg("-D").arg(format!("{k}={v}"));
+        }
+        let t = Instant::now();
+        let status = cmd.output().expect("fabricgen runs");
+        times.push(t.elapsed().as_secs_f64());
+        assert!(
+            status.status.success(),
+            "fabricgen render failed: {}",
+            String::from_utf8_lossy(&status.stderr)
+        );
+    }
+    let image = Image::read(&out_exr, false).ok();
+    let (lo, hi) = (
+        times.iter().copied().fold(f64::INFINITY, f64::min),
+        times.iter().copied().fold(0.0, f64::max),
+    );
+    let ours = median(&mut times);
     println!(
-        "ours            median {ours:.4} s  (min {:.4}, max {:.4})  {:.2} Msamples/s",
-        times[0],
-        times[times.len() - 1],
+        "ours process    median {ours:.4} s  (min {lo:.4}, max {hi:.4})  {:.2} Msamples/s; render alone {render_only:.4} s",
         samples / ours / 1e6
     );
 
