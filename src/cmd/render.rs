@@ -482,8 +482,11 @@ pub fn run(args: &RenderArgs) -> Result<()> {
         .num_threads(args.threads.unwrap_or(0))
         .build()
         .context("creating the thread pool")?;
-    // Scene errors name their file, line and column themselves.
-    let loaded = renderer::loader::load_scene_sensor(&args.scene, &defines, args.sensor)?;
+    // Scene errors name their file, line and column themselves. Loaded in
+    // the render's pool, so the BVH builder's parallel passes use its
+    // threads instead of starting rayon's global pool.
+    let loaded =
+        pool.install(|| renderer::loader::load_scene_sensor(&args.scene, &defines, args.sensor))?;
     for w in &loaded.warnings {
         eprintln!("{w}");
     }

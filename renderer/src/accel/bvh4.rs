@@ -111,8 +111,10 @@ impl SlabRay {
 }
 
 /// Near distances of the four children and which of them the ray meets
-/// within `[0, tmax]`.
+/// within `[0, tmax]`. Written lane by lane (`i` indexes the four
+/// children in every array), which the compiler vectorises.
 #[inline(always)]
+#[allow(clippy::needless_range_loop)]
 fn slab4(node: &Node4, ray: &SlabRay, tmax: f32) -> ([f32; 4], [bool; 4]) {
     let mut near = [0.0f32; 4];
     // finite, so an empty slot's near distance of +∞ never passes
@@ -321,13 +323,11 @@ impl Bvh4 {
             }
             let node = &self.nodes[c.first as usize];
             let (_, hit) = slab4(node, ray, tmax);
-            for i in 0..4 {
-                if hit[i] {
-                    stack.push(ChildRef {
-                        first: node.first[i],
-                        count: node.count[i],
-                    });
-                }
+            for (i, _) in hit.iter().enumerate().filter(|h| *h.1) {
+                stack.push(ChildRef {
+                    first: node.first[i],
+                    count: node.count[i],
+                });
             }
         }
         false
