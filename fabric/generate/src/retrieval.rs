@@ -37,6 +37,7 @@
 //! | class | test on the repeat (n = its side) |
 //! |---|---|
 //! | plain | checkerboard |
+//! | rib (and oxford) | a plain weave with each pick (warp rib) or each end (weft rib, oxford's pairs) repeated `k >= 2` times: a repeat of 2 x 2k or 2k x 2 |
 //! | satin / sateen | one interlacing per row and column (weft / warp interlacing), constant move valid by [`fabric::weaves::satin`]'s rule (`1 < m < n-1`, `gcd(m, n) = 1`) |
 //! | twill | each row the previous one cyclically shifted by a constant step coprime to n |
 //! | herringbone | along one axis every line (end or pick) is the first one cyclically shifted; the shifts run in diagonals of +1 and of -1, each at least 2 steps long, and every reversal is a cut (a step other than +-1), so the diagonals meet offset, not in a point |
@@ -226,13 +227,20 @@ impl Collection {
         self.drafts.iter().filter(move |r| r.family == Some(f))
     }
 
-    /// Real drafts of a family's structure: the family's own drafts, and for
-    /// satin and sateen also those of the other face (a sateen is a satin
-    /// turned over; the spectra of the two are equal).
+    /// Real drafts of a family's structure: the family's own drafts, and
+    /// for satin and sateen also those of the other face (a sateen is a
+    /// satin turned over; the spectra of the two are equal); oxford is a
+    /// rib (its pairs of ends are a weft rib of 2) and a houndstooth a 2/2
+    /// twill (its tooth is the colour order, not the weave).
     pub fn of_structure(&self, f: Family) -> impl Iterator<Item = &RealDraft> {
+        let structure = |f: Family| match f {
+            Family::Oxford => Family::Rib,
+            Family::Houndstooth => Family::Twill,
+            f => f,
+        };
         self.drafts.iter().filter(move |r| {
             r.family
-                .is_some_and(|g| g == f || (f.satin_like() && g.satin_like()))
+                .is_some_and(|g| structure(g) == structure(f) || (f.satin_like() && g.satin_like()))
         })
     }
 
@@ -355,6 +363,9 @@ pub fn classify(d: &Draft) -> Option<Family> {
     if (w, h) == (2, 2) && d.cell(0, 0) != d.cell(1, 0) && d.cell(0, 0) != d.cell(0, 1) {
         return Some(Family::Plain);
     }
+    if rib(&d, w, h) {
+        return Some(Family::Rib);
+    }
     if w == h && w >= 3 {
         let n = w;
         // one interlacing per row/column: satin (or twill 1/(n-1))
@@ -394,6 +405,26 @@ pub fn classify(d: &Draft) -> Option<Family> {
         }
     }
     float_weave(&d)
+}
+
+/// Warp or weft rib: the weave's repeat (`w` x `h`, colours aside) is a
+/// plain weave whose picks (2 x 2k) or ends (2k x 2) come in groups of
+/// `k >= 2`, up to a cyclic shift.
+fn rib(d: &Draft, w: usize, h: usize) -> bool {
+    let (k, weft) = match (w, h) {
+        (2, h) if h >= 4 && h % 2 == 0 => (h / 2, false),
+        (w, 2) if w >= 4 && w % 2 == 0 => (w / 2, true),
+        _ => return false,
+    };
+    let want = Draft::from_fn(w, h, |e, p| {
+        let (a, b) = if weft { (e / k, p) } else { (e, p / k) };
+        (a + b) % 2 == 0
+    });
+    let repeat = Draft::from_fn(w, h, |e, p| d.cell(e, p));
+    match (want, repeat) {
+        (Some(want), Some(repeat)) => same_up_to_shift(&repeat, &want),
+        _ => false,
+    }
 }
 
 /// The shift of each line against the first (`line = first` shifted by
@@ -581,6 +612,21 @@ mod tests {
         assert_eq!(classify(&d("satin 8/3")), Some(Family::Satin));
         assert_eq!(classify(&d("sateen 5/2")), Some(Family::Sateen));
         assert_eq!(classify(&d("basket 2")), Some(Family::Basket));
+        for rib in [
+            "warp rib 2",
+            "warp rib 3",
+            "weft rib 2",
+            "weft rib 4",
+            "oxford",
+        ] {
+            assert_eq!(classify(&d(rib)), Some(Family::Rib), "{rib}");
+        }
+        // a rib shifted by one pick is still one; a rib of uneven groups is not
+        let r = d("warp rib 3");
+        let shifted = Draft::from_fn(2, 6, |e, p| r.warp_up(e as i64, p as i64 + 1)).unwrap();
+        assert_eq!(classify(&shifted), Some(Family::Rib));
+        let uneven = Draft::from_fn(2, 6, |e, p| (e + usize::from(p >= 2)) % 2 == 0).unwrap();
+        assert_eq!(classify(&uneven), None);
         assert_eq!(classify(&Weave::Birdseye.draft().unwrap()), None);
     }
 
@@ -638,6 +684,14 @@ mod tests {
         // 2 shafts, threading and treadling 1122 and 111222: 2/2 and 3/3 basket
         assert_eq!(class("hw-13160"), Some(Family::Basket));
         assert_eq!(class("hw-50097"), Some(Family::Basket));
+        // 2 shafts, tie-up 1 = 1, 2 = 2: threading 1122 or 111222 with
+        // treadling 12 (weft ribs of 2 and 3), threading 12 with treadling
+        // 1221 (a warp rib of 2); threading 12 with treadling 1222 1112 ...
+        // (groups of 1 and 3) is no regular rib
+        assert_eq!(class("hw-22084"), Some(Family::Rib));
+        assert_eq!(class("hw-12917"), Some(Family::Rib));
+        assert_eq!(class("hw-64253"), Some(Family::Rib));
+        assert_eq!(class("hw-12872"), None);
         // one shaft per treadle in the orders 3,6,1,4,7,2,5,8 and 3,1,4,2,5:
         // weft-faced satins of 8 (move 3) and 5 (move 2)
         assert_eq!(class("hw-33136"), Some(Family::Sateen));
