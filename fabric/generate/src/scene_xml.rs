@@ -29,6 +29,13 @@
 //! and to the camera's side for most; for a satin (satin, sateen, damask)
 //! on the far side of the swatch, so the floats' sheen reaches the camera;
 //! for a waffle a raking light from the side, which brings out its cells.
+//!
+//! Render settings: `path` with `max_depth` 8 and `emitter_sampling = all`
+//! (both lights sampled at every vertex, not one chosen at random), and the
+//! `multijitter` sampler (Mitsuba's; stratified pixel, light and BSDF
+//! samples). On the 3-ply basket scenes these reach a relMSE of 0.01 in a
+//! fraction of the time of `independent` with one emitter per vertex
+//! (`benches/cloth_time_to_error.rs`); both converge to the same image.
 
 use crate::family::Family;
 use crate::xml::{Document, Element};
@@ -294,7 +301,7 @@ fn sensor(fov: u32, origin: &str, target: &str) -> Element {
         )
         .child(
             Element::new("sampler")
-                .attr("type", "independent")
+                .attr("type", "multijitter")
                 .inline()
                 .child(prop("integer", "sample_count", "$spp")),
         )
@@ -440,11 +447,12 @@ pub fn scene_xml(g: &Generated, files: &SceneFiles) -> String {
                 .attr("name", "res")
                 .attr("value", 256),
         )
-        .child(Element::new("integrator").attr("type", "path").child(prop(
-            "integer",
-            "max_depth",
-            8,
-        )))
+        .child(
+            Element::new("integrator")
+                .attr("type", "path")
+                .child(prop("integer", "max_depth", 8))
+                .child(prop("string", "emitter_sampling", "all")),
+        )
         .blank()
         .child(sensor(11, "24, 4.5, 3.2", "24, 0.02, 0"))
         .child(sensor(40, "10, 42, 62", "8, 3, 0"))
