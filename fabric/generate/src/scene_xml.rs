@@ -71,8 +71,8 @@ impl KeyLight {
     /// - Waffle: a raking light 25° above the swatch's horizon on its +x
     ///   side at 72 cm, facing it, its radiance raised so the swatch gets
     ///   the irradiance of the default light (29.4 for 16): it doubles the
-    ///   cell contrast of the top view (5.4 % to 11.1 %, (max − min)/mean
-    ///   of the 36 cells' brightness).
+    ///   cell contrast of the top view (5.7 % to 12.0 %, (max − min)/mean
+    ///   of the 36 cells' brightness; `docs/generated/fold_cells.py`).
     pub fn for_fabric(family: Family) -> Self {
         let default = Self {
             position: [10.0, 70.0, 25.0],

@@ -7,6 +7,7 @@
     <default name="res" value="256"/>
     <integrator type="path">
         <integer name="max_depth" value="8"/>
+        <string name="emitter_sampling" value="all"/>
     </integrator>
 
     <sensor type="perspective">
@@ -14,7 +15,7 @@
         <transform name="to_world">
             <lookat origin="24, 4.5, 3.2" target="24, 0.02, 0" up="0, 1, 0"/>
         </transform>
-        <sampler type="independent"><integer name="sample_count" value="$spp"/></sampler>
+        <sampler type="multijitter"><integer name="sample_count" value="$spp"/></sampler>
         <film type="hdrfilm">
             <integer name="width" value="$res"/>
             <integer name="height" value="$res"/>
@@ -26,7 +27,7 @@
         <transform name="to_world">
             <lookat origin="10, 42, 62" target="8, 3, 0" up="0, 1, 0"/>
         </transform>
-        <sampler type="independent"><integer name="sample_count" value="$spp"/></sampler>
+        <sampler type="multijitter"><integer name="sample_count" value="$spp"/></sampler>
         <film type="hdrfilm">
             <integer name="width" value="$res"/>
             <integer name="height" value="$res"/>
