@@ -30,6 +30,7 @@ use fabric_generate::{
     retrieval::{mirror, similarity, Collection},
     DraftSource, Family,
 };
+use std::fmt::Write as _;
 use std::path::PathBuf;
 
 /// Arguments of `fabricgen similarity`.
@@ -84,35 +85,39 @@ pub fn run(args: &SimilarityArgs) -> Result<()> {
             .with_context(|| format!("reading the WIF folder {}", d.display()))?;
     }
     c.drafts.sort_by(|a, b| a.name.cmp(&b.name));
-    println!(
+    let mut out = String::new();
+    writeln!(
+        out,
         "WIF collection: {} drafts within 16 x 16 obeying the rules ({} of them reduced), {} files skipped",
         c.drafts.len(),
         c.drafts.iter().filter(|r| r.reduction.is_some()).count(),
         c.skipped.len()
-    );
+    )?;
     for r in &c.drafts {
-        println!(
+        writeln!(
+            out,
             "  {:<44} {:>2} x {:<2} {:<12} {}",
             r.name,
             r.draft.width,
             r.draft.height,
             r.family.map_or("(no class)", |f| f.name()),
             r.reduction.as_deref().unwrap_or("")
-        );
+        )?;
     }
-    println!("real drafts per family:");
+    writeln!(out, "real drafts per family:")?;
     for &f in Family::all() {
-        println!("  {:<12} {:>3}", f.name(), c.of_family(f).count());
+        writeln!(out, "  {:<12} {:>3}", f.name(), c.of_family(f).count())?;
     }
     let opts = generate::Options {
         albedo_size: 8,
         collection: Some(c.clone()),
         ..Default::default()
     };
-    println!(
+    writeln!(
+        out,
         "{:<28} {:<24} {:<12} {:>4} {:>6} {:<22} {:>6} {:>9}  retrieved (`traditional ...`)",
         "prompt", "generated", "family", "refs", "best", "(name)", "mean", "other-fam"
-    );
+    )?;
     for p in PROMPTS {
         let g = generate::generate(p, &opts);
         let weave = match &g.draft_source {
@@ -155,7 +160,8 @@ pub fn run(args: &SimilarityArgs) -> Result<()> {
             ),
             None => ("-".into(), String::new(), "-".into()),
         };
-        println!(
+        writeln!(
+            out,
             "{:<28} {:<24} {:<12} {:>4} {:>6} {:<22} {:>6} {:>9.3}  {retrieved}",
             p,
             weave,
@@ -165,7 +171,11 @@ pub fn run(args: &SimilarityArgs) -> Result<()> {
             name,
             avg,
             mean(&other)
-        );
+        )?;
     }
-    Ok(())
+    // a closed pipe (`| head`) is not an error
+    match std::io::Write::write_all(&mut std::io::stdout().lock(), out.as_bytes()) {
+        Err(e) if e.kind() != std::io::ErrorKind::BrokenPipe => Err(e.into()),
+        _ => Ok(()),
+    }
 }
