@@ -88,7 +88,7 @@ fn heavily_overlapping(bounds: &[Bounds]) -> bool {
 }
 
 /// A binary BVH built top down at the median centroid of the widest
-/// centroid axis, one primitive per leaf (the CWBVH conversion packs them).
+/// centroid axis, one primitive per leaf.
 fn median_bvh2(bounds: &[Bounds]) -> Bvh2 {
     let n = bounds.len();
     let mut order: Vec<u32> = (0..n as u32).collect();
