@@ -127,11 +127,14 @@
 //!   \+ 0.01 + 4σ); mean |error| 6.0 % against the old lobe's 32 %. The
 //!   split between R and T, from a symmetric equivalent layer, is the
 //!   larger error now; the 2 % is not reached;
-//! - cost (`cargo bench --bench spongecake`, one fibre layer, table against
-//!   lobe in the same run on a heavily shared machine): `eval` 1.55×,
-//!   `sample` 1.2×; construction about 15× (the per-layer albedo grids
-//!   and the normalisation quadrature of 48 directions), the first
-//!   table-mode BSDF of a process also waits for the albedo table.
+//! - cost (`cargo bench --bench spongecake`, table against lobe in the
+//!   same run, one, two and three layers, on a heavily shared machine):
+//!   `eval` 1.38×, 1.72×, 1.11×; `sample` 1.16×, 0.78×, 1.02×;
+//!   construction 9.5, 18 and 25 µs against the lobe's 0.27 to 0.39 µs
+//!   (the 48-direction normalisation quadrature evaluates every layer's
+//!   albedo grid twice per direction; the grids are blended from eight
+//!   table corners per layer); the first table-mode BSDF of a process also
+//!   waits for the albedo table. `size_of::<SpongeCake>()` is 1576 bytes.
 //!
 //! It is not the default: tilted stacks still exceed an albedo of 1 by up
 //! to 5.5 %, the hemispherical split misses 2 %, `eval` costs more than
