@@ -8,7 +8,8 @@
 //! | `move 3`, `m 3`, `m=3` | satin move | [`Numbers::moves`] |
 //! | `z`, `/`, `right-hand`, `right hand`; `s`, `\`, `left-hand` | twill direction | [`Numbers::dir`] |
 //! | `warp-faced`, `weft-faced` | the face | [`Numbers::warp_faced`] |
-//! | a lone `1`..`16` | rib float, basket size | [`Numbers::bare`] |
+//! | `4,2,4,2`, `4, 4, 4, 4` (integers joined by commas) | overshot block lengths | [`Numbers::list`] |
+//! | a lone `1`..`16` | rib float, basket size, overshot blocks | [`Numbers::bare`] |
 //!
 //! Numbers have at most 4 digits; every word read is marked used.
 
@@ -28,6 +29,8 @@ pub struct Numbers {
     pub dir: Option<Direction>,
     /// `warp-faced` (true) or `weft-faced` (false).
     pub warp_faced: Option<bool>,
+    /// Two or more integers joined by commas (`overshot 4,4,4,4`).
+    pub list: Option<Vec<usize>>,
     /// A bare integer in 1..=16 (`warp rib 3`).
     pub bare: Option<usize>,
 }
@@ -69,6 +72,24 @@ impl Numbers {
             self.runs = Some(parts.iter().filter_map(|s| parse_int(s)).collect());
             p.mark(i..i + 1);
             return i + 1;
+        }
+        if let Some(first) = parse_int(&w) {
+            // integers joined by commas (the tokeniser splits at commas)
+            let mut list = vec![first];
+            let mut j = i;
+            while let Some(k) = parse_int(p.word(j + 1)).filter(|_| !p.is_used(j + 1)) {
+                let gap = &p.text[p.tokens[j].span.end..p.tokens[j + 1].span.start];
+                if gap.trim() != "," {
+                    break;
+                }
+                list.push(k);
+                j += 1;
+            }
+            if list.len() >= 2 {
+                self.list = Some(list);
+                p.mark(i..j + 1);
+                return j + 1;
+            }
         }
         if let Some(num) = HARNESS_SUFFIXES
             .iter()
@@ -168,5 +189,14 @@ mod tests {
             ["basket 17 12345"],
             "17 is not a bare number, 12345 too long"
         );
+        let (n, rest) = read("overshot 4,4,4,4 coverlet, 8 shafts, rib 3");
+        assert_eq!(n.list, Some(vec![4, 4, 4, 4]));
+        assert_eq!((n.bare, n.harness), (Some(3), Some(8)));
+        assert_eq!(rest, ["overshot", "coverlet", "rib"]);
+        let (n, _) = read("blocks 6, 2,2 ,6");
+        assert_eq!(n.list, Some(vec![6, 2, 2, 6]));
+        // a comma between words is not a list
+        let (n, _) = read("3, twill, 4");
+        assert_eq!((n.list, n.bare), (None, Some(4)));
     }
 }

@@ -358,6 +358,38 @@ fn fit_runs(r: &[usize], max_float: usize, max_sum: usize) -> Option<Vec<usize>>
     (out != r).then_some(out)
 }
 
+/// The nearest overshot blocks to `w` that can be woven
+/// ([`fabric::weaves::overshot`]): four blocks (one length is used for all
+/// four, fewer are repeated in order, more are cut to four), each even and
+/// at least 2 (an odd length is shortened by one, 1 becomes 2), at most 16
+/// ends in all (the longest block is shortened by 2 until they fit), and an
+/// even number of pattern picks, i.e. a total divisible by 4 (the longest
+/// block is shortened by 2 once more).
+fn fit_overshot(w: &[usize]) -> [usize; 4] {
+    let mut b = [2; 4];
+    if !w.is_empty() {
+        for (k, x) in b.iter_mut().enumerate() {
+            *x = w[k % w.len()];
+        }
+    }
+    for x in &mut b {
+        *x = (*x - *x % 2).clamp(2, 16);
+    }
+    let shorten = |b: &mut [usize; 4]| {
+        let i = (0..4).filter(|&i| b[i] > 2).max_by_key(|&i| (b[i], 4 - i));
+        if let Some(i) = i {
+            b[i] -= 2;
+        }
+    };
+    while b.iter().sum::<usize>() > 16 {
+        shorten(&mut b);
+    }
+    if b.iter().sum::<usize>() % 4 != 0 {
+        shorten(&mut b);
+    }
+    b
+}
+
 impl Refine<'_> {
     /// The library weave of `family` (`None` for the crepe search).
     fn weave(&mut self, p: &mut Prompt, family: Family, s: Structure) -> Option<Weave> {
@@ -386,7 +418,7 @@ impl Refine<'_> {
                 let puppy = PUPPY_WORDS.iter().any(|w| p.has(w));
                 Weave::Houndstooth(if puppy { 2 } else { 4 })
             }
-            Family::Overshot => Weave::Overshot([4, 2, 4, 2]),
+            Family::Overshot => Weave::Overshot(self.overshot()),
             Family::MonksBelt => Weave::MonksBelt(2),
             Family::Crepe => return None,
         })
@@ -640,6 +672,31 @@ impl Refine<'_> {
         Weave::Damask { n, m }
     }
 
+    /// Overshot block lengths A..D: written (`4,4,4,4`, `4/2/4/2`, or one
+    /// length for all four) and woven as written when they fit
+    /// ([`fit_overshot`]), else fitted with the repair stated; default
+    /// 4,2,4,2.
+    fn overshot(&mut self) -> [usize; 4] {
+        let n = self.nums;
+        let written = n
+            .list
+            .clone()
+            .or(n.runs.clone())
+            .or(n.bare.map(|b| vec![b]));
+        let Some(w) = written else {
+            return [4, 2, 4, 2];
+        };
+        let fit = fit_overshot(&w);
+        if fit[..] != w[..] && !(w.len() == 1 && fit == [w[0]; 4]) {
+            self.repairs.push(format!(
+                "repaired: overshot blocks {} cannot be woven within the 16 x 16 target (four blocks, each of even length, at most 16 ends, an even number of pattern picks): overshot {}",
+                w.iter().map(|x| x.to_string()).collect::<Vec<_>>().join(","),
+                fit.iter().map(|x| x.to_string()).collect::<Vec<_>>().join(",")
+            ));
+        }
+        fit
+    }
+
     /// 3..=9 shafts fit 16 x 16 ((2h - 2)^2); default 4.
     fn waffle(&mut self) -> Weave {
         let h = match self.nums.harness {
@@ -757,6 +814,54 @@ mod tests {
         assert!(c.repairs.iter().any(|r| r.contains("24-end")));
         // nothing repaired, nothing said
         assert!(pick("twill 3/1").repairs.is_empty());
+    }
+
+    #[test]
+    fn overshot_blocks_are_woven_as_written_or_repaired_aloud() {
+        // four even blocks of 16 ends in all, 8 pattern picks: as written
+        for (prompt, want) in [
+            ("overshot 4,4,4,4", [4, 4, 4, 4]),
+            ("overshot coverlet, blocks 2, 6, 6, 2", [2, 6, 6, 2]),
+            ("overshot 4/2/4/2", [4, 2, 4, 2]),
+            ("overshot 2", [2, 2, 2, 2]),
+        ] {
+            let c = pick(prompt);
+            assert_eq!(
+                c.source,
+                DraftSource::Library(Weave::Overshot(want)),
+                "{prompt}"
+            );
+            assert!(c.repairs.is_empty(), "{prompt}: {:?}", c.repairs);
+            // one end per block thread: the repeat is the sum of the blocks
+            assert_eq!(c.draft.width, want.iter().sum::<usize>(), "{prompt}");
+        }
+        // 24 ends do not fit 16, odd blocks cannot be threaded in pairs,
+        // 2+2+2+4 gives 5 pattern picks: the nearest that can, stated
+        for (prompt, want) in [
+            ("overshot 6,6,6,6", [4, 4, 4, 4]),
+            ("overshot 3,3,3,3", [2, 2, 2, 2]),
+            ("overshot 2,2,2,4", [2, 2, 2, 2]),
+            ("overshot 4,2", [4, 2, 4, 2]),
+        ] {
+            let c = pick(prompt);
+            assert_eq!(
+                c.source,
+                DraftSource::Library(Weave::Overshot(want)),
+                "{prompt}"
+            );
+            let written = prompt.trim_start_matches("overshot ");
+            assert!(
+                c.repairs.iter().any(|r| r.contains(written)),
+                "{prompt}: {:?}",
+                c.repairs
+            );
+        }
+        for w in [[1, 1, 1, 1], [16, 16, 16, 16], [2, 2, 2, 4], [9, 2, 5, 2]] {
+            let b = fit_overshot(&w);
+            let sum: usize = b.iter().sum();
+            assert!(b.iter().all(|&x| x >= 2 && x % 2 == 0) && sum <= 16 && sum % 4 == 0);
+            assert!(fabric::weaves::overshot::overshot(&b).is_ok());
+        }
     }
 
     #[test]
