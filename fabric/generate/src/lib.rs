@@ -237,6 +237,7 @@ pub fn generate(text: &str, opts: &Options) -> Generated {
         opts.image.is_some(),
         &mut yarn,
     );
+    nearest_of_written(&mut weaving, &collection);
     let albedo = albedo(&mut tally, &plan, opts);
     finish(tally, opts.seed, weaving, yarn, colours, plan, albedo)
 }

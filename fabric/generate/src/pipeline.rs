@@ -307,6 +307,16 @@ pub(crate) fn real_draft(t: &mut Tally, mut w: Weaving, collection: &Collection)
     w
 }
 
+/// The nearest real draft of the draft written, after every step that may
+/// replace it (the LLM's advice, the colour plan's threading): what
+/// `params.json` reports describes that draft, never the knowledge-based
+/// draft it replaced.
+pub(crate) fn nearest_of_written(w: &mut Weaving, collection: &Collection) {
+    w.nearest = collection
+        .nearest(&w.draft)
+        .map(|(r, s)| (r.name.clone(), s));
+}
+
 /// Step 5: the yarn priors from the prompt's fibre and character words and
 /// the named fabric, and the yarn irregularity ([`crate::irregularity`],
 /// added to the sliding of wear).

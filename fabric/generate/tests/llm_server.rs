@@ -303,3 +303,36 @@ fn an_llm_draft_drops_the_retrieval_reasons_of_the_draft_it_replaces() {
         .iter()
         .any(|r| r.contains("draft from the LLM") && r.contains("5 x 5")));
 }
+
+#[test]
+fn the_nearest_real_draft_is_that_of_the_llms_draft() {
+    // the knowledge-based 2/2 twill has a real twill as its nearest; the
+    // LLM's 5-end sateen replaces it, so the nearest reported is the
+    // collection's nearest to the sateen written
+    let prompt = "navy wool 2/2 twill";
+    let (url, _rx) = serve(Reply::Content(
+        "{\"family\": \"sateen\", \"rows\": [\"#....\", \"..#..\", \"....#\", \".#...\", \"...#.\"]}".into(),
+    ));
+    let g = run(prompt, &url, T);
+    assert!(matches!(g.draft_source, DraftSource::Llm { .. }));
+    let collection = fabric_generate::retrieval::Collection::embedded();
+    let want = collection
+        .nearest(&g.draft)
+        .map(|(r, s)| (r.name.clone(), s));
+    assert_eq!(g.nearest_real, want);
+    let knowledge = generate(
+        prompt,
+        &Options {
+            albedo_size: 16,
+            ..Options::default()
+        },
+    );
+    let before = collection
+        .nearest(&knowledge.draft)
+        .map(|(r, s)| (r.name.clone(), s));
+    assert_eq!(knowledge.nearest_real, before);
+    assert_ne!(
+        g.nearest_real, before,
+        "the twill's nearest reported for the sateen"
+    );
+}
