@@ -5,8 +5,9 @@
 //!
 //! | word length | edits allowed (optimal string alignment distance) |
 //! |---|---|
-//! | up to 4 | none (`glen`, `silk`, `twil` stay as written) |
-//! | 5 to 6 | 1, and only a transposition or a doubled or undoubled letter (`sattin`, `slik`) |
+//! | up to 3 | none |
+//! | 4 | 1, and only an undoubled letter (`twil`, `taby`; `glen`, `silk` stay as written) |
+//! | 5 to 6 | 1, and only a transposition, a doubled or undoubled letter, or a dropped letter (`sattin`, `hopsak`) |
 //! | 7 to 8 | 1 (`chambrey`, `corduory`) |
 //! | 9 and more | 2 (`herrinbone`, `houndstoth`) |
 //!
@@ -226,8 +227,8 @@ fn typo_of_short(a: &str, b: &str) -> bool {
 fn nearest_term(w: &str, terms: &[&'static str]) -> Option<&'static str> {
     let n = w.chars().count();
     let max = match n {
-        0..=4 => return None,
-        5..=6 => 1,
+        0..=3 => return None,
+        4..=6 => 1,
         7..=8 => 1,
         _ => 2,
     };
@@ -235,7 +236,14 @@ fn nearest_term(w: &str, terms: &[&'static str]) -> Option<&'static str> {
     let mut tie = false;
     for &t in terms {
         let d = distance(w, t);
-        if d == 0 || d > max || (n <= 6 && !typo_of_short(w, t)) {
+        let dropped = t.chars().count() == n + 1;
+        let allowed = match n {
+            // an undoubled letter: the term is one letter longer
+            4 => dropped && typo_of_short(w, t),
+            5..=6 => dropped || typo_of_short(w, t),
+            _ => true,
+        };
+        if d == 0 || d > max || !allowed {
             continue;
         }
         match best {
@@ -300,6 +308,17 @@ mod tests {
         let (w, n) = read("Herrinbone tweed, houndstoth, sattin");
         assert_eq!(w, ["herringbone", "tweed", "houndstooth", "satin"]);
         assert_eq!(n[0], "spelling: `Herrinbone` read as `herringbone`");
+        // a dropped letter, an undoubled letter (the forms of section
+        // 2 of the knowledge file: hopsack, twill)
+        let (w, n) = read("hopsak, twil 2/2");
+        assert_eq!(w, ["hopsack", "twill", "2/2"]);
+        assert_eq!(
+            n,
+            [
+                "spelling: `hopsak` read as `hopsack`",
+                "spelling: `twil` read as `twill`"
+            ]
+        );
         let (w, n) = read("white terrycloth");
         assert_eq!(w, ["white", "terry", "cloth"]);
         assert_eq!(n, ["spelling: `terrycloth` read as `terry cloth`"]);
@@ -311,8 +330,9 @@ mod tests {
             "cotton sheet",
             "lightly brushed",
             "teal linen",
-            "twil",
             "glen plaid",
+            "wool silk",
+            "plain weave",
             "crêpe",
         ] {
             let (_, n) = read(s);
