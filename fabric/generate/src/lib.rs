@@ -304,6 +304,23 @@ mod tests {
     }
 
     #[test]
+    fn negations_are_reported_with_the_word_they_govern() {
+        let g = generate("linen without a border", &quick());
+        let nu: Vec<&str> = g.not_understood.iter().map(|u| u.text.as_str()).collect();
+        assert_eq!(nu, ["without a border"]);
+        // scratchy is a coarseness word; its negation the typical count
+        let g = generate("wool, not scratchy", &quick());
+        assert!(g.not_understood.is_empty(), "{:?}", g.not_understood);
+        assert!(
+            format!("{:?}", g.yarn).contains("`not scratchy`: typical count"),
+            "{:?}",
+            g.yarn
+        );
+        let g = generate("grey cotton, no", &quick());
+        assert!(g.not_understood.is_empty(), "{:?}", g.not_understood);
+    }
+
+    #[test]
     fn stand_ins_are_noted() {
         let g = generate("burgundy velvet", &quick());
         assert!(

@@ -417,6 +417,10 @@ pub(crate) const COARSE_WORDS: &[&str] = &[
     "thick",
     "rugged",
     "rustic",
+    "scratchy",
+    "prickly",
+    "itchy",
+    "harsh",
 ];
 
 /// All priors for the prompt and the chosen fabric.

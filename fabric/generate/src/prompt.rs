@@ -14,8 +14,10 @@
 //! A governed word is invisible to [`Prompt::find`], [`Prompt::take`],
 //! [`Prompt::phrase`] and [`Prompt::has`]; the rules that know what its
 //! negation means read it with [`Prompt::take_negated`]. Marking a governed
-//! word marks its negator, so `not` is reported as not understood exactly
-//! when the word it governs is.
+//! word marks its negator. A negator is never reported on its own: with
+//! the word it governs when that is not understood (`without a border`,
+//! one run from the negator to the word), dropped with it when it is, and
+//! dropped when it governs nothing (`cotton, no`).
 
 use std::ops::Range;
 
@@ -288,19 +290,35 @@ impl Prompt {
     pub fn unused(&self) -> Vec<Unparsed> {
         let mut out: Vec<Unparsed> = Vec::new();
         let mut last: Option<usize> = None;
+        // the intensifiers between a negator and the word it governs
+        let mut between = vec![false; self.len()];
+        for (j, n) in self.negated.iter().enumerate() {
+            if let Some(Some(n)) = n {
+                between[n + 1..j].iter_mut().for_each(|b| *b = true);
+            }
+        }
         for (i, t) in self.tokens.iter().enumerate() {
-            if self.used[i] || FILLER.contains(&t.text.as_str()) {
+            let negator = NEGATORS.contains(&t.text.as_str()) && !self.is_negated(i);
+            if self.used[i] || FILLER.contains(&t.text.as_str()) || negator || between[i] {
                 continue;
             }
+            // a governed word is reported from its negator on
+            let first = match self.negated.get(i) {
+                Some(Some(Some(n))) => *n,
+                _ => i,
+            };
             match (last, out.last_mut()) {
-                (Some(l), Some(u)) if l + 1 == i => {
+                (Some(l), Some(u)) if l + 1 == first => {
                     u.span.end = t.span.end;
                     u.text = self.text[u.span.clone()].to_string();
                 }
-                _ => out.push(Unparsed {
-                    text: self.text[t.span.clone()].to_string(),
-                    span: t.span.clone(),
-                }),
+                _ => {
+                    let span = self.tokens[first].span.start..t.span.end;
+                    out.push(Unparsed {
+                        text: self.text[span.clone()].to_string(),
+                        span,
+                    })
+                }
             }
             last = Some(i);
         }
@@ -355,6 +373,28 @@ mod tests {
         assert_eq!(u, ["no stripes"]);
         // `not` itself was marked with `fuzzy`
         assert!(p.is_used(1));
+    }
+
+    #[test]
+    fn a_negator_is_never_reported_alone() {
+        let unused = |s: &str| -> Vec<String> {
+            Prompt::new(s)
+                .unused()
+                .into_iter()
+                .map(|u| u.text)
+                .collect()
+        };
+        // with the word it governs, across the words between
+        assert_eq!(unused("zorb without a border"), ["zorb without a border"]);
+        assert_eq!(unused("not at all scratchy"), ["not at all scratchy"]);
+        // a negator that governs nothing is dropped
+        assert_eq!(unused("zorb, no"), ["zorb"]);
+        // dropped with the word it governs when that is understood
+        let mut p = Prompt::new("wool without a border");
+        let i = (0..p.len()).find(|&i| p.word(i) == "border").unwrap();
+        p.mark(i..i + 1);
+        p.take(&["wool"]);
+        assert!(p.unused().is_empty(), "{:?}", p.unused());
     }
 
     #[test]
