@@ -488,12 +488,13 @@ fn generate_one(prompt: &str, dir: &Path, args: &GenerateArgs) -> Result<()> {
         g.pattern.name()
     );
     // a number of the prompt that could not be woven as written goes to
-    // stderr too, so it is not lost in a batch's output
+    // stderr, so it is not lost in a batch's output: one line per repair
     for n in &g.notes {
         if n.starts_with("repaired: ") {
             eprintln!("warning: {n}");
+        } else {
+            println!("note: {n}");
         }
-        println!("note: {n}");
     }
     let mesh_note = match &args.mesh {
         Some(_) => format!(" (the cloth is {})", files.mesh),

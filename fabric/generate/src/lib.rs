@@ -321,6 +321,39 @@ mod tests {
     }
 
     #[test]
+    fn trade_names_of_cloth_are_read_as_woven() {
+        // fabric-knowledge section 3: shirting is fine plain cotton, coating
+        // a heavy woollen twill, blanket a lofty napped woollen, a coverlet
+        // an overshot
+        for (prompt, family, fibre) in [
+            ("white shirting", Family::Plain, Fibre::Cotton),
+            ("grey wool coating", Family::Twill, Fibre::Woolen),
+            ("a blanket", Family::Twill, Fibre::Woolen),
+            ("coverlet", Family::Overshot, Fibre::Cotton),
+            (
+                "overshot coverlet in madder red",
+                Family::Overshot,
+                Fibre::Cotton,
+            ),
+        ] {
+            let g = generate(prompt, &quick());
+            assert_eq!((g.family, g.yarn.fibre.value), (family, fibre), "{prompt}");
+            assert!(
+                g.not_understood.is_empty(),
+                "{prompt}: {:?}",
+                g.not_understood
+            );
+        }
+        let g = generate("a blanket", &quick());
+        assert!(
+            format!("{:?}", g.yarn).contains("brushed")
+                || format!("{:?}", g.yarn).contains("napped"),
+            "{:?}",
+            g.yarn
+        );
+    }
+
+    #[test]
     fn stand_ins_are_noted() {
         let g = generate("burgundy velvet", &quick());
         assert!(

@@ -435,7 +435,7 @@ pub fn priors(
     let mercerized = p.take(&["mercerized", "mercerised"]);
     let mut shiny = p.take(SHINY_WORDS);
     let mut matte = p.take(MATTE_WORDS);
-    let brushed = p.take(BRUSHED_WORDS) || fabric_name == Some("flannel");
+    let brushed = p.take(BRUSHED_WORDS) || matches!(fabric_name, Some("flannel" | "blanket"));
     let sheer = p.take(SHEER_WORDS) || matches!(fabric_name, Some("organza" | "chiffon" | "leno"));
     let open = p.take(OPEN_WORDS);
     let mut dense = p.take(DENSE_WORDS);

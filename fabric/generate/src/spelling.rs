@@ -36,7 +36,6 @@ pub const EVERYDAY: &[&str] = &[
     "sheets",
     "shirt",
     "shirts",
-    "shirting",
     "skirt",
     "jacket",
     "blazer",

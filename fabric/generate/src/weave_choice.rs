@@ -95,7 +95,7 @@ pub const STRUCTURE_WORDS: &[(&[&str], Family)] = &[
     (&["satin"], Family::Satin),
     (&["waffle", "honeycomb"], Family::Waffle),
     (&["huck", "huckaback"], Family::Huck),
-    (&["overshot", "coverlet"], Family::Overshot),
+    (&["overshot"], Family::Overshot),
     (&["monk's", "monks"], Family::MonksBelt),
     (&["crepe", "crêpe", "crape"], Family::Crepe),
     (
