@@ -859,7 +859,11 @@ mod tests {
         for w in [[1, 1, 1, 1], [16, 16, 16, 16], [2, 2, 2, 4], [9, 2, 5, 2]] {
             let b = fit_overshot(&w);
             let sum: usize = b.iter().sum();
-            assert!(b.iter().all(|&x| x >= 2 && x % 2 == 0) && sum <= 16 && sum % 4 == 0);
+            assert!(
+                b.iter().all(|&x| x >= 2 && x.is_multiple_of(2))
+                    && sum <= 16
+                    && sum.is_multiple_of(4)
+            );
             assert!(fabric::weaves::overshot::overshot(&b).is_ok());
         }
     }
