@@ -30,11 +30,13 @@
 //!
 //! ## Per BSDF
 //!
-//! [`LayerAlbedo::new`] blends the eight (α, tilt, `ln T`) corners of a
-//! layer into its own (`μ`, `cos φ`) grid once per BSDF (escape fractions
-//! held beyond the thickness nodes: their thin limit is finite);
-//! [`LayerAlbedo::eval`] interpolates it bilinearly for a direction and
-//! multiplies by the layer's exact `1 − τ(ω)`.
+//! [`LayerAlbedo::new`] locates a layer among the (α, tilt, `ln T`) nodes
+//! once per BSDF (escape fractions held beyond the thickness nodes: their
+//! thin limit is finite) and keeps only those 24 bytes, so the BSDF, a
+//! plain value built and copied per hit, stays small in every mode;
+//! [`LayerAlbedo::eval`] interpolates the shared table linearly over the
+//! eight corners and (`μ`, `cos φ`) for a direction and multiplies by the
+//! layer's exact `1 − τ(ω)`.
 
 use super::layer::{Flakes, Layer};
 use super::tabulated::{locate, ALPHA, THICKNESS, TILT};
@@ -151,32 +153,40 @@ fn table() -> &'static [[f32; 2]] {
     })
 }
 
-/// One layer's single-scattering albedos on its own (`μ`, `cos φ`) grid.
+/// One layer's single-scattering albedos: where the layer sits in the
+/// table (its eight (α, tilt, `ln T`) corners and their weights), looked up
+/// per direction. A plain value of 24 bytes, so the BSDF built per hit stays
+/// small (the table itself is shared by the process).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct LayerAlbedo {
-    /// Escape fractions `(E₁R, E₁T) / (1 − τ)` at `(μ, cos φ)` nodes, `μ`
-    /// major, in units of 1/255 (a byte each keeps the BSDF, a plain value
-    /// built per hit, small; the rounding is at most 0.002).
-    grid: [[u8; 2]; CELL],
+    /// Flake kind (0 fibre, 1 surface; [`EMPTY`] for a layer of no
+    /// thickness) and the lower corner's α, tilt and thickness nodes.
+    node: [u8; 4],
+    /// Interpolation weights toward the upper α, tilt and thickness nodes.
+    weight: [f32; 3],
     /// Unit horizontal direction of the axis (tilted toward `+z`).
     axis_xy: Vec2,
 }
+
+/// [`LayerAlbedo`]'s kind of a layer without single scattering.
+const EMPTY: u8 = u8::MAX;
 
 impl LayerAlbedo {
     /// No single scattering.
     pub fn zero() -> Self {
         Self {
-            grid: [[0; 2]; CELL],
+            node: [EMPTY, 0, 0, 0],
+            weight: [0.0; 3],
             axis_xy: Vec2::X,
         }
     }
 
-    /// The grid of a layer of white flakes with this layer's orientation,
-    /// roughness and thickness.
+    /// The table position of a layer of white flakes with this layer's
+    /// orientation, roughness and thickness.
     pub fn new(layer: &Layer) -> Self {
         let (kind, axis, alpha) = match layer.flakes {
-            Flakes::Fiber { axis, alpha } => (0, axis, alpha),
-            Flakes::Surface { normal, alpha } => (1, normal, alpha),
+            Flakes::Fiber { axis, alpha } => (0u8, axis, alpha),
+            Flakes::Surface { normal, alpha } => (1u8, normal, alpha),
         };
         // the axis and its opposite are the same flakes: tilt it toward +z
         let axis = if axis.z < 0.0 { -axis } else { axis };
@@ -204,36 +214,25 @@ impl LayerAlbedo {
         };
         let (ia, wa) = locate(&ALPHA, alpha);
         let (ic, wc) = locate(&TILT, tilt);
-        let table = table();
-        let mut grid = [[0.0f32; 2]; CELL];
-        for (da, fa) in [(0, 1.0 - wa), (1, wa)] {
-            for (dc, fc) in [(0, 1.0 - wc), (1, wc)] {
-                for (dt, ft) in [(0, 1.0 - wt), (1, wt)] {
-                    let w = fa * fc * ft;
-                    if w <= 0.0 {
-                        continue;
-                    }
-                    let base = group_index(kind, ia + da, ic + dc, it + dt) * CELL;
-                    for (g, v) in grid.iter_mut().zip(&table[base..base + CELL]) {
-                        g[0] += w * v[0];
-                        g[1] += w * v[1];
-                    }
-                }
-            }
-        }
-        let q = |v: f32| (v.clamp(0.0, 1.0) * 255.0).round() as u8;
+        // force the table now, not at the first eval
+        let _ = table();
         Self {
-            grid: grid.map(|[r, t]| [q(r), q(t)]),
+            node: [kind, ia as u8, ic as u8, it as u8],
+            weight: [wa, wc, wt],
             axis_xy,
         }
     }
 
     /// `(E₁R, E₁T)` of the white layer lit along `w` (either side; `R` is
     /// the side of `w`), given the layer's exact transmittance `tau` along
-    /// `w`: the interpolated escape fractions times the collided light
-    /// `1 − τ`.
+    /// `w`: the escape fractions, interpolated linearly in α, tilt, `ln T`,
+    /// `μ` and `cos φ`, times the collided light `1 − τ`.
     #[inline]
     pub fn eval(&self, w: Vec3, tau: f32) -> (f32, f32) {
+        let [kind, ia, ic, it] = self.node;
+        if kind == EMPTY {
+            return (0.0, 0.0);
+        }
         // from below at φ is from above at φ + π
         let up = if w.z < 0.0 { -w } else { w };
         let h = Vec2::new(up.x, up.y);
@@ -245,17 +244,31 @@ impl LayerAlbedo {
         };
         let (im, wm) = locate(&MU, up.z);
         let (ip, wp) = locate(&COS_PHI, cp);
-        let at = |m: usize, p: usize| {
-            let [r, t] = self.grid[m * COS_PHI.len() + p];
-            [f32::from(r), f32::from(t)]
-        };
-        let lerp =
-            |a: [f32; 2], b: [f32; 2], t: f32| [a[0] + (b[0] - a[0]) * t, a[1] + (b[1] - a[1]) * t];
-        let lo = lerp(at(im, ip), at(im, ip + 1), wp);
-        let hi = lerp(at(im + 1, ip), at(im + 1, ip + 1), wp);
-        let v = lerp(lo, hi, wm);
-        let c = (1.0 - tau) * (1.0 / 255.0);
-        (v[0] * c, v[1] * c)
+        let [wa, wc, wt] = self.weight;
+        let table = table();
+        let mut v = [0.0f32; 2];
+        for corner in 0..8usize {
+            let (da, dc, dt) = (corner & 1, (corner >> 1) & 1, corner >> 2);
+            let pick = |d: usize, w: f32| if d == 1 { w } else { 1.0 - w };
+            let f = pick(da, wa) * pick(dc, wc) * pick(dt, wt);
+            if f <= 0.0 {
+                continue;
+            }
+            let base = group_index(
+                kind as usize,
+                ia as usize + da,
+                ic as usize + dc,
+                it as usize + dt,
+            ) * CELL;
+            let at = |m: usize, p: usize| table[base + m * COS_PHI.len() + p];
+            for (k, vk) in v.iter_mut().enumerate() {
+                let lo = at(im, ip)[k] + (at(im, ip + 1)[k] - at(im, ip)[k]) * wp;
+                let hi = at(im + 1, ip)[k] + (at(im + 1, ip + 1)[k] - at(im + 1, ip)[k]) * wp;
+                *vk += f * (lo + (hi - lo) * wm);
+            }
+        }
+        let c = 1.0 - tau;
+        (v[0].clamp(0.0, 1.0) * c, v[1].clamp(0.0, 1.0) * c)
     }
 }
 

@@ -1021,3 +1021,13 @@ fn xml_reads_the_table_mode() {
         .to_string();
     assert!(err.contains("tabel") && err.contains("table"), "{err}");
 }
+
+/// The BSDF is a plain value built per hit and copied into `AnyBsdf` in
+/// every mode, so its size is a cost of every shading point: the table
+/// mode's per-layer data are table positions, not grids.
+#[test]
+fn spongecake_stays_a_small_plain_value() {
+    let n = std::mem::size_of::<SpongeCake>();
+    println!("size_of::<SpongeCake>() = {n}");
+    assert!(n <= 900, "size_of::<SpongeCake>() = {n} bytes");
+}
