@@ -214,8 +214,9 @@ macro_rules! bsdf_family {
         /// tagged dispatch).
         ///
         /// Variants are plain `Copy` values built per hit on the stack:
-        /// SpongeCake (368 bytes), FabricBsdf and RoughPlastic (its 64-entry
-        /// transmittance table, about 270 bytes) set the size.
+        /// FabricBsdf and the SpongeCake it holds (760 bytes, kept small by
+        /// a test beside it) set the size, then RoughPlastic (its 64-entry
+        /// transmittance table, about 270 bytes).
         #[allow(clippy::large_enum_variant)]
         #[derive(Clone, Copy, Debug)]
         pub enum AnyBsdf {

@@ -134,7 +134,7 @@
 //!   (the 48-direction normalisation quadrature evaluates every layer's
 //!   albedo grid twice per direction; the grids are blended from eight
 //!   table corners per layer); the first table-mode BSDF of a process also
-//!   waits for the albedo table. `size_of::<SpongeCake>()` is 1576 bytes.
+//!   waits for the albedo table. `size_of::<SpongeCake>()` is 760 bytes (asserted ≤ 900).
 //!
 //! It is not the default: tilted stacks still exceed an albedo of 1 by up
 //! to 5.5 %, the hemispherical split misses 2 %, `eval` costs more than
