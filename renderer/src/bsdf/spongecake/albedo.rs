@@ -39,8 +39,7 @@
 //! layer's exact `1 − τ(ω)`.
 
 use super::layer::{Flakes, Layer};
-use super::tabulated::{locate, ALPHA, THICKNESS, TILT};
-use crate::math::Rgb;
+use super::tabulated::{canonical_layer, locate, ALPHA, THICKNESS, TILT};
 use glam::{Vec2, Vec3};
 use std::sync::OnceLock;
 
@@ -74,18 +73,6 @@ const GROUPS: usize = KINDS * ALPHA.len() * TILT.len() * THICKNESS.len();
 /// `ln` of the [`THICKNESS`] nodes.
 fn ln_thickness() -> [f32; THICKNESS.len()] {
     THICKNESS.map(f32::ln)
-}
-
-/// The canonical layer of a cell: axis (fibre) or normal (surface) in the
-/// `xz` plane, tilted toward `+x`.
-fn canonical(kind: usize, alpha: f32, tilt: f32, t: f32) -> Layer {
-    let c = (1.0 - tilt * tilt).max(0.0).sqrt();
-    let layer = if kind == 0 {
-        Layer::fiber(Vec3::new(c, 0.0, tilt), alpha, t, Rgb::ONE)
-    } else {
-        Layer::surface(Vec3::new(tilt, 0.0, c), alpha, t, Rgb::ONE)
-    };
-    layer.expect("table nodes are valid layer parameters")
 }
 
 /// `(E₁R, E₁T)` of one white layer from `wo` (above), by the stratified
@@ -133,7 +120,7 @@ fn table() -> &'static [[f32; 2]] {
                 let c = (g / THICKNESS.len()) % TILT.len();
                 let a = (g / (THICKNESS.len() * TILT.len())) % ALPHA.len();
                 let kind = g / (THICKNESS.len() * TILT.len() * ALPHA.len());
-                let layer = canonical(kind, ALPHA[a], TILT[c], THICKNESS[t]);
+                let layer = canonical_layer(kind, ALPHA[a], TILT[c], THICKNESS[t]);
                 let mut out = Vec::with_capacity(CELL);
                 for &mu in &MU {
                     let s = (1.0 - mu * mu).max(0.0).sqrt();
@@ -299,6 +286,7 @@ pub(crate) fn single_albedo_by_grid(layer: &Layer, wo: Vec3, n: usize) -> (f64, 
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::math::Rgb;
 
     /// The table's phase-sampled quadrature against an independent midpoint
     /// rule over the sphere, for rough layers (the midpoint rule cannot

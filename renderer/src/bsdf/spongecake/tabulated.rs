@@ -154,8 +154,10 @@ pub(crate) fn locate(nodes: &[f32], x: f32) -> (usize, f32) {
     (k, (x - nodes[k]) / (nodes[k + 1] - nodes[k]))
 }
 
-/// The equivalent layer of one flake kind: walked white flakes.
-fn equivalent_layer(kind: usize, alpha: f32, tilt: f32, t: f32) -> Layer {
+/// The layer of a table cell, of one flake kind, white: axis (fibre) or
+/// normal (surface) in the `xz` plane, tilted toward `+x` (the equivalent
+/// layer walked here, and the lone layer of [`super::albedo`]'s table).
+pub(crate) fn canonical_layer(kind: usize, alpha: f32, tilt: f32, t: f32) -> Layer {
     let c = (1.0 - tilt * tilt).max(0.0).sqrt();
     let layer = if kind == 0 {
         Layer::fiber(Vec3::new(c, 0.0, tilt), alpha, t, Rgb::ONE)
@@ -176,7 +178,7 @@ pub fn build_cell(
     walks: usize,
     seed: u64,
 ) -> [f32; VALUES] {
-    let layers = [equivalent_layer(kind, alpha, tilt, t)];
+    let layers = [canonical_layer(kind, alpha, tilt, t)];
     let mut rng = Pcg32::new(seed, 0x7ab1e);
     let mut acc = [0.0f64; VALUES];
     let s = (1.0 - mu * mu).max(0.0).sqrt();
@@ -637,7 +639,7 @@ mod tests {
             for (a, &alpha) in ALPHA.iter().enumerate() {
                 for (c, &tilt) in TILT.iter().enumerate() {
                     for (t, &th) in THICKNESS.iter().enumerate() {
-                        let l = equivalent_layer(kind, alpha, tilt, th);
+                        let l = canonical_layer(kind, alpha, tilt, th);
                         for (m, &mu) in MU.iter().enumerate() {
                             let s = (1.0 - mu * mu).sqrt();
                             let tau = (0..256)
