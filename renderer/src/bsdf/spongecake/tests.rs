@@ -185,8 +185,20 @@ fn white_albedo_energy_bound_and_furnace() {
     ];
     for b in &white {
         for (i, wo) in incident().into_iter().enumerate() {
-            checks::check_energy(b, wo, 40 + i as u64, 50_000)
-                .unwrap_or_else(|e| panic!("{:?}: {e}", b.layers()));
+            // The lobe exceeds 1 at grazing incidence on thick fibres in the
+            // plane (module docs, "Accuracy"): where the quadrature of `eval`
+            // says so (the T 5 fibre at μo 0.15: 1.0059), the sampled albedo
+            // must match that quadrature instead.
+            let (r, t) = quadrature_rt(|wi| b.eval(wo, wi).x as f64, wo, 600);
+            let q = r + t + b.transmittance(wo) as f64;
+            if q > 1.0 + 1e-3 {
+                assert!(q < 1.17, "{:?}: quadrature albedo {q}", b.layers());
+                checks::check_furnace(b, wo, 40 + i as u64, 50_000, q as f32, 2e-3)
+                    .unwrap_or_else(|e| panic!("{:?}: {e}", b.layers()));
+            } else {
+                checks::check_energy(b, wo, 40 + i as u64, 50_000)
+                    .unwrap_or_else(|e| panic!("{:?}: {e}", b.layers()));
+            }
         }
     }
     // White furnace in walk mode: R + T + τ = 1
@@ -249,6 +261,9 @@ fn single_layer_weight_bound() {
         unscattered_transmission: false,
     };
     let mut rng = Pcg32::new(60, 1);
+    // With side folding (fibre layers in the plane) the density is
+    // `s_side (p(ωi) + p(ωi'))`, `ωi'` the mirror of `ωi` in the sheet, in
+    // place of `p(ωi)`: the bound scales by `p(ωi) / (s_side (p(ωi) + p(ωi')))`.
     for layer in [
         l1(Rgb::splat(0.8)),
         l2(Rgb::ONE),
@@ -257,10 +272,22 @@ fn single_layer_weight_bound() {
         let b = SpongeCake::new([layer], o).unwrap();
         for _ in 0..200 {
             let wo = random_direction(&mut rng);
-            let bound = layer.albedo.x * (1.0 - layer.transmittance(wo));
+            let plain = layer.albedo.x * (1.0 - layer.transmittance(wo));
+            let fold = b
+                .lobes(wo, &b.stack.attenuation(wo))
+                .and_then(|l| l.fold[0]);
             for _ in 0..50 {
                 let u = Vec2::new(rng.next_f32(), rng.next_f32());
                 if let Some(s) = b.sample(wo, rng.next_f32(), u) {
+                    let bound = match fold {
+                        None => plain,
+                        Some(s_r) => {
+                            let side = if s.wi.z * wo.z > 0.0 { s_r } else { 1.0 - s_r };
+                            let p = layer.sggx.phase(wo, s.wi);
+                            let pm = layer.sggx.phase(wo, Vec3::new(s.wi.x, s.wi.y, -s.wi.z));
+                            plain * p / (side * (p + pm))
+                        }
+                    };
                     assert!(
                         s.weight.x <= bound * (1.0 + 1e-4) + 1e-7,
                         "{} > {bound}",
@@ -1020,4 +1047,82 @@ fn xml_reads_the_table_mode() {
         .expect("an unknown mode is an error")
         .to_string();
     assert!(err.contains("tabel") && err.contains("table"), "{err}");
+}
+
+/// Second moment `E[lum(w)²]` of the continuous samples' weights from `wo`,
+/// with the fibre layers' side folding (`fold`) or the plain SGGX phase
+/// sampling of every layer (the selection without folding, built here
+/// from the same lobes with `fold` cleared), and the mean weight.
+fn weight_moments(b: &SpongeCake, wo: Vec3, fold: bool, n: usize, seed: u64) -> (f64, f64) {
+    let ao = b.stack.attenuation(wo);
+    let mut lobes = b.lobes(wo, &ao).unwrap();
+    if !fold {
+        lobes.fold = [None; MAX_LAYERS];
+    }
+    let mut rng = Pcg32::new(seed, 3);
+    let (mut m1, mut m2) = (0.0f64, 0.0f64);
+    for _ in 0..n {
+        let (ul, u) = (rng.next_f32(), Vec2::new(rng.next_f32(), rng.next_f32()));
+        if let Some(s) = b.sample_lobes(wo, ul, u, &ao, &lobes) {
+            if s.pdf > 0.0 {
+                let w = luminance(s.weight) as f64;
+                m1 += w;
+                m2 += w * w;
+            }
+        }
+    }
+    (m1 / n as f64, m2 / n as f64)
+}
+
+/// Folding each fibre layer's phase samples onto the side of its estimated
+/// share leaves the mean weight (the continuous albedo) unchanged within
+/// the noise and lowers the weights' second moment, on stacks of thick
+/// fibre layers in the plane (the cloth's face / back yarn stacks) seen
+/// from above, at a grazing angle and from below.
+#[test]
+fn side_folding_lowers_the_second_moment() {
+    let fib = |axis: Vec3, t: f32| Layer::fiber(axis, 0.3, t, Rgb::splat(0.8)).unwrap();
+    let stacks = [
+        ("one fibre T 3", vec![fib(Vec3::X, 3.0)]),
+        ("face/back T 3", vec![fib(Vec3::X, 3.0), fib(Vec3::Y, 3.0)]),
+        (
+            "flyaway/face/back",
+            vec![
+                fib(Vec3::new(1.0, 1.0, 0.0), 0.3),
+                fib(Vec3::X, 3.0),
+                fib(Vec3::Y, 3.0),
+            ],
+        ),
+        (
+            "fibre over surface",
+            vec![fib(Vec3::X, 1.0), l2(Rgb::splat(0.8))],
+        ),
+    ];
+    let n = 200_000;
+    for (name, layers) in stacks {
+        let fibres_only = layers
+            .iter()
+            .all(|l| matches!(l.flakes, Flakes::Fiber { .. }));
+        let b = SpongeCake::new(&layers, Options::default()).unwrap();
+        for (i, wo) in incident().into_iter().enumerate() {
+            let (mean_old, m2_old) = weight_moments(&b, wo, false, n, 90 + i as u64);
+            let (mean_new, m2_new) = weight_moments(&b, wo, true, n, 90 + i as u64);
+            println!(
+                "{name}, wo {wo}: mean {mean_old:.4} -> {mean_new:.4}, E[w²] {m2_old:.4} -> {m2_new:.4} ({:.2}x)",
+                m2_old / m2_new
+            );
+            let se = ((m2_old.max(m2_new)) / n as f64).sqrt();
+            assert!(
+                (mean_new - mean_old).abs() <= 5.0 * se,
+                "{name}: mean moved"
+            );
+            // fibre-only stacks fall; a fibre seen through a surface layer
+            // from below may rise a little (the proxy ignores D)
+            let limit = if fibres_only { 1.0 } else { 1.05 };
+            assert!(
+                m2_new < limit * m2_old,
+                "{name}, wo {wo}: {m2_new} vs {m2_old}"
+            );
+        }
+    }
 }
