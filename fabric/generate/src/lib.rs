@@ -237,6 +237,7 @@ pub fn generate(text: &str, opts: &Options) -> Generated {
         opts.image.is_some(),
         &mut yarn,
     );
+    nearest_of_written(&mut weaving, &collection);
     let albedo = albedo(&mut tally, &plan, opts);
     finish(tally, opts.seed, weaving, yarn, colours, plan, albedo)
 }
@@ -300,6 +301,56 @@ mod tests {
         // an ordinary word is not a file name
         let g = generate("two colour cotton", &quick());
         assert!(matches!(g.draft_source, DraftSource::Library(_)));
+    }
+
+    #[test]
+    fn negations_are_reported_with_the_word_they_govern() {
+        let g = generate("linen without a border", &quick());
+        let nu: Vec<&str> = g.not_understood.iter().map(|u| u.text.as_str()).collect();
+        assert_eq!(nu, ["without a border"]);
+        // scratchy is a coarseness word; its negation the typical count
+        let g = generate("wool, not scratchy", &quick());
+        assert!(g.not_understood.is_empty(), "{:?}", g.not_understood);
+        assert!(
+            format!("{:?}", g.yarn).contains("`not scratchy`: typical count"),
+            "{:?}",
+            g.yarn
+        );
+        let g = generate("grey cotton, no", &quick());
+        assert!(g.not_understood.is_empty(), "{:?}", g.not_understood);
+    }
+
+    #[test]
+    fn trade_names_of_cloth_are_read_as_woven() {
+        // fabric-knowledge section 3: shirting is fine plain cotton, coating
+        // a heavy woollen twill, blanket a lofty napped woollen, a coverlet
+        // an overshot
+        for (prompt, family, fibre) in [
+            ("white shirting", Family::Plain, Fibre::Cotton),
+            ("grey wool coating", Family::Twill, Fibre::Woolen),
+            ("a blanket", Family::Twill, Fibre::Woolen),
+            ("coverlet", Family::Overshot, Fibre::Cotton),
+            (
+                "overshot coverlet in madder red",
+                Family::Overshot,
+                Fibre::Cotton,
+            ),
+        ] {
+            let g = generate(prompt, &quick());
+            assert_eq!((g.family, g.yarn.fibre.value), (family, fibre), "{prompt}");
+            assert!(
+                g.not_understood.is_empty(),
+                "{prompt}: {:?}",
+                g.not_understood
+            );
+        }
+        let g = generate("a blanket", &quick());
+        assert!(
+            format!("{:?}", g.yarn).contains("brushed")
+                || format!("{:?}", g.yarn).contains("napped"),
+            "{:?}",
+            g.yarn
+        );
     }
 
     #[test]

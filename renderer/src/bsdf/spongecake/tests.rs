@@ -1126,3 +1126,13 @@ fn side_folding_lowers_the_second_moment() {
         }
     }
 }
+
+/// The BSDF is a plain value built per hit and copied into `AnyBsdf` in
+/// every mode, so its size is a cost of every shading point: the table
+/// mode's per-layer data are table positions, not grids.
+#[test]
+fn spongecake_stays_a_small_plain_value() {
+    let n = std::mem::size_of::<SpongeCake>();
+    println!("size_of::<SpongeCake>() = {n}");
+    assert!(n <= 900, "size_of::<SpongeCake>() = {n} bytes");
+}
