@@ -25,6 +25,12 @@
 //! measured with `benches/cloth_time_to_error.rs`); with many emitters,
 //! keep `one`.
 //!
+//! `shadow_crossings` and `emitter_sampling` are this renderer's: Mitsuba
+//! 3.9.1 refuses a scene that sets either ("unreferenced property in
+//! integrator plugin of type path", measured), so a scene meant for both
+//! renderers leaves them out (the generated cloth scenes set
+//! `emitter_sampling`; their `fabric` material is ours too).
+//!
 //! ## Shadow rays through cloth, masks and null surfaces
 //!
 //! A shadow ray passes through a surface with a straight-through lobe (a
