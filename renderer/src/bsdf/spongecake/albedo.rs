@@ -39,7 +39,7 @@
 //! layer's exact `1 − τ(ω)`.
 
 use super::layer::{Flakes, Layer};
-use super::tabulated::{canonical_layer, locate, ALPHA, THICKNESS, TILT};
+use super::tabulated::{canonical_layer, group_nodes, locate, ALPHA, THICKNESS, TILT};
 use glam::{Vec2, Vec3};
 use std::sync::OnceLock;
 
@@ -116,10 +116,7 @@ fn table() -> &'static [[f32; 2]] {
         let parts: Vec<Vec<[f32; 2]>> = (0..GROUPS)
             .into_par_iter()
             .map(|g| {
-                let t = g % THICKNESS.len();
-                let c = (g / THICKNESS.len()) % TILT.len();
-                let a = (g / (THICKNESS.len() * TILT.len())) % ALPHA.len();
-                let kind = g / (THICKNESS.len() * TILT.len() * ALPHA.len());
+                let (kind, a, c, t) = group_nodes(g);
                 let layer = canonical_layer(kind, ALPHA[a], TILT[c], THICKNESS[t]);
                 let mut out = Vec::with_capacity(CELL);
                 for &mu in &MU {

@@ -212,6 +212,16 @@ pub fn build_cell(
     acc.map(|v| (v / walks as f64) as f32)
 }
 
+/// The `(kind, α, tilt, T)` node indices of group `g` of both tables,
+/// which order their groups kind-major, then α, tilt and `T`.
+pub(crate) fn group_nodes(g: usize) -> (usize, usize, usize, usize) {
+    let t = g % THICKNESS.len();
+    let c = (g / THICKNESS.len()) % TILT.len();
+    let a = (g / (THICKNESS.len() * TILT.len())) % ALPHA.len();
+    let kind = g / (THICKNESS.len() * TILT.len() * ALPHA.len());
+    (kind, a, c, t)
+}
+
 /// The whole table in file order (kind, α, tilt, T, μo, value), each cell
 /// seeded by its index: deterministic for `walks`. `progress` is called
 /// with the number of finished `(kind, α, tilt, T)` groups.
@@ -223,10 +233,7 @@ pub fn build_table(walks: usize, progress: impl Fn(usize) + Sync) -> Vec<f32> {
     let parts: Vec<Vec<f32>> = (0..groups)
         .into_par_iter()
         .map(|g| {
-            let t = g % THICKNESS.len();
-            let c = (g / THICKNESS.len()) % TILT.len();
-            let a = (g / (THICKNESS.len() * TILT.len())) % ALPHA.len();
-            let kind = g / (THICKNESS.len() * TILT.len() * ALPHA.len());
+            let (kind, a, c, t) = group_nodes(g);
             let mut out = Vec::with_capacity(MU.len() * VALUES);
             for (m, &mu) in MU.iter().enumerate() {
                 let seed = (index(kind, a, c, t, m) / VALUES) as u64;
