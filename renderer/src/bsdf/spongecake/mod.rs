@@ -140,13 +140,13 @@
 //!   split between R and T, from a symmetric equivalent layer, is the
 //!   larger error now; the 2 % is not reached;
 //! - cost (`cargo bench --bench spongecake`, table against lobe in the
-//!   same run, one, two and three layers, on a heavily shared machine):
-//!   `eval` 1.38×, 1.72×, 1.11×; `sample` 1.16×, 0.78×, 1.02×;
-//!   construction 9.5, 18 and 25 µs against the lobe's 0.27 to 0.39 µs
-//!   (the 48-direction normalisation quadrature evaluates every layer's
-//!   albedo grid twice per direction; the grids are blended from eight
-//!   table corners per layer); the first table-mode BSDF of a process also
-//!   waits for the albedo table. `size_of::<SpongeCake>()` is 760 bytes (asserted ≤ 900).
+//!   same run on an idle machine, one layer, two layers, flyaway and two
+//!   layers): `eval` 2.1×, 2.0×, 2.1×; `sample` 1.5×, 1.5×, 1.7×;
+//!   construction 7.7, 10.5 and 15.6 µs against the lobe's 0.11 µs (the
+//!   48-direction normalisation quadrature evaluates every layer's albedo
+//!   twice per direction, each an interpolation over eight table corners);
+//!   the first table-mode BSDF of a process also waits for the albedo
+//!   table. `size_of::<SpongeCake>()` is 760 bytes (asserted ≤ 900).
 //!
 //! It is not the default: tilted stacks still exceed an albedo of 1 by up
 //! to 5.5 %, the hemispherical split misses 2 %, `eval` costs more than
